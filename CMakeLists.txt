@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(ssv_toolkit VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- Build options -------------------------------------------------------------------------
+option(SSV_WERROR "Treat warnings as errors (-Wall -Wextra -Werror)" ON)
+option(SSV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SSV_BUILD_BENCHMARKS "Build the Google Benchmark executable ssv_bench" ON)
+option(SSV_BUILD_VIEWER "Build the GLFW/OpenGL viewer" ON)
+option(SSV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+add_compile_options(-Wall -Wextra)
+if(SSV_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SSV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- Dependencies (Debian 12 packages only; see scripts/setup.sh) ---------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Bullet in double precision. pkg-config with IMPORTED_TARGET resolves absolute library paths
+# (Bullet's own CONFIG file gives paths relative to its prefix; CMake's FindBullet is single
+# precision only).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64>=3.24)
+
+include(cmake/ssv_helpers.cmake)
+
+# ---- Modules ---------------------------------------------------------------------------------
+add_subdirectory(approx)
+add_subdirectory(sim)
+add_subdirectory(scenes)
+add_subdirectory(cli)
+if(SSV_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
+if(SSV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SSV_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

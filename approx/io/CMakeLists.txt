@@ -1,0 +1,7 @@
+# ssv::io — mesh readers (OFF/OBJ/STL/PLY/glTF), mesh validation, .ssv.json and glTF writers.
+# Depends on ssv::geometry, tinygltf and nlohmann-json; shared by approx, sim and viewer.
+file(GLOB SSV_IO_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(ssv_io ${SSV_IO_SOURCES})
+add_library(ssv::io ALIAS ssv_io)
+target_include_directories(ssv_io PUBLIC include)
+target_link_libraries(ssv_io PUBLIC ssv::geometry nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF)

@@ -1,0 +1,13 @@
+#include "commands.h"
+
+namespace ssv::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> kCommands = {
+      {"approximate", runApproximate},
+      {"info", runInfo},
+  };
+  return kCommands;
+}
+
+}  // namespace ssv::cli

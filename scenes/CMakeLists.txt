@@ -1,0 +1,9 @@
+# ssv::scenes — scene definitions (drop15, tori50, small test scenes), used by cli, viewer,
+# tests and benchmarks.
+file(GLOB SSV_SCENES_SOURCES CONFIGURE_DEPENDS *.cpp src/*.cpp)
+if(SSV_SCENES_SOURCES AND TARGET ssv_sim)
+  add_library(ssv_scenes ${SSV_SCENES_SOURCES})
+  add_library(ssv::scenes ALIAS ssv_scenes)
+  target_include_directories(ssv_scenes PUBLIC include)
+  target_link_libraries(ssv_scenes PUBLIC ssv::approx ssv::sim ssv::io)
+endif()

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs everything SSV Toolkit needs on Debian 12 (idempotent), then unpacks the CGAL demo
+# meshes into data/meshes and installs the Khronos glTF validator into tools/.
+# Runs as root, or through sudo when not root.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+SUDO=""
+if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
+
+PACKAGES=(
+  cmake g++ make pkg-config ca-certificates
+  libeigen3-dev libbullet-dev libbullet-extras-dev libtinygltf-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
+  libglfw3-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
+  libcgal-demo python3 python3-matplotlib
+  clang libclang-rt-14-dev
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ! command -v npm >/dev/null 2>&1; then missing+=(nodejs npm); fi
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# Real meshes from Debian's libcgal-demo (never committed).
+if [ ! -f data/meshes/bunny00.off ]; then
+  echo "setup: unpacking CGAL demo meshes into data/meshes" >&2
+  mkdir -p data
+  tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C . data/meshes
+fi
+
+# Khronos glTF validator (npm package gltf-validator) for the export tests.
+if [ ! -f tools/node_modules/gltf-validator/package.json ]; then
+  echo "setup: installing gltf-validator into tools/" >&2
+  (cd tools && npm install --no-audit --no-fund --loglevel=error >/dev/null)
+fi

@@ -1,0 +1,28 @@
+# One GoogleTest executable per *_test.cpp; tests mirror sources (tests/geometry/... etc.).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+macro(ssv_add_tests_in dir)
+  file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(_t ${_tests})
+    ssv_add_test(${_t} LIBS ${ARGN} LABELS ${dir})
+  endforeach()
+endmacro()
+
+ssv_add_tests_in(geometry ssv::geometry)
+ssv_add_tests_in(io ssv::io)
+ssv_add_tests_in(approx ssv::approx)
+if(TARGET ssv_sim)
+  ssv_add_tests_in(sim ssv::sim ssv::io)
+endif()
+if(TARGET ssv_scenes)
+  ssv_add_tests_in(scenes ssv::scenes)
+endif()
+# Command-line tests run the built `ssv` executable (path in SSV_EXE).
+file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+foreach(_t ${_cli_tests})
+  ssv_add_test(${_t} LIBS ssv::approx ssv::io nlohmann_json::nlohmann_json LABELS cli)
+  get_filename_component(_n ${_t} NAME_WE)
+  add_dependencies(${_n} ssv)
+  target_compile_definitions(${_n} PRIVATE SSV_EXE="$<TARGET_FILE:ssv>")
+endforeach()
