@@ -31,6 +31,8 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(nanoflann 1.4 REQUIRED)  # k-d trees for nearest-vertex queries
+find_package(CLI11 2.1 REQUIRED)      # command-line parsing of the ssv command
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Bullet in double precision. pkg-config with IMPORTED_TARGET resolves absolute library paths

@@ -6,6 +6,9 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands = {
       {"approximate", runApproximate},
       {"info", runInfo},
+      {"view", runView},
+      {"edit", runEdit},
+      {"simulate", runSimulate},
   };
   return kCommands;
 }

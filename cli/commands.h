@@ -14,5 +14,8 @@ const std::vector<Command>& commands();
 
 int runApproximate(int argc, char** argv);
 int runInfo(int argc, char** argv);
+int runView(int argc, char** argv);
+int runEdit(int argc, char** argv);
+int runSimulate(int argc, char** argv);
 
 }  // namespace ssv::cli

@@ -11,7 +11,7 @@ if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
   cmake g++ make pkg-config ca-certificates
   libeigen3-dev libbullet-dev libbullet-extras-dev libtinygltf-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev libnanoflann-dev libcli11-dev
   libglfw3-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
   libcgal-demo python3 python3-matplotlib
   clang libclang-rt-14-dev
