@@ -5,6 +5,8 @@ if(SSV_BENCH_SOURCES)
   add_executable(ssv_bench ${SSV_BENCH_SOURCES})
   target_link_libraries(ssv_bench PRIVATE ssv::approx ssv::io benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(ssv_bench PRIVATE SSV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # collide_bench.cpp compares against Bullet directly (benchmarks may see Bullet).
+  target_link_libraries(ssv_bench PRIVATE PkgConfig::BULLET)
   if(TARGET ssv_sim)
     target_link_libraries(ssv_bench PRIVATE ssv::sim)
     target_compile_definitions(ssv_bench PRIVATE SSV_HAVE_SIM=1)

@@ -11,7 +11,8 @@ void usage(FILE* out) {
                "usage: ssv <command> [options]\n"
                "commands:\n"
                "  approximate MESH -o OUT.ssv.json [...]   fit swept sphere volumes to a mesh\n"
-               "  info MESH                                 validate a mesh and print its report\n"
+               "  info MESH [--json]                        validate a mesh and print its report\n"
+               "  view, edit, simulate                      see 'ssv <command> --help'\n"
                "run 'ssv <command> --help' for the options of a command\n");
 }
 }  // namespace

@@ -1,10 +1,140 @@
+// ssv simulate SCENE [--collision ssv|bullet|mesh|hull] [--seconds S] [--hz H]
+//                    [--replay OUT.glb] [--json]
+// SCENE is a built-in scene (one_body, tori10, tori50, drop15) or a scene .json file
+// (ssv::scenes). Approximations are computed on first use and cached in .cache/ssv/.
+// Fixed-step, deterministic simulation; progress on stderr; --json prints the run's metrics.
 #include "commands.h"
+
+#include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
+
+#ifdef SSV_HAVE_SCENES
+#include <nlohmann/json.hpp>
+
+#include "ssv/io/replay_gltf.h"
+#include "ssv/scenes/scene.h"
+#include "ssv/scenes/scene_run.h"
+#endif
 
 namespace ssv::cli {
-// Placeholder until the command lands.
-int runSimulate(int, char**) {
-  std::fprintf(stderr, "ssv simulate: not built yet\n");
-  return 1;
+
+int runSimulate(int argc, char** argv) {
+  CLI::App app{"Simulate a scene with one of the collision modes.", "simulate"};
+  std::string sceneName, collision = "ssv", replay, cacheDir = ".cache/ssv";
+  double seconds = 10.0, hz = 240.0;
+  int iterations = 0;
+  bool json = false, quiet = false, samples = false;
+  app.add_option("scene", sceneName, "built-in scene (one_body, tori10, tori50, drop15) or scene .json")
+      ->required();
+  app.add_option("--collision", collision, "ssv | bullet | mesh | hull (default ssv)");
+  app.add_option("--seconds", seconds, "simulated time in s (default 10)");
+  app.add_option("--hz", hz, "fixed steps per second (default 240)");
+  app.add_option("--solver-iterations", iterations, "sequential-impulse iterations (default: world's 20)");
+  app.add_option("--replay", replay, "write a glTF binary replay (60 Hz animation)");
+  app.add_option("--cache", cacheDir, "approximation cache folder (default .cache/ssv; '' = off)");
+  app.add_flag("--json", json, "print the metrics as one JSON object on stdout");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_flag("--samples", samples, "with --json: add 60 Hz samples (t, top_height, penetration)");
+  if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
+#ifndef SSV_HAVE_SCENES
+  std::fprintf(stderr, "ssv simulate: built without ssv::scenes (needs ssv::sim / Bullet)\n");
+  return kExitFailure;
+#else
+  Result<sim::CollisionMode> mode = sim::parseCollisionMode(collision.c_str());
+  if (!mode.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", mode.error().c_str());
+    return kExitUsage;
+  }
+  if (!(hz > 0) || !(seconds >= 0) || seconds > 1e6) {
+    std::fprintf(stderr, "ssv simulate: --hz must be > 0 and --seconds in [0, 1e6]\n");
+    return kExitUsage;
+  }
+  Result<scenes::SceneSpec> spec = scenes::findScene(sceneName);
+  if (!spec.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", spec.error().c_str());
+    return kExitUsage;
+  }
+  scenes::SceneOptions so;
+  so.cacheDir = cacheDir;
+  so.progress = !quiet;
+  Result<scenes::Scene> scene = scenes::realizeScene(*spec, so);
+  if (!scene.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", scene.error().c_str());
+    return kExitUsage;
+  }
+  if (!quiet) {
+    std::fprintf(stderr, "simulate: %s: %zu bodies, %d triangles, %d SSVs (%s), %s, %.3g s at %g Hz\n",
+                 scene->name.c_str(), scene->bodies.size(), scene->totalTriangles(),
+                 scene->totalSSVs(), scene->method.c_str(), collision.c_str(), seconds, hz);
+  }
+  scenes::RunOptions ro;
+  ro.mode = *mode;
+  ro.seconds = seconds;
+  ro.hz = hz;
+  ro.progress = !quiet;
+  ro.solverIterations = iterations;
+  Result<scenes::RunResult> run = scenes::runScene(*scene, ro);
+  if (!run.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", run.error().c_str());
+    return kExitFailure;
+  }
+  const scenes::RunResult& r = *run;
+  if (!replay.empty()) {
+    std::vector<io::GltfBody> bodies;
+    for (const scenes::SceneBody& b : scene->bodies) {
+      bodies.push_back(io::GltfBody{b.name, b.mesh.get(), *b.ssvs});
+    }
+    Status st = io::writeReplayGltf(replay, bodies, r.sampleTimes, r.samplePoses);
+    if (!st.ok()) {
+      std::fprintf(stderr, "ssv simulate: %s\n", st.error().c_str());
+      return kExitFailure;
+    }
+    if (!quiet) std::fprintf(stderr, "simulate: wrote %s (%zu frames)\n", replay.c_str(), r.sampleTimes.size());
+  }
+  if (json) {
+    nlohmann::json j;
+    j["scene"] = scene->name;
+    j["collision"] = sim::collisionModeName(*mode);
+    j["hz"] = hz;
+    j["seconds"] = seconds;
+    j["bodies"] = scene->bodies.size();
+    j["triangles"] = scene->totalTriangles();
+    j["ssvs"] = scene->totalSSVs();
+    j["steps"] = r.steps;
+    j["solver_iterations"] = iterations > 0 ? iterations : sim::WorldOptions().solverIterations;
+    j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95}};
+    j["max_penetration"] = r.maxPenetration;
+    j["penetration_at_end"] = r.penetrationAtEnd;
+    j["kinetic_energy_end"] = r.kineticEnergyEnd;
+    j["nan_detected"] = r.nanDetected;
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.stateHash));
+    j["state_hash"] = hash;
+    if (scene->stack) {
+      j["top_height_start"] = r.topHeightStart;
+      j["top_height_end"] = r.topHeightEnd;
+      j["max_tilt_deg"] = r.maxTiltDeg;
+      j["standing"] = r.standing;
+    }
+    if (!scene->walls.empty()) j["all_inside"] = r.allInside;
+    if (samples) {
+      j["samples"] = {{"t", r.sampleTimes}, {"top_height", r.sampleTopHeight},
+                      {"penetration", r.samplePenetration}};
+    }
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s/%s: %lld steps, %.3f ms/step (median %.3f), max penetration %.3g m, KE %.3g J%s\n",
+                scene->name.c_str(), sim::collisionModeName(*mode), static_cast<long long>(r.steps),
+                r.msMean, r.msMedian, r.maxPenetration, r.kineticEnergyEnd,
+                r.nanDetected ? ", NaN detected" : "");
+    if (scene->stack) {
+      std::printf("stack: top %.4f -> %.4f m, max tilt %.2f deg, %s\n", r.topHeightStart,
+                  r.topHeightEnd, r.maxTiltDeg, r.standing ? "standing" : "NOT standing");
+    }
+  }
+  return kExitOk;
+#endif
 }
+
 }  // namespace ssv::cli

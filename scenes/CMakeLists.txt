@@ -7,3 +7,7 @@ if(SSV_SCENES_SOURCES AND TARGET ssv_sim)
   target_include_directories(ssv_scenes PUBLIC include)
   target_link_libraries(ssv_scenes PUBLIC ssv::approx ssv::sim ssv::io)
 endif()
+if(TARGET ssv_scenes)
+  # drop15 finds data/meshes relative to the cwd, else in the source tree.
+  target_compile_definitions(ssv_scenes PRIVATE SSV_SOURCE_DIR_FOR_SCENES="${PROJECT_SOURCE_DIR}")
+endif()

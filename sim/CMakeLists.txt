@@ -7,3 +7,8 @@ if(SSV_SIM_SOURCES)
   target_include_directories(ssv_sim PUBLIC include)
   target_link_libraries(ssv_sim PUBLIC ssv::geometry PkgConfig::BULLET)
 endif()
+if(TARGET ssv_sim)
+  # HACD convex decomposition (Bullet extras, libbullet-extras-dev) for the `hull` baseline.
+  find_library(SSV_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
+  target_link_libraries(ssv_sim PRIVATE ${SSV_HACD_LIBRARY})
+endif()

@@ -26,3 +26,27 @@ foreach(_t ${_cli_tests})
   add_dependencies(${_n} ssv)
   target_compile_definitions(${_n} PRIVATE SSV_EXE="$<TARGET_FILE:ssv>")
 endforeach()
+# Viewer tests (tests/viewer/*_test.cpp): link the viewer library, run under `xvfb-run -a` so the
+# hidden GLFW window gets a display (Mesa llvmpipe); they also run the built `ssv` (SSV_EXE).
+if(TARGET ssv_viewer)
+  pkg_check_modules(SSV_TEST_STB REQUIRED IMPORTED_TARGET stb)
+  find_program(SSV_XVFB_RUN xvfb-run)
+  file(GLOB _viewer_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*_test.cpp)
+  foreach(_t ${_viewer_tests})
+    get_filename_component(_n ${_t} NAME_WE)
+    add_executable(${_n} ${_t})
+    target_include_directories(${_n} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+    target_link_libraries(${_n} PRIVATE ssv_viewer ssv::approx ssv::io TinyGLTF::TinyGLTF
+                          PkgConfig::SSV_TEST_STB GTest::gtest GTest::gtest_main Threads::Threads)
+    target_compile_definitions(${_n} PRIVATE SSV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               SSV_BINARY_DIR="${PROJECT_BINARY_DIR}" SSV_EXE="$<TARGET_FILE:ssv>")
+    add_dependencies(${_n} ssv)
+    if(SSV_XVFB_RUN)
+      add_test(NAME ${_n} COMMAND ${SSV_XVFB_RUN} -a $<TARGET_FILE:${_n}>
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    else()
+      add_test(NAME ${_n} COMMAND ${_n} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    endif()
+    set_tests_properties(${_n} PROPERTIES LABELS viewer TIMEOUT 300)
+  endforeach()
+endif()

@@ -7,5 +7,8 @@ if(SSV_VIEWER_SOURCES)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
   add_library(ssv_viewer ${SSV_VIEWER_SOURCES})
   target_include_directories(ssv_viewer PUBLIC include)
-  target_link_libraries(ssv_viewer PUBLIC ssv::approx ssv::io PRIVATE glfw OpenGL::GL PkgConfig::IMGUI PkgConfig::STB)
+  # tinygltf: the replay .glb loader. Dear ImGui's GLFW backend calls X11-free GLFW only.
+  target_link_libraries(ssv_viewer PUBLIC ssv::approx ssv::io
+                        PRIVATE glfw OpenGL::GL PkgConfig::IMGUI PkgConfig::STB TinyGLTF::TinyGLTF
+                                ${CMAKE_DL_LIBS})
 endif()

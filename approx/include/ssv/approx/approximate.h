@@ -2,11 +2,15 @@
 /// \file
 /// The approximation pipeline: mesh → regions → one SSV per region → error.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ssv/approx/error.h"
 #include "ssv/approx/fit.h"
+#include "ssv/approx/medial_segmentation.h"
+#include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
 #include "ssv/io/ssv_json.h"
 
@@ -19,9 +23,15 @@ enum class RegionMethod {
   kKMeans,      ///< baseline: k-means of vertices
 };
 
+/// "components", "given", "medial", "kmeans".
+const char* methodName(RegionMethod m);
+
 struct ApproximateOptions {
   RegionMethod method = RegionMethod::kComponents;
-  std::vector<int> givenRegions;  ///< for kGiven: one label per triangle
+  std::vector<int> givenRegions;  ///< for kGiven: one label per triangle (any ints ≥ 0)
+  int clusters = 12;              ///< for kKMeans: number of clusters (≥ 1)
+  std::uint64_t seed = 1;         ///< for kKMeans: k-means++ seeding
+  MedialSegmentationOptions medial = medialPreset(SegmentationLevel::kBalanced);  ///< kMedial
   FitOptions fit;
   ErrorOptions error;
   bool progress = false;  ///< print stage progress on stderr
@@ -30,15 +40,30 @@ struct ApproximateOptions {
 struct ApproximateResult {
   std::vector<SSV> ssvs;
   std::vector<int> triangleRegion;  ///< index into ssvs per triangle
+  std::vector<FitResult> fits;      ///< per SSV: PCA data and fit diagnostics
   io::ApproximationError error;
-  double seconds = 0.0;
+  /// kMedial: the medial points with their region labels (for the file's "medial_axis").
+  std::optional<io::MedialAxisData> medialAxis;
+  double seconds = 0.0;  ///< wall time of the whole call (not deterministic; not for files)
 };
 
-/// Runs the pipeline on a prepared (closed, oriented) mesh.
+/// Runs the pipeline on a prepared (closed, oriented) mesh. Fails (one line) on an empty mesh,
+/// a label count that differs from the triangle count, a negative label, clusters < 1, or a
+/// method that is not available.
 Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options);
 
 /// Connected components through shared edges: label per triangle, labels 0..n−1 ordered by
 /// first triangle.
 std::vector<int> connectedComponents(const TriangleMesh& mesh, int* count = nullptr);
+
+/// Relabels to 0..n−1 in order of first appearance; returns n. Labels must be ≥ 0.
+int compactLabels(std::vector<int>& labels);
+
+/// The k-means baseline segmentation: Lloyd's k-means of the mesh vertices (those used by a
+/// triangle) with k-means++ seeding from ssv::Rng(seed) (deterministic
+/// on every platform), then every triangle goes to the cluster nearest its centroid. Labels
+/// are compacted (empty clusters dropped), so the count can be below `clusters`.
+std::vector<int> kMeansRegions(const TriangleMesh& mesh, int clusters, std::uint64_t seed,
+                               int maxIterations = 100);
 
 }  // namespace ssv::approx

@@ -3,6 +3,7 @@
 /// Approximation error of a set of SSVs against a mesh (Kim et al. eqs. 2–4), two-sided
 /// Hausdorff distance and (optionally) volume IoU.
 
+#include <cstdint>
 #include <vector>
 
 #include "ssv/geometry/ssv.h"
@@ -18,10 +19,32 @@ struct ErrorOptions {
   std::uint64_t seed = 1;
   bool computeIoU = false;
   int iouGrid = 96;  ///< voxels along the longest bbox axis for the IoU
+  bool computeHausdorff = true;
 };
+
+/// Whether computeError can fill `iou` (a voxeliser is linked in).
+bool iouAvailable();
 
 /// `triangleRegion[t]` = index of the SSV approximating triangle t. A vertex belongs to the
 /// region(s) of its triangles (counted once per region, as O_j in eq. 3).
+///
+/// - ε₁ (eq. 3): mean over all (region, vertex ∈ O_j) pairs of |d(v, core_j) − r_j|.
+/// - ε₂ (eq. 4): M = samplesPerSSV · m samples in total, split over the SSVs in proportion to
+///   their surface area (at least minSamples each), area-uniform on each SSV (sampleSurface,
+///   seed derived from `seed` and j); each sample's distance to the nearest vertex of O_j
+///   (k-d tree per region), averaged over all samples. An SSV with an empty region uses all
+///   mesh vertices.
+/// - ε = ½(ε₁ + ε₂) (eq. 2).
+/// - hausdorff: the two-sided Hausdorff distance between the mesh surface M and the surface ∂U
+///   of the union U of the SSVs, approximated on point sets: max of
+///     (a) max over mesh vertices and triangle centroids x of |min_j sd_j(x)| — the distance
+///         to ∂U under the usual min-composition of signed distances (exact outside U, and
+///         inside U wherever the SSVs covering x do not overlap), and
+///     (b) max over the ε₂ samples s that lie on ∂U (not strictly inside another SSV) of the
+///         exact distance from s to the mesh triangles (TriangleBvh closest point).
+///   Unlike ε it compares against the union of all SSVs, not each region's own SSV.
+/// - iou: only when computeIoU is set: volumeIoU (voxelize.h) on an iouGrid grid.
+/// - bboxDiagonal: of the mesh; divide by it for the relative numbers.
 io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
                                     const std::vector<int>& triangleRegion,
                                     const ErrorOptions& options = {});

@@ -4,6 +4,38 @@
 /// by how many eigenvalues are similar (one distinct → PSS... as PQP/Larsen et al.), the core is
 /// placed on the principal axes, and the radius solves eq. (1): argmin_r Σ(d_i − r)² over the
 /// region's vertices, i.e. r = mean d_i for a fixed core.
+///
+/// Method (fitSSV):
+///  1. PCA, area-weighted over the region's triangles: mean and covariance of the uniform
+///     distribution on the surface (closed form per triangle, Gottschalk's OBB-tree moments),
+///     so that uneven tessellation does not bias the axes as raw vertex PCA does. A region of
+///     zero area falls back to vertex PCA. Axes u1, u2, u3 by decreasing variance, signs fixed
+///     deterministically (largest |component| positive, u3 = u1 × u2).
+///  2. Type: with standard deviations σ1 ≥ σ2 ≥ σ3, "similar" means σ_small ≥ similarityRatio ·
+///     σ_large. The lengths fall into groups of similar ones: one group (σ3 ~ σ1) → PSS;
+///     one long and two similar short (σ3 ~ σ2, σ2 ≁ σ1) → LSS; otherwise (two similar long and
+///     one short — a slab — or three distinct lengths) → RSS. A chain σ1 ~ σ2 ~ σ3 with σ3 ≁ σ1
+///     goes to the closer pair. When some ratio lies within `ambiguityBand` of the threshold
+///     (ρ·band ≤ ratio ≤ ρ/band) and `tryAllWhenAmbiguous` is set, all three types are fitted
+///     and the one with the lowest objective wins, where a more complex type (PSS < LSS < RSS)
+///     must beat a simpler one by more than `complexityMargin` (relative): the richer families
+///     contain the poorer ones, so without a margin RSS would always win by a hair.
+///  3. Core on the principal axes through the mean, with free parameters
+///     PSS: centre (3); LSS: endpoints t0, t1 along u1 and the axis offset along u2, u3 (4);
+///     RSS: extents [s0,s1] along u1, [t0,t1] along u2 and the offset along the normal u3 (5).
+///     For every candidate core the radius is re-solved in closed form by eq. (1) (r = mean of
+///     the vertex–core distances), and the objective is the region's own error
+///         J = ½(ε₁ + ε₂),  ε₁ = mean_i |d_i − r|  (eq. 3 restricted to the region),
+///         ε₂ = area-weighted mean over a fixed stratified sample of the SSV surface of the
+///              distance to the nearest region vertex (eq. 4 restricted to the region).
+///     ε₂ is what stops a core from growing where there are no vertices (ε₁ alone is flat
+///     there). The sample is a deterministic function of the SSV (grids on the cylinder / slab
+///     faces, a Fibonacci sphere on the caps) so J is continuous in the parameters. J is
+///     minimised by Nelder–Mead (deterministic, two restarts from the best vertex) starting from
+///     the bounding extents shrunk by the PCA thickness. Large regions use a strided subset of
+///     at most `maxObjectiveVertices` vertices inside the loop; the final radius and ε₁ use all
+///     vertices.
+///  Everything is deterministic (fixed iteration order, no randomness).
 
 #include <vector>
 
@@ -16,20 +48,47 @@ struct FitOptions {
   /// Two PCA standard deviations are "similar" when the smaller is at least this fraction of
   /// the larger. Default 0.5.
   double similarityRatio = 0.5;
-  /// Force a type instead of choosing by PCA (−1 = choose).
+  /// Force a type instead of choosing by PCA (−1 = choose; else static_cast<int>(SSVKind)).
   int forceKind = -1;
   /// Optimise the core's extent (segment length, rectangle size) to minimise the region error.
+  /// When false the core spans the PCA extents shrunk by the PCA thickness (the start point).
   bool optimizeExtent = true;
+  /// When a PCA ratio is near the threshold, fit all three types and keep the best (see file doc).
+  bool tryAllWhenAmbiguous = true;
+  /// Ratios in [ρ·band, ρ/band] count as ambiguous. Default 0.75.
+  double ambiguityBand = 0.75;
+  /// Relative improvement of J a more complex type needs over a simpler one. Default 5 %.
+  double complexityMargin = 0.05;
+  /// Vertices used inside the optimisation loop (strided subset of larger regions). Default 3000.
+  int maxObjectiveVertices = 3000;
+  /// Nelder–Mead objective evaluations per type (all restarts together). Default 400.
+  int maxEvaluations = 400;
 };
 
 struct FitResult {
   SSV ssv;
   double epsilon1 = 0.0;  ///< mean |d_i − r| over the region's vertices
   Vec3 eigenvalues = Vec3::Zero();  ///< PCA variances, descending
+  Mat3 axes = Mat3::Identity();     ///< PCA axes u1, u2, u3 as columns
+  Vec3 mean = Vec3::Zero();         ///< area-weighted centroid of the region
+  double objective = 0.0;  ///< J = ½(ε₁ + ε₂) of the chosen SSV (ε₂ from the stratified sample)
+  SSVKind pcaKind = SSVKind::kPoint;  ///< the type PCA alone chose
+  bool ambiguous = false;             ///< PCA ratios near the threshold (all types were tried)
+  int evaluations = 0;                ///< objective evaluations spent
 };
 
 /// Fits one SSV to the triangles `region` (indices into mesh.triangles; empty = whole mesh).
+/// Coordinates in the mesh's units; the region's vertices are the distinct vertices of its
+/// triangles.
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& region,
                  const FitOptions& options = {});
+
+/// The type PCA picks for standard deviations σ (descending) under `similarityRatio`
+/// (rules in the file doc). `*ambiguous` (optional) says whether a ratio is within `band`.
+SSVKind chooseKindByPCA(const Vec3& sigma, double similarityRatio, double band = 0.75,
+                        bool* ambiguous = nullptr);
+
+/// Radius by eq. (1) for the given core: mean distance of `points` to the core (0 if empty).
+double fitRadius(const SSV& core, const std::vector<Vec3>& points);
 
 }  // namespace ssv::approx

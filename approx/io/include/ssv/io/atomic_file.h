@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Atomic output: write to "<path>.tmp.<pid>" in the same folder, then rename over `path`, so a
+/// Atomic output: write to "<path>.tmp.<pid>.<n>" in the same folder, then rename over `path`, so a
 /// failed or interrupted run never leaves a partial output file.
 
 #include <string>

@@ -27,7 +27,17 @@ struct GltfBody {
   std::vector<SSV> ssvs;
 };
 
+/// Writes `bodies` as a .glb (atomically): per body a node with the render mesh (POSITION,
+/// NORMAL, indices) and KHR_physics_rigid_bodies "motion", and one child collider node per SSV
+/// (see gltf_export.cpp for the exact layout and the SSV_rect_swept_sphere vendor extension).
+/// Errors name `path` (non-finite data, bad options, unwritable path).
 Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,
                  const GltfExportOptions& options = {});
+
+/// The convex-hull fallback mesh of an RSS in its collider node's frame: the rectangle
+/// sizeX × sizeZ centred at the origin in the XZ plane (normal +Y) swept by `radius`; closed,
+/// outward-oriented, vertices on the RSS surface. `rings` latitude steps (≥ 2) and `steps`
+/// longitude steps per quarter (≥ 1); 8 + 4·(rings−1)·(steps+1) vertices.
+TriangleMesh rssHullMesh(double sizeX, double sizeZ, double radius, int rings = 6, int steps = 3);
 
 }  // namespace ssv::io

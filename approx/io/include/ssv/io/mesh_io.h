@@ -3,10 +3,14 @@
 /// Mesh readers: OFF, OBJ, STL (ascii + binary), PLY (ascii + binary), glTF/GLB (every triangle
 /// primitive of the default scene with node transforms applied). Format chosen by extension
 /// (case-insensitive), with content sniffing for STL ascii/binary and PLY encodings.
-/// Polygons are fan-triangulated. Exactly coincident vertices are welded (STL always; others
-/// keep their indexing). Errors name the file and the problem in one line.
+/// Polygons are fan-triangulated. Exactly coincident vertices are welded: STL and glTF always
+/// (they do not share vertices between triangles / primitives), OFF, OBJ and PLY when
+/// ReadMeshOptions::weldCoincident is set (default) and welding does not damage the topology. Errors name the file and the problem in
+/// one line ("bunny.stl: truncated binary STL (expected 84+50*1000 bytes, got 3000)").
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
@@ -14,8 +18,24 @@
 namespace ssv::io {
 
 struct ReadMeshOptions {
-  bool weldCoincident = true;  ///< merge vertices with bit-identical coordinates (all formats)
+  /// Merge vertices with exactly equal coordinates in OFF/OBJ/PLY too (STL and glTF are always
+  /// welded), unless welding would add non-manifold or boundary edges or non-manifold vertices
+  /// (then the file's own indexing is kept). Off keeps the file's own vertex indexing.
+  bool weldCoincident = true;
 };
+
+/// Mesh file formats. glTF covers both .gltf (JSON) and .glb (binary); the content decides.
+enum class MeshFormat { kOff, kObj, kStl, kPly, kGltf };
+
+/// The format for a file name by its extension (case-insensitive: .off .obj .stl .ply .gltf
+/// .glb); nullopt for anything else.
+std::optional<MeshFormat> meshFormatFromPath(const std::string& path);
+
+/// Parses a mesh held in memory (fuzzing, tests, archives). `name` prefixes error messages;
+/// for glTF its folder resolves external buffer URIs.
+Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat format,
+                                        const std::string& name,
+                                        const ReadMeshOptions& options = {});
 
 /// Reads a triangle mesh from `path`. Refuses empty files, truncated data, non-finite
 /// coordinates, indices out of range, and files with no triangles.

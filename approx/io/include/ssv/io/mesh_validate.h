@@ -4,6 +4,7 @@
 /// (closed, manifold, consistently oriented, finite, non-degenerate).
 
 #include <string>
+#include <vector>
 
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
@@ -18,10 +19,16 @@ struct MeshReport {
   int nonManifoldVertices = 0;  ///< vertices whose triangle fan is not a single disk/cycle
   int inconsistentEdges = 0;    ///< interior edges traversed in the same direction twice
   int components = 0;           ///< connected components (through shared edges)
-  int degenerateTriangles = 0;  ///< zero area or repeated vertex indices
+  int degenerateTriangles = 0;  ///< zero area or repeated / out-of-range vertex indices
   int duplicateTriangles = 0;   ///< same vertex set as another triangle
   int nonFiniteVertices = 0;
+  int zeroAreaTriangles = 0;    ///< distinct indices but (numerically) zero area; included in
+                                ///< degenerateTriangles
+  int unreferencedVertices = 0; ///< vertices used by no (non-degenerate) triangle
+  bool orientable = true;       ///< a consistent orientation exists (BFS 2-colouring succeeds)
   int genus = -1;               ///< for a closed manifold: from χ = V − E + F per component
+                                ///< (sum over components); -1 when not closed/manifold/orientable
+  std::vector<int> componentGenus;  ///< per component (empty when genus is -1)
   double bboxDiagonal = 0.0;
   double volume = 0.0;          ///< signed (negative = inward-facing)
   double area = 0.0;
@@ -39,11 +46,21 @@ struct PrepareMeshOptions {
 
 /// Everything the approximation pipeline needs from a mesh: validated, consistently
 /// outward-oriented, degenerate triangles dropped. `warnings` lists what was fixed.
+///
+/// Policy: triangles with a repeated vertex index and exact duplicates (same vertex set as an
+/// earlier triangle, either orientation) are dropped. Zero-area triangles with distinct
+/// vertices are dropped only if dropping all of them opens no edge; otherwise all are kept (a
+/// warning says so) because the surface needs them to stay closed. Unreferenced vertices are
+/// dropped (`originalVertex` maps back). Every component is made consistently oriented by BFS
+/// over its edges (keeping the orientation most of its triangles had); a closed component
+/// whose signed volume is negative is flipped, except shells nested inside an odd number of
+/// other shells (cavities, found by generalised winding number), which face inward.
 struct PreparedMesh {
   TriangleMesh mesh;
   MeshReport report;  ///< of the input, before fixes
   std::vector<std::string> warnings;
   std::vector<int> originalTriangle;  ///< index of each kept triangle in the input
+  std::vector<int> originalVertex;    ///< index of each kept vertex in the input
 };
 
 /// Validates and fixes `mesh` read from `path` (used in messages). Refuses (one line naming

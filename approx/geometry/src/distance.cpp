@@ -1,0 +1,308 @@
+#include "ssv/geometry/distance.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "ssv/geometry/closest_point.h"
+
+namespace ssv {
+
+namespace {
+
+inline double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+
+/// Rectangle parameters of the point at parameter u along edge k (corner k → corner k+1,
+/// corners in RectSSV::corners() order). Exact 0/1 at the edge ends.
+inline void edgeParams(int k, double u, double* s, double* t) {
+  switch (k) {
+    case 0: *s = u; *t = 0.0; return;
+    case 1: *s = 1.0; *t = u; return;
+    case 2: *s = 1.0 - u; *t = 1.0; return;
+    default: *s = 0.0; *t = 1.0 - u; return;
+  }
+}
+
+/// Parameters of x's projection onto the rectangle's plane, clamped to [0,1]².
+inline void rectParams(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1, double l0,
+                       double l1, double* s, double* t) {
+  const Vec3 r = x - o;
+  *s = l0 > 0.0 ? clamp01(r.dot(e0) / l0) : 0.0;
+  *t = l1 > 0.0 ? clamp01(r.dot(e1) / l1) : 0.0;
+}
+
+/// Squared distance from x to the rectangle given the inverse squared edge lengths (0 for a
+/// degenerate edge), with parameters.
+inline double pointRect2Inv(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1,
+                            double il0, double il1, double* s, double* t) {
+  const Vec3 r = x - o;
+  *s = clamp01(r.dot(e0) * il0);
+  *t = clamp01(r.dot(e1) * il1);
+  return (*s * e0 + *t * e1 - r).squaredNorm();
+}
+
+/// Squared distance from x to the rectangle, with parameters.
+inline double pointRect2(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1, double l0,
+                         double l1, double* s, double* t) {
+  rectParams(x, o, e0, e1, l0, l1, s, t);
+  return (o + *s * e0 + *t * e1 - x).squaredNorm();
+}
+
+}  // namespace
+
+double closestSegmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
+                             double* sOut, double* tOut) {
+  const Vec3 d1 = p1 - p0;
+  const Vec3 d2 = q1 - q0;
+  const Vec3 r = p0 - q0;
+  const double a = d1.squaredNorm();
+  const double e = d2.squaredNorm();
+  const double f = d2.dot(r);
+  double s = 0.0;
+  double t = 0.0;
+  if (a <= 0.0 && e <= 0.0) {
+    // Both degenerate.
+  } else if (a <= 0.0) {
+    t = clamp01(f / e);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 0.0) {
+      s = clamp01(-c / a);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;  // = |d1 × d2|² ≥ 0
+      // Parallel (relative test): any s works for the lines; take s = 0 and let the clamps
+      // below pick an endpoint of the overlap.
+      if (denom > 1e-14 * a * e) s = clamp01((b * f - c * e) / denom);
+      const double tn = b * s + f;
+      if (tn < 0.0) {
+        t = 0.0;
+        s = clamp01(-c / a);
+      } else if (tn > e) {
+        t = 1.0;
+        s = clamp01((b - c) / a);
+      } else {
+        t = tn / e;
+      }
+    }
+  }
+  if (sOut) *sOut = s;
+  if (tOut) *tOut = t;
+  return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
+}
+
+double closestSegmentRect(const Vec3& p0, const Vec3& p1, const Vec3& o, const Vec3& e0,
+                          const Vec3& e1, double* tOut, double* sOut, double* uOut) {
+  const double l0 = e0.squaredNorm();
+  const double l1 = e1.squaredNorm();
+  const Vec3 n = e0.cross(e1);
+  // 1. The segment crosses the rectangle's interior.
+  const double z0 = (p0 - o).dot(n);
+  const double z1 = (p1 - o).dot(n);
+  if ((z0 < 0.0 && z1 > 0.0) || (z0 > 0.0 && z1 < 0.0)) {
+    const double tc = z0 / (z0 - z1);
+    const Vec3 x = p0 + tc * (p1 - p0);
+    const Vec3 r = x - o;
+    const double sc = r.dot(e0);
+    const double uc = r.dot(e1);
+    if (sc >= 0.0 && sc <= l0 && uc >= 0.0 && uc <= l1) {
+      *tOut = tc;
+      *sOut = sc / l0;
+      *uOut = uc / l1;
+      return 0.0;
+    }
+  }
+  // 2. Endpoints against the rectangle.
+  double s0, u0, s1, u1;
+  const double d0 = pointRect2(p0, o, e0, e1, l0, l1, &s0, &u0);
+  const double d1 = pointRect2(p1, o, e0, e1, l0, l1, &s1, &u1);
+  double best;
+  if (d1 < d0) {
+    best = d1;
+    *tOut = 1.0;
+    *sOut = s1;
+    *uOut = u1;
+  } else {
+    best = d0;
+    *tOut = 0.0;
+    *sOut = s0;
+    *uOut = u0;
+  }
+  if (best <= 0.0) return 0.0;
+  // 3. The segment against the four edges.
+  const std::array<Vec3, 4> c = {o, o + e0, o + e0 + e1, o + e1};
+  for (int k = 0; k < 4; ++k) {
+    double ts, te;
+    const double d = closestSegmentSegment(p0, p1, c[k], c[(k + 1) & 3], &ts, &te);
+    if (d < best) {
+      best = d;
+      *tOut = ts;
+      edgeParams(k, te, sOut, uOut);
+    }
+  }
+  return best;
+}
+
+double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const Vec3& oB,
+                       const Vec3& e0B, const Vec3& e1B, double* sA, double* tA, double* sB,
+                       double* tB) {
+  const double l0A = e0A.squaredNorm(), l1A = e1A.squaredNorm();
+  const double l0B = e0B.squaredNorm(), l1B = e1B.squaredNorm();
+  const std::array<Vec3, 4> cA = {oA, oA + e0A, oA + e0A + e1A, oA + e1A};
+  const std::array<Vec3, 4> cB = {oB, oB + e0B, oB + e0B + e1B, oB + e1B};
+  const Vec3 nA = e0A.cross(e1A);
+  const Vec3 nB = e0B.cross(e1B);
+
+  // 1. Intersection: if the cores intersect and are not coplanar, an edge of one crosses the
+  //    other's face (coplanar overlaps are found as distance 0 by steps 2 and 3).
+  std::array<double, 4> zA, zB;
+  for (int k = 0; k < 4; ++k) {
+    zA[k] = (cA[k] - oB).dot(nB);
+    zB[k] = (cB[k] - oA).dot(nA);
+  }
+  for (int k = 0; k < 4; ++k) {
+    const int k1 = (k + 1) & 3;
+    if ((zA[k] < 0.0 && zA[k1] > 0.0) || (zA[k] > 0.0 && zA[k1] < 0.0)) {
+      const double u = zA[k] / (zA[k] - zA[k1]);
+      const Vec3 r = cA[k] + u * (cA[k1] - cA[k]) - oB;
+      const double s = r.dot(e0B), t = r.dot(e1B);
+      if (s >= 0.0 && s <= l0B && t >= 0.0 && t <= l1B) {
+        edgeParams(k, u, sA, tA);
+        *sB = s / l0B;
+        *tB = t / l1B;
+        return 0.0;
+      }
+    }
+    if ((zB[k] < 0.0 && zB[k1] > 0.0) || (zB[k] > 0.0 && zB[k1] < 0.0)) {
+      const double u = zB[k] / (zB[k] - zB[k1]);
+      const Vec3 r = cB[k] + u * (cB[k1] - cB[k]) - oA;
+      const double s = r.dot(e0A), t = r.dot(e1A);
+      if (s >= 0.0 && s <= l0A && t >= 0.0 && t <= l1A) {
+        edgeParams(k, u, sB, tB);
+        *sA = s / l0A;
+        *tA = t / l1A;
+        return 0.0;
+      }
+    }
+  }
+
+  // 2. Corners against the other face (vertex–face and vertex–edge/vertex pairs).
+  static constexpr double kCornerS[4] = {0.0, 1.0, 1.0, 0.0};
+  static constexpr double kCornerT[4] = {0.0, 0.0, 1.0, 1.0};
+  double best = std::numeric_limits<double>::infinity();
+  const double il0A = l0A > 0.0 ? 1.0 / l0A : 0.0, il1A = l1A > 0.0 ? 1.0 / l1A : 0.0;
+  const double il0B = l0B > 0.0 ? 1.0 / l0B : 0.0, il1B = l1B > 0.0 ? 1.0 / l1B : 0.0;
+  for (int k = 0; k < 4; ++k) {
+    double s, t;
+    double d = pointRect2Inv(cA[k], oB, e0B, e1B, il0B, il1B, &s, &t);
+    if (d < best) {
+      best = d;
+      *sA = kCornerS[k];
+      *tA = kCornerT[k];
+      *sB = s;
+      *tB = t;
+    }
+    d = pointRect2Inv(cB[k], oA, e0A, e1A, il0A, il1A, &s, &t);
+    if (d < best) {
+      best = d;
+      *sB = kCornerS[k];
+      *tB = kCornerT[k];
+      *sA = s;
+      *tA = t;
+    }
+  }
+  if (best <= 0.0) return 0.0;
+
+  // 3. Edge pairs. A clamped edge–edge minimum has an edge end (a corner) as one closest
+  //    point, and corner–edge ≥ corner–face was covered in step 2; so only the interior
+  //    critical points of the line pairs matter (a 2×2 solve, no clamping; parallel pairs
+  //    attain their minimum at an edge end too). This is the Voronoi argument of PQP's
+  //    RectDist in its simplest form.
+  const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
+  const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
+  // a, e, b and the denominator depend only on (i & 1, j & 1) (b up to sign).
+  double bb[2][2], den[2][2];
+  bool ok[2][2];
+  for (int p = 0; p < 2; ++p) {
+    for (int q = 0; q < 2; ++q) {
+      const double a = p ? l1A : l0A, e = q ? l1B : l0B;
+      bb[p][q] = dA[p].dot(dB[q]);
+      den[p][q] = a * e - bb[p][q] * bb[p][q];
+      ok[p][q] = den[p][q] > 1e-14 * a * e;  // not parallel, not degenerate
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    const double a = (i & 1) ? l1A : l0A;
+    for (int j = 0; j < 4; ++j) {
+      if (!ok[i & 1][j & 1]) continue;
+      const double e = (j & 1) ? l1B : l0B;
+      const double b = ((i >> 1) ^ (j >> 1)) ? -bb[i & 1][j & 1] : bb[i & 1][j & 1];
+      const double denom = den[i & 1][j & 1];
+      const Vec3 r = cA[i] - cB[j];
+      const double c = dA[i].dot(r), f = dB[j].dot(r);
+      const double sn = b * f - c * e;  // s · denom
+      const double tn = a * f - b * c;  // t · denom
+      // One (rarely taken) branch for the interior test.
+      if ((sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom)) {
+        const double u = sn / denom, v = tn / denom;
+        const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
+        if (d < best) {
+          best = d;
+          edgeParams(i, u, sA, tA);
+          edgeParams(j, v, sB, tB);
+        }
+      }
+    }
+  }
+  return best;
+}
+
+CoreDistance coreDistance(const SSV& a, const SSV& b, const Transform& bInA) {
+  const SSV bb = transformed(b, bInA);
+  CoreDistance r;
+  const SSVKind ka = kindOf(a), kb = kindOf(bb);
+  auto pt = [](const SSV& s) { return std::get<PointSSV>(s).center; };
+  if (ka == SSVKind::kPoint || kb == SSVKind::kPoint) {
+    if (ka == SSVKind::kPoint) {
+      r.pointA = pt(a);
+      r.pointB = closestPointOnCore(bb, r.pointA);
+    } else {
+      r.pointB = pt(bb);
+      r.pointA = closestPointOnCore(a, r.pointB);
+    }
+  } else if (ka == SSVKind::kLine && kb == SSVKind::kLine) {
+    const auto& la = std::get<LineSSV>(a);
+    const auto& lb = std::get<LineSSV>(bb);
+    double s, t;
+    closestSegmentSegment(la.a, la.b, lb.a, lb.b, &s, &t);
+    r.pointA = la.a + s * (la.b - la.a);
+    r.pointB = lb.a + t * (lb.b - lb.a);
+  } else if (ka == SSVKind::kLine || kb == SSVKind::kLine) {
+    const bool lineIsA = ka == SSVKind::kLine;
+    const auto& l = std::get<LineSSV>(lineIsA ? a : bb);
+    const auto& q = std::get<RectSSV>(lineIsA ? bb : a);
+    double t, s, u;
+    closestSegmentRect(l.a, l.b, q.origin, q.edge0, q.edge1, &t, &s, &u);
+    const Vec3 pl = l.a + t * (l.b - l.a);
+    const Vec3 pq = q.origin + s * q.edge0 + u * q.edge1;
+    r.pointA = lineIsA ? pl : pq;
+    r.pointB = lineIsA ? pq : pl;
+  } else {
+    const auto& qa = std::get<RectSSV>(a);
+    const auto& qb = std::get<RectSSV>(bb);
+    double sA, tA, sB, tB;
+    closestRectRect(qa.origin, qa.edge0, qa.edge1, qb.origin, qb.edge0, qb.edge1, &sA, &tA, &sB,
+                    &tB);
+    r.pointA = qa.origin + sA * qa.edge0 + tA * qa.edge1;
+    r.pointB = qb.origin + sB * qb.edge0 + tB * qb.edge1;
+  }
+  r.distance = (r.pointB - r.pointA).norm();
+  return r;
+}
+
+double ssvDistance(const SSV& a, const SSV& b, const Transform& bInA) {
+  return coreDistance(a, b, bInA).distance - radiusOf(a) - radiusOf(b);
+}
+
+}  // namespace ssv

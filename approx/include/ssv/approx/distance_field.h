@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// Exact interior distance field with closest-point (feature) transform on a regular grid
+/// (Kim et al. §4.1; the basis of the distance-field medial axis of Foskey et al. 2003).
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "ssv/approx/voxelize.h"
+#include "ssv/geometry/triangle_mesh.h"
+
+namespace ssv::approx {
+
+struct DistanceFieldOptions {
+  /// Cells along the longest axis of the mesh's bounding box. Default 128.
+  int grid = 128;
+  /// Empty cells added around the bounding box on every side. Default 1.
+  int padCells = 1;
+  /// Worker threads (0 = std::thread::hardware_concurrency()). The result does not depend on it.
+  int threads = 0;
+};
+
+/// For every grid cell whose centre lies inside the closed mesh: the exact Euclidean distance
+/// to the surface and the closest surface point (and its triangle).
+struct DistanceField {
+  GridSpec grid;
+  /// Per grid cell: index into the interior arrays below, or −1 for outside cells.
+  std::vector<std::int32_t> interiorIndex;
+  std::vector<std::int64_t> cell;     ///< interior → linear grid cell index (increasing)
+  std::vector<double> distance;       ///< interior → distance to the surface (mesh units)
+  std::vector<Vec3> closestPoint;     ///< interior → closest point on the surface
+  std::vector<std::int32_t> closestTriangle;  ///< interior → triangle containing it
+
+  int interiorCount() const { return int(cell.size()); }
+  /// Interior index of cell (i,j,k), −1 if outside the grid or not interior.
+  int at(int i, int j, int k) const {
+    if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return -1;
+    return interiorIndex[std::size_t(grid.index(i, j, k))];
+  }
+};
+
+/// Computes the interior (by exact winding numbers, voxelizeInterior) and, for each interior
+/// cell centre, the exact closest point on the mesh using a triangle BVH. Each query is seeded
+/// with the closest triangles of its already computed neighbours in the same z-slice (the
+/// nearest of them bounds the search, usually exactly); z-slices are distributed over
+/// threads, so the result is identical for any thread count. Faces buried inside a union of
+/// overlapping components (all 27 cells around the centroid interior) are not boundary and are
+/// skipped. The mesh should be closed and outward oriented.
+DistanceField computeDistanceField(const TriangleMesh& mesh,
+                                   const DistanceFieldOptions& options = {});
+
+/// Runs `body(row)` for row = 0..rows−1 on `threads` workers (0 = hardware concurrency),
+/// interleaved row assignment. `body` must only write state owned by its row.
+void parallelRows(int rows, int threads, const std::function<void(int)>& body);
+
+}  // namespace ssv::approx

@@ -1,0 +1,130 @@
+#pragma once
+/// \file
+/// Sketch edits as data (Kim et al. §5): {"op":"cut"|"merge","camera":{...},"stroke":[[x,y],...]}
+/// with the stroke in the camera's NDC (see camera.h). Extension for hybrid segmentation
+/// (§5.3): {"op":"grow","level":"tight"|"balanced"|"coarse","max_ssvs":N,"grid":G} runs the
+/// automatic medial-axis segmentation at that point of the script, respecting earlier cuts
+/// (growRespectingCuts), so "cut, then grow" is replayable data as well. An edit script is a JSON list of edits;
+/// applying a script to a segmentation is deterministic, so `ssv approximate MESH --edits F` and
+/// the interactive editor give the same result. Undo/redo is a cursor into the list
+/// (EditHistory).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ssv/approx/camera.h"
+#include "ssv/approx/medial_segmentation.h"
+#include "ssv/approx/segmentation.h"
+#include "ssv/approx/sketch.h"
+#include "ssv/geometry/result.h"
+#include "ssv/geometry/triangle_mesh.h"
+
+namespace ssv::approx {
+
+enum class EditOp { kCut, kMerge, kGrow };
+
+struct Edit {
+  EditOp op = EditOp::kCut;
+  Camera camera;
+  /// NDC points; a cut uses the first and last point (the drawn line), a merge the polyline.
+  std::vector<Vec2> stroke;
+  /// kGrow only: preset name, region limit (0 = none) and distance-field grid.
+  std::string level = "balanced";
+  int maxSSVs = 0;
+  int grid = 128;
+};
+
+using EditScript = std::vector<Edit>;
+
+nlohmann::json editToJson(const Edit& edit);
+nlohmann::json editScriptToJson(const EditScript& script);
+/// Deterministic text (2-space indent, shortest round-trip numbers, trailing newline).
+std::string editScriptToText(const EditScript& script);
+/// Parses one edit; errors name `where` (e.g. "edits.json: edit 3") and the field.
+Result<Edit> editFromJson(const nlohmann::json& j, const std::string& where);
+/// Parses a JSON list of edits; errors name `path`.
+Result<EditScript> parseEditScript(const std::string& text, const std::string& path);
+Result<EditScript> readEditScript(const std::string& path);
+/// Writes atomically.
+Status writeEditScript(const std::string& path, const EditScript& script);
+
+struct EditOptions {
+  CutOptions cut;
+  MergeOptions merge;
+  int threads = 0;  ///< for grow edits (result independent of it)
+};
+
+/// Hybrid segmentation (§5.3), cuts BEFORE automatic growing: runs segmentMedial on the mesh and
+/// intersects its regions with the regions of `cuts` (a triangle's label is the pair (cut
+/// region, grown region), compacted in order of first triangle), so no grown region crosses a
+/// cut. Medial points take the labels of the triangles mapped to them (segmentMedial's
+/// triangleMedial), one copy per label (duplicated across the cut), and neighbour edges only
+/// join copies with the same label. NOTE: segmentMedial itself does not take the cut as a
+/// constraint; growth is cut afterwards, which is equivalent for the surface labels but a
+/// grown medial region may be split in two pieces. Errors: those of segmentMedial.
+Result<Segmentation> growRespectingCuts(const TriangleMesh& mesh, const Segmentation& cuts,
+                                        const MedialSegmentationOptions& options);
+
+/// What one edit did.
+struct EditOutcome {
+  bool applied = false;
+  std::string message;
+  /// Regions (new labels) whose triangles changed and need a refit: cut → {L, N}, merge →
+  /// {merged}. Empty when not applied.
+  std::vector<int> changedRegions;
+  /// Old label → new label (identity for cuts; merges compact labels).
+  std::vector<int> oldToNew;
+};
+
+struct EditApplyResult {
+  Segmentation segmentation;
+  EditOutcome outcome;
+};
+
+/// Applies one edit. An edit that does nothing (stroke misses, curve does not separate) is not
+/// an error: outcome.applied = false and the segmentation is returned unchanged.
+Result<EditApplyResult> applyEdit(const TriangleMesh& mesh, const Segmentation& segmentation,
+                                  const Edit& edit, const EditOptions& options = {});
+
+struct EditScriptResult {
+  Segmentation segmentation;
+  std::vector<EditOutcome> outcomes;  ///< one per applied edit, in order
+};
+
+/// Applies the first `count` edits of `script` (−1 = all) in order.
+Result<EditScriptResult> applyEditScript(const TriangleMesh& mesh, const Segmentation& initial,
+                                         const EditScript& script, const EditOptions& options = {},
+                                         int count = -1);
+
+/// Deterministic JSON text of a segmentation (labels, medial points, neighbours) for
+/// comparisons and debugging.
+std::string segmentationToJsonText(const Segmentation& segmentation);
+
+/// Undo/redo as a cursor into an edit list: edits [0, cursor) are active.
+class EditHistory {
+ public:
+  EditHistory() = default;
+  explicit EditHistory(EditScript script) : script_(std::move(script)), cursor_(static_cast<int>(script_.size())) {}
+  /// Appends `edit` after the cursor, dropping any redo tail.
+  void push(Edit edit);
+  bool canUndo() const { return cursor_ > 0; }
+  bool canRedo() const { return cursor_ < static_cast<int>(script_.size()); }
+  void undo() {
+    if (canUndo()) --cursor_;
+  }
+  void redo() {
+    if (canRedo()) ++cursor_;
+  }
+  int cursor() const { return cursor_; }
+  const EditScript& all() const { return script_; }
+  /// The active edits [0, cursor).
+  EditScript active() const { return EditScript(script_.begin(), script_.begin() + cursor_); }
+
+ private:
+  EditScript script_;
+  int cursor_ = 0;
+};
+
+}  // namespace ssv::approx

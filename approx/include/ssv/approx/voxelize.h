@@ -1,0 +1,65 @@
+#pragma once
+/// \file
+/// Regular voxel grids and robust inside/outside classification of closed triangle meshes by
+/// exact winding numbers along axis-parallel rays (one ray per (y,z) column through the cell
+/// centres). Used by the distance field (Kim et al. §4.1) and by the volume IoU of an
+/// approximation.
+
+#include <cstdint>
+#include <vector>
+
+#include "ssv/geometry/ssv.h"
+#include "ssv/geometry/triangle_mesh.h"
+
+namespace ssv::approx {
+
+/// A regular grid of cubic cells. Cell (i,j,k) has its centre at
+/// origin + ((i+0.5)h, (j+0.5)h, (k+0.5)h); linear index i + nx·(j + ny·k).
+struct GridSpec {
+  Vec3 origin = Vec3::Zero();  ///< corner of cell (0,0,0), mesh units
+  double cellSize = 1.0;       ///< h, mesh units
+  int nx = 0, ny = 0, nz = 0;  ///< cells per axis
+
+  std::int64_t cellCount() const { return std::int64_t(nx) * ny * nz; }
+  std::int64_t index(int i, int j, int k) const {
+    return std::int64_t(i) + std::int64_t(nx) * (std::int64_t(j) + std::int64_t(ny) * k);
+  }
+  Vec3 center(int i, int j, int k) const {
+    return origin + cellSize * Vec3(i + 0.5, j + 0.5, k + 0.5);
+  }
+  /// Cell coordinates of linear index `c`.
+  void coords(std::int64_t c, int* i, int* j, int* k) const {
+    *i = int(c % nx);
+    *j = int((c / nx) % ny);
+    *k = int(c / (std::int64_t(nx) * ny));
+  }
+};
+
+/// Grid covering `box` with `cellsAlongLongest` cells across the longest axis of the box and
+/// `padCells` extra cells on every side; the box is centred in the grid. Requires a non-empty
+/// box and cellsAlongLongest ≥ 1 (degenerate boxes get a cell size from the longest axis, or 1).
+GridSpec makeGridSpec(const Aabb& box, int cellsAlongLongest, int padCells = 1);
+
+/// Occupancy per cell (1 = inside), in GridSpec linear order.
+struct VoxelGrid {
+  GridSpec grid;
+  std::vector<std::uint8_t> inside;
+  std::int64_t insideCount = 0;
+};
+
+/// Classifies every cell centre of `grid` as inside/outside `mesh` by the winding number along
+/// the +x ray through the column's (y,z) centre: each triangle whose YZ projection contains the
+/// centre contributes ±1 (sign of its normal's x component) to the cells beyond its crossing.
+/// Containment uses exact integer orientation tests on coordinates snapped to a lattice of
+/// h/2^20 with a symbolic perturbation (Simulation of Simplicity) of the query point, so shared
+/// edges and vertices are counted exactly once and the result is exact for the snapped mesh.
+/// Inside = winding number ≠ 0 (a union for overlapping or nested components).
+/// The mesh should be closed; for open meshes the result is whatever the rays count.
+VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
+
+/// Volume intersection-over-union of the union of `ssvs` and the interior of `mesh`, measured
+/// on cell centres of a grid with `gridCells` cells along the longest axis of the bounding box
+/// of mesh and SSVs. Deterministic. Returns 0 when both are empty.
+double volumeIoU(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells = 96);
+
+}  // namespace ssv::approx

@@ -1,0 +1,400 @@
+// glTF 2.0 binary (.glb) export of bodies (render mesh + SSV colliders) with tinygltf.
+//
+// Layout per body:
+//   node "<name>"            mesh = render mesh (POSITION, NORMAL, indices),
+//                            KHR_physics_rigid_bodies.motion ({"mass"} when given, else
+//                            {"isKinematic": false}), children:
+//   node "<name>.ssv<i>"     one per SSV, translation/rotation place the shape:
+//     PSS -> KHR_implicit_shapes sphere {radius}
+//     LSS -> KHR_implicit_shapes capsule {height = segment length, radiusTop = radiusBottom = r}
+//            on the node's local Y axis (the node's rotation maps +Y to b - a)
+//     RSS -> collider geometry {"node": <hull node>, "convexHull": true} whose hull node (a child
+//            with identity transform, hidden with KHR_node_visibility) holds a coarse rounded-
+//            slab mesh of the RSS: engines without the vendor extension collide with its convex
+//            hull. The same geometry object carries the vendor extension
+//              "SSV_rect_swept_sphere": {"sizeX": |p1 - p0|, "sizeZ": |p2 - p0|, "radius": r}
+//            = the rectangle of those sizes centred at the node origin in its local XZ plane
+//            (normal +Y, like KHR_implicit_shapes' plane), swept by a sphere of radius r.
+//     The collider is {"geometry": {"shape": index}} for spheres and capsules.
+// Coordinates: glTF is Y-up in metres; positions are multiplied by unitScale and, when zUp,
+// rotated by -90 degrees about X ((x, y, z) -> (x, z, -y)).
+// Radii below kMinRadius metres are raised to it (KHR_implicit_shapes forbids zero radii; a
+// perfectly flat region gives r = 0).
+#include "ssv/io/gltf_export.h"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "ssv/io/atomic_file.h"
+
+namespace ssv::io {
+
+namespace {
+
+constexpr double kMinRadius = 1e-6;  // m
+constexpr double kMinLength = 1e-9;  // m: shorter cores are treated as points
+constexpr int kArrayBuffer = 34962;
+constexpr int kElementArrayBuffer = 34963;
+
+using tinygltf::Value;
+
+Value num(double d) { return Value(d); }
+Value integer(int i) { return Value(i); }
+Value obj(std::initializer_list<std::pair<const std::string, Value>> kv) {
+  return Value(Value::Object(kv));
+}
+
+std::vector<double> quatXYZW(const Mat3& R) {
+  Quat q(R);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1.0;  // canonical sign: deterministic output
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+/// Rotation whose second column (local +Y) is `dir` (unit).
+Mat3 frameWithY(const Vec3& dir) {
+  return Quat::FromTwoVectors(Vec3::UnitY(), dir).toRotationMatrix();
+}
+
+}  // namespace
+
+/// Four quarter-sphere grids (one per corner) joined by strips (the half-cylinder sides) and the
+/// two flat rectangles; vertices lie on the RSS surface (the hull is inscribed).
+TriangleMesh rssHullMesh(double sizeX, double sizeZ, double radius, int rings, int steps) {
+  SSV_ASSERT(rings >= 2 && steps >= 1);
+  const double hx = 0.5 * sizeX, hz = 0.5 * sizeZ, r = radius;
+  TriangleMesh m;
+  // Built with the rectangle in the xy plane and normal +z, then mapped (x, y, z) -> (x, z, -y).
+  const double sx[4] = {hx, -hx, -hx, hx}, sy[4] = {hz, hz, -hz, -hz};
+  auto add = [&](const Vec3& p) {
+    m.vertices.push_back(Vec3(p.x(), p.z(), -p.y()));
+    return m.numVertices() - 1;
+  };
+  int top[4], bottom[4];
+  std::vector<int> grid[4];  // (rings - 1) x (steps + 1), row-major
+  for (int q = 0; q < 4; ++q) {
+    const Vec3 c(sx[q], sy[q], 0.0);
+    top[q] = add(c + Vec3(0, 0, r));
+    bottom[q] = add(c - Vec3(0, 0, r));
+    for (int i = 1; i < rings; ++i) {
+      const double th = M_PI * i / rings;
+      for (int j = 0; j <= steps; ++j) {
+        const double ph = 0.5 * M_PI * (q + static_cast<double>(j) / steps);
+        grid[q].push_back(add(c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th))));
+      }
+    }
+  }
+  auto V = [&](int q, int i, int j) {
+    if (i == 0) return top[q];
+    if (i == rings) return bottom[q];
+    return grid[q][static_cast<size_t>((i - 1) * (steps + 1) + j)];
+  };
+  auto quad = [&](int a, int b, int c, int d) {  // a (i,j) b (i+1,j) c (i+1,j+1) d (i,j+1)
+    if (b != c) m.triangles.push_back({a, b, c});
+    if (a != d) m.triangles.push_back({a, c, d});
+  };
+  for (int q = 0; q < 4; ++q) {
+    const int q2 = (q + 1) % 4;
+    for (int i = 0; i < rings; ++i) {
+      for (int j = 0; j < steps; ++j) quad(V(q, i, j), V(q, i + 1, j), V(q, i + 1, j + 1), V(q, i, j + 1));
+      // side strip to the next corner
+      const int a = V(q, i, steps), b = V(q, i + 1, steps), c = V(q2, i + 1, 0), d = V(q2, i, 0);
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  }
+  // The mapping (x, y, z) -> (x, z, -y) is a rotation, so orientation is preserved.
+  m.triangles.push_back({top[0], top[1], top[2]});
+  m.triangles.push_back({top[0], top[2], top[3]});
+  m.triangles.push_back({bottom[0], bottom[2], bottom[1]});
+  m.triangles.push_back({bottom[0], bottom[3], bottom[2]});
+  return m;
+}
+
+namespace {
+
+class GlbBuilder {
+ public:
+  GlbBuilder() {
+    model_.asset.version = "2.0";
+    model_.asset.generator = "ssv-toolkit";
+    model_.buffers.emplace_back();
+    model_.scenes.emplace_back();
+    model_.defaultScene = 0;
+  }
+
+  /// Adds a mesh with one TRIANGLES primitive; returns its index.
+  int addMesh(const std::string& name, const std::vector<Vec3>& positions,
+              const std::vector<std::array<int, 3>>& triangles, bool withNormals) {
+    std::vector<float> pos;
+    pos.reserve(positions.size() * 3);
+    std::vector<double> mn(3, std::numeric_limits<double>::infinity()), mx(3, -std::numeric_limits<double>::infinity());
+    for (const Vec3& p : positions) {
+      for (int k = 0; k < 3; ++k) {
+        const float f = static_cast<float>(p[k]);
+        pos.push_back(f);
+        mn[static_cast<size_t>(k)] = std::min(mn[static_cast<size_t>(k)], static_cast<double>(f));
+        mx[static_cast<size_t>(k)] = std::max(mx[static_cast<size_t>(k)], static_cast<double>(f));
+      }
+    }
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.attributes["POSITION"] = addAccessor(addView(pos.data(), pos.size() * 4, kArrayBuffer),
+                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
+                                              positions.size(), mn, mx);
+    if (withNormals) {
+      std::vector<Vec3> n(positions.size(), Vec3::Zero());
+      for (const auto& t : triangles) {
+        const Vec3 a = positions[static_cast<size_t>(t[0])];
+        const Vec3 fn = (positions[static_cast<size_t>(t[1])] - a).cross(positions[static_cast<size_t>(t[2])] - a);
+        for (int c : t) n[static_cast<size_t>(c)] += fn;  // area-weighted
+      }
+      std::vector<float> nf;
+      nf.reserve(n.size() * 3);
+      for (Vec3 v : n) {
+        const double len = v.norm();
+        v = len > 0 && std::isfinite(len) ? Vec3(v / len) : Vec3::UnitY();
+        Eigen::Vector3f f = v.cast<float>();
+        f.normalize();
+        for (int k = 0; k < 3; ++k) nf.push_back(f[k]);
+      }
+      prim.attributes["NORMAL"] = addAccessor(addView(nf.data(), nf.size() * 4, kArrayBuffer),
+                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
+                                              n.size(), {}, {});
+    }
+    if (positions.size() <= 65535) {
+      std::vector<std::uint16_t> idx;
+      for (const auto& t : triangles) {
+        for (int c : t) idx.push_back(static_cast<std::uint16_t>(c));
+      }
+      prim.indices = addAccessor(addView(idx.data(), idx.size() * 2, kElementArrayBuffer),
+                                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
+                                 idx.size(), {}, {});
+    } else {
+      std::vector<std::uint32_t> idx;
+      for (const auto& t : triangles) {
+        for (int c : t) idx.push_back(static_cast<std::uint32_t>(c));
+      }
+      prim.indices = addAccessor(addView(idx.data(), idx.size() * 4, kElementArrayBuffer),
+                                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                 idx.size(), {}, {});
+    }
+    tinygltf::Mesh mesh;
+    mesh.name = name;
+    mesh.primitives.push_back(std::move(prim));
+    model_.meshes.push_back(std::move(mesh));
+    return static_cast<int>(model_.meshes.size()) - 1;
+  }
+
+  int addNode(tinygltf::Node node) {
+    model_.nodes.push_back(std::move(node));
+    return static_cast<int>(model_.nodes.size()) - 1;
+  }
+  tinygltf::Node& node(int i) { return model_.nodes[static_cast<size_t>(i)]; }
+  void addRoot(int node) { model_.scenes[0].nodes.push_back(node); }
+  int addShape(Value shape) {
+    shapes_.push_back(std::move(shape));
+    return static_cast<int>(shapes_.size()) - 1;
+  }
+  void use(const std::string& ext) {
+    for (const auto& e : model_.extensionsUsed) {
+      if (e == ext) return;
+    }
+    model_.extensionsUsed.push_back(ext);
+  }
+
+  Result<std::string> serialize() {
+    if (!shapes_.empty()) {
+      model_.extensions["KHR_implicit_shapes"] = obj({{"shapes", Value(shapes_)}});
+    }
+    if (model_.buffers[0].data.empty()) model_.buffers.clear();
+    tinygltf::TinyGLTF writer;
+    std::ostringstream os;
+    if (!writer.WriteGltfSceneToStream(&model_, os, false, true)) {
+      return Result<std::string>::failure("tinygltf could not serialize the model");
+    }
+    return os.str();
+  }
+
+ private:
+  int addView(const void* data, size_t bytes, int target) {
+    auto& buf = model_.buffers[0].data;
+    while (buf.size() % 4) buf.push_back(0);
+    tinygltf::BufferView bv;
+    bv.buffer = 0;
+    bv.byteOffset = buf.size();
+    bv.byteLength = bytes;
+    bv.target = target;
+    const auto* p = static_cast<const unsigned char*>(data);
+    buf.insert(buf.end(), p, p + bytes);
+    while (buf.size() % 4) buf.push_back(0);
+    model_.bufferViews.push_back(bv);
+    return static_cast<int>(model_.bufferViews.size()) - 1;
+  }
+  int addAccessor(int view, int componentType, int type, size_t count, std::vector<double> mn,
+                  std::vector<double> mx) {
+    tinygltf::Accessor a;
+    a.bufferView = view;
+    a.byteOffset = 0;
+    a.componentType = componentType;
+    a.type = type;
+    a.count = count;
+    a.minValues = std::move(mn);
+    a.maxValues = std::move(mx);
+    model_.accessors.push_back(std::move(a));
+    return static_cast<int>(model_.accessors.size()) - 1;
+  }
+
+  tinygltf::Model model_;
+  Value::Array shapes_;
+};
+
+Value colliderWithShape(int shape) {
+  return obj({{"collider", obj({{"geometry", obj({{"shape", integer(shape)}})}})}});
+}
+
+}  // namespace
+
+Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,
+                 const GltfExportOptions& options) {
+  auto fail = [&](const std::string& msg) { return Status::failure(path + ": " + msg); };
+  if (!(options.unitScale > 0) || !std::isfinite(options.unitScale)) {
+    return fail("unit scale must be a positive number");
+  }
+  if (!std::isfinite(options.mass) || options.mass < 0) return fail("mass must be >= 0");
+  Mat3 up = Mat3::Identity();
+  if (options.zUp) up << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // (x, y, z) -> (x, z, -y)
+  const double s = options.unitScale;
+  auto map = [&](const Vec3& p) -> Vec3 { return up * (s * p); };
+
+  GlbBuilder glb;
+  glb.use("KHR_implicit_shapes");
+  glb.use("KHR_physics_rigid_bodies");
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    const GltfBody& body = bodies[b];
+    const std::string name = body.name.empty() ? "body" + std::to_string(b) : body.name;
+    tinygltf::Node bodyNode;
+    bodyNode.name = name;
+    if (body.mesh && body.mesh->numTriangles() > 0) {
+      const TriangleMesh& m = *body.mesh;
+      std::vector<Vec3> pos;
+      pos.reserve(m.vertices.size());
+      for (size_t i = 0; i < m.vertices.size(); ++i) {
+        pos.push_back(map(m.vertices[i]));
+        if (!pos.back().allFinite()) return fail("body '" + name + "' vertex " + std::to_string(i) + " is not finite");
+      }
+      for (size_t t = 0; t < m.triangles.size(); ++t) {
+        for (int c : m.triangles[t]) {
+          if (c < 0 || c >= m.numVertices()) {
+            return fail("body '" + name + "' triangle " + std::to_string(t) + " has an out-of-range vertex index");
+          }
+        }
+      }
+      bodyNode.mesh = glb.addMesh(name, pos, m.triangles, true);
+    }
+    // tinygltf writes an empty object as null, so "no mass" is the explicit default
+    // {"isKinematic": false} (a dynamic body whose mass the engine computes).
+    Value::Object motion;
+    if (options.mass > 0) motion["mass"] = num(options.mass);
+    else motion["isKinematic"] = Value(false);
+    bodyNode.extensions["KHR_physics_rigid_bodies"] = obj({{"motion", Value(motion)}});
+    const int bodyIndex = glb.addNode(bodyNode);
+    glb.addRoot(bodyIndex);
+
+    for (size_t i = 0; i < body.ssvs.size(); ++i) {
+      const SSV& ssv = body.ssvs[i];
+      const std::string cname = name + ".ssv" + std::to_string(i);
+      const double r = std::max(kMinRadius, s * radiusOf(ssv));
+      if (!std::isfinite(r)) return fail("body '" + name + "' ssv " + std::to_string(i) + " has a non-finite radius");
+      tinygltf::Node cn;
+      cn.name = cname;
+      Vec3 center = Vec3::Zero();
+      Mat3 R = Mat3::Identity();
+      enum { kSphere, kCapsule, kSlab } shape = kSphere;
+      double height = 0, sizeX = 0, sizeZ = 0;
+      switch (kindOf(ssv)) {
+        case SSVKind::kPoint: center = map(std::get<PointSSV>(ssv).center); break;
+        case SSVKind::kLine: {
+          const auto& l = std::get<LineSSV>(ssv);
+          const Vec3 a = map(l.a), bb = map(l.b);
+          center = 0.5 * (a + bb);
+          height = (bb - a).norm();
+          if (height > kMinLength) {
+            shape = kCapsule;
+            R = frameWithY((bb - a) / height);
+          }
+          break;
+        }
+        case SSVKind::kRect: {
+          const auto& rc = std::get<RectSSV>(ssv);
+          const Vec3 o = map(rc.origin), e0 = up * (s * rc.edge0), e1 = up * (s * rc.edge1);
+          center = o + 0.5 * (e0 + e1);
+          sizeX = e0.norm(), sizeZ = e1.norm();
+          if (sizeX > kMinLength && sizeZ > kMinLength) {
+            shape = kSlab;
+            const Vec3 X = e0 / sizeX;
+            Vec3 Z = e1 - e1.dot(X) * X;  // exact perpendicularity for a proper rotation
+            Z.normalize();
+            R.col(0) = X;
+            R.col(1) = Z.cross(X);
+            R.col(2) = Z;
+          } else if (std::max(sizeX, sizeZ) > kMinLength) {
+            shape = kCapsule;  // a rectangle with one vanishing edge is a capsule
+            const Vec3 d = sizeX > sizeZ ? Vec3(e0 / sizeX) : Vec3(e1 / sizeZ);
+            height = std::max(sizeX, sizeZ);
+            R = frameWithY(d);
+          }
+          break;
+        }
+      }
+      if (!center.allFinite() || !R.allFinite()) {
+        return fail("body '" + name + "' ssv " + std::to_string(i) + " has non-finite coordinates");
+      }
+      cn.translation = {center.x(), center.y(), center.z()};
+      if (!R.isIdentity(0.0)) cn.rotation = quatXYZW(R);
+      if (shape == kSphere) {
+        const int sh = glb.addShape(obj({{"type", Value(std::string("sphere"))},
+                                         {"sphere", obj({{"radius", num(r)}})}}));
+        cn.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);
+        const int colliderIndex = glb.addNode(cn);  // (adding a node invalidates references)
+        glb.node(bodyIndex).children.push_back(colliderIndex);
+      } else if (shape == kCapsule) {
+        const int sh = glb.addShape(obj({{"type", Value(std::string("capsule"))},
+                                         {"capsule", obj({{"height", num(height)},
+                                                          {"radiusTop", num(r)},
+                                                          {"radiusBottom", num(r)}})}}));
+        cn.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);
+        const int colliderIndex = glb.addNode(cn);  // (adding a node invalidates references)
+        glb.node(bodyIndex).children.push_back(colliderIndex);
+      } else {
+        glb.use("SSV_rect_swept_sphere");
+        glb.use("KHR_node_visibility");
+        const TriangleMesh hull = rssHullMesh(sizeX, sizeZ, r, 6, 3);
+        tinygltf::Node hn;
+        hn.name = cname + ".hull";
+        hn.mesh = glb.addMesh(cname + ".hull", hull.vertices, hull.triangles, false);
+        hn.extensions["KHR_node_visibility"] = obj({{"visible", Value(false)}});
+        const int colliderIndex = glb.addNode(cn);
+        glb.node(bodyIndex).children.push_back(colliderIndex);
+        const int hullIndex = glb.addNode(hn);
+        glb.node(colliderIndex).children.push_back(hullIndex);
+        Value geometry = obj({{"node", integer(hullIndex)},
+                              {"convexHull", Value(true)},
+                              {"extensions", obj({{"SSV_rect_swept_sphere",
+                                                   obj({{"sizeX", num(sizeX)},
+                                                        {"sizeZ", num(sizeZ)},
+                                                        {"radius", num(r)}})}})}});
+        glb.node(colliderIndex).extensions["KHR_physics_rigid_bodies"] =
+            obj({{"collider", obj({{"geometry", geometry}})}});
+      }
+    }
+  }
+  Result<std::string> bytes = glb.serialize();
+  if (!bytes) return fail(bytes.error());
+  return writeFileAtomic(path, *bytes);
+}
+
+}  // namespace ssv::io

@@ -1,0 +1,72 @@
+// Connected components of a triangle mesh through shared edges, and label compaction.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "ssv/approx/approximate.h"
+#include "ssv/geometry/assert.h"
+
+namespace ssv::approx {
+namespace {
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[static_cast<std::size_t>(x)] != x) {
+    parent[static_cast<std::size_t>(x)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    x = parent[static_cast<std::size_t>(x)];
+  }
+  return x;
+}
+
+}  // namespace
+
+std::vector<int> connectedComponents(const TriangleMesh& mesh, int* count) {
+  const int n = mesh.numTriangles();
+  // Edges (min, max, triangle) sorted: triangles sharing an edge are adjacent in the list.
+  std::vector<std::array<int, 3>> edges;
+  edges.reserve(static_cast<std::size_t>(n) * 3);
+  for (int t = 0; t < n; ++t) {
+    const auto& f = mesh.triangles[static_cast<std::size_t>(t)];
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[static_cast<std::size_t>(k)];
+      const int b = f[static_cast<std::size_t>((k + 1) % 3)];
+      if (a == b) continue;
+      edges.push_back({std::min(a, b), std::max(a, b), t});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) parent[static_cast<std::size_t>(t)] = t;
+  for (std::size_t i = 1; i < edges.size(); ++i) {
+    if (edges[i][0] == edges[i - 1][0] && edges[i][1] == edges[i - 1][1]) {
+      const int ra = findRoot(parent, edges[i][2]);
+      const int rb = findRoot(parent, edges[i - 1][2]);
+      if (ra != rb) parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+  }
+  std::vector<int> labels(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) labels[static_cast<std::size_t>(t)] = findRoot(parent, t);
+  const int c = compactLabels(labels);
+  if (count) *count = c;
+  return labels;
+}
+
+int compactLabels(std::vector<int>& labels) {
+  // Labels may be arbitrary non-negative ints (user files), so map through a sorted table.
+  for (int l : labels) SSV_ASSERT(l >= 0);
+  std::vector<int> sorted = labels;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  std::vector<int> id(sorted.size(), -1);
+  int next = 0;
+  for (int& l : labels) {
+    const auto k = static_cast<std::size_t>(
+        std::lower_bound(sorted.begin(), sorted.end(), l) - sorted.begin());
+    if (id[k] < 0) id[k] = next++;
+    l = id[k];
+  }
+  return next;
+}
+
+}  // namespace ssv::approx

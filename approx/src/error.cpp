@@ -1,0 +1,163 @@
+// Approximation error (Kim et al. eqs. 2–4), two-sided Hausdorff and volume IoU. See error.h.
+#include "ssv/approx/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <type_traits>
+
+#include "point_tree.h"
+#include "ssv/approx/triangle_bvh.h"
+#include "ssv/approx/voxelize.h"
+#include "ssv/geometry/assert.h"
+#include "ssv/geometry/closest_point.h"
+#include "ssv/geometry/random.h"
+#include "ssv/geometry/sampling.h"
+
+namespace ssv::approx {
+namespace {
+
+Aabb ssvAabb(const SSV& s) {
+  Aabb b;
+  std::visit(
+      [&b](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, PointSSV>) {
+          b.extend(v.center);
+        } else if constexpr (std::is_same_v<T, LineSSV>) {
+          b.extend(v.a);
+          b.extend(v.b);
+        } else {
+          for (const Vec3& c : v.corners()) b.extend(c);
+        }
+        b.min.array() -= v.radius;
+        b.max.array() += v.radius;
+      },
+      s);
+  return b;
+}
+
+bool inside(const Aabb& b, const Vec3& x) {
+  return (x.array() >= b.min.array()).all() && (x.array() <= b.max.array()).all();
+}
+
+}  // namespace
+
+bool iouAvailable() { return true; }
+
+io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
+                                    const std::vector<int>& triangleRegion,
+                                    const ErrorOptions& options) {
+  SSV_ASSERT(triangleRegion.size() == mesh.triangles.size());
+  io::ApproximationError err;
+  err.bboxDiagonal = mesh.bounds().diagonal();
+  const std::size_t m = ssvs.size();
+  if (m == 0 || mesh.triangles.empty()) return err;
+
+  // O_j: distinct vertices of each region's triangles.
+  std::vector<std::vector<int>> regionVerts(m);
+  std::vector<char> used(mesh.vertices.size(), 0);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const int j = triangleRegion[t];
+    SSV_ASSERT(j >= 0 && static_cast<std::size_t>(j) < m);
+    for (int v : mesh.triangles[t]) {
+      regionVerts[static_cast<std::size_t>(j)].push_back(v);
+      used[static_cast<std::size_t>(v)] = 1;
+    }
+  }
+  std::vector<Vec3> allUsed;
+  for (std::size_t v = 0; v < used.size(); ++v) {
+    if (used[v]) allUsed.push_back(mesh.vertices[v]);
+  }
+
+  // ε₁ (eq. 3).
+  double sum1 = 0.0;
+  std::size_t n1 = 0;
+  for (std::size_t j = 0; j < m; ++j) {
+    auto& ids = regionVerts[j];
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    const double r = radiusOf(ssvs[j]);
+    for (int v : ids) sum1 += std::abs(distanceToCore(ssvs[j], mesh.vertices[static_cast<std::size_t>(v)]) - r);
+    n1 += ids.size();
+  }
+  err.epsilon1 = n1 > 0 ? sum1 / static_cast<double>(n1) : 0.0;
+
+  // Sample counts in proportion to area.
+  std::vector<double> area(m);
+  double totalArea = 0.0;
+  for (std::size_t j = 0; j < m; ++j) {
+    area[j] = ssvSurfaceArea(ssvs[j]);
+    totalArea += area[j];
+  }
+  const double totalSamples = static_cast<double>(std::max(1, options.samplesPerSSV)) * static_cast<double>(m);
+  std::vector<Aabb> boxes(m);
+  for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvAabb(ssvs[j]);
+  const double tol = 1e-9 * std::max(err.bboxDiagonal, 1e-300);
+
+  // ε₂ (eq. 4) and the SSV → mesh half of the Hausdorff distance.
+  std::unique_ptr<TriangleBvh> bvh;
+  if (options.computeHausdorff) bvh = std::make_unique<TriangleBvh>(mesh);
+  std::unique_ptr<detail::PointTree> allTree;
+  double sum2 = 0.0;
+  std::size_t n2 = 0;
+  double hSsvToMesh = 0.0;
+  std::uint64_t seedState = options.seed;
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::uint64_t seedJ = splitmix64(seedState);
+    int count = options.minSamples;
+    if (totalArea > 0.0) {
+      count = std::max(options.minSamples,
+                       static_cast<int>(std::lround(totalSamples * area[j] / totalArea)));
+    }
+    count = std::max(1, count);
+    const std::vector<Vec3> samples = sampleSurface(ssvs[j], count, seedJ);
+    std::vector<Vec3> pts;
+    if (regionVerts[j].empty()) {
+      if (!allTree) allTree = std::make_unique<detail::PointTree>(allUsed);
+    } else {
+      pts.reserve(regionVerts[j].size());
+      for (int v : regionVerts[j]) pts.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
+    }
+    const detail::PointTree regionTree(std::move(pts));
+    const detail::PointTree& tree = regionVerts[j].empty() ? *allTree : regionTree;
+    int hint = -1;
+    for (const Vec3& s : samples) {
+      sum2 += tree.nearest(s);
+      ++n2;
+      if (!bvh) continue;
+      bool onUnionSurface = true;
+      for (std::size_t k = 0; k < m && onUnionSurface; ++k) {
+        if (k == j || !inside(boxes[k], s)) continue;
+        if (signedDistance(ssvs[k], s) < -tol) onUnionSurface = false;
+      }
+      if (!onUnionSurface) continue;
+      const ClosestHit hit = bvh->closest(s, hint);
+      hint = hit.triangle;
+      hSsvToMesh = std::max(hSsvToMesh, std::sqrt(hit.distanceSquared));
+    }
+  }
+  err.epsilon2 = n2 > 0 ? sum2 / static_cast<double>(n2) : 0.0;
+  err.epsilon = 0.5 * (err.epsilon1 + err.epsilon2);
+
+  // Mesh → SSV union half: vertices and triangle centroids.
+  if (options.computeHausdorff) {
+    auto toUnion = [&](const Vec3& x) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
+      return std::abs(best);
+    };
+    double hMeshToSsv = 0.0;
+    for (const Vec3& v : allUsed) hMeshToSsv = std::max(hMeshToSsv, toUnion(v));
+    for (int t = 0; t < mesh.numTriangles(); ++t) {
+      hMeshToSsv = std::max(hMeshToSsv, toUnion(mesh.triangleCentroid(t)));
+    }
+    err.hausdorff = std::max(hMeshToSsv, hSsvToMesh);
+  }
+
+  if (options.computeIoU) err.iou = volumeIoU(mesh, ssvs, std::max(1, options.iouGrid));
+  return err;
+}
+
+}  // namespace ssv::approx

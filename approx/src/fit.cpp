@@ -1,0 +1,525 @@
+// Fitting one SSV to a surface region (Kim et al. §3.1). Method documented in fit.h.
+#include "ssv/approx/fit.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "point_tree.h"
+#include "ssv/geometry/assert.h"
+#include "ssv/geometry/closest_point.h"
+
+namespace ssv::approx {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct Pca {
+  Vec3 mean = Vec3::Zero();
+  Mat3 axes = Mat3::Identity();  // columns u1, u2, u3 (decreasing variance)
+  Vec3 variance = Vec3::Zero();  // descending
+};
+
+// Flips `v` so that its component of largest magnitude is positive (first one on ties).
+Vec3 canonicalSign(const Vec3& v) {
+  int k = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (std::abs(v[i]) > std::abs(v[k])) k = i;
+  }
+  return v[k] < 0.0 ? Vec3(-v) : v;
+}
+
+Pca pcaFromMoments(const Vec3& mean, const Mat3& cov) {
+  Pca p;
+  p.mean = mean;
+  Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
+  // Eigen returns ascending eigenvalues.
+  const Vec3 ev = es.eigenvalues();
+  const Mat3 V = es.eigenvectors();
+  const Vec3 u1 = canonicalSign(V.col(2).normalized());
+  Vec3 u2 = V.col(1) - V.col(1).dot(u1) * u1;
+  u2 = canonicalSign(u2.normalized());
+  const Vec3 u3 = u1.cross(u2).normalized();
+  p.axes.col(0) = u1;
+  p.axes.col(1) = u2;
+  p.axes.col(2) = u3;
+  p.variance = Vec3(std::max(ev[2], 0.0), std::max(ev[1], 0.0), std::max(ev[0], 0.0));
+  return p;
+}
+
+// Area-weighted PCA: moments of the uniform distribution on the region's triangles.
+// ∫_T x dA = A·c, ∫_T x xᵀ dA = A/12 · (a aᵀ + b bᵀ + c cᵀ + 9 m mᵀ), m = centroid.
+Pca regionPca(const TriangleMesh& mesh, const std::vector<int>& tris,
+              const std::vector<Vec3>& points) {
+  double area = 0.0;
+  Vec3 first = Vec3::Zero();
+  Mat3 second = Mat3::Zero();
+  for (int t : tris) {
+    const auto& f = mesh.triangles[static_cast<std::size_t>(t)];
+    const Vec3& a = mesh.vertices[static_cast<std::size_t>(f[0])];
+    const Vec3& b = mesh.vertices[static_cast<std::size_t>(f[1])];
+    const Vec3& c = mesh.vertices[static_cast<std::size_t>(f[2])];
+    const double A = 0.5 * (b - a).cross(c - a).norm();
+    const Vec3 m = (a + b + c) / 3.0;
+    area += A;
+    first += A * m;
+    second += (A / 12.0) * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
+                            9.0 * m * m.transpose());
+  }
+  if (area > 0.0 && std::isfinite(area)) {
+    const Vec3 mean = first / area;
+    Mat3 cov = second / area - mean * mean.transpose();
+    cov = 0.5 * (cov + cov.transpose()).eval();
+    return pcaFromMoments(mean, cov);
+  }
+  // Zero-area region: PCA of the vertices.
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& v : points) mean += v;
+  if (!points.empty()) mean /= static_cast<double>(points.size());
+  Mat3 cov = Mat3::Zero();
+  for (const Vec3& v : points) cov += (v - mean) * (v - mean).transpose();
+  if (!points.empty()) cov /= static_cast<double>(points.size());
+  return pcaFromMoments(mean, cov);
+}
+
+// Fixed Fibonacci-sphere directions (deterministic, independent of the SSV).
+const std::vector<Vec3>& fibonacciDirections() {
+  static const std::vector<Vec3> dirs = [] {
+    constexpr int kCount = 96;
+    std::vector<Vec3> d;
+    d.reserve(kCount);
+    const double golden = kPi * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < kCount; ++i) {
+      const double z = 1.0 - (2.0 * i + 1.0) / kCount;
+      const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = golden * i;
+      d.emplace_back(rho * std::cos(phi), rho * std::sin(phi), z);
+    }
+    return d;
+  }();
+  return dirs;
+}
+
+// A deterministic stratified sample of the SSV surface with area weights (Σw = area), a
+// continuous function of the core for fixed axes. `U` gives the frame: LSS axis ∥ u1 (cross
+// section spanned by u2, u3), RSS edges ∥ u1, u2 and normal u3.
+void stratifiedSamples(const SSV& s, const Mat3& U, std::vector<Vec3>& pts,
+                       std::vector<double>& w) {
+  pts.clear();
+  w.clear();
+  const auto& dirs = fibonacciDirections();
+  const double r = radiusOf(s);
+  const double sphereW = 4.0 * kPi * r * r / static_cast<double>(dirs.size());
+  switch (kindOf(s)) {
+    case SSVKind::kPoint: {
+      const Vec3& c = std::get<PointSSV>(s).center;
+      for (const Vec3& d : dirs) {
+        pts.push_back(c + r * d);
+        w.push_back(sphereW);
+      }
+      break;
+    }
+    case SSVKind::kLine: {
+      const auto& l = std::get<LineSSV>(s);
+      const Vec3 ax = l.b - l.a;
+      const double L = ax.norm();
+      const Vec3 u = L > 0.0 ? Vec3(ax / L) : Vec3(U.col(0));
+      const Vec3 e1 = U.col(1);
+      const Vec3 e2 = U.col(2);
+      constexpr int kRings = 8;
+      constexpr int kAround = 12;
+      const double cw = 2.0 * kPi * r * L / (kRings * kAround);
+      for (int i = 0; i < kRings; ++i) {
+        const Vec3 c = l.a + ((i + 0.5) / kRings) * ax;
+        for (int j = 0; j < kAround; ++j) {
+          const double phi = 2.0 * kPi * (j + 0.5) / kAround;
+          pts.push_back(c + r * (std::cos(phi) * e1 + std::sin(phi) * e2));
+          w.push_back(cw);
+        }
+      }
+      for (const Vec3& d : dirs) {
+        pts.push_back((d.dot(u) < 0.0 ? l.a : l.b) + r * d);
+        w.push_back(sphereW);
+      }
+      break;
+    }
+    case SSVKind::kRect: {
+      const auto& q = std::get<RectSSV>(s);
+      const Vec3 a0 = U.col(0);
+      const Vec3 a1 = U.col(1);
+      const Vec3 n = U.col(2);
+      const double w0 = q.edge0.norm();
+      const double w1 = q.edge1.norm();
+      constexpr int kGrid = 6;
+      const double fw = w0 * w1 / (kGrid * kGrid);
+      for (int i = 0; i < kGrid; ++i) {
+        for (int j = 0; j < kGrid; ++j) {
+          const Vec3 c = q.origin + ((i + 0.5) / kGrid) * q.edge0 + ((j + 0.5) / kGrid) * q.edge1;
+          pts.push_back(c + r * n);
+          w.push_back(fw);
+          pts.push_back(c - r * n);
+          w.push_back(fw);
+        }
+      }
+      // Four half cylinders: (start, edge vector, outward direction).
+      const std::array<std::array<Vec3, 3>, 4> edges = {{
+          {q.origin, q.edge0, Vec3(-a1)},
+          {Vec3(q.origin + q.edge1), q.edge0, a1},
+          {q.origin, q.edge1, Vec3(-a0)},
+          {Vec3(q.origin + q.edge0), q.edge1, a0},
+      }};
+      constexpr int kAlong = 6;
+      constexpr int kAngles = 5;
+      for (const auto& e : edges) {
+        const double len = e[1].norm();
+        const double ew = len * kPi * r / (kAlong * kAngles);
+        for (int i = 0; i < kAlong; ++i) {
+          const Vec3 c = e[0] + ((i + 0.5) / kAlong) * e[1];
+          for (int j = 0; j < kAngles; ++j) {
+            const double th = -0.5 * kPi + kPi * (j + 0.5) / kAngles;
+            pts.push_back(c + r * (std::cos(th) * e[2] + std::sin(th) * n));
+            w.push_back(ew);
+          }
+        }
+      }
+      for (const Vec3& d : dirs) {
+        const Vec3 corner = q.origin + (d.dot(a0) >= 0.0 ? q.edge0 : Vec3::Zero().eval()) +
+                            (d.dot(a1) >= 0.0 ? q.edge1 : Vec3::Zero().eval());
+        pts.push_back(corner + r * d);
+        w.push_back(sphereW);
+      }
+      break;
+    }
+  }
+}
+
+int parameterCount(SSVKind k) {
+  switch (k) {
+    case SSVKind::kPoint: return 3;
+    case SSVKind::kLine: return 4;
+    case SSVKind::kRect: return 5;
+  }
+  return 0;
+}
+
+using Params = Eigen::Matrix<double, 5, 1>;
+
+// The core (radius 0) for parameters `p` in the PCA frame (see fit.h, step 3).
+SSV makeCore(SSVKind kind, const Params& p, const Vec3& mean, const Mat3& U) {
+  switch (kind) {
+    case SSVKind::kPoint: return PointSSV{mean + U * Vec3(p[0], p[1], p[2]), 0.0};
+    case SSVKind::kLine: {
+      const double t0 = std::min(p[0], p[1]);
+      const double t1 = std::max(p[0], p[1]);
+      return LineSSV{mean + U * Vec3(t0, p[2], p[3]), mean + U * Vec3(t1, p[2], p[3]), 0.0};
+    }
+    case SSVKind::kRect: {
+      const double s0 = std::min(p[0], p[1]);
+      const double s1 = std::max(p[0], p[1]);
+      const double t0 = std::min(p[2], p[3]);
+      const double t1 = std::max(p[2], p[3]);
+      RectSSV r;
+      r.origin = mean + U * Vec3(s0, t0, p[4]);
+      r.edge0 = (s1 - s0) * U.col(0);
+      r.edge1 = (t1 - t0) * U.col(1);
+      r.radius = 0.0;
+      return r;
+    }
+  }
+  return PointSSV{};
+}
+
+void setRadius(SSV& s, double r) {
+  std::visit([r](auto& v) { v.radius = r; }, s);
+}
+
+struct Objective {
+  const std::vector<Vec3>* points = nullptr;  // vertices used in the loop
+  const detail::PointTree* tree = nullptr;    // all region vertices
+  Vec3 mean = Vec3::Zero();
+  Mat3 axes = Mat3::Identity();
+  SSVKind kind = SSVKind::kPoint;
+  int evaluations = 0;
+  std::vector<double> d;
+  std::vector<Vec3> spts;
+  std::vector<double> sw;
+
+  // J = ½(ε₁ + ε₂) with the radius from eq. (1). `out` (optional) receives the SSV.
+  double operator()(const Params& p, SSV* out = nullptr, double* eps1 = nullptr) {
+    ++evaluations;
+    SSV s = makeCore(kind, p, mean, axes);
+    const auto& P = *points;
+    d.resize(P.size());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      d[i] = distanceToCore(s, P[i]);
+      sum += d[i];
+    }
+    const double r = P.empty() ? 0.0 : sum / static_cast<double>(P.size());
+    double e1 = 0.0;
+    for (double di : d) e1 += std::abs(di - r);
+    if (!P.empty()) e1 /= static_cast<double>(P.size());
+    setRadius(s, r);
+    stratifiedSamples(s, axes, spts, sw);
+    double wsum = 0.0;
+    double e2 = 0.0;
+    for (std::size_t k = 0; k < spts.size(); ++k) {
+      if (sw[k] <= 0.0) continue;
+      e2 += sw[k] * tree->nearest(spts[k]);
+      wsum += sw[k];
+    }
+    e2 = wsum > 0.0 ? e2 / wsum : 0.0;
+    if (out) *out = s;
+    if (eps1) *eps1 = e1;
+    return 0.5 * (e1 + e2);
+  }
+};
+
+// Nelder–Mead (Lagarias et al. 1998 coefficients 1, 2, ½, ½) on the first `n` parameters.
+// Deterministic. Restarts twice from the best vertex; stops at `maxEvals` or when the simplex
+// values agree to `ftol`.
+Params nelderMead(Objective& f, Params x0, const Params& step, int n, int maxEvals, double ftol) {
+  Params best = x0;
+  double bestF = f(x0);
+  for (int restart = 0; restart < 3 && f.evaluations < maxEvals; ++restart) {
+    const double scale = restart == 0 ? 1.0 : 0.5;
+    std::vector<Params> xs(static_cast<std::size_t>(n + 1), best);
+    std::vector<double> fs(static_cast<std::size_t>(n + 1), bestF);
+    for (int i = 0; i < n; ++i) {
+      xs[static_cast<std::size_t>(i + 1)][i] += scale * step[i];
+      fs[static_cast<std::size_t>(i + 1)] = f(xs[static_cast<std::size_t>(i + 1)]);
+    }
+    std::vector<int> order(static_cast<std::size_t>(n + 1));
+    while (f.evaluations < maxEvals) {
+      for (int i = 0; i <= n; ++i) order[static_cast<std::size_t>(i)] = i;
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return fs[static_cast<std::size_t>(a)] < fs[static_cast<std::size_t>(b)];
+      });
+      const auto lo = static_cast<std::size_t>(order.front());
+      const auto hi = static_cast<std::size_t>(order.back());
+      const auto nh = static_cast<std::size_t>(order[static_cast<std::size_t>(n - 1)]);
+      if (fs[hi] - fs[lo] <= ftol) break;
+      Params centroid = Params::Zero();
+      for (int i = 0; i <= n; ++i) {
+        if (static_cast<std::size_t>(i) != hi) centroid += xs[static_cast<std::size_t>(i)];
+      }
+      centroid /= static_cast<double>(n);
+      const Params xr = centroid + (centroid - xs[hi]);
+      const double fr = f(xr);
+      if (fr < fs[lo]) {
+        const Params xe = centroid + 2.0 * (centroid - xs[hi]);
+        const double fe = f(xe);
+        if (fe < fr) {
+          xs[hi] = xe;
+          fs[hi] = fe;
+        } else {
+          xs[hi] = xr;
+          fs[hi] = fr;
+        }
+      } else if (fr < fs[nh]) {
+        xs[hi] = xr;
+        fs[hi] = fr;
+      } else {
+        const bool outside = fr < fs[hi];
+        const Params xc = outside ? Params(centroid + 0.5 * (xr - centroid))
+                                  : Params(centroid + 0.5 * (xs[hi] - centroid));
+        const double fc = f(xc);
+        if (fc < (outside ? fr : fs[hi])) {
+          xs[hi] = xc;
+          fs[hi] = fc;
+        } else {
+          for (int i = 0; i <= n; ++i) {
+            const auto ii = static_cast<std::size_t>(i);
+            if (ii == lo) continue;
+            xs[ii] = xs[lo] + 0.5 * (xs[ii] - xs[lo]);
+            fs[ii] = f(xs[ii]);
+          }
+        }
+      }
+    }
+    for (int i = 0; i <= n; ++i) {
+      if (fs[static_cast<std::size_t>(i)] < bestF) {
+        bestF = fs[static_cast<std::size_t>(i)];
+        best = xs[static_cast<std::size_t>(i)];
+      }
+    }
+  }
+  return best;
+}
+
+struct Candidate {
+  SSV ssv;
+  double objective = 0.0;
+};
+
+}  // namespace
+
+SSVKind chooseKindByPCA(const Vec3& sigma, double rho, double band, bool* ambiguous) {
+  const double s1 = sigma[0];
+  const double s2 = sigma[1];
+  const double s3 = sigma[2];
+  auto ratio = [](double small, double large) { return large > 0.0 ? small / large : 1.0; };
+  const double a = ratio(s2, s1);  // 1 ~ 2
+  const double b = ratio(s3, s2);  // 2 ~ 3
+  const double c = ratio(s3, s1);  // 1 ~ 3
+  if (ambiguous) {
+    const double hiBand = std::min(1.0, rho / band);
+    auto near = [&](double x) { return x >= rho * band && x <= hiBand; };
+    *ambiguous = near(a) || near(b) || near(c);
+  }
+  const bool simA = a >= rho;
+  const bool simB = b >= rho;
+  if (c >= rho) return SSVKind::kPoint;
+  if (!simA && simB) return SSVKind::kLine;
+  if (simA && simB) return a > b ? SSVKind::kRect : SSVKind::kLine;
+  return SSVKind::kRect;
+}
+
+double fitRadius(const SSV& core, const std::vector<Vec3>& points) {
+  if (points.empty()) return 0.0;
+  double sum = 0.0;
+  for (const Vec3& p : points) sum += distanceToCore(core, p);
+  return sum / static_cast<double>(points.size());
+}
+
+FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
+                 const FitOptions& options) {
+  std::vector<int> region = regionIn;
+  if (region.empty()) {
+    region.resize(mesh.triangles.size());
+    for (std::size_t t = 0; t < region.size(); ++t) region[t] = static_cast<int>(t);
+  }
+  // Distinct vertices of the region, in index order.
+  std::vector<int> vids;
+  vids.reserve(region.size() * 3);
+  for (int t : region) {
+    SSV_ASSERT(t >= 0 && t < mesh.numTriangles());
+    for (int v : mesh.triangles[static_cast<std::size_t>(t)]) vids.push_back(v);
+  }
+  std::sort(vids.begin(), vids.end());
+  vids.erase(std::unique(vids.begin(), vids.end()), vids.end());
+  std::vector<Vec3> points;
+  points.reserve(vids.size());
+  for (int v : vids) points.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
+
+  FitResult result;
+  if (points.empty()) {
+    result.ssv = PointSSV{};
+    return result;
+  }
+  const Pca pca = regionPca(mesh, region, points);
+  result.eigenvalues = pca.variance;
+  result.axes = pca.axes;
+  result.mean = pca.mean;
+  const Vec3 sigma = pca.variance.cwiseSqrt();
+
+  bool ambiguous = false;
+  result.pcaKind = chooseKindByPCA(sigma, options.similarityRatio, options.ambiguityBand,
+                                   &ambiguous);
+  std::vector<SSVKind> kinds;
+  if (options.forceKind >= 0 && options.forceKind < kSSVKindCount) {
+    kinds.push_back(static_cast<SSVKind>(options.forceKind));
+  } else if (ambiguous && options.tryAllWhenAmbiguous) {
+    kinds = {SSVKind::kPoint, SSVKind::kLine, SSVKind::kRect};
+    result.ambiguous = true;
+  } else {
+    kinds.push_back(result.pcaKind);
+  }
+
+  // Points in the PCA frame, and bounds.
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  double rPerp = 0.0;
+  double halfThick = 0.0;
+  for (const Vec3& v : points) {
+    const Vec3 q = pca.axes.transpose() * (v - pca.mean);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+    rPerp += std::hypot(q[1], q[2]);
+    halfThick += std::abs(q[2]);
+  }
+  rPerp /= static_cast<double>(points.size());
+  halfThick /= static_cast<double>(points.size());
+  const double scale = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+
+  // Loop subset (strided) and the tree over all region vertices.
+  std::vector<Vec3> loopPts;
+  const int maxPts = std::max(16, options.maxObjectiveVertices);
+  if (static_cast<int>(points.size()) > maxPts) {
+    const double stride = static_cast<double>(points.size()) / maxPts;
+    for (int i = 0; i < maxPts; ++i) {
+      loopPts.push_back(points[static_cast<std::size_t>(std::floor(i * stride))]);
+    }
+  } else {
+    loopPts = points;
+  }
+  const detail::PointTree tree(points);
+
+  auto shrink = [](double l, double h, double by, double* a, double* b) {
+    *a = l + by;
+    *b = h - by;
+    if (*a > *b) *a = *b = 0.5 * (l + h);
+  };
+
+  std::vector<Candidate> candidates;
+  for (SSVKind kind : kinds) {
+    Params x0 = Params::Zero();
+    Params step = Params::Zero();
+    const double minStep = std::max(1e-3 * scale, 1e-12);
+    switch (kind) {
+      case SSVKind::kPoint:
+        step.head<3>().setConstant(std::max(0.1 * sigma[0], minStep));
+        break;
+      case SSVKind::kLine:
+        shrink(lo[0], hi[0], rPerp, &x0[0], &x0[1]);
+        step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
+        step[2] = step[3] = std::max(0.1 * rPerp, minStep);
+        break;
+      case SSVKind::kRect:
+        shrink(lo[0], hi[0], halfThick, &x0[0], &x0[1]);
+        shrink(lo[1], hi[1], halfThick, &x0[2], &x0[3]);
+        step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
+        step[2] = step[3] = std::max(0.1 * (hi[1] - lo[1]), minStep);
+        step[4] = std::max(0.1 * halfThick, minStep);
+        break;
+    }
+    Objective f;
+    f.points = &loopPts;
+    f.tree = &tree;
+    f.mean = pca.mean;
+    f.axes = pca.axes;
+    f.kind = kind;
+    Params x = x0;
+    if (options.optimizeExtent && scale > 0.0) {
+      const double ftol = 1e-7 * scale;
+      x = nelderMead(f, x0, step, parameterCount(kind), std::max(1, options.maxEvaluations), ftol);
+    }
+    Candidate c;
+    c.objective = f(x, &c.ssv);
+    result.evaluations += f.evaluations;
+    candidates.push_back(std::move(c));
+  }
+
+  // Selection: simpler first; a more complex type must improve J by the margin.
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < candidates.size(); ++i) {
+    if (candidates[i].objective < (1.0 - options.complexityMargin) * candidates[best].objective) {
+      best = i;
+    }
+  }
+  SSV s = candidates[best].ssv;
+  // Final radius by eq. (1) over all region vertices, and ε₁ over all of them.
+  const double r = fitRadius(s, points);
+  setRadius(s, r);
+  double e1 = 0.0;
+  for (const Vec3& v : points) e1 += std::abs(distanceToCore(s, v) - r);
+  e1 /= static_cast<double>(points.size());
+  result.ssv = s;
+  result.epsilon1 = e1;
+  result.objective = candidates[best].objective;
+  return result;
+}
+
+}  // namespace ssv::approx

@@ -1,0 +1,86 @@
+#include "ssv/approx/medial_axis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ssv::approx {
+
+namespace {
+
+inline double cosAngle(const Vec3& u, const Vec3& v) {
+  const double nn = std::sqrt(u.squaredNorm() * v.squaredNorm());
+  if (!(nn > 0.0)) return 1.0;  // degenerate: treat as no separation
+  return std::clamp(u.dot(v) / nn, -1.0, 1.0);
+}
+
+}  // namespace
+
+std::vector<double> separationAngles(const DistanceField& field, int threads) {
+  const GridSpec& g = field.grid;
+  std::vector<double> out(std::size_t(field.interiorCount()), 0.0);
+  const int rows = g.ny * g.nz;
+  parallelRows(rows, threads, [&](int row) {
+    const int j = row % g.ny, k = row / g.ny;
+    for (int i = 0; i < g.nx; ++i) {
+      const int c = field.at(i, j, k);
+      if (c < 0) continue;
+      const Vec3 xc = g.center(i, j, k);
+      const Vec3 uc = field.closestPoint[std::size_t(c)] - xc;
+      double bestCos = 1.0;  // min over neighbours of max(cos1, cos2)
+      for (int dk = -1; dk <= 1; ++dk)
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            if (di == 0 && dj == 0 && dk == 0) continue;
+            const int n = field.at(i + di, j + dj, k + dk);
+            if (n < 0) continue;
+            const Vec3& qn = field.closestPoint[std::size_t(n)];
+            const double c1 = cosAngle(uc, qn - xc);
+            if (c1 >= bestCos) continue;
+            const Vec3 xn = g.center(i + di, j + dj, k + dk);
+            const double c2 = cosAngle(uc, qn - xn);
+            bestCos = std::min(bestCos, std::max(c1, c2));
+          }
+      out[std::size_t(c)] = std::acos(bestCos) * 180.0 / std::numbers::pi;
+    }
+  });
+  return out;
+}
+
+MedialAxis computeMedialAxis(const DistanceField& field, const MedialAxisOptions& options) {
+  MedialAxis ma;
+  ma.grid = field.grid;
+  const std::vector<double> sep = separationAngles(field, options.threads);
+  const int n = field.interiorCount();
+  std::vector<std::int32_t> medialOf(std::size_t(n), -1);
+  for (int c = 0; c < n; ++c) {
+    if (sep[std::size_t(c)] >= options.separationAngleDeg) {
+      medialOf[std::size_t(c)] = std::int32_t(ma.points.size());
+      int i, j, k;
+      field.grid.coords(field.cell[std::size_t(c)], &i, &j, &k);
+      ma.points.push_back(field.grid.center(i, j, k));
+      ma.radius.push_back(field.distance[std::size_t(c)]);
+      ma.closestPoint.push_back(field.closestPoint[std::size_t(c)]);
+      ma.closestTriangle.push_back(field.closestTriangle[std::size_t(c)]);
+      ma.separationDeg.push_back(sep[std::size_t(c)]);
+      ma.cell.push_back(field.cell[std::size_t(c)]);
+    }
+  }
+  ma.neighbors.assign(ma.points.size(), {});
+  for (std::size_t m = 0; m < ma.points.size(); ++m) {
+    int i, j, k;
+    field.grid.coords(ma.cell[m], &i, &j, &k);
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          if (di == 0 && dj == 0 && dk == 0) continue;
+          const int c = field.at(i + di, j + dj, k + dk);
+          if (c < 0 || medialOf[std::size_t(c)] < 0) continue;
+          ma.neighbors[m].push_back(medialOf[std::size_t(c)]);
+        }
+    std::sort(ma.neighbors[m].begin(), ma.neighbors[m].end());
+  }
+  return ma;
+}
+
+}  // namespace ssv::approx

@@ -1,0 +1,302 @@
+// Medial-axis segmentation pipeline (Kim et al. §4). See medial_segmentation.h.
+#include "ssv/approx/medial_segmentation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdarg>
+#include <cstdio>
+#include <map>
+#include <queue>
+#include <set>
+#include <tuple>
+
+#include "ssv/approx/approximate.h"
+#include "ssv/geometry/assert.h"
+
+namespace ssv::approx {
+
+const char* segmentationLevelName(SegmentationLevel level) {
+  switch (level) {
+    case SegmentationLevel::kTight: return "tight";
+    case SegmentationLevel::kBalanced: return "balanced";
+    case SegmentationLevel::kCoarse: return "coarse";
+  }
+  return "?";
+}
+
+bool parseSegmentationLevel(const std::string& text, SegmentationLevel* level) {
+  if (text == "tight") *level = SegmentationLevel::kTight;
+  else if (text == "balanced") *level = SegmentationLevel::kBalanced;
+  else if (text == "coarse") *level = SegmentationLevel::kCoarse;
+  else return false;
+  return true;
+}
+
+MedialSegmentationOptions medialPreset(SegmentationLevel level) {
+  MedialSegmentationOptions o;
+  RegionGrowingOptions& g = o.growing;
+  switch (level) {
+    case SegmentationLevel::kTight:
+      g.epsilon = 0.008;
+      g.gamma = 0.016;
+      g.alpha = 0.35;
+      g.beta = 0.012;
+      o.minRegionArea = 0.01;
+      break;
+    case SegmentationLevel::kBalanced:
+      g.epsilon = 0.012;
+      g.gamma = 0.025;
+      g.alpha = 0.45;
+      g.beta = 0.020;
+      o.minRegionArea = 0.03;
+      break;
+    case SegmentationLevel::kCoarse:
+      g.epsilon = 0.020;
+      g.gamma = 0.040;
+      g.alpha = 0.55;
+      g.beta = 0.035;
+      o.minRegionArea = 0.05;
+      break;
+  }
+  return o;
+}
+
+namespace {
+
+// Progress on stderr only (with elapsed wall time; never written to any output file).
+void say(bool on, const char* fmt, ...) {
+  if (!on) return;
+  static const auto start = std::chrono::steady_clock::now();
+  std::va_list ap;
+  va_start(ap, fmt);
+  std::fprintf(stderr, "[medial %6.2fs] ",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::vfprintf(stderr, fmt, ap);
+  std::fprintf(stderr, "\n");
+  va_end(ap);
+}
+
+int countDistinctVertices(const TriangleMesh& mesh, const std::vector<int>& tris,
+                          std::vector<int>& stamp, int mark) {
+  int n = 0;
+  for (int t : tris)
+    for (int v : mesh.triangles[std::size_t(t)])
+      if (stamp[std::size_t(v)] != mark) {
+        stamp[std::size_t(v)] = mark;
+        ++n;
+      }
+  return n;
+}
+
+}  // namespace
+
+int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
+                  const FitOptions& fit) {
+  int L = 0;
+  for (int l : labels) L = std::max(L, l + 1);
+  if (maxRegions <= 0 || L <= maxRegions) return compactLabels(labels);
+  std::vector<std::vector<int>> tris(static_cast<std::size_t>(L));
+  for (std::size_t t = 0; t < labels.size(); ++t) tris[std::size_t(labels[t])].push_back(int(t));
+  const auto nb = triangleNeighbors(mesh);
+  std::vector<std::set<int>> adj(static_cast<std::size_t>(L));
+  for (std::size_t t = 0; t < labels.size(); ++t)
+    for (int u : nb[t])
+      if (u >= 0 && labels[std::size_t(u)] != labels[t]) adj[std::size_t(labels[t])].insert(labels[std::size_t(u)]);
+
+  std::vector<int> stamp(mesh.vertices.size(), -1);
+  int mark = 0;
+  // Σ ε₁·|O_j| of one region.
+  auto cost = [&](const std::vector<int>& region, std::vector<int>& st, int mk) {
+    const FitResult f = fitSSV(mesh, region, fit);
+    return f.epsilon1 * countDistinctVertices(mesh, region, st, mk);
+  };
+  std::vector<double> own(static_cast<std::size_t>(L));
+  for (int l = 0; l < L; ++l) own[std::size_t(l)] = cost(tris[std::size_t(l)], stamp, mark++);
+
+  std::vector<int> version(static_cast<std::size_t>(L), 0);
+  std::vector<bool> alive(static_cast<std::size_t>(L), true);
+  using Entry = std::tuple<double, int, int, int, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  auto pairCosts = [&](int a, const std::vector<int>& others) {
+    std::vector<double> out(others.size());
+    parallelRows(int(others.size()), 0, [&](int i) {
+      const int b = others[std::size_t(i)];
+      std::vector<int> u = tris[std::size_t(a)];
+      u.insert(u.end(), tris[std::size_t(b)].begin(), tris[std::size_t(b)].end());
+      std::vector<int> st(mesh.vertices.size(), -1);
+      out[std::size_t(i)] = cost(u, st, 0) - own[std::size_t(a)] - own[std::size_t(b)];
+    });
+    for (std::size_t i = 0; i < others.size(); ++i) {
+      const int b = others[i];
+      const int x = std::min(a, b), y = std::max(a, b);
+      heap.emplace(out[i], x, y, version[std::size_t(x)], version[std::size_t(y)]);
+    }
+  };
+  for (int a = 0; a < L; ++a) {
+    std::vector<int> others;
+    for (int b : adj[std::size_t(a)])
+      if (b > a) others.push_back(b);
+    pairCosts(a, others);
+  }
+  int count = L;
+  while (count > maxRegions && !heap.empty()) {
+    const auto [c, a, b, va, vb] = heap.top();
+    heap.pop();
+    (void)c;
+    if (!alive[std::size_t(a)] || !alive[std::size_t(b)] || version[std::size_t(a)] != va ||
+        version[std::size_t(b)] != vb)
+      continue;
+    auto& ta = tris[std::size_t(a)];
+    ta.insert(ta.end(), tris[std::size_t(b)].begin(), tris[std::size_t(b)].end());
+    std::sort(ta.begin(), ta.end());
+    tris[std::size_t(b)].clear();
+    alive[std::size_t(b)] = false;
+    ++version[std::size_t(a)];
+    --count;
+    for (int t : ta) labels[std::size_t(t)] = a;
+    for (int x : adj[std::size_t(b)]) {
+      adj[std::size_t(x)].erase(b);
+      if (x != a) {
+        adj[std::size_t(x)].insert(a);
+        adj[std::size_t(a)].insert(x);
+      }
+    }
+    adj[std::size_t(b)].clear();
+    adj[std::size_t(a)].erase(b);
+    own[std::size_t(a)] = cost(ta, stamp, mark++);
+    if (count > maxRegions) {
+      std::vector<int> others(adj[std::size_t(a)].begin(), adj[std::size_t(a)].end());
+      pairCosts(a, others);
+    }
+  }
+  return compactLabels(labels);
+}
+
+Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
+                                               const MedialSegmentationOptions& options) {
+  using R = Result<MedialSegmentationResult>;
+  if (mesh.triangles.empty()) return R::failure("medial segmentation: mesh has no triangles");
+  if (options.grid < 8) {
+    return R::failure("medial segmentation: grid must be at least 8, got " +
+                      std::to_string(options.grid));
+  }
+  const bool talk = options.progress;
+  const double diag = mesh.bounds().diagonal();
+  MedialSegmentationResult res;
+
+  DistanceFieldOptions fo;
+  fo.grid = options.grid;
+  fo.threads = options.threads;
+  say(talk, "distance field: grid %d", options.grid);
+  const DistanceField field = computeDistanceField(mesh, fo);
+  res.interiorCells = field.interiorCount();
+  say(talk, "distance field: %dx%dx%d cells, %d interior", field.grid.nx, field.grid.ny,
+      field.grid.nz, res.interiorCells);
+
+  MedialAxisOptions mo;
+  mo.separationAngleDeg = options.separationAngleDeg;
+  mo.threads = options.threads;
+  res.medialAxis = computeMedialAxis(field, mo);
+  const MedialAxis& ma = res.medialAxis;
+  say(talk, "medial axis: %d points (separation angle >= %g deg)", ma.size(),
+      options.separationAngleDeg);
+  const int M = ma.size();
+  res.medialRegion.assign(std::size_t(M), -1);
+
+  Segmentation& seg = res.segmentation;
+  if (options.stage == MedialStage::kMedialAxis) {
+    for (int m = 0; m < M; ++m) seg.medial.push_back({ma.points[std::size_t(m)], ma.radius[std::size_t(m)], -1});
+    seg.medialNeighbors = ma.neighbors;
+    return res;
+  }
+
+  std::vector<int> labels;
+  if (M == 0) {
+    say(talk, "no medial points (mesh too thin for the grid): one region per component");
+    int n = 0;
+    labels = connectedComponents(mesh, &n);
+    res.triangleMedial.assign(mesh.triangles.size(), -1);
+  } else {
+    const RegionGrowingResult grown = growRegions(ma, diag, options.growing);
+    res.grownRegions = grown.grownCount;
+    res.mergedRegions = grown.regionCount;
+    say(talk, "region growing: %d regions, %d after merging", grown.grownCount, grown.regionCount);
+    res.triangleMedial = mapTrianglesToMedial(mesh, field, ma);
+    say(talk, "mapped %d triangles to medial points", mesh.numTriangles());
+    labels.resize(mesh.triangles.size());
+    for (std::size_t t = 0; t < labels.size(); ++t)
+      labels[t] = grown.region[std::size_t(res.triangleMedial[t])];
+    // Keep the growing labels around to label medial points that own no triangle.
+    const std::vector<int> medialGrown = grown.region;
+    res.mappedRegions =
+        cleanSurfaceRegions(mesh, labels, options.minRegionArea, options.smoothingPasses);
+    say(talk, "mapping: %d surface regions", res.mappedRegions);
+    if (options.maxSSVs > 0 && res.mappedRegions > options.maxSSVs) {
+      const int n = reduceRegions(mesh, labels, options.maxSSVs, options.fit);
+      say(talk, "max-ssvs: %d -> %d regions", res.mappedRegions, n);
+    }
+    compactLabels(labels);
+
+    // Medial labels: majority over owned triangles; else majority of the grown region's
+    // triangles; else propagated from labelled neighbours.
+    std::vector<std::map<int, int>> owned(static_cast<std::size_t>(M));
+    int G = 0;
+    for (int g : medialGrown) G = std::max(G, g + 1);
+    std::vector<std::map<int, int>> byGrown(static_cast<std::size_t>(G));
+    for (std::size_t t = 0; t < labels.size(); ++t) {
+      const int m = res.triangleMedial[t];
+      ++owned[std::size_t(m)][labels[t]];
+      ++byGrown[std::size_t(medialGrown[std::size_t(m)])][labels[t]];
+    }
+    auto argmax = [](const std::map<int, int>& h) {
+      int best = -1, bc = 0;
+      for (const auto& [l, c] : h)
+        if (c > bc) {
+          bc = c;
+          best = l;
+        }
+      return best;
+    };
+    std::vector<int> frontier;
+    for (int m = 0; m < M; ++m) {
+      int l = argmax(owned[std::size_t(m)]);
+      if (l < 0) l = argmax(byGrown[std::size_t(medialGrown[std::size_t(m)])]);
+      res.medialRegion[std::size_t(m)] = l;
+      if (l >= 0) frontier.push_back(m);
+    }
+    for (std::size_t f = 0; f < frontier.size(); ++f) {  // BFS in index order
+      const int m = frontier[f];
+      for (int q : ma.neighbors[std::size_t(m)])
+        if (res.medialRegion[std::size_t(q)] < 0) {
+          res.medialRegion[std::size_t(q)] = res.medialRegion[std::size_t(m)];
+          frontier.push_back(q);
+        }
+    }
+    // §5.3: a medial point whose ball touches triangles of k > 1 regions is duplicated.
+    std::vector<int> firstCopy(static_cast<std::size_t>(M) + 1, 0);
+    for (int m = 0; m < M; ++m) {
+      const auto& h = owned[std::size_t(m)];
+      firstCopy[std::size_t(m) + 1] = firstCopy[std::size_t(m)] + std::max<int>(1, int(h.size()));
+      if (h.size() <= 1) {
+        seg.medial.push_back({ma.points[std::size_t(m)], ma.radius[std::size_t(m)],
+                              res.medialRegion[std::size_t(m)]});
+      } else {
+        for (const auto& kv : h) seg.medial.push_back({ma.points[std::size_t(m)], ma.radius[std::size_t(m)], kv.first});
+      }
+    }
+    seg.medialNeighbors.assign(seg.medial.size(), {});
+    for (int m = 0; m < M; ++m)
+      for (int c = firstCopy[std::size_t(m)]; c < firstCopy[std::size_t(m) + 1]; ++c)
+        for (int q : ma.neighbors[std::size_t(m)])
+          for (int d = firstCopy[std::size_t(q)]; d < firstCopy[std::size_t(q) + 1]; ++d)
+            seg.medialNeighbors[std::size_t(c)].push_back(d);
+  }
+  seg.triangleRegion = labels;
+  seg.regionCount = 0;
+  for (int l : labels) seg.regionCount = std::max(seg.regionCount, l + 1);
+  say(talk, "segmentation: %d regions, %zu medial points (with duplicates)", seg.regionCount,
+      seg.medial.size());
+  return res;
+}
+
+}  // namespace ssv::approx

@@ -1,0 +1,209 @@
+#include "ssv/approx/voxelize.h"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <variant>
+
+#include "ssv/geometry/assert.h"
+#include "ssv/geometry/closest_point.h"
+
+namespace ssv::approx {
+
+namespace {
+
+using i128 = __int128;
+
+// Snapped lattice: 2^20 units per cell.
+constexpr double kLatticePerCell = 1048576.0;
+constexpr std::int64_t kHalfCell = 524288;
+
+struct Q2 {
+  std::int64_t y, z;
+};
+
+int sgn(i128 v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
+
+// Edge function E(a,b,p) = (b−a) × (p−a) (2D cross product), exact.
+i128 edgeFunction(const Q2& a, const Q2& b, const Q2& p) {
+  return i128(b.y - a.y) * i128(p.z - a.z) - i128(b.z - a.z) * i128(p.y - a.y);
+}
+
+// Sign of E(a,b,p') with p' = p + (δ, δ²), δ → 0⁺ (Simulation of Simplicity).
+int perturbedSign(const Q2& a, const Q2& b, const Q2& p) {
+  int s = sgn(edgeFunction(a, b, p));
+  if (s != 0) return s;
+  std::int64_t dz = b.z - a.z;
+  if (dz != 0) return dz > 0 ? -1 : 1;
+  std::int64_t dy = b.y - a.y;
+  return dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+}
+
+// Evaluates edge (ia→ib) canonically (lower vertex index first) so that two triangles sharing
+// the edge see exactly opposite signs.
+int edgeSign(int ia, int ib, const Q2& a, const Q2& b, const Q2& p) {
+  if (ia < ib) return perturbedSign(a, b, p);
+  return -perturbedSign(b, a, p);
+}
+
+}  // namespace
+
+GridSpec makeGridSpec(const Aabb& box, int cellsAlongLongest, int padCells) {
+  SSV_ASSERT(!box.empty());
+  SSV_ASSERT(cellsAlongLongest >= 1 && padCells >= 0);
+  const Vec3 ext = box.extent();
+  double longest = ext.maxCoeff();
+  if (!(longest > 0.0)) longest = 1.0;
+  GridSpec g;
+  g.cellSize = longest / cellsAlongLongest;
+  int n[3];
+  for (int a = 0; a < 3; ++a) {
+    n[a] = std::max(1, int(std::ceil(ext[a] / g.cellSize - 1e-9))) + 2 * padCells;
+  }
+  g.nx = n[0];
+  g.ny = n[1];
+  g.nz = n[2];
+  const Vec3 size = g.cellSize * Vec3(g.nx, g.ny, g.nz);
+  g.origin = box.center() - 0.5 * size;
+  return g;
+}
+
+VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
+  VoxelGrid out;
+  out.grid = grid;
+  const std::int64_t cells = grid.cellCount();
+  out.inside.assign(std::size_t(cells), 0);
+  if (cells == 0) return out;
+  const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
+  const double h = grid.cellSize;
+  const double scale = kLatticePerCell / h;
+
+  // Snap (y,z) of every vertex to the lattice.
+  std::vector<Q2> q(mesh.vertices.size());
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const Vec3& p = mesh.vertices[v];
+    q[v].y = std::llround((p.y() - grid.origin.y()) * scale);
+    q[v].z = std::llround((p.z() - grid.origin.z()) * scale);
+  }
+
+  // Winding-number increments per column, nx+1 slots (slot i affects cells ≥ i).
+  const std::int64_t stride = nx + 1;
+  std::vector<std::int32_t> diff(std::size_t(stride) * ny * nz, 0);
+
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
+    const i128 orient = edgeFunction(a, b, c);
+    if (orient == 0) continue;  // projects to a segment: never strictly contains a point
+    const int os = orient > 0 ? 1 : -1;
+    const std::int64_t ylo = std::min({a.y, b.y, c.y}), yhi = std::max({a.y, b.y, c.y});
+    const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
+    // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
+    int j0 = std::max(0, int(std::floor(double(ylo) / kLatticePerCell - 0.5)));
+    int j1 = std::min(ny - 1, int(std::ceil(double(yhi) / kLatticePerCell - 0.5)));
+    int k0 = std::max(0, int(std::floor(double(zlo) / kLatticePerCell - 0.5)));
+    int k1 = std::min(nz - 1, int(std::ceil(double(zhi) / kLatticePerCell - 0.5)));
+    const Vec3& xa = mesh.vertices[std::size_t(tri[0])];
+    const Vec3& xb = mesh.vertices[std::size_t(tri[1])];
+    const Vec3& xc = mesh.vertices[std::size_t(tri[2])];
+    for (int k = k0; k <= k1; ++k) {
+      for (int j = j0; j <= j1; ++j) {
+        const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
+        if (p.y < ylo || p.y > yhi || p.z < zlo || p.z > zhi) continue;
+        const int s0 = edgeSign(tri[0], tri[1], a, b, p);
+        if (s0 != os) continue;
+        const int s1 = edgeSign(tri[1], tri[2], b, c, p);
+        if (s1 != os) continue;
+        const int s2 = edgeSign(tri[2], tri[0], c, a, p);
+        if (s2 != os) continue;
+        // Barycentric coordinates (exact numerators, rounded quotient) → crossing x.
+        const double inv = 1.0 / double(orient);
+        const double la = double(edgeFunction(b, c, p)) * inv;
+        const double lb = double(edgeFunction(c, a, p)) * inv;
+        const double lc = 1.0 - la - lb;
+        const double x = la * xa.x() + lb * xb.x() + lc * xc.x();
+        // First cell whose centre lies beyond the crossing.
+        double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
+        int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
+        // Entering through a face with n_x < 0 (orient < 0) raises the winding number.
+        diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
+      }
+    }
+  }
+
+  std::int64_t count = 0;
+  for (int k = 0; k < nz; ++k) {
+    for (int j = 0; j < ny; ++j) {
+      const std::int32_t* d = &diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride)];
+      std::int32_t w = 0;
+      std::uint8_t* row = &out.inside[std::size_t(grid.index(0, j, k))];
+      for (int i = 0; i < nx; ++i) {
+        w += d[i];
+        row[i] = w != 0 ? 1 : 0;
+        count += row[i];
+      }
+    }
+  }
+  out.insideCount = count;
+  return out;
+}
+
+namespace {
+
+Aabb boundsOf(const SSV& s) {
+  Aabb b;
+  std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, PointSSV>) {
+          b.extend(v.center);
+        } else if constexpr (std::is_same_v<T, LineSSV>) {
+          b.extend(v.a);
+          b.extend(v.b);
+        } else {
+          for (const Vec3& c : v.corners()) b.extend(c);
+        }
+        b.min.array() -= v.radius;
+        b.max.array() += v.radius;
+      },
+      s);
+  return b;
+}
+
+}  // namespace
+
+double volumeIoU(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells) {
+  Aabb box = mesh.bounds();
+  for (const SSV& s : ssvs) box.extend(boundsOf(s));
+  if (box.empty()) return 0.0;
+  const GridSpec g = makeGridSpec(box, std::max(1, gridCells), 1);
+  VoxelGrid vox = voxelizeInterior(mesh, g);
+  std::vector<std::uint8_t> covered(vox.inside.size(), 0);
+  const double h = g.cellSize;
+  for (const SSV& s : ssvs) {
+    const Aabb b = boundsOf(s);
+    auto lo = [&](int a) {
+      return std::max(0, int(std::floor((b.min[a] - g.origin[a]) / h - 0.5)));
+    };
+    auto hi = [&](int a, int n) {
+      return std::min(n - 1, int(std::ceil((b.max[a] - g.origin[a]) / h - 0.5)));
+    };
+    const int i0 = lo(0), i1 = hi(0, g.nx), j0 = lo(1), j1 = hi(1, g.ny), k0 = lo(2),
+              k1 = hi(2, g.nz);
+    for (int k = k0; k <= k1; ++k)
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const std::size_t c = std::size_t(g.index(i, j, k));
+          if (covered[c]) continue;
+          if (signedDistance(s, g.center(i, j, k)) <= 0.0) covered[c] = 1;
+        }
+  }
+  std::int64_t inter = 0, uni = 0;
+  for (std::size_t c = 0; c < covered.size(); ++c) {
+    inter += (covered[c] & vox.inside[c]);
+    uni += (covered[c] | vox.inside[c]);
+  }
+  return uni == 0 ? 0.0 : double(inter) / double(uni);
+}
+
+}  // namespace ssv::approx

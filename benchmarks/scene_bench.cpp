@@ -1,0 +1,73 @@
+// BM_SceneStep/<scene>/<collision>: one fixed 240 Hz step of a built-in scene (ssv::scenes) with
+// each collision mode. The world is built (approximations from the .cache/ssv cache, hull mode
+// runs HACD per body — slow), stepped through a fixed 0.25 s warm-up so the bodies are in
+// contact and settling has started, then `items` = steps are timed over a fixed window of
+// 240 steps (1 s of simulated time). Counters: contacts and max_penetration_m at the end.
+#if __has_include("ssv/scenes/scene.h")  // ssv::scenes is only built with ssv::sim
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "ssv/scenes/scene.h"
+
+namespace {
+
+using ssv::scenes::Scene;
+
+const Scene* cachedScene(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Scene>> scenes;
+  auto it = scenes.find(name);
+  if (it != scenes.end()) return it->second.get();
+  ssv::Result<ssv::scenes::SceneSpec> spec = ssv::scenes::builtinScene(name);
+  if (!spec.ok()) return nullptr;
+  ssv::scenes::SceneOptions o;
+  o.progress = true;
+  ssv::Result<Scene> s = ssv::scenes::realizeScene(*spec, o);
+  if (!s.ok()) {
+    std::fprintf(stderr, "scene_bench: %s\n", s.error().c_str());
+    return nullptr;
+  }
+  return scenes.emplace(name, std::make_unique<Scene>(std::move(*s))).first->second.get();
+}
+
+void BM_SceneStep(benchmark::State& state, const std::string& scene, ssv::sim::CollisionMode mode) {
+  const Scene* s = cachedScene(scene);
+  if (s == nullptr) {
+    state.SkipWithError("scene could not be realised");
+    return;
+  }
+  ssv::sim::WorldOptions wo;
+  wo.mode = mode;
+  ssv::Result<std::unique_ptr<ssv::sim::World>> world = ssv::scenes::buildWorld(*s, wo, true);
+  if (!world.ok()) {
+    state.SkipWithError(world.error().c_str());
+    return;
+  }
+  (*world)->step(60);  // 0.25 s warm-up
+  for (auto _ : state) (*world)->step(1);
+  state.SetItemsProcessed(state.iterations());
+  state.counters["contacts"] = (*world)->contactPointCount();
+  state.counters["max_penetration_m"] = (*world)->maxPenetration();
+  state.counters["top_height_m"] = ssv::scenes::topHeight(**world);
+}
+
+const int kRegistered = [] {
+  for (const char* scene : {"tori50", "drop15"}) {
+    for (auto mode : {ssv::sim::CollisionMode::kSsv, ssv::sim::CollisionMode::kBullet,
+                      ssv::sim::CollisionMode::kMesh, ssv::sim::CollisionMode::kHull}) {
+      const std::string name =
+          std::string("BM_SceneStep/") + scene + "/" + ssv::sim::collisionModeName(mode);
+      benchmark::RegisterBenchmark(name.c_str(), [scene, mode](benchmark::State& st) {
+        BM_SceneStep(st, scene, mode);
+      })->Iterations(240)->Unit(benchmark::kMillisecond);
+    }
+  }
+  return 0;
+}();
+
+}  // namespace
+
+#endif

@@ -1,0 +1,46 @@
+#pragma once
+/// \file
+/// Runs a realised scene in a sim::World for a fixed number of fixed steps and collects the
+/// metrics `ssv simulate --json` prints, plus 60 Hz pose samples for replays.
+
+#include <cstdint>
+#include <vector>
+
+#include "ssv/geometry/result.h"
+#include "ssv/scenes/scene.h"
+
+namespace ssv::scenes {
+
+struct RunOptions {
+  sim::CollisionMode mode = sim::CollisionMode::kSsv;
+  double seconds = 10.0;  ///< simulated time (s)
+  double hz = 240.0;      ///< fixed steps per second
+  double sampleHz = 60.0;  ///< pose samples per second (replay, tilt/height curves)
+  bool progress = false;   ///< progress on stderr
+  int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 20)
+};
+
+struct RunResult {
+  std::int64_t steps = 0;
+  double msMean = 0, msMedian = 0, msP95 = 0;  ///< wall time per step (ms; not deterministic)
+  double maxPenetration = 0;     ///< deepest contact over the run (m)
+  double penetrationAtEnd = 0;   ///< deepest contact after the last step (m)
+  double kineticEnergyEnd = 0;   ///< J
+  bool nanDetected = false;
+  // Stacks (Scene::stack): top = highest centre of mass.
+  double topHeightStart = 0, topHeightEnd = 0, maxTiltDeg = 0;
+  bool standing = false;  ///< top_end ≥ 0.98 · top_start and max tilt ≤ 5°
+  bool allInside = true;  ///< every body's centre of mass inside the walls' footprint (walled scenes)
+  std::uint64_t stateHash = 0;
+  /// Samples at t = k / sampleHz (k = 0..): time (s), world-from-mesh pose per body.
+  std::vector<double> sampleTimes;
+  std::vector<std::vector<Transform>> samplePoses;
+  std::vector<double> sampleTopHeight;    ///< per sample (m)
+  std::vector<double> samplePenetration;  ///< per sample: max over the steps since the last (m)
+};
+
+/// Builds the world (buildWorld) and runs ⌈seconds · hz⌉ steps. Fails when the world cannot
+/// be built (e.g. a failed decomposition in hull mode).
+Result<RunResult> runScene(const Scene& scene, const RunOptions& options);
+
+}  // namespace ssv::scenes

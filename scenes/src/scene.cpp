@@ -1,0 +1,416 @@
+// Built-in scenes, scene realisation (mesh loading, scaling, cached approximation) and world
+// building. See scene.h.
+#include "ssv/scenes/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+
+#include "ssv/approx/approximate.h"
+#include "ssv/geometry/mesh_primitives.h"
+#include "ssv/geometry/random.h"
+#include "ssv/io/atomic_file.h"
+#include "ssv/io/mesh_io.h"
+#include "ssv/io/mesh_validate.h"
+#include "ssv/io/ssv_json.h"
+
+namespace ssv::scenes {
+
+namespace {
+
+constexpr const char* kTorus = "torus";
+constexpr double kTorusR = 1.0, kTorusr = 0.25;
+constexpr int kTorusMajor = 50, kTorusMinor = 20;
+// Bump when the approximation pipeline or its options change incompatibly.
+constexpr const char* kCacheVersion = "scenes-cache-v1";
+
+Transform rotZ(double angle) {
+  Transform t;
+  t.R = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+/// Uniform random rotation (Shoemake 1992) from three uniforms of `rng`.
+Mat3 randomRotation(Rng& rng) {
+  const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  Quat q(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2), a * std::cos(2 * M_PI * u2),
+         b * std::sin(2 * M_PI * u3));
+  q.normalize();
+  return q.toRotationMatrix();
+}
+
+SceneSpec toriStack(const std::string& name, int count) {
+  SceneSpec s;
+  s.name = name;
+  s.stack = true;
+  Rng rng(50);
+  // The tori are 2r = 0.5 m high; the SSVs may bulge slightly beyond the mesh, so the layer
+  // pitch is decided after approximation (realizeScene re-stacks `stack` scenes, see below).
+  for (int i = 0; i < count; ++i) {
+    BodySpec b;
+    b.name = "torus" + std::to_string(i);
+    b.mesh = kTorus;
+    const double jx = rng.uniform(-0.002, 0.002), jy = rng.uniform(-0.002, 0.002);
+    const double yaw = rng.uniform(-1.0, 1.0) * M_PI / 180.0;
+    b.pose = rotZ(yaw + (i % 2 == 1 ? M_PI / 8 : 0.0));
+    b.pose.p = Vec3(jx, jy, kTorusr + 0.001 + i * (2 * kTorusr + 0.001));
+    b.maxSSVs = 8;
+    // The medial pipeline's 8 regions of the torus are uneven (spheres of r ≈ 0.32 m next to
+    // capsules, or uneven capsules with medial_capsules), and such stacks tilt and fall; the
+    // pipeline's k-means method with one capsule per region gives 8 even capsules.
+    b.method = "kmeans";
+    s.bodies.push_back(b);
+  }
+  return s;
+}
+
+/// data/meshes/<name>.off relative to the cwd when it exists there, else in the source tree.
+std::string meshPath(const std::string& name) {
+  const std::string rel = "data/meshes/" + name + ".off";
+  if (std::filesystem::exists(rel)) return rel;
+  return std::string(SSV_SOURCE_DIR_FOR_SCENES) + "/" + rel;
+}
+
+SceneSpec drop15() {
+  // 15 closed, manifold CGAL demo meshes; sum of triangles = 546,852 (bunny00 twice).
+  static const char* kMeshes[15] = {
+      "bunny00", "refined_elephant", "armadillo", "diplodocus", "man",
+      "fandisk_large", "bear", "bear_bis", "camel", "turbine",
+      "cheese", "fandisk", "bull", "knot2", "bunny00"};
+  SceneSpec s;
+  s.name = "drop15";
+  const double inner = 3.0, wallHeight = 4.0, thick = 0.25;  // half interior, m
+  for (int k = 0; k < 4; ++k) {
+    WallSpec w;
+    const bool alongX = k < 2;
+    const double sign = (k % 2 == 0) ? 1.0 : -1.0;
+    w.halfExtents = alongX ? Vec3(inner + 2 * thick, thick, 0.5 * wallHeight)
+                           : Vec3(thick, inner + 2 * thick, 0.5 * wallHeight);
+    w.pose.p = alongX ? Vec3(0, sign * (inner + thick), 0.5 * wallHeight)
+                      : Vec3(sign * (inner + thick), 0, 0.5 * wallHeight);
+    s.walls.push_back(w);
+  }
+  Rng rng(15);
+  // Layers of 4 on a 2 × 2 grid with 2.9 m pitch: a body of longest edge ≤ 1.5 m fits in a
+  // sphere of radius ≤ 0.75·√3 ≈ 1.3 m, so no two bodies overlap at t = 0 in any orientation.
+  const double pitch = 2.9;
+  for (int i = 0; i < 15; ++i) {
+    BodySpec b;
+    b.name = std::string(kMeshes[i]) + (i == 14 ? "_2" : "");
+    b.mesh = meshPath(kMeshes[i]);
+    b.size = rng.uniform(0.5, 1.5);
+    b.pose.R = randomRotation(rng);
+    const int layer = i / 4, slot = i % 4;
+    b.pose.p = Vec3((slot % 2 == 0 ? -0.5 : 0.5) * pitch * 0.9,
+                    (slot / 2 == 0 ? -0.5 : 0.5) * pitch * 0.9, 1.4 + layer * pitch);
+    // Keep the 0.9-scaled grid inside the box: |x| ≤ 1.31 m plus the body's 1.3 m radius.
+    b.maxSSVs = 18;
+    s.bodies.push_back(b);
+  }
+  return s;
+}
+
+std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::uint64_t meshHash(const TriangleMesh& m) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const Vec3& v : m.vertices) h = fnv1a(h, v.data(), sizeof(double) * 3);
+  for (const auto& t : m.triangles) h = fnv1a(h, t.data(), sizeof(int) * 3);
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+/// Scaled and centred copy.
+TriangleMesh normalised(TriangleMesh m, double size) {
+  const Aabb box = m.bounds();
+  const Vec3 c = box.center();
+  const double longest = box.extent().maxCoeff();
+  const double s = size > 0 && longest > 0 ? size / longest : 1.0;
+  for (Vec3& v : m.vertices) v = (v - c) * s;
+  return m;
+}
+
+Result<TriangleMesh> loadMesh(const BodySpec& b, const std::string& folder) {
+  if (b.mesh == kTorus) {
+    return normalised(makeTorus(kTorusR, kTorusr, kTorusMajor, kTorusMinor), b.size);
+  }
+  std::string path = b.mesh;
+  if (!folder.empty() && std::filesystem::path(path).is_relative() &&
+      std::filesystem::exists(std::filesystem::path(folder) / path)) {
+    path = (std::filesystem::path(folder) / path).string();
+  }
+  Result<TriangleMesh> raw = io::readMesh(path);
+  if (!raw.ok()) return Result<TriangleMesh>::failure(raw.error());
+  Result<io::PreparedMesh> prep = io::prepareMesh(*raw, path);
+  if (!prep.ok()) return Result<TriangleMesh>::failure(prep.error());
+  return normalised(std::move(prep->mesh), b.size);
+}
+
+approx::ApproximateOptions approxOptions(const std::string& method, int maxSSVs) {
+  approx::ApproximateOptions o;
+  o.medial = approx::medialPreset(approx::SegmentationLevel::kBalanced);
+  o.medial.maxSSVs = maxSSVs;
+  if (method == "medial_capsules") {
+    o.method = approx::RegionMethod::kMedial;
+    o.fit.forceKind = static_cast<int>(SSVKind::kLine);
+  } else if (method == "kmeans") {  // k-means regions, one PCA capsule each (approximate.h)
+    o.method = approx::RegionMethod::kKMeans;
+    o.clusters = maxSSVs;
+  } else {
+    o.method = approx::RegionMethod::kMedial;
+  }
+  return o;
+}
+
+Result<std::vector<SSV>> readCache(const std::string& path, const std::string& key) {
+  Result<std::string> text = io::readFile(path);
+  if (!text.ok()) return Result<std::vector<SSV>>::failure(text.error());
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("key", std::string()) != key ||
+      !j.contains("ssvs") || !j["ssvs"].is_array()) {
+    return Result<std::vector<SSV>>::failure(path + ": stale or unreadable cache entry");
+  }
+  std::vector<SSV> out;
+  for (std::size_t i = 0; i < j["ssvs"].size(); ++i) {
+    Result<SSV> s = io::ssvFromJson(j["ssvs"][i], path + ": ssvs[" + std::to_string(i) + "]");
+    if (!s.ok()) return Result<std::vector<SSV>>::failure(s.error());
+    out.push_back(*s);
+  }
+  if (out.empty()) return Result<std::vector<SSV>>::failure(path + ": no SSVs");
+  return out;
+}
+
+Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::string& method,
+                                           int maxSSVs, const std::string& label,
+                                           const SceneOptions& options) {
+  const std::string key = std::string(kCacheVersion) + "|" + method + "|balanced|maxSSVs=" +
+                          std::to_string(maxSSVs) + "|mesh=" + hex(meshHash(mesh));
+  const std::string file =
+      options.cacheDir.empty()
+          ? std::string()
+          : (std::filesystem::path(options.cacheDir) /
+             (hex(fnv1a(1469598103934665603ULL, key.data(), key.size())) + ".ssvs.json"))
+                .string();
+  if (!file.empty() && std::filesystem::exists(file)) {
+    Result<std::vector<SSV>> cached = readCache(file, key);
+    if (cached.ok()) return cached;
+  }
+  if (options.progress) {
+    std::fprintf(stderr, "scenes: approximating %s (%d triangles, max %d SSVs)...\n",
+                 label.c_str(), mesh.numTriangles(), maxSSVs);
+  }
+  Result<approx::ApproximateResult> r = approx::approximate(mesh, approxOptions(method, maxSSVs));
+  if (!r.ok()) return Result<std::vector<SSV>>::failure(label + ": " + r.error());
+  if (options.progress) {
+    std::fprintf(stderr, "scenes: %s -> %zu SSVs in %.1f s\n", label.c_str(), r->ssvs.size(),
+                 r->seconds);
+  }
+  if (!file.empty()) {
+    nlohmann::json j;
+    j["key"] = key;
+    j["ssvs"] = nlohmann::json::array();
+    for (const SSV& s : r->ssvs) j["ssvs"].push_back(io::ssvToJson(s));
+    std::error_code ec;
+    std::filesystem::create_directories(options.cacheDir, ec);
+    Status st = io::writeFileAtomic(file, j.dump(1) + "\n");
+    if (!st.ok() && options.progress) {
+      std::fprintf(stderr, "scenes: warning: cache not written: %s\n", st.error().c_str());
+    }
+  }
+  return r->ssvs;
+}
+
+/// Lowest and highest world z of the body's SSVs and mesh at `pose`.
+std::pair<double, double> zRange(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
+                                 const Transform& pose) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Vec3& v : mesh.vertices) {
+    const double z = pose.apply(v).z();
+    lo = std::min(lo, z);
+    hi = std::max(hi, z);
+  }
+  for (const SSV& s : ssvs) {
+    const double r = radiusOf(s);
+    auto ext = [&](const Vec3& p) {
+      const double z = pose.apply(p).z();
+      lo = std::min(lo, z - r);
+      hi = std::max(hi, z + r);
+    };
+    if (const auto* p = std::get_if<PointSSV>(&s)) ext(p->center);
+    if (const auto* l = std::get_if<LineSSV>(&s)) {
+      ext(l->a);
+      ext(l->b);
+    }
+    if (const auto* q = std::get_if<RectSSV>(&s)) {
+      for (const Vec3& c : q->corners()) ext(c);
+    }
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+int Scene::totalTriangles() const {
+  int n = 0;
+  for (const SceneBody& b : bodies) n += b.mesh->numTriangles();
+  return n;
+}
+
+int Scene::totalSSVs() const {
+  int n = 0;
+  for (const SceneBody& b : bodies) n += static_cast<int>(b.ssvs->size());
+  return n;
+}
+
+std::vector<std::string> builtinSceneNames() { return {"one_body", "tori10", "tori50", "drop15"}; }
+
+Result<SceneSpec> builtinScene(const std::string& name) {
+  if (name == "one_body") {
+    SceneSpec s = toriStack("one_body", 1);
+    s.bodies[0].pose = Transform();  // flat, resting 1 mm above the ground (stack placement)
+    return s;
+  }
+  if (name == "tori10") return toriStack(name, 10);
+  if (name == "tori50") return toriStack(name, 50);
+  if (name == "drop15") return drop15();
+  std::string known;
+  for (const std::string& n : builtinSceneNames()) known += (known.empty() ? "" : ", ") + n;
+  return Result<SceneSpec>::failure("unknown scene '" + name + "' (built-in: " + known +
+                                    "; or a .json scene file)");
+}
+
+Result<SceneSpec> findScene(const std::string& nameOrPath) {
+  const bool isFile = nameOrPath.size() > 5 &&
+                      nameOrPath.compare(nameOrPath.size() - 5, 5, ".json") == 0;
+  if (isFile) return readSceneFile(nameOrPath);
+  return builtinScene(nameOrPath);
+}
+
+Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
+  Scene scene;
+  scene.name = spec.name;
+  scene.ground = spec.ground;
+  scene.walls = spec.walls;
+  scene.stack = spec.stack;
+  for (const BodySpec& b : spec.bodies) {
+    if (scene.method.find(b.method) == std::string::npos) {
+      scene.method += (scene.method.empty() ? "" : "+") + b.method;
+    }
+  }
+  if (spec.bodies.empty()) return Result<Scene>::failure(spec.name + ": scene has no bodies");
+  // One mesh / SSV set per distinct (mesh source, size, maxSSVs).
+  std::map<std::string, std::pair<std::shared_ptr<const TriangleMesh>,
+                                  std::shared_ptr<const std::vector<SSV>>>> shared;
+  for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
+    const BodySpec& b = spec.bodies[i];
+    char sizeKey[64];
+    std::snprintf(sizeKey, sizeof sizeKey, "|%.17g|%d", b.size, b.maxSSVs);
+    const std::string key = b.mesh + sizeKey + "|" + b.method;
+    if (b.method != "medial" && b.method != "medial_capsules" && b.method != "kmeans") {
+      return Result<Scene>::failure(spec.name + ": body '" + b.name + "': unknown method '" +
+                                    b.method + "' (medial, medial_capsules, kmeans)");
+    }
+    auto it = shared.find(key);
+    if (it == shared.end()) {
+      if (options.progress) {
+        std::fprintf(stderr, "scenes: loading %s (%zu/%zu)\n", b.mesh.c_str(), i + 1,
+                     spec.bodies.size());
+      }
+      Result<TriangleMesh> mesh = loadMesh(b, spec.folder);
+      if (!mesh.ok()) return Result<Scene>::failure(mesh.error());
+      if (b.maxSSVs < 1) {
+        return Result<Scene>::failure(spec.name + ": body '" + b.name + "' max_ssvs must be ≥ 1");
+      }
+      Result<std::vector<SSV>> ssvs = approximateCached(*mesh, b.method, b.maxSSVs, b.mesh, options);
+      if (!ssvs.ok()) return Result<Scene>::failure(ssvs.error());
+      it = shared
+               .emplace(key, std::make_pair(
+                                 std::make_shared<const TriangleMesh>(std::move(*mesh)),
+                                 std::make_shared<const std::vector<SSV>>(std::move(*ssvs))))
+               .first;
+    }
+    SceneBody body;
+    body.name = b.name.empty() ? "body" + std::to_string(i) : b.name;
+    body.mesh = it->second.first;
+    body.ssvs = it->second.second;
+    body.pose = b.pose;
+    body.density = b.density;
+    scene.bodies.push_back(std::move(body));
+  }
+  if (spec.stack) {
+    // Re-stack in body order so that neither the mesh nor the SSVs overlap at t = 0 (1 mm gaps):
+    // every collision mode starts from the same poses.
+    double top = 0.0;
+    for (SceneBody& b : scene.bodies) {
+      Transform at = b.pose;
+      at.p.z() = 0.0;
+      const auto [lo, hi] = zRange(*b.mesh, *b.ssvs, at);
+      b.pose.p.z() = top + 0.001 - lo;
+      top = b.pose.p.z() + hi;
+    }
+  }
+  return scene;
+}
+
+Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
+                                               const sim::WorldOptions& options, bool progress) {
+  auto world = std::make_unique<sim::World>(options);
+  if (scene.ground) world->addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
+  for (const WallSpec& w : scene.walls) world->addStaticBox(Box{w.halfExtents}, w.pose);
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const SceneBody& b = scene.bodies[i];
+    if (progress && (options.mode == sim::CollisionMode::kHull || scene.bodies.size() < 20 ||
+                     i % 10 == 0)) {
+      std::fprintf(stderr, "simulate: adding body %zu/%zu (%s)\n", i + 1, scene.bodies.size(),
+                   b.name.c_str());
+    }
+    sim::BodyDesc d;
+    d.mesh = *b.mesh;
+    d.ssvs = *b.ssvs;
+    d.density = b.density;
+    d.pose = b.pose;
+    Result<int> id = world->addBody(d);
+    if (!id.ok()) {
+      return Result<std::unique_ptr<sim::World>>::failure(scene.name + ": body '" + b.name +
+                                                          "': " + id.error());
+    }
+  }
+  return world;
+}
+
+double topHeight(const sim::World& world) {
+  double top = -INFINITY;
+  for (int i = 0; i < world.bodyCount(); ++i) top = std::max(top, world.centerOfMass(i).z());
+  return top;
+}
+
+double maxTiltDeg(const sim::World& world) {
+  double worst = 0.0;
+  for (int i = 0; i < world.bodyCount(); ++i) {
+    const Vec3 axis = world.bodyPose(i).R.col(2);
+    const double c = std::clamp(axis.z(), -1.0, 1.0);
+    worst = std::max(worst, std::acos(c) * 180.0 / M_PI);
+  }
+  return worst;
+}
+
+}  // namespace ssv::scenes

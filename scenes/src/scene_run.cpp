@@ -1,0 +1,118 @@
+// runScene: fixed-step simulation with metrics and 60 Hz samples (see scene_run.h).
+#include "ssv/scenes/scene_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace ssv::scenes {
+
+namespace {
+
+bool finitePose(const sim::World& w) {
+  for (int i = 0; i < w.bodyCount(); ++i) {
+    const Transform t = w.bodyPose(i);
+    if (!t.p.allFinite() || !t.R.allFinite() || !w.linearVelocity(i).allFinite()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
+  if (!(options.hz > 0) || !(options.seconds >= 0) || !(options.sampleHz > 0)) {
+    return Result<RunResult>::failure("simulate: --hz must be > 0 and --seconds ≥ 0");
+  }
+  sim::WorldOptions wo;
+  wo.hz = options.hz;
+  wo.mode = options.mode;
+  if (options.solverIterations > 0) wo.solverIterations = options.solverIterations;
+  Result<std::unique_ptr<sim::World>> built = buildWorld(scene, wo, options.progress);
+  if (!built.ok()) return Result<RunResult>::failure(built.error());
+  sim::World& world = **built;
+
+  RunResult r;
+  const std::int64_t steps = static_cast<std::int64_t>(std::ceil(options.seconds * options.hz - 1e-9));
+  r.steps = steps;
+  r.topHeightStart = topHeight(world);
+  double insideHalfX = INFINITY, insideHalfY = INFINITY;
+  for (const WallSpec& w : scene.walls) {
+    // Axis-aligned walls: the interior is bounded by the nearest wall faces to the origin.
+    if (std::abs(w.pose.p.x()) > 1e-9) insideHalfX = std::min(insideHalfX, std::abs(w.pose.p.x()) - w.halfExtents.x());
+    if (std::abs(w.pose.p.y()) > 1e-9) insideHalfY = std::min(insideHalfY, std::abs(w.pose.p.y()) - w.halfExtents.y());
+  }
+  auto sample = [&](double t, double pen) {
+    r.sampleTimes.push_back(t);
+    std::vector<Transform> poses;
+    poses.reserve(static_cast<std::size_t>(world.bodyCount()));
+    for (int i = 0; i < world.bodyCount(); ++i) poses.push_back(world.bodyPose(i));
+    r.samplePoses.push_back(std::move(poses));
+    r.sampleTopHeight.push_back(topHeight(world));
+    r.samplePenetration.push_back(pen);
+    if (scene.stack) r.maxTiltDeg = std::max(r.maxTiltDeg, maxTiltDeg(world));
+  };
+  sample(0.0, world.maxPenetration());
+  std::vector<double> ms;
+  ms.reserve(static_cast<std::size_t>(steps));
+  std::int64_t nextSample = 1;
+  double penSinceSample = 0.0;
+  int lastPercent = -1;
+  for (std::int64_t s = 1; s <= steps; ++s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    world.step(1);
+    const auto t1 = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    const double pen = world.maxPenetration();
+    if (std::isfinite(pen)) {
+      r.maxPenetration = std::max(r.maxPenetration, pen);
+      penSinceSample = std::max(penSinceSample, pen);
+    } else {
+      r.nanDetected = true;
+    }
+    // Sample k is at the step nearest to k / sampleHz.
+    if (s == std::llround(nextSample * options.hz / options.sampleHz)) {
+      if (!finitePose(world)) r.nanDetected = true;
+      sample(static_cast<double>(nextSample) / options.sampleHz, penSinceSample);
+      penSinceSample = 0.0;
+      ++nextSample;
+    }
+    if (options.progress) {
+      const int percent = static_cast<int>(100 * s / std::max<std::int64_t>(1, steps));
+      if (percent / 10 != lastPercent / 10) {
+        std::fprintf(stderr, "simulate: %s/%s t = %.2f s (%d%%), %.3f ms/step\n",
+                     scene.name.c_str(), sim::collisionModeName(options.mode), world.time(),
+                     percent, ms.back());
+        lastPercent = percent;
+      }
+    }
+  }
+  if (!finitePose(world)) r.nanDetected = true;
+  r.penetrationAtEnd = world.maxPenetration();
+  r.kineticEnergyEnd = world.kineticEnergy();
+  if (!std::isfinite(r.kineticEnergyEnd)) r.nanDetected = true;
+  r.topHeightEnd = topHeight(world);
+  if (scene.stack) r.maxTiltDeg = std::max(r.maxTiltDeg, maxTiltDeg(world));
+  r.standing = scene.stack && !r.nanDetected && r.topHeightEnd >= 0.98 * r.topHeightStart &&
+               r.maxTiltDeg <= 5.0;
+  for (int i = 0; i < world.bodyCount(); ++i) {
+    const Vec3 c = world.centerOfMass(i);
+    if (!c.allFinite() || std::abs(c.x()) > insideHalfX || std::abs(c.y()) > insideHalfY ||
+        c.z() < -0.5) {
+      r.allInside = false;
+    }
+  }
+  r.stateHash = world.stateHash();
+  if (!ms.empty()) {
+    double sum = 0;
+    for (double v : ms) sum += v;
+    r.msMean = sum / static_cast<double>(ms.size());
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    r.msMedian = sorted[sorted.size() / 2];
+    r.msP95 = sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(sorted.size())))];
+  }
+  return r;
+}
+
+}  // namespace ssv::scenes

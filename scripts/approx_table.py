@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Runs `ssv approximate --json` on every closed, manifold CGAL demo mesh with >= 1000 triangles
+and prints a Markdown table: mesh | triangles | SSVs | eps/diag | Hausdorff/diag | seconds.
+
+usage: scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
+                               [--list /work/shared/data/cgal-meshes.tsv] [--min-triangles 1000]
+                               [--method components] [--out-dir DIR] [extra ssv options...]
+The mesh list is the TSV written by the mesh survey (columns file, T, closed, manifold, ...);
+without it every *.off in --meshes is tried. Python 3 standard library only.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def find_ssv():
+    for d in ("build", "build-fit", "build-release"):
+        p = os.path.join(ROOT, d, "cli", "ssv")
+        if os.access(p, os.X_OK):
+            return p
+    return "ssv"
+
+
+def mesh_list(args):
+    if args.list and os.path.exists(args.list):
+        with open(args.list, newline="") as f:
+            rows = list(csv.DictReader(f, delimiter="\t"))
+        names = [r["file"] for r in rows
+                 if r.get("closed") == "Y" and r.get("manifold") == "Y"
+                 and int(r.get("T", "0") or 0) >= args.min_triangles]
+        return sorted(names)
+    return sorted(n for n in os.listdir(args.meshes) if n.endswith(".off"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--ssv", default=find_ssv())
+    ap.add_argument("--meshes", default=os.path.join(ROOT, "data", "meshes"))
+    ap.add_argument("--list", default=os.path.join(ROOT, "..", "shared", "data", "cgal-meshes.tsv"))
+    ap.add_argument("files", nargs="*", help="meshes to run (default: every mesh of --list)")
+    ap.add_argument("--min-triangles", type=int, default=1000)
+    ap.add_argument("--method", default="components")
+    ap.add_argument("--out-dir", default=None, help="keep the .ssv.json files here")
+    args, extra = ap.parse_known_args()
+
+    out_dir = args.out_dir or tempfile.mkdtemp(prefix="ssv_table_")
+    os.makedirs(out_dir, exist_ok=True)
+    print("| mesh | triangles | SSVs | ε/diag | Hausdorff/diag | seconds |")
+    print("|---|---:|---:|---:|---:|---:|")
+    failures = 0
+    names = args.files or mesh_list(args)
+    for name in names:
+        path = name if os.path.sep in name else os.path.join(args.meshes, name)
+        name = os.path.basename(name)
+        out = os.path.join(out_dir, os.path.splitext(name)[0] + ".ssv.json")
+        cmd = [args.ssv, "approximate", path, "-o", out, "--json", "--quiet",
+               "--method", args.method] + extra
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            failures += 1
+            msg = (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]
+            print("| %s | – | – | – | – | FAILED: %s |" % (name, msg))
+            continue
+        j = json.loads(p.stdout)
+        types = j["ssv_types"]
+        kinds = "/".join("%d%s" % (types[k], k[0].upper())
+                         for k in ("point", "line", "rectangle") if types[k])
+        print("| %s | %d | %d (%s) | %.3f %% | %.3f %% | %.2f |" % (
+            os.path.splitext(name)[0], j["triangles"], j["ssvs"], kinds,
+            100.0 * j["epsilon_over_diag"], 100.0 * j["hausdorff_over_diag"], j["seconds"]))
+        sys.stdout.flush()
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

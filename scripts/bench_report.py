@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""Runs the scene benchmarks and writes benchmarks/results/<machine>.json, a Markdown table
+(<machine>.md) and PNG plots (matplotlib): time per step by collision mode and scene, and
+penetration / stack height over time (from `ssv simulate --json --samples`).
+
+Usage: scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
+                               [--seconds S] [--skip-bench] [--skip-sim]
+Default filter: every BM_SceneStep except drop15/hull (HACD on 550k triangles takes too long).
+"""
+import argparse
+import json
+import os
+import platform
+import re
+import socket
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run_bench(build, regex):
+    exe = os.path.join(build, "benchmarks", "ssv_bench")
+    out = subprocess.run([exe, "--benchmark_filter=" + regex, "--benchmark_format=json"],
+                         cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True).stdout
+    return json.loads(out)
+
+
+def run_sim(build, scene, mode, seconds):
+    exe = os.path.join(build, "cli", "ssv")
+    out = subprocess.run([exe, "simulate", scene, "--collision", mode, "--seconds", str(seconds),
+                          "--json", "--samples"], cwd=ROOT, check=True,
+                         stdout=subprocess.PIPE, text=True).stdout
+    return json.loads(out)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--machine", default=socket.gethostname())
+    ap.add_argument("--filter", default="BM_SceneStep/(tori50/.*|drop15/(ssv|bullet|mesh))$")
+    ap.add_argument("--seconds", type=float, default=10.0)
+    ap.add_argument("--sim", default="tori50:ssv,tori50:bullet,tori50:mesh",
+                    help="scene:mode list for the over-time plots")
+    ap.add_argument("--skip-bench", action="store_true")
+    ap.add_argument("--skip-sim", action="store_true")
+    args = ap.parse_args()
+
+    outdir = os.path.join(ROOT, "benchmarks", "results")
+    os.makedirs(outdir, exist_ok=True)
+    base = os.path.join(outdir, args.machine)
+    result = {"machine": args.machine, "platform": platform.platform(), "benchmarks": [],
+              "runs": []}
+    if os.path.exists(base + ".json"):
+        with open(base + ".json") as f:
+            old = json.load(f)
+        if args.skip_bench:
+            result["benchmarks"] = old.get("benchmarks", [])
+        if args.skip_sim:
+            result["runs"] = old.get("runs", [])
+    if not args.skip_bench:
+        print("running ssv_bench --benchmark_filter=" + args.filter, file=sys.stderr)
+        bench = run_bench(args.build, args.filter)
+        result["context"] = bench.get("context", {})
+        for b in bench["benchmarks"]:
+            m = re.match(r"BM_SceneStep/([^/]+)/([^/]+)", b["name"])
+            if not m or b.get("error_occurred"):
+                continue
+            ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+            result["benchmarks"].append({"scene": m.group(1), "collision": m.group(2),
+                                         "ms_per_step": ms, "steps": b["iterations"],
+                                         "contacts": b.get("contacts"),
+                                         "max_penetration_m": b.get("max_penetration_m")})
+    if not args.skip_sim:
+        for item in args.sim.split(","):
+            scene, mode = item.split(":")
+            print("running ssv simulate %s --collision %s" % (scene, mode), file=sys.stderr)
+            result["runs"].append(run_sim(args.build, scene, mode, args.seconds))
+
+    tmp = base + ".json.tmp"
+    with open(tmp, "w") as f:
+        json.dump(result, f, indent=1, sort_keys=True)
+    os.replace(tmp, base + ".json")
+
+    # Markdown table.
+    lines = ["| scene | collision | ms/step | steps | contacts | max penetration (m) |",
+             "|---|---|---:|---:|---:|---:|"]
+    by = {(b["scene"], b["collision"]): b for b in result["benchmarks"]}
+    for b in result["benchmarks"]:
+        lines.append("| %s | %s | %.3f | %d | %s | %s |" % (
+            b["scene"], b["collision"], b["ms_per_step"], b["steps"],
+            "%d" % b["contacts"] if b.get("contacts") is not None else "",
+            "%.2g" % b["max_penetration_m"] if b.get("max_penetration_m") is not None else ""))
+    ratios = []
+    for scene in ("tori50", "drop15"):
+        s = by.get((scene, "ssv"))
+        for other in ("bullet", "mesh", "hull"):
+            o = by.get((scene, other))
+            if s and o:
+                ratios.append("- %s: ssv / %s = %.4f" % (scene, other, s["ms_per_step"] / o["ms_per_step"]))
+    if result["runs"]:
+        lines += ["", "| scene | collision | s | ms/step mean | max penetration (m) | "
+                  "penetration at end (m) | top start (m) | top end (m) | max tilt (°) | standing |",
+                  "|---|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+        for r in result["runs"]:
+            lines.append("| %s | %s | %g | %.3f | %.3g | %.3g | %s | %s | %s | %s |" % (
+                r["scene"], r["collision"], r["seconds"], r["ms_per_step"]["mean"],
+                r["max_penetration"], r["penetration_at_end"],
+                "%.3f" % r.get("top_height_start", float("nan")),
+                "%.3f" % r.get("top_height_end", float("nan")),
+                "%.2f" % r.get("max_tilt_deg", float("nan")), r.get("standing", "")))
+    md = "\n".join(lines + [""] + ratios) + "\n"
+    md += "\n![time per step](%s_ms_per_step.png) ![over time](%s_over_time.png)\n" % (
+        args.machine, args.machine)
+    with open(base + ".md", "w") as f:
+        f.write(md)
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    if result["benchmarks"]:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        scenes = sorted({b["scene"] for b in result["benchmarks"]}, reverse=True)
+        modes = ["ssv", "bullet", "mesh", "hull"]
+        w = 0.2
+        for k, mode in enumerate(modes):
+            xs, ys = [], []
+            for i, sc in enumerate(scenes):
+                if (sc, mode) in by:
+                    xs.append(i + (k - 1.5) * w)
+                    ys.append(by[(sc, mode)]["ms_per_step"])
+            ax.bar(xs, ys, w, label=mode)
+        ax.set_xticks(range(len(scenes)))
+        ax.set_xticklabels(scenes)
+        ax.set_yscale("log")
+        ax.set_ylabel("ms per 240 Hz step")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(base + "_ms_per_step.png", dpi=100)
+    runs = [r for r in result["runs"] if "samples" in r]
+    if runs:
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+        for r in runs:
+            s = r["samples"]
+            label = "%s/%s" % (r["scene"], r["collision"])
+            a1.plot(s["t"], [1000 * p for p in s["penetration"]], label=label)
+            a2.plot(s["t"], s["top_height"], label=label)
+        a1.set_ylabel("max penetration (mm)")
+        a2.set_ylabel("top height (m)")
+        a2.set_xlabel("time (s)")
+        a1.legend()
+        fig.tight_layout()
+        fig.savefig(base + "_over_time.png", dpi=100)
+    print(md)
+
+
+if __name__ == "__main__":
+    main()

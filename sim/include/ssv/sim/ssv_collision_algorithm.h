@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// The SSV narrow phase inside Bullet: a thin adapter (MuJoCo's mjc_ collision functions behind
+/// mjraw_ glue) from the geometry core's pure pair functions (ssv::collide, collidePlaneSSV,
+/// collideBoxSSV) to Bullet's btPersistentManifold, so that btSequentialImpulseConstraintSolver
+/// warm-starts and resolves the contacts.
+///
+/// Per body pair the algorithm keeps ONE btPersistentManifold PER SSV PAIR whose bounding spheres
+/// are within the speculative margin (as btCompoundCollisionAlgorithm keeps one child manifold per
+/// child pair). Each manifold receives the exact narrow-phase manifold of its SSV pair (≤ 4
+/// points, which is what btPersistentManifold holds), so Bullet's area-maximising point reduction
+/// never drops support points of a stack. Warm starting matches points by the narrow phase's
+/// feature ids (stored in btManifoldPoint::m_index0, occurrence in m_index1; m_partId0/1 are the
+/// SSV indices) instead of Bullet's nearest-point cache, so close points cannot steal each
+/// other's impulses; points the narrow phase no longer reports are removed.
+///
+/// Supported pairs: SSV body–SSV body, SSV body–btStaticPlaneShape, SSV body–btBoxShape (static
+/// walls; the box is treated as solid, using getHalfExtentsWithMargin). Any other partner
+/// produces no contacts (reported once on stderr). SSV bodies must be top-level collision objects
+/// (not children of a btCompoundShape) with unit local scaling.
+
+#include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "ssv/geometry/manifold.h"
+
+class btPersistentManifold;
+
+namespace ssv::sim {
+
+class SSVCollisionAlgorithm : public btCollisionAlgorithm {
+ public:
+  /// `closestPoints`: created from the closest-points table (btCollisionWorld::contactTest,
+  /// contactPairTest); then points go through the btManifoldResult given to processCollision
+  /// (honouring its m_closestPointDistanceThreshold) instead of into the persistent manifolds.
+  SSVCollisionAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, bool closestPoints);
+  ~SSVCollisionAlgorithm() override;
+
+  void processCollision(const btCollisionObjectWrapper* body0Wrap,
+                        const btCollisionObjectWrapper* body1Wrap, const btDispatcherInfo& dispatchInfo,
+                        btManifoldResult* resultOut) override;
+  /// No continuous collision: returns 1 (no time of impact before the end of the step).
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return 1.0;
+  }
+  void getAllContactManifolds(btManifoldArray& manifoldArray) override;
+
+  /// Number of SSV-pair manifolds currently kept (for tests and statistics).
+  int manifoldCount() const { return static_cast<int>(entries_.size()); }
+
+  struct CreateFunc : public btCollisionAlgorithmCreateFunc {
+    explicit CreateFunc(bool closestPoints) : closestPoints_(closestPoints) {}
+    btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                   const btCollisionObjectWrapper* body0Wrap,
+                                                   const btCollisionObjectWrapper* body1Wrap) override;
+    bool closestPoints_;
+  };
+
+ private:
+  struct Entry {
+    std::uint64_t key;  ///< (part index of A) << 32 | (part index of B)
+    btPersistentManifold* manifold;
+  };
+  struct Emit;
+  btPersistentManifold* manifoldFor(std::uint64_t key, const btCollisionObject* a,
+                                    const btCollisionObject* b, double threshold);
+
+  std::vector<Entry> entries_;  ///< sorted by key
+  std::vector<Entry> next_;     ///< scratch: entries of the current call
+  std::vector<std::pair<int, int>> pairs_;  ///< scratch: candidate SSV pairs
+  size_t cursor_ = 0;           ///< merge position in entries_ during processCollision
+  bool closestPoints_;
+};
+
+/// Registers SSVCollisionAlgorithm on `dispatcher` for (SSV, t) and (t, SSV) for every Bullet
+/// shape type t, in both the contact-point and the closest-point tables (see ssv_body_shape.h
+/// for why all of them). The create functions are static objects; call once per dispatcher.
+void registerSSVCollision(btCollisionDispatcher* dispatcher);
+
+}  // namespace ssv::sim

@@ -1,0 +1,122 @@
+#pragma once
+/// \file
+/// ssv::sim::World: a small, deterministic rigid-body world on Bullet 3.24 (double precision,
+/// btDiscreteDynamicsWorld + btSequentialImpulseConstraintSolver, fixed step). Bodies are made
+/// from a closed render mesh (mass, inertia, body frame) and its SSVs; the collision geometry
+/// depends on the world's CollisionMode. Frames: Z up; a body pose maps the body's MESH
+/// coordinates into the world (worldFromMesh); internally Bullet simulates the body frame at
+/// the centre of mass with principal axes (rigid_body_info.h).
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ssv/geometry/collide.h"
+#include "ssv/geometry/manifold.h"
+#include "ssv/geometry/result.h"
+#include "ssv/geometry/ssv.h"
+#include "ssv/geometry/triangle_mesh.h"
+#include "ssv/sim/bullet_shapes.h"
+
+class btDiscreteDynamicsWorld;
+class btRigidBody;
+
+namespace ssv::sim {
+
+/// Which collision geometry represents the bodies.
+enum class CollisionMode {
+  kSsv,     ///< the SSVs with the bespoke narrow phase (SSVBodyShape + SSVCollisionAlgorithm)
+  kBullet,  ///< the same SSVs as Bullet's own btSphere/btCapsule/btMultiSphere compound
+  kMesh,    ///< the render mesh as btGImpactMeshShape
+  kHull,    ///< HACD convex decomposition of the render mesh (btConvexHullShape compound)
+};
+/// "ssv", "bullet", "mesh", "hull".
+const char* collisionModeName(CollisionMode mode);
+/// Parses a collisionModeName; fails with a one-line message for anything else.
+Result<CollisionMode> parseCollisionMode(const char* name);
+
+struct WorldOptions {
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);  ///< m/s², world frame (Z up)
+  double hz = 240.0;                     ///< fixed steps per second (one Bullet step each)
+  /// btContactSolverInfo::m_numIterations. Bullet's default 10 leaves face-on-face stacks creeping
+  /// at ~1e-5 m/s (the sequential-impulse iteration has not converged); 20 brings the creep of
+  /// an RSS resting on an RSS below 1e-10 m/s.
+  int solverIterations = 20;
+  CollisionMode mode = CollisionMode::kSsv;
+  double speculative = kSpeculativeDistance;  ///< ssv mode: contact margin (m)
+  double friction = 0.5;                 ///< friction of every body and static (Bullet combines by product)
+  double restitution = 0.0;
+  /// Bullet's deactivation ("sleeping"). Off by default so a resting body is really simulated
+  /// (drift tests, per-step timings of settled stacks).
+  bool allowSleeping = false;
+  HullOptions hull;                      ///< hull mode: HACD parameters
+};
+
+/// A dynamic body. The mesh must be closed and outward-oriented (mass properties); the SSVs are
+/// in mesh coordinates.
+struct BodyDesc {
+  TriangleMesh mesh;
+  std::vector<SSV> ssvs;
+  double density = 1000.0;  ///< kg/m³
+  Transform pose;           ///< worldFromMesh at t = 0
+  Vec3 linearVelocity = Vec3::Zero();   ///< m/s of the centre of mass, world frame
+  Vec3 angularVelocity = Vec3::Zero();  ///< rad/s, world frame
+};
+
+class World {
+ public:
+  explicit World(const WorldOptions& options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldOptions& options() const;
+
+  /// A static half-space {x : dot(normal, x) ≤ offset} in world coordinates (normal unit).
+  void addStaticPlane(const Plane& plane);
+  /// A static solid box with half extents `box.halfExtents` posed by `pose` (world from box).
+  void addStaticBox(const Box& box, const Transform& pose);
+  /// Adds a dynamic body; returns its index (0, 1, ... in insertion order). Fails (one line) for
+  /// an unusable mesh, no SSVs (ssv/bullet modes) or a failed decomposition (hull mode).
+  Result<int> addBody(const BodyDesc& desc);
+
+  /// Advances `steps` fixed steps of 1/hz seconds.
+  void step(int steps = 1);
+
+  int bodyCount() const;
+  std::int64_t stepCount() const;
+  double time() const;  ///< stepCount / hz (s)
+
+  /// worldFromMesh of body `i` (render-mesh coordinates to world).
+  Transform bodyPose(int i) const;
+  /// worldFromBody: the simulated frame (centre of mass, principal axes).
+  Transform bodyFrame(int i) const;
+  /// meshToBody of body `i` (constant).
+  Transform meshToBody(int i) const;
+  Vec3 centerOfMass(int i) const;
+  Vec3 linearVelocity(int i) const;
+  Vec3 angularVelocity(int i) const;
+  double mass(int i) const;
+  /// Principal inertia (kg·m²) as given to Bullet.
+  Vec3 principalInertia(int i) const;
+
+  /// Deepest penetration (m, ≥ 0) over the contact points currently in Bullet's manifolds.
+  double maxPenetration() const;
+  /// Number of contact points currently in Bullet's manifolds (including speculative ones).
+  int contactPointCount() const;
+  /// Total kinetic energy (J): Σ ½ m v² + ½ ωᵀ I ω.
+  double kineticEnergy() const;
+  /// FNV-1a hash of the bit patterns of every body's position, orientation and velocities in
+  /// body order: equal hashes ⇔ (with overwhelming probability) identical states.
+  std::uint64_t stateHash() const;
+
+  /// For tests and tools that need Bullet directly (e.g. contact tests, dispatcher access).
+  btDiscreteDynamicsWorld* bulletWorld();
+  btRigidBody* bulletBody(int i);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ssv::sim

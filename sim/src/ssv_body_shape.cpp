@@ -1,0 +1,185 @@
+#include "ssv/sim/ssv_body_shape.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "ssv/geometry/assert.h"
+#include "ssv/sim/bullet_convert.h"
+
+namespace ssv::sim {
+namespace {
+
+// Core points whose convex hull is the SSV's core (1, 2 or 4 points).
+int corePoints(const SSV& s, std::array<Vec3, 4>* pts) {
+  if (const auto* p = std::get_if<PointSSV>(&s)) {
+    (*pts)[0] = p->center;
+    return 1;
+  }
+  if (const auto* l = std::get_if<LineSSV>(&s)) {
+    (*pts)[0] = l->a;
+    (*pts)[1] = l->b;
+    return 2;
+  }
+  *pts = std::get<RectSSV>(s).corners();
+  return 4;
+}
+
+// Smallest sphere enclosing two spheres.
+BoundingSphere merge(const BoundingSphere& a, const BoundingSphere& b) {
+  const Vec3 d = b.center - a.center;
+  const double dist = d.norm();
+  if (dist + b.radius <= a.radius) return a;
+  if (dist + a.radius <= b.radius) return b;
+  const double r = 0.5 * (dist + a.radius + b.radius);
+  return {a.center + d * ((r - a.radius) / dist), r};
+}
+
+inline bool spheresClose(const BoundingSphere& a, const Vec3& bCenterInA, double bRadius,
+                         double margin) {
+  const double reach = a.radius + bRadius + margin;
+  return (bCenterInA - a.center).squaredNorm() < reach * reach;
+}
+
+}  // namespace
+
+BoundingSphere ssvBoundingSphere(const SSV& s) {
+  std::array<Vec3, 4> pts;
+  const int n = corePoints(s, &pts);
+  Aabb box;
+  for (int i = 0; i < n; ++i) box.extend(pts[static_cast<size_t>(i)]);
+  const Vec3 c = box.center();
+  double r = 0.0;
+  for (int i = 0; i < n; ++i) r = std::max(r, (pts[static_cast<size_t>(i)] - c).norm());
+  return {c, r + radiusOf(s)};
+}
+
+SSVBodyShape::SSVBodyShape(std::vector<SSV> ssvs, double speculative)
+    : ssvs_(std::move(ssvs)), speculative_(speculative) {
+  SSV_ASSERT(!ssvs_.empty());
+  SSV_ASSERT(speculative_ >= 0.0);
+  m_shapeType = kSSVBodyShapeType;
+  spheres_.reserve(ssvs_.size());
+  for (const SSV& s : ssvs_) {
+    spheres_.push_back(ssvBoundingSphere(s));
+    std::array<Vec3, 4> pts;
+    const int n = corePoints(s, &pts);
+    const double r = radiusOf(s);
+    for (int i = 0; i < n; ++i) {
+      localBounds_.extend(pts[static_cast<size_t>(i)] - Vec3::Constant(r));
+      localBounds_.extend(pts[static_cast<size_t>(i)] + Vec3::Constant(r));
+    }
+  }
+  if (ssvs_.size() > 1) {
+    std::vector<int> items(ssvs_.size());
+    std::iota(items.begin(), items.end(), 0);
+    tree_.reserve(2 * ssvs_.size());
+    buildTree(items, 0, static_cast<int>(items.size()));
+  }
+}
+
+// Top-down build: split at the median of the sphere centres along the widest axis (ties broken
+// by index, so the tree is deterministic). Returns the node index; the root is built last.
+int SSVBodyShape::buildTree(std::vector<int>& items, int begin, int end) {
+  Node node;
+  if (end - begin == 1) {
+    node.ssv = items[static_cast<size_t>(begin)];
+    node.bound = spheres_[static_cast<size_t>(node.ssv)];
+  } else {
+    Aabb box;
+    for (int i = begin; i < end; ++i) box.extend(spheres_[static_cast<size_t>(items[static_cast<size_t>(i)])].center);
+    int axis = 0;
+    box.extent().maxCoeff(&axis);
+    const int mid = (begin + end) / 2;
+    std::sort(items.begin() + begin, items.begin() + end, [&](int x, int y) {
+      const double cx = spheres_[static_cast<size_t>(x)].center[axis];
+      const double cy = spheres_[static_cast<size_t>(y)].center[axis];
+      return cx < cy || (cx == cy && x < y);
+    });
+    node.left = buildTree(items, begin, mid);
+    node.right = buildTree(items, mid, end);
+    node.bound = merge(tree_[static_cast<size_t>(node.left)].bound, tree_[static_cast<size_t>(node.right)].bound);
+  }
+  tree_.push_back(node);
+  return static_cast<int>(tree_.size()) - 1;
+}
+
+void SSVBodyShape::traverse(const SSVBodyShape& a, int na, const SSVBodyShape& b, int nb,
+                            const Transform& bInA, double margin,
+                            std::vector<std::pair<int, int>>* out) {
+  const Node& A = a.tree_[static_cast<size_t>(na)];
+  const Node& B = b.tree_[static_cast<size_t>(nb)];
+  if (!spheresClose(A.bound, bInA.apply(B.bound.center), B.bound.radius, margin)) return;
+  const bool leafA = A.left < 0;
+  const bool leafB = B.left < 0;
+  if (leafA && leafB) {
+    out->emplace_back(A.ssv, B.ssv);
+    return;
+  }
+  if (leafB || (!leafA && A.bound.radius >= B.bound.radius)) {
+    traverse(a, A.left, b, nb, bInA, margin, out);
+    traverse(a, A.right, b, nb, bInA, margin, out);
+  } else {
+    traverse(a, na, b, B.left, bInA, margin, out);
+    traverse(a, na, b, B.right, bInA, margin, out);
+  }
+}
+
+void SSVBodyShape::overlappingPairsBruteForce(const SSVBodyShape& a, const SSVBodyShape& b,
+                                              const Transform& bInA, double margin,
+                                              std::vector<std::pair<int, int>>* out) {
+  // B's sphere centres in A's frame once; then (i, j) in lexicographic order (already sorted).
+  thread_local std::vector<Vec3> centers;
+  centers.resize(b.spheres_.size());
+  for (size_t j = 0; j < b.spheres_.size(); ++j) centers[j] = bInA.apply(b.spheres_[j].center);
+  for (int i = 0; i < a.size(); ++i) {
+    const BoundingSphere& sa = a.spheres_[static_cast<size_t>(i)];
+    for (int j = 0; j < b.size(); ++j) {
+      if (spheresClose(sa, centers[static_cast<size_t>(j)], b.spheres_[static_cast<size_t>(j)].radius, margin))
+        out->emplace_back(i, j);
+    }
+  }
+}
+
+void SSVBodyShape::overlappingPairs(const SSVBodyShape& a, const SSVBodyShape& b,
+                                    const Transform& bInA, double margin,
+                                    std::vector<std::pair<int, int>>* out) {
+  if (static_cast<long>(a.size()) * b.size() <= kFlatPairLimit || a.tree_.empty() || b.tree_.empty()) {
+    overlappingPairsBruteForce(a, b, bInA, margin, out);
+    return;
+  }
+  const size_t first = out->size();
+  traverse(a, static_cast<int>(a.tree_.size()) - 1, b, static_cast<int>(b.tree_.size()) - 1, bInA,
+           margin, out);
+  std::sort(out->begin() + static_cast<std::ptrdiff_t>(first), out->end());
+}
+
+void SSVBodyShape::getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const {
+  const Vec3 c = localBounds_.center();
+  const Vec3 h = 0.5 * localBounds_.extent() + Vec3::Constant(speculative_);
+  const Mat3 R = toEigen(t.getBasis());
+  const Vec3 wc = R * c + toEigen(t.getOrigin());
+  const Vec3 wh = R.cwiseAbs() * h;
+  aabbMin = toBt(wc - wh);
+  aabbMax = toBt(wc + wh);
+}
+
+void SSVBodyShape::calculateLocalInertia(btScalar mass, btVector3& inertia) const {
+  if (hasInertia_) {
+    inertia = toBt(mass * inertiaPerMass_);
+    return;
+  }
+  // Fallback (no mesh given): solid box of the local AABB, like Bullet's own shapes.
+  const Vec3 e = localBounds_.extent();
+  inertia = btVector3(mass / 12.0 * (e.y() * e.y() + e.z() * e.z()),
+                      mass / 12.0 * (e.x() * e.x() + e.z() * e.z()),
+                      mass / 12.0 * (e.x() * e.x() + e.y() * e.y()));
+}
+
+void SSVBodyShape::setLocalScaling(const btVector3& scaling) {
+  SSV_ASSERT(scaling.x() == 1.0 && scaling.y() == 1.0 && scaling.z() == 1.0);
+  scaling_ = scaling;
+}
+
+void SSVBodyShape::processAllTriangles(btTriangleCallback*, const btVector3&, const btVector3&) const {}
+
+}  // namespace ssv::sim

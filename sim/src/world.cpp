@@ -1,0 +1,238 @@
+#include "ssv/sim/world.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletCollision/Gimpact/btGImpactShape.h>
+#include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <cstring>
+#include <string>
+
+#include "ssv/sim/bullet_convert.h"
+#include "ssv/sim/rigid_body_info.h"
+#include "ssv/sim/ssv_body_shape.h"
+#include "ssv/sim/ssv_collision_algorithm.h"
+
+namespace ssv::sim {
+
+const char* collisionModeName(CollisionMode mode) {
+  switch (mode) {
+    case CollisionMode::kSsv: return "ssv";
+    case CollisionMode::kBullet: return "bullet";
+    case CollisionMode::kMesh: return "mesh";
+    case CollisionMode::kHull: return "hull";
+  }
+  return "?";
+}
+
+Result<CollisionMode> parseCollisionMode(const char* name) {
+  for (CollisionMode m : {CollisionMode::kSsv, CollisionMode::kBullet, CollisionMode::kMesh, CollisionMode::kHull})
+    if (std::strcmp(name, collisionModeName(m)) == 0) return m;
+  return Result<CollisionMode>::failure(std::string("unknown collision mode '") + name +
+                                        "' (expected ssv, bullet, mesh or hull)");
+}
+
+struct World::Impl {
+  WorldOptions opt;
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> world;
+  ShapeStore shapes;
+  std::vector<std::unique_ptr<SSVBodyShape>> ssvShapes;
+  std::vector<std::unique_ptr<btRigidBody>> statics;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<BodyMass> masses;
+  std::int64_t steps = 0;
+
+  ~Impl() {
+    // Bodies leave the world (and their manifolds are released) before anything is destroyed.
+    for (auto& b : bodies) world->removeRigidBody(b.get());
+    for (auto& b : statics) world->removeRigidBody(b.get());
+    world.reset();
+  }
+
+  void addStatic(btCollisionShape* shape, const btTransform& pose) {
+    btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, shape);
+    ci.m_startWorldTransform = pose;
+    ci.m_friction = opt.friction;
+    ci.m_restitution = opt.restitution;
+    auto body = std::make_unique<btRigidBody>(ci);
+    world->addRigidBody(body.get());
+    statics.push_back(std::move(body));
+  }
+};
+
+World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.opt = options;
+  SSV_ASSERT(options.hz > 0.0 && options.solverIterations > 0);
+  s.config = std::make_unique<btDefaultCollisionConfiguration>();
+  s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
+  s.broadphase = std::make_unique<btDbvtBroadphase>();
+  s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+  s.world = std::make_unique<btDiscreteDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(),
+                                                      s.solver.get(), s.config.get());
+  s.world->setGravity(toBt(options.gravity));
+  s.world->getSolverInfo().m_numIterations = options.solverIterations;
+  if (options.mode == CollisionMode::kSsv) registerSSVCollision(s.dispatcher.get());
+  if (options.mode == CollisionMode::kMesh) registerGImpactCollision(s.dispatcher.get());
+}
+
+World::~World() = default;
+
+const WorldOptions& World::options() const { return impl_->opt; }
+
+void World::addStaticPlane(const Plane& plane) {
+  auto* shape = impl_->shapes.make<btStaticPlaneShape>(toBt(plane.normal), plane.offset);
+  impl_->addStatic(shape, btTransform::getIdentity());
+}
+
+void World::addStaticBox(const Box& box, const Transform& pose) {
+  auto* shape = impl_->shapes.make<btBoxShape>(toBt(box.halfExtents));
+  impl_->addStatic(shape, toBt(pose));
+}
+
+Result<int> World::addBody(const BodyDesc& desc) {
+  Impl& s = *impl_;
+  Result<BodyMass> mass = computeBodyMass(desc.mesh, desc.density);
+  if (!mass) return Result<int>::failure(mass.error());
+  const Transform& meshToBody = mass->meshToBody;
+  btCollisionShape* shape = nullptr;
+  switch (s.opt.mode) {
+    case CollisionMode::kSsv:
+    case CollisionMode::kBullet: {
+      if (desc.ssvs.empty()) return Result<int>::failure("body has no SSVs");
+      std::vector<SSV> bodySsvs;
+      bodySsvs.reserve(desc.ssvs.size());
+      for (const SSV& v : desc.ssvs) bodySsvs.push_back(transformed(v, meshToBody));
+      if (s.opt.mode == CollisionMode::kSsv) {
+        auto ssvShape = std::make_unique<SSVBodyShape>(std::move(bodySsvs), s.opt.speculative);
+        ssvShape->setInertiaPerUnitMass(mass->principalInertia / mass->mass);
+        shape = ssvShape.get();
+        s.ssvShapes.push_back(std::move(ssvShape));
+      } else {
+        shape = makeBulletCompound(bodySsvs, &s.shapes);
+      }
+      break;
+    }
+    case CollisionMode::kMesh:
+    case CollisionMode::kHull: {
+      TriangleMesh bodyMesh = desc.mesh;
+      for (Vec3& v : bodyMesh.vertices) v = meshToBody.apply(v);
+      if (s.opt.mode == CollisionMode::kMesh) {
+        shape = makeGImpactShape(bodyMesh, &s.shapes);
+      } else {
+        Result<btCompoundShape*> hull = makeHullCompound(bodyMesh, &s.shapes, s.opt.hull);
+        if (!hull) return Result<int>::failure(hull.error());
+        shape = *hull;
+      }
+      break;
+    }
+  }
+  btRigidBody::btRigidBodyConstructionInfo ci(mass->mass, nullptr, shape, toBt(mass->principalInertia));
+  ci.m_startWorldTransform = toBt(desc.pose * mass->bodyToMesh());
+  ci.m_friction = s.opt.friction;
+  ci.m_restitution = s.opt.restitution;
+  auto body = std::make_unique<btRigidBody>(ci);
+  body->setLinearVelocity(toBt(desc.linearVelocity));
+  body->setAngularVelocity(toBt(desc.angularVelocity));
+  if (!s.opt.allowSleeping) body->setActivationState(DISABLE_DEACTIVATION);
+  s.world->addRigidBody(body.get());
+  s.bodies.push_back(std::move(body));
+  s.masses.push_back(*mass);
+  return static_cast<int>(s.bodies.size()) - 1;
+}
+
+void World::step(int steps) {
+  const double dt = 1.0 / impl_->opt.hz;
+  for (int i = 0; i < steps; ++i) {
+    // maxSubSteps = 0: exactly one internal step of dt (no accumulator, no interpolation).
+    impl_->world->stepSimulation(dt, 0, dt);
+    ++impl_->steps;
+  }
+}
+
+int World::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
+std::int64_t World::stepCount() const { return impl_->steps; }
+double World::time() const { return static_cast<double>(impl_->steps) / impl_->opt.hz; }
+
+Transform World::bodyFrame(int i) const {
+  return toEigen(impl_->bodies.at(static_cast<size_t>(i))->getWorldTransform());
+}
+Transform World::bodyPose(int i) const { return bodyFrame(i) * meshToBody(i); }
+Transform World::meshToBody(int i) const { return impl_->masses.at(static_cast<size_t>(i)).meshToBody; }
+Vec3 World::centerOfMass(int i) const { return bodyFrame(i).p; }
+Vec3 World::linearVelocity(int i) const {
+  return toEigen(impl_->bodies.at(static_cast<size_t>(i))->getLinearVelocity());
+}
+Vec3 World::angularVelocity(int i) const {
+  return toEigen(impl_->bodies.at(static_cast<size_t>(i))->getAngularVelocity());
+}
+double World::mass(int i) const { return impl_->masses.at(static_cast<size_t>(i)).mass; }
+Vec3 World::principalInertia(int i) const {
+  return toEigen(impl_->bodies.at(static_cast<size_t>(i))->getLocalInertia());
+}
+
+double World::maxPenetration() const {
+  double deepest = 0.0;
+  btDispatcher* d = impl_->world->getDispatcher();
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+    for (int k = 0; k < pm->getNumContacts(); ++k)
+      deepest = std::max(deepest, -static_cast<double>(pm->getContactPoint(k).getDistance()));
+  }
+  return deepest;
+}
+
+int World::contactPointCount() const {
+  int n = 0;
+  btDispatcher* d = impl_->world->getDispatcher();
+  for (int m = 0; m < d->getNumManifolds(); ++m) n += d->getManifoldByIndexInternal(m)->getNumContacts();
+  return n;
+}
+
+double World::kineticEnergy() const {
+  double e = 0.0;
+  for (int i = 0; i < bodyCount(); ++i) {
+    const btRigidBody& b = *impl_->bodies[static_cast<size_t>(i)];
+    const Vec3 v = toEigen(b.getLinearVelocity());
+    const Vec3 wLocal = toEigen(b.getWorldTransform().getBasis()).transpose() * toEigen(b.getAngularVelocity());
+    const Vec3 I = toEigen(b.getLocalInertia());
+    e += 0.5 * mass(i) * v.squaredNorm() + 0.5 * wLocal.dot(I.cwiseProduct(wLocal));
+  }
+  return e;
+}
+
+std::uint64_t World::stateHash() const {
+  std::uint64_t h = 14695981039346656037ull;
+  auto mix = [&h](double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    for (int k = 0; k < 8; ++k) {
+      h ^= (bits >> (8 * k)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  };
+  for (const auto& b : impl_->bodies) {
+    const btTransform& t = b->getWorldTransform();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) mix(t.getBasis()[r][c]);
+    for (int k = 0; k < 3; ++k) mix(t.getOrigin()[k]);
+    for (int k = 0; k < 3; ++k) mix(b->getLinearVelocity()[k]);
+    for (int k = 0; k < 3; ++k) mix(b->getAngularVelocity()[k]);
+  }
+  return h;
+}
+
+btDiscreteDynamicsWorld* World::bulletWorld() { return impl_->world.get(); }
+btRigidBody* World::bulletBody(int i) { return impl_->bodies.at(static_cast<size_t>(i)).get(); }
+
+}  // namespace ssv::sim

@@ -1,0 +1,127 @@
+// Tests for approximate(): region methods and the end-to-end pipeline on analytic meshes.
+#include "ssv/approx/approximate.h"
+
+#include <gtest/gtest.h>
+
+#include "ssv/geometry/mesh_primitives.h"
+
+namespace ssv::approx {
+namespace {
+
+TEST(ConnectedComponents, LabelsInOrderOfFirstTriangle) {
+  const TriangleMesh a = makeBox(Vec3(0, 0, 0), Vec3::Ones());
+  const TriangleMesh b = makeIcosphere(Vec3(5, 0, 0), 1.0, 1);
+  const TriangleMesh c = makeBox(Vec3(9, 0, 0), Vec3::Ones());
+  const TriangleMesh all = concatenate(concatenate(a, b), c);
+  int count = 0;
+  const std::vector<int> labels = connectedComponents(all, &count);
+  EXPECT_EQ(count, 3);
+  for (int t = 0; t < all.numTriangles(); ++t) {
+    const int expected = t < a.numTriangles() ? 0 : t < a.numTriangles() + b.numTriangles() ? 1 : 2;
+    EXPECT_EQ(labels[static_cast<std::size_t>(t)], expected);
+  }
+  // Triangles touching only at a vertex are separate components (edges define adjacency).
+  TriangleMesh bow;
+  bow.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0)};
+  bow.triangles = {{0, 1, 2}, {0, 3, 4}};
+  EXPECT_EQ(connectedComponents(bow), (std::vector<int>{0, 1}));
+}
+
+TEST(CompactLabels, FirstAppearanceOrder) {
+  std::vector<int> l = {7, 7, 3, 1000000, 3, 0};
+  EXPECT_EQ(compactLabels(l), 4);
+  EXPECT_EQ(l, (std::vector<int>{0, 0, 1, 2, 1, 3}));
+}
+
+TEST(Approximate, TwoDisjointCapsulesGiveTwoLSS) {
+  const TriangleMesh a = makeCapsule(Vec3(0, 0, 0), Vec3(3, 0, 0), 0.4, 32, 8);
+  const TriangleMesh b = makeCapsule(Vec3(0, 3, 0), Vec3(0, 3, 2.5), 0.3, 32, 8);
+  const TriangleMesh mesh = concatenate(a, b);
+  ApproximateOptions opt;
+  const Result<ApproximateResult> r = approximate(mesh, opt);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r->ssvs.size(), 2u);
+  EXPECT_EQ(kindOf(r->ssvs[0]), SSVKind::kLine);
+  EXPECT_EQ(kindOf(r->ssvs[1]), SSVKind::kLine);
+  EXPECT_NEAR(radiusOf(r->ssvs[0]), 0.4, 0.004);
+  EXPECT_NEAR(radiusOf(r->ssvs[1]), 0.3, 0.003);
+  EXPECT_NEAR(std::get<LineSSV>(r->ssvs[0]).length(), 3.0, 0.06);
+  EXPECT_NEAR(std::get<LineSSV>(r->ssvs[1]).length(), 2.5, 0.05);
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    EXPECT_EQ(r->triangleRegion[static_cast<std::size_t>(t)], t < a.numTriangles() ? 0 : 1);
+  }
+  EXPECT_LT(r->error.epsilon / r->error.bboxDiagonal, 0.005);
+  EXPECT_GT(r->error.hausdorff, 0.0);
+}
+
+TEST(Approximate, GivenRegionsAreValidatedAndCompacted) {
+  const TriangleMesh mesh = makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 4), 0.5, 24, 6);
+  ApproximateOptions opt;
+  opt.method = RegionMethod::kGiven;
+  opt.givenRegions.assign(mesh.triangles.size() - 1, 0);
+  const Result<ApproximateResult> bad = approximate(mesh, opt);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find("labels for"), std::string::npos);
+
+  opt.givenRegions.assign(mesh.triangles.size(), 5);
+  opt.givenRegions[3] = -1;
+  ASSERT_FALSE(approximate(mesh, opt).ok());
+
+  // Split at z = 2 with labels 9 (top, appearing first or not) and 4.
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    opt.givenRegions[static_cast<std::size_t>(t)] = mesh.triangleCentroid(t).z() > 2.0 ? 9 : 4;
+  }
+  const Result<ApproximateResult> r = approximate(mesh, opt);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r->ssvs.size(), 2u);
+  const int first = opt.givenRegions[0];
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    EXPECT_EQ(r->triangleRegion[static_cast<std::size_t>(t)],
+              opt.givenRegions[static_cast<std::size_t>(t)] == first ? 0 : 1);
+  }
+  EXPECT_LT(r->error.epsilon / r->error.bboxDiagonal, 0.01);
+}
+
+TEST(Approximate, KMeansGivesCapsulesPerCluster) {
+  const TriangleMesh mesh = makeTorus(1.0, 0.25, 48, 16);
+  ApproximateOptions opt;
+  opt.method = RegionMethod::kKMeans;
+  opt.clusters = 8;
+  const Result<ApproximateResult> r = approximate(mesh, opt);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->ssvs.size(), 8u);
+  for (const SSV& s : r->ssvs) EXPECT_EQ(kindOf(s), SSVKind::kLine);
+  EXPECT_LT(r->error.epsilon / r->error.bboxDiagonal, 0.05);
+  // Same input, same output.
+  const Result<ApproximateResult> r2 = approximate(mesh, opt);
+  ASSERT_TRUE(r2.ok());
+  EXPECT_EQ(r->triangleRegion, r2->triangleRegion);
+  EXPECT_EQ(r->error.epsilon, r2->error.epsilon);
+  opt.clusters = 0;
+  EXPECT_FALSE(approximate(mesh, opt).ok());
+}
+
+TEST(Approximate, MedialMethodFillsMedialAxis) {
+  const TriangleMesh mesh = makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 3), 0.5, 32, 8);
+  ApproximateOptions opt;
+  opt.method = RegionMethod::kMedial;
+  opt.medial.grid = 48;
+  const Result<ApproximateResult> r = approximate(mesh, opt);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_GE(r->ssvs.size(), 1u);
+  ASSERT_TRUE(r->medialAxis.has_value());
+  EXPECT_FALSE(r->medialAxis->points.empty());
+  ASSERT_EQ(r->medialAxis->points.size(), r->medialAxis->region.size());
+  for (int g : r->medialAxis->region) {
+    EXPECT_GE(g, -1);
+    EXPECT_LT(g, static_cast<int>(r->ssvs.size()));
+  }
+  for (int l : r->triangleRegion) EXPECT_LT(l, static_cast<int>(r->ssvs.size()));
+}
+
+TEST(Approximate, EmptyMeshFails) {
+  EXPECT_FALSE(approximate(TriangleMesh{}, {}).ok());
+}
+
+}  // namespace
+}  // namespace ssv::approx

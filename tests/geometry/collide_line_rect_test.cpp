@@ -1,0 +1,54 @@
+// Capsule–RSS manifolds (collide_line_rect.cpp): a capsule lying on a face, clipped at the edge.
+#include <gtest/gtest.h>
+
+#include "collide_test_util.h"
+
+namespace ssv {
+namespace {
+
+TEST(CollideLineRect, CapsuleOnFaceIsClippedToTwoPoints) {
+  const LineSSV a{{-2, 0, 0}, {0.5, 0, 0}, 0.2};
+  const RectSSV b{{-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0.3};
+  Transform x;
+  x.p = Vec3(0, 0, -0.45);  // the rectangle 0.45 below the segment: overlap 0.05
+  const Manifold m = collide(a, b, x);
+  ASSERT_EQ(m.pointCount, 2);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, -1)).norm(), 0.0, 1e-15);
+  const double xs[2] = {-1.0, 0.5};  // clipped by the rectangle's edge s = 0, then A's end b
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(m.points[i].separation, -0.05, 1e-15);
+    EXPECT_NEAR((m.points[i].pointA - Vec3(xs[i], 0, -0.2)).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((m.points[i].pointB - Vec3(xs[i], 0, -0.15)).norm(), 0.0, 1e-15);
+  }
+  EXPECT_EQ(m.points[0].id, (2u << 16) | 7u);  // segment interior × edge s=0
+  EXPECT_EQ(m.points[1].id, (1u << 16) | 8u);  // segment end b × face
+  // Swapped: the RSS as A (flipped dispatch entry) gives the same points with roles swapped.
+  const Manifold w = collide(b, a, x.inverse());
+  ASSERT_EQ(w.pointCount, 2);
+  EXPECT_NEAR((w.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(w.points[1].id, (8u << 16) | 1u);
+}
+
+TEST(CollideLineRect, TiltedCapsuleTouchesWithOneEnd) {
+  const LineSSV a{{0, 0, 0}, {1, 0, 0.5}, 0.1};
+  const RectSSV b{{-1, -1, 0}, {3, 0, 0}, {0, 2, 0}, 0.1};
+  Transform x;
+  x.p = Vec3(0, 0, -0.25);
+  const Manifold m = collide(a, b, x, 0.1);
+  ASSERT_EQ(m.pointCount, 1);
+  EXPECT_NEAR(m.points[0].separation, 0.05, 1e-15);
+  EXPECT_EQ(m.points[0].id, (0u << 16) | 8u);
+}
+
+TEST(CollideLineRect, SegmentThroughFaceUsesOrientedFaceNormal) {
+  const LineSSV a{{0.2, 0.1, -1}, {0.2, 0.1, 2}, 0.1};  // midpoint z = 0.5 above the face
+  const RectSSV b{{-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0.1};
+  const Manifold m = collide(a, b, Transform{});
+  ASSERT_EQ(m.pointCount, 1);
+  // Rectangle normal +z oriented from A's centre (z = 0.5) toward B's centre (z = 0): −z.
+  EXPECT_NEAR((m.normal - Vec3(0, 0, -1)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(m.points[0].separation, -0.1, 1e-15);  // −r_b: the segment is along the normal
+}
+
+}  // namespace
+}  // namespace ssv

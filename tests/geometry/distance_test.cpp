@@ -1,0 +1,113 @@
+// Core distances (distance.cpp) against the independent exact reference on seeded random poses,
+// plus hand-computed segment/rectangle cases.
+#include "ssv/geometry/distance.h"
+
+#include <gtest/gtest.h>
+
+#include "collide_test_util.h"
+
+namespace ssv {
+namespace {
+
+using test::kTol;
+
+TEST(ClosestSegmentSegment, HandCases) {
+  double s, t;
+  // Crossing at right angles, 1 apart.
+  EXPECT_NEAR(closestSegmentSegment({-1, 0, 0}, {1, 0, 0}, {0, -1, 1}, {0, 1, 1}, &s, &t), 1.0,
+              1e-15);
+  EXPECT_DOUBLE_EQ(s, 0.5);
+  EXPECT_DOUBLE_EQ(t, 0.5);
+  // Parallel, overlapping: distance 2, the closest points inside the overlap [1, 2] of A.
+  EXPECT_NEAR(closestSegmentSegment({0, 0, 0}, {2, 0, 0}, {1, 2, 0}, {5, 2, 0}, &s, &t), 4.0,
+              1e-15);
+  EXPECT_GE(2 * s, 1.0 - 1e-15);
+  EXPECT_NEAR((Vec3(2 * s, 0, 0) - Vec3(1 + 4 * t, 2, 0)).norm(), 2.0, 1e-15);
+  // Parallel, disjoint along the axis: end to end.
+  EXPECT_NEAR(closestSegmentSegment({0, 0, 0}, {1, 0, 0}, {3, 1, 0}, {4, 1, 0}, &s, &t), 5.0,
+              1e-15);
+  EXPECT_EQ(s, 1.0);
+  EXPECT_EQ(t, 0.0);
+  // Anti-parallel collinear, overlapping: distance 0.
+  EXPECT_NEAR(closestSegmentSegment({0, 0, 0}, {2, 0, 0}, {3, 0, 0}, {1, 0, 0}, &s, &t), 0.0,
+              1e-30);
+  // Degenerate: point against segment, point against point.
+  EXPECT_NEAR(closestSegmentSegment({0, 3, 0}, {0, 3, 0}, {-1, 0, 0}, {1, 0, 0}, &s, &t), 9.0,
+              1e-15);
+  EXPECT_DOUBLE_EQ(t, 0.5);
+  EXPECT_NEAR(closestSegmentSegment({1, 2, 3}, {1, 2, 3}, {1, 2, 4}, {1, 2, 4}, &s, &t), 1.0,
+              1e-15);
+  // Nearly parallel (1e-9 rad): still exact.
+  const double e = 1e-9;
+  EXPECT_NEAR(std::sqrt(closestSegmentSegment({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {1.5, 1 + e, 0},
+                                              &s, &t)),
+              1.0, 1e-15);
+}
+
+TEST(ClosestSegmentRect, HandCases) {
+  const Vec3 o(0, 0, 0), e0(2, 0, 0), e1(0, 1, 0);
+  double t, s, u;
+  // Through the face.
+  EXPECT_EQ(closestSegmentRect({1, 0.5, -1}, {1, 0.5, 1}, o, e0, e1, &t, &s, &u), 0.0);
+  EXPECT_DOUBLE_EQ(t, 0.5);
+  EXPECT_DOUBLE_EQ(s, 0.5);
+  EXPECT_DOUBLE_EQ(u, 0.5);
+  // Lying above the face, parallel: distance 0.3.
+  EXPECT_NEAR(std::sqrt(closestSegmentRect({-1, 0.5, 0.3}, {1, 0.5, 0.3}, o, e0, e1, &t, &s, &u)),
+              0.3, 1e-15);
+  // Beside an edge, skew: closest to edge s=1 (x = 2).
+  EXPECT_NEAR(std::sqrt(closestSegmentRect({3, -1, 0.5}, {3, 2, 0.5}, o, e0, e1, &t, &s, &u)),
+              std::sqrt(1.0 + 0.25), 1e-15);
+  EXPECT_EQ(s, 1.0);
+}
+
+TEST(ClosestRectRect, HandCases) {
+  double sA, tA, sB, tB;
+  // Parallel stacked squares, 0.5 apart.
+  EXPECT_NEAR(std::sqrt(closestRectRect({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.5, 0.5},
+                                        {1, 0, 0}, {0, 1, 0}, &sA, &tA, &sB, &tB)),
+              0.5, 1e-15);
+  // Crossing like an X: distance 0.
+  EXPECT_EQ(closestRectRect({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, {-0.5, 0, -0.5}, {1, 0, 0},
+                            {0, 0, 1}, &sA, &tA, &sB, &tB),
+            0.0);
+  // Coplanar, one inside the other.
+  EXPECT_NEAR(closestRectRect({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, {-0.1, -0.1, 0}, {0.2, 0, 0},
+                              {0, 0.2, 0}, &sA, &tA, &sB, &tB),
+              0.0, 1e-30);
+  // Edge to edge, skew: A's edge y=1 (x∈[0,1], z=0) and B's vertical edge... B in plane x=0.5.
+  EXPECT_NEAR(std::sqrt(closestRectRect({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 2, 1}, {0, 1, 0},
+                                        {0, 0, 1}, &sA, &tA, &sB, &tB)),
+              std::sqrt(2.0), 1e-15);
+}
+
+// Every pair (all 9 ordered kinds, so the six core pairs both ways) vs the reference.
+TEST(CoreDistance, MatchesReferenceOnRandomPoses) {
+  Rng rng(0x5eed0001);
+  for (int ka = 0; ka < kSSVKindCount; ++ka) {
+    for (int kb = 0; kb < kSSVKindCount; ++kb) {
+      double maxErr = 0.0;
+      for (int i = 0; i < 1500; ++i) {
+        const bool aligned = i % 2 == 1;
+        const SSV a = test::randomSSV(rng, static_cast<SSVKind>(ka), aligned);
+        const SSV b = test::randomSSV(rng, static_cast<SSVKind>(kb), aligned);
+        const Transform bInA = test::randomPose(rng, aligned);
+        const CoreDistance cd = coreDistance(a, b, bInA);
+        const double ref = test::referenceDistance(test::paramSet(a, Transform{}),
+                                                   test::paramSet(b, bInA));
+        maxErr = std::max(maxErr, std::abs(cd.distance - ref));
+        ASSERT_NEAR(cd.distance, ref, kTol) << kindName(static_cast<SSVKind>(ka)) << "–"
+                                            << kindName(static_cast<SSVKind>(kb)) << " pose " << i;
+        // The reported points are on the cores and realise the distance.
+        EXPECT_NEAR(distanceToCore(a, cd.pointA), 0.0, kTol);
+        EXPECT_NEAR(distanceToCore(transformed(b, bInA), cd.pointB), 0.0, kTol);
+        EXPECT_NEAR((cd.pointB - cd.pointA).norm(), cd.distance, 1e-15);
+        EXPECT_NEAR(ssvDistance(a, b, bInA), ref - radiusOf(a) - radiusOf(b), kTol);
+      }
+      EXPECT_LT(maxErr, kTol);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ssv

@@ -1,0 +1,253 @@
+// Tests of ssv::scenes (scene.cpp, scene_file.cpp, scene_run.cpp) and io::writeReplayGltf:
+// the built-in scenes' layout, the scene file format, the approximation cache, a 10-torus stack
+// that must stand with the ssv narrow phase, determinism, and byte-identical, valid replays.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ssv/io/atomic_file.h"
+#include "ssv/io/mesh_io.h"
+#include "ssv/io/replay_gltf.h"
+#include "ssv/io/ssv_json.h"
+#include "ssv/scenes/scene.h"
+#include "ssv/scenes/scene_run.h"
+
+namespace ssv::scenes {
+namespace {
+
+std::string tempDir(const std::string& name) {
+  const std::string d = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/" + name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// The torus scenes share one approximation; compute it once per test executable.
+const Scene& tori10() {
+  static const Scene scene = [] {
+    SceneOptions o;
+    o.cacheDir = tempDir("cache_tori10");
+    Result<SceneSpec> spec = builtinScene("tori10");
+    SSV_ASSERT(spec.ok());
+    Result<Scene> s = realizeScene(*spec, o);
+    SSV_ASSERT(s.ok());
+    return *s;
+  }();
+  return scene;
+}
+
+bool sameSSV(const SSV& a, const SSV& b) {
+  return io::ssvToJson(a).dump() == io::ssvToJson(b).dump();
+}
+
+TEST(Scenes, UnknownSceneIsOneLineError) {
+  Result<SceneSpec> s = findScene("no_such_scene");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().find("no_such_scene"), std::string::npos);
+  EXPECT_EQ(s.error().find('\n'), std::string::npos);
+  Result<SceneSpec> f = findScene("/nonexistent/dir/scene.json");
+  ASSERT_FALSE(f.ok());
+  EXPECT_NE(f.error().find("/nonexistent/dir/scene.json"), std::string::npos);
+}
+
+TEST(Scenes, Tori10IsAStackOfPipelineTori) {
+  const Scene& s = tori10();
+  ASSERT_EQ(s.bodies.size(), 10u);
+  EXPECT_TRUE(s.stack);
+  EXPECT_EQ(s.bodies[0].mesh->numTriangles(), 2000);
+  const std::size_t n = s.bodies[0].ssvs->size();
+  EXPECT_GE(n, 2u);
+  EXPECT_LE(n, 8u);
+  double prevZ = -0.25;  // the first torus rests on the ground: centre at about r = 0.25 m
+  for (const SceneBody& b : s.bodies) {
+    EXPECT_EQ(b.mesh.get(), s.bodies[0].mesh.get());  // shared, approximated once
+    EXPECT_GT(b.pose.p.z(), prevZ + 0.5);             // pitch ≥ torus height 2r
+    EXPECT_LT(b.pose.p.z(), prevZ + 0.56);            // capsules bulge by a few cm at most
+    EXPECT_LT(std::hypot(b.pose.p.x(), b.pose.p.y()), 0.003);  // ±2 mm jitter
+    EXPECT_DOUBLE_EQ(b.pose.R(2, 2), 1.0);                      // flat: yaw only
+    prevZ = b.pose.p.z();
+  }
+}
+
+TEST(Scenes, CacheReturnsTheSameSSVs) {
+  const Scene& first = tori10();
+  SceneOptions o;
+  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_tori10";  // filled by tori10()
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(o.cacheDir)) files += e.path().extension() == ".json";
+  EXPECT_EQ(files, 1);
+  Result<SceneSpec> spec = builtinScene("tori10");
+  ASSERT_TRUE(spec.ok());
+  Result<Scene> again = realizeScene(*spec, o);
+  ASSERT_TRUE(again.ok()) << again.error();
+  ASSERT_EQ(again->bodies[0].ssvs->size(), first.bodies[0].ssvs->size());
+  for (std::size_t i = 0; i < first.bodies[0].ssvs->size(); ++i) {
+    EXPECT_TRUE(sameSSV((*again->bodies[0].ssvs)[i], (*first.bodies[0].ssvs)[i]));
+  }
+  for (std::size_t i = 0; i < first.bodies.size(); ++i) {
+    EXPECT_EQ(again->bodies[i].pose.p, first.bodies[i].pose.p);
+  }
+}
+
+class Tori10Stands : public ::testing::TestWithParam<sim::CollisionMode> {};
+
+TEST_P(Tori10Stands, After10Seconds) {
+  RunOptions ro;
+  ro.mode = GetParam();
+  ro.seconds = 10.0;
+  Result<RunResult> r = runScene(tori10(), ro);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->steps, 2400);
+  EXPECT_FALSE(r->nanDetected);
+  EXPECT_GE(r->topHeightEnd, 0.98 * r->topHeightStart);
+  EXPECT_LE(r->topHeightEnd, r->topHeightStart + 1e-3);  // it cannot rise
+  EXPECT_LE(r->maxTiltDeg, 5.0);
+  EXPECT_LE(r->penetrationAtEnd, 1e-3);
+  EXPECT_TRUE(r->standing);
+  // Not falling: RMS speed below 2 cm/s (total mass 10 · 1000 · 2π²Rr² ≈ 12,337 kg; a
+  // toppling stack has kJ). Measured: ssv 1.18 J (the stack keeps jittering), bullet < 0.6 J.
+  EXPECT_LT(r->kineticEnergyEnd, 0.5 * 12337.0 * 0.02 * 0.02);
+  EXPECT_EQ(r->sampleTimes.size(), 601u);  // 60 Hz over 10 s, plus t = 0
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, Tori10Stands,
+                         ::testing::Values(sim::CollisionMode::kSsv, sim::CollisionMode::kBullet),
+                         [](const auto& info) { return std::string(sim::collisionModeName(info.param)); });
+
+TEST(Scenes, OneBodyIsDeterministicAndComesToRest) {
+  Result<SceneSpec> spec = builtinScene("one_body");
+  ASSERT_TRUE(spec.ok());
+  SceneOptions o;
+  o.cacheDir = tempDir("cache_one_body");
+  Result<Scene> s = realizeScene(*spec, o);
+  ASSERT_TRUE(s.ok()) << s.error();
+  RunOptions ro;
+  ro.seconds = 1.0;
+  Result<RunResult> a = runScene(*s, ro);
+  Result<RunResult> b = runScene(*s, ro);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->stateHash, b->stateHash);
+  // A different run length gives a different state (the hash is not constant).
+  ro.seconds = 0.5;
+  Result<RunResult> c = runScene(*s, ro);
+  ASSERT_TRUE(c.ok());
+  EXPECT_NE(a->stateHash, c->stateHash);
+  // It rests on the ground: centre of mass at about r = 0.25 m.
+  EXPECT_NEAR(a->topHeightEnd, 0.25, 0.01);
+  EXPECT_FALSE(a->nanDetected);
+}
+
+TEST(Scenes, ReplayIsByteIdenticalAndValid) {
+  Result<SceneSpec> spec = builtinScene("one_body");
+  ASSERT_TRUE(spec.ok());
+  SceneOptions o;
+  o.cacheDir = tempDir("cache_replay");
+  Result<Scene> s = realizeScene(*spec, o);
+  ASSERT_TRUE(s.ok());
+  const std::string dir = tempDir("replay");
+  std::string bytes[2];
+  for (int k = 0; k < 2; ++k) {
+    RunOptions ro;
+    ro.seconds = 0.5;
+    Result<RunResult> r = runScene(*s, ro);
+    ASSERT_TRUE(r.ok());
+    std::vector<io::GltfBody> bodies;
+    for (const SceneBody& b : s->bodies) bodies.push_back({b.name, b.mesh.get(), *b.ssvs});
+    const std::string path = dir + "/replay" + std::to_string(k) + ".glb";
+    Status st = io::writeReplayGltf(path, bodies, r->sampleTimes, r->samplePoses);
+    ASSERT_TRUE(st.ok()) << st.error();
+    Result<std::string> f = io::readFile(path);
+    ASSERT_TRUE(f.ok());
+    bytes[k] = *f;
+  }
+  EXPECT_GT(bytes[0].size(), 20000u);
+  EXPECT_EQ(bytes[0].substr(0, 4), "glTF");
+  EXPECT_TRUE(bytes[0] == bytes[1]);
+  EXPECT_NE(bytes[0].find("\"animations\""), std::string::npos);
+  EXPECT_NE(bytes[0].find("KHR_implicit_shapes"), std::string::npos);
+  // No temporary files left behind.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 2);
+  if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "node not installed";
+  const std::string cmd = "cd " SSV_SOURCE_DIR " && node tools/validate_gltf.js " + dir + "/replay0.glb > " + dir + "/validator.txt 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << io::readFile(dir + "/validator.txt").value();
+}
+
+TEST(Scenes, ReplayRejectsMismatchedSamples) {
+  TriangleMesh m;
+  std::vector<io::GltfBody> bodies = {{"b", &m, {}}};
+  std::vector<std::vector<Transform>> poses = {{Transform()}, {Transform()}};
+  Status st = io::writeReplayGltf(tempDir("bad") + "/x.glb", bodies, {0.0, 0.0}, poses);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().find("x.glb"), std::string::npos);
+  Status st2 = io::writeReplayGltf(tempDir("bad2") + "/y.glb", bodies, {0.0}, poses);
+  EXPECT_FALSE(st2.ok());
+}
+
+TEST(Scenes, SceneFileRoundTrip) {
+  const std::string dir = tempDir("file");
+  const std::string path = dir + "/two.json";
+  std::ofstream(path) << R"({"name": "two", "stack": false,
+    "walls": [{"half_extents": [1, 0.1, 0.5], "position": [0, 2, 0.5]}],
+    "bodies": [{"mesh": "torus", "position": [0, 0, 0.3], "max_ssvs": 4},
+               {"name": "tilted", "mesh": "torus", "size": 1.0, "density": 500,
+                "position": [0, 0, 2], "rotation": [0.7071067811865476, 0, 0, 0.7071067811865476]}]})";
+  Result<SceneSpec> s = findScene(path);
+  ASSERT_TRUE(s.ok()) << s.error();
+  EXPECT_EQ(s->name, "two");
+  ASSERT_EQ(s->bodies.size(), 2u);
+  EXPECT_EQ(s->bodies[0].name, "body0");
+  EXPECT_EQ(s->bodies[0].maxSSVs, 4);
+  EXPECT_EQ(s->bodies[1].name, "tilted");
+  EXPECT_DOUBLE_EQ(s->bodies[1].density, 500.0);
+  EXPECT_DOUBLE_EQ(s->bodies[1].size, 1.0);
+  EXPECT_NEAR(s->bodies[1].pose.R(2, 1), 1.0, 1e-12);  // 90° about X maps y to z
+  ASSERT_EQ(s->walls.size(), 1u);
+  EXPECT_EQ(s->walls[0].pose.p, Vec3(0, 2, 0.5));
+
+  const char* bad[] = {R"({"bodies": []})", R"({"bodies": [{"mesh": 3}]})",
+                       R"({"bodies": [{"mesh": "torus", "size": -1}]})",
+                       R"({"bodies": [{"mesh": "torus", "position": [0, 0]}]})", "[1, 2"};
+  for (const char* text : bad) {
+    std::ofstream(dir + "/bad.json") << text;
+    Result<SceneSpec> b = readSceneFile(dir + "/bad.json");
+    ASSERT_FALSE(b.ok()) << text;
+    EXPECT_EQ(b.error().rfind(dir + "/bad.json: ", 0), 0u) << b.error();
+    EXPECT_EQ(b.error().find('\n'), std::string::npos);
+  }
+}
+
+TEST(Scenes, Drop15LayoutAndTriangleCount) {
+  Result<SceneSpec> s = builtinScene("drop15");
+  ASSERT_TRUE(s.ok());
+  ASSERT_EQ(s->bodies.size(), 15u);
+  EXPECT_EQ(s->walls.size(), 4u);
+  for (std::size_t i = 0; i < s->bodies.size(); ++i) {
+    const BodySpec& a = s->bodies[i];
+    EXPECT_GE(a.size, 0.5);
+    EXPECT_LE(a.size, 1.5);
+    // Inside the 6 m box even in the worst orientation (bounding sphere ≤ 0.75·√3·size/1.5).
+    EXPECT_LE(std::abs(a.pose.p.x()) + 0.5 * std::sqrt(3.0) * a.size, 3.0);
+    EXPECT_LE(std::abs(a.pose.p.y()) + 0.5 * std::sqrt(3.0) * a.size, 3.0);
+    EXPECT_GE(a.pose.p.z() - 0.5 * std::sqrt(3.0) * a.size, 0.0);
+    for (std::size_t j = 0; j < i; ++j) {  // bounding spheres do not overlap
+      const BodySpec& b = s->bodies[j];
+      EXPECT_GT((a.pose.p - b.pose.p).norm(), 0.5 * std::sqrt(3.0) * (a.size + b.size));
+    }
+  }
+  long total = 0;
+  for (const BodySpec& b : s->bodies) {
+    if (!std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing (scripts/setup.sh)";
+    Result<TriangleMesh> m = io::readMesh(b.mesh);
+    ASSERT_TRUE(m.ok()) << m.error();
+    total += m->numTriangles();
+  }
+  EXPECT_EQ(total, 546852);
+}
+
+}  // namespace
+}  // namespace ssv::scenes

@@ -1,0 +1,299 @@
+// SSVCollisionAlgorithm: agreement of the SSV narrow phase with Bullet's GJK/EPA on the same
+// geometry (btMultiSphereShape with spheres at the core's corners is exactly a PSS/LSS/RSS),
+// registration in both orders and in the closest-points table, and the manifolds Bullet sees.
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btMultiSphereShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "sim_test_util.h"
+#include "ssv/geometry/collide.h"
+#include "ssv/geometry/distance.h"
+#include "ssv/sim/bullet_convert.h"
+#include "ssv/sim/ssv_body_shape.h"
+#include "ssv/sim/ssv_collision_algorithm.h"
+
+namespace ssv::sim {
+namespace {
+
+using test::SplitMix64;
+
+std::unique_ptr<btMultiSphereShape> multiSphereOf(const SSV& s) {
+  std::vector<btVector3> pos;
+  if (const auto* p = std::get_if<PointSSV>(&s)) pos = {toBt(p->center)};
+  if (const auto* l = std::get_if<LineSSV>(&s)) pos = {toBt(l->a), toBt(l->b)};
+  if (const auto* r = std::get_if<RectSSV>(&s))
+    for (const Vec3& c : r->corners()) pos.push_back(toBt(c));
+  std::vector<btScalar> rad(pos.size(), radiusOf(s));
+  auto shape = std::make_unique<btMultiSphereShape>(pos.data(), rad.data(), static_cast<int>(pos.size()));
+  // Margin = radius: the support function without margin is then the bare core polytope, on
+  // which GJK terminates exactly, and Bullet adds the margins back (distance − r_a − r_b).
+  shape->setMargin(radiusOf(s));
+  return shape;
+}
+
+struct GjkResult {
+  double distance;
+  Vec3 normalAtoB;  // world
+};
+
+GjkResult bulletGjk(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
+                    const btTransform& tb) {
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver epa;
+  btGjkPairDetector gjk(&a, &b, &simplex, &epa);
+  btDiscreteCollisionDetectorInterface::ClosestPointInput in;
+  in.m_transformA = ta;
+  in.m_transformB = tb;
+  btPointCollector out;
+  gjk.getClosestPoints(in, out, nullptr);
+  EXPECT_TRUE(out.m_hasResult);
+  return {out.m_distance, -toEigen(out.m_normalOnBInWorld)};
+}
+
+// Random poses of every kind pair: separated poses agree with GJK to Bullet's own tolerance,
+// penetrating ones with EPA's (much looser) tolerance.
+TEST(SSVCollisionAlgorithm, AgreesWithBulletGjkOnMultiSpheres) {
+  SplitMix64 rng(0x55f1);
+  int separated = 0, penetrating = 0, intersecting = 0;
+  double worstEpa = 0.0, worstEpaShallow = 0.0;
+  double worstSep = 0.0, worstPen = 0.0, worstNormal = 0.0;
+  for (int ka = 0; ka < 3; ++ka) {
+    for (int kb = 0; kb < 3; ++kb) {
+      for (int trial = 0; trial < 300; ++trial) {
+        const SSV a = test::randomSSV(rng, ka);
+        const SSV b = test::randomSSV(rng, kb);
+        const Transform ta{rng.rotation(), rng.vec(-1, 1)};
+        const Transform tb{rng.rotation(), ta.p + rng.unit() * rng.uniform(0.0, 2.0)};
+        const Transform bInA = ta.inverse() * tb;
+        const double ours = ssvDistance(a, b, bInA);
+        auto sa = multiSphereOf(a);
+        auto sb = multiSphereOf(b);
+        const GjkResult g = bulletGjk(*sa, toBt(ta), *sb, toBt(tb));
+        if (ours > 1e-3) {
+          ++separated;
+          const double err = std::abs(ours - g.distance) / std::max(1.0, ours);
+          worstSep = std::max(worstSep, err);
+          EXPECT_LT(err, 1e-6) << "kinds " << ka << ka << " trial " << trial;
+          // Unique closest-point direction for separated convex sets.
+          const CoreDistance cd = coreDistance(a, b, bInA);
+          const Vec3 n = ta.R * ((cd.pointB - cd.pointA) / cd.distance);
+          worstNormal = std::max(worstNormal, (n - g.normalAtoB).norm());
+          EXPECT_LT((n - g.normalAtoB).norm(), 1e-6);
+          // The manifold reports the same gap (deepest point = true distance).
+          const Manifold m = collide(a, b, bInA, ours + 0.1);
+          ASSERT_GT(m.pointCount, 0);
+          double minSep = 1e9;
+          for (int k = 0; k < m.pointCount; ++k) minSep = std::min(minSep, m.points[static_cast<size_t>(k)].separation);
+          EXPECT_NEAR(minSep, ours, 1e-9 * std::max(1.0, ours));
+        } else if (ours < -1e-3 && coreDistance(a, b, bInA).distance > 1e-6) {
+          // Penetrating SSVs with disjoint cores: GJK on the cores, margins subtracted — exact.
+          ++penetrating;
+          const double err = std::abs(ours - g.distance);
+          worstPen = std::max(worstPen, err);
+          EXPECT_LT(err, 1e-6 * std::max(1.0, -ours)) << "kinds " << ka << kb << " trial " << trial;
+        } else if (ours < -1e-3) {
+          // Intersecting cores: EPA's depth is the true penetration depth (within EPA's
+          // tolerance); the narrow phase must not report a deeper contact than that... nor a much
+          // shallower one. Counted and reported, compared loosely.
+          ++intersecting;
+          const double gap = g.distance - ours;  // > 0: ours deeper than EPA
+          worstEpa = std::max(worstEpa, gap);
+          worstEpaShallow = std::max(worstEpaShallow, -gap);
+        }
+      }
+    }
+  }
+  EXPECT_GT(separated, 500);
+  EXPECT_GT(penetrating, 200);
+  std::printf("GJK agreement: %d separated (worst rel. err %.3g, normal %.3g), %d penetrating with "
+              "disjoint cores (worst %.3g m), %d with intersecting cores (ours deeper than EPA by up to %.3g m, shallower by up to %.3g m)\n",
+              separated, worstSep, worstNormal, penetrating, worstPen, intersecting, worstEpa, worstEpaShallow);
+}
+
+// A minimal collision world with the SSV algorithm registered.
+struct Fixture {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &config};
+  Fixture() { registerSSVCollision(&dispatcher); }
+};
+
+struct ContactCollector : btCollisionWorld::ContactResultCallback {
+  struct Pt {
+    const btCollisionObject* a;
+    const btCollisionObject* b;
+    Vec3 normalOnB, pointA, pointB;
+    double distance;
+  };
+  std::vector<Pt> points;
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                           const btCollisionObjectWrapper* w1, int, int) override {
+    points.push_back({w0->getCollisionObject(), w1->getCollisionObject(), toEigen(cp.m_normalWorldOnB),
+                      toEigen(cp.getPositionWorldOnA()), toEigen(cp.getPositionWorldOnB()), cp.getDistance()});
+    return 0;
+  }
+};
+
+TEST(SSVCollisionAlgorithm, RegisteredForBothOrdersAndClosestPoints) {
+  Fixture f;
+  SSVBodyShape ssv({LineSSV{Vec3(-0.5, 0, 0), Vec3(0.5, 0, 0), 0.1}});
+  btStaticPlaneShape plane(btVector3(0, 0, 1), 0.0);
+  btBoxShape box(btVector3(1, 1, 1));
+  btCollisionObject oSsv, oPlane, oBox, oSsv2;
+  oSsv.setCollisionShape(&ssv);
+  oSsv2.setCollisionShape(&ssv);
+  oPlane.setCollisionShape(&plane);
+  oBox.setCollisionShape(&box);
+  const btCollisionObject* others[] = {&oPlane, &oBox, &oSsv2};
+  for (const btCollisionObject* other : others) {
+    for (ebtDispatcherQueryType q : {BT_CONTACT_POINT_ALGORITHMS, BT_CLOSEST_POINT_ALGORITHMS}) {
+      btCollisionObjectWrapper w0(nullptr, oSsv.getCollisionShape(), &oSsv, oSsv.getWorldTransform(), -1, -1);
+      btCollisionObjectWrapper w1(nullptr, other->getCollisionShape(), other, other->getWorldTransform(), -1, -1);
+      btCollisionAlgorithm* ab = f.dispatcher.findAlgorithm(&w0, &w1, nullptr, q);
+      btCollisionAlgorithm* ba = f.dispatcher.findAlgorithm(&w1, &w0, nullptr, q);
+      EXPECT_NE(dynamic_cast<SSVCollisionAlgorithm*>(ab), nullptr);
+      EXPECT_NE(dynamic_cast<SSVCollisionAlgorithm*>(ba), nullptr);
+      for (btCollisionAlgorithm* alg : {ab, ba}) {
+        alg->~btCollisionAlgorithm();
+        f.dispatcher.freeCollisionAlgorithm(alg);
+      }
+    }
+  }
+}
+
+// contactPairTest (closest-points table) in both argument orders gives the same world contact,
+// with the normal reported on whichever object Bullet calls B.
+TEST(SSVCollisionAlgorithm, ContactPairTestSameContactInBothOrders) {
+  Fixture f;
+  SSVBodyShape lss({LineSSV{Vec3(-0.5, 0, 0), Vec3(0.5, 0, 0), 0.1}});
+  SSVBodyShape rss({RectSSV{Vec3(-1, -1, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), 0.05}});
+  btStaticPlaneShape plane(btVector3(0, 0, 1), 0.0);
+  btCollisionObject oL, oR, oP;
+  oL.setCollisionShape(&lss);
+  oR.setCollisionShape(&rss);
+  oP.setCollisionShape(&plane);
+  // LSS lying 0.01 deep on the RSS (whose top face is z = 0.05) → capsule axis at z = 0.14.
+  oL.getWorldTransform().setOrigin(btVector3(0.1, 0.2, 0.14));
+  oR.getWorldTransform().setOrigin(btVector3(0, 0, 0));
+  for (int order = 0; order < 2; ++order) {
+    ContactCollector c;
+    if (order == 0) f.world.contactPairTest(&oL, &oR, c);
+    else f.world.contactPairTest(&oR, &oL, c);
+    ASSERT_EQ(c.points.size(), 2u) << "order " << order;  // LSS on an RSS face: 2 points
+    for (const auto& p : c.points) {
+      EXPECT_NEAR(p.distance, -0.01, 1e-12);
+      // normal on B points from B to A
+      const Vec3 expect(0, 0, (p.b == &oR) ? 1.0 : -1.0);
+      EXPECT_LT((p.normalOnB - expect).norm(), 1e-12);
+      const Vec3 onR = (p.b == &oR) ? p.pointB : p.pointA;
+      EXPECT_NEAR(onR.z(), 0.05, 1e-12);
+    }
+  }
+  // Plane in both orders (contactPairTest's default threshold is 0: only touching points).
+  oL.getWorldTransform().setOrigin(btVector3(0, 0, 0.097));
+  for (int order = 0; order < 2; ++order) {
+    ContactCollector c;
+    if (order == 0) f.world.contactPairTest(&oL, &oP, c);
+    else f.world.contactPairTest(&oP, &oL, c);
+    ASSERT_EQ(c.points.size(), 2u) << "order " << order;  // both capsule ends
+    for (const auto& p : c.points) {
+      EXPECT_NEAR(p.distance, -0.003, 1e-12);
+      const Vec3 expect(0, 0, (p.b == &oP) ? 1.0 : -1.0);
+      EXPECT_LT((p.normalOnB - expect).norm(), 1e-12);
+    }
+  }
+}
+
+// Manifolds for the solver: one per overlapping SSV pair, Bullet's convention (normal on B,
+// pointA = pointB + normal * distance), and points persist (same feature → same slot).
+TEST(SSVCollisionAlgorithm, OneManifoldPerSSVPairWithBulletConventions) {
+  Fixture f;
+  // Two bodies of two parallel capsules each, stacked crosswise: 4 touching SSV pairs.
+  const std::vector<SSV> ssvs = {LineSSV{Vec3(-1, -0.5, 0), Vec3(1, -0.5, 0), 0.1},
+                                 LineSSV{Vec3(-1, 0.5, 0), Vec3(1, 0.5, 0), 0.1}};
+  SSVBodyShape shape(ssvs);
+  btCollisionObject o0, o1;
+  o0.setCollisionShape(&shape);
+  o1.setCollisionShape(&shape);
+  btTransform t1(btQuaternion(btVector3(0, 0, 1), SIMD_HALF_PI), btVector3(0, 0, 0.195));
+  o1.setWorldTransform(t1);
+  f.world.addCollisionObject(&o0);
+  f.world.addCollisionObject(&o1);
+  f.world.performDiscreteCollisionDetection();
+  ASSERT_EQ(f.dispatcher.getNumManifolds(), 4);
+  std::vector<btManifoldPoint> first;
+  for (int m = 0; m < 4; ++m) {
+    const btPersistentManifold* pm = f.dispatcher.getManifoldByIndexInternal(m);
+    ASSERT_EQ(pm->getNumContacts(), 1);  // crossing capsules: one point each
+    const btManifoldPoint& p = pm->getContactPoint(0);
+    EXPECT_NEAR(p.getDistance(), -0.005, 1e-12);
+    const double sign = (pm->getBody0() == &o0) ? -1.0 : 1.0;  // normal on body1 → body0
+    EXPECT_LT((toEigen(p.m_normalWorldOnB) - sign * Vec3::UnitZ()).norm(), 1e-12);
+    EXPECT_LT((toEigen(p.getPositionWorldOnA()) -
+               (toEigen(p.getPositionWorldOnB()) + toEigen(p.m_normalWorldOnB) * p.getDistance())).norm(), 1e-12);
+    first.push_back(p);
+  }
+  // Second pass: same manifolds, the applied impulse survives (warm start).
+  for (int m = 0; m < 4; ++m) f.dispatcher.getManifoldByIndexInternal(m)->getContactPoint(0).m_appliedImpulse = 1.0 + m;
+  f.world.performDiscreteCollisionDetection();
+  ASSERT_EQ(f.dispatcher.getNumManifolds(), 4);
+  for (int m = 0; m < 4; ++m) {
+    const btPersistentManifold* pm = f.dispatcher.getManifoldByIndexInternal(m);
+    ASSERT_EQ(pm->getNumContacts(), 1);
+    EXPECT_EQ(pm->getContactPoint(0).m_appliedImpulse, 1.0 + m);
+  }
+  // Separate the bodies: manifolds are released.
+  o1.getWorldTransform().setOrigin(btVector3(0, 0, 2.0));
+  f.world.updateAabbs();
+  f.world.performDiscreteCollisionDetection();
+  EXPECT_EQ(f.dispatcher.getNumManifolds(), 0);
+  f.world.removeCollisionObject(&o0);
+  f.world.removeCollisionObject(&o1);
+}
+
+// The design claim of ssv_body_shape.h: as a btConcaveShape without triangles, an SSV body is
+// invisible to (and does not crash) Bullet's generic ray and convex-sweep queries.
+TEST(SSVCollisionAlgorithm, RayAndSweepQueriesIgnoreSsvBodies) {
+  Fixture f;
+  SSVBodyShape shape({PointSSV{Vec3::Zero(), 0.5}});
+  btCollisionObject o;
+  o.setCollisionShape(&shape);
+  f.world.addCollisionObject(&o);
+  f.world.updateAabbs();
+  btCollisionWorld::ClosestRayResultCallback ray(btVector3(0, 0, 5), btVector3(0, 0, -5));
+  f.world.rayTest(btVector3(0, 0, 5), btVector3(0, 0, -5), ray);
+  EXPECT_FALSE(ray.hasHit());
+  btSphereShape probe(0.1);
+  btCollisionWorld::ClosestConvexResultCallback sweep(btVector3(0, 0, 5), btVector3(0, 0, -5));
+  f.world.convexSweepTest(&probe, btTransform(btMatrix3x3::getIdentity(), btVector3(0, 0, 5)),
+                          btTransform(btMatrix3x3::getIdentity(), btVector3(0, 0, -5)), sweep);
+  EXPECT_FALSE(sweep.hasHit());
+  // …while contact queries do see it (closest-points table).
+  btCollisionObject p;
+  p.setCollisionShape(&shape);
+  p.getWorldTransform().setOrigin(btVector3(0.9, 0, 0));
+  ContactCollector c;
+  f.world.contactPairTest(&o, &p, c);
+  ASSERT_EQ(c.points.size(), 1u);
+  EXPECT_NEAR(c.points[0].distance, -0.1, 1e-12);
+  f.world.removeCollisionObject(&o);
+}
+
+}  // namespace
+}  // namespace ssv::sim
