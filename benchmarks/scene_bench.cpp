@@ -1,7 +1,7 @@
 // BM_SceneStep/<scene>/<collision>: one fixed 240 Hz step of a built-in scene (ssv::scenes) with
 // each collision mode. The world is built (approximations from the .cache/ssv cache, hull mode
-// runs HACD per body — slow), stepped through a fixed 0.25 s warm-up so the bodies are in
-// contact and settling has started, then `items` = steps are timed over a fixed window of
+// runs HACD per body — slow), stepped through a fixed warm-up (tori50 0.25 s, drop15 2 s) so
+// the bodies are in contact and settling has started, then `items` = steps are timed over a fixed window of
 // 240 steps (1 s of simulated time). Counters: contacts and max_penetration_m at the end.
 #if __has_include("ssv/scenes/scene.h")  // ssv::scenes is only built with ssv::sim
 #include <benchmark/benchmark.h>
@@ -46,7 +46,9 @@ void BM_SceneStep(benchmark::State& state, const std::string& scene, ssv::sim::C
     state.SkipWithError(world.error().c_str());
     return;
   }
-  (*world)->step(60);  // 0.25 s warm-up
+  // Warm-up until settling has started: the tori are in contact at once; the drop15 bodies
+  // fall for about 1.5 s before the pile forms.
+  (*world)->step(scene == "drop15" ? 480 : 60);
   for (auto _ : state) (*world)->step(1);
   state.SetItemsProcessed(state.iterations());
   state.counters["contacts"] = (*world)->contactPointCount();

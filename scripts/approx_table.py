@@ -47,12 +47,14 @@ def main():
     ap.add_argument("--min-triangles", type=int, default=1000)
     ap.add_argument("--method", default="components")
     ap.add_argument("--out-dir", default=None, help="keep the .ssv.json files here")
+    ap.add_argument("--with-gltf", action="store_true", help="also write <out-dir>/<mesh>.glb")
     args, extra = ap.parse_known_args()
 
     out_dir = args.out_dir or tempfile.mkdtemp(prefix="ssv_table_")
     os.makedirs(out_dir, exist_ok=True)
-    print("| mesh | triangles | SSVs | ε/diag | Hausdorff/diag | seconds |")
-    print("|---|---:|---:|---:|---:|---:|")
+    iou = "--iou" in extra
+    print("| mesh | triangles | SSVs | ε/diag | Hausdorff/diag |%s seconds |" % (" IoU |" if iou else ""))
+    print("|---|---:|---:|---:|---:|%s---:|" % ("---:|" if iou else ""))
     failures = 0
     names = args.files or mesh_list(args)
     for name in names:
@@ -61,6 +63,8 @@ def main():
         out = os.path.join(out_dir, os.path.splitext(name)[0] + ".ssv.json")
         cmd = [args.ssv, "approximate", path, "-o", out, "--json", "--quiet",
                "--method", args.method] + extra
+        if args.with_gltf:
+            cmd += ["--gltf", os.path.join(out_dir, os.path.splitext(name)[0] + ".glb")]
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             failures += 1
@@ -71,9 +75,11 @@ def main():
         types = j["ssv_types"]
         kinds = "/".join("%d%s" % (types[k], k[0].upper())
                          for k in ("point", "line", "rectangle") if types[k])
-        print("| %s | %d | %d (%s) | %.3f %% | %.3f %% | %.2f |" % (
+        iou_cell = (" %.3f |" % j["iou"]) if iou and j.get("iou") is not None else (" – |" if iou else "")
+        print("| %s | %d | %d (%s) | %.3f %% | %.3f %% |%s %.2f |" % (
             os.path.splitext(name)[0], j["triangles"], j["ssvs"], kinds,
-            100.0 * j["epsilon_over_diag"], 100.0 * j["hausdorff_over_diag"], j["seconds"]))
+            100.0 * j["epsilon_over_diag"], 100.0 * j["hausdorff_over_diag"], iou_cell,
+            j["seconds"]))
         sys.stdout.flush()
     return 1 if failures else 0
 

@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Runs the scene benchmarks and writes benchmarks/results/<machine>.json, a Markdown table
 (<machine>.md) and PNG plots (matplotlib): time per step by collision mode and scene, and
 penetration / stack height over time (from `ssv simulate --json --samples`).
 
-Usage: scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
+Usage (Debian python3 with python3-matplotlib): scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
                                [--seconds S] [--skip-bench] [--skip-sim]
 Default filter: every BM_SceneStep except drop15/hull (HACD on 550k triangles takes too long).
 """
@@ -38,7 +38,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--machine", default=socket.gethostname())
-    ap.add_argument("--filter", default="BM_SceneStep/(tori50/.*|drop15/(ssv|bullet|mesh))$")
+    ap.add_argument("--filter", default="BM_SceneStep/(tori50/|drop15/(ssv|bullet|mesh)/)")
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--sim", default="tori50:ssv,tori50:bullet,tori50:mesh",
                     help="scene:mode list for the over-time plots")
@@ -54,23 +54,26 @@ def main():
     if os.path.exists(base + ".json"):
         with open(base + ".json") as f:
             old = json.load(f)
-        if args.skip_bench:
-            result["benchmarks"] = old.get("benchmarks", [])
+        result["benchmarks"] = old.get("benchmarks", [])  # merged with the new results
         if args.skip_sim:
             result["runs"] = old.get("runs", [])
     if not args.skip_bench:
         print("running ssv_bench --benchmark_filter=" + args.filter, file=sys.stderr)
         bench = run_bench(args.build, args.filter)
         result["context"] = bench.get("context", {})
+        old = {(b["scene"], b["collision"]): b for b in result["benchmarks"]}
         for b in bench["benchmarks"]:
             m = re.match(r"BM_SceneStep/([^/]+)/([^/]+)", b["name"])
             if not m or b.get("error_occurred"):
                 continue
             ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
-            result["benchmarks"].append({"scene": m.group(1), "collision": m.group(2),
-                                         "ms_per_step": ms, "steps": b["iterations"],
-                                         "contacts": b.get("contacts"),
-                                         "max_penetration_m": b.get("max_penetration_m")})
+            old[(m.group(1), m.group(2))] = {
+                "scene": m.group(1), "collision": m.group(2), "ms_per_step": ms,
+                "steps": b["iterations"], "contacts": b.get("contacts"),
+                "max_penetration_m": b.get("max_penetration_m")}
+        order = {"tori50": 0, "drop15": 1, "ssv": 0, "bullet": 1, "mesh": 2, "hull": 3}
+        result["benchmarks"] = sorted(old.values(), key=lambda b: (order.get(b["scene"], 9),
+                                                                   order.get(b["collision"], 9)))
     if not args.skip_sim:
         for item in args.sim.split(","):
             scene, mode = item.split(":")
@@ -106,9 +109,9 @@ def main():
             lines.append("| %s | %s | %g | %.3f | %.3g | %.3g | %s | %s | %s | %s |" % (
                 r["scene"], r["collision"], r["seconds"], r["ms_per_step"]["mean"],
                 r["max_penetration"], r["penetration_at_end"],
-                "%.3f" % r.get("top_height_start", float("nan")),
-                "%.3f" % r.get("top_height_end", float("nan")),
-                "%.2f" % r.get("max_tilt_deg", float("nan")), r.get("standing", "")))
+                "%.3f" % r["top_height_start"] if "top_height_start" in r else "",
+                "%.3f" % r["top_height_end"] if "top_height_end" in r else "",
+                "%.2f" % r["max_tilt_deg"] if "max_tilt_deg" in r else "", r.get("standing", "")))
     md = "\n".join(lines + [""] + ratios) + "\n"
     md += "\n![time per step](%s_ms_per_step.png) ![over time](%s_over_time.png)\n" % (
         args.machine, args.machine)
@@ -129,7 +132,8 @@ def main():
                 if (sc, mode) in by:
                     xs.append(i + (k - 1.5) * w)
                     ys.append(by[(sc, mode)]["ms_per_step"])
-            ax.bar(xs, ys, w, label=mode)
+            if xs:
+                ax.bar(xs, ys, w, label=mode, color="C%d" % k)
         ax.set_xticks(range(len(scenes)))
         ax.set_xticklabels(scenes)
         ax.set_yscale("log")
