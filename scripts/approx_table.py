@@ -3,7 +3,7 @@
 and prints a Markdown table: mesh | triangles | SSVs | eps/diag | Hausdorff/diag | seconds.
 
 usage: scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
-                               [--list /work/shared/data/cgal-meshes.tsv] [--min-triangles 1000]
+                               [--list ../shared/data/cgal-meshes.tsv] [--min-triangles 1000]
                                [--method components] [--out-dir DIR] [extra ssv options...]
 The mesh list is the TSV written by the mesh survey (columns file, T, closed, manifold, ...);
 without it every *.off in --meshes is tried. Python 3 standard library only.

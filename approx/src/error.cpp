@@ -12,31 +12,13 @@
 #include "ssv/approx/voxelize.h"
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/closest_point.h"
+#include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
 
 namespace ssv::approx {
 namespace {
 
-Aabb ssvAabb(const SSV& s) {
-  Aabb b;
-  std::visit(
-      [&b](const auto& v) {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, PointSSV>) {
-          b.extend(v.center);
-        } else if constexpr (std::is_same_v<T, LineSSV>) {
-          b.extend(v.a);
-          b.extend(v.b);
-        } else {
-          for (const Vec3& c : v.corners()) b.extend(c);
-        }
-        b.min.array() -= v.radius;
-        b.max.array() += v.radius;
-      },
-      s);
-  return b;
-}
 
 bool inside(const Aabb& b, const Vec3& x) {
   return (x.array() >= b.min.array()).all() && (x.array() <= b.max.array()).all();
@@ -93,7 +75,7 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
   }
   const double totalSamples = static_cast<double>(std::max(1, options.samplesPerSSV)) * static_cast<double>(m);
   std::vector<Aabb> boxes(m);
-  for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvAabb(ssvs[j]);
+  for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
   const double tol = 1e-9 * std::max(err.bboxDiagonal, 1e-300);
 
   // ε₂ (eq. 4) and the SSV → mesh half of the Hausdorff distance.

@@ -3,10 +3,12 @@
 // Build is deterministic (no randomness); ties between equidistant points may resolve to either
 // index, but the returned distance is unique, which is all the error terms use.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <nanoflann.hpp>
@@ -46,6 +48,26 @@ class PointTree {
   }
   double nearest(const Vec3& q, int* index = nullptr) const {
     return std::sqrt(nearestSquared(q, index));
+  }
+  /// Index of the nearest point, −1 when empty.
+  int nearestIndex(const Vec3& q) const {
+    int i = -1;
+    nearestSquared(q, &i);
+    return i;
+  }
+  /// Indices of the points within `radius`, ascending by index (deterministic).
+  std::vector<int> within(const Vec3& q, double radius) const {
+    std::vector<int> out;
+    if (!index_) return out;
+    std::vector<std::pair<std::uint32_t, double>> matches;
+    const double qp[3] = {q.x(), q.y(), q.z()};
+    nanoflann::SearchParams params;
+    params.sorted = false;
+    index_->radiusSearch(qp, radius * radius, matches, params);
+    out.reserve(matches.size());
+    for (const auto& m : matches) out.push_back(static_cast<int>(m.first));
+    std::sort(out.begin(), out.end());
+    return out;
   }
   /// Indices of the k nearest points (fewer if the set is smaller), nearest first.
   std::vector<int> kNearest(const Vec3& q, int k) const {

@@ -10,61 +10,17 @@
 #include <numeric>
 #include <utility>
 
-#include <nanoflann.hpp>
 
 #include "ssv/approx/sketch.h"
 #include "ssv/approx/triangle_bvh.h"
+#include "point_tree.h"
 
 namespace ssv::approx {
 
 namespace {
 
 /// k-d tree over a point set (nanoflann 1.4), radius and nearest queries.
-class CentroidTree {
- public:
-  explicit CentroidTree(std::vector<Vec3> pts) : cloud_(std::make_unique<Cloud>(Cloud{std::move(pts)})) {
-    if (!cloud_->pts.empty())
-      index_ = std::make_unique<Index>(3, *cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  }
-  bool empty() const { return !index_; }
-  /// Indices within `radius`, ascending by index (deterministic).
-  std::vector<int> within(const Vec3& q, double radius) const {
-    std::vector<int> out;
-    if (!index_) return out;
-    std::vector<std::pair<std::uint32_t, double>> matches;
-    const double qp[3] = {q.x(), q.y(), q.z()};
-    nanoflann::SearchParams params;
-    params.sorted = false;
-    index_->radiusSearch(qp, radius * radius, matches, params);
-    out.reserve(matches.size());
-    for (const auto& m : matches) out.push_back(static_cast<int>(m.first));
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-  int nearest(const Vec3& q) const {
-    if (!index_) return -1;
-    std::uint32_t i = 0;
-    double d2 = 0.0;
-    const double qp[3] = {q.x(), q.y(), q.z()};
-    index_->knnSearch(qp, 1, &i, &d2);
-    return static_cast<int>(i);
-  }
-
- private:
-  struct Cloud {
-    std::vector<Vec3> pts;
-    std::size_t kdtree_get_point_count() const { return pts.size(); }
-    double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-    template <class B>
-    bool kdtree_get_bbox(B&) const {
-      return false;
-    }
-  };
-  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>,
-                                                    Cloud, 3, std::uint32_t>;
-  std::unique_ptr<Cloud> cloud_;
-  std::unique_ptr<Index> index_;
-};
+using CentroidTree = detail::PointTree;
 
 /// Connected components of the triangles with `member[t]` true, through `adj`; labels in order
 /// of the first triangle; −1 for non-members.
@@ -148,7 +104,7 @@ void labelMedialByNearestTriangle(const TriangleMesh& mesh, Segmentation* seg) {
   for (int t = 0; t < mesh.numTriangles(); ++t) cents.push_back(mesh.triangleCentroid(t));
   CentroidTree tree(std::move(cents));
   for (MedialPoint& m : seg->medial)
-    if (m.region < 0) m.region = seg->triangleRegion[static_cast<std::size_t>(tree.nearest(m.position))];
+    if (m.region < 0) m.region = seg->triangleRegion[static_cast<std::size_t>(tree.nearestIndex(m.position))];
 }
 
 Segmentation initialSegmentation(const TriangleMesh& mesh, std::vector<MedialPoint> medial,
@@ -325,7 +281,7 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
       if ((c - x).norm() <= reach) mask |= labels[t] == N ? 2 : 1;
     }
     if (mask == 0 && !tree.empty())
-      mask = labels[regionTris[static_cast<std::size_t>(tree.nearest(x))]] == N ? 2 : 1;
+      mask = labels[regionTris[static_cast<std::size_t>(tree.nearestIndex(x))]] == N ? 2 : 1;
     if (mask == 0) mask = 1;
     sides[i] = mask;
   }

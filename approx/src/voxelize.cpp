@@ -7,6 +7,7 @@
 
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/closest_point.h"
+#include "ssv/geometry/mass_properties.h"
 
 namespace ssv::approx {
 
@@ -148,40 +149,16 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   return out;
 }
 
-namespace {
-
-Aabb boundsOf(const SSV& s) {
-  Aabb b;
-  std::visit(
-      [&](const auto& v) {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, PointSSV>) {
-          b.extend(v.center);
-        } else if constexpr (std::is_same_v<T, LineSSV>) {
-          b.extend(v.a);
-          b.extend(v.b);
-        } else {
-          for (const Vec3& c : v.corners()) b.extend(c);
-        }
-        b.min.array() -= v.radius;
-        b.max.array() += v.radius;
-      },
-      s);
-  return b;
-}
-
-}  // namespace
-
 double volumeIoU(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells) {
   Aabb box = mesh.bounds();
-  for (const SSV& s : ssvs) box.extend(boundsOf(s));
+  for (const SSV& s : ssvs) box.extend(ssvBounds(s));
   if (box.empty()) return 0.0;
   const GridSpec g = makeGridSpec(box, std::max(1, gridCells), 1);
   VoxelGrid vox = voxelizeInterior(mesh, g);
   std::vector<std::uint8_t> covered(vox.inside.size(), 0);
   const double h = g.cellSize;
   for (const SSV& s : ssvs) {
-    const Aabb b = boundsOf(s);
+    const Aabb b = ssvBounds(s);
     auto lo = [&](int a) {
       return std::max(0, int(std::floor((b.min[a] - g.origin[a]) / h - 0.5)));
     };

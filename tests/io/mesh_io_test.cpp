@@ -1,6 +1,6 @@
 // Mesh readers and writers (approx/io/src/mesh_io.cpp, read_*.cpp): every format on small files
 // written here with known contents, every bad-input class with the message it must give, the
-// CGAL demo meshes against /work/shared/data/cgal-meshes.tsv, and seeded mutation fuzzing.
+// CGAL demo meshes against ../shared/data/cgal-meshes.tsv, and seeded mutation fuzzing.
 #include "ssv/io/mesh_io.h"
 
 #include <gtest/gtest.h>
@@ -523,8 +523,8 @@ TEST(ReadMesh, WeldingKeepsDeliberatePinches) {
 
 TEST(ReadMesh, CgalMeshesMatchReferenceTable) {
   if (!test::haveCgalData()) GTEST_SKIP() << "data/meshes missing (run scripts/setup.sh)";
-  std::ifstream tsv("/work/shared/data/cgal-meshes.tsv");
-  if (!tsv) tsv.open(std::string(SSV_SOURCE_DIR) + "/tests/data/cgal-meshes.tsv");
+  // shared/ stands beside the checkout (developers and CI).
+  std::ifstream tsv(std::string(SSV_SOURCE_DIR) + "/../shared/data/cgal-meshes.tsv");
   if (!tsv) GTEST_SKIP() << "cgal-meshes.tsv missing";
   std::string line;
   std::getline(tsv, line);
