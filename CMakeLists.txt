@@ -27,7 +27,7 @@ if(SSV_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- Dependencies (Debian 12 packages only; see scripts/setup.sh) ---------------------------
+# ---- Dependencies (Debian 12 packages only; see cli/scripts/setup.sh) ---------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
@@ -40,7 +40,7 @@ find_package(PkgConfig REQUIRED)
 # precision only).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64>=3.24)
 
-include(cmake/ssv_helpers.cmake)
+include(tests/ssv_add_test.cmake)
 
 # ---- Modules ---------------------------------------------------------------------------------
 add_subdirectory(approx)

@@ -135,9 +135,9 @@ TEST_F(CliTest, GltfOutputIsValidGlb) {
   const std::string glb = slurp(path("c.glb"));
   ASSERT_GT(glb.size(), 20u);
   EXPECT_EQ(glb.substr(0, 4), "glTF");
-  // The Khronos validator (npm gltf-validator, installed by scripts/setup.sh under tools/).
-  const fs::path validator = fs::path(SSV_SOURCE_DIR) / "tools" / "validate_gltf.js";
-  if (!fs::exists(fs::path(SSV_SOURCE_DIR) / "tools" / "node_modules" / "gltf-validator")) {
+  // The Khronos validator (npm gltf-validator, installed by cli/scripts/setup.sh under tests/tools/).
+  const fs::path validator = fs::path(SSV_SOURCE_DIR) / "tests" / "tools" / "validate_gltf.js";
+  if (!fs::exists(fs::path(SSV_SOURCE_DIR) / "tests" / "tools" / "node_modules" / "gltf-validator")) {
     GTEST_SKIP() << "gltf-validator not installed";
   }
   const std::string cmd = "node " + validator.string() + " " + path("c.glb") + " >" +

@@ -1,7 +1,7 @@
 // glTF export (approx/io/src/gltf_export.cpp): the JSON structure of KHR_implicit_shapes /
 // KHR_physics_rigid_bodies / SSV_rect_swept_sphere, shape placement (capsule Y axis onto the
 // segment), axis and unit mapping, the RSS hull mesh, reading our own output back, and the
-// Khronos glTF validator (when installed under tools/node_modules).
+// Khronos glTF validator (when installed under tests/tools/node_modules).
 #include "ssv/io/gltf_export.h"
 
 #include <gtest/gtest.h>
@@ -238,8 +238,8 @@ TEST(RssHullMesh, ClosedOutwardOnTheSurfaceAndCloseInVolume) {
 
 TEST(WriteGltf, PassesKhronosValidator) {
   const std::string root = SSV_SOURCE_DIR;
-  if (!std::filesystem::exists(root + "/tools/node_modules/gltf-validator")) {
-    GTEST_SKIP() << "gltf-validator not installed (scripts/setup.sh installs it into tools/node_modules)";
+  if (!std::filesystem::exists(root + "/tests/tools/node_modules/gltf-validator")) {
+    GTEST_SKIP() << "gltf-validator not installed (cli/scripts/setup.sh installs it into tests/tools/node_modules)";
   }
   if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "node not found";
   test::TempDir d;
@@ -260,7 +260,7 @@ TEST(WriteGltf, PassesKhronosValidator) {
   ASSERT_TRUE(writeGltf(bigPath, {b}, opt).ok());
   for (const std::string& f : {path, bigPath}) {
     const std::string report = d.file("report.json");
-    const std::string cmd = "node " + root + "/tools/validate_gltf.js " + f + " > " + report + " 2>&1";
+    const std::string cmd = "node " + root + "/tests/tools/validate_gltf.js " + f + " > " + report + " 2>&1";
     const int rc = std::system(cmd.c_str());
     const Result<std::string> out = readFile(report);
     EXPECT_EQ(rc, 0) << (out.ok() ? *out : std::string("(no output)"));

@@ -173,7 +173,7 @@ TEST(Scenes, ReplayIsByteIdenticalAndValid) {
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 2);
   if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "node not installed";
-  const std::string cmd = "cd " SSV_SOURCE_DIR " && node tools/validate_gltf.js " + dir + "/replay0.glb > " + dir + "/validator.txt 2>&1";
+  const std::string cmd = "cd " SSV_SOURCE_DIR " && node tests/tools/validate_gltf.js " + dir + "/replay0.glb > " + dir + "/validator.txt 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << io::readFile(dir + "/validator.txt").value();
 }
 
@@ -241,7 +241,7 @@ TEST(Scenes, Drop15LayoutAndTriangleCount) {
   }
   long total = 0;
   for (const BodySpec& b : s->bodies) {
-    if (!std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing (scripts/setup.sh)";
+    if (!std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing (cli/scripts/setup.sh)";
     Result<TriangleMesh> m = io::readMesh(b.mesh);
     ASSERT_TRUE(m.ok()) << m.error();
     total += m->numTriangles();

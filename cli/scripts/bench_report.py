@@ -3,7 +3,7 @@
 (<machine>.md) and PNG plots (matplotlib): time per step by collision mode and scene, and
 penetration / stack height over time (from `ssv simulate --json --samples`).
 
-Usage (Debian python3 with python3-matplotlib): scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
+Usage (Debian python3 with python3-matplotlib): cli/scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
                                [--seconds S] [--skip-bench] [--skip-sim]
 Default filter: every BM_SceneStep except drop15/hull (HACD on 550k triangles takes too long).
 """
@@ -16,7 +16,7 @@ import socket
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def run_bench(build, regex):

@@ -2,7 +2,7 @@
 """Runs `ssv approximate --json` on every closed, manifold CGAL demo mesh with >= 1000 triangles
 and prints a Markdown table: mesh | triangles | SSVs | eps/diag | Hausdorff/diag | seconds.
 
-usage: scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
+usage: cli/scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
                                [--list ../shared/data/cgal-meshes.tsv] [--min-triangles 1000]
                                [--method components] [--out-dir DIR] [extra ssv options...]
 The mesh list is the TSV written by the mesh survey (columns file, T, closed, manifold, ...);
@@ -16,7 +16,7 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def find_ssv():

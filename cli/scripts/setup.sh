@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs everything SSV Toolkit needs on Debian 12 (idempotent), then unpacks the CGAL demo
-# meshes into data/meshes and installs the Khronos glTF validator into tools/.
+# meshes into data/meshes and installs the Khronos glTF validator into tests/tools/.
 # Runs as root, or through sudo when not root.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
@@ -35,7 +35,7 @@ if [ ! -f data/meshes/bunny00.off ]; then
 fi
 
 # Khronos glTF validator (npm package gltf-validator) for the export tests.
-if [ ! -f tools/node_modules/gltf-validator/package.json ]; then
-  echo "setup: installing gltf-validator into tools/" >&2
-  (cd tools && npm install --no-audit --no-fund --loglevel=error >/dev/null)
+if [ ! -f tests/tools/node_modules/gltf-validator/package.json ]; then
+  echo "setup: installing gltf-validator into tests/tools/" >&2
+  (cd tests/tools && npm install --no-audit --no-fund --loglevel=error >/dev/null)
 fi
