@@ -1,8 +1,11 @@
 // Torus-pair narrow-phase benchmarks: the bespoke SSV narrow phase vs Bullet's own shapes for
 // the same SSVs vs GImpact on the render mesh (issue "SSV narrow phase", benchmarks section).
 //
-// Geometry: torus R = 1 m, r = 0.25 m, makeTorus(1, 0.25, 50, 20) = 2,000 triangles; two tori
-// lying flat, the upper one 0.45 m above the lower (0.05 m overlap).
+// Geometry: torus R = 1 m, r = 0.25 m, makeTorus(1, 0.25, 50, 20) = 2,000 triangles, and its
+// SSVs from the approximation pipeline exactly as `ssv approximate --method medial
+// --max-ssvs 8` computes them (approx::approximate at set-up; the kinds are printed and are the
+// benchmark label). Two tori lying flat, the upper one 0.45 m above the lower (0.05 m overlap
+// of the meshes). Every variant uses the same shapes in the same pose.
 //
 // Every variant runs through Bullet's dispatcher machinery the way a simulation step does:
 // the algorithm from btCollisionDispatcher::findAlgorithm, processCollision with a
@@ -24,11 +27,16 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <memory>
 #include <vector>
 
+#include "ssv/approx/approximate.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/mesh_validate.h"
 #include "ssv/sim/bullet_convert.h"
 #include "ssv/sim/bullet_shapes.h"
 #include "ssv/sim/ssv_body_shape.h"
@@ -47,21 +55,46 @@ TriangleMesh torusMesh() {
   return m;
 }
 
-// HAND-BUILT STAND-IN, NOT THE PIPELINE: the issue asks for the 8 SSVs of
-// `ssv approximate --max-ssvs 8` (helper "medial"), which does not exist yet. Until it does,
-// a ring of 8 LSS of radius r whose endpoints lie on a circle of radius ρ chosen so that the
-// chords' mean distance from the axis is R: ρ (1 + cos 22.5°) / 2 = R.
-// TODO(sim): replace by the pipeline output once `--max-ssvs` lands.
-std::vector<SSV> torusRingSSVs() {
-  const double half = M_PI / 8.0;
-  const double rho = 2.0 * kMajor / (1.0 + std::cos(half));
-  std::vector<SSV> out;
-  for (int k = 0; k < 8; ++k) {
-    const double a0 = 2.0 * half * k, a1 = 2.0 * half * (k + 1);
-    out.push_back(LineSSV{Vec3(rho * std::cos(a0), rho * std::sin(a0), 0.0),
-                          Vec3(rho * std::cos(a1), rho * std::sin(a1), 0.0), kMinor});
-  }
-  return out;
+/// "8 SSVs: 8 line" style summary of the kinds.
+std::string kindSummary(const std::vector<SSV>& ssvs) {
+  int count[kSSVKindCount] = {0, 0, 0};
+  for (const SSV& s : ssvs) ++count[static_cast<int>(kindOf(s))];
+  char buf[128];
+  int len = std::snprintf(buf, sizeof buf, "%zu SSVs:", ssvs.size());
+  for (int k = 0; k < kSSVKindCount; ++k)
+    if (count[k] > 0 && len > 0 && len < static_cast<int>(sizeof buf))
+      len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), " %d %s",
+                           count[k], kindName(static_cast<SSVKind>(k)));
+  return std::string(buf);
+}
+
+// The 8 SSVs of `ssv approximate --method medial --max-ssvs 8` on the torus mesh: the same
+// pipeline calls as cli/approximate_command.cpp (prepareMesh, balanced medial preset with
+// maxSSVs = 8 and the default fit options), run once at set-up and shared by all variants.
+// The kinds that came out are printed on stderr and put in each benchmark's label.
+const std::vector<SSV>& torusSSVs() {
+  static const std::vector<SSV> ssvs = [] {
+    const TriangleMesh mesh = torusMesh();
+    Result<io::PreparedMesh> prepared = io::prepareMesh(mesh, "makeTorus(1, 0.25, 50, 20)");
+    if (!prepared.ok()) {
+      std::fprintf(stderr, "%s\n", prepared.error().c_str());
+      std::abort();
+    }
+    approx::ApproximateOptions opt;
+    opt.method = approx::RegionMethod::kMedial;
+    opt.medial = approx::medialPreset(approx::SegmentationLevel::kBalanced);
+    opt.medial.maxSSVs = 8;
+    opt.medial.fit = opt.fit;
+    Result<approx::ApproximateResult> r = approx::approximate(prepared->mesh, opt);
+    if (!r.ok() || r->ssvs.empty()) {
+      std::fprintf(stderr, "torus approximation failed: %s\n", r.ok() ? "no SSVs" : r.error().c_str());
+      std::abort();
+    }
+    std::fprintf(stderr, "[BM_TorusPair] torus %d triangles -> %s\n", mesh.numTriangles(),
+                 kindSummary(r->ssvs).c_str());
+    return r->ssvs;
+  }();
+  return ssvs;
 }
 
 // Two collision objects with a persistent algorithm between them, as in a dispatcher pass.
@@ -109,7 +142,8 @@ struct PairHarness {
   }
 };
 
-void run(benchmark::State& state, PairHarness& h) {
+void run(benchmark::State& state, PairHarness& h, const std::string& label) {
+  state.SetLabel(label);
   for (int warm = 0; warm < 4; ++warm) h.process();  // fill the persistent manifolds
   for (auto _ : state) {
     h.process();
@@ -122,13 +156,13 @@ void run(benchmark::State& state, PairHarness& h) {
 }
 
 void BM_TorusPair_ssv(benchmark::State& state) {
-  SSVBodyShape a(torusRingSSVs()), b(torusRingSSVs());
+  SSVBodyShape a(torusSSVs()), b(torusSSVs());
   PairHarness h(&a, &b, registerSSVCollision);
-  run(state, h);
+  run(state, h, kindSummary(torusSSVs()));
 }
 
 void BM_TorusPair_ssv_direct(benchmark::State& state) {
-  const SSVBodyShape a(torusRingSSVs()), b(torusRingSSVs());
+  const SSVBodyShape a(torusSSVs()), b(torusSSVs());
   const Transform bInA{Mat3::Identity(), Vec3(0, 0, 2 * kMinor - kOverlap)};
   std::vector<std::pair<int, int>> pairs;
   int points = 0;
@@ -143,16 +177,17 @@ void BM_TorusPair_ssv_direct(benchmark::State& state) {
     }
   }
   state.SetItemsProcessed(state.iterations());
+  state.SetLabel(kindSummary(torusSSVs()));
   state.counters["contact_points"] = points;
   state.counters["ssv_pairs"] = static_cast<double>(pairs.size());
 }
 
 void BM_TorusPair_bullet(benchmark::State& state) {
   ShapeStore store;
-  btCompoundShape* a = makeBulletCompound(torusRingSSVs(), &store);
-  btCompoundShape* b = makeBulletCompound(torusRingSSVs(), &store);
+  btCompoundShape* a = makeBulletCompound(torusSSVs(), &store);
+  btCompoundShape* b = makeBulletCompound(torusSSVs(), &store);
   PairHarness h(a, b, nullptr);
-  run(state, h);
+  run(state, h, kindSummary(torusSSVs()) + " as btCompoundShape");
 }
 
 void BM_TorusPair_gimpact(benchmark::State& state) {
@@ -161,7 +196,7 @@ void BM_TorusPair_gimpact(benchmark::State& state) {
   btGImpactMeshShape* a = makeGImpactShape(mesh, &store);
   btGImpactMeshShape* b = makeGImpactShape(mesh, &store);
   PairHarness h(a, b, registerGImpactCollision);
-  run(state, h);
+  run(state, h, std::to_string(mesh.numTriangles()) + " triangles as btGImpactMeshShape");
 }
 
 BENCHMARK(BM_TorusPair_ssv)->Name("BM_TorusPair/ssv");

@@ -6,7 +6,10 @@
 // prepared up front (seeded): uniformly random rotation of B and a random direction, with B
 // moved along that direction until the SSV distance is a uniform target in [−0.08, 0.02]
 // (every pose is within the speculative margin, about 4 in 5 penetrate: the contact case a
-// solver step sees). Each iteration runs one pose, cycling through the 1024.
+// solver step sees). LSS_LSS (and the two Bullet capsule benchmarks, on the same poses): every
+// second pose is near-parallel (see benchPoses), so the 2-point manifold is part of the
+// measurement; the counter points/query reports the average point count. Each iteration runs
+// one pose, cycling through the 1024.
 //
 // Bullet paths (the algorithm btCollisionDispatcher::findAlgorithm picks with
 // btDefaultCollisionConfiguration, found once per benchmark; per iteration the two
@@ -62,33 +65,55 @@ Vec3 unitVec(Rng& rng) {
   }
 }
 
-/// Poses of B in A (A at the origin), seeded; see the file comment.
-std::vector<Transform> benchPoses(const SSV& a, const SSV& b, std::uint64_t seed) {
+/// Poses of B in A (A at the origin), seeded; see the file comment. With `nearParallel`, every
+/// second pose is a capsule-on-capsule one: B's axis within 0.04 rad of A's (x), B displaced
+/// along x by up to ±0.6 and moved away perpendicular to x (±0.04 rad), so the cores overlap
+/// lengthwise and collideLineLine takes its 2-point path.
+std::vector<Transform> benchPoses(const SSV& a, const SSV& b, std::uint64_t seed,
+                                  bool nearParallel = false) {
   Rng rng(seed);
   std::vector<Transform> poses;
   poses.reserve(kPoseCount);
   while (static_cast<int>(poses.size()) < kPoseCount) {
     Transform x;
-    Eigen::Vector4d q;
-    do {
-      q = Eigen::Vector4d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1),
-                          rng.uniform(-1, 1));
-    } while (q.squaredNorm() < 1e-4 || q.squaredNorm() > 1.0);
-    q.normalize();
-    x.R = Quat(q[0], q[1], q[2], q[3]).toRotationMatrix();
-    const Vec3 dir = unitVec(rng);
+    Vec3 base = Vec3::Zero(), dir;
+    if (nearParallel && poses.size() % 2 == 1) {
+      const Vec3 tiltAxis = unitVec(rng);
+      x.R = (Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), Vec3::UnitX()) *
+             Eigen::AngleAxisd(rng.uniform(0.0, 0.04), tiltAxis))
+                .toRotationMatrix();
+      base = Vec3(rng.uniform(-0.6, 0.6), 0.0, 0.0);
+      const double phi = rng.uniform(-M_PI, M_PI);
+      dir = Vec3(rng.uniform(-0.04, 0.04), std::cos(phi), std::sin(phi)).normalized();
+    } else {
+      Eigen::Vector4d q;
+      do {
+        q = Eigen::Vector4d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1),
+                            rng.uniform(-1, 1));
+      } while (q.squaredNorm() < 1e-4 || q.squaredNorm() > 1.0);
+      q.normalize();
+      x.R = Quat(q[0], q[1], q[2], q[3]).toRotationMatrix();
+      dir = unitVec(rng);
+    }
     const double target = rng.uniform(-0.08, 0.02);
     // Bisection on the offset along dir (distance is monotone enough from 0 outward: B starts
-    // overlapping A at the origin and is separated at 5 m).
+    // overlapping A at the base point and is separated at 5 m).
     double lo = 0.0, hi = 5.0;
     for (int it = 0; it < 60; ++it) {
-      x.p = 0.5 * (lo + hi) * dir;
+      x.p = base + 0.5 * (lo + hi) * dir;
       (ssvDistance(a, b, x) < target ? lo : hi) = 0.5 * (lo + hi);
     }
-    x.p = hi * dir;
+    x.p = base + hi * dir;
     if (std::abs(ssvDistance(a, b, x) - target) < 1e-6) poses.push_back(x);
   }
   return poses;
+}
+
+/// The pose set of a pair: LSS_LSS mixes in the near-parallel poses (the 2-point
+/// manifold must be measured), every other pair uses uniform random poses.
+std::vector<Transform> pairPoses(const SSV& a, const SSV& b, SSVKind ka, SSVKind kb,
+                                 std::uint64_t seed) {
+  return benchPoses(a, b, seed, ka == SSVKind::kLine && kb == SSVKind::kLine);
 }
 
 const char* shortName(SSVKind k) {
@@ -101,7 +126,7 @@ std::uint64_t pairSeed(SSVKind a, SSVKind b) {
 
 void BM_Collide(benchmark::State& state, SSVKind ka, SSVKind kb) {
   const SSV a = benchShape(ka), b = benchShape(kb);
-  const std::vector<Transform> poses = benchPoses(a, b, pairSeed(ka, kb));
+  const std::vector<Transform> poses = pairPoses(a, b, ka, kb, pairSeed(ka, kb));
   std::size_t i = 0;
   std::int64_t points = 0;
   for (auto _ : state) {
@@ -189,7 +214,8 @@ void runBullet(benchmark::State& state, btCollisionShape* shapeA, btCollisionSha
 
 void BM_BulletCapsuleCapsule(benchmark::State& state) {
   const SSV a = benchShape(SSVKind::kLine);
-  const std::vector<Transform> poses = benchPoses(a, a, pairSeed(SSVKind::kLine, SSVKind::kLine));
+  const std::vector<Transform> poses =
+      pairPoses(a, a, SSVKind::kLine, SSVKind::kLine, pairSeed(SSVKind::kLine, SSVKind::kLine));
   const auto& l = std::get<LineSSV>(a);
   btCapsuleShapeX ca(l.radius, l.length()), cb(l.radius, l.length());
   runBullet(state, &ca, &cb, poses);
@@ -197,7 +223,7 @@ void BM_BulletCapsuleCapsule(benchmark::State& state) {
 
 void BM_BulletMultiSphere(benchmark::State& state, SSVKind ka, SSVKind kb) {
   const SSV a = benchShape(ka), b = benchShape(kb);
-  const std::vector<Transform> poses = benchPoses(a, b, pairSeed(ka, kb));
+  const std::vector<Transform> poses = pairPoses(a, b, ka, kb, pairSeed(ka, kb));
   const auto sa = multiSphere(a), sb = multiSphere(b);
   runBullet(state, sa.get(), sb.get(), poses);
 }

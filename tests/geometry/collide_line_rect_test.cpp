@@ -40,14 +40,19 @@ TEST(CollideLineRect, TiltedCapsuleTouchesWithOneEnd) {
   EXPECT_EQ(m.points[0].id, (0u << 16) | 8u);
 }
 
-TEST(CollideLineRect, SegmentThroughFaceUsesOrientedFaceNormal) {
-  const LineSSV a{{0.2, 0.1, -1}, {0.2, 0.1, 2}, 0.1};  // midpoint z = 0.5 above the face
+TEST(CollideLineRect, SegmentThroughFaceUsesLeastTranslation) {
+  const LineSSV a{{0.2, 0.1, -1}, {0.2, 0.1, 2}, 0.1};  // through the face at (0.2, 0.1)
   const RectSSV b{{-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0.1};
   const Manifold m = collide(a, b, Transform{});
   ASSERT_EQ(m.pointCount, 1);
-  // Rectangle normal +z oriented from A's centre (z = 0.5) toward B's centre (z = 0): −z.
-  EXPECT_NEAR((m.normal - Vec3(0, 0, -1)).norm(), 0.0, 1e-15);
-  EXPECT_NEAR(m.points[0].separation, -0.1, 1e-15);  // −r_b: the segment is along the normal
+  // Translations of B that separate the cores: −x 0.8 (its edge x = 1 past x = 0.2), −y 0.9,
+  // +x 1.2, +y 1.1, −z 1, +z 2: the least is −x, depth 0.8 + r_a + r_b = 1.
+  EXPECT_NEAR((m.normal - Vec3(-1, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(m.points[0].separation, -1.0, 1e-14);
+  // The pair: a point of the segment (x = 0.2, minus r_a) against the rectangle's edge x = +1
+  // (plus r_b), which B's move along −x must clear.
+  EXPECT_NEAR(m.points[0].pointB.x(), 1.0 + 0.1, 1e-14);
+  EXPECT_NEAR(m.points[0].pointA.x(), 0.2 - 0.1, 1e-14);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // RSS–RSS manifolds (collide_rect_rect.cpp): box on box faces → 4 points; clipped overlaps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "collide_test_util.h"
 
 namespace ssv {
@@ -73,6 +76,71 @@ TEST(CollideRectRect, EdgeOnEdgeIsOnePoint) {
   const Manifold m = collide(a, b, x, 0.5);
   ASSERT_EQ(m.pointCount, 1);
   EXPECT_NEAR(m.points[0].separation, std::sqrt(0.02) - 0.2, 1e-15);
+}
+
+TEST(CollideRectRect, TippedRectOnItsEdgeGivesTwoPoints) {
+  // B: a unit square tipped 45° about x, its lower edge (along x) resting on A's face.
+  const RectSSV a{{-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0.1};
+  const double c = std::sqrt(0.5);
+  const RectSSV b{{-0.5, 0, 0}, {1, 0, 0}, {0, c, c}, 0.1};
+  Transform x;
+  x.p = Vec3(0.2, 0, 0.19);  // core gap 0.19: 0.01 overlap
+  const Manifold m = collide(a, b, x);
+  ASSERT_EQ(m.pointCount, 2);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-12);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(m.points[i].separation, -0.01, 1e-12);
+    EXPECT_NEAR(m.points[i].pointA.z(), 0.1, 1e-12);
+  }
+  EXPECT_NEAR(std::abs(m.points[0].pointA.x() - m.points[1].pointA.x()), 1.0, 1e-12);
+  // The same with A and B swapped (A's edge on B's face): the flipped manifold.
+  const Manifold w = collide(b, a, x.inverse());
+  ASSERT_EQ(w.pointCount, 2);
+  EXPECT_NEAR((x.R * w.normal + m.normal).norm(), 0.0, 1e-12);
+}
+
+TEST(CollideRectRect, FlatRectAcrossAnEdgeGivesTwoPoints) {
+  // A: a vertical square (x–z plane), its top edge z = 1 along x; B lies flat across it.
+  const RectSSV a{{0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 0.1};
+  const RectSSV b{{-1, -0.5, 0}, {3, 0, 0}, {0, 1, 0}, 0.1};
+  Transform x;
+  x.p = Vec3(0, 0, 1.18);  // core gap 0.18: 0.02 overlap
+  const Manifold m = collide(a, b, x);
+  ASSERT_EQ(m.pointCount, 2);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-12);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(m.points[i].separation, -0.02, 1e-12);
+  // The whole edge x ∈ [0, 1] is in contact: the points are its ends.
+  EXPECT_NEAR(std::min(m.points[0].pointA.x(), m.points[1].pointA.x()), 0.0, 1e-12);
+  EXPECT_NEAR(std::max(m.points[0].pointA.x(), m.points[1].pointA.x()), 1.0, 1e-12);
+}
+
+TEST(CollideRectRect, ParallelEdgesGiveTheirOverlap) {
+  // Two vertical squares edge to edge: A's top edge z = 1 (x ∈ [0,1]) under B's bottom edge,
+  // B shifted by 0.4 along x and turned about x so the faces are not parallel.
+  const RectSSV a{{0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 0.1};
+  const double c = std::sqrt(0.5);
+  const RectSSV b{{0, 0, 0}, {1, 0, 0}, {0, c, c}, 0.1};
+  Transform x;
+  x.p = Vec3(0.4, 0, 1.19);
+  const Manifold m = collide(a, b, x);
+  ASSERT_EQ(m.pointCount, 2);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-12);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(m.points[i].separation, -0.01, 1e-12);
+  EXPECT_NEAR(std::min(m.points[0].pointA.x(), m.points[1].pointA.x()), 0.4, 1e-12);
+  EXPECT_NEAR(std::max(m.points[0].pointA.x(), m.points[1].pointA.x()), 1.0, 1e-12);
+}
+
+TEST(CollideRectRect, CrossingCoresUseLeastTranslation) {
+  // A flat 2×2 square; B a vertical 2×2 square (x–z) through it, its bottom edge at z = −0.3.
+  // Separating moves of B: +z 0.3 (the least), −z 1.7, ±x 2, ±y 1 (A's half width).
+  const RectSSV a{{-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0.05};
+  const RectSSV b{{-1, 0, 0}, {2, 0, 0}, {0, 0, 2}, 0.05};
+  Transform x;
+  x.p = Vec3(0, 0.2, -0.3);
+  const Manifold m = collide(a, b, x);
+  ASSERT_GE(m.pointCount, 1);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-12);
+  for (int i = 0; i < m.pointCount; ++i) EXPECT_NEAR(m.points[i].separation, -0.4, 1e-12);
 }
 
 }  // namespace

@@ -24,8 +24,8 @@ void fuzzPair(SSVKind ka, SSVKind kb, std::uint64_t seed, int poses) {
         test::randomPose(rng, aligned, 0.5 + 0.45 * (static_cast<int>(ka) + static_cast<int>(kb)));
     const double speculative = i % 3 == 0 ? kSpeculativeDistance : 0.3;
     Vec3 pa, pb;
-    const double dRef = test::referenceDistance(test::paramSet(a, Transform{}),
-                                                test::paramSet(b, bInA), &pa, &pb);
+    const test::ParamSet setA = test::paramSet(a, Transform{}), setB = test::paramSet(b, bInA);
+    const double dRef = test::referenceDistance(setA, setB, &pa, &pb);
     const Vec3 refDir = dRef > 0.0 ? Vec3((pb - pa) / dRef) : Vec3::UnitZ();
     const double ra = radiusOf(a), rb = radiusOf(b);
     const SSV bA = transformed(b, bInA);
@@ -34,7 +34,7 @@ void fuzzPair(SSVKind ka, SSVKind kb, std::uint64_t seed, int poses) {
                              std::to_string(i);
     test::checkManifold(
         m, dRef, refDir, ra, rb, speculative, [&](const Vec3& x) { return signedDistance(a, x); },
-        [&](const Vec3& x) { return signedDistance(bA, x); }, what.c_str());
+        [&](const Vec3& x) { return signedDistance(bA, x); }, what.c_str(), &setA, &setB);
     if (::testing::Test::HasFailure()) return;
     withPoints += m.pointCount > 0;
     multi += m.pointCount > 1;

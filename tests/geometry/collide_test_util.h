@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <limits>
 
 #include "ssv/geometry/closest_point.h"
@@ -192,12 +193,48 @@ inline double referenceDistance(const ParamSet& A, const ParamSet& B, Vec3* pa =
 /// Distance tolerance: 1e-9 relative to the geometry scale (cores are O(1)).
 inline constexpr double kTol = 1e-9;
 
+/// Directional core depth along u (translation of B along +u that separates the sets):
+/// max over A's corners of x·u − min over B's corners of y·u (parameter boxes attain their
+/// extremes at corners). Negative when the sets are apart along u.
+inline double directionalDepth(const ParamSet& A, const ParamSet& B, const Vec3& u) {
+  auto extreme = [&u](const ParamSet& P, double sg) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (int c = 0; c < (1 << P.k); ++c) {
+      Vec3 x = P.o;
+      for (int i = 0; i < P.k; ++i)
+        if ((c >> i) & 1) x += P.e[i];
+      best = std::max(best, sg * x.dot(u));
+    }
+    return sg * best;
+  };
+  return extreme(A, 1.0) - extreme(B, -1.0);
+}
+
+/// Least directional depth over `count` Fibonacci-sphere directions: an upper bound of the true
+/// (EPA) penetration depth, computed without the library's choice of axes.
+inline double sampledMinDepth(const ParamSet& A, const ParamSet& B, int count = 600) {
+  double best = std::numeric_limits<double>::infinity();
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < count; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / count;
+    const double rr = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const Vec3 u(rr * std::cos(golden * i), rr * std::sin(golden * i), z);
+    best = std::min(best, directionalDepth(A, B, u));
+  }
+  return best;
+}
+
 /// Checks the manifold contract for a pair with known reference core distance dRef (and the
 /// reference closest-point direction when the cores are apart). `surfaceA` / `surfaceB` return
-/// the signed distance of a point (A's frame) to the surfaces.
+/// the signed distance of a point (A's frame) to the surfaces. With the cores' parameter sets
+/// (setA, setB) the intersecting case is checked against the true penetration depth too: the
+/// depth along the manifold normal is no more than along any of 600 sampled directions (the
+/// normal is the least-translation one), no point is deeper than that depth + r_a + r_b, and
+/// the deepest point reaches it.
 template <class SdfA, class SdfB>
 void checkManifold(const Manifold& m, double dRef, const Vec3& refDir, double ra, double rb,
-                   double speculative, SdfA surfaceA, SdfB surfaceB, const char* what) {
+                   double speculative, SdfA surfaceA, SdfB surfaceB, const char* what,
+                   const ParamSet* setA = nullptr, const ParamSet* setB = nullptr) {
   SCOPED_TRACE(what);
   ASSERT_NEAR(m.normal.norm(), 1.0, 1e-12);
   ASSERT_LE(m.pointCount, kMaxManifoldPoints);
@@ -210,9 +247,22 @@ void checkManifold(const Manifold& m, double dRef, const Vec3& refDir, double ra
     EXPECT_EQ(m.pointCount, 0);
   }
   const bool apart = dRef > 1e-6;
-  if (apart && dRef > 1e-3) {
+  // (An empty manifold's normal is only a hint: pairs rejected by a bounding test keep the
+  // centre direction.)
+  if (apart && dRef > 1e-3 && m.pointCount > 0) {
     EXPECT_NEAR(m.normal.dot(refDir), 1.0, 1e-9) << "normal " << m.normal.transpose()
                                                  << " ref " << refDir.transpose();
+  }
+  // The deepest a contact may be: the SSV distance when apart; when the cores intersect, the
+  // depth along the normal (checked to be the least) + r_a + r_b (needs the sets).
+  double floorSep = ssvRef;
+  if (!apart) {
+    floorSep = -std::numeric_limits<double>::infinity();
+    if (setA && setB) {
+      const double dn = directionalDepth(*setA, *setB, m.normal);
+      EXPECT_LE(dn, sampledMinDepth(*setA, *setB) + kTol) << "normal is not least translation";
+      floorSep = -(dn + ra + rb);
+    }
   }
   double minSep = std::numeric_limits<double>::infinity();
   for (int i = 0; i < m.pointCount; ++i) {
@@ -221,14 +271,16 @@ void checkManifold(const Manifold& m, double dRef, const Vec3& refDir, double ra
     EXPECT_NEAR(surfaceB(p.pointB), 0.0, kTol) << "pointB off B's surface, point " << i;
     EXPECT_NEAR(p.separation, (p.pointB - p.pointA).dot(m.normal), 1e-12);
     EXPECT_LT(p.separation, speculative);
-    // No contact deeper than the true depth: ≥ SSV distance when apart; when the cores
-    // intersect the true depth is ≥ r_a + r_b.
-    EXPECT_GE(p.separation, (apart ? ssvRef : -(ra + rb)) - kTol) << "point " << i;
+    // No contact deeper than the true depth.
+    EXPECT_GE(p.separation, floorSep - kTol) << "point " << i;
     minSep = std::min(minSep, p.separation);
     for (int j = 0; j < i; ++j) EXPECT_NE(p.id, m.points[j].id) << "duplicate id";
   }
   if (m.pointCount == 1 && apart) {
     EXPECT_NEAR(minSep, ssvRef, kTol);
+  }
+  if (!apart && m.pointCount > 0 && std::isfinite(floorSep)) {
+    EXPECT_NEAR(minSep, floorSep, kTol) << "the deepest point is the true depth";
   }
 }
 

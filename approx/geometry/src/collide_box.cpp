@@ -15,10 +15,11 @@ using namespace detail;
 ///   best aligned with the closest-point direction, then the first in −x,+x,−y,+y,−z,+z) gives
 ///   the exact distance and the manifold through the pair collide functions (face clipping
 ///   included). featureA = 16·(face+1) + feature on the face rectangle.
-/// - Core intersecting the box: the box face axis of least translation (SAT over the three
-///   face axes) gives the normal and each core vertex gives a plane-style point against that
-///   face. Approximation: this depth can exceed the true core penetration when the minimum
-///   translation is along an edge–edge direction (rare for SSVs resting against walls).
+/// - Core intersecting the solid box (a core vertex inside, or touching within kCoreTouch):
+///   penetrationManifold (collide_detail.h) with the box as a 3-parameter box: the least
+///   translation over the box face axes, box edge × core edge and core edge × core edge
+///   directions is the exact penetration depth (no approximation), and the points are the
+///   support points of core and box along it (featureA = 200 + the box parameter code).
 Manifold collideBoxSSV(const Box& a, const SSV& b, const Transform& bInBox, double speculative) {
   const Vec3& h = a.halfExtents;
   // Vertex inside test (core entirely inside needs it; partial overlaps give face distance 0).
@@ -71,35 +72,27 @@ Manifold collideBoxSSV(const Box& a, const SSV& b, const Transform& bInBox, doub
       m.points[i].id += static_cast<std::uint32_t>(16 * (bestFace + 1)) << 16;
     return m;
   }
-  // Penetrating core: least-translation face axis.
-  int face = 0;
-  double minT = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < 6; ++f) {
-    const int k = f >> 1;
-    const double sg = (f & 1) ? 1.0 : -1.0;
-    double lo = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < nv; ++i) lo = std::min(lo, sg * v[i].x[k]);
-    const double T = h[k] - lo;
-    if (T < minT) minT = T, face = f;
+  // Core intersecting the solid box: exact penetration (the box is a parameter box too).
+  CoreBox boxCore;
+  boxCore.o = -h;
+  boxCore.k = 3;
+  for (int k = 0; k < 3; ++k) boxCore.e[k] = 2.0 * h[k] * Vec3::Unit(k);
+  CoreBox core;
+  switch (kindOf(b)) {
+    case SSVKind::kPoint: core = coreBox(bInBox.apply(std::get<PointSSV>(b).center)); break;
+    case SSVKind::kLine: {
+      const auto& l = std::get<LineSSV>(b);
+      core = coreBox(bInBox.apply(l.a), bInBox.applyVector(l.b - l.a));
+      break;
+    }
+    case SSVKind::kRect: {
+      const auto& r = std::get<RectSSV>(b);
+      core = coreBox(bInBox.apply(r.origin), bInBox.applyVector(r.edge0),
+                     bInBox.applyVector(r.edge1));
+      break;
+    }
   }
-  const int k = face >> 1;
-  const double sg = (face & 1) ? 1.0 : -1.0;
-  Manifold m;
-  m.normal = Vec3::Zero();
-  m.normal[k] = sg;
-  const int nv2 = coreVertices(b, bInBox, m.normal, v);
-  const double rb = radiusOf(b);
-  for (int i = 0; i < nv2; ++i) {
-    const Vec3 pB = v[i].x + rb * v[i].m;
-    const double gap = pB.dot(m.normal) - h[k];
-    if (gap >= speculative) continue;
-    ManifoldPoint& p = m.points[m.pointCount++];
-    p.pointB = pB;
-    p.pointA = pB - gap * m.normal;
-    p.separation = gap;
-    p.id = makeId(static_cast<std::uint32_t>(16 * (face + 1) + 8), v[i].feature);
-  }
-  return m;
+  return penetrationManifold(boxCore, 0.0, core, radiusOf(b), speculative);
 }
 
 }  // namespace ssv

@@ -16,8 +16,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <variant>
 
+#include "ssv/geometry/distance.h"
 #include "ssv/geometry/manifold.h"
 #include "ssv/geometry/ssv.h"
 
@@ -75,7 +77,7 @@ inline Vec3 surfaceDirSeg(const Vec3& n, const Vec3& d, double t) {
   Vec3 m = n;
   coneClip(m, n, d, t);
   const double mm = m.squaredNorm();
-  if (mm > 1e-24) return m / std::sqrt(mm);
+  if (mm > 1e-24) return m * (1.0 / std::sqrt(mm));
   return d.unitOrthogonal();  // n along the segment at an interior point
 }
 
@@ -85,7 +87,7 @@ inline Vec3 surfaceDirRect(const Vec3& n, const Vec3& e0, const Vec3& e1, double
   coneClip(m, n, e0, s);
   coneClip(m, n, e1, t);
   const double mm = m.squaredNorm();
-  if (mm > 1e-24) return m / std::sqrt(mm);
+  if (mm > 1e-24) return m * (1.0 / std::sqrt(mm));
   const Vec3 nr = e0.cross(e1);
   if (nr.squaredNorm() > 0.0) return nr.normalized();  // n in the face plane at an interior point
   return n;
@@ -119,15 +121,16 @@ inline void addPoint(Manifold& m, const Candidate& c) {
   p.id = c.id;
 }
 
-/// Adds up to four of `count` candidates with separation < speculative and core gap ≥ −kGapTol
+/// Adds up to four of `count` candidates with separation < speculative and core gap ≥ minCoreGap
 /// (Bullet's sortCachedPoints / Box2D style reduction): the deepest, the one farthest from it,
 /// then the two that maximise the triangle area on either side of that line (about normal n).
 /// Returns the number of points added.
-inline int addReduced(Manifold& m, const Candidate* c, int count, double speculative) {
+inline int addReduced(Manifold& m, const Candidate* c, int count, double speculative,
+                      double minCoreGap = -kGapTol) {
   int idx[16];
   int k = 0;
   for (int i = 0; i < count && k < 16; ++i)
-    if (c[i].separation < speculative && c[i].coreGap >= -kGapTol) idx[k++] = i;
+    if (c[i].separation < speculative && c[i].coreGap >= minCoreGap) idx[k++] = i;
   if (k <= kMaxManifoldPoints) {
     for (int i = 0; i < k; ++i) addPoint(m, c[idx[i]]);
     return k;
@@ -165,6 +168,17 @@ inline int addReduced(Manifold& m, const Candidate* c, int count, double specula
   if (i2 >= 0) addPoint(m, c[i2]);
   if (i3 >= 0 && i3 != i2) addPoint(m, c[i3]);
   return m.pointCount;
+}
+
+/// addReduced over the clipped candidates plus the closest pair `closest` (unless a candidate
+/// already has its feature id): the deepest point is then always the true distance, even when
+/// the clip region misses the closest pair. Returns the number of points added.
+inline int addReducedWithClosest(Manifold& m, Candidate* c, int count, const Candidate& closest,
+                                 double speculative) {
+  bool present = false;
+  for (int i = 0; i < count; ++i) present = present || c[i].id == closest.id;
+  if (!present) c[count++] = closest;
+  return addReduced(m, c, count, speculative);
 }
 
 /// Converts a manifold computed with the roles swapped (its A is our B, expressed in B's frame)
@@ -219,6 +233,295 @@ inline int coreVertices(const SSV& b, const Transform& xf, const Vec3& n, CoreVe
     }
   }
   return 0;
+}
+
+// ---- Shared clipping (segment on a face, segment along a segment) ----------------------------
+/// Liang–Barsky: the range [tau[0], tau[1]] of τ ∈ [0,1] for which the projection of
+/// p0 + τ·d onto the plane of rectangle (o, e0, e1) lies inside it, with the rectangle
+/// parameters bp[i][0..1] of each end (exact 0/1 where a rectangle bound fixed the end).
+/// False when empty or not longer than kLinearSlop (then one closest point is enough).
+inline bool clipSegmentToRect(const Vec3& p0, const Vec3& d, const Vec3& o, const Vec3& e0,
+                              const Vec3& e1, double tau[2], double bp[2][2]) {
+  const double l0 = e0.squaredNorm(), l1 = e1.squaredNorm();
+  if (!(l0 > 0.0 && l1 > 0.0)) return false;
+  const Vec3 r0 = p0 - o;
+  const double P[2] = {r0.dot(e0) / l0, r0.dot(e1) / l1};
+  const double D[2] = {d.dot(e0) / l0, d.dot(e1) / l1};
+  tau[0] = 0.0;
+  tau[1] = 1.0;
+  int bound[2] = {-1, -1};  // which parameter bound fixed each end: 2*axis + (0 low, 1 high)
+  for (int ax = 0; ax < 2; ++ax) {
+    for (int hi = 0; hi < 2; ++hi) {
+      // lo: P + τD ≥ 0  ⇔ −D τ ≤ P;  hi: P + τD ≤ 1 ⇔ D τ ≤ 1 − P.
+      const double pk = hi ? D[ax] : -D[ax];
+      const double qk = hi ? 1.0 - P[ax] : P[ax];
+      if (pk == 0.0) {
+        if (qk < 0.0) return false;
+        continue;
+      }
+      const double rr = qk / pk;
+      if (pk < 0.0) {
+        if (rr > tau[0]) tau[0] = rr, bound[0] = 2 * ax + hi;
+      } else {
+        if (rr < tau[1]) tau[1] = rr, bound[1] = 2 * ax + hi;
+      }
+    }
+  }
+  if (!((tau[1] - tau[0]) * d.norm() > kLinearSlop)) return false;
+  for (int i = 0; i < 2; ++i) {
+    bp[i][0] = clamp01(P[0] + tau[i] * D[0]);
+    bp[i][1] = clamp01(P[1] + tau[i] * D[1]);
+    if (bound[i] >= 0) bp[i][bound[i] >> 1] = (bound[i] & 1) ? 1.0 : 0.0;
+  }
+  return true;
+}
+
+/// Overlap of segment B (q0 + t·dB) projected onto segment A (p0 + s·dA): the two ends as
+/// parameter pairs (s[i], t[i]) (Box2D v3 b2CollideCapsules style). False when they do not
+/// overlap over more than kLinearSlop.
+inline bool segmentOverlap(const Vec3& p0, const Vec3& dA, const Vec3& q0, const Vec3& dB,
+                           double s[2], double t[2]) {
+  const double aa = dA.squaredNorm();
+  if (!(aa > 0.0) || !(dB.squaredNorm() > 0.0)) return false;
+  const double iaa = 1.0 / aa;
+  const double u0 = (q0 - p0).dot(dA) * iaa;
+  const double u1 = u0 + dB.dot(dA) * iaa;
+  if (u0 <= u1) {
+    s[0] = u0, t[0] = 0.0, s[1] = u1, t[1] = 1.0;
+  } else {
+    s[0] = u1, t[0] = 1.0, s[1] = u0, t[1] = 0.0;
+  }
+  if (s[1] < 0.0 || s[0] > 1.0) return false;
+  if (s[0] < 0.0 || s[1] > 1.0) {
+    const double iw = 1.0 / (u1 - u0);  // u1 ≠ u0 here: the range pokes out of [0, 1]
+    if (s[0] < 0.0) s[0] = 0.0, t[0] = clamp01(-u0 * iw);
+    if (s[1] > 1.0) s[1] = 1.0, t[1] = clamp01((1.0 - u0) * iw);
+  }
+  const double w = s[1] - s[0];
+  return w > 0.0 && w * w * aa > kLinearSlop * kLinearSlop;
+}
+
+// ---- Intersecting cores: exact penetration depth -------------------------------------------
+/// A core (or a solid box) as an affine parameter box {o + Σ p_i·e_i : p ∈ [0,1]^k}, k ≤ 3, in
+/// A's frame: a point (k = 0), a segment (1), a rectangle (2, e0 ⟂ e1), a box (3, orthogonal).
+struct CoreBox {
+  Vec3 o = Vec3::Zero();
+  Vec3 e[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  int k = 0;
+  Vec3 at(const double* p) const {
+    Vec3 x = o;
+    for (int i = 0; i < k; ++i) x += p[i] * e[i];
+    return x;
+  }
+  Vec3 center() const {
+    Vec3 x = o;
+    for (int i = 0; i < k; ++i) x += 0.5 * e[i];
+    return x;
+  }
+};
+
+inline CoreBox coreBox(const Vec3& o) { return CoreBox{o, {}, 0}; }
+inline CoreBox coreBox(const Vec3& o, const Vec3& d) {
+  CoreBox c{o, {}, 1};
+  c.e[0] = d;
+  return c;
+}
+inline CoreBox coreBox(const Vec3& o, const Vec3& e0, const Vec3& e1) {
+  CoreBox c{o, {}, 2};
+  c.e[0] = e0;
+  c.e[1] = e1;
+  return c;
+}
+
+/// Feature id of the parameters on a core box: the segment / rectangle ids above; for a box
+/// (k = 3) 200 + the base-3 code of (0 = low, 1 = high, 2 = interior) per axis.
+inline std::uint32_t coreFeature(const CoreBox& c, const double* p) {
+  switch (c.k) {
+    case 0: return 0u;
+    case 1: return segFeature(p[0]);
+    case 2: return rectFeature(p[0], p[1]);
+    default: {
+      std::uint32_t code = 0;
+      for (int i = 2; i >= 0; --i) code = 3 * code + (p[i] <= 0.0 ? 0u : (p[i] >= 1.0 ? 1u : 2u));
+      return 200u + code;
+    }
+  }
+}
+
+/// Unit direction nearest to n in the core's normal cone at parameters p.
+inline Vec3 coreSurfaceDir(const CoreBox& c, const Vec3& n, const double* p) {
+  switch (c.k) {
+    case 0: return n;
+    case 1: return surfaceDirSeg(n, c.e[0], p[0]);
+    case 2: return surfaceDirRect(n, c.e[0], c.e[1], p[0], p[1]);
+    default: return n;  // boxes have radius 0
+  }
+}
+
+/// max over the core of x·u (toward = +1) or min (toward = −1).
+inline double coreSupport(const CoreBox& c, const Vec3& u, double toward) {
+  double h = c.o.dot(u);
+  for (int i = 0; i < c.k; ++i) {
+    const double a = c.e[i].dot(u);
+    if (toward * a > 0.0) h += a;
+  }
+  return h;
+}
+
+/// Parameters of the support set of `c` along `u` (maximising x·u): fixed 0/1 or free (−1)
+/// when |e_i·u| is within rounding (1e-9 relative) of zero.
+inline void supportParams(const CoreBox& c, const Vec3& u, int* fixedOrFree) {
+  for (int i = 0; i < c.k; ++i) {
+    const double a = c.e[i].dot(u);
+    const double tol = 1e-9 * c.e[i].norm();
+    fixedOrFree[i] = a > tol ? 1 : (a < -tol ? 0 : -1);
+  }
+}
+
+/// The point of the support set `sp` of `c` nearest to x (the free generators are orthogonal,
+/// so clamping each projection is exact).
+inline void nearestInSupport(const CoreBox& c, const int* sp, const Vec3& x, double* p) {
+  Vec3 base = c.o;
+  for (int i = 0; i < c.k; ++i)
+    if (sp[i] >= 0) base += sp[i] * c.e[i];
+  for (int i = 0; i < c.k; ++i) {
+    if (sp[i] >= 0) {
+      p[i] = sp[i];
+    } else {
+      const double ee = c.e[i].squaredNorm();
+      p[i] = ee > 0.0 ? clamp01((x - base).dot(c.e[i]) / ee) : 0.0;
+    }
+  }
+}
+
+/// Contact of two INTERSECTING cores (A, radius ra; B, radius rb; both in A's frame).
+///
+/// Choice of the penetration normal: the direction of least translation, i.e. the exact
+/// (EPA-equivalent) penetration depth. The Minkowski difference A ⊖ B of two parameter boxes is
+/// a zonotope generated by the edges of both, and every facet normal of a zonotope is the cross
+/// product of two generators; so the least directional depth
+///   D(u) = max_{x∈A} x·u − min_{y∈B} y·u     (translation of B along +u that separates)
+/// over those axes and both orientations is the core penetration depth, and the SSV depth is
+/// D + r_a + r_b (the spheres add r_a + r_b in every direction). Ties (1e-12 relative) go to the
+/// axis more aligned with the centre difference, then toward B's centre — rules that are
+/// symmetric under swapping A and B. Generators all parallel (collinear segments, a point on
+/// a segment): D = 0 along the perpendicular of the centre difference.
+///
+/// Points: every corner of A's support set along u paired with the nearest point of B's
+/// support set along −u, and vice versa, plus the closest pair of two support segments; of
+/// these the pairs that face each other along u (no lateral offset: corners over the other
+/// support face, a segment crossing) are kept, else the one with the least offset; reduced to
+/// ≤ 4. Each has separation −(D + r_a + r_b) (up to rounding) when the support sets are exact:
+/// no point is deeper than the true depth, and the deepest is that depth.
+inline Manifold penetrationManifold(const CoreBox& A, double ra, const CoreBox& B, double rb,
+                                    double speculative) {
+  Manifold m;
+  const Vec3 towardB = B.center() - A.center();
+  Vec3 gen[6];
+  int ng = 0;
+  for (int i = 0; i < A.k; ++i)
+    if (A.e[i].squaredNorm() > 0.0) gen[ng++] = A.e[i];
+  for (int i = 0; i < B.k; ++i)
+    if (B.e[i].squaredNorm() > 0.0) gen[ng++] = B.e[i];
+  double scale = 1.0;
+  for (int i = 0; i < ng; ++i) scale += gen[i].norm();
+  const double tol = 1e-12 * scale;
+  Vec3 best = Vec3::Zero();
+  double bestD = std::numeric_limits<double>::infinity(), bestAlign = -1.0;
+  auto consider = [&](const Vec3& axis) {
+    for (int sg = 0; sg < 2; ++sg) {
+      const Vec3 u = sg ? Vec3(-axis) : axis;
+      const double D = coreSupport(A, u, 1.0) - coreSupport(B, u, -1.0);
+      const double al = u.dot(towardB);
+      if (D < bestD - tol || (D <= bestD + tol && al > bestAlign + tol)) {
+        bestD = std::min(D, bestD);
+        bestAlign = al;
+        best = u;
+      }
+    }
+  };
+  for (int i = 0; i < ng; ++i) {
+    for (int j = i + 1; j < ng; ++j) {
+      const Vec3 c = gen[i].cross(gen[j]);
+      const double cc = c.squaredNorm();
+      if (cc > 1e-20 * gen[i].squaredNorm() * gen[j].squaredNorm()) consider(c / std::sqrt(cc));
+    }
+  }
+  if (!std::isfinite(bestD)) {  // all generators parallel (or none)
+    Vec3 perp = towardB;
+    if (ng > 0) perp -= (towardB.dot(gen[0]) / gen[0].squaredNorm()) * gen[0];
+    if (perp.squaredNorm() > 1e-24 * (1.0 + towardB.squaredNorm()))
+      best = perp.normalized();
+    else
+      best = ng > 0 ? Vec3(gen[0].unitOrthogonal()) : Vec3(Vec3::UnitZ());
+    best = orient(best, towardB);
+  }
+  m.normal = best;
+  const Vec3& n = m.normal;
+  int spA[3], spB[3];
+  supportParams(A, n, spA);
+  supportParams(B, -n, spB);
+  // Candidate core pairs on the two support sets; lateral = offset perpendicular to n.
+  Candidate c[17];
+  double lateral[17];
+  int count = 0;
+  auto add = [&](const double* pa, const double* pb) {
+    const std::uint32_t id = makeId(coreFeature(A, pa), coreFeature(B, pb));
+    for (int q = 0; q < count; ++q)
+      if (c[q].id == id) return;
+    if (count >= 17) return;
+    const Vec3 cA = A.at(pa), cB = B.at(pb);
+    const Vec3 g = cB - cA;
+    lateral[count] = (g - g.dot(n) * n).norm();
+    c[count++] = makeCandidate(cA, coreSurfaceDir(A, n, pa), ra, cB, coreSurfaceDir(B, -n, pb),
+                               rb, n, id);
+  };
+  auto addCorners = [&](const CoreBox& X, const int* spX, const CoreBox& Y, const int* spY,
+                        bool xIsA) {
+    int freeIdx[3], nf = 0;
+    for (int i = 0; i < X.k; ++i)
+      if (spX[i] < 0) freeIdx[nf++] = i;
+    for (int corner = 0; corner < (1 << nf); ++corner) {
+      double px[3] = {0, 0, 0}, py[3] = {0, 0, 0};
+      for (int i = 0; i < X.k; ++i) px[i] = spX[i];
+      for (int f = 0; f < nf; ++f) px[freeIdx[f]] = (corner >> f) & 1;
+      nearestInSupport(Y, spY, X.at(px), py);
+      if (xIsA)
+        add(px, py);
+      else
+        add(py, px);
+    }
+  };
+  addCorners(A, spA, B, spB, true);
+  addCorners(B, spB, A, spA, false);
+  // Two support segments (e.g. crossing capsules): their closest pair (the crossing).
+  int fa = -1, fb = -1, nfa = 0, nfb = 0;
+  for (int i = 0; i < A.k; ++i)
+    if (spA[i] < 0) fa = i, ++nfa;
+  for (int i = 0; i < B.k; ++i)
+    if (spB[i] < 0) fb = i, ++nfb;
+  if (nfa == 1 && nfb == 1) {
+    double pa[3], pb[3];
+    for (int i = 0; i < A.k; ++i) pa[i] = spA[i] < 0 ? 0.0 : spA[i];
+    for (int i = 0; i < B.k; ++i) pb[i] = spB[i] < 0 ? 0.0 : spB[i];
+    const Vec3 a0 = A.at(pa), b0 = B.at(pb);
+    double u = 0.0, v = 0.0;
+    closestSegmentSegment(a0, a0 + A.e[fa], b0, b0 + B.e[fb], &u, &v);
+    pa[fa] = u;
+    pb[fb] = v;
+    add(pa, pb);
+  }
+  // Keep the pairs that face each other along n (lateral offset within rounding); if none
+  // does, the one with the least offset.
+  int kept = 0, bestLat = 0;
+  for (int i = 0; i < count; ++i) {
+    if (lateral[i] < lateral[bestLat]) bestLat = i;
+    if (lateral[i] <= 1e-9 * scale) c[kept++] = c[i];
+  }
+  if (kept == 0 && count > 0) c[kept++] = c[bestLat];
+  count = kept;
+  addReduced(m, c, count, speculative, -std::numeric_limits<double>::infinity());
+  return m;
 }
 
 }  // namespace ssv::detail

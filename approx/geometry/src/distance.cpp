@@ -147,6 +147,9 @@ double closestSegmentRect(const Vec3& p0, const Vec3& p1, const Vec3& o, const V
 double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const Vec3& oB,
                        const Vec3& e0B, const Vec3& e1B, double* sA, double* tA, double* sB,
                        double* tB) {
+  // Written to keep the data-dependent branches few (in random contact poses they are
+  // unpredictable and their mispredictions cost more than the arithmetic): every candidate of
+  // a step is evaluated and the best is selected with conditional moves.
   const double l0A = e0A.squaredNorm(), l1A = e1A.squaredNorm();
   const double l0B = e0B.squaredNorm(), l1B = e1B.squaredNorm();
   const std::array<Vec3, 4> cA = {oA, oA + e0A, oA + e0A + e1A, oA + e1A};
@@ -155,62 +158,80 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
   const Vec3 nB = e0B.cross(e1B);
 
   // 1. Intersection: if the cores intersect and are not coplanar, an edge of one crosses the
-  //    other's face (coplanar overlaps are found as distance 0 by steps 2 and 3).
+  //    other's face (coplanar overlaps are found as distance 0 by steps 2 and 3). The inside
+  //    test is done without dividing by the crossing denominator (scaled by |za − za1|).
   std::array<double, 4> zA, zB;
   for (int k = 0; k < 4; ++k) {
     zA[k] = (cA[k] - oB).dot(nB);
     zB[k] = (cB[k] - oA).dot(nA);
   }
+  unsigned hitA = 0, hitB = 0;
   for (int k = 0; k < 4; ++k) {
     const int k1 = (k + 1) & 3;
-    if ((zA[k] < 0.0 && zA[k1] > 0.0) || (zA[k] > 0.0 && zA[k1] < 0.0)) {
-      const double u = zA[k] / (zA[k] - zA[k1]);
-      const Vec3 r = cA[k] + u * (cA[k1] - cA[k]) - oB;
+    {
+      const double den = zA[k] - zA[k1], ad = std::abs(den);
+      const Vec3 r = std::copysign(1.0, den) * (den * (cA[k] - oB) + zA[k] * (cA[k1] - cA[k]));
       const double s = r.dot(e0B), t = r.dot(e1B);
-      if (s >= 0.0 && s <= l0B && t >= 0.0 && t <= l1B) {
+      const bool cross = zA[k] * zA[k1] < 0.0;
+      hitA |= static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0B * ad) & (t >= 0.0) &
+                                    (t <= l1B * ad))
+              << k;
+    }
+    {
+      const double den = zB[k] - zB[k1], ad = std::abs(den);
+      const Vec3 r = std::copysign(1.0, den) * (den * (cB[k] - oA) + zB[k] * (cB[k1] - cB[k]));
+      const double s = r.dot(e0A), t = r.dot(e1A);
+      const bool cross = zB[k] * zB[k1] < 0.0;
+      hitB |= static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0A * ad) & (t >= 0.0) &
+                                    (t <= l1A * ad))
+              << k;
+    }
+  }
+  if (hitA | hitB) {
+    for (int k = 0; k < 4; ++k) {
+      const int k1 = (k + 1) & 3;
+      if ((hitA >> k) & 1u) {
+        const double u = zA[k] / (zA[k] - zA[k1]);
+        const Vec3 r = cA[k] + u * (cA[k1] - cA[k]) - oB;
         edgeParams(k, u, sA, tA);
-        *sB = s / l0B;
-        *tB = t / l1B;
+        *sB = clamp01(r.dot(e0B) / l0B);
+        *tB = clamp01(r.dot(e1B) / l1B);
         return 0.0;
       }
-    }
-    if ((zB[k] < 0.0 && zB[k1] > 0.0) || (zB[k] > 0.0 && zB[k1] < 0.0)) {
-      const double u = zB[k] / (zB[k] - zB[k1]);
-      const Vec3 r = cB[k] + u * (cB[k1] - cB[k]) - oA;
-      const double s = r.dot(e0A), t = r.dot(e1A);
-      if (s >= 0.0 && s <= l0A && t >= 0.0 && t <= l1A) {
+      if ((hitB >> k) & 1u) {
+        const double u = zB[k] / (zB[k] - zB[k1]);
+        const Vec3 r = cB[k] + u * (cB[k1] - cB[k]) - oA;
         edgeParams(k, u, sB, tB);
-        *sA = s / l0A;
-        *tA = t / l1A;
+        *sA = clamp01(r.dot(e0A) / l0A);
+        *tA = clamp01(r.dot(e1A) / l1A);
         return 0.0;
       }
     }
   }
 
-  // 2. Corners against the other face (vertex–face and vertex–edge/vertex pairs).
-  static constexpr double kCornerS[4] = {0.0, 1.0, 1.0, 0.0};
-  static constexpr double kCornerT[4] = {0.0, 0.0, 1.0, 1.0};
-  double best = std::numeric_limits<double>::infinity();
+  // 2. Corners against the other face (vertex–face and vertex–edge/vertex pairs). Candidate
+  //    2k: A's corner k on B; 2k + 1: B's corner k on A.
   const double il0A = l0A > 0.0 ? 1.0 / l0A : 0.0, il1A = l1A > 0.0 ? 1.0 / l1A : 0.0;
   const double il0B = l0B > 0.0 ? 1.0 / l0B : 0.0, il1B = l1B > 0.0 ? 1.0 / l1B : 0.0;
+  double cs[8], ct[8];
+  double best = std::numeric_limits<double>::infinity();
+  int bi = 0;
   for (int k = 0; k < 4; ++k) {
-    double s, t;
-    double d = pointRect2Inv(cA[k], oB, e0B, e1B, il0B, il1B, &s, &t);
-    if (d < best) {
-      best = d;
-      *sA = kCornerS[k];
-      *tA = kCornerT[k];
-      *sB = s;
-      *tB = t;
-    }
-    d = pointRect2Inv(cB[k], oA, e0A, e1A, il0A, il1A, &s, &t);
-    if (d < best) {
-      best = d;
-      *sB = kCornerS[k];
-      *tB = kCornerT[k];
-      *sA = s;
-      *tA = t;
-    }
+    const double dA = pointRect2Inv(cA[k], oB, e0B, e1B, il0B, il1B, &cs[2 * k], &ct[2 * k]);
+    const double dB =
+        pointRect2Inv(cB[k], oA, e0A, e1A, il0A, il1A, &cs[2 * k + 1], &ct[2 * k + 1]);
+    bi = dA < best ? 2 * k : bi;
+    best = dA < best ? dA : best;
+    bi = dB < best ? 2 * k + 1 : bi;
+    best = dB < best ? dB : best;
+  }
+  static constexpr double kCornerS[4] = {0.0, 1.0, 1.0, 0.0};
+  static constexpr double kCornerT[4] = {0.0, 0.0, 1.0, 1.0};
+  const int ck = bi >> 1;
+  if ((bi & 1) == 0) {
+    *sA = kCornerS[ck], *tA = kCornerT[ck], *sB = cs[bi], *tB = ct[bi];
+  } else {
+    *sB = kCornerS[ck], *tB = kCornerT[ck], *sA = cs[bi], *tA = ct[bi];
   }
   if (best <= 0.0) return 0.0;
 
@@ -218,11 +239,11 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
   //    point, and corner–edge ≥ corner–face was covered in step 2; so only the interior
   //    critical points of the line pairs matter (a 2×2 solve, no clamping; parallel pairs
   //    attain their minimum at an edge end too). This is the Voronoi argument of PQP's
-  //    RectDist in its simplest form.
+  //    RectDist in its simplest form. All 16 are evaluated; invalid ones count as +∞.
   const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
   const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
   // a, e, b and the denominator depend only on (i & 1, j & 1) (b up to sign).
-  double bb[2][2], den[2][2];
+  double bb[2][2], den[2][2], iden[2][2];
   bool ok[2][2];
   for (int p = 0; p < 2; ++p) {
     for (int q = 0; q < 2; ++q) {
@@ -230,12 +251,14 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
       bb[p][q] = dA[p].dot(dB[q]);
       den[p][q] = a * e - bb[p][q] * bb[p][q];
       ok[p][q] = den[p][q] > 1e-14 * a * e;  // not parallel, not degenerate
+      iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
     }
   }
+  int be = -1;
+  double bu = 0.0, bv = 0.0;
   for (int i = 0; i < 4; ++i) {
     const double a = (i & 1) ? l1A : l0A;
     for (int j = 0; j < 4; ++j) {
-      if (!ok[i & 1][j & 1]) continue;
       const double e = (j & 1) ? l1B : l0B;
       const double b = ((i >> 1) ^ (j >> 1)) ? -bb[i & 1][j & 1] : bb[i & 1][j & 1];
       const double denom = den[i & 1][j & 1];
@@ -243,17 +266,19 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
       const double c = dA[i].dot(r), f = dB[j].dot(r);
       const double sn = b * f - c * e;  // s · denom
       const double tn = a * f - b * c;  // t · denom
-      // One (rarely taken) branch for the interior test.
-      if ((sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom)) {
-        const double u = sn / denom, v = tn / denom;
-        const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
-        if (d < best) {
-          best = d;
-          edgeParams(i, u, sA, tA);
-          edgeParams(j, v, sB, tB);
-        }
-      }
+      const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
+      const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
+      const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
+      const bool better = inside & (d < best);
+      best = better ? d : best;
+      be = better ? 4 * i + j : be;
+      bu = better ? u : bu;
+      bv = better ? v : bv;
     }
+  }
+  if (be >= 0) {
+    edgeParams(be >> 2, bu, sA, tA);
+    edgeParams(be & 3, bv, sB, tB);
   }
   return best;
 }
