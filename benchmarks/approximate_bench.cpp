@@ -1,10 +1,14 @@
-// BM_Approximate/<mesh>: the whole medial-axis approximation (segmentMedial at the balanced
-// preset and default grid 128, then one SSV per region and the error) on real CGAL meshes.
-// Counter peak_rss_mb = the process's peak resident set size (getrusage ru_maxrss) after the
-// run; wall time is the benchmark's real time (use --benchmark_min_time / UseRealTime).
+// BM_Approximate/<mesh>: the whole medial-axis approximation (approximate() with the medial
+// method at the balanced preset and default grid 128: distance field, medial axis, growing,
+// mapping, one SSV per region and the error) on real CGAL meshes, all cores.
+// Counters: peak_rss_mb = peak resident set size of the process during this benchmark (Linux:
+// the high-water mark VmHWM is reset through /proc/self/clear_refs before the run; elsewhere
+// getrusage's ru_maxrss, the peak of the whole process so far); wall time is the real time.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "ssv/approx/approximate.h"
@@ -13,6 +17,31 @@
 
 namespace {
 
+// Resets the peak-RSS high-water mark (Linux ≥ 4.0); false when not available.
+bool resetPeakRss() {
+  std::ofstream f("/proc/self/clear_refs");
+  if (!f) return false;
+  f << "5";
+  return bool(f);
+}
+
+// Peak RSS in MB: VmHWM when available, else ru_maxrss.
+double peakRssMb() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      double kb = 0.0;
+      in >> kb;
+      if (kb > 0.0) return kb / 1024.0;
+    }
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0;
+}
+
 void BM_Approximate(benchmark::State& state, const std::string& name) {
   const std::string path = std::string(SSV_SOURCE_DIR) + "/data/meshes/" + name + ".off";
   auto mesh = ssv::io::readMesh(path);
@@ -20,31 +49,26 @@ void BM_Approximate(benchmark::State& state, const std::string& name) {
     state.SkipWithError(mesh.error().c_str());
     return;
   }
-  const ssv::approx::MedialSegmentationOptions o =
-      ssv::approx::medialPreset(ssv::approx::SegmentationLevel::kBalanced);
+  ssv::approx::ApproximateOptions ao;
+  ao.method = ssv::approx::RegionMethod::kMedial;
+  ao.medial = ssv::approx::medialPreset(ssv::approx::SegmentationLevel::kBalanced);
   int ssvs = 0;
+  double eps = 0.0;
+  resetPeakRss();
   for (auto _ : state) {
-    auto seg = ssv::approx::segmentMedial(*mesh, o);
-    if (!seg.ok()) {
-      state.SkipWithError(seg.error().c_str());
-      return;
-    }
-    ssv::approx::ApproximateOptions ao;
-    ao.method = ssv::approx::RegionMethod::kGiven;
-    ao.givenRegions = seg->segmentation.triangleRegion;
     auto res = ssv::approx::approximate(*mesh, ao);
     if (!res.ok()) {
       state.SkipWithError(res.error().c_str());
       return;
     }
     ssvs = int(res->ssvs.size());
+    eps = res->error.epsilon / res->error.bboxDiagonal;
     benchmark::DoNotOptimize(res->error.epsilon);
   }
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  state.counters["peak_rss_mb"] = double(ru.ru_maxrss) / 1024.0;
+  state.counters["peak_rss_mb"] = peakRssMb();
   state.counters["triangles"] = double(mesh->numTriangles());
   state.counters["ssvs"] = ssvs;
+  state.counters["epsilon_over_diag"] = eps;
 }
 
 BENCHMARK_CAPTURE(BM_Approximate, bunny00, std::string("bunny00"))

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "point_tree.h"
+#include "ssv/approx/distance_field.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/approx/voxelize.h"
 #include "ssv/geometry/assert.h"
@@ -81,33 +82,36 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
   // ε₂ (eq. 4) and the SSV → mesh half of the Hausdorff distance.
   std::unique_ptr<TriangleBvh> bvh;
   if (options.computeHausdorff) bvh = std::make_unique<TriangleBvh>(mesh);
-  std::unique_ptr<detail::PointTree> allTree;
-  double sum2 = 0.0;
-  std::size_t n2 = 0;
-  double hSsvToMesh = 0.0;
+  bool anyEmpty = false;
+  for (const auto& ids : regionVerts) anyEmpty = anyEmpty || ids.empty();
+  const detail::PointTree allTree(anyEmpty ? allUsed : std::vector<Vec3>{});
+  // Seeds in SSV order, then the SSVs in parallel; the per-sample distances are summed in the
+  // original order afterwards, so the result is the same for any thread count.
+  std::vector<std::uint64_t> seeds(m);
   std::uint64_t seedState = options.seed;
-  for (std::size_t j = 0; j < m; ++j) {
-    const std::uint64_t seedJ = splitmix64(seedState);
+  for (std::size_t j = 0; j < m; ++j) seeds[j] = splitmix64(seedState);
+  std::vector<std::vector<double>> sampleDist(m);
+  std::vector<double> hOf(m, 0.0);
+  parallelRows(int(m), 0, [&](int jj) {
+    const std::size_t j = static_cast<std::size_t>(jj);
     int count = options.minSamples;
     if (totalArea > 0.0) {
       count = std::max(options.minSamples,
                        static_cast<int>(std::lround(totalSamples * area[j] / totalArea)));
     }
     count = std::max(1, count);
-    const std::vector<Vec3> samples = sampleSurface(ssvs[j], count, seedJ);
+    const std::vector<Vec3> samples = sampleSurface(ssvs[j], count, seeds[j]);
     std::vector<Vec3> pts;
-    if (regionVerts[j].empty()) {
-      if (!allTree) allTree = std::make_unique<detail::PointTree>(allUsed);
-    } else {
-      pts.reserve(regionVerts[j].size());
-      for (int v : regionVerts[j]) pts.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
-    }
+    pts.reserve(regionVerts[j].size());
+    for (int v : regionVerts[j]) pts.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
     const detail::PointTree regionTree(std::move(pts));
-    const detail::PointTree& tree = regionVerts[j].empty() ? *allTree : regionTree;
+    const detail::PointTree& tree = regionVerts[j].empty() ? allTree : regionTree;
+    std::vector<double>& dist = sampleDist[j];
+    dist.reserve(samples.size());
     int hint = -1;
+    double h = 0.0;
     for (const Vec3& s : samples) {
-      sum2 += tree.nearest(s);
-      ++n2;
+      dist.push_back(tree.nearest(s));
       if (!bvh) continue;
       bool onUnionSurface = true;
       for (std::size_t k = 0; k < m && onUnionSurface; ++k) {
@@ -117,8 +121,17 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
       if (!onUnionSurface) continue;
       const ClosestHit hit = bvh->closest(s, hint);
       hint = hit.triangle;
-      hSsvToMesh = std::max(hSsvToMesh, std::sqrt(hit.distanceSquared));
+      h = std::max(h, std::sqrt(hit.distanceSquared));
     }
+    hOf[j] = h;
+  });
+  double sum2 = 0.0;
+  std::size_t n2 = 0;
+  double hSsvToMesh = 0.0;
+  for (std::size_t j = 0; j < m; ++j) {
+    for (double d : sampleDist[j]) sum2 += d;
+    n2 += sampleDist[j].size();
+    hSsvToMesh = std::max(hSsvToMesh, hOf[j]);
   }
   err.epsilon2 = n2 > 0 ? sum2 / static_cast<double>(n2) : 0.0;
   err.epsilon = 0.5 * (err.epsilon1 + err.epsilon2);
@@ -130,11 +143,21 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
       for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
       return std::abs(best);
     };
+    // Vertices, then triangle centroids, in chunks; the maximum does not depend on the order.
+    const int V = int(allUsed.size()), T = mesh.numTriangles();
+    constexpr int kChunk = 1024;
+    const int chunks = (V + T + kChunk - 1) / kChunk;
+    std::vector<double> chunkMax(static_cast<std::size_t>(chunks), 0.0);
+    parallelRows(chunks, 0, [&](int c) {
+      double h = 0.0;
+      for (int i = c * kChunk; i < std::min(V + T, (c + 1) * kChunk); ++i) {
+        h = std::max(h, toUnion(i < V ? allUsed[static_cast<std::size_t>(i)]
+                                      : mesh.triangleCentroid(i - V)));
+      }
+      chunkMax[static_cast<std::size_t>(c)] = h;
+    });
     double hMeshToSsv = 0.0;
-    for (const Vec3& v : allUsed) hMeshToSsv = std::max(hMeshToSsv, toUnion(v));
-    for (int t = 0; t < mesh.numTriangles(); ++t) {
-      hMeshToSsv = std::max(hMeshToSsv, toUnion(mesh.triangleCentroid(t)));
-    }
+    for (double h : chunkMax) hMeshToSsv = std::max(hMeshToSsv, h);
     err.hausdorff = std::max(hMeshToSsv, hSsvToMesh);
   }
 

@@ -35,10 +35,11 @@ std::vector<double> separationAngles(const DistanceField& field, int threads) {
             const int n = field.at(i + di, j + dj, k + dk);
             if (n < 0) continue;
             const Vec3& qn = field.closestPoint[std::size_t(n)];
-            const double c1 = cosAngle(uc, qn - xc);
-            if (c1 >= bestCos) continue;
+            // c2 ≈ 1 next to a smooth surface: test it first, it prunes most pairs.
             const Vec3 xn = g.center(i + di, j + dj, k + dk);
             const double c2 = cosAngle(uc, qn - xn);
+            if (c2 >= bestCos) continue;
+            const double c1 = cosAngle(uc, qn - xc);
             bestCos = std::min(bestCos, std::max(c1, c2));
           }
       out[std::size_t(c)] = std::acos(bestCos) * 180.0 / std::numbers::pi;

@@ -1,7 +1,12 @@
 #include "ssv/approx/triangle_bvh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "ssv/geometry/assert.h"
 
@@ -57,82 +62,234 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   return a + ab * v + ac * w;
 }
 
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+float roundDown(double x) {
+  float f = float(x);
+  if (double(f) > x) f = std::nextafter(f, -kInf);
+  return f;
+}
+
+float roundUp(double x) {
+  float f = float(x);
+  if (double(f) < x) f = std::nextafter(f, kInf);
+  return f;
+}
+
+// Binary median-split tree used only during construction.
+struct BuildNode {
+  Aabb box;
+  int left = -1, right = -1;  // children (inner) or −1
+  int first = 0, count = 0;   // range in the triangle order
+};
+
+struct Builder {
+  const std::vector<Aabb>& triBox;
+  const std::vector<Vec3>& centroid;
+  std::vector<int>& order;
+  std::vector<BuildNode> nodes;
+
+  int build(int begin, int end) {
+    const int self = int(nodes.size());
+    nodes.push_back({});
+    Aabb box, cbox;
+    for (int s = begin; s < end; ++s) {
+      const int t = order[std::size_t(s)];
+      box.extend(triBox[std::size_t(t)]);
+      cbox.extend(centroid[std::size_t(t)]);
+    }
+    nodes[std::size_t(self)].box = box;
+    nodes[std::size_t(self)].first = begin;
+    nodes[std::size_t(self)].count = end - begin;
+    if (end - begin <= 4) return self;
+    int axis = 0;
+    const Vec3 ext = cbox.extent();
+    if (ext.y() > ext[axis]) axis = 1;
+    if (ext.z() > ext[axis]) axis = 2;
+    const int mid = begin + (end - begin) / 2;
+    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
+                     [&](int x, int y) {
+                       const double cx = centroid[std::size_t(x)][axis];
+                       const double cy = centroid[std::size_t(y)][axis];
+                       return cx < cy || (cx == cy && x < y);
+                     });
+    const int l = build(begin, mid);
+    const int r = build(mid, end);
+    nodes[std::size_t(self)].left = l;
+    nodes[std::size_t(self)].right = r;
+    return self;
+  }
+};
+
+}  // namespace
+
 TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
   const int n = mesh.numTriangles();
   std::vector<int> order(static_cast<std::size_t>(n));
   std::vector<Vec3> centroids(static_cast<std::size_t>(n));
+  std::vector<Aabb> boxes(static_cast<std::size_t>(n));
+  Aabb all;
   for (int t = 0; t < n; ++t) {
     order[std::size_t(t)] = t;
     centroids[std::size_t(t)] = mesh.triangleCentroid(t);
-  }
-  tris_.reserve(std::size_t(n));
-  for (int t = 0; t < n; ++t) {
     const auto& tr = mesh.triangles[std::size_t(t)];
-    tris_.push_back({mesh.vertices[std::size_t(tr[0])], mesh.vertices[std::size_t(tr[1])],
-                     mesh.vertices[std::size_t(tr[2])], t});
+    for (int k = 0; k < 3; ++k) boxes[std::size_t(t)].extend(mesh.vertices[std::size_t(tr[std::size_t(k)])]);
+    all.extend(boxes[std::size_t(t)]);
   }
-  nodes_.reserve(std::size_t(2 * n / 2 + 2));
-  if (n > 0) build(order, centroids, 0, n);
-  std::vector<Tri> sorted(static_cast<std::size_t>(n));
+  tris_.clear();
   slotOfTri_.assign(std::size_t(n), -1);
+  if (n == 0) return;
+  // Float rounding of a query point moves it by ≤ 2⁻²⁴·|p|; the margin covers that for every
+  // point within a few bounding-box sizes of the mesh (queries farther away widen their bound
+  // by the excess, see closest()).
+  const double scale = std::max(all.min.cwiseAbs().maxCoeff(), all.max.cwiseAbs().maxCoeff()) +
+                       all.extent().maxCoeff();
+  margin_ = 1e-6 * scale;
+
+  Builder b{boxes, centroids, order, {}};
+  b.nodes.reserve(std::size_t(n));
+  b.build(0, n);
+  tris_.resize(std::size_t(n));
   for (int s = 0; s < n; ++s) {
-    sorted[std::size_t(s)] = tris_[std::size_t(order[std::size_t(s)])];
-    slotOfTri_[std::size_t(order[std::size_t(s)])] = s;
+    const int t = order[std::size_t(s)];
+    const auto& tr = mesh.triangles[std::size_t(t)];
+    Tri& tri = tris_[std::size_t(s)];
+    tri.a = mesh.vertices[std::size_t(tr[0])];
+    tri.b = mesh.vertices[std::size_t(tr[1])];
+    tri.c = mesh.vertices[std::size_t(tr[2])];
+    tri.id = t;
+    const Vec3 nrm = (tri.b - tri.a).cross(tri.c - tri.a);
+    const double len = nrm.norm();
+    // Degenerate triangles get n = 0: their plane bound is 0 and never culls.
+    tri.normal = len > 0.0 && std::isfinite(len) ? Vec3(nrm / len) : Vec3::Zero();
+    tri.offset = tri.normal.dot(tri.a);
+    slotOfTri_[std::size_t(t)] = s;
   }
-  tris_ = std::move(sorted);
-}
 
-int TriangleBvh::build(std::vector<int>& order, std::vector<Vec3>& centroids, int begin,
-                       int end) {
-  const int self = int(nodes_.size());
+  // Collapse to 4 children: repeatedly open the child inner node with the largest box.
+  nodes_.clear();
+  nodes_.reserve(b.nodes.size() / 2 + 1);
+  struct Job {
+    int build;  // binary node
+    int node;   // 4-wide node to fill
+  };
+  std::vector<Job> jobs;
+  auto leafRef = [](const BuildNode& bn) { return ~std::int32_t((bn.first << 3) | bn.count); };
+  const double m = margin_;
+  auto setBox = [&](Node& nd, int k, const BuildNode& bn) {
+    for (int a = 0; a < 3; ++a) {
+      nd.lo[a][k] = roundDown(bn.box.min[a] - m);
+      nd.hi[a][k] = roundUp(bn.box.max[a] + m);
+    }
+    // Slab {z : lo ≤ n·z ≤ hi} around the triangles along their mean normal (in float, |n| ≤ 1
+    // up to rounding), enlarged by the margin for the float evaluation of n·p.
+    Vec3 sum = Vec3::Zero();
+    double areaSum = 0.0;
+    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+      const Tri& t = tris_[std::size_t(s2)];
+      const Vec3 c = (t.b - t.a).cross(t.c - t.a);
+      sum += c;
+      areaSum += c.norm();
+    }
+    nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
+    nd.slo[k] = -kInf;
+    nd.shi[k] = kInf;
+    const double len = sum.norm();
+    if (!(len > 0.3 * areaSum) || !std::isfinite(len)) return;  // wide normal cone: no slab
+    const Vec3 n = sum / len;
+    const float fx = float(n.x()), fy = float(n.y()), fz = float(n.z());
+    const Vec3 nf(fx, fy, fz);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+      const Tri& t = tris_[std::size_t(s2)];
+      for (const Vec3* v : {&t.a, &t.b, &t.c}) {
+        const double d = nf.dot(*v);
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+    }
+    nd.nx[k] = fx;
+    nd.ny[k] = fy;
+    nd.nz[k] = fz;
+    nd.slo[k] = roundDown(lo - 4.0 * m);
+    nd.shi[k] = roundUp(hi + 4.0 * m);
+  };
   nodes_.push_back({});
-  Aabb box, cbox;
-  for (int s = begin; s < end; ++s) {
-    const Tri& t = tris_[std::size_t(order[std::size_t(s)])];
-    box.extend(t.a);
-    box.extend(t.b);
-    box.extend(t.c);
-    cbox.extend(centroids[std::size_t(order[std::size_t(s)])]);
+  if (b.nodes[0].left < 0) {  // a single leaf: the root holds it in slot 0
+    Node& nd = nodes_[0];
+    for (int k = 0; k < 4; ++k) {
+      nd.child[k] = kEmpty;
+      for (int a = 0; a < 3; ++a) {
+        nd.lo[a][k] = kInf;
+        nd.hi[a][k] = -kInf;
+      }
+      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
+      nd.slo[k] = -kInf;
+      nd.shi[k] = kInf;
+      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
+      nd.slo[k] = -kInf;
+      nd.shi[k] = kInf;
+    }
+    setBox(nd, 0, b.nodes[0]);
+    nd.child[0] = leafRef(b.nodes[0]);
+    return;
   }
-  nodes_[std::size_t(self)].lo = box.min;
-  nodes_[std::size_t(self)].hi = box.max;
-  if (end - begin <= 4) {
-    nodes_[std::size_t(self)].first = begin;
-    nodes_[std::size_t(self)].count = end - begin;
-    return self;
+  jobs.push_back({0, 0});
+  while (!jobs.empty()) {
+    const Job job = jobs.back();
+    jobs.pop_back();
+    int kids[4];
+    int nk = 0;
+    kids[nk++] = b.nodes[std::size_t(job.build)].left;
+    kids[nk++] = b.nodes[std::size_t(job.build)].right;
+    while (nk < 4) {
+      int pick = -1;
+      double bestArea = -1.0;
+      for (int k = 0; k < nk; ++k) {
+        const BuildNode& bn = b.nodes[std::size_t(kids[k])];
+        if (bn.left < 0) continue;
+        const Vec3 e = bn.box.extent();
+        const double area = e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+        if (area > bestArea) {
+          bestArea = area;
+          pick = k;
+        }
+      }
+      if (pick < 0) break;
+      const BuildNode& bn = b.nodes[std::size_t(kids[pick])];
+      kids[pick] = bn.left;
+      kids[nk++] = bn.right;
+    }
+    Node nd;
+    for (int k = 0; k < 4; ++k) {
+      nd.child[k] = kEmpty;
+      for (int a = 0; a < 3; ++a) {
+        nd.lo[a][k] = kInf;
+        nd.hi[a][k] = -kInf;
+      }
+      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
+      nd.slo[k] = -kInf;
+      nd.shi[k] = kInf;
+      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
+      nd.slo[k] = -kInf;
+      nd.shi[k] = kInf;
+    }
+    for (int k = 0; k < nk; ++k) {
+      const BuildNode& bn = b.nodes[std::size_t(kids[k])];
+      setBox(nd, k, bn);
+      if (bn.left < 0) {
+        nd.child[k] = leafRef(bn);
+      } else {
+        nd.child[k] = std::int32_t(nodes_.size());
+        nodes_.push_back({});
+        jobs.push_back({kids[k], nd.child[k]});
+      }
+    }
+    nodes_[std::size_t(job.node)] = nd;
   }
-  int axis = 0;
-  const Vec3 ext = cbox.extent();
-  if (ext.y() > ext[axis]) axis = 1;
-  if (ext.z() > ext[axis]) axis = 2;
-  const int mid = begin + (end - begin) / 2;
-  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                   [&](int x, int y) {
-                     const double cx = centroids[std::size_t(x)][axis];
-                     const double cy = centroids[std::size_t(y)][axis];
-                     return cx < cy || (cx == cy && x < y);
-                   });
-  const int left = build(order, centroids, begin, mid);
-  const int right = build(order, centroids, mid, end);
-  SSV_ASSERT(right == left + 1 || right > left);
-  // Children are stored at `left` and the node built right after the left subtree.
-  nodes_[std::size_t(self)].first = left;
-  nodes_[std::size_t(self)].count = -right;  // inner node: −(index of right child)
-  return self;
 }
-
-namespace {
-
-inline double boxDistance2(const Vec3& p, const Vec3& lo, const Vec3& hi) {
-  double d = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    const double v = p[a] < lo[a] ? lo[a] - p[a] : (p[a] > hi[a] ? p[a] - hi[a] : 0.0);
-    d += v * v;
-  }
-  return d;
-}
-
-}  // namespace
 
 ClosestHit TriangleBvh::closest(const Vec3& p, int hintTriangle) const {
   return closest(p, &hintTriangle, 1);
@@ -142,54 +299,103 @@ ClosestHit TriangleBvh::closest(const Vec3& p, const int* hints, int hintCount) 
   ClosestHit hit;
   hit.distanceSquared = std::numeric_limits<double>::infinity();
   if (nodes_.empty()) return hit;
-  for (int h = 0; h < hintCount; ++h) {
-    const int id = hints[h];
-    if (id < 0 || id >= int(tris_.size()) || id == hit.triangle) continue;
-    const Tri& t = tris_[std::size_t(slotOfTri_[std::size_t(id)])];
+  auto consider = [&](const Tri& t) {
+    // |n·p − n·a| ≤ distance to the triangle: cull when it already exceeds the best (with a
+    // relative slack far above the rounding, so ties and near ties are still evaluated).
+    const double pd = t.normal.dot(p) - t.offset;
+    if (pd * pd > hit.distanceSquared * (1.0 + 1e-9)) return;
     const Vec3 q = closestPointOnTriangle(p, t.a, t.b, t.c);
     const double d2 = (q - p).squaredNorm();
-    if (d2 < hit.distanceSquared) {
+    if (d2 < hit.distanceSquared || (d2 == hit.distanceSquared && t.id < hit.triangle)) {
       hit.point = q;
       hit.distanceSquared = d2;
       hit.triangle = t.id;
     }
-  }
-  struct Entry {
-    int node;
-    double d2;
   };
-  Entry stack[128];
+  for (int h = 0; h < hintCount; ++h) {
+    const int id = hints[h];
+    if (id < 0 || id >= int(tris_.size()) || id == hit.triangle) continue;
+    consider(tris_[std::size_t(slotOfTri_[std::size_t(id)])]);
+  }
+  // Float bound ≥ the double bound, with slack for the float arithmetic of the box distances
+  // (≤ a few ulps relative); the box distances are lower bounds of the true ones (outward
+  // rounded boxes enlarged by margin_ ≥ the rounding of p), so nothing that could reach the
+  // bound, ties included, is culled.
+  const float px = float(p.x()), py = float(p.y()), pz = float(p.z());
+  // Far from the mesh the rounding of p can exceed the margin: widen the bound by the excess.
+  const double slack =
+      std::max(0.0, (Vec3(double(px), double(py), double(pz)) - p).norm() - margin_);
+  auto floatBound = [slack](double d2) {
+    if (!(d2 < 1e38)) return kInf;
+    if (slack > 0.0) d2 = (std::sqrt(d2) + slack) * (std::sqrt(d2) + slack);
+    return roundUp(d2 * (1.0 + 1e-5) + 1e-30);
+  };
+  float bound = floatBound(hit.distanceSquared);
+#if defined(__SSE2__)
+  const __m128 vx = _mm_set1_ps(px), vy = _mm_set1_ps(py), vz = _mm_set1_ps(pz);
+#endif
+  struct Entry {
+    std::int32_t ref;
+    float d2;
+  };
+  Entry stack[256];
   int top = 0;
-  stack[top++] = {0, boxDistance2(p, nodes_[0].lo, nodes_[0].hi)};
+  stack[top++] = {0, 0.0f};
   while (top > 0) {
     const Entry e = stack[--top];
-    if (e.d2 >= hit.distanceSquared) continue;
-    const Node& nd = nodes_[std::size_t(e.node)];
-    if (nd.count > 0) {
-      for (int s = nd.first; s < nd.first + nd.count; ++s) {
-        const Tri& t = tris_[std::size_t(s)];
-        const Vec3 q = closestPointOnTriangle(p, t.a, t.b, t.c);
-        const double d2 = (q - p).squaredNorm();
-        if (d2 < hit.distanceSquared) {
-          hit.distanceSquared = d2;
-          hit.point = q;
-          hit.triangle = t.id;
-        }
-      }
+    if (e.d2 > bound) continue;
+    if (e.ref < 0) {
+      const std::int32_t code = ~e.ref;
+      const int first = code >> 3, count = code & 7;
+      for (int s = first; s < first + count; ++s) consider(tris_[std::size_t(s)]);
+      bound = floatBound(hit.distanceSquared);
       continue;
     }
-    const int l = nd.first, r = -nd.count;
-    const double dl = boxDistance2(p, nodes_[std::size_t(l)].lo, nodes_[std::size_t(l)].hi);
-    const double dr = boxDistance2(p, nodes_[std::size_t(r)].lo, nodes_[std::size_t(r)].hi);
-    SSV_ASSERT(top + 2 <= 128);
-    // Push the farther child first so the nearer one is visited first.
-    if (dl <= dr) {
-      if (dr < hit.distanceSquared) stack[top++] = {r, dr};
-      if (dl < hit.distanceSquared) stack[top++] = {l, dl};
-    } else {
-      if (dl < hit.distanceSquared) stack[top++] = {l, dl};
-      if (dr < hit.distanceSquared) stack[top++] = {r, dr};
+    const Node& nd = nodes_[std::size_t(e.ref)];
+    float d2[4];
+#if defined(__SSE2__)
+    {
+      const __m128 zero = _mm_setzero_ps();
+      auto gap = [zero](const float* lo, const float* hi, __m128 v) {
+        return _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(lo), v), _mm_sub_ps(v, _mm_loadu_ps(hi))),
+                          zero);
+      };
+      const __m128 gx = gap(nd.lo[0], nd.hi[0], vx);
+      const __m128 gy = gap(nd.lo[1], nd.hi[1], vy);
+      const __m128 gz = gap(nd.lo[2], nd.hi[2], vz);
+      const __m128 box = _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)),
+                                    _mm_mul_ps(gz, gz));
+      const __m128 np = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(nd.nx), vx),
+                                              _mm_mul_ps(_mm_loadu_ps(nd.ny), vy)),
+                                   _mm_mul_ps(_mm_loadu_ps(nd.nz), vz));
+      const __m128 gs = gap(nd.slo, nd.shi, np);
+      _mm_storeu_ps(d2, _mm_max_ps(box, _mm_mul_ps(gs, gs)));
     }
+#else
+    for (int k = 0; k < 4; ++k) {
+      const float gx = std::max(std::max(nd.lo[0][k] - px, px - nd.hi[0][k]), 0.0f);
+      const float gy = std::max(std::max(nd.lo[1][k] - py, py - nd.hi[1][k]), 0.0f);
+      const float gz = std::max(std::max(nd.lo[2][k] - pz, pz - nd.hi[2][k]), 0.0f);
+      const float np = nd.nx[k] * px + nd.ny[k] * py + nd.nz[k] * pz;
+      const float gs = std::max(std::max(nd.slo[k] - np, np - nd.shi[k]), 0.0f);
+      d2[k] = std::max(gx * gx + gy * gy + gz * gz, gs * gs);
+    }
+#endif
+    // Push the children within the bound, farthest first so the nearest is visited first.
+    int idx[4];
+    int n = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (d2[k] <= bound && nd.child[k] != kEmpty) {
+        int j = n++;
+        while (j > 0 && d2[idx[j - 1]] < d2[k]) {
+          idx[j] = idx[j - 1];
+          --j;
+        }
+        idx[j] = k;
+      }
+    }
+    SSV_ASSERT(top + n <= 256);
+    for (int j = 0; j < n; ++j) stack[top++] = {nd.child[idx[j]], d2[idx[j]]};
   }
   return hit;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <span>
 
 #include "point_tree.h"
 #include "ssv/approx/medial_segmentation.h"
@@ -69,18 +70,33 @@ std::vector<std::array<int, 3>> triangleNeighbors(const TriangleMesh& mesh) {
   struct E {
     int a, b, t, e;
   };
-  std::vector<E> edges;
-  edges.reserve(std::size_t(3 * T));
+  // Half-edges in (a, b, t, e) order (a < b the edge's vertices): a counting sort by a keeps
+  // the (t, e) order within a bucket, then each small bucket is sorted stably by b.
+  int V = 0;
+  for (const auto& tr : mesh.triangles)
+    for (int v : tr) V = std::max(V, v + 1);
+  std::vector<int> start(static_cast<std::size_t>(V) + 1, 0);
   for (int t = 0; t < T; ++t)
     for (int e = 0; e < 3; ++e) {
-      int a = mesh.triangles[std::size_t(t)][std::size_t(e)];
-      int b = mesh.triangles[std::size_t(t)][std::size_t((e + 1) % 3)];
-      if (a > b) std::swap(a, b);
-      edges.push_back({a, b, t, e});
+      const int a = mesh.triangles[std::size_t(t)][std::size_t(e)];
+      const int b = mesh.triangles[std::size_t(t)][std::size_t((e + 1) % 3)];
+      ++start[std::size_t(std::min(a, b)) + 1];
     }
-  std::sort(edges.begin(), edges.end(), [](const E& x, const E& y) {
-    return std::tie(x.a, x.b, x.t, x.e) < std::tie(y.a, y.b, y.t, y.e);
-  });
+  for (int v = 0; v < V; ++v) start[std::size_t(v) + 1] += start[std::size_t(v)];
+  std::vector<E> edges(static_cast<std::size_t>(3 * T));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int t = 0; t < T; ++t)
+      for (int e = 0; e < 3; ++e) {
+        int a = mesh.triangles[std::size_t(t)][std::size_t(e)];
+        int b = mesh.triangles[std::size_t(t)][std::size_t((e + 1) % 3)];
+        if (a > b) std::swap(a, b);
+        edges[std::size_t(fill[std::size_t(a)]++)] = {a, b, t, e};
+      }
+  }
+  for (int v = 0; v < V; ++v)
+    std::stable_sort(edges.begin() + start[std::size_t(v)], edges.begin() + start[std::size_t(v) + 1],
+                     [](const E& x, const E& y) { return x.b < y.b; });
   std::vector<std::array<int, 3>> nb(static_cast<std::size_t>(T), {-1, -1, -1});
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
@@ -125,6 +141,9 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
   std::vector<double> area(static_cast<std::size_t>(T));
   double total = 0.0;
   for (int t = 0; t < T; ++t) total += (area[std::size_t(t)] = mesh.triangleArea(t));
+  std::vector<double> edgeLen(static_cast<std::size_t>(3 * T));
+  for (int t = 0; t < T; ++t)
+    for (int e = 0; e < 3; ++e) edgeLen[std::size_t(3 * t + e)] = edgeLength(mesh, t, e);
 
   // 1. Majority filter.
   for (int pass = 0; pass < smoothingPasses; ++pass) {
@@ -185,17 +204,45 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
         mainPiece[std::size_t(l)] = q;
     }
     // Boundary lengths piece → neighbouring labels.
-    std::vector<std::map<int, double>> border(static_cast<std::size_t>(P));
-    for (int t = 0; t < T; ++t)
-      for (int e = 0; e < 3; ++e) {
-        const int u = nb[std::size_t(t)][std::size_t(e)];
-        if (u >= 0 && labels[std::size_t(u)] != labels[std::size_t(t)])
-          border[std::size_t(piece[std::size_t(t)])][labels[std::size_t(u)]] += edgeLength(mesh, t, e);
+    // Per piece: (neighbouring label, shared boundary length), ascending by label; each length
+    // summed over the boundary edges in (t, e) order.
+    std::vector<int> borderBegin(static_cast<std::size_t>(P) + 1, 0);
+    std::vector<std::pair<int, double>> border;
+    {
+      struct H {
+        int piece, label;
+        double len;
+      };
+      std::vector<H> hs;
+      for (int t = 0; t < T; ++t)
+        for (int e = 0; e < 3; ++e) {
+          const int u = nb[std::size_t(t)][std::size_t(e)];
+          if (u >= 0 && labels[std::size_t(u)] != labels[std::size_t(t)])
+            hs.push_back({piece[std::size_t(t)], labels[std::size_t(u)], edgeLen[std::size_t(3 * t + e)]});
+        }
+      std::stable_sort(hs.begin(), hs.end(), [](const H& x, const H& y) {
+        return x.piece < y.piece || (x.piece == y.piece && x.label < y.label);
+      });
+      for (std::size_t i = 0; i < hs.size();) {
+        std::size_t j = i;
+        double len = 0.0;
+        for (; j < hs.size() && hs[j].piece == hs[i].piece && hs[j].label == hs[i].label; ++j)
+          len += hs[j].len;
+        border.emplace_back(hs[i].label, len);
+        ++borderBegin[std::size_t(hs[i].piece) + 1];
+        i = j;
       }
+      for (int q = 0; q < P; ++q) borderBegin[std::size_t(q) + 1] += borderBegin[std::size_t(q)];
+    }
+    auto borderOf = [&](int q) {
+      return std::span<const std::pair<int, double>>(
+          border.data() + borderBegin[std::size_t(q)],
+          std::size_t(borderBegin[std::size_t(q) + 1] - borderBegin[std::size_t(q)]));
+    };
     auto bestNeighbor = [&](int q) {
       int best = -1;
       double bl = -1.0;
-      for (const auto& [l, len] : border[std::size_t(q)])
+      for (const auto& [l, len] : borderOf(q))
         if (len > bl) {
           bl = len;
           best = l;
@@ -225,7 +272,7 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
           continue;
         }
         bool stale = changed[std::size_t(pieceLabel[std::size_t(q)])] != 0;
-        for (const auto& kv : border[std::size_t(q)]) stale = stale || changed[std::size_t(kv.first)];
+        for (const auto& kv : borderOf(q)) stale = stale || changed[std::size_t(kv.first)];
         if (stale && moved) continue;
         assignPiece(q, l);
         changed[std::size_t(l)] = 1;
@@ -251,7 +298,7 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
     for (int l : smalls) {
       const int q = mainPiece[std::size_t(l)];
       bool stale = changed[std::size_t(l)] != 0;
-      for (const auto& kv : border[std::size_t(q)]) stale = stale || changed[std::size_t(kv.first)];
+      for (const auto& kv : borderOf(q)) stale = stale || changed[std::size_t(kv.first)];
       if (stale) continue;
       const int to = bestNeighbor(q);
       assignPiece(q, to);

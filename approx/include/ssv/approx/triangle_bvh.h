@@ -1,8 +1,16 @@
 #pragma once
 /// \file
-/// A compact bounding volume hierarchy over the triangles of a mesh for exact closest-point
-/// queries (the closest-point transform of the distance field, Kim et al. §4.1).
+/// A compact 4-wide bounding volume hierarchy over the triangles of a mesh for exact
+/// closest-point queries (the closest-point transform of the distance field, Kim et al. §4.1,
+/// and the Hausdorff term of the error).
+///
+/// Why our own and not Embree's point queries or OpenVDB's meshToVolume: the distance field
+/// needs the exact closest point in double precision with a deterministic tie rule, seeded by
+/// a neighbour's answer; Embree (not installed here) traverses in single precision with its own
+/// culling, and OpenVDB's meshToVolume computes a narrow band and propagates the closest
+/// primitive, which is not exact for the deep interior cells the medial axis lives on.
 
+#include <cstdint>
 #include <vector>
 
 #include "ssv/geometry/triangle_mesh.h"
@@ -19,15 +27,19 @@ struct ClosestHit {
   double distanceSquared = 0;  ///< |point − p|²
 };
 
-/// Median-split AABB tree (leaves of ≤ 4 triangles) with the triangle corners stored in tree
-/// order. Immutable after construction; queries are thread-safe.
+/// Median-split tree collapsed to 4 children per node (leaves of ≤ 4 triangles), child boxes
+/// stored in single precision rounded outward (plus a small absolute margin), so they only ever
+/// under-estimate distances: the culling is conservative and the answer is the exact double
+/// precision minimum over all triangles. Immutable after construction; queries are
+/// thread-safe.
 class TriangleBvh {
  public:
   explicit TriangleBvh(const TriangleMesh& mesh);
 
-  /// Exact closest point on the mesh to `p`. `hintTriangle` (≥ 0) seeds the search bound with
-  /// the distance to that triangle (a neighbour's answer prunes most of the tree). Ties are
-  /// broken by traversal order, which depends only on `p` and the hint.
+  /// Exact closest point on the mesh to `p`: the triangle minimising the squared distance
+  /// |closestPointOnTriangle(p, ·) − p|², ties broken by the smaller triangle index, so the
+  /// answer does not depend on hints or traversal order. `hintTriangle` (≥ 0) seeds the search
+  /// bound with the distance to that triangle (a neighbour's answer prunes most of the tree).
   ClosestHit closest(const Vec3& p, int hintTriangle = -1) const;
   /// Same with several hints (−1 entries ignored): the nearest hint seeds the bound.
   ClosestHit closest(const Vec3& p, const int* hints, int hintCount) const;
@@ -35,20 +47,27 @@ class TriangleBvh {
   int triangleCount() const { return int(tris_.size()); }
 
  private:
+  /// Four child boxes (structure of arrays) and their references: ≥ 0 an inner node,
+  /// < 0 a leaf ~(first << 3 | count), kEmpty an unused slot (its box is empty).
   struct Node {
-    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-    int first = 0;  ///< leaf: first triangle slot; inner: index of the left child
-    int count = 0;  ///< leaf: triangle count (> 0); inner: −(index of the right child)
+    float lo[3][4];
+    float hi[3][4];
+    float nx[4], ny[4], nz[4];  ///< slab normal per child (0 = no slab)
+    float slo[4], shi[4];       ///< slab extent along the normal
+    std::int32_t child[4];
   };
   struct Tri {
     Vec3 a, b, c;
+    Vec3 normal;    ///< unit normal (0 for a degenerate triangle)
+    double offset;  ///< normal · a
     int id;
   };
-  int build(std::vector<int>& order, std::vector<Vec3>& centroids, int begin, int end);
+  static constexpr std::int32_t kEmpty = INT32_MIN;
 
-  std::vector<Node> nodes_;
+  std::vector<Node> nodes_;     ///< nodes_[0] is the root (when there are triangles)
   std::vector<Tri> tris_;       ///< in tree order
   std::vector<int> slotOfTri_;  ///< mesh triangle → slot in tris_
+  double margin_ = 0.0;         ///< absolute enlargement of the float boxes
 };
 
 }  // namespace ssv::approx
