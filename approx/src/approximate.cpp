@@ -2,6 +2,7 @@
 // region (fitSSV) → error (computeError).
 #include "ssv/approx/approximate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -32,6 +33,8 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   std::vector<int> labels;
   int regionCount = 0;
   std::optional<io::MedialAxisData> medialAxis;
+  // Medial points with region labels (kMedial, or kGiven with givenMedial): the fits' prior.
+  std::vector<MedialPoint> medialPoints;
   switch (options.method) {
     case RegionMethod::kComponents:
       labels = connectedComponents(mesh, &regionCount);
@@ -43,14 +46,28 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
             std::to_string(mesh.triangles.size()) + " triangles");
       }
       labels = options.givenRegions;
+      int maxLabel = -1;
       for (std::size_t t = 0; t < labels.size(); ++t) {
         if (labels[t] < 0) {
           return Result<ApproximateResult>::failure("regions: negative label " +
                                                     std::to_string(labels[t]) + " at triangle " +
                                                     std::to_string(t));
         }
+        maxLabel = std::max(maxLabel, labels[t]);
       }
-      regionCount = compactLabels(labels);
+      // Map of the given labels to compacted ones, for the medial points.
+      std::vector<int> relabel(static_cast<std::size_t>(maxLabel) + 1, -1);
+      regionCount = 0;
+      for (int& l : labels) {
+        int& m = relabel[static_cast<std::size_t>(l)];
+        if (m < 0) m = regionCount++;
+        l = m;
+      }
+      for (MedialPoint p : options.givenMedial) {
+        if (p.region < 0 || p.region > maxLabel || relabel[std::size_t(p.region)] < 0) continue;
+        p.region = relabel[std::size_t(p.region)];
+        medialPoints.push_back(p);
+      }
       break;
     }
     case RegionMethod::kKMeans: {
@@ -75,6 +92,7 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
       if (labels.size() != mesh.triangles.size() || regionCount < 1) {
         return Result<ApproximateResult>::failure("medial segmentation returned no regions");
       }
+      medialPoints = seg->segmentation.medial;
       io::MedialAxisData ma;
       for (const MedialPoint& p : seg->segmentation.medial) {
         ma.points.push_back(p.position);
@@ -100,14 +118,23 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   if (options.method == RegionMethod::kKMeans && fit.forceKind < 0) {
     fit.forceKind = static_cast<int>(SSVKind::kLine);
   }
-  progress("fitting %d region(s)", regionCount);
-  for (int j = 0; j < regionCount; ++j) {
-    res.fits.push_back(fitSSV(mesh, regions[static_cast<std::size_t>(j)], fit));
-    res.ssvs.push_back(res.fits.back().ssv);
-    if (options.progress && regionCount >= 20 && (j + 1) % 10 == 0) {
-      progress("fitted %d/%d", j + 1, regionCount);
-    }
+  // Each region's medial balls (its prior; empty for the other methods).
+  std::vector<MedialBalls> balls(static_cast<std::size_t>(regionCount));
+  for (const MedialPoint& p : medialPoints) {
+    if (p.region < 0 || p.region >= regionCount) continue;
+    balls[std::size_t(p.region)].centers.push_back(p.position);
+    balls[std::size_t(p.region)].radii.push_back(p.radius);
   }
+  progress("fitting %d region(s)", regionCount);
+  // Regions are fitted in parallel; every fit is a pure function of its inputs, so the output
+  // does not depend on the thread count.
+  res.fits.resize(static_cast<std::size_t>(regionCount));
+  const int threads = options.method == RegionMethod::kMedial ? options.medial.threads : 0;
+  parallelRows(regionCount, threads, [&](int j) {
+    res.fits[std::size_t(j)] =
+        fitSSV(mesh, regions[std::size_t(j)], balls[std::size_t(j)], fit);
+  });
+  for (const FitResult& f : res.fits) res.ssvs.push_back(f.ssv);
   progress("error (%d samples per SSV)", options.error.samplesPerSSV);
   res.error = computeError(mesh, res.ssvs, res.triangleRegion, options.error);
   res.seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -5,7 +5,11 @@
 #include <numeric>
 #include <set>
 
+#include "ssv/approx/approximate.h"
+#include "ssv/approx/triangle_bvh.h"
+#include "ssv/geometry/assert.h"
 #include "ssv/io/atomic_file.h"
+#include "point_tree.h"
 
 namespace ssv::approx {
 
@@ -186,11 +190,13 @@ std::string segmentationToJsonText(const Segmentation& s) {
 
 Result<Segmentation> growRespectingCuts(const TriangleMesh& mesh, const Segmentation& cuts,
                                         const MedialSegmentationOptions& options) {
-  auto grown = segmentMedial(mesh, options);
-  if (!grown) return Result<Segmentation>::failure(grown.error());
-  const MedialSegmentationResult& g = *grown;
   const int nt = mesh.numTriangles();
   const bool haveCuts = static_cast<int>(cuts.triangleRegion.size()) == nt && cuts.regionCount > 1;
+  MedialSegmentationOptions constrained = options;
+  if (haveCuts) constrained.preGrowthCuts = cuts.triangleRegion;
+  auto grown = segmentMedial(mesh, constrained);
+  if (!grown) return Result<Segmentation>::failure(grown.error());
+  const MedialSegmentationResult& g = *grown;
   if (!haveCuts) return g.segmentation;
   // Pair labels (cut, grown) compacted in order of first triangle.
   std::map<std::pair<int, int>, int> pairLabel;
@@ -212,6 +218,43 @@ Result<Segmentation> growRespectingCuts(const TriangleMesh& mesh, const Segmenta
       const int m = g.triangleMedial[static_cast<std::size_t>(t)];
       if (m >= 0 && m < ma.size()) labelsOf[static_cast<std::size_t>(m)].insert(out.triangleRegion[static_cast<std::size_t>(t)]);
     }
+  // §5.3: points whose ball touches a triangle of another cut region are shared across the cut
+  // and get a copy for that triangle's region. Only triangles on a cut boundary can be touched
+  // first (the ball is empty of surface), so only those are searched.
+  {
+    const std::vector<std::vector<int>> adj = triangleAdjacency(mesh);
+    std::vector<int> boundary;
+    std::vector<Vec3> cents;
+    for (int t = 0; t < nt; ++t) {
+      bool onCut = false;
+      for (int u : adj[static_cast<std::size_t>(t)])
+        onCut = onCut || cuts.triangleRegion[static_cast<std::size_t>(u)] != cuts.triangleRegion[static_cast<std::size_t>(t)];
+      if (!onCut) continue;
+      boundary.push_back(t);
+      cents.push_back(mesh.triangleCentroid(t));
+    }
+    double triRadius = 0.0;
+    for (int t : boundary)
+      for (int k = 0; k < 3; ++k)
+        triRadius = std::max(triRadius, (mesh.vertices[mesh.triangles[t][k]] - mesh.triangleCentroid(t)).norm());
+    const detail::PointTree tree(std::move(cents));
+    const CutOptions co;
+    const double absTol = co.touchAbsolute * mesh.bounds().diagonal();
+    for (int i = 0; i < ma.size() && !tree.empty(); ++i) {
+      const int own = i < static_cast<int>(ma.closestTriangle.size()) ? ma.closestTriangle[static_cast<std::size_t>(i)] : -1;
+      if (own < 0) continue;
+      const int ownCut = cuts.triangleRegion[static_cast<std::size_t>(own)];
+      const Vec3& x = ma.points[static_cast<std::size_t>(i)];
+      const double reach = ma.radius[static_cast<std::size_t>(i)] * (1.0 + co.touchTolerance) + absTol;
+      for (int k : tree.within(x, reach + triRadius)) {
+        const int t = boundary[static_cast<std::size_t>(k)];
+        if (cuts.triangleRegion[static_cast<std::size_t>(t)] == ownCut) continue;
+        const auto& tri = mesh.triangles[t];
+        const Vec3 c = closestPointOnTriangle(x, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+        if ((c - x).norm() <= reach) labelsOf[static_cast<std::size_t>(i)].insert(out.triangleRegion[static_cast<std::size_t>(t)]);
+      }
+    }
+  }
   std::vector<std::map<int, int>> copyOf(static_cast<std::size_t>(ma.size()));
   for (int i = 0; i < ma.size(); ++i) {
     std::set<int> labels = labelsOf[static_cast<std::size_t>(i)];
@@ -230,6 +273,75 @@ Result<Segmentation> growRespectingCuts(const TriangleMesh& mesh, const Segmenta
       }
   for (auto& v : out.medialNeighbors) std::sort(v.begin(), v.end());
   return out;
+}
+
+EditBase makeEditBase(const TriangleMesh& mesh, const EditBaseOptions& options) {
+  EditBase base;
+  if (options.medial) {
+    auto r = segmentMedial(mesh, options.medialOptions);
+    if (r) {
+      base.segmentation = std::move(r->segmentation);
+      base.name = "medial " + options.level;
+      return base;
+    }
+    base.warning = r.error() + "; starting from connected components";
+  }
+  base.segmentation = initialSegmentation(mesh, {}, {}, true);
+  base.name = "connected components";
+  return base;
+}
+
+Result<EditedApproximation> approximateWithEdits(const TriangleMesh& mesh, const Segmentation& base,
+                                                 const EditScript& script, const EditOptions& options,
+                                                 const FitOptions& fit, const ErrorOptions& error) {
+  auto r = applyEditScript(mesh, base, script, options);
+  if (!r) return Result<EditedApproximation>::failure(r.error());
+  EditedApproximation out;
+  out.segmentation = std::move(r->segmentation);
+  out.outcomes = std::move(r->outcomes);
+  out.edits = static_cast<int>(script.size());
+  out.ssvs = refitRegions(mesh, out.segmentation, fit);
+  out.error = computeError(mesh, out.ssvs, out.segmentation.triangleRegion, error);
+  return out;
+}
+
+io::ApproximationFile editedApproximationFile(const EditedApproximation& a, const EditSource& src) {
+  io::ApproximationFile f;
+  f.sourcePath = src.meshPath;
+  const int nt = static_cast<int>(a.segmentation.triangleRegion.size());
+  const int inputTriangles = src.originalTriangle.empty() ? nt : src.inputTriangles;
+  f.sourceTriangles = inputTriangles;
+  f.sourceVertices = src.inputVertices;
+  f.ssvs = a.ssvs;
+  f.triangleRegion.assign(static_cast<std::size_t>(inputTriangles), -1);
+  for (int t = 0; t < nt; ++t) {
+    const int o = src.originalTriangle.empty() ? t : src.originalTriangle[static_cast<std::size_t>(t)];
+    SSV_ASSERT(o >= 0 && o < inputTriangles);
+    f.triangleRegion[static_cast<std::size_t>(o)] = a.segmentation.triangleRegion[static_cast<std::size_t>(t)];
+  }
+  int last = 0;  // dropped (degenerate) input triangles: region of the previous kept one
+  for (int& l : f.triangleRegion) {
+    if (l < 0) l = last;
+    last = l;
+  }
+  f.error = a.error;
+  f.stats = nlohmann::json::object();
+  f.stats["method"] = "edit";
+  f.stats["base"] = src.baseName;
+  f.stats["level"] = src.level;
+  f.stats["max_ssvs"] = src.maxSSVs;
+  f.stats["edits"] = a.edits;
+  f.stats["ssvs"] = a.ssvs.size();
+  if (!a.segmentation.medial.empty()) {
+    io::MedialAxisData m;
+    for (const MedialPoint& p : a.segmentation.medial) {
+      m.points.push_back(p.position);
+      m.radius.push_back(p.radius);
+      m.region.push_back(p.region);
+    }
+    f.medialAxis = std::move(m);
+  }
+  return f;
 }
 
 void EditHistory::push(Edit edit) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "point_tree.h"
@@ -241,7 +242,13 @@ struct Objective {
   Vec3 mean = Vec3::Zero();
   Mat3 axes = Mat3::Identity();
   SSVKind kind = SSVKind::kPoint;
+  // Box constraint on the parameters (medial prior: the core stays inside the box of the
+  // region's medial points); unbounded by default.
+  Params lower = Params::Constant(-std::numeric_limits<double>::infinity());
+  Params upper = Params::Constant(std::numeric_limits<double>::infinity());
   int evaluations = 0;
+
+  Params clamp(const Params& p) const { return p.cwiseMax(lower).cwiseMin(upper); }
   std::vector<double> d;
   std::vector<Vec3> spts;
   std::vector<double> sw;
@@ -249,7 +256,7 @@ struct Objective {
   // J = ½(ε₁ + ε₂) with the radius from eq. (1). `out` (optional) receives the SSV.
   double operator()(const Params& p, SSV* out = nullptr, double* eps1 = nullptr) {
     ++evaluations;
-    SSV s = makeCore(kind, p, mean, axes);
+    SSV s = makeCore(kind, clamp(p), mean, axes);
     const auto& P = *points;
     d.resize(P.size());
     double sum = 0.0;
@@ -384,8 +391,52 @@ double fitRadius(const SSV& core, const std::vector<Vec3>& points) {
   return sum / static_cast<double>(points.size());
 }
 
+namespace {
+
+// Weighted PCA of the medial centres (weight = ball radius, so that the thick part of a region,
+// which holds most of its volume, sets the axes).
+Pca medialPca(const MedialBalls& m) {
+  double wsum = 0.0;
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t i = 0; i < m.centers.size(); ++i) {
+    const double w = std::max(m.radii[i], 1e-300);
+    wsum += w;
+    mean += w * m.centers[i];
+  }
+  mean /= wsum;
+  Mat3 cov = Mat3::Zero();
+  for (std::size_t i = 0; i < m.centers.size(); ++i) {
+    const double w = std::max(m.radii[i], 1e-300);
+    const Vec3 d = m.centers[i] - mean;
+    cov += w * d * d.transpose();
+  }
+  cov /= wsum;
+  cov = 0.5 * (cov + cov.transpose()).eval();
+  return pcaFromMoments(mean, cov);
+}
+
+}  // namespace
+
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
                  const FitOptions& options) {
+  return fitSSV(mesh, regionIn, MedialBalls{}, options);
+}
+
+FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
+                 const MedialBalls& medial, const FitOptions& options) {
+  SSV_ASSERT(medial.centers.size() == medial.radii.size());
+  const double tolerance = options.medialTolerance;
+  if (options.useMedial && !medial.centers.empty() && std::isfinite(tolerance)) {
+    // Both fits; the medial one is kept unless its J exceeds the surface fit's by more than
+    // the tolerance (then the region's medial points do not describe its surface well).
+    FitOptions inner = options;
+    inner.medialTolerance = std::numeric_limits<double>::infinity();
+    FitResult withPrior = fitSSV(mesh, regionIn, medial, inner);
+    FitResult without = fitSSV(mesh, regionIn, MedialBalls{}, inner);
+    withPrior.evaluations += without.evaluations;
+    without.evaluations = withPrior.evaluations;
+    return withPrior.objective <= (1.0 + tolerance) * without.objective ? withPrior : without;
+  }
   std::vector<int> region = regionIn;
   if (region.empty()) {
     region.resize(mesh.triangles.size());
@@ -409,11 +460,33 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
     result.ssv = PointSSV{};
     return result;
   }
-  const Pca pca = regionPca(mesh, region, points);
-  result.eigenvalues = pca.variance;
+  const bool useMedial = options.useMedial && !medial.centers.empty();
+  const Pca surfacePca = regionPca(mesh, region, points);
+  const Pca pca = useMedial ? medialPca(medial) : surfacePca;
+  result.eigenvalues = surfacePca.variance;
   result.axes = pca.axes;
-  result.mean = pca.mean;
-  const Vec3 sigma = pca.variance.cwiseSqrt();
+  result.mean = surfacePca.mean;
+  result.medialPrior = useMedial;
+
+  // Box of the medial centres in the medial frame, and their mean radius.
+  Vec3 mlo = Vec3::Zero(), mhi = Vec3::Zero();
+  double meanR = 0.0;
+  if (useMedial) {
+    mlo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    mhi = -mlo;
+    for (std::size_t i = 0; i < medial.centers.size(); ++i) {
+      const Vec3 q = pca.axes.transpose() * (medial.centers[i] - pca.mean);
+      mlo = mlo.cwiseMin(q);
+      mhi = mhi.cwiseMax(q);
+      meanR += medial.radii[i];
+    }
+    meanR /= static_cast<double>(medial.centers.size());
+  }
+  // Lengths that decide the type: the surface PCA's standard deviations, or with the medial
+  // prior the extents of the shape the balls sweep (medial extent + ball diameter, expressed
+  // as the standard deviation of a uniform segment of that length so the same ratio applies).
+  const Vec3 sigma = useMedial ? Vec3(((mhi - mlo).array() + 2.0 * meanR).matrix() / std::sqrt(12.0))
+                               : Vec3(surfacePca.variance.cwiseSqrt());
 
   bool ambiguous = false;
   result.pcaKind = chooseKindByPCA(sigma, options.similarityRatio, options.ambiguityBand,
@@ -444,18 +517,19 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
   halfThick /= static_cast<double>(points.size());
   const double scale = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
 
-  // Loop subset (strided) and the tree over all region vertices.
-  std::vector<Vec3> loopPts;
-  const int maxPts = std::max(16, options.maxObjectiveVertices);
-  if (static_cast<int>(points.size()) > maxPts) {
-    const double stride = static_cast<double>(points.size()) / maxPts;
-    for (int i = 0; i < maxPts; ++i) {
-      loopPts.push_back(points[static_cast<std::size_t>(std::floor(i * stride))]);
+  // Loop subset (strided) and the tree over the region vertices (strided too for huge regions).
+  auto strided = [](const std::vector<Vec3>& all, int maxCount) {
+    std::vector<Vec3> out;
+    if (static_cast<int>(all.size()) <= maxCount) return all;
+    const double stride = static_cast<double>(all.size()) / maxCount;
+    out.reserve(static_cast<std::size_t>(maxCount));
+    for (int i = 0; i < maxCount; ++i) {
+      out.push_back(all[static_cast<std::size_t>(std::floor(i * stride))]);
     }
-  } else {
-    loopPts = points;
-  }
-  const detail::PointTree tree(points);
+    return out;
+  };
+  const std::vector<Vec3> loopPts = strided(points, std::max(16, options.maxObjectiveVertices));
+  const detail::PointTree tree(strided(points, std::max(16, options.maxTreeVertices)));
 
   auto shrink = [](double l, double h, double by, double* a, double* b) {
     *a = l + by;
@@ -467,23 +541,56 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
   for (SSVKind kind : kinds) {
     Params x0 = Params::Zero();
     Params step = Params::Zero();
+    Params lower = Params::Constant(-std::numeric_limits<double>::infinity());
+    Params upper = Params::Constant(std::numeric_limits<double>::infinity());
     const double minStep = std::max(1e-3 * scale, 1e-12);
-    switch (kind) {
-      case SSVKind::kPoint:
-        step.head<3>().setConstant(std::max(0.1 * sigma[0], minStep));
-        break;
-      case SSVKind::kLine:
-        shrink(lo[0], hi[0], rPerp, &x0[0], &x0[1]);
-        step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
-        step[2] = step[3] = std::max(0.1 * rPerp, minStep);
-        break;
-      case SSVKind::kRect:
-        shrink(lo[0], hi[0], halfThick, &x0[0], &x0[1]);
-        shrink(lo[1], hi[1], halfThick, &x0[2], &x0[3]);
-        step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
-        step[2] = step[3] = std::max(0.1 * (hi[1] - lo[1]), minStep);
-        step[4] = std::max(0.1 * halfThick, minStep);
-        break;
+    if (useMedial) {
+      // Medial prior (Kim et al. §4: the region is a piece of the medial axis, i.e. of the
+      // SSV's core): the core starts on the medial points' extent and is kept inside their box.
+      const Vec3 mid = 0.5 * (mlo + mhi);
+
+      switch (kind) {
+        case SSVKind::kPoint:
+          x0.head<3>() = mid;
+          lower.head<3>() = mlo;
+          upper.head<3>() = mhi;
+          step.head<3>() = ((mhi - mlo) * 0.25).cwiseMax(minStep);
+          break;
+        case SSVKind::kLine:
+          x0 << mlo[0], mhi[0], mid[1], mid[2], 0.0;
+          lower << mlo[0], mlo[0], mlo[1], mlo[2], 0.0;
+          upper << mhi[0], mhi[0], mhi[1], mhi[2], 0.0;
+          step[0] = step[1] = std::max(0.1 * (mhi[0] - mlo[0]), minStep);
+          step[2] = std::max(0.25 * (mhi[1] - mlo[1]), minStep);
+          step[3] = std::max(0.25 * (mhi[2] - mlo[2]), minStep);
+          break;
+        case SSVKind::kRect:
+          x0 << mlo[0], mhi[0], mlo[1], mhi[1], mid[2];
+          lower << mlo[0], mlo[0], mlo[1], mlo[1], mlo[2];
+          upper << mhi[0], mhi[0], mhi[1], mhi[1], mhi[2];
+          step[0] = step[1] = std::max(0.1 * (mhi[0] - mlo[0]), minStep);
+          step[2] = step[3] = std::max(0.1 * (mhi[1] - mlo[1]), minStep);
+          step[4] = std::max(0.25 * (mhi[2] - mlo[2]), minStep);
+          break;
+      }
+    } else {
+      switch (kind) {
+        case SSVKind::kPoint:
+          step.head<3>().setConstant(std::max(0.1 * sigma[0], minStep));
+          break;
+        case SSVKind::kLine:
+          shrink(lo[0], hi[0], rPerp, &x0[0], &x0[1]);
+          step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
+          step[2] = step[3] = std::max(0.1 * rPerp, minStep);
+          break;
+        case SSVKind::kRect:
+          shrink(lo[0], hi[0], halfThick, &x0[0], &x0[1]);
+          shrink(lo[1], hi[1], halfThick, &x0[2], &x0[3]);
+          step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
+          step[2] = step[3] = std::max(0.1 * (hi[1] - lo[1]), minStep);
+          step[4] = std::max(0.1 * halfThick, minStep);
+          break;
+      }
     }
     Objective f;
     f.points = &loopPts;
@@ -491,6 +598,8 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
     f.mean = pca.mean;
     f.axes = pca.axes;
     f.kind = kind;
+    f.lower = lower;
+    f.upper = upper;
     Params x = x0;
     if (options.optimizeExtent && scale > 0.0) {
       const double ftol = 1e-7 * scale;

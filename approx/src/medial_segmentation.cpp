@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "ssv/approx/approximate.h"
+#include "ssv/approx/sketch.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
@@ -76,25 +77,20 @@ void say(bool on, const char* fmt, ...) {
   va_end(ap);
 }
 
-int countDistinctVertices(const TriangleMesh& mesh, const std::vector<int>& tris,
-                          std::vector<int>& stamp, int mark) {
-  int n = 0;
-  for (int t : tris)
-    for (int v : mesh.triangles[std::size_t(t)])
-      if (stamp[std::size_t(v)] != mark) {
-        stamp[std::size_t(v)] = mark;
-        ++n;
-      }
-  return n;
-}
-
 }  // namespace
 
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   const FitOptions& fit) {
+  return reduceRegions(mesh, labels, maxRegions, fit, MedialAxis{}, {});
+}
+
+int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
+                  const FitOptions& fit, const MedialAxis& ma,
+                  const std::vector<int>& triangleMedial) {
   int L = 0;
   for (int l : labels) L = std::max(L, l + 1);
   if (maxRegions <= 0 || L <= maxRegions) return compactLabels(labels);
+  const bool withMedial = triangleMedial.size() == labels.size() && ma.size() > 0;
   std::vector<std::vector<int>> tris(static_cast<std::size_t>(L));
   for (std::size_t t = 0; t < labels.size(); ++t) tris[std::size_t(labels[t])].push_back(int(t));
   const auto nb = triangleNeighbors(mesh);
@@ -103,40 +99,64 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
     for (int u : nb[t])
       if (u >= 0 && labels[std::size_t(u)] != labels[t]) adj[std::size_t(labels[t])].insert(labels[std::size_t(u)]);
 
-  std::vector<int> stamp(mesh.vertices.size(), -1);
-  int mark = 0;
-  // Σ ε₁·|O_j| of one region.
-  auto cost = [&](const std::vector<int>& region, std::vector<int>& st, int mk) {
-    const FitResult f = fitSSV(mesh, region, fit);
-    return f.epsilon1 * countDistinctVertices(mesh, region, st, mk);
+  // Merge costs use a cheaper fit (fewer vertices and evaluations); the final SSVs are fitted
+  // again with the full options by the caller.
+  FitOptions quick = fit;
+  quick.maxObjectiveVertices = std::min(quick.maxObjectiveVertices, 600);
+  quick.maxTreeVertices = std::min(quick.maxTreeVertices, 1200);
+  quick.maxEvaluations = std::min(quick.maxEvaluations, 150);
+  // Σ J·|O_j| of one region: its own error ½(ε₁+ε₂) (fitSSV's objective, with the medial prior
+  // of the medial points its triangles map to) weighted by its vertex count.
+  auto cost = [&](const std::vector<int>& region) {
+    MedialBalls balls;
+    std::vector<int> ms;
+    if (withMedial) {
+      for (int t : region) ms.push_back(triangleMedial[std::size_t(t)]);
+      std::sort(ms.begin(), ms.end());
+      ms.erase(std::unique(ms.begin(), ms.end()), ms.end());
+      for (int m : ms) {
+        if (m < 0) continue;
+        balls.centers.push_back(ma.points[std::size_t(m)]);
+        balls.radii.push_back(ma.radius[std::size_t(m)]);
+      }
+    }
+    const FitResult f = fitSSV(mesh, region, balls, quick);
+    std::vector<int> vs;
+    vs.reserve(region.size() * 3);
+    for (int t : region)
+      for (int v : mesh.triangles[std::size_t(t)]) vs.push_back(v);
+    std::sort(vs.begin(), vs.end());
+    const auto n = std::unique(vs.begin(), vs.end()) - vs.begin();
+    return f.objective * double(n);
   };
   std::vector<double> own(static_cast<std::size_t>(L));
-  for (int l = 0; l < L; ++l) own[std::size_t(l)] = cost(tris[std::size_t(l)], stamp, mark++);
+  parallelRows(L, 0, [&](int l) { own[std::size_t(l)] = cost(tris[std::size_t(l)]); });
 
   std::vector<int> version(static_cast<std::size_t>(L), 0);
   std::vector<bool> alive(static_cast<std::size_t>(L), true);
   using Entry = std::tuple<double, int, int, int, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  auto pairCosts = [&](int a, const std::vector<int>& others) {
-    std::vector<double> out(others.size());
-    parallelRows(int(others.size()), 0, [&](int i) {
-      const int b = others[std::size_t(i)];
+  auto pairCosts = [&](const std::vector<std::pair<int, int>>& pairs) {
+    std::vector<double> out(pairs.size());
+    parallelRows(int(pairs.size()), 0, [&](int i) {
+      const auto [a, b] = pairs[std::size_t(i)];
       std::vector<int> u = tris[std::size_t(a)];
       u.insert(u.end(), tris[std::size_t(b)].begin(), tris[std::size_t(b)].end());
-      std::vector<int> st(mesh.vertices.size(), -1);
-      out[std::size_t(i)] = cost(u, st, 0) - own[std::size_t(a)] - own[std::size_t(b)];
+      std::sort(u.begin(), u.end());
+      out[std::size_t(i)] = cost(u) - own[std::size_t(a)] - own[std::size_t(b)];
     });
-    for (std::size_t i = 0; i < others.size(); ++i) {
-      const int b = others[i];
-      const int x = std::min(a, b), y = std::max(a, b);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const int x = std::min(pairs[i].first, pairs[i].second);
+      const int y = std::max(pairs[i].first, pairs[i].second);
       heap.emplace(out[i], x, y, version[std::size_t(x)], version[std::size_t(y)]);
     }
   };
-  for (int a = 0; a < L; ++a) {
-    std::vector<int> others;
-    for (int b : adj[std::size_t(a)])
-      if (b > a) others.push_back(b);
-    pairCosts(a, others);
+  {
+    std::vector<std::pair<int, int>> pairs;
+    for (int a = 0; a < L; ++a)
+      for (int b : adj[std::size_t(a)])
+        if (b > a) pairs.emplace_back(a, b);
+    pairCosts(pairs);
   }
   int count = L;
   while (count > maxRegions && !heap.empty()) {
@@ -163,10 +183,11 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
     }
     adj[std::size_t(b)].clear();
     adj[std::size_t(a)].erase(b);
-    own[std::size_t(a)] = cost(ta, stamp, mark++);
+    own[std::size_t(a)] = cost(ta);
     if (count > maxRegions) {
-      std::vector<int> others(adj[std::size_t(a)].begin(), adj[std::size_t(a)].end());
-      pairCosts(a, others);
+      std::vector<std::pair<int, int>> pairs;
+      for (int x : adj[std::size_t(a)]) pairs.emplace_back(a, x);
+      pairCosts(pairs);
     }
   }
   return compactLabels(labels);
@@ -176,6 +197,8 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
                                                const MedialSegmentationOptions& options) {
   using R = Result<MedialSegmentationResult>;
   if (mesh.triangles.empty()) return R::failure("medial segmentation: mesh has no triangles");
+  if (!options.preGrowthCuts.empty() && options.preGrowthCuts.size() != mesh.triangles.size())
+    return R::failure("medial segmentation: preGrowthCuts needs one label per triangle");
   if (options.grid < 8) {
     return R::failure("medial segmentation: grid must be at least 8, got " +
                       std::to_string(options.grid));
@@ -197,6 +220,8 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
   mo.separationAngleDeg = options.separationAngleDeg;
   mo.threads = options.threads;
   res.medialAxis = computeMedialAxis(field, mo);
+  std::vector<int> cutClass;  // §5.3 cuts before growing (sketch_cut.cpp)
+  if (!options.preGrowthCuts.empty()) cutClass = separateMedialByCuts(options.preGrowthCuts, &res.medialAxis);
   const MedialAxis& ma = res.medialAxis;
   say(talk, "medial axis: %d points (separation angle >= %g deg)", ma.size(),
       options.separationAngleDeg);
@@ -222,6 +247,7 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
     res.mergedRegions = grown.regionCount;
     say(talk, "region growing: %d regions, %d after merging", grown.grownCount, grown.regionCount);
     res.triangleMedial = mapTrianglesToMedial(mesh, field, ma);
+    if (!cutClass.empty()) remapTrianglesByCuts(options.preGrowthCuts, ma, cutClass, &res.triangleMedial);
     say(talk, "mapped %d triangles to medial points", mesh.numTriangles());
     labels.resize(mesh.triangles.size());
     for (std::size_t t = 0; t < labels.size(); ++t)
@@ -232,7 +258,8 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
         cleanSurfaceRegions(mesh, labels, options.minRegionArea, options.smoothingPasses);
     say(talk, "mapping: %d surface regions", res.mappedRegions);
     if (options.maxSSVs > 0 && res.mappedRegions > options.maxSSVs) {
-      const int n = reduceRegions(mesh, labels, options.maxSSVs, options.fit);
+      const int n = reduceRegions(mesh, labels, options.maxSSVs, options.fit, ma,
+                                  res.triangleMedial);
       say(talk, "max-ssvs: %d -> %d regions", res.mappedRegions, n);
     }
     compactLabels(labels);

@@ -13,6 +13,7 @@
 
 #include "ssv/approx/sketch.h"
 #include "ssv/approx/triangle_bvh.h"
+#include "ssv/geometry/assert.h"
 #include "point_tree.h"
 
 namespace ssv::approx {
@@ -125,6 +126,53 @@ Segmentation initialSegmentation(const TriangleMesh& mesh, std::vector<MedialPoi
     for (MedialPoint& m : s.medial) m.region = 0;
   }
   return s;
+}
+
+std::vector<int> separateMedialByCuts(const std::vector<int>& cutLabels, MedialAxis* ma) {
+  const int M = ma->size();
+  std::vector<int> cls(static_cast<std::size_t>(M), -1);
+  for (int m = 0; m < M; ++m) {
+    const int t = m < static_cast<int>(ma->closestTriangle.size()) ? ma->closestTriangle[static_cast<std::size_t>(m)] : -1;
+    if (t < 0) continue;
+    SSV_ASSERT(static_cast<std::size_t>(t) < cutLabels.size());
+    cls[static_cast<std::size_t>(m)] = cutLabels[static_cast<std::size_t>(t)];
+  }
+  for (int m = 0; m < M && static_cast<std::size_t>(m) < ma->neighbors.size(); ++m) {
+    std::vector<int>& nb = ma->neighbors[static_cast<std::size_t>(m)];
+    nb.erase(std::remove_if(nb.begin(), nb.end(),
+                            [&](int q) { return cls[static_cast<std::size_t>(q)] != cls[static_cast<std::size_t>(m)]; }),
+             nb.end());
+  }
+  return cls;
+}
+
+int remapTrianglesByCuts(const std::vector<int>& cutLabels, const MedialAxis& ma,
+                         const std::vector<int>& medialClass, std::vector<int>* triangleMedial) {
+  SSV_ASSERT(medialClass.size() == ma.points.size());
+  std::vector<int>& tm = *triangleMedial;
+  // One k-d tree per class, built on demand (classes in ascending order: std::map).
+  std::map<int, std::pair<std::vector<int>, std::unique_ptr<CentroidTree>>> trees;
+  int changed = 0;
+  for (std::size_t t = 0; t < tm.size() && t < cutLabels.size(); ++t) {
+    const int m = tm[t];
+    if (m < 0 || medialClass[static_cast<std::size_t>(m)] == cutLabels[t]) continue;
+    auto it = trees.find(cutLabels[t]);
+    if (it == trees.end()) {
+      std::vector<int> ids;
+      std::vector<Vec3> pts;
+      for (int q = 0; q < ma.size(); ++q)
+        if (medialClass[static_cast<std::size_t>(q)] == cutLabels[t]) {
+          ids.push_back(q);
+          pts.push_back(ma.points[static_cast<std::size_t>(q)]);
+        }
+      it = trees.emplace(cutLabels[t], std::make_pair(std::move(ids), std::make_unique<CentroidTree>(std::move(pts)))).first;
+    }
+    const auto& [ids, tree] = it->second;
+    if (tree->empty()) continue;
+    tm[t] = ids[static_cast<std::size_t>(tree->nearestIndex(ma.points[static_cast<std::size_t>(m)]))];
+    ++changed;
+  }
+  return changed;
 }
 
 Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, const Camera& camera,

@@ -4,9 +4,14 @@ and prints a Markdown table: mesh | triangles | SSVs | eps/diag | Hausdorff/diag
 
 usage: cli/scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
                                [--list ../shared/data/cgal-meshes.tsv] [--min-triangles 1000]
-                               [--method components] [--out-dir DIR] [extra ssv options...]
+                               [--method medial] [--out-dir DIR] [--compare-kmeans]
+                               [files...] [extra ssv options...]
 The mesh list is the TSV written by the mesh survey (columns file, T, closed, manifold, ...);
 without it every *.off in --meshes is tried. Python 3 standard library only.
+
+--compare-kmeans (like the paper's Fig. 11): runs the medial method, then the k-means baseline
+(`--method kmeans --clusters <medial SSV count>`) on each mesh, both with --iou, and prints one
+table with the columns of both methods and a median row.
 """
 import argparse
 import csv
@@ -38,6 +43,67 @@ def mesh_list(args):
     return sorted(n for n in os.listdir(args.meshes) if n.endswith(".off"))
 
 
+def run(args, path, out, method_args, extra):
+    """Runs one `ssv approximate --json`; returns (json, None) or (None, error line)."""
+    cmd = [args.ssv, "approximate", path, "-o", out, "--json", "--quiet"] + method_args + extra
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        return None, (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]
+    return json.loads(p.stdout), None
+
+
+def median(xs):
+    xs = sorted(xs)
+    n = len(xs)
+    if n == 0:
+        return float("nan")
+    return xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
+
+
+def compare(args, extra, out_dir):
+    if "--iou" not in extra:
+        extra = extra + ["--iou"]
+    cols = ("SSVs", "ε/diag", "Hausdorff/diag", "IoU", "seconds")
+    print("| mesh | triangles | " + " | ".join("medial " + c for c in cols) + " | "
+          + " | ".join("k-means " + c for c in cols) + " |")
+    print("|---|---:|" + "---:|" * (2 * len(cols)))
+    failures = 0
+    rows = []
+    for name in args.files or mesh_list(args):
+        path = name if os.path.sep in name else os.path.join(args.meshes, name)
+        stem = os.path.splitext(os.path.basename(name))[0]
+        med, err = run(args, path, os.path.join(out_dir, stem + ".medial.ssv.json"),
+                       ["--method", "medial"], extra)
+        if med is None:
+            failures += 1
+            print("| %s | – | FAILED (medial): %s |" % (stem, err))
+            continue
+        km, err = run(args, path, os.path.join(out_dir, stem + ".kmeans.ssv.json"),
+                      ["--method", "kmeans", "--clusters", str(med["ssvs"])], extra)
+        if km is None:
+            failures += 1
+            print("| %s | – | FAILED (kmeans): %s |" % (stem, err))
+            continue
+        rows.append((med, km))
+
+        def cells(j):
+            return "%d | %.3f %% | %.3f %% | %.3f | %.2f" % (
+                j["ssvs"], 100.0 * j["epsilon_over_diag"], 100.0 * j["hausdorff_over_diag"],
+                j["iou"], j["seconds"])
+        print("| %s | %d | %s | %s |" % (stem, med["triangles"], cells(med), cells(km)))
+        sys.stdout.flush()
+    if rows:
+        def med_cells(k):
+            js = [r[k] for r in rows]
+            return "%g | %.3f %% | %.3f %% | %.3f | %.2f" % (
+                median([j["ssvs"] for j in js]), 100.0 * median([j["epsilon_over_diag"] for j in js]),
+                100.0 * median([j["hausdorff_over_diag"] for j in js]),
+                median([j["iou"] for j in js]), median([j["seconds"] for j in js]))
+        print("| **median** | %g | %s | %s |" % (median([r[0]["triangles"] for r in rows]),
+                                              med_cells(0), med_cells(1)))
+    return 1 if failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--ssv", default=find_ssv())
@@ -45,13 +111,17 @@ def main():
     ap.add_argument("--list", default=os.path.join(ROOT, "..", "shared", "data", "cgal-meshes.tsv"))
     ap.add_argument("files", nargs="*", help="meshes to run (default: every mesh of --list)")
     ap.add_argument("--min-triangles", type=int, default=1000)
-    ap.add_argument("--method", default="components")
+    ap.add_argument("--method", default="medial")
+    ap.add_argument("--compare-kmeans", action="store_true",
+                    help="medial vs k-means at the same SSV count, one table with a median row")
     ap.add_argument("--out-dir", default=None, help="keep the .ssv.json files here")
     ap.add_argument("--with-gltf", action="store_true", help="also write <out-dir>/<mesh>.glb")
     args, extra = ap.parse_known_args()
 
     out_dir = args.out_dir or tempfile.mkdtemp(prefix="ssv_table_")
     os.makedirs(out_dir, exist_ok=True)
+    if args.compare_kmeans:
+        return compare(args, extra, out_dir)
     iou = "--iou" in extra
     print("| mesh | triangles | SSVs | ε/diag | Hausdorff/diag |%s seconds |" % (" IoU |" if iou else ""))
     print("|---|---:|---:|---:|---:|%s---:|" % ("---:|" if iou else ""))

@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 #include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/mesh_io.h"
+#include "ssv/io/mesh_validate.h"
 
 namespace ssv::approx {
 namespace {
@@ -38,6 +43,8 @@ TEST(Approximate, TwoDisjointCapsulesGiveTwoLSS) {
   const TriangleMesh b = makeCapsule(Vec3(0, 3, 0), Vec3(0, 3, 2.5), 0.3, 32, 8);
   const TriangleMesh mesh = concatenate(a, b);
   ApproximateOptions opt;
+  EXPECT_EQ(opt.method, RegionMethod::kMedial);  // the paper's method is the default
+  opt.method = RegionMethod::kComponents;
   const Result<ApproximateResult> r = approximate(mesh, opt);
   ASSERT_TRUE(r.ok()) << r.error();
   ASSERT_EQ(r->ssvs.size(), 2u);
@@ -121,6 +128,58 @@ TEST(Approximate, MedialMethodFillsMedialAxis) {
 
 TEST(Approximate, EmptyMeshFails) {
   EXPECT_FALSE(approximate(TriangleMesh{}, {}).ok());
+}
+
+}  // namespace
+}  // namespace ssv::approx
+
+namespace ssv::approx {
+namespace {
+
+// Real CGAL demo meshes at the default (balanced, grid 128) with the IoU on a coarser 48-cell
+// grid to stay fast; skipped when data/meshes is missing (cli/scripts/setup.sh unpacks it).
+// The bounds are regression bounds a little looser than the values measured at the time of
+// writing (README "Results"); issue 3's targets (ε/diag ≤ 1.5 %, IoU ≥ 0.7 on all eight) are
+// NOT all met yet, so they are not what is asserted here except the SSV count 3–20.
+struct MeshCase {
+  const char* file;
+  double maxEps;   // ε/diag
+  double minIoU;
+};
+
+TEST(ApproximateRealMeshes, MedialDefaultOnCgalMeshes) {
+  const std::string dir = std::string(SSV_SOURCE_DIR) + "/data/meshes/";
+  const MeshCase cases[] = {
+      {"armadillo.off", 0.017, 0.62}, {"bunny00.off", 0.025, 0.75}, {"dino.off", 0.015, 0.62},
+      {"homer.off", 0.015, 0.78},     {"elephant.off", 0.016, 0.66}, {"hand.off", 0.031, 0.68},
+      {"femur.off", 0.015, 0.72},     {"fandisk.off", 0.020, 0.33},
+      // multi-component / genus > 0: must work and give a sensible count
+      {"knot1.off", 0.05, 0.3}, {"couplingdown.off", 0.05, 0.3},
+      {"double-torus-example.off", 0.05, 0.3}};
+  int ran = 0;
+  for (const MeshCase& c : cases) {
+    const std::string path = dir + c.file;
+    Result<TriangleMesh> in = io::readMesh(path);
+    if (!in.ok()) continue;
+    Result<io::PreparedMesh> prep = io::prepareMesh(*in, path, {});
+    ASSERT_TRUE(prep.ok()) << prep.error();
+    ApproximateOptions opt;  // default: medial, balanced
+    opt.error.computeIoU = true;
+    opt.error.iouGrid = 48;
+    opt.error.samplesPerSSV = 500;
+    const Result<ApproximateResult> r = approximate(prep->mesh, opt);
+    ASSERT_TRUE(r.ok()) << c.file << ": " << r.error();
+    ++ran;
+    const double eps = r->error.epsilon / r->error.bboxDiagonal;
+    EXPECT_GE(r->ssvs.size(), 3u) << c.file;
+    EXPECT_LE(r->ssvs.size(), 20u) << c.file;
+    EXPECT_LE(eps, c.maxEps) << c.file;
+    ASSERT_TRUE(r->error.iou.has_value());
+    EXPECT_GE(*r->error.iou, c.minIoU) << c.file;
+    std::printf("%s: %zu SSVs, eps/diag %.3f %%, IoU(48) %.3f\n", c.file, r->ssvs.size(),
+                100.0 * eps, *r->error.iou);
+  }
+  if (ran == 0) GTEST_SKIP() << "no meshes in " << dir;
 }
 
 }  // namespace

@@ -1,7 +1,11 @@
 // Edit scripts (Kim et al. §5 edits as data): JSON round trip, deterministic replay, undo/redo.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstring>
+#include <map>
+#include <set>
 
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
@@ -199,7 +203,31 @@ TEST(Hybrid, GrowThenCutSplitsTheRodRegion) {
   ASSERT_TRUE(grown.ok()) << grown.error();
   const int before = grown->segmentation.regionCount;
   EXPECT_GE(before, 1);
-  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
+  // Cut where one grown region covers the whole rod ring and extends to both sides of it
+  // (the grower may already have split the rod, e.g. at its middle).
+  const Segmentation& g = grown->segmentation;
+  double z0 = std::nan("");
+  for (double z : {0.0, 0.3, -0.3, 0.6, -0.6}) {
+    std::set<int> ring;
+    for (int t = 0; t < m.numTriangles(); ++t) {
+      const Vec3 c = m.triangleCentroid(t);
+      if (std::abs(std::hypot(c.x(), c.y()) - 0.4) < 0.03 && std::abs(c.z() - z) < 0.08) ring.insert(g.triangleRegion[t]);
+    }
+    if (ring.size() != 1) continue;
+    bool below = false, above = false;
+    for (int t = 0; t < m.numTriangles(); ++t)
+      if (g.triangleRegion[t] == *ring.begin()) {
+        below = below || m.triangleCentroid(t).z() < z - 0.1;
+        above = above || m.triangleCentroid(t).z() > z + 0.1;
+      }
+    if (below && above) {
+      z0 = z;
+      break;
+    }
+  }
+  ASSERT_FALSE(std::isnan(z0)) << "no grown region spans a rod ring";
+  const double u = hybridCamera().project(Vec3(0.0, 0.0, z0)).x();
+  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(u, -0.8), Vec2(u, 0.8)}};
   auto r = applyEditScript(m, grown->segmentation, {cut});
   ASSERT_TRUE(r.ok()) << r.error();
   ASSERT_TRUE(r->outcomes[0].applied) << r->outcomes[0].message;
@@ -211,6 +239,121 @@ TEST(Hybrid, GrowThenCutSplitsTheRodRegion) {
       ASSERT_EQ(grown->segmentation.triangleRegion[t], L);
     }
   }
+}
+
+// Medial neighbour edges whose endpoints' closest triangles carry different cut labels.
+int edgesAcrossCut(const MedialAxis& ma, const std::vector<int>& cutLabels) {
+  int n = 0;
+  for (int p = 0; p < ma.size(); ++p)
+    for (int q : ma.neighbors[static_cast<std::size_t>(p)])
+      n += cutLabels[static_cast<std::size_t>(ma.closestTriangle[static_cast<std::size_t>(p)])] !=
+           cutLabels[static_cast<std::size_t>(ma.closestTriangle[static_cast<std::size_t>(q)])];
+  return n;
+}
+
+// §5.3: a cut made before growing constrains the growing itself (segmentMedial's own output,
+// no post-intersection): no medial edge crosses the cut, no grown surface region crosses it,
+// every triangle maps to a medial point of its own side.
+TEST(Hybrid, PreGrowthCutIsAConstraintOfRegionGrowing) {
+  const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
+  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
+  auto c = applyEdit(m, initialSegmentation(m, {}, {}, false), cut);
+  ASSERT_TRUE(c.ok()) << c.error();
+  ASSERT_TRUE(c->outcome.applied);
+  const std::vector<int>& cutLabels = c->segmentation.triangleRegion;
+  MedialSegmentationOptions mo = medialPreset(SegmentationLevel::kCoarse);
+  mo.grid = 48;
+  auto unconstrained = segmentMedial(m, mo);
+  ASSERT_TRUE(unconstrained.ok()) << unconstrained.error();
+  // Without the constraint the medial axis of the rod is connected across z = 0 and some grown
+  // region has triangles on both sides (so the assertions below can fail).
+  EXPECT_GT(edgesAcrossCut(unconstrained->medialAxis, cutLabels), 0);
+  auto spansBothSides = [&](const Segmentation& s) {
+    std::vector<int> side(static_cast<std::size_t>(s.regionCount), 0);
+    for (int t = 0; t < m.numTriangles(); ++t)
+      side[static_cast<std::size_t>(s.triangleRegion[t])] |= 1 << cutLabels[static_cast<std::size_t>(t)];
+    return std::count(side.begin(), side.end(), 3);
+  };
+  EXPECT_GT(spansBothSides(unconstrained->segmentation), 0);
+  mo.preGrowthCuts = cutLabels;
+  auto held = segmentMedial(m, mo);
+  ASSERT_TRUE(held.ok()) << held.error();
+  EXPECT_EQ(held->medialAxis.size(), unconstrained->medialAxis.size());
+  EXPECT_EQ(edgesAcrossCut(held->medialAxis, cutLabels), 0);
+  EXPECT_EQ(spansBothSides(held->segmentation), 0);
+  EXPECT_GE(held->segmentation.regionCount, 2);
+  for (int t = 0; t < m.numTriangles(); ++t) {
+    const int mp = held->triangleMedial[static_cast<std::size_t>(t)];
+    ASSERT_EQ(cutLabels[static_cast<std::size_t>(held->medialAxis.closestTriangle[static_cast<std::size_t>(mp)])],
+              cutLabels[static_cast<std::size_t>(t)]);
+  }
+  // A label vector of the wrong size is an input error.
+  mo.preGrowthCuts.pop_back();
+  EXPECT_FALSE(segmentMedial(m, mo).ok());
+}
+
+// §5.3: after cut-then-grow, medial points whose balls touch both sides are duplicated, one
+// copy per side, and the copies are not neighbours.
+TEST(Hybrid, CutThenGrowDuplicatesMedialPointsSharedAcrossTheCut) {
+  const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
+  const Segmentation initial = initialSegmentation(m, {}, {}, false);
+  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
+  auto r = applyEditScript(m, initial, {cut, growEdit()});
+  ASSERT_TRUE(r.ok()) << r.error();
+  const Segmentation& s = r->segmentation;
+  std::vector<int> side(static_cast<std::size_t>(s.regionCount), 0);
+  for (int t = 0; t < m.numTriangles(); ++t)
+    side[static_cast<std::size_t>(s.triangleRegion[t])] |= m.triangleCentroid(t).z() > 0 ? 1 : 2;
+  std::map<std::array<double, 3>, int> sidesAt;
+  for (const MedialPoint& p : s.medial)
+    if (p.region >= 0) sidesAt[{p.position.x(), p.position.y(), p.position.z()}] |= side[static_cast<std::size_t>(p.region)];
+  int shared = 0;
+  for (const auto& [pos, mask] : sidesAt)
+    if (mask == 3) {
+      ++shared;
+      EXPECT_LT(std::abs(pos[2]), 0.4 * 1.25 + 0.05) << "a duplicated point lies near the cut";
+    }
+  EXPECT_GT(shared, 0);
+}
+
+TEST(EditScript, ApproximateWithEditsEqualsTheIncrementalEditorStateAndIsByteIdentical) {
+  const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
+  const Segmentation initial = initialSegmentation(m, {}, {}, false);
+  const EditScript script = sampleScript();
+  auto a = approximateWithEdits(m, initial, script);
+  ASSERT_TRUE(a.ok()) << a.error();
+  EXPECT_EQ(a->ssvs.size(), 3u);
+  EXPECT_EQ(a->edits, 4);
+  // The editor's interactive path: edit by edit, refitting only the changed regions.
+  Segmentation s = initial;
+  std::vector<SSV> ssvs = refitRegions(m, s);
+  for (const Edit& e : script) {
+    auto r = applyEdit(m, s, e);
+    ASSERT_TRUE(r.ok());
+    std::vector<SSV> next(static_cast<std::size_t>(r->segmentation.regionCount), SSV(PointSSV{}));
+    for (std::size_t l = 0; l < r->outcome.oldToNew.size(); ++l)
+      next[static_cast<std::size_t>(r->outcome.oldToNew[l])] = ssvs[l];
+    refitRegions(m, r->segmentation, r->outcome.changedRegions, &next);
+    s = r->segmentation;
+    ssvs = next;
+  }
+  EXPECT_EQ(ssvBytes(ssvs), ssvBytes(a->ssvs));
+  // The saved file: same bytes from a script that went through JSON.
+  EditSource src;
+  src.meshPath = "dumbbell.off";
+  src.inputTriangles = m.numTriangles();
+  src.inputVertices = m.numVertices();
+  src.baseName = "one region";
+  const std::string text = io::toJsonText(editedApproximationFile(*a, src));
+  auto parsed = parseEditScript(editScriptToText(script), "e.json");
+  ASSERT_TRUE(parsed.ok());
+  auto b = approximateWithEdits(m, initial, *parsed);
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(io::toJsonText(editedApproximationFile(*b, src)), text);
+  const io::ApproximationFile f = editedApproximationFile(*a, src);
+  EXPECT_EQ(f.triangleRegion, a->segmentation.triangleRegion);
+  EXPECT_EQ(f.stats["method"], "edit");
+  EXPECT_GT(f.error.epsilon, 0.0);
 }
 
 }  // namespace

@@ -26,6 +26,7 @@ Outcome run(const TriangleMesh& mesh, MedialSegmentationOptions o) {
   ApproximateOptions ao;
   ao.method = RegionMethod::kGiven;
   ao.givenRegions = seg->segmentation.triangleRegion;
+  ao.givenMedial = seg->segmentation.medial;  // the medial prior of the fits, as kMedial does
   auto fit = approximate(mesh, ao);
   EXPECT_TRUE(fit.ok()) << fit.error();
   return {*seg, *fit};
@@ -106,9 +107,9 @@ TEST(MedialSegmentation, DumbbellIsTwoSpheresAndARod) {
   }
 }
 
-// NOT YET MET (issue 3 target): 8 regions are produced, but fitSSV types about half of the
-// 45° arcs as RSS. Disabled so the suite stays green.
-TEST(MedialSegmentation, DISABLED_TorusAtEightIsARingOfEightCapsules) {
+// Issue 3: with the medial prior (fit.h) each 45° arc is typed by its medial points, an arc of
+// the core circle, hence LSS.
+TEST(MedialSegmentation, TorusAtEightIsARingOfEightCapsules) {
   const TriangleMesh mesh = makeTorus(1.0, 0.25, 64, 16);
   MedialSegmentationOptions o = unitOptions(64);
   o.growing = medialPreset(SegmentationLevel::kTight).growing;

@@ -19,16 +19,25 @@ namespace ssv::approx {
 enum class RegionMethod {
   kComponents,  ///< one region per connected component
   kGiven,       ///< regions supplied by the caller (--regions)
-  kMedial,      ///< medial-axis region growing (Kim et al. §4), the default once available
+  kMedial,      ///< medial-axis region growing (Kim et al. §4), the default
   kKMeans,      ///< baseline: k-means of vertices
 };
 
 /// "components", "given", "medial", "kmeans".
 const char* methodName(RegionMethod m);
 
+/// Version of the pipeline's output: bump whenever a change to segmentation, fitting or their
+/// defaults changes the SSVs approximate() returns for the same input. Caches of results (e.g.
+/// ssv::scenes' .cache/ssv) include it in their key, so a bump invalidates them.
+inline constexpr int kApproximationVersion = 2;
+
 struct ApproximateOptions {
-  RegionMethod method = RegionMethod::kComponents;
+  RegionMethod method = RegionMethod::kMedial;  ///< default: the paper's method
   std::vector<int> givenRegions;  ///< for kGiven: one label per triangle (any ints ≥ 0)
+  /// For kGiven (optional): medial points labelled with the given regions (labels as in
+  /// givenRegions before compaction, e.g. Segmentation::medial); each region's points become
+  /// the medial prior of its fit (fit.h). Points with a label outside the regions are ignored.
+  std::vector<MedialPoint> givenMedial;
   int clusters = 12;              ///< for kKMeans: number of clusters (≥ 1)
   std::uint64_t seed = 1;         ///< for kKMeans: k-means++ seeding
   MedialSegmentationOptions medial = medialPreset(SegmentationLevel::kBalanced);  ///< kMedial

@@ -15,11 +15,14 @@
 #include <nlohmann/json.hpp>
 
 #include "ssv/approx/camera.h"
+#include "ssv/approx/error.h"
+#include "ssv/approx/fit.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/segmentation.h"
 #include "ssv/approx/sketch.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
+#include "ssv/io/ssv_json.h"
 
 namespace ssv::approx {
 
@@ -56,14 +59,17 @@ struct EditOptions {
   int threads = 0;  ///< for grow edits (result independent of it)
 };
 
-/// Hybrid segmentation (§5.3), cuts BEFORE automatic growing: runs segmentMedial on the mesh and
-/// intersects its regions with the regions of `cuts` (a triangle's label is the pair (cut
-/// region, grown region), compacted in order of first triangle), so no grown region crosses a
-/// cut. Medial points take the labels of the triangles mapped to them (segmentMedial's
-/// triangleMedial), one copy per label (duplicated across the cut), and neighbour edges only
-/// join copies with the same label. NOTE: segmentMedial itself does not take the cut as a
-/// constraint; growth is cut afterwards, which is equivalent for the surface labels but a
-/// grown medial region may be split in two pieces. Errors: those of segmentMedial.
+/// Hybrid segmentation (§5.3), cuts BEFORE automatic growing: runs segmentMedial with
+/// `cuts.triangleRegion` as MedialSegmentationOptions::preGrowthCuts, so the cut is a constraint
+/// of the growing itself (medial neighbours on opposite sides are not adjacent, triangles map
+/// to medial points of their own side). Surface labels are then the pairs (cut region, grown
+/// region), compacted in order of first triangle — a no-op unless the surface clean-up or the
+/// maxSSVs reduction joined pieces across a cut (then the region count may exceed maxSSVs).
+/// Medial points take the labels of the triangles mapped to them, one copy per label; a point
+/// whose ball (radius·1.25 + 1e-3·diagonal, CutOptions defaults) touches a triangle of another
+/// cut region is shared across the cut and DUPLICATED with that triangle's label. Neighbour
+/// edges only join copies with the same label. Without cuts (fewer than two cut regions) the
+/// result is segmentMedial's. Errors: those of segmentMedial.
 Result<Segmentation> growRespectingCuts(const TriangleMesh& mesh, const Segmentation& cuts,
                                         const MedialSegmentationOptions& options);
 
@@ -97,6 +103,60 @@ struct EditScriptResult {
 Result<EditScriptResult> applyEditScript(const TriangleMesh& mesh, const Segmentation& initial,
                                          const EditScript& script, const EditOptions& options = {},
                                          int count = -1);
+
+/// Where an edit session starts — the common base of `ssv edit` and `ssv approximate --edits`.
+struct EditBaseOptions {
+  /// true: the medial-axis segmentation (§4) with `medialOptions`; false (or when it fails):
+  /// one region per connected component. Default true.
+  bool medial = true;
+  MedialSegmentationOptions medialOptions = medialPreset(SegmentationLevel::kBalanced);
+  /// Preset name recorded in the saved stats ("tight" | "balanced" | "coarse").
+  std::string level = "balanced";
+};
+
+struct EditBase {
+  Segmentation segmentation;
+  std::string name;  ///< "medial balanced", "connected components", ... (saved in the stats)
+  std::string warning;  ///< non-empty when the medial segmentation failed (components used)
+};
+
+/// The base segmentation of an edit session (deterministic).
+EditBase makeEditBase(const TriangleMesh& mesh, const EditBaseOptions& options);
+
+/// What a saved edit session contains.
+struct EditedApproximation {
+  Segmentation segmentation;
+  std::vector<SSV> ssvs;             ///< fitSSV per region, label order
+  io::ApproximationError error;      ///< computeError with the given ErrorOptions
+  std::vector<EditOutcome> outcomes; ///< one per edit
+  int edits = 0;                     ///< edits replayed
+};
+
+/// THE save path of the editor and of `ssv approximate MESH --edits EDITS.json`: replays
+/// `script` on `base` (applyEditScript), refits every region (refitRegions) and measures the
+/// error. Deterministic, so the headless replay equals the interactive save bit for bit.
+/// Errors: those of applyEditScript.
+Result<EditedApproximation> approximateWithEdits(const TriangleMesh& mesh, const Segmentation& base,
+                                                 const EditScript& script,
+                                                 const EditOptions& options = {},
+                                                 const FitOptions& fit = {},
+                                                 const ErrorOptions& error = {});
+
+/// Where the edited (prepared) mesh came from, for the .ssv.json.
+struct EditSource {
+  std::string meshPath;           ///< recorded as the file's source
+  int inputTriangles = 0;         ///< triangles / vertices of the mesh as read
+  int inputVertices = 0;
+  std::vector<int> originalTriangle;  ///< prepared triangle → input triangle (empty = identity)
+  std::string baseName;           ///< EditBase::name
+  std::string level = "balanced";  ///< stats only
+  int maxSSVs = 0;                 ///< stats only
+};
+
+/// The .ssv.json content of an edited approximation: SSVs, error, medial points, one region
+/// per INPUT triangle (input triangles dropped by prepareMesh take the region of the closest
+/// lower-numbered kept one, else 0), stats {"method":"edit","base","level","max_ssvs","edits"}.
+io::ApproximationFile editedApproximationFile(const EditedApproximation& edited, const EditSource& source);
 
 /// Deterministic JSON text of a segmentation (labels, medial points, neighbours) for
 /// comparisons and debugging.

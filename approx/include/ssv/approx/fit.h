@@ -35,6 +35,18 @@
 ///     the bounding extents shrunk by the PCA thickness. Large regions use a strided subset of
 ///     at most `maxObjectiveVertices` vertices inside the loop; the final radius and ε₁ use all
 ///     vertices.
+///  Medial prior (fitSSV with MedialBalls, used by the medial pipeline): the region is the
+///  surface part around a piece of the medial axis (§4), so the SSV's core should lie on that
+///  piece. Then the frame is the PCA of the medial centres (weighted by ball radius), the type
+///  is chosen from the extents of the swept shape (medial extent + 2·mean ball radius per axis,
+///  as the σ of a uniform segment of that length, same rules as above), the core starts at the
+///  medial extents and Nelder–Mead keeps every core parameter inside the box of the medial
+///  centres (in that frame), so the optimiser cannot slide the core onto the surface (a thin
+///  surface-hugging SSV leaves the volume empty). The radius is still eq. (1) over the
+///  region's vertices and the objective is still J. The surface-only fit is computed as well
+///  and replaces the medial one when the latter's J is more than `medialTolerance` worse (the
+///  region's medial points then do not describe its surface; e.g. pieces absorbed by the
+///  surface clean-up).
 ///  Everything is deterministic (fixed iteration order, no randomness).
 
 #include <vector>
@@ -63,18 +75,33 @@ struct FitOptions {
   int maxObjectiveVertices = 3000;
   /// Nelder–Mead objective evaluations per type (all restarts together). Default 400.
   int maxEvaluations = 400;
+  /// Vertices in the nearest-vertex tree of ε₂ inside the loop (strided subset). Default 3000.
+  int maxTreeVertices = 3000;
+  /// Use the medial prior when medial balls are given (see file doc). Default true.
+  bool useMedial = true;
+  /// With the medial prior, the surface-only fit is computed too and wins when the medial
+  /// fit's J exceeds it by more than this fraction (∞ = always the medial fit). Default 0.3.
+  double medialTolerance = 0.3;
+};
+
+/// Medial balls supporting a region (centres and radii, mesh units): the medial points its
+/// triangles map to (Kim et al. §4.2 mapping). radii.size() == centers.size().
+struct MedialBalls {
+  std::vector<Vec3> centers;
+  std::vector<double> radii;
 };
 
 struct FitResult {
   SSV ssv;
   double epsilon1 = 0.0;  ///< mean |d_i − r| over the region's vertices
   Vec3 eigenvalues = Vec3::Zero();  ///< PCA variances, descending
-  Mat3 axes = Mat3::Identity();     ///< PCA axes u1, u2, u3 as columns
+  Mat3 axes = Mat3::Identity();     ///< frame axes u1, u2, u3 as columns (medial PCA with the prior)
   Vec3 mean = Vec3::Zero();         ///< area-weighted centroid of the region
   double objective = 0.0;  ///< J = ½(ε₁ + ε₂) of the chosen SSV (ε₂ from the stratified sample)
   SSVKind pcaKind = SSVKind::kPoint;  ///< the type PCA alone chose
   bool ambiguous = false;             ///< PCA ratios near the threshold (all types were tried)
   int evaluations = 0;                ///< objective evaluations spent
+  bool medialPrior = false;           ///< the medial prior set frame, type and core bounds
 };
 
 /// Fits one SSV to the triangles `region` (indices into mesh.triangles; empty = whole mesh).
@@ -82,6 +109,10 @@ struct FitResult {
 /// triangles.
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& region,
                  const FitOptions& options = {});
+
+/// As above with the region's medial balls as prior (file doc); empty `medial` = no prior.
+FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& region,
+                 const MedialBalls& medial, const FitOptions& options = {});
 
 /// The type PCA picks for standard deviations σ (descending) under `similarityRatio`
 /// (rules in the file doc). `*ambiguous` (optional) says whether a ratio is within `band`.

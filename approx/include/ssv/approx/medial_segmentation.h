@@ -44,8 +44,8 @@ struct MedialSegmentationOptions {
   double minRegionArea = 0.01;
   /// Majority-filter passes over triangle labels before the connectivity clean-up. Default 2.
   int smoothingPasses = 2;
-  /// If > 0: merge surface-adjacent regions, cheapest increase of the fitted ε₁ sum first
-  /// (approx::fitSSV), until at most maxSSVs regions remain. Default 0 (no limit).
+  /// If > 0: merge surface-adjacent regions, cheapest increase of ε first (reduceRegions),
+  /// until at most maxSSVs regions remain. Default 0 (no limit).
   int maxSSVs = 0;
   /// Fitting options used for the maxSSVs merge costs.
   FitOptions fit;
@@ -54,6 +54,11 @@ struct MedialSegmentationOptions {
   int threads = 0;
   /// Print stage progress on stderr.
   bool progress = false;
+  /// Hybrid segmentation (§5.3), cuts made BEFORE growing: empty, or one label per triangle
+  /// (the regions of the cuts). Medial neighbours on different sides are not adjacent while
+  /// growing and triangles map only to medial points of their side (separateMedialByCuts,
+  /// remapTrianglesByCuts in sketch.h). Default empty.
+  std::vector<int> preGrowthCuts;
 };
 
 /// The options of a level preset (grid 128, θ 60°, and the level's thresholds):
@@ -104,9 +109,15 @@ std::vector<std::array<int, 3>> triangleNeighbors(const TriangleMesh& mesh);
 int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
                         double minAreaFraction, int smoothingPasses);
 
-/// Merges surface-adjacent regions, the pair with the smallest increase of Σ ε₁·|O_j| (fitted
-/// by fitSSV) first, until at most maxRegions remain. Labels compacted; returns the count.
+/// Merges surface-adjacent regions, the pair with the smallest increase of Σ J_j·|O_j| first
+/// (J = ½(ε₁+ε₂) of the region's own SSV, fitSSV's objective, i.e. the cheapest increase of
+/// ε), until at most maxRegions remain. With `triangleMedial` (per triangle, index into `ma`)
+/// each region's fit uses the medial balls its triangles map to as prior. Labels compacted;
+/// returns the count.
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   const FitOptions& fit);
+int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
+                  const FitOptions& fit, const MedialAxis& ma,
+                  const std::vector<int>& triangleMedial);
 
 }  // namespace ssv::approx

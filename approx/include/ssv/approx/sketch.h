@@ -24,6 +24,7 @@
 
 #include "ssv/approx/camera.h"
 #include "ssv/approx/fit.h"
+#include "ssv/approx/medial_axis.h"
 #include "ssv/approx/segmentation.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/ssv.h"
@@ -102,6 +103,24 @@ std::vector<SSV> refitRegions(const TriangleMesh& mesh, const Segmentation& segm
 void refitRegions(const TriangleMesh& mesh, const Segmentation& segmentation,
                   const std::vector<int>& regions, std::vector<SSV>* ssvs,
                   const FitOptions& options = {});
+
+/// §5.3, cuts BEFORE automatic growing — the growth constraint behind
+/// MedialSegmentationOptions::preGrowthCuts (called by segmentMedial right after the medial axis
+/// is computed). `cutLabels` holds one label per triangle (the regions made by the cuts); every
+/// medial point gets the cut class of its closest surface triangle (MedialAxis::closestTriangle),
+/// and every neighbour edge joining points of different classes is removed from `ma`, so the
+/// region growing and merging of §4 (which only move along `neighbors`) never join medial points
+/// on opposite sides of a cut surface. Returns the class per medial point. Asserts
+/// cutLabels.size() ≥ the largest closestTriangle + 1.
+std::vector<int> separateMedialByCuts(const std::vector<int>& cutLabels, MedialAxis* ma);
+
+/// The surface half of the same constraint (called by segmentMedial after
+/// mapTrianglesToMedial): a triangle t whose medial point has a class other than cutLabels[t]
+/// is re-mapped to the medial point of its own class nearest to that point (k-d tree; ties →
+/// lower index). Triangles of a class without medial points keep their mapping. Returns the
+/// number of re-mapped triangles.
+int remapTrianglesByCuts(const std::vector<int>& cutLabels, const MedialAxis& ma,
+                         const std::vector<int>& medialClass, std::vector<int>* triangleMedial);
 
 /// Labels of the medial points used as cut classes by a grower (see file comment): the current
 /// `medial[i].region`, −1 stays −1.
