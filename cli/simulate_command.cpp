@@ -30,7 +30,7 @@ int runSimulate(int argc, char** argv) {
   app.add_option("--collision", collision, "ssv | bullet | mesh | hull (default ssv)");
   app.add_option("--seconds", seconds, "simulated time in s (default 10)");
   app.add_option("--hz", hz, "fixed steps per second (default 240)");
-  app.add_option("--solver-iterations", iterations, "sequential-impulse iterations (default: world's 20)");
+  app.add_option("--solver-iterations", iterations, "most sequential-impulse iterations per step (default 100; stops when converged)");
   app.add_option("--replay", replay, "write a glTF binary replay (60 Hz animation)");
   app.add_option("--cache", cacheDir, "approximation cache folder (default .cache/ssv; '' = off)");
   app.add_flag("--json", json, "print the metrics as one JSON object on stdout");

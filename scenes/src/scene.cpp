@@ -27,8 +27,9 @@ namespace {
 constexpr const char* kTorus = "torus";
 constexpr double kTorusR = 1.0, kTorusr = 0.25;
 constexpr int kTorusMajor = 50, kTorusMinor = 20;
-// Bump when the approximation pipeline or its options change incompatibly.
-constexpr const char* kCacheVersion = "scenes-cache-v1";
+// Bump when the scenes' use of the pipeline (options, cache format) changes; changes inside the
+// pipeline bump approx::kApproximationVersion, which is part of the key as well.
+constexpr const char* kCacheVersion = "scenes-cache-v2";
 
 Transform rotZ(double angle) {
   Transform t;
@@ -59,13 +60,18 @@ SceneSpec toriStack(const std::string& name, int count) {
     b.mesh = kTorus;
     const double jx = rng.uniform(-0.002, 0.002), jy = rng.uniform(-0.002, 0.002);
     const double yaw = rng.uniform(-1.0, 1.0) * M_PI / 180.0;
-    b.pose = rotZ(yaw + (i % 2 == 1 ? M_PI / 8 : 0.0));
+    // Layer i is turned by i·(180° + 22.5°): the SSV rings of consecutive tori cross (22.5° is
+    // half the pitch of 8 even capsules), and the pair (i, i+1) is the pair (0, 1) turned by
+    // i·202.5°, so the small lean an uneven ring gives the torus above it (measured ≈ 2° for a
+    // ring with one wide gap between capsules) points the other way in the next pair instead of
+    // accumulating (the same yaw for every torus, or alternating 0° / 22.5°, topples tori50 with
+    // such a ring; this layout keeps every torus within 0.3° of flat).
+    b.pose = rotZ(yaw + i * (M_PI + M_PI / 8));
     b.pose.p = Vec3(jx, jy, kTorusr + 0.001 + i * (2 * kTorusr + 0.001));
+    // The issue's `--max-ssvs 8` with the paper's medial method (the pipeline decides the
+    // kinds and the regions).
     b.maxSSVs = 8;
-    // The medial pipeline's 8 regions of the torus are uneven (spheres of r ≈ 0.32 m next to
-    // capsules, or uneven capsules with medial_capsules), and such stacks tilt and fall; the
-    // pipeline's k-means method with one capsule per region gives 8 even capsules.
-    b.method = "kmeans";
+    b.method = "medial";
     s.bodies.push_back(b);
   }
   return s;
@@ -202,7 +208,9 @@ Result<std::vector<SSV>> readCache(const std::string& path, const std::string& k
 Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::string& method,
                                            int maxSSVs, const std::string& label,
                                            const SceneOptions& options) {
-  const std::string key = std::string(kCacheVersion) + "|" + method + "|balanced|maxSSVs=" +
+  const std::string key = std::string(kCacheVersion) + "|approx-v" +
+                          std::to_string(approx::kApproximationVersion) + "|" + method +
+                          "|balanced|maxSSVs=" +
                           std::to_string(maxSSVs) + "|mesh=" + hex(meshHash(mesh));
   const std::string file =
       options.cacheDir.empty()
@@ -218,7 +226,9 @@ Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::
     std::fprintf(stderr, "scenes: approximating %s (%d triangles, max %d SSVs)...\n",
                  label.c_str(), mesh.numTriangles(), maxSSVs);
   }
-  Result<approx::ApproximateResult> r = approx::approximate(mesh, approxOptions(method, maxSSVs));
+  approx::ApproximateOptions ao = approxOptions(method, maxSSVs);
+  ao.medial.threads = options.threads;  // not in the key: the pipeline's output does not depend on it
+  Result<approx::ApproximateResult> r = approx::approximate(mesh, ao);
   if (!r.ok()) return Result<std::vector<SSV>>::failure(label + ": " + r.error());
   if (options.progress) {
     std::fprintf(stderr, "scenes: %s -> %zu SSVs in %.1f s\n", label.c_str(), r->ssvs.size(),

@@ -65,6 +65,7 @@ SSVBodyShape::SSVBodyShape(std::vector<SSV> ssvs, double speculative)
     const int n = corePoints(s, &pts);
     const double r = radiusOf(s);
     for (int i = 0; i < n; ++i) {
+      boundingRadius_ = std::max(boundingRadius_, pts[static_cast<size_t>(i)].norm() + r);
       localBounds_.extend(pts[static_cast<size_t>(i)] - Vec3::Constant(r));
       localBounds_.extend(pts[static_cast<size_t>(i)] + Vec3::Constant(r));
     }

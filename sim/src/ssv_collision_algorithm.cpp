@@ -6,6 +6,7 @@
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
 #include <array>
@@ -33,6 +34,15 @@ void warnUnsupportedOnce(int otherType) {
   }
 }
 
+// Upper bound (m) on how far any point of `obj` (within `radius` of its centre of mass) moves in
+// `dt` at its current velocity; 0 for static objects and non-rigid bodies.
+double sweepBound(const btCollisionObject* obj, double radius, double dt) {
+  const btRigidBody* body = btRigidBody::upcast(obj);
+  if (body == nullptr || body->isStaticOrKinematicObject()) return 0.0;
+  return dt * (static_cast<double>(body->getLinearVelocity().length()) +
+               static_cast<double>(body->getAngularVelocity().length()) * radius);
+}
+
 // Distance from point p to the solid box [-h, h] (0 inside).
 double pointBoxDistance(const Vec3& p, const Vec3& h) {
   const Vec3 d = (p.cwiseAbs() - h).cwiseMax(0.0);
@@ -51,6 +61,24 @@ struct SSVCollisionAlgorithm::Emit {
   btScalar friction, restitution, rollingFriction, spinningFriction;
   btManifoldResult* result;  // closest-points mode only
   bool closestPoints;
+
+  // The geometry and material of a contact point (new or carried over from the last step).
+  void fill(btManifoldPoint& pt, const btVector3& wA, const btVector3& wB, const btVector3& normalOnB,
+            double separation, int partA, int partB) const {
+    pt.m_localPointA = invObjA * wA;
+    pt.m_localPointB = invObjB * wB;
+    pt.m_positionWorldOnA = wA;
+    pt.m_positionWorldOnB = wB;
+    pt.m_normalWorldOnB = normalOnB;
+    pt.m_distance1 = separation;
+    pt.m_combinedFriction = friction;
+    pt.m_combinedRestitution = restitution;
+    pt.m_combinedRollingFriction = rollingFriction;
+    pt.m_combinedSpinningFriction = spinningFriction;
+    pt.m_partId0 = partA;
+    pt.m_partId1 = partB;
+    pt.m_contactPointFlags = 0;
+  }
 
   void operator()(btPersistentManifold* pm, const Manifold& m, int partA, int partB) const {
     if (closestPoints) {
@@ -82,31 +110,11 @@ struct SSVCollisionAlgorithm::Emit {
         // Same feature as last step: update the geometry in place and keep the accumulated
         // impulses, lifetime and user data — what btPersistentManifold::replaceContactPoint does,
         // without building and copying a whole btManifoldPoint.
-        btManifoldPoint& pt = pm->getContactPoint(slot);
-        pt.m_localPointA = invObjA * wA;
-        pt.m_localPointB = invObjB * wB;
-        pt.m_positionWorldOnA = wA;
-        pt.m_positionWorldOnB = wB;
-        pt.m_normalWorldOnB = normalOnB;
-        pt.m_distance1 = mp.separation;
-        pt.m_combinedFriction = friction;
-        pt.m_combinedRestitution = restitution;
-        pt.m_combinedRollingFriction = rollingFriction;
-        pt.m_combinedSpinningFriction = spinningFriction;
-        pt.m_partId0 = partA;
-        pt.m_partId1 = partB;
-        pt.m_contactPointFlags = 0;
+        fill(pm->getContactPoint(slot), wA, wB, normalOnB, mp.separation, partA, partB);
         continue;
       }
       btManifoldPoint pt(invObjA * wA, invObjB * wB, normalOnB, mp.separation);
-      pt.m_positionWorldOnA = wA;
-      pt.m_positionWorldOnB = wB;
-      pt.m_combinedFriction = friction;
-      pt.m_combinedRestitution = restitution;
-      pt.m_combinedRollingFriction = rollingFriction;
-      pt.m_combinedSpinningFriction = spinningFriction;
-      pt.m_partId0 = partA;
-      pt.m_partId1 = partB;
+      fill(pt, wA, wB, normalOnB, mp.separation, partA, partB);
       pt.m_index0 = static_cast<int>(mp.id);
       pt.m_index1 = occurrence[static_cast<size_t>(k)];
       pm->addManifoldPoint(pt);
@@ -162,7 +170,7 @@ btPersistentManifold* SSVCollisionAlgorithm::manifoldFor(std::uint64_t key, cons
 
 void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* body0Wrap,
                                              const btCollisionObjectWrapper* body1Wrap,
-                                             const btDispatcherInfo&, btManifoldResult* resultOut) {
+                                             const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut) {
   const int t0 = body0Wrap->getCollisionShape()->getShapeType();
   const int t1 = body1Wrap->getCollisionShape()->getShapeType();
   // Roles: A = first argument of the narrow-phase function (body0 for SSV–SSV, the static shape
@@ -193,6 +201,20 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   double margin = shapeB->speculative();
   if (typeA == kSSVBodyShapeType)
     margin = std::max(margin, static_cast<const SSVBodyShape*>(wA->getCollisionShape())->speculative());
+  // Speculative contacts (Catto 2013): within one step the pair can close by at most the sum
+  // of both bodies' sweep bounds, so points up to that much further apart are emitted too; the
+  // solver lets a speculative point (distance > 0) close only by its distance, so fast bodies
+  // (drop15 hits at up to 14 m/s, 6 cm per 240 Hz step) stop at contact instead of a step deep.
+  // Resting bodies have no sweep, so stacks keep the fixed margin.
+  const double dt = static_cast<double>(dispatchInfo.m_timeStep);
+  if (!closestPoints_ && dt > 0.0) {
+    double sweep = sweepBound(wB->getCollisionObject(), shapeB->boundingRadius(), dt);
+    if (typeA == kSSVBodyShapeType) {
+      sweep += sweepBound(wA->getCollisionObject(),
+                          static_cast<const SSVBodyShape*>(wA->getCollisionShape())->boundingRadius(), dt);
+    }
+    margin += sweep;
+  }
   const double threshold = margin;
   if (closestPoints_) margin = std::max(margin, static_cast<double>(resultOut->m_closestPointDistanceThreshold));
 

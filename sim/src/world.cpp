@@ -73,7 +73,7 @@ struct World::Impl {
 World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.opt = options;
-  SSV_ASSERT(options.hz > 0.0 && options.solverIterations > 0);
+  SSV_ASSERT(options.hz > 0.0 && options.solverIterations > 0 && options.solverResidual >= 0.0);
   s.config = std::make_unique<btDefaultCollisionConfiguration>();
   s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -82,6 +82,7 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
                                                       s.solver.get(), s.config.get());
   s.world->setGravity(toBt(options.gravity));
   s.world->getSolverInfo().m_numIterations = options.solverIterations;
+  s.world->getSolverInfo().m_leastSquaresResidualThreshold = options.solverResidual;
   if (options.mode == CollisionMode::kSsv) registerSSVCollision(s.dispatcher.get());
   if (options.mode == CollisionMode::kMesh) registerGImpactCollision(s.dispatcher.get());
 }

@@ -140,6 +140,49 @@ TEST(Scenes, OneBodyIsDeterministicAndComesToRest) {
   EXPECT_FALSE(a->nanDetected);
 }
 
+// The approximation may use any number of threads (uncached here) and the simulation of the
+// result is bit for bit the same.
+TEST(Scenes, StateHashDoesNotDependOnThreadCount) {
+  Result<SceneSpec> spec = builtinScene("tori10");
+  ASSERT_TRUE(spec.ok());
+  std::uint64_t hash[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    SceneOptions o;
+    o.cacheDir = "";
+    o.threads = k + 1;
+    Result<Scene> s = realizeScene(*spec, o);
+    ASSERT_TRUE(s.ok()) << s.error();
+    RunOptions ro;
+    ro.seconds = 0.5;
+    Result<RunResult> r = runScene(*s, ro);
+    ASSERT_TRUE(r.ok());
+    hash[k] = r->stateHash;
+  }
+  EXPECT_EQ(hash[0], hash[1]);
+}
+
+// The stack: 50 pipeline tori (medial, max 8 SSVs) stand for 10 s with the SSV narrow
+// phase (2,400 steps at 240 Hz).
+TEST(Scenes, Tori50StandsWithSsv) {
+  Result<SceneSpec> spec = builtinScene("tori50");
+  ASSERT_TRUE(spec.ok());
+  SceneOptions o;
+  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_tori10";  // same torus
+  Result<Scene> s = realizeScene(*spec, o);
+  ASSERT_TRUE(s.ok()) << s.error();
+  RunOptions ro;
+  ro.seconds = 10.0;
+  Result<RunResult> r = runScene(*s, ro);
+  ASSERT_TRUE(r.ok()) << r.error();
+  std::printf("tori50/ssv: top %.4f -> %.4f m, max tilt %.3g deg, penetration at end %.3g m\n",
+              r->topHeightStart, r->topHeightEnd, r->maxTiltDeg, r->penetrationAtEnd);
+  EXPECT_FALSE(r->nanDetected);
+  EXPECT_GE(r->topHeightEnd, 0.98 * r->topHeightStart);
+  EXPECT_LE(r->maxTiltDeg, 5.0);
+  EXPECT_LE(r->penetrationAtEnd, 1e-3);
+  EXPECT_TRUE(r->standing);
+}
+
 TEST(Scenes, ReplayIsByteIdenticalAndValid) {
   Result<SceneSpec> spec = builtinScene("one_body");
   ASSERT_TRUE(spec.ok());

@@ -37,6 +37,7 @@ TEST(SSVBodyShape, SpheresAndAabbContainSurface) {
     for (int k = 0; k < 200; ++k) {
       const Vec3 p = samplePoint(shape.ssvs()[static_cast<size_t>(i)], rng);
       EXPECT_LE((p - shape.sphere(i).center).norm(), shape.sphere(i).radius + 1e-12);
+      EXPECT_LE(p.norm(), shape.boundingRadius() + 1e-12);
       const Vec3 w = toEigen(t * toBt(p));
       EXPECT_TRUE((w.array() >= toEigen(lo).array()).all() && (w.array() <= toEigen(hi).array()).all());
     }

@@ -38,6 +38,16 @@ RestStats simulateRest(World& w, double seconds) {
   return s;
 }
 
+// The drift tests measure the contact, not the solver's stopping rule: a fixed 20 iterations
+// (no early exit). With the default early exit (WorldOptions::solverResidual = 1e-3) the resting
+// RSS creeps by ~8e-6 m over 3 s (measured), which these 1e-6 bounds would flag.
+WorldOptions convergedSolver() {
+  WorldOptions opt;
+  opt.solverIterations = 20;
+  opt.solverResidual = 0.0;
+  return opt;
+}
+
 BodyDesc capsuleBody(const Transform& pose) {
   BodyDesc d;
   d.mesh = makeCapsule(Vec3(-0.3, 0, 0), Vec3(0.3, 0, 0), 0.1, 32, 8);
@@ -56,7 +66,7 @@ BodyDesc slabBody(double sx, double sy, double r, const Transform& pose) {
 
 TEST(World, LssRestsOnPlane) {
   for (CollisionMode mode : {CollisionMode::kSsv, CollisionMode::kBullet}) {
-    WorldOptions opt;
+    WorldOptions opt = convergedSolver();
     opt.mode = mode;
     World w(opt);
     w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
@@ -82,7 +92,7 @@ TEST(World, LssRestsOnPlane) {
 }
 
 TEST(World, RssRestsOnRss) {
-  WorldOptions opt;
+  WorldOptions opt = convergedSolver();
   World w(opt);
   w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
   ASSERT_TRUE(w.addBody(slabBody(1.0, 0.8, 0.05, Transform{Mat3::Identity(), Vec3(0, 0, 0.06)})));
@@ -146,6 +156,30 @@ TEST(World, WallsContainBodies) {
   }
   std::printf("walls: deepest contact %.3g m\n", worst);
   EXPECT_LT(worst, 0.02);
+}
+
+// Speculative contacts: a capsule thrown at 20 m/s (8.3 cm per 240 Hz step, four times the fixed
+// 2 cm margin) onto the ground and into a wall stops at contact instead of a step deep, and does
+// not tunnel through the 10 cm wall.
+TEST(World, FastBodyStopsAtContact) {
+  World w;
+  w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
+  w.addStaticBox(Box{Vec3(0.05, 2, 1)}, Transform{Mat3::Identity(), Vec3(1.5, 0, 1)});
+  BodyDesc d = capsuleBody(Transform{Mat3::Identity(), Vec3(0, 0, 1.0)});
+  d.linearVelocity = Vec3(0, 0, -20.0);
+  ASSERT_TRUE(w.addBody(d));
+  BodyDesc side = capsuleBody(Transform{Eigen::AngleAxisd(1.5708, Vec3::UnitZ()).toRotationMatrix(), Vec3(0, 1, 0.5)});
+  side.linearVelocity = Vec3(20.0, 0, 0);
+  ASSERT_TRUE(w.addBody(side));
+  double worst = 0.0;
+  for (int i = 0; i < 240; ++i) {
+    w.step();
+    worst = std::max(worst, w.maxPenetration());
+  }
+  std::printf("fast bodies: deepest contact %.3g m\n", worst);
+  EXPECT_LT(worst, 2e-3);
+  EXPECT_NEAR(w.centerOfMass(0).z(), 0.1, 2e-3);
+  EXPECT_LT(w.centerOfMass(1).x(), 1.45);  // still on the near side of the wall
 }
 
 TEST(World, HullModeDecomposesTorus) {

@@ -97,7 +97,7 @@ class LineReader {
     if (e == std::string_view::npos) e = data_.size();
     line = data_.substr(pos_, e - pos_);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    pos_ = e + 1;
+    pos_ = e < data_.size() ? e + 1 : data_.size();  // never past the end (binary data follows)
     ++lineNo_;
     return true;
   }

@@ -61,10 +61,11 @@ struct PlyElement {
 class BinaryCursor {
  public:
   BinaryCursor(std::string_view data, size_t pos, bool bigEndian)
-      : data_(data), pos_(pos), swap_(bigEndian != (std::endian::native == std::endian::big)) {}
+      : data_(data), pos_(std::min(pos, data.size())),
+        swap_(bigEndian != (std::endian::native == std::endian::big)) {}
   bool read(PlyType t, double& v) {
     const size_t n = typeSize(t);
-    if (data_.size() - pos_ < n) return false;
+    if (remaining() < n) return false;
     unsigned char b[8];
     std::memcpy(b, data_.data() + pos_, n);
     pos_ += n;
@@ -85,7 +86,7 @@ class BinaryCursor {
     return true;
   }
   bool skip(size_t n) {
-    if (data_.size() - pos_ < n) return false;
+    if (remaining() < n) return false;
     pos_ += n;
     return true;
   }

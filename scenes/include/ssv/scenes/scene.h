@@ -79,6 +79,9 @@ struct SceneOptions {
   /// Approximation cache folder (created when missing); "" disables the cache.
   std::string cacheDir = ".cache/ssv";
   bool progress = false;  ///< print loading / approximation progress on stderr
+  /// Worker threads of the approximation (approx MedialSegmentationOptions::threads; 0 = all
+  /// cores). The SSVs do not depend on it (not part of the cache key).
+  int threads = 0;
 };
 
 /// "one_body", "tori10", "tori50", "drop15".
@@ -87,9 +90,9 @@ std::vector<std::string> builtinSceneNames();
 /// The description of a built-in scene, or a one-line error naming the unknown scene.
 ///   one_body: one torus flat 1 mm above the ground (a stack of one).
 ///   toriN (tori10, tori50): N tori stacked flat (axis Z) 1 mm apart, seeded jitter of
-///     ±2 mm in x/y and ±1° yaw (seed 50), every other torus turned by 22.5° (half the
-///     capsule pitch: capsules cross instead of lying on each other); SSVs: method "kmeans",
-///     8 capsules.
+///     ±2 mm in x/y and ±1° yaw (seed 50), torus i turned by i·202.5° (rings cross, and the
+///     lean of one pair is undone by the next; see scene.cpp); SSVs: the pipeline's
+///     medial method with maxSSVs = 8.
 ///   drop15: 15 closed CGAL meshes (546,852 triangles) scaled to 0.5–1.5 m (seeded), seeded
 ///     uniform random orientations, in 4 layers of ≤ 4 above a 6 m × 6 m box with 4 m walls.
 Result<SceneSpec> builtinScene(const std::string& name);

@@ -17,7 +17,7 @@ struct RunOptions {
   double hz = 240.0;      ///< fixed steps per second
   double sampleHz = 60.0;  ///< pose samples per second (replay, tilt/height curves)
   bool progress = false;   ///< progress on stderr
-  int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 20)
+  int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 100)
 };
 
 struct RunResult {

@@ -58,6 +58,9 @@ class SSVBodyShape : public btConcaveShape {
   const std::vector<BoundingSphere>& spheres() const { return spheres_; }
   /// Tight AABB of all SSVs in the body frame.
   const Aabb& localBounds() const { return localBounds_; }
+  /// Radius (m) of the smallest origin-centred sphere that contains every SSV (the origin is the
+  /// body frame's, i.e. the centre of mass): bounds how far a point moves per unit rotation.
+  double boundingRadius() const { return boundingRadius_; }
   double speculative() const { return speculative_; }
 
   /// Inertia per unit mass (diagonal, body frame) returned by calculateLocalInertia. Set by
@@ -101,6 +104,7 @@ class SSVBodyShape : public btConcaveShape {
   std::vector<BoundingSphere> spheres_;
   std::vector<Node> tree_;  ///< root = tree_.back(); empty for a single SSV
   Aabb localBounds_;
+  double boundingRadius_ = 0.0;
   double speculative_;
   Vec3 inertiaPerMass_ = Vec3::Ones();
   bool hasInertia_ = false;

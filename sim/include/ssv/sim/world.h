@@ -38,10 +38,17 @@ Result<CollisionMode> parseCollisionMode(const char* name);
 struct WorldOptions {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);  ///< m/s², world frame (Z up)
   double hz = 240.0;                     ///< fixed steps per second (one Bullet step each)
-  /// btContactSolverInfo::m_numIterations. Bullet's default 10 leaves face-on-face stacks creeping
-  /// at ~1e-5 m/s (the sequential-impulse iteration has not converged); 20 brings the creep of
-  /// an RSS resting on an RSS below 1e-10 m/s.
-  int solverIterations = 20;
+  /// btContactSolverInfo::m_numIterations: the MOST sequential-impulse iterations per step (the
+  /// solver stops earlier once converged, see solverResidual). Bullet's default 10 leaves
+  /// face-on-face stacks creeping at ~1e-5 m/s; a fixed 20 leaves drop15's pile-up impacts
+  /// (bodies landing at up to 10 m/s on bodies resting on the ground) unconverged, 1.4 cm deep.
+  int solverIterations = 100;
+  /// btContactSolverInfo::m_leastSquaresResidualThreshold, (m/s)²: the solver stops when the
+  /// largest squared velocity change of any constraint row in an iteration is below this
+  /// (Bullet's residual is Δimpulse · effective inverse mass). 1e-3 (≈ 3 cm/s): settled stacks
+  /// stop after a few warm-started iterations, impacts get as many as they need (measured:
+  /// drop15 deepest contact 1.4 cm → 2.5 mm, tori50 mean iterations below a fixed 20's cost).
+  double solverResidual = 1e-3;
   CollisionMode mode = CollisionMode::kSsv;
   double speculative = kSpeculativeDistance;  ///< ssv mode: contact margin (m)
   double friction = 0.5;                 ///< friction of every body and static (Bullet combines by product)
