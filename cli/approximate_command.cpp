@@ -2,13 +2,18 @@
 // readMesh → prepareMesh (refuses open / non-manifold meshes) → approximate → writeApproximation
 // (atomic) and optional writeGltf. Prints a one-line summary (or --json stats) on stdout.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 
+#include "approximate_batch.h"
 #include "commands.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/io/atomic_file.h"
@@ -16,6 +21,7 @@
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
 #include "ssv/io/ssv_json.h"
+#include "ssv/sim/bullet_export.h"
 
 namespace ssv::cli {
 namespace {
@@ -103,19 +109,61 @@ std::vector<int> mapToInput(const TriangleMesh& input, const std::vector<int>& o
   return out;
 }
 
+// One line when the mesh's coordinates are outside what the pipeline can compute with: any
+// |coordinate| > 1e100 (squared distances overflow) or a largest bounding-box side < 1e-100
+// (squared distances underflow); "" otherwise.
+std::string checkCoordinateRange(const TriangleMesh& mesh, const std::string& path) {
+  double maxAbs = 0.0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vec3& v : mesh.vertices) {
+    maxAbs = std::max(maxAbs, v.cwiseAbs().maxCoeff());
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  char buf[256];
+  if (maxAbs > 1e100) {
+    std::snprintf(buf, sizeof buf,
+                  "%s: coordinates up to %.3g are too large to compute with (limit 1e100); "
+                  "rescale the mesh (e.g. to metres)",
+                  path.c_str(), maxAbs);
+    return buf;
+  }
+  const double extent = mesh.vertices.empty() ? 0.0 : (hi - lo).maxCoeff();
+  if (extent < 1e-100) {
+    std::snprintf(buf, sizeof buf,
+                  "%s: mesh is too small (largest bounding-box side %.3g, limit 1e-100) for the "
+                  "distance-field grid; rescale the mesh",
+                  path.c_str(), extent);
+    return buf;
+  }
+  return "";
+}
+
 }  // namespace
+
+// edit_command_replay.cpp: `--edits`, the editor's save path run headless.
+int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
+                        const io::PreparedMesh& prepared, const std::string& editsPath,
+                        const std::string& outPath, const std::string& gltfPath,
+                        const std::string& baseMethod, const std::string& level,
+                        const approx::ApproximateOptions& opt, bool json, bool quiet);
 
 int runApproximate(int argc, char** argv) {
   CLI::App app{"Fit swept sphere volumes (Kim et al.) to a closed triangle mesh.", "approximate"};
-  std::string meshPath, outPath, gltfPath, regionsPath, method = "components";
+  std::string meshPath, outPath, gltfPath, regionsPath, method = "medial";
   bool json = false, quiet = false, allowOpen = false, iou = false;
   approx::ApproximateOptions opt;
   app.add_option("mesh", meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
   app.add_option("-o,--output", outPath, "output .ssv.json")->required();
   app.add_option("--gltf", gltfPath, "also write a .glb with the render mesh and colliders");
+  std::string editsPath;
+  app.add_option("--edits", editsPath,
+                 "replay an ssv edit script (cut/merge/grow) on the editor's base segmentation "
+                 "(medial with --level/--max-ssvs/--grid, or --method components): the same "
+                 "bytes as 'ssv edit' saves");
   app.add_option("--regions", regionsPath,
                  "one integer label per input triangle, one per line (implies --method given)");
-  app.add_option("--method", method, "region method (default components)")
+  app.add_option("--method", method, "region method (default medial, Kim et al. §4)")
       ->check(CLI::IsMember({"components", "medial", "kmeans", "given"}));
   app.add_option("--clusters", opt.clusters, "clusters for --method kmeans (default 12)")
       ->check(CLI::Range(1, 100000));
@@ -132,6 +180,10 @@ int runApproximate(int argc, char** argv) {
       ->check(CLI::Range(1.0, 180.0));
   app.add_option("--max-ssvs", maxSsvs, "medial: merge regions until at most N SSVs")
       ->check(CLI::Range(1, 100000));
+  std::string stage = "full";
+  app.add_option("--stage", stage,
+                 "medial: 'medial' stops after the medial axis and writes only it (default full)")
+      ->check(CLI::IsMember({"full", "medial"}));
   app.add_option("--similarity", opt.fit.similarityRatio,
                  "PCA similarity ratio for the SSV type, in (0,1] (default 0.5)")
       ->check(CLI::Range(1e-6, 1.0));
@@ -144,7 +196,51 @@ int runApproximate(int argc, char** argv) {
   app.add_flag("--allow-open", allowOpen, "accept meshes with boundary edges");
   app.add_flag("--json", json, "print the stats as one JSON object on stdout");
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
+  // Batch mode, Bullet export, strict input, threads (approximate_batch.cpp, README "Batch runs").
+  std::string bulletPath;
+  bool strict = false;
+  int jobs = 0, threads = 0;
+  app.add_option("--bullet", bulletPath,
+                 "also write the SSVs as a btCompoundShape (.bullet, btBulletWorldImporter)");
+  app.add_flag("--strict", strict,
+               "refuse inconsistently oriented or inward-facing meshes instead of fixing them");
+  app.add_option("--jobs", jobs, "MESH is a folder: meshes approximated in parallel (cores)")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--threads", threads, "worker threads per mesh (0 = all cores; same output)")
+      ->check(CLI::Range(0, 1024));
   if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
+  if (std::filesystem::is_directory(meshPath)) {
+    BatchRequest batch{meshPath, outPath, jobs, json, quiet, {}, app.count("--threads") > 0};
+    std::string error;
+    batch.forwarded = batchForwardedOptions(app, &error);
+    if (!error.empty()) {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      return kExitUsage;
+    }
+    return runApproximateBatch(batch);
+  }
+  if (jobs > 0) {
+    std::fprintf(stderr, "ssv approximate: --jobs needs a folder of meshes, not '%s'\n",
+                 meshPath.c_str());
+    return kExitUsage;
+  }
+  // Refuse unwritable outputs before any work (and so never write one file of several).
+  for (const std::string* out : {&outPath, &gltfPath, &bulletPath}) {
+    if (out->empty()) continue;
+    const std::filesystem::path folder = std::filesystem::path(*out).parent_path();
+    const std::string f = folder.empty() ? "." : folder.string();
+    if (!std::filesystem::is_directory(f) || ::access(f.c_str(), W_OK) != 0) {
+      std::fprintf(stderr,
+                   "%s: cannot write (folder '%s' does not exist or is not writable); check the "
+                   "output path\n",
+                   out->c_str(), f.c_str());
+      return kExitFailure;
+    }
+    if (std::filesystem::is_directory(*out)) {
+      std::fprintf(stderr, "%s: cannot write (is a folder); give a file name\n", out->c_str());
+      return kExitFailure;
+    }
+  }
 
   const bool methodGiven = app.count("--method") > 0;
   if (!regionsPath.empty()) {
@@ -172,6 +268,7 @@ int runApproximate(int argc, char** argv) {
     if (maxSsvs > 0) opt.medial.maxSSVs = maxSsvs;
     opt.medial.fit = opt.fit;
   }
+  opt.medial.threads = threads;
   opt.progress = !quiet;
   auto progress = [&](const std::string& msg) {
     if (!quiet) std::fprintf(stderr, "[ssv approximate] %s\n", msg.c_str());
@@ -184,15 +281,75 @@ int runApproximate(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", input.error().c_str());
     return kExitFailure;
   }
+  // Coordinates whose squares overflow / underflow double make every distance meaningless.
+  if (const std::string e = checkCoordinateRange(*input, meshPath); !e.empty()) {
+    std::fprintf(stderr, "%s\n", e.c_str());
+    return kExitFailure;
+  }
   progress("validating " + std::to_string(input->numTriangles()) + " triangles");
   io::PrepareMeshOptions prep;
   prep.allowOpen = allowOpen;
+  prep.fixOrientation = !strict;  // --strict: refuse instead of re-orienting
   Result<io::PreparedMesh> prepared = io::prepareMesh(*input, meshPath, prep);
   if (!prepared.ok()) {
     std::fprintf(stderr, "%s\n", prepared.error().c_str());
     return kExitFailure;
   }
   for (const std::string& w : prepared->warnings) progress("warning: " + w);
+  if (!editsPath.empty())
+    return runApproximateEdits(meshPath, *input, *prepared, editsPath, outPath, gltfPath,
+                               methodGiven || !regionsPath.empty() ? method : "medial", level, opt,
+                               json, quiet);
+
+  if (stage == "medial") {  // --stage medial: the simplified medial axis only (issue 3)
+    if (methodGiven && method != "medial") {
+      std::fprintf(stderr, "ssv approximate: --stage medial needs --method medial, not '%s'\n",
+                   method.c_str());
+      return kExitUsage;
+    }
+    approx::MedialSegmentationOptions mo = opt.medial;
+    mo.stage = approx::MedialStage::kMedialAxis;
+    mo.progress = !quiet;
+    Result<approx::MedialSegmentationResult> seg = approx::segmentMedial(prepared->mesh, mo);
+    if (!seg.ok()) {
+      std::fprintf(stderr, "%s: %s\n", meshPath.c_str(), seg.error().c_str());
+      return kExitFailure;
+    }
+    // The .ssv.json layout without SSVs (empty "ssvs" and "triangle_region", so it is not a
+    // complete approximation for readApproximation) and "stage":"medial".
+    io::ApproximationFile file;
+    file.sourcePath = meshPath;
+    file.sourceTriangles = input->numTriangles();
+    file.sourceVertices = input->numVertices();
+    file.error.bboxDiagonal = prepared->mesh.bounds().diagonal();
+    io::MedialAxisData axis;
+    axis.points = seg->medialAxis.points;
+    axis.radius = seg->medialAxis.radius;
+    axis.region.assign(axis.points.size(), -1);
+    file.medialAxis = std::move(axis);
+    file.stats = {{"method", "medial"},
+                  {"stage", "medial"},
+                  {"level", level},
+                  {"grid", mo.grid},
+                  {"separation_angle", mo.separationAngleDeg},
+                  {"interior_cells", seg->interiorCells},
+                  {"medial_points", seg->medialAxis.size()}};
+    nlohmann::json doc = io::toJson(file);
+    doc["stage"] = "medial";
+    progress("writing " + outPath);
+    if (Status s = io::writeFileAtomic(outPath, doc.dump() + "\n"); !s.ok()) {
+      std::fprintf(stderr, "%s\n", s.error().c_str());
+      return kExitFailure;
+    }
+    if (json) {
+      std::cout << file.stats.dump() << "\n";
+    } else {
+      std::printf("%s: %d triangles -> medial axis of %d points (%d interior cells)\n",
+                  meshPath.c_str(), input->numTriangles(), seg->medialAxis.size(),
+                  seg->interiorCells);
+    }
+    return kExitOk;
+  }
 
   if (opt.method == approx::RegionMethod::kGiven) {
     Result<std::vector<int>> labels = readLabels(regionsPath);
@@ -256,6 +413,16 @@ int runApproximate(int argc, char** argv) {
   }
   st["warnings"] = prepared->warnings;
 
+  std::string bulletBytes;  // built before any file is written: no partial output
+  if (!bulletPath.empty()) {
+    Result<std::string> bytes =
+        sim::bulletFileBytes(res->ssvs, std::filesystem::path(meshPath).stem().string());
+    if (!bytes.ok()) {
+      std::fprintf(stderr, "%s: %s\n", bulletPath.c_str(), bytes.error().c_str());
+      return kExitFailure;
+    }
+    bulletBytes = std::move(*bytes);
+  }
   progress("writing " + outPath);
   if (Status s = io::writeApproximation(outPath, file); !s.ok()) {
     std::fprintf(stderr, "%s\n", s.error().c_str());
@@ -268,6 +435,13 @@ int runApproximate(int argc, char** argv) {
     body.mesh = &prepared->mesh;
     body.ssvs = res->ssvs;
     if (Status s = io::writeGltf(gltfPath, {body}); !s.ok()) {
+      std::fprintf(stderr, "%s\n", s.error().c_str());
+      return kExitFailure;
+    }
+  }
+  if (!bulletPath.empty()) {
+    progress("writing " + bulletPath);
+    if (Status s = io::writeFileAtomic(bulletPath, bulletBytes); !s.ok()) {
       std::fprintf(stderr, "%s\n", s.error().c_str());
       return kExitFailure;
     }

@@ -14,6 +14,13 @@ ssv_add_tests_in(io ssv::io)
 ssv_add_tests_in(approx ssv::approx)
 if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim ssv::io)
+  # The .bullet export test loads the file back with Bullet's own importer (Bullet extras).
+  if(TARGET bullet_export_test)
+    find_library(SSV_BULLET_IMPORTER_LIBRARY NAMES BulletWorldImporter-float64 REQUIRED)
+    find_library(SSV_BULLET_FILE_LOADER_LIBRARY NAMES BulletFileLoader-float64 REQUIRED)
+    target_link_libraries(bullet_export_test PRIVATE ${SSV_BULLET_IMPORTER_LIBRARY}
+                          ${SSV_BULLET_FILE_LOADER_LIBRARY})
+  endif()
 endif()
 if(TARGET ssv_scenes)
   ssv_add_tests_in(scenes ssv::scenes)

@@ -1,9 +1,35 @@
 #!/usr/bin/env bash
-# Set-up, build, and the whole test suite (the README's test command; .ci/run calls it).
+# Set-up, build, and the whole test suite (the README's test command; .ci/run calls it):
+#   1. Release build (g++, -Werror) + ctest;
+#   2. sanitizer build (cmake --preset asan: clang -O1, ASan + UBSan, plus the libFuzzer
+#      targets) + ctest of the whole suite again (except the README end-to-end script, which
+#      the Release run covers);
+#   3. a short fuzz run of every target (SSV_FUZZ_SECONDS per target, default 15).
+# SSV_SKIP_SANITIZERS=1 stops after step 1. Prints the time of every phase.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+JOBS=$(nproc)
+t_start=$(date +%s)
+t_last=$t_start
+phase() {  # name
+  local now
+  now=$(date +%s)
+  echo "test.sh: $1 took $((now - t_last)) s (total $((now - t_start)) s)" >&2
+  t_last=$now
+}
 bash cli/scripts/setup.sh
+phase "set-up"
 BUILD=${SSV_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$BUILD" -j"$(nproc)"
-cd "$BUILD" && ctest --output-on-failure -j"$(nproc)" --timeout 600
+cmake --build "$BUILD" -j"$JOBS"
+phase "Release build"
+(cd "$BUILD" && ctest --output-on-failure -j"$JOBS" --timeout 600)
+phase "Release tests"
+if [ "${SSV_SKIP_SANITIZERS:-0}" = 1 ]; then exit 0; fi
+cmake --preset asan >/dev/null
+cmake --build --preset asan -j"$JOBS"
+phase "ASan+UBSan build"
+ctest --preset asan -j"$JOBS" --timeout 900 -E '^readme_quickstart$'
+phase "ASan+UBSan tests"
+bash cli/scripts/fuzz.sh "${SSV_FUZZ_SECONDS:-15}" build-asan
+phase "fuzzing"

@@ -11,6 +11,7 @@
 #include <stb_image.h>
 
 #include "replay_fixture.h"
+#include "ssv_run.h"
 #include "ssv/approx/camera.h"
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
@@ -38,16 +39,8 @@ Image load(const std::string& path) {
   return im;
 }
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(SSV_EXE) + " " + args + " 2>/dev/null";
-  return std::system(cmd.c_str());
-}
-
-std::string dir() {
-  const std::string d = testing::TempDir() + "ssv_viewer_test/";
-  std::filesystem::create_directories(d);
-  return d;
-}
+int run(const std::string& args) { return test::runSsv(args); }
+std::string dir() { return test::scratchDir("ssv_viewer_test"); }
 
 // Blue dominance in a small window around (x, y): the SSV colour is (0.08, 0.30, 1.0).
 bool blueAround(const Image& im, int x, int y) {

@@ -74,6 +74,46 @@ double takeScroll(GLFWwindow*) {
 
 void installCallbacks(GLFWwindow* w) { glfwSetScrollCallback(w, scrollCallback); }
 
+MouseState pollMouse(GLFWwindow* w, const MouseState& previous) {
+  MouseState m;
+  m.px = previous.x;
+  m.py = previous.y;
+  m.wasLeft = previous.left;
+  glfwGetCursorPos(w, &m.x, &m.y);
+  m.left = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  m.right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+  m.middle = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+  m.shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  m.ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+  m.scroll = takeScroll(w);
+  if (m.pressed()) {
+    m.pressX = m.x;
+    m.pressY = m.y;
+  } else {
+    m.pressX = previous.pressX;
+    m.pressY = previous.pressY;
+  }
+  return m;
+}
+
+bool navigate(Orbit* orbit, const MouseState& m, int viewportHeight, bool rotate) {
+  bool moved = false;
+  const double dx = m.x - m.px, dy = m.y - m.py;
+  if (rotate && m.dragging() && (dx != 0 || dy != 0)) {
+    orbit->rotate(dx, dy);
+    moved = true;
+  }
+  if (m.right || m.middle) {
+    orbit->pan(dx, dy, viewportHeight);
+    moved = true;
+  }
+  if (m.scroll != 0) {
+    orbit->zoom(m.scroll);
+    moved = true;
+  }
+  return moved;
+}
+
 bool AppWindow::open(int width, int height, const char* title, bool hidden, std::string* error) {
   if (!glfwInit()) {
     *error = "cannot initialise GLFW (no display? run under xvfb-run for screenshots)";

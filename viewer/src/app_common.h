@@ -1,5 +1,6 @@
 #pragma once
 // Internal: window + ImGui lifetime, orbit camera, screenshot plumbing shared by view and edit.
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,13 +44,26 @@ class AppWindow {
   Renderer renderer_;
 };
 
-/// Mouse state per frame for navigation/strokes (window pixels, origin top-left).
+/// Mouse state per frame for navigation/strokes (window pixels, origin top-left); px/py and
+/// wasLeft are the previous frame's, pressX/pressY where the left button went down.
 struct MouseState {
-  double x = 0, y = 0, px = 0, py = 0;
-  bool left = false, right = false, middle = false;
+  double x = 0, y = 0, px = 0, py = 0, pressX = 0, pressY = 0;
+  bool left = false, wasLeft = false, right = false, middle = false;
   bool shift = false, ctrl = false;
-  double scroll = 0;
+  double scroll = 0;  ///< wheel steps since the last poll (not over ImGui windows)
+  bool pressed() const { return left && !wasLeft; }
+  bool released() const { return !left && wasLeft; }
+  bool dragging() const { return left && wasLeft; }
+  /// A release close to the press position (≤ 3 px, Manhattan): a click.
+  bool clicked() const { return released() && std::abs(x - pressX) + std::abs(y - pressY) < 3; }
 };
+
+/// Reads cursor, buttons, Shift/Ctrl and the wheel of `w`; `previous` is last frame's state.
+MouseState pollMouse(GLFWwindow* w, const MouseState& previous);
+
+/// The shared orbit navigation of view and edit: left drag rotates (only when `rotate`), right
+/// or middle drag pans, the wheel zooms. Returns true when the camera moved.
+bool navigate(Orbit* orbit, const MouseState& m, int viewportHeight, bool rotate);
 
 /// Installs a scroll callback and returns the accumulated wheel steps since the last call.
 double takeScroll(GLFWwindow* w);

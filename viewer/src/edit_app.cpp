@@ -149,23 +149,26 @@ class EditApp {
     return true;
   }
 
+  approx::EditBaseOptions baseOptions() const {
+    approx::EditBaseOptions b;
+    b.medial = opt_.autoSegment;
+    b.medialOptions = approx::medialPreset(level_);
+    b.medialOptions.maxSSVs = maxSSVs_;
+    b.medialOptions.progress = true;
+    b.level = approx::segmentationLevelName(level_);
+    return b;
+  }
+
   void resegmentBase() {
-    if (opt_.autoSegment) {
-      approx::MedialSegmentationOptions mo = approx::medialPreset(level_);
-      mo.maxSSVs = maxSSVs_;
-      mo.progress = true;
+    if (opt_.autoSegment)
       std::fprintf(stderr, "ssv edit: medial segmentation (%s, max %d SSVs)...\n",
                    approx::segmentationLevelName(level_), maxSSVs_);
-      auto r = approx::segmentMedial(mesh_, mo);
-      if (r) {
-        base_ = r->segmentation;
-        baseName_ = std::string("medial ") + approx::segmentationLevelName(level_);
-        return;
-      }
-      std::fprintf(stderr, "ssv edit: %s; starting from connected components\n", r.error().c_str());
-    }
-    base_ = approx::initialSegmentation(mesh_, {}, {}, true);
-    baseName_ = "connected components";
+    approx::EditBase b = approx::makeEditBase(mesh_, baseOptions());
+    if (!b.warning.empty()) std::fprintf(stderr, "ssv edit: %s\n", b.warning.c_str());
+    base_ = std::move(b.segmentation);
+    baseName_ = std::move(b.name);
+    baseLevel_ = level_;
+    baseMaxSSVs_ = maxSSVs_;
   }
 
   State makeState(const Segmentation& seg, const std::vector<SSV>* previous, std::string msg,
@@ -219,40 +222,22 @@ class EditApp {
   }
 
   bool save(std::string* error) {
-    const State& s = current();
-    // Full-quality error for the file.
-    const io::ApproximationError err = approx::computeError(mesh_, s.ssvs, s.seg.triangleRegion);
-    io::ApproximationFile f;
-    f.sourcePath = opt_.mesh;
-    f.sourceTriangles = inputTriangles_;
-    f.sourceVertices = inputVertices_;
-    f.ssvs = s.ssvs;
-    f.triangleRegion.assign(static_cast<std::size_t>(inputTriangles_), 0);
-    std::vector<char> seen(static_cast<std::size_t>(inputTriangles_), 0);
-    for (int t = 0; t < mesh_.numTriangles(); ++t) {
-      const int o = originalTriangle_.empty() ? t : originalTriangle_[static_cast<std::size_t>(t)];
-      f.triangleRegion[static_cast<std::size_t>(o)] = s.seg.triangleRegion[static_cast<std::size_t>(t)];
-      seen[static_cast<std::size_t>(o)] = 1;
+    // The same code as `ssv approximate MESH --edits EDITS.json`: replay the active edits on the
+    // base, refit every region, full-quality error.
+    auto edited = approx::approximateWithEdits(mesh_, base_, history_.active());
+    if (!edited) {
+      *error = edited.error();
+      return false;
     }
-    for (int o = 1; o < inputTriangles_; ++o)  // dropped (degenerate) input triangles
-      if (!seen[static_cast<std::size_t>(o)]) f.triangleRegion[static_cast<std::size_t>(o)] = f.triangleRegion[static_cast<std::size_t>(o - 1)];
-    f.error = err;
-    f.stats = nlohmann::json::object();
-    f.stats["method"] = "edit";
-    f.stats["base"] = baseName_;
-    f.stats["level"] = approx::segmentationLevelName(level_);
-    f.stats["max_ssvs"] = maxSSVs_;
-    f.stats["edits"] = history_.cursor();
-    f.stats["edit_script"] = std::filesystem::path(replaceSuffix(output_, ".edits.json")).filename().string();
-    if (!s.seg.medial.empty()) {
-      io::MedialAxisData m;
-      for (const approx::MedialPoint& p : s.seg.medial) {
-        m.points.push_back(p.position);
-        m.radius.push_back(p.radius);
-        m.region.push_back(p.region);
-      }
-      f.medialAxis = std::move(m);
-    }
+    approx::EditSource src;
+    src.meshPath = opt_.mesh;
+    src.inputTriangles = inputTriangles_;
+    src.inputVertices = inputVertices_;
+    src.originalTriangle = originalTriangle_;
+    src.baseName = baseName_;
+    src.level = approx::segmentationLevelName(baseLevel_);
+    src.maxSSVs = baseMaxSSVs_;
+    const io::ApproximationFile f = approx::editedApproximationFile(*edited, src);
     Status st = io::writeApproximation(output_, f);
     if (!st) {
       *error = st.error();
@@ -261,7 +246,7 @@ class EditApp {
     io::GltfBody body;
     body.name = std::filesystem::path(opt_.mesh).stem().string();
     body.mesh = &mesh_;
-    body.ssvs = s.ssvs;
+    body.ssvs = edited->ssvs;
     st = io::writeGltf(replaceSuffix(output_, ".glb"), {body});
     if (!st) {
       *error = st.error();
@@ -425,9 +410,7 @@ class EditApp {
 
   void loop() {
     GLFWwindow* w = win_.handle();
-    double px = 0, py = 0;
-    glfwGetCursorPos(w, &px, &py);
-    bool wasLeft = false;
+    MouseState mouse = pollMouse(w, {});
     while (!win_.shouldClose()) {
       glfwPollEvents();
       int fw = 0, fh = 0, ww = 0, wh = 0;
@@ -435,52 +418,31 @@ class EditApp {
       glfwGetWindowSize(w, &ww, &wh);
       win_.newUiFrame();
       const ImGuiIO& io = ImGui::GetIO();
-      double mx = 0, my = 0;
-      glfwGetCursorPos(w, &mx, &my);
-      const bool left = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-      const bool right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-                         glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-      const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-      const bool ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+      mouse = pollMouse(w, mouse);
+      const bool shift = mouse.shift, ctrl = mouse.ctrl;
       const int pw = std::max(ww / 2, 1);
-      const int pane = mx < pw ? 0 : 1;
+      const int pane = mouse.x < pw ? 0 : 1;
       auto ndcAt = [&](double x, double y, int p) {
         return approx::ndcFromViewport(Vec2((x - p * pw) / pw, y / std::max(wh, 1)));
       };
       if (!io.WantCaptureMouse || !stroke_.empty()) {
-        if (left && !wasLeft && (shift || ctrl)) {
+        if (mouse.pressed() && (shift || ctrl)) {
           strokeOp_ = shift ? EditOp::kCut : EditOp::kMerge;
           strokePane_ = pane;
-          stroke_.assign(1, ndcAt(mx, my, pane));
-        } else if (left && !stroke_.empty()) {
-          const Vec2 p = ndcAt(mx, my, strokePane_);
+          stroke_.assign(1, ndcAt(mouse.x, mouse.y, pane));
+        } else if (mouse.left && !stroke_.empty()) {
+          const Vec2 p = ndcAt(mouse.x, mouse.y, strokePane_);
           if ((p - stroke_.back()).norm() > 0.003) stroke_.push_back(p);
-        } else if (!left && wasLeft && !stroke_.empty()) {
+        } else if (mouse.released() && !stroke_.empty()) {
           Edit e;
           e.op = strokeOp_;
           e.camera = paneCamera(pw, wh);
           e.stroke = strokeOp_ == EditOp::kCut ? std::vector<Vec2>{stroke_.front(), stroke_.back()} : stroke_;
           stroke_.clear();
           if (e.stroke.size() >= 2 || e.op == EditOp::kMerge) pushEdit(e);
-        } else if (left && wasLeft) {
-          if (mx != px || my != py) {
-            orbit_.rotate(mx - px, my - py);
-            userMoved_ = true;
-          }
         }
-        if (right) {
-          orbit_.pan(mx - px, my - py, wh);
-          userMoved_ = true;
-        }
-        const double sc = takeScroll(w);
-        if (sc != 0) {
-          orbit_.zoom(sc);
-          userMoved_ = true;
-        }
+        if (navigate(&orbit_, mouse, wh, stroke_.empty())) userMoved_ = true;
       }
-      wasLeft = left;
-      px = mx;
-      py = my;
       if (!io.WantCaptureKeyboard) {
         if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) glfwSetWindowShouldClose(w, 1);
         if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) (shift ? redo() : undo());
@@ -515,6 +477,8 @@ class EditApp {
   approx::EditHistory history_;
   std::vector<State> states_;
   approx::SegmentationLevel level_ = approx::SegmentationLevel::kBalanced;
+  approx::SegmentationLevel baseLevel_ = approx::SegmentationLevel::kBalanced;
+  int baseMaxSSVs_ = 0;
   bool showMedial_;
   int maxSSVs_;
   std::string output_, lastSave_;

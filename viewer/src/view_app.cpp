@@ -273,10 +273,7 @@ class ViewApp {
   void loop() {
     GLFWwindow* w = win_.handle();
     double last = glfwGetTime();
-    double pressX = 0, pressY = 0;
-    bool wasLeft = false;
-    double px = 0, py = 0;
-    glfwGetCursorPos(w, &px, &py);
+    MouseState mouse = pollMouse(w, {});
     while (!win_.shouldClose()) {
       glfwPollEvents();
       const double now = glfwGetTime();
@@ -287,34 +284,11 @@ class ViewApp {
       glfwGetWindowSize(w, &ww, &wh);
       win_.newUiFrame();
       const ImGuiIO& io = ImGui::GetIO();
-      double mx = 0, my = 0;
-      glfwGetCursorPos(w, &mx, &my);
-      const bool left = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-      const bool right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-                         glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+      mouse = pollMouse(w, mouse);
       if (!io.WantCaptureMouse) {
-        if (left && !wasLeft) {
-          pressX = mx;
-          pressY = my;
-        }
-        if (left && wasLeft) {
-          orbit_.rotate(mx - px, my - py);
-          if (mx != px || my != py) userMoved_ = true;
-        }
-        if (right) {
-          orbit_.pan(mx - px, my - py, wh);
-          userMoved_ = true;
-        }
-        if (!left && wasLeft && std::abs(mx - pressX) + std::abs(my - pressY) < 3) pick(mx, my, ww, wh);
-        const double s = takeScroll(w);
-        if (s != 0) {
-          orbit_.zoom(s);
-          userMoved_ = true;
-        }
+        if (navigate(&orbit_, mouse, wh, true)) userMoved_ = true;
+        if (mouse.clicked()) pick(mouse.x, mouse.y, ww, wh);
       }
-      wasLeft = left;
-      px = mx;
-      py = my;
       if (!io.WantCaptureKeyboard) {
         if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsKeyPressed(GLFW_KEY_Q, false)) glfwSetWindowShouldClose(w, 1);
         if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) {

@@ -1,0 +1,146 @@
+// `ssv approximate DIR -o OUTDIR [--jobs N]` (cli/approximate_batch.cpp) on a folder with good
+// and bad meshes: the good ones are written, the bad ones are reported in the summary table
+// with their one-line error and leave no file, the exit code is 1; outputs are byte-identical
+// for --jobs 1 and --jobs 2 and to a single-mesh run; --json summary; refusals.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.h"
+#include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/mesh_io.h"
+#include "ssv/io/ssv_json.h"
+
+namespace ssv::clitest {
+namespace {
+
+TriangleMesh twoCapsules() {
+  return concatenate(makeCapsule({0, 0, 0}, {3, 0, 0}, 0.4, 16, 4),
+                     makeCapsule({0, 3, 0}, {0, 3, 2}, 0.3, 16, 4));
+}
+
+class BatchTest : public CliFixture {
+ protected:
+  // in/: caps.off, torus.stl (good), open.off, empty.ply (bad), notes.txt (ignored).
+  void writeFolder() {
+    fs::create_directories(dir_ / "in");
+    spit(dir_ / "in" / "caps.off", offText(twoCapsules()));
+    ASSERT_TRUE(io::writeMesh(path("in/torus.stl"), makeTorus(1.0, 0.3, 24, 12)).ok());
+    TriangleMesh open = makeBox(Vec3::Zero(), Vec3(1, 1, 1));
+    open.triangles.pop_back();
+    spit(dir_ / "in" / "open.off", offText(open));
+    spit(dir_ / "in" / "empty.ply", "");
+    spit(dir_ / "in" / "notes.txt", "not a mesh\n");
+  }
+};
+
+TEST_F(BatchTest, WritesGoodMeshesReportsBadOnesAndFails) {
+  writeFolder();
+  const CmdResult r = run("approximate " + path("in") + " -o " + path("out") + " --jobs 2");
+  ASSERT_EQ(r.code, 1) << r.err;  // two meshes failed
+  EXPECT_EQ(files("out"), (std::vector<std::string>{"caps.ssv.json", "torus.ssv.json"}));
+  // Both outputs are valid approximation files of their meshes.
+  const Result<io::ApproximationFile> caps = io::readApproximation(path("out/caps.ssv.json"));
+  ASSERT_TRUE(caps.ok()) << caps.error();
+  EXPECT_EQ(caps->sourceTriangles, twoCapsules().numTriangles());
+  const Result<io::ApproximationFile> torus = io::readApproximation(path("out/torus.ssv.json"));
+  ASSERT_TRUE(torus.ok()) << torus.error();
+  EXPECT_EQ(torus->sourceTriangles, makeTorus(1.0, 0.3, 24, 12).numTriangles());
+
+  // Summary table: header, one row per mesh in name order, a total line.
+  const std::vector<std::string> rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 6u) << r.out;
+  EXPECT_NE(rows[0].find("triangles"), std::string::npos);
+  EXPECT_NE(rows[0].find("eps/diag"), std::string::npos);
+  EXPECT_EQ(rows[1].rfind("caps.off", 0), 0u) << rows[1];
+  EXPECT_NE(rows[1].find(std::to_string(caps->sourceTriangles)), std::string::npos) << rows[1];
+  EXPECT_NE(rows[1].find(" ok"), std::string::npos) << rows[1];
+  EXPECT_EQ(rows[2].rfind("empty.ply", 0), 0u) << rows[2];
+  EXPECT_NE(rows[2].find("file is empty"), std::string::npos) << rows[2];
+  EXPECT_EQ(rows[3].rfind("open.off", 0), 0u) << rows[3];
+  EXPECT_NE(rows[3].find("mesh is open"), std::string::npos) << rows[3];
+  EXPECT_EQ(rows[4].rfind("torus.stl", 0), 0u) << rows[4];
+  EXPECT_NE(rows[4].find(" ok"), std::string::npos) << rows[4];
+  EXPECT_EQ(rows[5].rfind("2 of 4 meshes approximated, 2 failed", 0), 0u) << rows[5];
+  // Progress bar on stderr ends at 4/4.
+  EXPECT_NE(r.err.find("4/4 meshes, 2 failed"), std::string::npos) << r.err;
+}
+
+TEST_F(BatchTest, OutputsIndependentOfJobsAndEqualToSingleRuns) {
+  writeFolder();
+  fs::remove(dir_ / "in" / "open.off");
+  fs::remove(dir_ / "in" / "empty.ply");
+  const std::string opts = " --method medial --grid 40 -q";
+  const CmdResult one = run("approximate " + path("in") + " -o " + path("j1") + " --jobs 1" + opts);
+  ASSERT_EQ(one.code, 0) << one.err << one.out;
+  const CmdResult two = run("approximate " + path("in") + " -o " + path("j2") + " --jobs 2" + opts);
+  ASSERT_EQ(two.code, 0) << two.err << two.out;
+  EXPECT_TRUE(one.err.empty()) << one.err;  // -q: no progress bar
+  const CmdResult single =
+      run("approximate " + path("in/caps.off") + " -o " + path("caps_single.ssv.json") + opts);
+  ASSERT_EQ(single.code, 0) << single.err;
+  for (const char* name : {"caps.ssv.json", "torus.ssv.json"}) {
+    const std::string a = slurp(dir_ / "j1" / name);
+    ASSERT_FALSE(a.empty()) << name;
+    EXPECT_EQ(a, slurp(dir_ / "j2" / name)) << name;
+  }
+  EXPECT_EQ(slurp(dir_ / "j1" / "caps.ssv.json"), slurp(dir_ / "caps_single.ssv.json"));
+  // The medial options reached the jobs.
+  const Result<io::ApproximationFile> f = io::readApproximation(path("j1/caps.ssv.json"));
+  ASSERT_TRUE(f.ok()) << f.error();
+  EXPECT_EQ(f->stats.at("method"), "medial");
+  EXPECT_EQ(f->stats.at("grid"), 40);
+}
+
+TEST_F(BatchTest, JsonSummary) {
+  writeFolder();
+  const CmdResult r = run("approximate " + path("in") + " -o " + path("out") + " --json -q");
+  ASSERT_EQ(r.code, 1) << r.err;
+  ASSERT_EQ(lineCount(r.out), 1) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("approximated"), 2);
+  EXPECT_EQ(j.at("failed"), 2);
+  ASSERT_EQ(j.at("meshes").size(), 4u);
+  const nlohmann::json& caps = j["meshes"][0];
+  EXPECT_TRUE(caps.at("ok").get<bool>());
+  EXPECT_GT(caps.at("ssvs").get<int>(), 0);
+  EXPECT_GT(caps.at("epsilon_over_diag").get<double>(), 0.0);
+  EXPECT_EQ(caps.at("output"), path("out/caps.ssv.json"));
+  const nlohmann::json& open = j["meshes"][2];
+  EXPECT_FALSE(open.at("ok").get<bool>());
+  EXPECT_NE(open.at("error").get<std::string>().find("open.off: mesh is open"), std::string::npos);
+}
+
+TEST_F(BatchTest, Refusals) {
+  writeFolder();
+  // Per-mesh single-file outputs make no sense for a folder.
+  CmdResult r = run("approximate " + path("in") + " -o " + path("out") + " --gltf x.glb");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("--gltf"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  // --jobs needs a folder.
+  r = run("approximate " + path("in/caps.off") + " -o " + path("c.ssv.json") + " --jobs 2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--jobs needs a folder"), std::string::npos) << r.err;
+  // A folder without meshes.
+  fs::create_directories(dir_ / "nothing");
+  r = run("approximate " + path("nothing") + " -o " + path("out"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("folder has no mesh files"), std::string::npos) << r.err;
+  // Two meshes with the same stem: the second is refused, the first written.
+  fs::create_directories(dir_ / "dup");
+  fs::copy_file(dir_ / "in" / "caps.off", dir_ / "dup" / "a.off");
+  ASSERT_TRUE(io::writeMesh(path("dup/a.stl"), makeTorus(1.0, 0.3, 24, 12)).ok());
+  r = run("approximate " + path("dup") + " -o " + path("dupout") + " -q");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("a.stl: same output name a.ssv.json as a.off"), std::string::npos) << r.out;
+  EXPECT_EQ(files("dupout"), std::vector<std::string>{"a.ssv.json"});
+  const Result<io::ApproximationFile> a = io::readApproximation(path("dupout/a.ssv.json"));
+  ASSERT_TRUE(a.ok());
+  EXPECT_NE(a->sourcePath.find("a.off"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ssv::clitest

@@ -1,0 +1,315 @@
+// The README's bad-input matrix, one test per class, through the built `ssv` (SSV_EXE): a
+// refused input gives exit 1 (input) or 2 (command line), exactly ONE stderr line naming the
+// file and the problem (with --quiet), no output file and no temporary file left behind, and
+// never a crash. Repaired classes (degenerate / duplicate triangles, orientation) give exit 0
+// and a warning line naming the file; --strict refuses the orientation ones instead.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
+
+#include "cli_test_util.h"
+#include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/mesh_io.h"
+#include "ssv/io/ssv_json.h"
+
+namespace ssv::clitest {
+namespace {
+
+class BadInput : public CliFixture {
+ protected:
+  // Runs `ssv ARGS` and checks the refusal contract.
+  CmdResult expectRefused(const std::string& args, int code,
+                          std::initializer_list<const char*> mustContain) {
+    const std::vector<std::string> before = files();
+    const CmdResult r = run(args);
+    EXPECT_EQ(r.signal, 0) << "crashed: " << args;
+    EXPECT_EQ(r.code, code) << args << "\n" << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << args << "\n" << r.err;
+    for (const char* s : mustContain) {
+      EXPECT_NE(r.err.find(s), std::string::npos) << "missing '" << s << "' in: " << r.err;
+    }
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    // No partial output and no temporary file: the folder is exactly as before.
+    EXPECT_EQ(files(), before) << args;
+    return r;
+  }
+  // `ssv approximate FILE -o out.ssv.json --gltf out.glb --bullet out.bullet -q EXTRA` refused.
+  CmdResult expectMeshRefused(const std::string& file, std::initializer_list<const char*> what,
+                              const std::string& extra = "") {
+    return expectRefused("approximate " + path(file) + " -o " + path("out.ssv.json") + " --gltf " +
+                             path("out.glb") + " --bullet " + path("out.bullet") + " -q " + extra,
+                         1, what);
+  }
+  // Accepted with a warning line naming the file (no -q: warnings are progress lines).
+  void expectRepaired(const std::string& file, const char* warning) {
+    const CmdResult r =
+        run("approximate " + path(file) + " -o " + path("out.ssv.json") + " --method components");
+    EXPECT_EQ(r.signal, 0);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: " + path(file) + ": "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+    const Result<io::ApproximationFile> f = io::readApproximation(path("out.ssv.json"));
+    ASSERT_TRUE(f.ok()) << f.error();
+    EXPECT_EQ(static_cast<int>(f->triangleRegion.size()), f->sourceTriangles);
+    fs::remove(path("out.ssv.json"));
+  }
+  void write(const std::string& name, const std::string& bytes) { spit(dir_ / name, bytes); }
+  void writeOff(const std::string& name, const TriangleMesh& m) { write(name, offText(m)); }
+};
+
+TriangleMesh cube() { return makeBox(Vec3::Zero(), Vec3(1, 1, 1)); }
+TriangleMesh capsule() { return makeCapsule({0, 0, 0}, {2, 0, 0}, 0.4, 16, 4); }
+
+std::string binaryStlHeader(std::uint32_t triangles) {
+  std::string s(80, ' ');
+  s.append(reinterpret_cast<const char*>(&triangles), 4);
+  return s;
+}
+
+// ---- file content -------------------------------------------------------------------------
+
+TEST_F(BadInput, EmptyFile) {
+  write("empty.off", "");
+  expectMeshRefused("empty.off", {"empty.off: file is empty"});
+}
+
+TEST_F(BadInput, TruncatedBinaryStl) {
+  write("t.stl", binaryStlHeader(1000) + std::string(3000, '\0'));
+  expectMeshRefused("t.stl", {"t.stl: truncated binary STL"});
+}
+
+TEST_F(BadInput, TruncatedBinaryPly) {
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 2000\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  ply.append(reinterpret_cast<const char*>(v), sizeof v);
+  const unsigned char n = 3;
+  const std::int32_t f[3] = {0, 1, 2};
+  for (int i = 0; i < 17; ++i) {
+    ply.push_back(static_cast<char>(n));
+    ply.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  write("t.ply", ply);
+  expectMeshRefused("t.ply", {"t.ply: header declares 2000 face elements", "truncated"});
+}
+
+TEST_F(BadInput, BinaryPlyHeaderEndingAtEndOfFile) {
+  // Found by fuzz_ply: 'end_header' without a newline at the very end put the binary cursor one
+  // byte past the data (a heap overflow under ASan); now a clean truncation error.
+  write("eof.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list uchar int vertex_indices\nend_header");
+  expectMeshRefused("eof.ply", {"eof.ply: truncated binary PLY"});
+}
+
+TEST_F(BadInput, TextGarbage) {
+  write("g.off", "this is not a mesh\n\x01\x02\x03 garbage\n");
+  expectMeshRefused("g.off", {"g.off: not an OFF file"});
+  write("g.obj", "hello world\n");
+  expectMeshRefused("g.obj", {"g.obj: line 1:", "is not an OBJ statement"});
+}
+
+TEST_F(BadInput, NanAndInfCoordinates) {
+  write("nan.off", "OFF\n4 4 0\n0 0 0\n1 0 0\nnan 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  expectMeshRefused("nan.off", {"nan.off: vertex 2", "non-finite coordinate"});
+  write("inf.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 inf\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  expectMeshRefused("inf.off", {"inf.off: vertex 3", "non-finite coordinate"});
+}
+
+TEST_F(BadInput, IndexOutOfRange) {
+  write("idx.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n");
+  expectMeshRefused("idx.off", {"idx.off: face 2", "references vertex 9 but the file has 4"});
+}
+
+TEST_F(BadInput, PolygonWithTwoVerticesAndPointCloud) {
+  write("two.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n");
+  expectMeshRefused("two.off", {"two.off: line 6: face 0 has 2 vertices"});
+  write("cloud.ply",
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+        "property float z\nend_header\n0 0 0\n1 1 1\n");
+  expectMeshRefused("cloud.ply", {"cloud.ply: PLY file has no faces"});
+}
+
+TEST_F(BadInput, MalformedGltfAndGlb) {
+  write("m.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [ {oops");
+  expectMeshRefused("m.gltf", {"m.gltf: malformed glTF"});
+  std::string glb = "glTF";
+  const std::uint32_t header[2] = {2, 1000000};  // version 2, length beyond the file
+  glb.append(reinterpret_cast<const char*>(header), sizeof header);
+  glb.append(40, 'x');
+  write("m.glb", glb);
+  expectMeshRefused("m.glb", {"m.glb: malformed glTF"});
+}
+
+TEST_F(BadInput, MissingFileAndUnknownFormat) {
+  expectMeshRefused("missing.off", {"missing.off: cannot open"});
+  write("mesh.xyz", "1 2 3\n");
+  expectMeshRefused("mesh.xyz", {"mesh.xyz: unknown mesh format '.xyz'"});
+}
+
+// ---- topology and geometry ----------------------------------------------------------------
+
+TEST_F(BadInput, OpenMesh) {
+  TriangleMesh m = cube();
+  m.triangles.pop_back();
+  writeOff("open.off", m);
+  expectMeshRefused("open.off", {"open.off: mesh is open", "--allow-open"});
+}
+
+TEST_F(BadInput, NonManifoldEdge) {
+  // A closed cube plus a fin triangle on one of its edges: that edge has three triangles.
+  TriangleMesh m = cube();
+  const int extra = m.numVertices();
+  m.vertices.push_back(Vec3(3, 3, 3));
+  m.triangles.push_back({m.triangles[0][0], m.triangles[0][1], extra});
+  writeOff("fin.off", m);
+  expectMeshRefused("fin.off",
+                    {"fin.off: mesh is", "non-manifold (1 edge shared by more than two triangles)"});
+}
+
+TEST_F(BadInput, ZeroAreaAndDuplicateTrianglesAreDropped) {
+  TriangleMesh m = capsule();
+  m.triangles.push_back(m.triangles[3]);                                   // duplicate
+  m.triangles.push_back({m.triangles[5][0], m.triangles[5][0], m.triangles[5][1]});  // repeated index
+  writeOff("deg.off", m);
+  expectRepaired("deg.off", "dropped");
+}
+
+TEST_F(BadInput, InconsistentOrientationFixedOrRefusedWithStrict) {
+  TriangleMesh m = cube();
+  std::swap(m.triangles[4][1], m.triangles[4][2]);
+  writeOff("flip1.off", m);
+  expectRepaired("flip1.off", "re-oriented 1 triangle");
+  expectMeshRefused("flip1.off", {"flip1.off: mesh is inconsistently oriented", "re-orient it"},
+                    "--strict");
+}
+
+TEST_F(BadInput, InwardFacingFixedOrRefusedWithStrict) {
+  TriangleMesh m = cube();
+  for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  writeOff("inward.off", m);
+  expectRepaired("inward.off", "inward-facing");
+  expectMeshRefused("inward.off", {"inward.off: mesh faces inward", "flip its triangles"},
+                    "--strict");
+}
+
+TEST_F(BadInput, SelfOverlappingComponentsAreApproximatedAsTheirUnion) {
+  // Two interpenetrating closed spheres: valid input (each component closed and outward); the
+  // distance field of the union drives the medial method, components gives one SSV each.
+  writeOff("overlap.off", concatenate(makeIcosphere({0, 0, 0}, 1.0, 2),
+                                      makeIcosphere({0.8, 0, 0}, 1.0, 2)));
+  for (const char* method : {"components", "medial"}) {
+    const CmdResult r = run("approximate " + path("overlap.off") + " -o " + path("o.ssv.json") +
+                            " -q --grid 40 --method " + method);
+    ASSERT_EQ(r.code, 0) << method << ": " << r.err;
+    const Result<io::ApproximationFile> f = io::readApproximation(path("o.ssv.json"));
+    ASSERT_TRUE(f.ok()) << f.error();
+    EXPECT_GE(f->ssvs.size(), 1u) << method;
+    // The union spans x ∈ [−1, 1.8]: a unit sphere alone is not enough.
+    EXPECT_GT(f->error.bboxDiagonal, 3.0);
+  }
+}
+
+TEST_F(BadInput, HugeCoordinateRange) {
+  TriangleMesh m = cube();
+  for (Vec3& v : m.vertices) v *= 1e300;
+  writeOff("huge.off", m);
+  expectMeshRefused("huge.off", {"huge.off: coordinates up to", "too large", "rescale"});
+}
+
+TEST_F(BadInput, MeshTooSmallForTheGrid) {
+  TriangleMesh m = cube();
+  for (Vec3& v : m.vertices) v *= 1e-300;
+  writeOff("tiny.off", m);
+  expectMeshRefused("tiny.off", {"tiny.off: mesh is too small", "rescale"});
+}
+
+// ---- other input files --------------------------------------------------------------------
+
+TEST_F(BadInput, SsvJsonMalformedAndSchemaViolations) {
+  // `ssv view` reads .ssv.json before it opens a window; the refusal needs no display.
+  write("bad.ssv.json", "{\"format\": \"ssv-approximation\", \"version\": 1, \"ssvs\": [");
+  CmdResult r = run("view " + path("bad.ssv.json") + " --screenshot " + path("x.png"));
+  if (r.err.find("built without the viewer") != std::string::npos) GTEST_SKIP();
+  expectRefused("view " + path("bad.ssv.json") + " --screenshot " + path("x.png"), 1,
+                {"bad.ssv.json: malformed JSON"});
+  const std::string schema =
+      "{\"format\":\"ssv-approximation\",\"version\":1,\"source\":{\"path\":\"m.off\","
+      "\"triangles\":1,\"vertices\":3},\"ssvs\":[{\"type\":\"rectangle\",\"radius\":0.1,"
+      "\"points\":[[0,0,0],[1,0,0]]}],\"triangle_region\":[0],\"error\":{}}";
+  write("schema.ssv.json", schema);
+  expectRefused("view " + path("schema.ssv.json") + " --screenshot " + path("x.png"), 1,
+                {"schema.ssv.json: ssvs[0]", "3 points"});
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(BadInput, EditScriptSchemaViolation) {
+  writeOff("caps.off", capsule());
+  write("edits.json", "[{\"op\": \"explode\", \"stroke\": [[0, 0]]}]");
+  expectRefused("approximate " + path("caps.off") + " -o " + path("out.ssv.json") + " -q --edits " +
+                    path("edits.json"),
+                1, {"edits.json"});
+  write("edits2.json", "{\"not\": \"a list\"}");
+  expectRefused("approximate " + path("caps.off") + " -o " + path("out.ssv.json") + " -q --edits " +
+                    path("edits2.json"),
+                1, {"edits2.json"});
+}
+
+TEST_F(BadInput, SceneFileMalformedAndSchemaViolations) {
+  write("s1.json", "{\"bodies\": [ ");
+  expectRefused("simulate " + path("s1.json") + " --quiet --cache ''", 2,
+                {"s1.json: not valid JSON"});
+  write("s2.json", "{\"bodies\": []}");
+  expectRefused("simulate " + path("s2.json") + " --quiet --cache ''", 2,
+                {"s2.json: 'bodies' must be a non-empty array"});
+  write("s3.json", "{\"bodies\": [{\"mesh\": \"torus\", \"density\": -5}]}");
+  expectRefused("simulate " + path("s3.json") + " --quiet --cache ''", 2,
+                {"s3.json: bodies[0]: 'density' must be > 0"});
+  write("s4.json", "{\"bodies\": [{\"mesh\": \"torus\", \"size\": \"big\"}]}");
+  expectRefused("simulate " + path("s4.json") + " --quiet --cache ''", 2,
+                {"s4.json: wrong value type"});
+}
+
+// ---- command line -------------------------------------------------------------------------
+
+TEST_F(BadInput, UnknownOptionsAndImpossibleValues) {
+  writeOff("caps.off", capsule());
+  const std::string base = "approximate " + path("caps.off") + " -o " + path("out.ssv.json") + " ";
+  expectRefused(base + "--frobnicate", 2, {"--frobnicate", "--help"});
+  expectRefused(base + "--grid 0", 2, {"--grid", "not in range"});
+  expectRefused(base + "--max-ssvs 0", 2, {"--max-ssvs", "not in range"});
+  expectRefused(base + "--samples -3", 2, {"--samples"});
+  expectRefused(base + "--method nonsense", 2, {"--method"});
+  expectRefused(base + "--threads -1", 2, {"--threads"});
+  expectRefused("approximate " + path("caps.off"), 2, {"--output"});
+  expectRefused("simulate one_body --collision nonsense --quiet", 2, {"nonsense"});
+}
+
+TEST_F(BadInput, UnwritableOutputPath) {
+  writeOff("caps.off", capsule());
+  expectRefused("approximate " + path("caps.off") + " -o " + path("no/such/folder/out.ssv.json") +
+                    " -q",
+                1, {"out.ssv.json: cannot write", "check the output path"});
+  // A valid .ssv.json path but an unwritable second output: nothing at all is written.
+  expectRefused("approximate " + path("caps.off") + " -o " + path("out.ssv.json") + " --bullet " +
+                    path("no/such/out.bullet") + " -q",
+                1, {"out.bullet: cannot write"});
+  fs::create_directories(dir_ / "adir.ssv.json.d");
+  expectRefused("approximate " + path("caps.off") + " -o " + path("adir.ssv.json.d") + " -q", 1,
+                {"is a folder"});
+  if (::geteuid() != 0) {  // root writes anywhere
+    fs::create_directories(dir_ / "ro");
+    fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+    expectRefused("approximate " + path("caps.off") + " -o " + path("ro/out.ssv.json") + " -q", 1,
+                  {"ro/out.ssv.json: cannot write"});
+    fs::permissions(dir_ / "ro", fs::perms::owner_all);
+  }
+}
+
+}  // namespace
+}  // namespace ssv::clitest
