@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "bullet_test_util.h"
 #include "sim_test_util.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/distance.h"
@@ -24,19 +25,9 @@
 namespace ssv::sim {
 namespace {
 
+using test::multiSphereOf;
 using test::SplitMix64;
 
-/// Spheres of the SSV radius at the core corners, margin 0 (EPA then works on the full
-/// rounded shape: its penetration depth is the SSV depth directly).
-std::unique_ptr<btMultiSphereShape> multiSphereOf(const SSV& s) {
-  std::vector<btVector3> pos;
-  if (const auto* p = std::get_if<PointSSV>(&s)) pos = {toBt(p->center)};
-  if (const auto* l = std::get_if<LineSSV>(&s)) pos = {toBt(l->a), toBt(l->b)};
-  if (const auto* r = std::get_if<RectSSV>(&s))
-    for (const Vec3& c : r->corners()) pos.push_back(toBt(c));
-  std::vector<btScalar> rad(pos.size(), radiusOf(s));
-  return std::make_unique<btMultiSphereShape>(pos.data(), rad.data(), static_cast<int>(pos.size()));
-}
 
 /// Bullet's signed distance (negative: EPA penetration depth) and its normal from A to B.
 double bulletDistance(const btConvexShape& a, const btTransform& ta, const btConvexShape& b,
@@ -78,8 +69,8 @@ TEST(NarrowPhaseBullet, IntersectingCoresMatchEpaDepth) {
         double minSep = 1e9;
         for (int k = 0; k < m.pointCount; ++k)
           minSep = std::min(minSep, m.points[static_cast<size_t>(k)].separation);
-        auto sa = multiSphereOf(a);
-        auto sb = multiSphereOf(b);
+        auto sa = multiSphereOf(a, -1.0);
+        auto sb = multiSphereOf(b, -1.0);
         Vec3 gn;
         const double g = bulletDistance(*sa, toBt(ta), *sb, toBt(tb), &gn);
         const double scale = std::max(1.0, -g);

@@ -20,6 +20,7 @@
 #include <memory>
 #include <vector>
 
+#include "bullet_test_util.h"
 #include "sim_test_util.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/distance.h"
@@ -30,21 +31,9 @@
 namespace ssv::sim {
 namespace {
 
+using test::multiSphereOf;
 using test::SplitMix64;
 
-std::unique_ptr<btMultiSphereShape> multiSphereOf(const SSV& s) {
-  std::vector<btVector3> pos;
-  if (const auto* p = std::get_if<PointSSV>(&s)) pos = {toBt(p->center)};
-  if (const auto* l = std::get_if<LineSSV>(&s)) pos = {toBt(l->a), toBt(l->b)};
-  if (const auto* r = std::get_if<RectSSV>(&s))
-    for (const Vec3& c : r->corners()) pos.push_back(toBt(c));
-  std::vector<btScalar> rad(pos.size(), radiusOf(s));
-  auto shape = std::make_unique<btMultiSphereShape>(pos.data(), rad.data(), static_cast<int>(pos.size()));
-  // Margin = radius: the support function without margin is then the bare core polytope, on
-  // which GJK terminates exactly, and Bullet adds the margins back (distance − r_a − r_b).
-  shape->setMargin(radiusOf(s));
-  return shape;
-}
 
 struct GjkResult {
   double distance;
@@ -81,8 +70,8 @@ TEST(SSVCollisionAlgorithm, AgreesWithBulletGjkOnMultiSpheres) {
         const Transform tb{rng.rotation(), ta.p + rng.unit() * rng.uniform(0.0, 2.0)};
         const Transform bInA = ta.inverse() * tb;
         const double ours = ssvDistance(a, b, bInA);
-        auto sa = multiSphereOf(a);
-        auto sb = multiSphereOf(b);
+        auto sa = multiSphereOf(a, radiusOf(a));
+        auto sb = multiSphereOf(b, radiusOf(b));
         const GjkResult g = bulletGjk(*sa, toBt(ta), *sb, toBt(tb));
         if (ours > 1e-3) {
           ++separated;
