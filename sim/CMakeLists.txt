@@ -12,3 +12,8 @@ if(TARGET ssv_sim)
   find_library(SSV_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
   target_link_libraries(ssv_sim PRIVATE ${SSV_HACD_LIBRARY})
 endif()
+if(TARGET ssv_sim AND SSV_SANITIZE)
+  # btDefaultSerializer::allocate (LinearMath/btSerializer.h, inlined here) hands out chunk
+  # headers at 4-byte offsets: UBSan's alignment check fires inside Bullet's own header code.
+  set_source_files_properties(src/bullet_export.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+endif()

@@ -55,6 +55,13 @@ if(TARGET ssv_viewer)
       add_test(NAME ${_n} COMMAND ${_n} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     endif()
     set_tests_properties(${_n} PROPERTIES LABELS viewer TIMEOUT 300)
+    if(SSV_SANITIZE)
+      # Mesa's GL driver (dlopen'ed, unloaded at exit, so LSan sees "<unknown module>" frames
+      # that no suppression can name) leaks a few bytes per context: leak checks off for the
+      # windowed tests only; ASan and UBSan errors still abort them.
+      set_tests_properties(${_n} PROPERTIES ENVIRONMENT
+        "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+    endif()
   endforeach()
 endif()
 

@@ -15,7 +15,13 @@ BUILD=${2:-build-asan}
 OUT=${SSV_FUZZ_OUT:-out/fuzz}
 targets=()
 for f in "$BUILD"/tests/fuzz/fuzz_*; do
-  [ -x "$f" ] && targets+=("$(basename "$f")")
+  [ -x "$f" ] || continue
+  # SSV_FUZZ_SKIP: an extended regex of target names to leave out (CI: known open findings).
+  if [ -n "${SSV_FUZZ_SKIP:-}" ] && [[ "$(basename "$f")" =~ ${SSV_FUZZ_SKIP} ]]; then
+    echo "fuzz: skipping $(basename "$f") (SSV_FUZZ_SKIP)" >&2
+    continue
+  fi
+  targets+=("$(basename "$f")")
 done
 if [ ${#targets[@]} -eq 0 ]; then
   echo "fuzz: no fuzzers in $BUILD/tests/fuzz (build with: cmake --preset asan && cmake --build --preset asan --target fuzzers)" >&2

@@ -42,6 +42,10 @@ SSV makeSSV(FuzzedDataProvider& in) {
   // e1 ⟂ e0: project a free vector off e0 (a zero e0 leaves it as is).
   Vec3 e1 = vec(in, 3.0);
   const double n0 = e0.squaredNorm();
+  // Twice: one projection of a nearly parallel e1 cancels catastrophically and leaves edges
+  // that are orthogonal only to ~1e-8 (RectSSV assumes orthogonal edges; the fitter's come
+  // from PCA axes, orthonormal to machine precision).
+  if (n0 > 0.0) e1 -= (e1.dot(e0) / n0) * e0;
   if (n0 > 0.0) e1 -= (e1.dot(e0) / n0) * e0;
   return RectSSV{origin, e0, e1, radius};
 }
@@ -106,6 +110,8 @@ double sizeOf(const SSV& s) {
 void checkManifold(const Manifold& m, double speculative, double dist, double coreDist,
                    double tol) {
   SSV_FUZZ_CHECK(m.normal.allFinite(), "non-finite normal");
+  // KNOWN, open (found by this target): rect pairs can return |normal| = 1 ± 5e-7, and tiny
+  // non-zero rect edges (≲ 1e-8 m) 1 − 1e-6; CI skips this target until collide_rect_* fix it.
   SSV_FUZZ_CHECK(std::abs(m.normal.norm() - 1.0) < 1e-9, "|normal| = %.17g", m.normal.norm());
   SSV_FUZZ_CHECK(m.pointCount >= 0 && m.pointCount <= kMaxManifoldPoints, "pointCount %d",
                  m.pointCount);

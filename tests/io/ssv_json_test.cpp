@@ -228,6 +228,10 @@ TEST(SsvJson, MalformedTextAndFiles) {
   EXPECT_EQ(r.error().find("[json.exception"), std::string::npos);
   r = parseApproximation("", "x.ssv.json");
   EXPECT_EQ(r.error(), "x.ssv.json: file is empty");
+  // Found by fuzz_ssv_json: a number out of double range threw json::out_of_range.
+  r = parseApproximation("{\"version\": 0.07e7777}", "x.ssv.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().rfind("x.ssv.json: malformed JSON (", 0), 0u) << r.error();
   r = parseApproximation(std::string(100000, '['), "x.ssv.json");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().find("nesting deeper than 64"), std::string::npos);

@@ -57,6 +57,10 @@ TEST(BulletExport, LoadsBackWithBulletWorldImporter) {
   ASSERT_TRUE(io::writeFileAtomic(path, *bytes).ok());
 
   btBulletWorldImporter importer(nullptr);  // no world: shapes only
+  struct FreeImported {  // the importer owns what it created only until deleteAllData()
+    btBulletWorldImporter& imp;
+    ~FreeImported() { imp.deleteAllData(); }
+  } freeImported{importer};
   ASSERT_TRUE(importer.loadFile(path.c_str()));
   std::filesystem::remove(path);
   btCompoundShape* compound = nullptr;

@@ -284,7 +284,7 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e7777
     std::string what = e.what();
     const size_t close = what.find("] ");
     if (what.rfind("[json.exception", 0) == 0 && close != std::string::npos) what = what.substr(close + 2);
