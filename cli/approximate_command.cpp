@@ -14,6 +14,7 @@
 #include <string>
 
 #include "approximate_batch.h"
+#include "approximation_outputs.h"
 #include "commands.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/io/atomic_file.h"
@@ -423,22 +424,8 @@ int runApproximate(int argc, char** argv) {
     }
     bulletBytes = std::move(*bytes);
   }
-  progress("writing " + outPath);
-  if (Status s = io::writeApproximation(outPath, file); !s.ok()) {
-    std::fprintf(stderr, "%s\n", s.error().c_str());
+  if (!cli::writeApproximationOutputs(outPath, file, gltfPath, meshPath, prepared->mesh, res->ssvs, progress))
     return kExitFailure;
-  }
-  if (!gltfPath.empty()) {
-    progress("writing " + gltfPath);
-    io::GltfBody body;
-    body.name = std::filesystem::path(meshPath).stem().string();
-    body.mesh = &prepared->mesh;
-    body.ssvs = res->ssvs;
-    if (Status s = io::writeGltf(gltfPath, {body}); !s.ok()) {
-      std::fprintf(stderr, "%s\n", s.error().c_str());
-      return kExitFailure;
-    }
-  }
   if (!bulletPath.empty()) {
     progress("writing " + bulletPath);
     if (Status s = io::writeFileAtomic(bulletPath, bulletBytes); !s.ok()) {

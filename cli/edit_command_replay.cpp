@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "approximation_outputs.h"
 #include "commands.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/edit_script.h"
@@ -64,22 +65,8 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
   src.level = level;
   src.maxSSVs = bo.medial ? opt.medial.maxSSVs : 0;
   const io::ApproximationFile file = approx::editedApproximationFile(*edited, src);
-  progress("writing " + outPath);
-  if (Status s = io::writeApproximation(outPath, file); !s.ok()) {
-    std::fprintf(stderr, "%s\n", s.error().c_str());
+  if (!cli::writeApproximationOutputs(outPath, file, gltfPath, meshPath, prepared.mesh, edited->ssvs, progress))
     return kExitFailure;
-  }
-  if (!gltfPath.empty()) {
-    progress("writing " + gltfPath);
-    io::GltfBody body;
-    body.name = std::filesystem::path(meshPath).stem().string();
-    body.mesh = &prepared.mesh;
-    body.ssvs = edited->ssvs;
-    if (Status s = io::writeGltf(gltfPath, {body}); !s.ok()) {
-      std::fprintf(stderr, "%s\n", s.error().c_str());
-      return kExitFailure;
-    }
-  }
   const double diag = edited->error.bboxDiagonal > 0.0 ? edited->error.bboxDiagonal : 1.0;
   if (json) {
     nlohmann::json j = file.stats;
