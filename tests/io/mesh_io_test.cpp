@@ -285,6 +285,9 @@ TEST(ReadPly, Errors) {
                         "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   p = d.write("idx.ply", h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
   EXPECT_ERROR(readMesh(p), p, "face 0 references vertex 7 but the file has 3");
+  // A float index far beyond any integer type (found by fuzz_ply: the cast was undefined).
+  p = d.write("huge.ply", h + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2.44444e43\n");
+  EXPECT_ERROR(readMesh(p), p, "face 0 references vertex 2.44444e+43 but the file has 3");
   p = d.write("nan.ply", h + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
   EXPECT_ERROR(readMesh(p), p, "vertex 1 has a non-finite coordinate");
   p = d.write("word.ply", h + "0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n");

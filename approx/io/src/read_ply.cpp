@@ -4,6 +4,8 @@
 // property is skipped according to its declared type, so files with normals, colours, texture
 // coordinates, edges or materials read fine. Polygons are fan-triangulated.
 #include <bit>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -40,6 +42,17 @@ size_t typeSize(PlyType t) {
     case PlyType::kInvalid: return 0;
   }
   return 0;
+}
+
+/// A face index read as a double, for an error message: exact when it is an integer that fits,
+/// otherwise as %g (casting a huge or non-finite value to an integer is undefined).
+std::string formatIndex(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9e15) {
+    return std::to_string(static_cast<std::int64_t>(v));
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 bool isIntegral(PlyType t) { return t != PlyType::kFloat32 && t != PlyType::kFloat64; }
@@ -318,7 +331,7 @@ Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
           if (wanted) {
             if (v < 0 || v >= static_cast<double>(nv) || v != std::floor(v)) {
               return fail("face " + std::to_string(i) + " references vertex " +
-                          std::to_string(static_cast<std::int64_t>(v)) + " but the file has " +
+                          formatIndex(v) + " but the file has " +
                           std::to_string(nv));
             }
             poly.push_back(static_cast<int>(v));
