@@ -1,6 +1,7 @@
 // BM_SceneStep/<scene>/<collision>: one fixed 240 Hz step of a built-in scene (ssv::scenes) with
-// each collision mode. The world is built (approximations from the .cache/ssv cache, hull mode
-// runs HACD per body — slow), stepped through a fixed warm-up (tori50 0.25 s, drop15 2 s) so
+// each collision mode. The world is built (approximations and hull-mode convex decompositions
+// from the .cache/ssv cache; the first run computes them: drop15's 15 decompositions take
+// ~1.5 min), stepped through a fixed warm-up (tori50 0.25 s, drop15 2 s) so
 // the bodies are in contact and settling has started, then `items` = steps are timed over a fixed window of
 // 240 steps (1 s of simulated time). Counters: contacts and max_penetration_m at the end.
 #if __has_include("ssv/scenes/scene.h")  // ssv::scenes is only built with ssv::sim

@@ -19,6 +19,7 @@
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
 #include "ssv/io/ssv_json.h"
+#include "ssv/scenes/hull_cache.h"
 
 namespace ssv::scenes {
 
@@ -318,6 +319,7 @@ Result<SceneSpec> findScene(const std::string& nameOrPath) {
 Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
   Scene scene;
   scene.name = spec.name;
+  scene.cacheDir = options.cacheDir;
   scene.ground = spec.ground;
   scene.walls = spec.walls;
   scene.stack = spec.stack;
@@ -386,6 +388,8 @@ Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
   auto world = std::make_unique<sim::World>(options);
   if (scene.ground) world->addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
   for (const WallSpec& w : scene.walls) world->addStaticBox(Box{w.halfExtents}, w.pose);
+  // Hull mode: one (cached) decomposition per distinct mesh, in mesh coordinates.
+  std::map<const TriangleMesh*, std::shared_ptr<const sim::ConvexHullSet>> hulls;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const SceneBody& b = scene.bodies[i];
     if (progress && (options.mode == sim::CollisionMode::kHull || scene.bodies.size() < 20 ||
@@ -398,6 +402,19 @@ Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
     d.ssvs = *b.ssvs;
     d.density = b.density;
     d.pose = b.pose;
+    if (options.mode == sim::CollisionMode::kHull) {
+      auto it = hulls.find(b.mesh.get());
+      if (it == hulls.end()) {
+        Result<HullCacheResult> h =
+            decomposeHullsCached(*b.mesh, options.hull, scene.cacheDir, b.name, progress);
+        if (!h.ok()) {
+          return Result<std::unique_ptr<sim::World>>::failure(scene.name + ": body '" + b.name +
+                                                              "': " + h.error());
+        }
+        it = hulls.emplace(b.mesh.get(), h->hulls).first;
+      }
+      d.hulls = it->second;
+    }
     Result<int> id = world->addBody(d);
     if (!id.ok()) {
       return Result<std::unique_ptr<sim::World>>::failure(scene.name + ": body '" + b.name +

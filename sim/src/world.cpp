@@ -124,17 +124,27 @@ Result<int> World::addBody(const BodyDesc& desc) {
       }
       break;
     }
-    case CollisionMode::kMesh:
-    case CollisionMode::kHull: {
+    case CollisionMode::kMesh: {
       TriangleMesh bodyMesh = desc.mesh;
       for (Vec3& v : bodyMesh.vertices) v = meshToBody.apply(v);
-      if (s.opt.mode == CollisionMode::kMesh) {
-        shape = makeGImpactShape(bodyMesh, &s.shapes);
+      shape = makeGImpactShape(bodyMesh, &s.shapes);
+      break;
+    }
+    case CollisionMode::kHull: {
+      // Decomposed in mesh coordinates (as a precomputed desc.hulls is), then moved rigidly.
+      ConvexHullSet bodyHulls;
+      if (desc.hulls) {
+        bodyHulls = *desc.hulls;
       } else {
-        Result<btCompoundShape*> hull = makeHullCompound(bodyMesh, &s.shapes, s.opt.hull);
-        if (!hull) return Result<int>::failure(hull.error());
-        shape = *hull;
+        Result<HullDecompositionResult> d = decomposeConvexHulls(desc.mesh, s.opt.hull);
+        if (!d) return Result<int>::failure(d.error());
+        bodyHulls = std::move(d->hulls);
       }
+      for (std::vector<Vec3>& h : bodyHulls)
+        for (Vec3& v : h) v = meshToBody.apply(v);
+      Result<btCompoundShape*> hull = makeHullCompound(bodyHulls, &s.shapes, s.opt.hull.margin);
+      if (!hull) return Result<int>::failure(hull.error());
+      shape = *hull;
       break;
     }
   }

@@ -71,6 +71,8 @@ struct Scene {
   bool stack = false;
   std::vector<SceneBody> bodies;
   std::string method;  ///< region method used for the SSVs ("medial", ...)
+  /// SceneOptions::cacheDir of realizeScene: buildWorld keeps hull-mode decompositions there.
+  std::string cacheDir;
   int totalTriangles() const;
   int totalSSVs() const;
 };
@@ -108,8 +110,9 @@ Result<SceneSpec> findScene(const std::string& nameOrPath);
 /// maxSSVs; cached in options.cacheDir as <hash>.ssvs.json, written atomically).
 Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options = {});
 
-/// Builds a simulation world: ground plane, walls, every body (in order). Hull mode runs HACD
-/// per body (slow: seconds per body).
+/// Builds a simulation world: ground plane, walls, every body (in order). Hull mode decomposes
+/// each distinct mesh with options.hull (decomposeHullsCached in scene.cacheDir: seconds per
+/// mesh the first time, a file read afterwards).
 Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
                                                const sim::WorldOptions& options,
                                                bool progress = false);

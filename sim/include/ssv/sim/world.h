@@ -56,7 +56,7 @@ struct WorldOptions {
   /// Bullet's deactivation ("sleeping"). Off by default so a resting body is really simulated
   /// (drift tests, per-step timings of settled stacks).
   bool allowSleeping = false;
-  HullOptions hull;                      ///< hull mode: HACD parameters
+  HullOptions hull;                      ///< hull mode: simplification + HACD parameters
 };
 
 /// A dynamic body. The mesh must be closed and outward-oriented (mass properties); the SSVs are
@@ -68,6 +68,10 @@ struct BodyDesc {
   Transform pose;           ///< worldFromMesh at t = 0
   Vec3 linearVelocity = Vec3::Zero();   ///< m/s of the centre of mass, world frame
   Vec3 angularVelocity = Vec3::Zero();  ///< rad/s, world frame
+  /// Hull mode: a convex decomposition of `mesh` in mesh coordinates computed beforehand (e.g.
+  /// ssv::scenes' on-disk cache of decomposeConvexHulls with WorldOptions::hull); null → addBody
+  /// decomposes the mesh itself. Ignored by the other modes.
+  std::shared_ptr<const ConvexHullSet> hulls;
 };
 
 class World {
