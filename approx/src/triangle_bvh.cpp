@@ -216,9 +216,8 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
     nd.slo[k] = roundDown(lo - 4.0 * m);
     nd.shi[k] = roundUp(hi + 4.0 * m);
   };
-  nodes_.push_back({});
-  if (b.nodes[0].left < 0) {  // a single leaf: the root holds it in slot 0
-    Node& nd = nodes_[0];
+  // Empty slots: no child, an inverted box and an unbounded slab, so queries skip them.
+  const auto clearNode = [](Node& nd) {
     for (int k = 0; k < 4; ++k) {
       nd.child[k] = kEmpty;
       for (int a = 0; a < 3; ++a) {
@@ -228,10 +227,12 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
       nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
       nd.slo[k] = -kInf;
       nd.shi[k] = kInf;
-      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
-      nd.slo[k] = -kInf;
-      nd.shi[k] = kInf;
     }
+  };
+  nodes_.push_back({});
+  if (b.nodes[0].left < 0) {  // a single leaf: the root holds it in slot 0
+    Node& nd = nodes_[0];
+    clearNode(nd);
     setBox(nd, 0, b.nodes[0]);
     nd.child[0] = leafRef(b.nodes[0]);
     return;
@@ -263,19 +264,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
       kids[nk++] = bn.right;
     }
     Node nd;
-    for (int k = 0; k < 4; ++k) {
-      nd.child[k] = kEmpty;
-      for (int a = 0; a < 3; ++a) {
-        nd.lo[a][k] = kInf;
-        nd.hi[a][k] = -kInf;
-      }
-      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
-      nd.slo[k] = -kInf;
-      nd.shi[k] = kInf;
-      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
-      nd.slo[k] = -kInf;
-      nd.shi[k] = kInf;
-    }
+    clearNode(nd);
     for (int k = 0; k < nk; ++k) {
       const BuildNode& bn = b.nodes[std::size_t(kids[k])];
       setBox(nd, k, bn);

@@ -10,31 +10,15 @@
 
 #include "ssv/io/atomic_file.h"
 
+#include "cache_key.h"
+
 namespace ssv::scenes {
 
 namespace {
 
-std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-std::string hex(std::uint64_t h) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-std::uint64_t meshHash(const TriangleMesh& m) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (const Vec3& v : m.vertices) h = fnv1a(h, v.data(), sizeof(double) * 3);
-  for (const auto& t : m.triangles) h = fnv1a(h, t.data(), sizeof(int) * 3);
-  return h;
-}
+using detail::hex;
+using detail::meshHash;
+using detail::cacheFileName;
 
 /// The hulls of a cache file whose key matches, or a failure (stale / unreadable entry).
 Result<sim::ConvexHullSet> readHullCache(const std::string& path, const std::string& key) {
@@ -78,7 +62,7 @@ Result<HullCacheResult> decomposeHullsCached(const TriangleMesh& mesh,
   HullCacheResult out;
   if (!cacheDir.empty()) {
     out.file = (std::filesystem::path(cacheDir) /
-                (hex(fnv1a(1469598103934665603ULL, key.data(), key.size())) + ".hulls.json"))
+                cacheFileName(key, ".hulls.json"))
                    .string();
   }
   if (!out.file.empty() && std::filesystem::exists(out.file)) {

@@ -21,9 +21,15 @@
 #include "ssv/io/ssv_json.h"
 #include "ssv/scenes/hull_cache.h"
 
+#include "cache_key.h"
+
 namespace ssv::scenes {
 
 namespace {
+
+using detail::hex;
+using detail::meshHash;
+using detail::cacheFileName;
 
 constexpr const char* kTorus = "torus";
 constexpr double kTorusR = 1.0, kTorusr = 0.25;
@@ -124,28 +130,6 @@ SceneSpec drop15() {
   return s;
 }
 
-std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-std::uint64_t meshHash(const TriangleMesh& m) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (const Vec3& v : m.vertices) h = fnv1a(h, v.data(), sizeof(double) * 3);
-  for (const auto& t : m.triangles) h = fnv1a(h, t.data(), sizeof(int) * 3);
-  return h;
-}
-
-std::string hex(std::uint64_t h) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 /// Scaled and centred copy.
 TriangleMesh normalised(TriangleMesh m, double size) {
   const Aabb box = m.bounds();
@@ -217,7 +201,7 @@ Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::
       options.cacheDir.empty()
           ? std::string()
           : (std::filesystem::path(options.cacheDir) /
-             (hex(fnv1a(1469598103934665603ULL, key.data(), key.size())) + ".ssvs.json"))
+             cacheFileName(key, ".ssvs.json"))
                 .string();
   if (!file.empty() && std::filesystem::exists(file)) {
     Result<std::vector<SSV>> cached = readCache(file, key);

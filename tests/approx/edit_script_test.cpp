@@ -9,19 +9,12 @@
 
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "side_camera.h"
 
 namespace ssv::approx {
 namespace {
 
-Camera sideCamera() {
-  Camera c;
-  c.eye = Vec3(8.0, 0.0, 0.0);
-  c.target = Vec3::Zero();
-  c.up = Vec3::UnitY();
-  c.nearPlane = 0.1;
-  c.farPlane = 50.0;
-  return c;
-}
+using test::sideCamera;
 
 EditScript sampleScript() {
   Edit cut1{EditOp::kCut, sideCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
@@ -151,16 +144,6 @@ TEST(Camera, ProjectUnprojectRoundTripAndJson) {
 namespace ssv::approx {
 namespace {
 
-Camera hybridCamera() {
-  Camera c;
-  c.eye = Vec3(8.0, 0.0, 0.0);
-  c.target = Vec3::Zero();
-  c.up = Vec3::UnitY();
-  c.nearPlane = 0.1;
-  c.farPlane = 50.0;
-  return c;
-}
-
 Edit growEdit() {
   Edit g;
   g.op = EditOp::kGrow;
@@ -173,7 +156,7 @@ Edit growEdit() {
 TEST(Hybrid, CutThenGrowNeverCrossesTheCut) {
   const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
   const Segmentation initial = initialSegmentation(m, {}, {}, false);
-  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
+  const Edit cut{EditOp::kCut, sideCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
   auto r = applyEditScript(m, initial, {cut, growEdit()});
   ASSERT_TRUE(r.ok()) << r.error();
   ASSERT_TRUE(r->outcomes[0].applied);
@@ -226,8 +209,8 @@ TEST(Hybrid, GrowThenCutSplitsTheRodRegion) {
     }
   }
   ASSERT_FALSE(std::isnan(z0)) << "no grown region spans a rod ring";
-  const double u = hybridCamera().project(Vec3(0.0, 0.0, z0)).x();
-  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(u, -0.8), Vec2(u, 0.8)}};
+  const double u = sideCamera().project(Vec3(0.0, 0.0, z0)).x();
+  const Edit cut{EditOp::kCut, sideCamera(), {Vec2(u, -0.8), Vec2(u, 0.8)}};
   auto r = applyEditScript(m, grown->segmentation, {cut});
   ASSERT_TRUE(r.ok()) << r.error();
   ASSERT_TRUE(r->outcomes[0].applied) << r->outcomes[0].message;
@@ -256,7 +239,7 @@ int edgesAcrossCut(const MedialAxis& ma, const std::vector<int>& cutLabels) {
 // every triangle maps to a medial point of its own side.
 TEST(Hybrid, PreGrowthCutIsAConstraintOfRegionGrowing) {
   const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
-  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
+  const Edit cut{EditOp::kCut, sideCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
   auto c = applyEdit(m, initialSegmentation(m, {}, {}, false), cut);
   ASSERT_TRUE(c.ok()) << c.error();
   ASSERT_TRUE(c->outcome.applied);
@@ -297,7 +280,7 @@ TEST(Hybrid, PreGrowthCutIsAConstraintOfRegionGrowing) {
 TEST(Hybrid, CutThenGrowDuplicatesMedialPointsSharedAcrossTheCut) {
   const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
   const Segmentation initial = initialSegmentation(m, {}, {}, false);
-  const Edit cut{EditOp::kCut, hybridCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
+  const Edit cut{EditOp::kCut, sideCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
   auto r = applyEditScript(m, initial, {cut, growEdit()});
   ASSERT_TRUE(r.ok()) << r.error();
   const Segmentation& s = r->segmentation;

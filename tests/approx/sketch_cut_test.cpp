@@ -7,6 +7,7 @@
 #include "ssv/approx/sketch.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "side_camera.h"
 
 namespace ssv::approx {
 namespace {
@@ -15,17 +16,7 @@ namespace {
 // horizontal on screen and a vertical stroke at NDC x = x0 cuts across it.
 TriangleMesh dumbbell() { return makeDumbbell(1.0, 0.4, 2.0, 32); }
 
-Camera sideCamera() {
-  Camera c;
-  c.eye = Vec3(8.0, 0.0, 0.0);
-  c.target = Vec3::Zero();
-  c.up = Vec3::UnitY();
-  c.fovyDegrees = 45.0;
-  c.aspect = 1.0;
-  c.nearPlane = 0.1;
-  c.farPlane = 50.0;
-  return c;
-}
+using test::sideCamera;
 
 Segmentation oneRegion(const TriangleMesh& m) { return initialSegmentation(m, {}, {}, false); }
 

@@ -5,19 +5,12 @@
 
 #include "ssv/approx/sketch.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "side_camera.h"
 
 namespace ssv::approx {
 namespace {
 
-Camera sideCamera() {
-  Camera c;
-  c.eye = Vec3(8.0, 0.0, 0.0);
-  c.target = Vec3::Zero();
-  c.up = Vec3::UnitY();
-  c.nearPlane = 0.1;
-  c.farPlane = 50.0;
-  return c;
-}
+using test::sideCamera;
 
 // Dumbbell along Z split in three regions by z: lower sphere (0), rod (1), upper sphere (2).
 Segmentation threeRegions(const TriangleMesh& m) {

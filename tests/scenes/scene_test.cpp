@@ -25,11 +25,20 @@ std::string tempDir(const std::string& name) {
   return d;
 }
 
-/// The torus scenes share one approximation; compute it once per test executable.
+/// The torus tests share one approximation through a cache folder that is kept between test
+/// processes (each gtest case runs in its own process; the cache writes are atomic renames, so
+/// concurrent processes at worst both compute it). Keys include the approximation version.
+std::string sharedTorusCache() {
+  const std::string d = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_torus_shared";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// The 10-torus scene, realized once per test executable.
 const Scene& tori10() {
   static const Scene scene = [] {
     SceneOptions o;
-    o.cacheDir = tempDir("cache_tori10");
+    o.cacheDir = sharedTorusCache();
     Result<SceneSpec> spec = builtinScene("tori10");
     SSV_ASSERT(spec.ok());
     Result<Scene> s = realizeScene(*spec, o);
@@ -74,14 +83,16 @@ TEST(Scenes, Tori10IsAStackOfPipelineTori) {
 
 TEST(Scenes, CacheReturnsTheSameSSVs) {
   const Scene& first = tori10();
-  SceneOptions o;
-  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_tori10";  // filled by tori10()
-  int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(o.cacheDir)) files += e.path().extension() == ".json";
-  EXPECT_EQ(files, 1);
   Result<SceneSpec> spec = builtinScene("tori10");
   ASSERT_TRUE(spec.ok());
-  Result<Scene> again = realizeScene(*spec, o);
+  SceneOptions o;
+  o.cacheDir = tempDir("cache_tori10");  // empty: this realization computes and stores
+  Result<Scene> computed = realizeScene(*spec, o);
+  ASSERT_TRUE(computed.ok()) << computed.error();
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(o.cacheDir)) files += e.path().extension() == ".json";
+  EXPECT_EQ(files, 1);  // ten bodies, one mesh, one entry
+  Result<Scene> again = realizeScene(*spec, o);  // read back from the cache
   ASSERT_TRUE(again.ok()) << again.error();
   ASSERT_EQ(again->bodies[0].ssvs->size(), first.bodies[0].ssvs->size());
   for (std::size_t i = 0; i < first.bodies[0].ssvs->size(); ++i) {
@@ -167,7 +178,7 @@ TEST(Scenes, Tori50StandsWithSsv) {
   Result<SceneSpec> spec = builtinScene("tori50");
   ASSERT_TRUE(spec.ok());
   SceneOptions o;
-  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_tori10";  // same torus
+  o.cacheDir = sharedTorusCache();  // the same torus as tori10
   Result<Scene> s = realizeScene(*spec, o);
   ASSERT_TRUE(s.ok()) << s.error();
   RunOptions ro;

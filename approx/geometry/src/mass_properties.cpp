@@ -7,8 +7,6 @@
 namespace ssv {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// Eberly's per-coordinate subexpressions for one triangle (w0, w1, w2 = one coordinate of the
 /// three vertices).
 struct Sub {

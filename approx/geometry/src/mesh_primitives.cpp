@@ -11,8 +11,6 @@
 namespace ssv {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// Appends the band between two rings of equal length (closed loops, index lists) to `out`.
 /// Consecutive equal indices in a ring mark a collapsed ring (a pole or a corner); the
 /// triangles that would be degenerate are skipped. Orientation: `lo` below `hi` as seen with the

@@ -12,8 +12,6 @@
 namespace ssv {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 enum Piece : int { kTopFace = 0, kBottomFace, kStripsAlongU, kStripsAlongV, kBall, kPieceCount };
 
 std::array<double, kPieceCount> pieceAreas(const detail::CoreFrame& f) {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <limits>
+#include <numbers>
 
 namespace ssv {
 
@@ -13,6 +14,8 @@ using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
 using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
+
+inline constexpr double kPi = std::numbers::pi;  ///< π
 
 /// A rigid transform x -> R x + p. `Transform bInA` maps B's local coordinates into A's frame.
 struct Transform {
