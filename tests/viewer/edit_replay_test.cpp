@@ -12,6 +12,7 @@
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/ssv_json.h"
+#include "../approx/side_camera.h"
 #include "ssv_run.h"
 
 namespace ssv::viewer {
@@ -25,15 +26,7 @@ std::string slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
-approx::Camera sideCamera() {
-  approx::Camera cam;
-  cam.eye = Vec3(8, 0, 0);
-  cam.target = Vec3::Zero();
-  cam.up = Vec3::UnitY();
-  cam.nearPlane = 0.1;
-  cam.farPlane = 50;
-  return cam;
-}
+using approx::test::sideCamera;
 
 // Three cuts across the rod, a merge over the middle one: components base → 3 regions.
 approx::EditScript script() {

@@ -15,20 +15,28 @@
 
 namespace ssv::viewer::test {
 
-inline int addFloats(tinygltf::Model& m, const std::vector<float>& data, int type, bool minmax = false) {
+/// Appends `count` 4-byte values to buffer 0 as a new buffer view; returns an accessor over it
+/// (not yet added) with the given component type and type.
+inline tinygltf::Accessor appendView(tinygltf::Model& m, const void* data, std::size_t count,
+                                     int componentType, int type) {
   tinygltf::Buffer& buf = m.buffers[0];
   const std::size_t offset = buf.data.size();
-  buf.data.resize(offset + data.size() * 4);
-  std::memcpy(buf.data.data() + offset, data.data(), data.size() * 4);
+  buf.data.resize(offset + count * 4);
+  std::memcpy(buf.data.data() + offset, data, count * 4);
   tinygltf::BufferView bv;
   bv.buffer = 0;
   bv.byteOffset = offset;
-  bv.byteLength = data.size() * 4;
+  bv.byteLength = count * 4;
   m.bufferViews.push_back(bv);
   tinygltf::Accessor a;
   a.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  a.componentType = componentType;
   a.type = type;
+  return a;
+}
+
+inline int addFloats(tinygltf::Model& m, const std::vector<float>& data, int type, bool minmax = false) {
+  tinygltf::Accessor a = appendView(m, data.data(), data.size(), TINYGLTF_COMPONENT_TYPE_FLOAT, type);
   const int nc = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(type));
   a.count = data.size() / static_cast<std::size_t>(nc);
   if (minmax) {
@@ -49,22 +57,11 @@ inline int addMesh(tinygltf::Model& m, const TriangleMesh& mesh) {
   for (const Vec3& v : mesh.vertices)
     for (int k = 0; k < 3; ++k) pos.push_back(static_cast<float>(v[k]));
   const int pa = addFloats(m, pos, TINYGLTF_TYPE_VEC3, true);
-  tinygltf::Buffer& buf = m.buffers[0];
-  const std::size_t offset = buf.data.size();
   std::vector<std::uint32_t> idx;
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) idx.push_back(static_cast<std::uint32_t>(t[k]));
-  buf.data.resize(offset + idx.size() * 4);
-  std::memcpy(buf.data.data() + offset, idx.data(), idx.size() * 4);
-  tinygltf::BufferView bv;
-  bv.buffer = 0;
-  bv.byteOffset = offset;
-  bv.byteLength = idx.size() * 4;
-  m.bufferViews.push_back(bv);
-  tinygltf::Accessor a;
-  a.bufferView = static_cast<int>(m.bufferViews.size()) - 1;
-  a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-  a.type = TINYGLTF_TYPE_SCALAR;
+  tinygltf::Accessor a = appendView(m, idx.data(), idx.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                    TINYGLTF_TYPE_SCALAR);
   a.count = idx.size();
   m.accessors.push_back(a);
   tinygltf::Primitive p;

@@ -10,6 +10,7 @@
 
 #include <stb_image.h>
 
+#include "../approx/side_camera.h"
 #include "replay_fixture.h"
 #include "ssv_run.h"
 #include "ssv/approx/camera.h"
@@ -115,13 +116,7 @@ TEST(Screenshot, EditorShowsProxiesLeftAndCutRegionsRight) {
   // Dumbbell along Z seen from +X: a vertical cut through the rod gives two regions.
   const std::string off = dir() + "dumbbell.off";
   ASSERT_TRUE(io::writeMesh(off, makeDumbbell(1.0, 0.4, 2.0, 32)).ok());
-  approx::Camera cam;
-  cam.eye = Vec3(8, 0, 0);
-  cam.target = Vec3::Zero();
-  cam.up = Vec3::UnitY();
-  cam.nearPlane = 0.1;
-  cam.farPlane = 50;
-  cam.aspect = 1.0;
+  const approx::Camera cam = approx::test::sideCamera();
   const approx::EditScript script{{approx::EditOp::kCut, cam, {Vec2(0, -0.8), Vec2(0, 0.8)}}};
   const std::string edits = dir() + "cut.edits.json";
   ASSERT_TRUE(approx::writeEditScript(edits, script).ok());
