@@ -110,8 +110,9 @@ double sizeOf(const SSV& s) {
 void checkManifold(const Manifold& m, double speculative, double dist, double coreDist,
                    double tol) {
   SSV_FUZZ_CHECK(m.normal.allFinite(), "non-finite normal");
-  // KNOWN, open (found by this target): rect pairs can return |normal| = 1 ± 5e-7, and tiny
-  // non-zero rect edges (≲ 1e-8 m) 1 − 1e-6; CI skips this target until collide_rect_* fix it.
+  // (Found by this target, fixed at the source: normals from the manifold's own closest points,
+  // near-parallel closest points in the cross-product form, no cone clip along unresolvable
+  // edges; regressions in tests/geometry/collide_{rect_rect,line_line}_test.cpp.)
   SSV_FUZZ_CHECK(std::abs(m.normal.norm() - 1.0) < 1e-9, "|normal| = %.17g", m.normal.norm());
   SSV_FUZZ_CHECK(m.pointCount >= 0 && m.pointCount <= kMaxManifoldPoints, "pointCount %d",
                  m.pointCount);

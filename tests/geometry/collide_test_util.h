@@ -12,6 +12,7 @@
 
 #include "ssv/geometry/closest_point.h"
 #include "ssv/geometry/collide.h"
+#include "ssv/geometry/distance.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/ssv.h"
 
@@ -282,6 +283,56 @@ void checkManifold(const Manifold& m, double dRef, const Vec3& refDir, double ra
   if (!apart && m.pointCount > 0 && std::isfinite(floorSep)) {
     EXPECT_NEAR(minSep, floorSep, kTol) << "the deepest point is the true depth";
   }
+}
+
+/// A pose from the quaternion (w, x, y, z) and translation that fuzz_collide prints.
+inline Transform fuzzPose(double w, double x, double y, double z, const Vec3& p) {
+  Transform t;
+  t.R = Quat(w, x, y, z).normalized().toRotationMatrix();
+  t.p = p;
+  return t;
+}
+
+/// The fuzz_collide invariants in both orders, with tight tolerances: unit normals (1e-12),
+/// separation = dot(pointB − pointA, normal) (1e-12), points exactly when the SSV distance is
+/// below `speculative`, and, when the cores are apart (core distance > tol), the deepest point
+/// at the SSV distance (tol) and the swapped call's normal flipped (|n_ab + R·n_ba| ≤ angleTol).
+/// Returns the angle between n_ab and −R·n_ba (0 when not compared).
+inline double checkBothOrders(const SSV& a, const SSV& b, const Transform& bInA,
+                              double speculative, double tol, double angleTol) {
+  const Transform aInB = bInA.inverse();
+  const Manifold m = collide(a, b, bInA, speculative);
+  const Manifold w = collide(b, a, aInB, speculative);
+  const double core = coreDistance(a, b, bInA).distance;
+  const Manifold* ms[2] = {&m, &w};
+  const double dists[2] = {ssvDistance(a, b, bInA), ssvDistance(b, a, aInB)};
+  for (int o = 0; o < 2; ++o) {
+    SCOPED_TRACE(o == 0 ? "A–B" : "B–A");
+    const Manifold& mm = *ms[o];
+    EXPECT_NEAR(mm.normal.norm(), 1.0, 1e-12);
+    double deepest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < mm.pointCount; ++k) {
+      const ManifoldPoint& p = mm.points[k];
+      EXPECT_NEAR(p.separation, (p.pointB - p.pointA).dot(mm.normal), 1e-12) << "point " << k;
+      EXPECT_LT(p.separation, speculative);
+      deepest = std::min(deepest, p.separation);
+    }
+    if (dists[o] < speculative - tol) {
+      EXPECT_GT(mm.pointCount, 0);
+    }
+    if (dists[o] > speculative + tol) {
+      EXPECT_EQ(mm.pointCount, 0);
+    }
+    if (core > tol && mm.pointCount > 0) {
+      EXPECT_NEAR(deepest, dists[o], tol);
+    }
+  }
+  if (core > tol && m.pointCount > 0 && w.pointCount > 0) {
+    const double gap = (m.normal + bInA.R * w.normal).norm();
+    EXPECT_LE(gap, angleTol) << "swapped normal not flipped";
+    return gap;
+  }
+  return 0.0;
 }
 
 }  // namespace ssv::test

@@ -62,13 +62,22 @@ inline double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 inline Vec3 orient(const Vec3& n, const Vec3& towardB) { return n.dot(towardB) < 0.0 ? -n : n; }
 
 // ---- Surface directions -----------------------------------------------------------------------
+/// |dot(n, e)| (m) below which coneClip leaves m alone: the point c + r·n is then within
+/// |dot(n, e)| of the surface anyway (stepping back along e shortens its distance to the core by
+/// at most that). Without it an edge too short to resolve (a "rectangle" of width 1e-15, whose
+/// closest-point parameter along that edge is arbitrary) would bend the direction by whatever
+/// angle the arbitrary parameter implies, and the point would leave the true distance.
+inline constexpr double kConeClipTol = 1e-12;
+
 /// Removes from m the component along e unless (param at the low end and moving outward low) or
 /// (param at the high end and moving outward high): the projection onto the normal cone factor.
+/// No-op when |dot(n, e)| ≤ kConeClipTol.
 inline void coneClip(Vec3& m, const Vec3& n, const Vec3& e, double param) {
   const double ee = e.squaredNorm();
   if (ee <= 0.0) return;
   const double a = n.dot(e);
-  if ((param <= 0.0 && a < 0.0) || (param >= 1.0 && a > 0.0)) return;
+  if ((param <= 0.0 && a < 0.0) || (param >= 1.0 && a > 0.0) || std::abs(a) <= kConeClipTol)
+    return;
   m -= (a / ee) * e;
 }
 
@@ -413,8 +422,10 @@ inline void nearestInSupport(const CoreBox& c, const int* sp, const Vec3& x, dou
 /// support face, a segment crossing) are kept, else the one with the least offset; reduced to
 /// ≤ 4. Each has separation −(D + r_a + r_b) (up to rounding) when the support sets are exact:
 /// no point is deeper than the true depth, and the deepest is that depth.
-inline Manifold penetrationManifold(const CoreBox& A, double ra, const CoreBox& B, double rb,
-                                    double speculative) {
+/// Not inlined: the rare intersecting-cores path would otherwise put its ~1 KB of candidates
+/// into the stack frame (and prologue) of every pair function's common path.
+[[gnu::noinline]] inline Manifold penetrationManifold(const CoreBox& A, double ra, const CoreBox& B,
+                                                      double rb, double speculative) {
   Manifold m;
   const Vec3 towardB = B.center() - A.center();
   Vec3 gen[6];

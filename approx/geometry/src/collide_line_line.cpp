@@ -23,24 +23,30 @@ Manifold collideLineLine(const LineSSV& a, const LineSSV& b, const Transform& bI
   const Vec3 dB = bInA.applyVector(b.b - b.a);
   const double ra = a.radius, rb = b.radius;
   double s = 0.0, t = 0.0;
-  const double d = std::sqrt(closestSegmentSegment(p0, a.b, q0, q0 + dB, &s, &t));
-  if (d <= kCoreTouch)
-    return penetrationManifold(coreBox(p0, dA), ra, coreBox(q0, dB), rb, speculative);
-  Manifold m;
+  const double d2 = closestSegmentSegment(p0, a.b, q0, q0 + dB, &s, &t);
   const Vec3 cA = p0 + s * dA;
   const Vec3 cB = q0 + t * dB;
-  m.normal = (cB - cA) * (1.0 / d);
+  // Normal and distance from the manifold's own points (see collideRectRect).
+  const Vec3 diff = cB - cA;
+  const double d = diff.norm();
+  if (d2 <= kCoreTouch * kCoreTouch || d <= kCoreTouch)
+    return penetrationManifold(coreBox(p0, dA), ra, coreBox(q0, dB), rb, speculative);
+  Manifold m;
+  m.normal = diff * (1.0 / d);
   const Vec3& n = m.normal;
   if (d - ra - rb >= speculative) return m;
-  const Candidate c = makeCandidate(cA, surfaceDirSeg(n, dA, s), ra, cB, surfaceDirSeg(-n, dB, t),
-                                    rb, n, makeId(segFeature(s), segFeature(t)));
+  // The closest pair of disjoint cores: n lies in both normal cones (optimality; the closest
+  // points are accurate to rounding, see closestSegmentSegment), so the surface directions
+  // are n and −n themselves.
+  const Candidate c = makeCandidate(cA, n, ra, cB, -n, rb, n, makeId(segFeature(s), segFeature(t)));
 
+  // Near-parallel (|dA × dB|² ≤ sin²·|dA|²|dB|²) with n within the same angle of ⟂ A.
   const double aa = dA.squaredNorm(), bb = dB.squaredNorm();
   const double nA = n.dot(dA);
+  constexpr double k2 = kParallelSin * kParallelSin;
   double ss[2], ts[2];
-  if (aa > 0.0 && bb > 0.0 &&
-      dA.cross(dB).squaredNorm() <= kParallelSin * kParallelSin * aa * bb &&
-      nA * nA <= kParallelSin * kParallelSin * aa && segmentOverlap(p0, dA, q0, dB, ss, ts)) {
+  if (nA * nA <= k2 * aa && aa > 0.0 && bb > 0.0 &&
+      dA.cross(dB).squaredNorm() <= k2 * aa * bb && segmentOverlap(p0, dA, q0, dB, ss, ts)) {
     Candidate cl[3];
     for (int i = 0; i < 2; ++i) {
       const Vec3 xA = p0 + ss[i] * dA, xB = q0 + ts[i] * dB;

@@ -23,13 +23,16 @@ Manifold collideLineRect(const LineSSV& a, const RectSSV& b, const Transform& bI
   const Vec3 e1 = bInA.applyVector(b.edge1);
   const double ra = a.radius, rb = b.radius;
   double t = 0.0, s = 0.0, u = 0.0;
-  const double d = std::sqrt(closestSegmentRect(p0, a.b, o, e0, e1, &t, &s, &u));
-  if (d <= kCoreTouch)
-    return penetrationManifold(coreBox(p0, dA), ra, coreBox(o, e0, e1), rb, speculative);
-  Manifold m;
+  const double d2 = closestSegmentRect(p0, a.b, o, e0, e1, &t, &s, &u);
   const Vec3 cA = p0 + t * dA;
   const Vec3 cB = o + s * e0 + u * e1;
-  m.normal = (cB - cA) * (1.0 / d);
+  // Normal and distance from the manifold's own points (see collideRectRect).
+  const Vec3 diff = cB - cA;
+  const double d = diff.norm();
+  if (d2 <= kCoreTouch * kCoreTouch || d <= kCoreTouch)
+    return penetrationManifold(coreBox(p0, dA), ra, coreBox(o, e0, e1), rb, speculative);
+  Manifold m;
+  m.normal = diff / d;
   const Vec3& n = m.normal;
   if (d - ra - rb >= speculative) return m;
   const Candidate c =

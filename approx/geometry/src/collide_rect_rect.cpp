@@ -133,14 +133,18 @@ Manifold collideRectRect(const RectSSV& a, const RectSSV& b, const Transform& bI
     }
   }
   double sA = 0, tA = 0, sB = 0, tB = 0;
-  const double d =
-      std::sqrt(closestRectRect(oA, e0A, e1A, oB, e0B, e1B, &sA, &tA, &sB, &tB));
-  if (d <= kCoreTouch)
-    return penetrationManifold(coreBox(oA, e0A, e1A), ra, coreBox(oB, e0B, e1B), rb,
-                               speculative);
+  const double d2 = closestRectRect(oA, e0A, e1A, oB, e0B, e1B, &sA, &tA, &sB, &tB);
   const Vec3 cA = oA + sA * e0A + tA * e1A;
   const Vec3 cB = oB + sB * e0B + tB * e1B;
-  m.normal = (cB - cA) * (1.0 / d);
+  // The normal and the distance come from the very points the manifold uses (closestRectRect's
+  // squared distance is evaluated along another expression and differs by rounding, which
+  // would leave |n| off 1 by ~1e-16·|coordinates|/d).
+  const Vec3 diff = cB - cA;
+  const double d = diff.norm();
+  if (d2 <= kCoreTouch * kCoreTouch || d <= kCoreTouch)
+    return penetrationManifold(coreBox(oA, e0A, e1A), ra, coreBox(oB, e0B, e1B), rb,
+                               speculative);
+  m.normal = diff / d;
   const Vec3& n = m.normal;
   if (d - ra - rb >= speculative) return m;
 

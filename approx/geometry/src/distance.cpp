@@ -11,7 +11,10 @@ namespace ssv {
 
 namespace {
 
-inline double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+inline double clampUnit(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+
+/// sin² of the angle below which two lines count as parallel (θ < 1e-14 rad).
+constexpr double kParallelSin2 = 1e-28;
 
 /// Rectangle parameters of the point at parameter u along edge k (corner k → corner k+1,
 /// corners in RectSSV::corners() order). Exact 0/1 at the edge ends.
@@ -28,8 +31,8 @@ inline void edgeParams(int k, double u, double* s, double* t) {
 inline void rectParams(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1, double l0,
                        double l1, double* s, double* t) {
   const Vec3 r = x - o;
-  *s = l0 > 0.0 ? clamp01(r.dot(e0) / l0) : 0.0;
-  *t = l1 > 0.0 ? clamp01(r.dot(e1) / l1) : 0.0;
+  *s = l0 > 0.0 ? clampUnit(r.dot(e0) / l0) : 0.0;
+  *t = l1 > 0.0 ? clampUnit(r.dot(e1) / l1) : 0.0;
 }
 
 /// Squared distance from x to the rectangle given the inverse squared edge lengths (0 for a
@@ -37,8 +40,8 @@ inline void rectParams(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3&
 inline double pointRect2Inv(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1,
                             double il0, double il1, double* s, double* t) {
   const Vec3 r = x - o;
-  *s = clamp01(r.dot(e0) * il0);
-  *t = clamp01(r.dot(e1) * il1);
+  *s = clampUnit(r.dot(e0) * il0);
+  *t = clampUnit(r.dot(e1) * il1);
   return (*s * e0 + *t * e1 - r).squaredNorm();
 }
 
@@ -64,24 +67,31 @@ double closestSegmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& q0, con
   if (a <= 0.0 && e <= 0.0) {
     // Both degenerate.
   } else if (a <= 0.0) {
-    t = clamp01(f / e);
+    t = clampUnit(f / e);
   } else {
     const double c = d1.dot(r);
     if (e <= 0.0) {
-      s = clamp01(-c / a);
+      s = clampUnit(-c / a);
     } else {
       const double b = d1.dot(d2);
-      const double denom = a * e - b * b;  // = |d1 × d2|² ≥ 0
-      // Parallel (relative test): any s works for the lines; take s = 0 and let the clamps
-      // below pick an endpoint of the overlap.
-      if (denom > 1e-14 * a * e) s = clamp01((b * f - c * e) / denom);
+      // The lines' closest point s = (b f − c e)/(a e − b²), evaluated in the Lagrange-identity
+      // form (d1×d2)·(d2×r) / |d1×d2|²: for lines at angle θ whose closest points are close
+      // (the case where their direction matters), its rounding error is ~ε/θ instead of ε/θ²
+      // of the dot-product form, which put near-parallel closest points ~1e-6 off along the
+      // lines and bent the normal by up to ~0.1 rad at micrometre distances.
+      const Vec3 nrm = d1.cross(d2);
+      const double denom = nrm.squaredNorm();
+      // Parallel within rounding (relative test): any s works for the lines; take s = 0 and let
+      // the clamps below pick an endpoint of the overlap (for θ < 1e-14 that costs at most
+      // θ·length in distance).
+      if (denom > kParallelSin2 * a * e) s = clampUnit(nrm.dot(d2.cross(r)) / denom);
       const double tn = b * s + f;
       if (tn < 0.0) {
         t = 0.0;
-        s = clamp01(-c / a);
+        s = clampUnit(-c / a);
       } else if (tn > e) {
         t = 1.0;
-        s = clamp01((b - c) / a);
+        s = clampUnit((b - c) / a);
       } else {
         t = tn / e;
       }
@@ -194,16 +204,16 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
         const double u = zA[k] / (zA[k] - zA[k1]);
         const Vec3 r = cA[k] + u * (cA[k1] - cA[k]) - oB;
         edgeParams(k, u, sA, tA);
-        *sB = clamp01(r.dot(e0B) / l0B);
-        *tB = clamp01(r.dot(e1B) / l1B);
+        *sB = clampUnit(r.dot(e0B) / l0B);
+        *tB = clampUnit(r.dot(e1B) / l1B);
         return 0.0;
       }
       if ((hitB >> k) & 1u) {
         const double u = zB[k] / (zB[k] - zB[k1]);
         const Vec3 r = cB[k] + u * (cB[k1] - cB[k]) - oA;
         edgeParams(k, u, sB, tB);
-        *sA = clamp01(r.dot(e0A) / l0A);
-        *tA = clamp01(r.dot(e1A) / l1A);
+        *sA = clampUnit(r.dot(e0A) / l0A);
+        *tA = clampUnit(r.dot(e1A) / l1A);
         return 0.0;
       }
     }
@@ -242,30 +252,32 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
   //    RectDist in its simplest form. All 16 are evaluated; invalid ones count as +∞.
   const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
   const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
-  // a, e, b and the denominator depend only on (i & 1, j & 1) (b up to sign).
-  double bb[2][2], den[2][2], iden[2][2];
+  // The cross product of the directions and the denominator depend only on (i & 1, j & 1)
+  // (the cross product up to sign). Solved in the Lagrange-identity form of
+  // closestSegmentSegment (accurate for near-parallel pairs):
+  //   s·den = (dA×dB)·(dB×r),  t·den = (dA×dB)·(dA×r),  den = |dA×dB|²,  r = cA − cB.
+  Vec3 nrm[2][2];
+  double den[2][2], iden[2][2];
   bool ok[2][2];
   for (int p = 0; p < 2; ++p) {
     for (int q = 0; q < 2; ++q) {
       const double a = p ? l1A : l0A, e = q ? l1B : l0B;
-      bb[p][q] = dA[p].dot(dB[q]);
-      den[p][q] = a * e - bb[p][q] * bb[p][q];
-      ok[p][q] = den[p][q] > 1e-14 * a * e;  // not parallel, not degenerate
+      nrm[p][q] = dA[p].cross(dB[q]);
+      den[p][q] = nrm[p][q].squaredNorm();
+      ok[p][q] = den[p][q] > kParallelSin2 * a * e;  // not parallel, not degenerate
       iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
     }
   }
   int be = -1;
   double bu = 0.0, bv = 0.0;
   for (int i = 0; i < 4; ++i) {
-    const double a = (i & 1) ? l1A : l0A;
     for (int j = 0; j < 4; ++j) {
-      const double e = (j & 1) ? l1B : l0B;
-      const double b = ((i >> 1) ^ (j >> 1)) ? -bb[i & 1][j & 1] : bb[i & 1][j & 1];
+      const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
+      const Vec3& w = nrm[i & 1][j & 1];
       const double denom = den[i & 1][j & 1];
       const Vec3 r = cA[i] - cB[j];
-      const double c = dA[i].dot(r), f = dB[j].dot(r);
-      const double sn = b * f - c * e;  // s · denom
-      const double tn = a * f - b * c;  // t · denom
+      const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
+      const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
       const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
       const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
       const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
@@ -277,8 +289,16 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
     }
   }
   if (be >= 0) {
-    edgeParams(be >> 2, bu, sA, tA);
-    edgeParams(be & 3, bv, sB, tB);
+    // Polish: B's parameter again as the exact foot of A's point on B's edge line, so the
+    // direction between the points is orthogonal to B's edge to rounding (and to A's edge up to
+    // the small error of bu times the angle between the edges).
+    const int i = be >> 2, j = be & 3;
+    const double e = (j & 1) ? l1B : l0B;
+    const Vec3 pa = cA[i] + bu * dA[i];
+    bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
+    best = (pa - (cB[j] + bv * dB[j])).squaredNorm();
+    edgeParams(i, bu, sA, tA);
+    edgeParams(j, bv, sB, tB);
   }
   return best;
 }
