@@ -614,9 +614,15 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
   // Selection: simpler first; a more complex type must improve J by the margin.
   std::size_t best = 0;
   for (std::size_t i = 1; i < candidates.size(); ++i) {
-    if (candidates[i].objective < (1.0 - options.complexityMargin) * candidates[best].objective) {
-      best = i;
+    // A narrow rectangle (short edge below the radius) against a capsule: a bent tube.
+    bool rectOverLine = false;
+    if (kindOf(candidates[i].ssv) == SSVKind::kRect &&
+        kindOf(candidates[best].ssv) == SSVKind::kLine) {
+      const auto& q = std::get<RectSSV>(candidates[i].ssv);
+      rectOverLine = std::min(q.edge0.norm(), q.edge1.norm()) < q.radius;
     }
+    const double margin = rectOverLine ? options.rectOverLineMargin : options.complexityMargin;
+    if (candidates[i].objective < (1.0 - margin) * candidates[best].objective) best = i;
   }
   SSV s = candidates[best].ssv;
   // Final radius by eq. (1) over all region vertices, and ε₁ over all of them.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <map>
@@ -13,6 +14,7 @@
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/sketch.h"
 #include "ssv/geometry/assert.h"
+#include "ssv/geometry/closest_point.h"
 
 namespace ssv::approx {
 
@@ -77,6 +79,38 @@ void say(bool on, const char* fmt, ...) {
   va_end(ap);
 }
 
+// Distance from x to the SSV's core extended without end along its longest direction: the
+// infinite line of an LSS, the strip of an RSS along its longer edge; a PSS's centre. Used by
+// the balancing of reduceRegions: with the extension a region's distortion does not jump at
+// the ends of its core, so a boundary moves to where the two neighbouring cores fit equally
+// well instead of one ring of triangles per round.
+double extendedCoreDistance(const SSV& s, const Vec3& x) {
+  switch (kindOf(s)) {
+    case SSVKind::kPoint: return (x - std::get<PointSSV>(s).center).norm();
+    case SSVKind::kLine: {
+      const auto& l = std::get<LineSSV>(s);
+      const Vec3 d = l.b - l.a;
+      const double n2 = d.squaredNorm();
+      const Vec3 w = x - l.a;
+      if (!(n2 > 0.0)) return w.norm();
+      return (w - (w.dot(d) / n2) * d).norm();
+    }
+    case SSVKind::kRect: {
+      const auto& q = std::get<RectSSV>(s);
+      const bool firstLong = q.edge0.squaredNorm() >= q.edge1.squaredNorm();
+      const Vec3 eL = firstLong ? q.edge0 : q.edge1;
+      const Vec3 eS = firstLong ? q.edge1 : q.edge0;
+      const Vec3 w = x - q.origin;
+      const double l2 = eL.squaredNorm(), s2 = eS.squaredNorm();
+      Vec3 c = Vec3::Zero();
+      if (l2 > 0.0) c += (w.dot(eL) / l2) * eL;
+      if (s2 > 0.0) c += std::clamp(w.dot(eS) / s2, 0.0, 1.0) * eS;
+      return (w - c).norm();
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
@@ -105,9 +139,9 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   quick.maxObjectiveVertices = std::min(quick.maxObjectiveVertices, 600);
   quick.maxTreeVertices = std::min(quick.maxTreeVertices, 1200);
   quick.maxEvaluations = std::min(quick.maxEvaluations, 150);
-  // Σ J·|O_j| of one region: its own error ½(ε₁+ε₂) (fitSSV's objective, with the medial prior
-  // of the medial points its triangles map to) weighted by its vertex count.
-  auto cost = [&](const std::vector<int>& region) {
+  // The region's own SSV (fitSSV with the medial prior of the medial points its triangles map
+  // to) and its vertex count.
+  auto fitRegion = [&](const std::vector<int>& region, int* vertexCount) {
     MedialBalls balls;
     std::vector<int> ms;
     if (withMedial) {
@@ -120,13 +154,19 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
         balls.radii.push_back(ma.radius[std::size_t(m)]);
       }
     }
-    const FitResult f = fitSSV(mesh, region, balls, quick);
     std::vector<int> vs;
     vs.reserve(region.size() * 3);
     for (int t : region)
       for (int v : mesh.triangles[std::size_t(t)]) vs.push_back(v);
     std::sort(vs.begin(), vs.end());
-    const auto n = std::unique(vs.begin(), vs.end()) - vs.begin();
+    *vertexCount = int(std::unique(vs.begin(), vs.end()) - vs.begin());
+    return fitSSV(mesh, region, balls, quick);
+  };
+  // Σ J·|O_j| of one region: its own error ½(ε₁+ε₂) (fitSSV's objective) weighted by its
+  // vertex count.
+  auto cost = [&](const std::vector<int>& region) {
+    int n = 0;
+    const FitResult f = fitRegion(region, &n);
     return f.objective * double(n);
   };
   std::vector<double> own(static_cast<std::size_t>(L));
@@ -190,6 +230,86 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
       pairCosts(pairs);
     }
   }
+  const int K = compactLabels(labels);
+
+  // Balancing: merging alone keeps the growing's boundaries, so e.g. 10 arcs of a ring merge
+  // to 8 uneven ones. A few rounds of variational partitioning (Cohen-Steiner, Alliez &
+  // Desbrun 2004, "Variational Shape Approximation", with the regions' SSVs as proxies) move
+  // the boundaries: fit every region's SSV, seed each region at its triangle of least
+  // distortion, then grow all regions at once over the triangle adjacency, least distortion
+  // first, where a triangle's distortion w.r.t. an SSV is the mean |d(x, core) − r| over its
+  // vertices and centroid, the core extended along its longest direction
+  // (extendedCoreDistance). The count stays K and every region stays edge-connected. Of the
+  // start and the kBalanceRounds rounds, the labelling with the least Σ J·|O_j| is returned,
+  // so balancing never increases ε as measured by the (quick) fits.
+  constexpr int kBalanceRounds = 8;
+  auto fitAll = [&](const std::vector<int>& lab, std::vector<SSV>* ssvs) {
+    std::vector<std::vector<int>> rt(static_cast<std::size_t>(K));
+    for (std::size_t t = 0; t < lab.size(); ++t) rt[std::size_t(lab[t])].push_back(int(t));
+    std::vector<double> c(static_cast<std::size_t>(K), 0.0);
+    ssvs->assign(std::size_t(K), PointSSV{});
+    parallelRows(K, 0, [&](int j) {
+      int n = 0;
+      const FitResult f = fitRegion(rt[std::size_t(j)], &n);
+      (*ssvs)[std::size_t(j)] = f.ssv;
+      c[std::size_t(j)] = f.objective * double(n);
+    });
+    double sum = 0.0;
+    for (double x : c) sum += x;
+    return sum;
+  };
+  const int T = mesh.numTriangles();
+  auto distortion = [&](const SSV& s, int t) {
+    const double r = radiusOf(s);
+    const auto& f = mesh.triangles[std::size_t(t)];
+    double e = std::abs(extendedCoreDistance(s, mesh.triangleCentroid(t)) - r);
+    for (int v : f) e += std::abs(extendedCoreDistance(s, mesh.vertices[std::size_t(v)]) - r);
+    return 0.25 * e;
+  };
+  std::vector<SSV> ssvs;
+  double bestCost = fitAll(labels, &ssvs);
+  std::vector<int> best = labels;
+  for (int round = 0; round < kBalanceRounds; ++round) {
+    std::vector<int> next(static_cast<std::size_t>(T), -1);
+    using Grow = std::tuple<double, int, int>;  // distortion, triangle, region
+    std::priority_queue<Grow, std::vector<Grow>, std::greater<Grow>> q;
+    std::vector<int> seed(static_cast<std::size_t>(K), -1);
+    std::vector<double> seedE(static_cast<std::size_t>(K), 0.0);
+    for (int t = 0; t < T; ++t) {
+      const int j = labels[std::size_t(t)];
+      const double e = distortion(ssvs[std::size_t(j)], t);
+      if (seed[std::size_t(j)] < 0 || e < seedE[std::size_t(j)]) {
+        seed[std::size_t(j)] = t;
+        seedE[std::size_t(j)] = e;
+      }
+    }
+    for (int j = 0; j < K; ++j) q.emplace(seedE[std::size_t(j)], seed[std::size_t(j)], j);
+    while (!q.empty()) {
+      const auto [e, t, j] = q.top();
+      q.pop();
+      (void)e;
+      if (next[std::size_t(t)] >= 0) continue;
+      next[std::size_t(t)] = j;
+      for (int u : nb[std::size_t(t)])
+        if (u >= 0 && next[std::size_t(u)] < 0) q.emplace(distortion(ssvs[std::size_t(j)], u), u, j);
+    }
+    // Triangles of a component no seed reached cannot exist (every component holds a region),
+    // except through non-manifold edges that triangleNeighbors leaves unpaired: keep them.
+    for (int t = 0; t < T; ++t)
+      if (next[std::size_t(t)] < 0) next[std::size_t(t)] = labels[std::size_t(t)];
+    if (next == labels) break;
+    std::vector<SSV> nextSsvs;
+    const double c = fitAll(next, &nextSsvs);
+    // Σ J·|O_j| of the fits is noisy between rounds (ε₂ samples a discrete vertex set), so
+    // the rounds run on and the cheapest labelling seen, the start included, is kept.
+    if (c < bestCost) {
+      bestCost = c;
+      best = next;
+    }
+    labels.swap(next);
+    ssvs.swap(nextSsvs);
+  }
+  labels.swap(best);
   return compactLabels(labels);
 }
 

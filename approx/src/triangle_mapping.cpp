@@ -6,7 +6,9 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <span>
+#include <queue>
+#include <set>
+#include <tuple>
 
 #include "point_tree.h"
 #include "ssv/approx/medial_segmentation.h"
@@ -162,30 +164,30 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
   }
   int nextLabel = compact(labels);
 
-  // 2. Connectivity and small-region clean-up.
-  std::vector<int> piece(static_cast<std::size_t>(T));
-  std::vector<int> stack;
-  for (int iter = 0; iter < 10000; ++iter) {
-    // Pieces = connected components of equal labels.
-    std::fill(piece.begin(), piece.end(), -1);
-    std::vector<double> pieceArea;
-    std::vector<int> pieceLabel, pieceFirst;
-    std::vector<int> order;  // triangles grouped by piece
-    std::vector<int> pieceBegin;
+  // 2. Connectivity and small-region clean-up in one pass over the pieces (maximal connected
+  // sets of equal labels). A union-find over pieces holds the current groups; two adjacent
+  // groups never share a label (absorbing a group into label l unites it with every adjacent
+  // group of l), so a label's groups are its connected pieces. Phase A: every group that is
+  // not its label's largest (an island) goes, smallest first, to the neighbouring label with
+  // the longest shared boundary (none: a label of its own). Phase B: labels below the area
+  // threshold go, smallest first, to their neighbouring label with the longest shared
+  // boundary. Ties: lower area first, then lower piece index; lower label on equal lengths.
+  std::vector<int> piece(static_cast<std::size_t>(T), -1);
+  std::vector<double> gArea;
+  std::vector<int> gLabel;
+  {
+    std::vector<int> stack;
     for (int t = 0; t < T; ++t) {
       if (piece[std::size_t(t)] >= 0) continue;
-      const int id = int(pieceArea.size());
-      pieceArea.push_back(0.0);
-      pieceLabel.push_back(labels[std::size_t(t)]);
-      pieceFirst.push_back(t);
-      pieceBegin.push_back(int(order.size()));
+      const int id = int(gArea.size());
+      gArea.push_back(0.0);
+      gLabel.push_back(labels[std::size_t(t)]);
       piece[std::size_t(t)] = id;
       stack.assign(1, t);
       while (!stack.empty()) {
         const int u = stack.back();
         stack.pop_back();
-        pieceArea[std::size_t(id)] += area[std::size_t(u)];
-        order.push_back(u);
+        gArea[std::size_t(id)] += area[std::size_t(u)];
         for (int v : nb[std::size_t(u)])
           if (v >= 0 && piece[std::size_t(v)] < 0 && labels[std::size_t(v)] == labels[std::size_t(u)]) {
             piece[std::size_t(v)] = id;
@@ -193,119 +195,131 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
           }
       }
     }
-    const int P = int(pieceArea.size());
-    pieceBegin.push_back(int(order.size()));
-    std::vector<int> mainPiece(static_cast<std::size_t>(nextLabel), -1);
-    std::vector<double> labelArea(static_cast<std::size_t>(nextLabel), 0.0);
-    for (int q = 0; q < P; ++q) {
-      const int l = pieceLabel[std::size_t(q)];
-      labelArea[std::size_t(l)] += pieceArea[std::size_t(q)];
-      if (mainPiece[std::size_t(l)] < 0 || pieceArea[std::size_t(q)] > pieceArea[std::size_t(mainPiece[std::size_t(l)])])
-        mainPiece[std::size_t(l)] = q;
+  }
+  const int P = int(gArea.size());
+  // Shared boundary length between adjacent groups (keys are group roots), summed over the
+  // boundary edges in (t, e) order.
+  std::vector<std::map<int, double>> gAdj(static_cast<std::size_t>(P));
+  for (int t = 0; t < T; ++t)
+    for (int e = 0; e < 3; ++e) {
+      const int u = nb[std::size_t(t)][std::size_t(e)];
+      if (u >= 0 && piece[std::size_t(u)] != piece[std::size_t(t)])
+        gAdj[std::size_t(piece[std::size_t(t)])][piece[std::size_t(u)]] += edgeLen[std::size_t(3 * t + e)];
     }
-    // Boundary lengths piece → neighbouring labels.
-    // Per piece: (neighbouring label, shared boundary length), ascending by label; each length
-    // summed over the boundary edges in (t, e) order.
-    std::vector<int> borderBegin(static_cast<std::size_t>(P) + 1, 0);
-    std::vector<std::pair<int, double>> border;
-    {
-      struct H {
-        int piece, label;
-        double len;
-      };
-      std::vector<H> hs;
-      for (int t = 0; t < T; ++t)
-        for (int e = 0; e < 3; ++e) {
-          const int u = nb[std::size_t(t)][std::size_t(e)];
-          if (u >= 0 && labels[std::size_t(u)] != labels[std::size_t(t)])
-            hs.push_back({piece[std::size_t(t)], labels[std::size_t(u)], edgeLen[std::size_t(3 * t + e)]});
-        }
-      std::stable_sort(hs.begin(), hs.end(), [](const H& x, const H& y) {
-        return x.piece < y.piece || (x.piece == y.piece && x.label < y.label);
-      });
-      for (std::size_t i = 0; i < hs.size();) {
-        std::size_t j = i;
-        double len = 0.0;
-        for (; j < hs.size() && hs[j].piece == hs[i].piece && hs[j].label == hs[i].label; ++j)
-          len += hs[j].len;
-        border.emplace_back(hs[i].label, len);
-        ++borderBegin[std::size_t(hs[i].piece) + 1];
-        i = j;
-      }
-      for (int q = 0; q < P; ++q) borderBegin[std::size_t(q) + 1] += borderBegin[std::size_t(q)];
+  std::vector<int> parent(static_cast<std::size_t>(P));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[std::size_t(x)] != x) {
+      parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+      x = parent[std::size_t(x)];
     }
-    auto borderOf = [&](int q) {
-      return std::span<const std::pair<int, double>>(
-          border.data() + borderBegin[std::size_t(q)],
-          std::size_t(borderBegin[std::size_t(q) + 1] - borderBegin[std::size_t(q)]));
-    };
-    auto bestNeighbor = [&](int q) {
-      int best = -1;
-      double bl = -1.0;
-      for (const auto& [l, len] : borderOf(q))
-        if (len > bl) {
-          bl = len;
-          best = l;
-        }
-      return best;
-    };
-    auto assignPiece = [&](int q, int l) {
-      for (int i = pieceBegin[std::size_t(q)]; i < pieceBegin[std::size_t(q) + 1]; ++i)
-        labels[std::size_t(order[std::size_t(i)])] = l;
-    };
-    // Islands (non-main pieces), smallest first.
-    std::vector<int> islands;
-    for (int q = 0; q < P; ++q)
-      if (mainPiece[std::size_t(pieceLabel[std::size_t(q)])] != q) islands.push_back(q);
-    if (!islands.empty()) {
-      std::stable_sort(islands.begin(), islands.end(), [&](int a, int b) {
-        return pieceArea[std::size_t(a)] < pieceArea[std::size_t(b)];
-      });
-      // Reassign only islands whose neighbourhood is not touched by an earlier move this round.
-      std::vector<char> changed(static_cast<std::size_t>(nextLabel + P + 1), 0);
-      bool moved = false;
-      for (int q : islands) {
-        const int l = bestNeighbor(q);
-        if (l < 0) {
-          assignPiece(q, nextLabel++);
-          moved = true;
-          continue;
-        }
-        bool stale = changed[std::size_t(pieceLabel[std::size_t(q)])] != 0;
-        for (const auto& kv : borderOf(q)) stale = stale || changed[std::size_t(kv.first)];
-        if (stale && moved) continue;
-        assignPiece(q, l);
-        changed[std::size_t(l)] = 1;
-        changed[std::size_t(pieceLabel[std::size_t(q)])] = 1;
-        moved = true;
+    return x;
+  };
+  std::vector<int> gVersion(static_cast<std::size_t>(P), 0);
+  std::vector<std::set<int>> labelGroups(static_cast<std::size_t>(nextLabel));
+  for (int q = 0; q < P; ++q) labelGroups[std::size_t(gLabel[std::size_t(q)])].insert(q);
+  // The neighbouring label sharing the longest boundary with group g (−1: none).
+  auto bestNeighbor = [&](int g) {
+    std::map<int, double> byLabel;
+    for (const auto& [h, len] : gAdj[std::size_t(g)]) byLabel[gLabel[std::size_t(h)]] += len;
+    int best = -1;
+    double bl = -1.0;
+    for (const auto& [l, len] : byLabel)
+      if (len > bl) {
+        bl = len;
+        best = l;
       }
+    return best;
+  };
+  // Unites groups a and b (roots, adjacent); the root is the lower index. Returns it.
+  auto unite = [&](int a, int b) {
+    if (a > b) std::swap(a, b);
+    auto& ra = gAdj[std::size_t(a)];
+    auto& rb = gAdj[std::size_t(b)];
+    ra.erase(b);
+    rb.erase(a);
+    for (const auto& [x, len] : rb) {
+      ra[x] += len;
+      auto& ax = gAdj[std::size_t(x)];
+      ax.erase(b);
+      ax[a] += len;
+    }
+    rb.clear();
+    parent[std::size_t(b)] = a;
+    gArea[std::size_t(a)] += gArea[std::size_t(b)];
+    ++gVersion[std::size_t(a)];
+    return a;
+  };
+  // Moves group g into label l: united with every adjacent group of l. Returns the new root.
+  auto absorb = [&](int g, int l) {
+    labelGroups[std::size_t(gLabel[std::size_t(g)])].erase(g);
+    std::vector<int> same;
+    for (const auto& kv : gAdj[std::size_t(g)])
+      if (gLabel[std::size_t(kv.first)] == l) same.push_back(kv.first);
+    int r = g;
+    for (int h : same) {
+      labelGroups[std::size_t(l)].erase(h);
+      r = unite(r, h);
+    }
+    gLabel[std::size_t(r)] = l;
+    labelGroups[std::size_t(l)].insert(r);
+    return r;
+  };
+  auto mainGroup = [&](int l) {
+    int best = -1;
+    for (int g : labelGroups[std::size_t(l)])  // ascending roots: lower root wins ties
+      if (best < 0 || gArea[std::size_t(g)] > gArea[std::size_t(best)]) best = g;
+    return best;
+  };
+  using Entry = std::tuple<double, int, int>;  // area, group root or label, version
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  auto pushIslands = [&](int l) {
+    const int m = mainGroup(l);
+    for (int g : labelGroups[std::size_t(l)])
+      if (g != m) heap.emplace(gArea[std::size_t(g)], g, gVersion[std::size_t(g)]);
+  };
+  for (int l = 0; l < nextLabel; ++l) pushIslands(l);
+  while (!heap.empty()) {  // phase A: islands
+    const auto [a, g, v] = heap.top();
+    heap.pop();
+    (void)a;
+    if (find(g) != g || gVersion[std::size_t(g)] != v) continue;
+    if (mainGroup(gLabel[std::size_t(g)]) == g) continue;
+    const int l = bestNeighbor(g);
+    if (l < 0) {  // a component of its own: its own label
+      labelGroups[std::size_t(gLabel[std::size_t(g)])].erase(g);
+      gLabel[std::size_t(g)] = nextLabel++;
+      labelGroups.push_back({g});
       continue;
     }
-    // Labels below the area threshold that have a neighbour, smallest first; a label is moved
-    // in this round only if neither it nor its neighbours changed yet in this round.
-    std::vector<int> smalls;
-    for (int l = 0; l < nextLabel; ++l) {
-      const int q = mainPiece[std::size_t(l)];
-      if (q < 0 || labelArea[std::size_t(l)] >= minAreaFraction * total) continue;
-      if (bestNeighbor(q) < 0) continue;
-      smalls.push_back(l);
-    }
-    if (smalls.empty()) break;
-    std::stable_sort(smalls.begin(), smalls.end(), [&](int a, int b) {
-      return labelArea[std::size_t(a)] < labelArea[std::size_t(b)];
-    });
-    std::vector<char> changed(static_cast<std::size_t>(nextLabel), 0);
-    for (int l : smalls) {
-      const int q = mainPiece[std::size_t(l)];
-      bool stale = changed[std::size_t(l)] != 0;
-      for (const auto& kv : borderOf(q)) stale = stale || changed[std::size_t(kv.first)];
-      if (stale) continue;
-      const int to = bestNeighbor(q);
-      assignPiece(q, to);
-      changed[std::size_t(l)] = 1;
-      changed[std::size_t(to)] = 1;
-    }
+    absorb(g, l);
+    pushIslands(l);  // the main group of l may have changed
   }
+  // Phase B: small labels (each now one group).
+  std::vector<double> labelArea(static_cast<std::size_t>(nextLabel), 0.0);
+  std::vector<int> labelVersion(static_cast<std::size_t>(nextLabel), 0);
+  const double minArea = minAreaFraction * total;
+  for (int l = 0; l < nextLabel; ++l) {
+    SSV_ASSERT(labelGroups[std::size_t(l)].size() <= 1);
+    for (int g : labelGroups[std::size_t(l)]) labelArea[std::size_t(l)] = gArea[std::size_t(g)];
+    if (!labelGroups[std::size_t(l)].empty() && labelArea[std::size_t(l)] < minArea)
+      heap.emplace(labelArea[std::size_t(l)], l, 0);
+  }
+  while (!heap.empty()) {
+    const auto [a, l, v] = heap.top();
+    heap.pop();
+    (void)a;
+    if (labelGroups[std::size_t(l)].empty() || labelVersion[std::size_t(l)] != v) continue;
+    const int g = *labelGroups[std::size_t(l)].begin();
+    const int to = bestNeighbor(g);
+    if (to < 0) continue;
+    absorb(g, to);
+    SSV_ASSERT(labelGroups[std::size_t(l)].empty() && labelGroups[std::size_t(to)].size() == 1);
+    labelArea[std::size_t(to)] += labelArea[std::size_t(l)];
+    const int vt = ++labelVersion[std::size_t(to)];
+    if (labelArea[std::size_t(to)] < minArea) heap.emplace(labelArea[std::size_t(to)], to, vt);
+  }
+  for (int t = 0; t < T; ++t) labels[std::size_t(t)] = gLabel[std::size_t(find(piece[std::size_t(t)]))];
   return compact(labels);
 }
 

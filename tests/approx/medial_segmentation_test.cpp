@@ -107,32 +107,44 @@ TEST(MedialSegmentation, DumbbellIsTwoSpheresAndARod) {
   }
 }
 
-// Issue 3: with the medial prior (fit.h) each 45° arc is typed by its medial points, an arc of
-// the core circle, hence LSS.
+// Issue 3's case exactly: the scenes' torus (R = 1, r = 0.25, makeTorus(1, 0.25, 50, 20) =
+// 2,000 triangles), default grid 128, balanced, max-ssvs 8 → 8 LSS forming a ring (each arc
+// typed LSS by fit.h's rectOverLineMargin, the arcs evened out by reduceRegions' balancing).
 TEST(MedialSegmentation, TorusAtEightIsARingOfEightCapsules) {
-  const TriangleMesh mesh = makeTorus(1.0, 0.25, 64, 16);
-  MedialSegmentationOptions o = unitOptions(64);
-  o.growing = medialPreset(SegmentationLevel::kTight).growing;
+  const TriangleMesh mesh = makeTorus(1.0, 0.25, 50, 20);
+  ASSERT_EQ(mesh.numTriangles(), 2000);
+  MedialSegmentationOptions o = medialPreset(SegmentationLevel::kBalanced);
+  ASSERT_EQ(o.grid, 128);
+  o.threads = 2;
   o.maxSSVs = 8;
   const Outcome r = run(mesh, o);
   ASSERT_EQ(r.fit.ssvs.size(), 8u);
   ASSERT_EQ(countKind(r.fit.ssvs, SSVKind::kLine), 8);
   EXPECT_LT(r.fit.error.epsilon / r.fit.error.bboxDiagonal, 0.02);
-  // A ring: every capsule's midpoint near the core circle, each in its own 45° sector.
-  std::vector<int> sectors;
+  std::vector<double> angles;
   for (const SSV& s : r.fit.ssvs) {
     const LineSSV& l = std::get<LineSSV>(s);
     const Vec3 mid = 0.5 * (l.a + l.b);
-    EXPECT_NEAR(std::hypot(mid.x(), mid.y()), 1.0, 0.15);
+    // Centre near the core circle (radius 1, z = 0), radius near the tube's.
+    EXPECT_NEAR(std::hypot(mid.x(), mid.y()), 1.0, 0.1);
     EXPECT_NEAR(mid.z(), 0.0, 0.05);
-    EXPECT_LT(std::abs(l.direction().normalized().z()), 0.1);
-    const double phi = std::atan2(mid.y(), mid.x()) + std::numbers::pi;
-    sectors.push_back(int(std::floor(phi / (std::numbers::pi / 4.0))) % 8);
+    EXPECT_NEAR(l.radius, 0.25, 0.03);
+    // Axis tangent to the ring circle at the centre: ⟂ to the radial direction and to z.
+    const Vec3 d = l.direction().normalized();
+    const Vec3 radial = Vec3(mid.x(), mid.y(), 0.0).normalized();
+    EXPECT_LT(std::abs(d.dot(radial)), 0.15);
+    EXPECT_LT(std::abs(d.z()), 0.1);
+    // A 45° arc has a chord of 0.77: the core spans a good part of its arc.
+    EXPECT_GT(l.length(), 0.3);
+    EXPECT_LT(l.length(), 1.0);
+    angles.push_back(std::atan2(mid.y(), mid.x()));
   }
-  std::sort(sectors.begin(), sectors.end());
-  // Midpoints are spread around the ring: at least 6 distinct 45° sectors (boundaries may
-  // straddle a sector edge).
-  EXPECT_GE(std::unique(sectors.begin(), sectors.end()) - sectors.begin(), 6);
+  // An even ring: consecutive centres 45° apart (± 15°), so none is missing or doubled.
+  std::sort(angles.begin(), angles.end());
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double next = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2.0 * std::numbers::pi;
+    EXPECT_NEAR(next - angles[i], std::numbers::pi / 4.0, std::numbers::pi / 12.0) << i;
+  }
 }
 
 TEST(MedialSegmentation, EveryTriangleLabelledAndRegionsConnected) {

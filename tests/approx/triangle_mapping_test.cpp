@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <set>
+#include <string>
 
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/geometry/mesh_primitives.h"
@@ -125,6 +127,96 @@ TEST(CleanSurfaceRegions, TwoComponentsKeepTheirLabels) {
   const int n = cleanSurfaceRegions(a, labels, 0.3, 1);  // one label on two components
   EXPECT_EQ(n, 2);  // the smaller component has no neighbouring label: it gets its own
   for (int t = 0; t < a.numTriangles(); ++t) EXPECT_EQ(labels[std::size_t(t)], t < ta ? 0 : 1);
+}
+
+// Seeded fuzzing of the one-pass clean-up: random blob labellings (a few seeds grown over
+// the triangle adjacency, then salt noise) on a sphere; afterwards every label is one
+// connected piece of at least minArea (several labels exist, so each has a neighbour), the
+// clean-up is idempotent, and the island hand-over is checked by hand on a tiny case below.
+TEST(CleanSurfaceRegions, FuzzedLabelsAreConnectedLargeEnoughAndIdempotent) {
+  const TriangleMesh m = makeIcosphere(Vec3::Zero(), 1.0, 3);
+  const auto nb = triangleNeighbors(m);
+  const int T = m.numTriangles();
+  double total = 0.0;
+  for (int t = 0; t < T; ++t) total += m.triangleArea(t);
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    Rng rng(seed);
+    const int k = 2 + int(rng.below(12));
+    std::vector<int> labels(std::size_t(T), -1), front;
+    for (int i = 0; i < k; ++i) {
+      const int t = int(rng.below(std::uint64_t(T)));
+      if (labels[std::size_t(t)] < 0) {
+        labels[std::size_t(t)] = i;
+        front.push_back(t);
+      }
+    }
+    for (std::size_t f = 0; f < front.size(); ++f)  // BFS growth of the blobs
+      for (int u : nb[std::size_t(front[f])])
+        if (labels[std::size_t(u)] < 0) {
+          labels[std::size_t(u)] = labels[std::size_t(front[f])];
+          front.push_back(u);
+        }
+    for (int& l : labels)
+      if (rng.below(6) == 0) l = int(rng.below(std::uint64_t(k + 5)));
+    const double minArea = 0.01 * double(rng.below(8));
+    const int passes = int(rng.below(3));
+    std::vector<int> out = labels;
+    const int n = cleanSurfaceRegions(m, out, minArea, passes);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    expectConnectedCompact(m, out, n);
+    std::vector<double> area(std::size_t(n), 0.0);
+    for (int t = 0; t < T; ++t) area[std::size_t(out[std::size_t(t)])] += m.triangleArea(t);
+    if (n > 1) {
+      for (double a : area) EXPECT_GE(a, minArea * total);
+    }
+    std::vector<int> twice = out;
+    EXPECT_EQ(cleanSurfaceRegions(m, twice, minArea, 0), n);
+    EXPECT_EQ(twice, out);
+    std::vector<int> again = labels;
+    cleanSurfaceRegions(m, again, minArea, passes);
+    EXPECT_EQ(again, out);
+  }
+}
+
+// Hand-made: a strip of 2·8 triangles (unit quads 0..7 along x), labels by quad.
+TEST(CleanSurfaceRegions, IslandsFirstThenSmallLabelsToTheLongestBoundary) {
+  TriangleMesh m;
+  for (int i = 0; i <= 8; ++i) {
+    m.vertices.push_back(Vec3(i, 0, 0));
+    m.vertices.push_back(Vec3(i, 1, 0));
+  }
+  for (int i = 0; i < 8; ++i) {
+    const int a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
+    m.triangles.push_back({a, c, d});  // triangle 2i: its edge x = i+1 faces quad i+1
+    m.triangles.push_back({a, d, b});  // triangle 2i+1: its edge x = i faces quad i−1
+  }
+  auto byQuad = [](const std::array<int, 8>& q) {
+    std::vector<int> l;
+    for (int x : q) l.insert(l.end(), {x, x});
+    return l;
+  };
+  // A A A B A A C C: A's smaller piece (quads 4–5) is an island; it shares one unit edge with
+  // B and one with C, the tie goes to the lower label B. Then every label has ≥ 2/8 > 0.2.
+  std::vector<int> labels = byQuad({0, 0, 0, 1, 0, 0, 2, 2});
+  EXPECT_EQ(cleanSurfaceRegions(m, labels, 0.2, 0), 3);
+  for (int t = 0; t < 16; ++t) EXPECT_EQ(labels[std::size_t(t)], t < 6 ? 0 : t < 12 ? 1 : 2) << t;
+  // A A A B C C C C with triangle 7 (quad 3's left half) made C: triangle 7 is an island of
+  // C touching A (unit edge) and B (the diagonal, √2) → B. Then B is quad 3 (1/8 < 0.2)
+  // with one unit edge to A and one to C: the tie goes to the lower label A.
+  labels = byQuad({0, 0, 0, 1, 2, 2, 2, 2});
+  labels[7] = 2;
+  EXPECT_EQ(cleanSurfaceRegions(m, labels, 0.2, 0), 2);
+  for (int t = 0; t < 16; ++t) EXPECT_EQ(labels[std::size_t(t)], t < 8 ? 0 : 1) << t;
+  // With triangle 6 made C instead it is part of C's main piece (its right edge faces quad
+  // 4); B = triangle 7 (1/16) touches A (unit edge) and C (the diagonal, √2) → C.
+  labels = byQuad({0, 0, 0, 1, 2, 2, 2, 2});
+  labels[6] = 2;
+  EXPECT_EQ(cleanSurfaceRegions(m, labels, 0.2, 0), 2);
+  for (int t = 0; t < 16; ++t) EXPECT_EQ(labels[std::size_t(t)], t < 6 ? 0 : 1) << t;
+  // A A B B B B B B: A (2/8 = 0.25) stays at 0.2 and goes to B at 0.3.
+  labels = byQuad({0, 0, 1, 1, 1, 1, 1, 1});
+  EXPECT_EQ(cleanSurfaceRegions(m, labels, 0.2, 0), 2);
+  EXPECT_EQ(cleanSurfaceRegions(m, labels, 0.3, 0), 1);
 }
 
 TEST(MapTrianglesToMedial, CapsuleTrianglesMapToTheirOwnPartOfTheAxis) {

@@ -18,8 +18,9 @@
 ///     goes to the closer pair. When some ratio lies within `ambiguityBand` of the threshold
 ///     (ρ·band ≤ ratio ≤ ρ/band) and `tryAllWhenAmbiguous` is set, all three types are fitted
 ///     and the one with the lowest objective wins, where a more complex type (PSS < LSS < RSS)
-///     must beat a simpler one by more than `complexityMargin` (relative): the richer families
-///     contain the poorer ones, so without a margin RSS would always win by a hair.
+///     must beat a simpler one by more than `complexityMargin` (relative; `rectOverLineMargin`
+///     for a narrow RSS against an LSS): the richer families contain the poorer ones, so without a
+///     margin RSS would always win by a hair.
 ///  3. Core on the principal axes through the mean, with free parameters
 ///     PSS: centre (3); LSS: endpoints t0, t1 along u1 and the axis offset along u2, u3 (4);
 ///     RSS: extents [s0,s1] along u1, [t0,t1] along u2 and the offset along the normal u3 (5).
@@ -71,6 +72,12 @@ struct FitOptions {
   double ambiguityBand = 0.75;
   /// Relative improvement of J a more complex type needs over a simpler one. Default 5 %.
   double complexityMargin = 0.05;
+  /// Relative improvement of J a narrow RSS (short edge below its radius) needs over an LSS
+  /// (replaces complexityMargin for that pair). Larger because a bent tube (e.g. an arc of a
+  /// torus) is fitted a little better by a narrow rectangle lying in the plane of the bend
+  /// than by a capsule — by 5–9 % on the 45° arcs of the R = 1, r = 0.25 torus — yet is a
+  /// capsule. Wider rectangles keep complexityMargin. Default 15 %.
+  double rectOverLineMargin = 0.15;
   /// Vertices used inside the optimisation loop (strided subset of larger regions). Default 3000.
   int maxObjectiveVertices = 3000;
   /// Nelder–Mead objective evaluations per type (all restarts together). Default 400.

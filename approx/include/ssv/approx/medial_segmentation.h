@@ -104,16 +104,21 @@ std::vector<std::array<int, 3>> triangleNeighbors(const TriangleMesh& mesh);
 /// Surface clean-up of triangle labels (in place): `smoothingPasses` majority passes, then
 /// every label keeps only its largest connected piece (by area), other pieces and labels
 /// smaller than minAreaFraction of the area go to the neighbouring label with the longest
-/// shared boundary (a piece with no neighbouring label gets a label of its own). Labels are
-/// compacted to 0..n−1 in order of first triangle; returns n.
+/// shared boundary (a piece with no neighbouring label gets a label of its own). One pass
+/// over the pieces with a union-find and a priority queue: islands smallest first, then small
+/// labels smallest first (ties: lower piece index / label; equal boundaries: lower label).
+/// O(T log T). Labels are compacted to 0..n−1 in order of first triangle; returns n.
 int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
                         double minAreaFraction, int smoothingPasses);
 
 /// Merges surface-adjacent regions, the pair with the smallest increase of Σ J_j·|O_j| first
 /// (J = ½(ε₁+ε₂) of the region's own SSV, fitSSV's objective, i.e. the cheapest increase of
 /// ε), until at most maxRegions remain. With `triangleMedial` (per triangle, index into `ma`)
-/// each region's fit uses the medial balls its triangles map to as prior. Labels compacted;
-/// returns the count.
+/// each region's fit uses the medial balls its triangles map to as prior. When it merged, it
+/// then balances the boundaries by a few rounds of variational partitioning with the regions'
+/// SSVs as proxies (Cohen-Steiner et al. 2004; see the source), keeping the labelling of least
+/// Σ J·|O_j|, so that e.g. a ring ends as even arcs; regions stay edge-connected. Labels
+/// compacted; returns the count.
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   const FitOptions& fit);
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
