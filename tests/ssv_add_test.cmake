@@ -7,7 +7,8 @@ function(ssv_add_test source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE SSV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             SSV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                                             SSV_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                             $<$<BOOL:${SSV_SANITIZE}>:SSV_SANITIZED=1>)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

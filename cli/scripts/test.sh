@@ -5,7 +5,8 @@
 #      targets) + ctest of the whole suite again (except the README end-to-end script, which
 #      the Release run covers);
 #   3. a short fuzz run of every target (SSV_FUZZ_SECONDS per target, default 10).
-# SSV_SKIP_SANITIZERS=1 stops after step 1. Prints the time of every phase.
+# SSV_SKIP_SANITIZERS=1 stops after step 1; SSV_UNITY_BUILD=OFF builds file by file. Prints the
+# time of every phase.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 JOBS=$(nproc)
@@ -20,18 +21,20 @@ phase() {  # name
 bash cli/scripts/setup.sh
 phase "set-up"
 BUILD=${SSV_BUILD_DIR:-build}
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Unity builds (CMake batches of 8 sources per library) halve the compile time on 2 cores; the
+# sources are kept unity-safe (no clashing file-local names), which CI checks by building so.
+UNITY=${SSV_UNITY_BUILD:-ON}
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD="$UNITY" >/dev/null
 cmake --build "$BUILD" -j"$JOBS"
 phase "Release build"
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" --timeout 600)
 phase "Release tests"
 if [ "${SSV_SKIP_SANITIZERS:-0}" = 1 ]; then exit 0; fi
-cmake --preset asan >/dev/null
+cmake --preset asan -DCMAKE_UNITY_BUILD="$UNITY" >/dev/null
 cmake --build --preset asan -j"$JOBS"
 phase "ASan+UBSan build"
 ctest --preset asan -j"$JOBS" --timeout 900 -E '^readme_quickstart$'
 phase "ASan+UBSan tests"
-# fuzz_collide is skipped: it finds non-unit normals (|n| = 1 ± 5e-7) in rect pairs, an open
-# narrow-phase defect (issue 4/7 notes); run it by hand with `bash cli/scripts/fuzz.sh 60`.
-SSV_FUZZ_SKIP=${SSV_FUZZ_SKIP-fuzz_collide} bash cli/scripts/fuzz.sh "${SSV_FUZZ_SECONDS:-10}" build-asan
+# SSV_FUZZ_SKIP (a regex of target names, empty by default) leaves targets out.
+SSV_FUZZ_SKIP=${SSV_FUZZ_SKIP-} bash cli/scripts/fuzz.sh "${SSV_FUZZ_SECONDS:-10}" build-asan
 phase "fuzzing"

@@ -158,6 +158,11 @@ TEST(ApproximateRealMeshes, MedialDefaultOnCgalMeshes) {
       {"double-torus-example.off", 0.05, 0.3}};
   int ran = 0;
   for (const MeshCase& c : cases) {
+#ifdef SSV_SANITIZED
+    // Under ASan/UBSan (~15x slower) the smaller meshes only: the release run checks them all.
+    const std::string f = c.file;
+    if (f != "elephant.off" && f != "knot1.off" && f != "double-torus-example.off") continue;
+#endif
     const std::string path = dir + c.file;
     Result<TriangleMesh> in = io::readMesh(path);
     if (!in.ok()) continue;

@@ -1,12 +1,15 @@
 // Determinism (issue 7): the `.ssv.json` of three real CGAL meshes (medial method) is byte-
 // identical across runs and for 1 vs 2 worker threads, and the state of tori50 after 2,000
 // fixed steps (FNV-1a state hash printed by `ssv simulate --json`) is identical across runs.
-// Equality, not a stored hash: the approximation is still being tuned; the hashes are
-// recorded as test properties (ctest --output-junit) for comparison between machines.
+// The Release build (g++ -O3, the README's build) also holds the expected hashes: a change that
+// moves them (a new approximation version, a solver setting) must update them here, on purpose.
+// Under the sanitizers (clang, other code generation) the hashes legitimately differ, and the
+// runs are ~20x slower: there the test compares runs only, on one mesh and 240 steps.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
@@ -25,16 +28,33 @@ std::string fnv1a(const std::string& bytes) {
   return buf;
 }
 
+#ifdef SSV_SANITIZED
+constexpr bool kHoldHashes = false;
+#else
+constexpr bool kHoldHashes = true;
+#endif
+
+/// Expected FNV-1a hashes of the Release build (printed on mismatch; update deliberately).
+struct Expected {
+  const char* mesh;
+  const char* ssvJsonHash;
+};
+constexpr Expected kExpectedSsvJson[] = {
+    {"cactus", "6eafc6fed2c58cad"}, {"anchor", "86e8905467905b20"}, {"couplingdown", "4b8286541ec0b2b7"}};
+constexpr const char* kExpectedTori50Hash = "b1eb7ed8c684e5b7";
+
 class Determinism : public CliFixture {};
 
 TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
-  const char* const meshes[] = {"cactus", "anchor", "couplingdown"};
-  for (const char* name : meshes) {
+  const size_t meshCount = kHoldHashes ? std::size(kExpectedSsvJson) : 1;
+  for (size_t m = 0; m < meshCount; ++m) {
+    const char* name = kExpectedSsvJson[m].mesh;
     const std::string mesh = std::string(SSV_SOURCE_DIR) + "/data/meshes/" + name + ".off";
     if (!fs::exists(mesh)) GTEST_SKIP() << mesh << " missing (run cli/scripts/setup.sh)";
     std::string first;
     int k = 0;
-    for (const char* threads : {"1", "2", "2"}) {
+    for (const char* threads : {"1", "2", kHoldHashes ? "2" : nullptr}) {
+      if (threads == nullptr) break;
       const std::string out = path(std::string(name) + "_" + std::to_string(k++) + ".ssv.json");
       const CmdResult r = run("approximate " + mesh + " -o " + out +
                               " --method medial --grid 64 -q --threads " + threads);
@@ -44,6 +64,9 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
       if (first.empty()) {
         first = bytes;
         RecordProperty(std::string(name) + "_ssv_json_fnv1a", fnv1a(bytes));
+        if (kHoldHashes) {
+          EXPECT_EQ(fnv1a(bytes), kExpectedSsvJson[m].ssvJsonHash) << name << ".ssv.json changed";
+        }
       } else {
         EXPECT_EQ(bytes, first) << name << " with " << threads << " threads differs";
       }
@@ -53,18 +76,25 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
 
 TEST_F(Determinism, Tori50StateAfter2000StepsIdenticalAcrossRuns) {
   std::string hash;
+  // 8.333 s at 240 Hz = ceil(1999.92) = 2,000 steps (240 under the sanitizers).
+  const long long steps = kHoldHashes ? 2000 : 240;
+  const std::string seconds = kHoldHashes ? "8.333" : "1";
   for (int run_ = 0; run_ < 2; ++run_) {
-    // 8.333 s at 240 Hz = ceil(1999.92) = 2,000 steps; no cache: both runs approximate.
-    const CmdResult r = run("simulate tori50 --seconds 8.333 --hz 240 --json --quiet --cache ''");
+    // No cache: both runs approximate.
+    const CmdResult r =
+        run("simulate tori50 --seconds " + seconds + " --hz 240 --json --quiet --cache ''");
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
     ASSERT_TRUE(j.is_object()) << r.out;
-    EXPECT_EQ(j.at("steps").get<long long>(), 2000);
+    EXPECT_EQ(j.at("steps").get<long long>(), steps);
     const std::string h = j.at("state_hash").get<std::string>();
     ASSERT_EQ(h.size(), 16u);
     if (hash.empty()) {
       hash = h;
-      RecordProperty("tori50_2000_steps_state_hash", h);
+      RecordProperty("tori50_state_hash", h);
+      if (kHoldHashes) {
+        EXPECT_EQ(h, kExpectedTori50Hash) << "tori50 state after 2,000 steps changed";
+      }
     } else {
       EXPECT_EQ(h, hash);
     }
