@@ -5,7 +5,7 @@ penetration / stack height over time (from `ssv simulate --json --samples`).
 
 Usage (Debian python3 with python3-matplotlib): cli/scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
                                [--seconds S] [--skip-bench] [--skip-sim]
-Default filter: every BM_SceneStep except drop15/hull (HACD on 550k triangles takes too long).
+Default filter: every BM_SceneStep (drop15/hull decomposes once, ~90 s, then uses the cache).
 """
 import argparse
 import json
@@ -38,7 +38,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--machine", default=socket.gethostname())
-    ap.add_argument("--filter", default="BM_SceneStep/(tori50/|drop15/(ssv|bullet|mesh)/)")
+    ap.add_argument("--filter", default="BM_SceneStep/(tori50|drop15)/")
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--sim", default="tori50:ssv,tori50:bullet,tori50:mesh",
                     help="scene:mode list for the over-time plots")

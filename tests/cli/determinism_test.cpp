@@ -40,7 +40,7 @@ struct Expected {
   const char* ssvJsonHash;
 };
 constexpr Expected kExpectedSsvJson[] = {
-    {"cactus", "6eafc6fed2c58cad"}, {"anchor", "86e8905467905b20"}, {"couplingdown", "4b8286541ec0b2b7"}};
+    {"cactus", "ad6aa83696371402"}, {"anchor", "989fbf2911089d3b"}, {"couplingdown", "69ac19d2cb6b902a"}};
 constexpr const char* kExpectedTori50Hash = "b1eb7ed8c684e5b7";
 
 class Determinism : public CliFixture {};
@@ -49,8 +49,12 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
   const size_t meshCount = kHoldHashes ? std::size(kExpectedSsvJson) : 1;
   for (size_t m = 0; m < meshCount; ++m) {
     const char* name = kExpectedSsvJson[m].mesh;
-    const std::string mesh = std::string(SSV_SOURCE_DIR) + "/data/meshes/" + name + ".off";
-    if (!fs::exists(mesh)) GTEST_SKIP() << mesh << " missing (run cli/scripts/setup.sh)";
+    // Relative to the source root (the cwd of run()): the .ssv.json records the path as given,
+    // and the held hash must not depend on where the checkout lives.
+    const std::string mesh = std::string("data/meshes/") + name + ".off";
+    if (!fs::exists(std::string(SSV_SOURCE_DIR) + "/" + mesh)) {
+      GTEST_SKIP() << mesh << " missing (run cli/scripts/setup.sh)";
+    }
     std::string first;
     int k = 0;
     for (const char* threads : {"1", "2", kHoldHashes ? "2" : nullptr}) {
