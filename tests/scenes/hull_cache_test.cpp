@@ -10,14 +10,13 @@
 #include "ssv/scenes/hull_cache.h"
 #include "ssv/scenes/scene.h"
 
+#include "scene_test_util.h"
+
 namespace ssv::scenes {
 namespace {
 
 std::string tempDir(const std::string& name) {
-  const std::string d = std::string(SSV_BINARY_DIR) + "/hull_cache_test_tmp/" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return test::freshDir("hull_cache_test_tmp", name);
 }
 
 int countFiles(const std::string& dir, const std::string& suffix) {

@@ -15,14 +15,13 @@
 #include "ssv/scenes/scene.h"
 #include "ssv/scenes/scene_run.h"
 
+#include "scene_test_util.h"
+
 namespace ssv::scenes {
 namespace {
 
 std::string tempDir(const std::string& name) {
-  const std::string d = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return test::freshDir("scene_test_tmp", name);
 }
 
 /// The torus tests share one approximation through a cache folder that is kept between test
