@@ -5,6 +5,7 @@
 // little-endian IEEE machines.
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "ssv/geometry/triangle_mesh.h"
@@ -38,9 +39,13 @@ inline std::string hex(std::uint64_t h) {
   return buf;
 }
 
-/// The cache file name of a key: hex(FNV-1a(key)) + extension (e.g. ".ssvs.json").
-inline std::string cacheFileName(const std::string& key, const char* extension) {
-  return hex(fnv1a(kFnvOffset, key.data(), key.size())) + extension;
+/// The cache file of a key: dir/hex(FNV-1a(key)) + extension (e.g. ".ssvs.json"); empty when
+/// `dir` is empty (caching off).
+inline std::string cachePath(const std::string& dir, const std::string& key,
+                             const char* extension) {
+  if (dir.empty()) return std::string();
+  return (std::filesystem::path(dir) / (hex(fnv1a(kFnvOffset, key.data(), key.size())) + extension))
+      .string();
 }
 
 }  // namespace ssv::scenes::detail

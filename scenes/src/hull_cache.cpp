@@ -18,7 +18,7 @@ namespace {
 
 using detail::hex;
 using detail::meshHash;
-using detail::cacheFileName;
+using detail::cachePath;
 
 /// The hulls of a cache file whose key matches, or a failure (stale / unreadable entry).
 Result<sim::ConvexHullSet> readHullCache(const std::string& path, const std::string& key) {
@@ -60,11 +60,7 @@ Result<HullCacheResult> decomposeHullsCached(const TriangleMesh& mesh,
   const std::string key = std::string(kHullCacheVersion) + "|" + sim::hullOptionsKey(options) +
                           "|mesh=" + hex(meshHash(mesh));
   HullCacheResult out;
-  if (!cacheDir.empty()) {
-    out.file = (std::filesystem::path(cacheDir) /
-                cacheFileName(key, ".hulls.json"))
-                   .string();
-  }
+  out.file = cachePath(cacheDir, key, ".hulls.json");
   if (!out.file.empty() && std::filesystem::exists(out.file)) {
     Result<sim::ConvexHullSet> cached = readHullCache(out.file, key);
     if (cached.ok()) {

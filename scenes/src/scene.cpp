@@ -29,7 +29,7 @@ namespace {
 
 using detail::hex;
 using detail::meshHash;
-using detail::cacheFileName;
+using detail::cachePath;
 
 constexpr const char* kTorus = "torus";
 constexpr double kTorusR = 1.0, kTorusr = 0.25;
@@ -197,12 +197,7 @@ Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::
                           std::to_string(approx::kApproximationVersion) + "|" + method +
                           "|balanced|maxSSVs=" +
                           std::to_string(maxSSVs) + "|mesh=" + hex(meshHash(mesh));
-  const std::string file =
-      options.cacheDir.empty()
-          ? std::string()
-          : (std::filesystem::path(options.cacheDir) /
-             cacheFileName(key, ".ssvs.json"))
-                .string();
+  const std::string file = cachePath(options.cacheDir, key, ".ssvs.json");
   if (!file.empty() && std::filesystem::exists(file)) {
     Result<std::vector<SSV>> cached = readCache(file, key);
     if (cached.ok()) return cached;

@@ -39,8 +39,9 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-constexpr Expected kExpectedSsvJson[] = {
-    {"cactus", "ad6aa83696371402"}, {"anchor", "989fbf2911089d3b"}, {"couplingdown", "69ac19d2cb6b902a"}};
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "ad6aa83696371402"},
+                                         {"anchor", "989fbf2911089d3b"},
+                                         {"couplingdown", "69ac19d2cb6b902a"}};
 constexpr const char* kExpectedTori50Hash = "b1eb7ed8c684e5b7";
 
 class Determinism : public CliFixture {};
@@ -56,10 +57,12 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
       GTEST_SKIP() << mesh << " missing (run cli/scripts/setup.sh)";
     }
     std::string first;
-    int k = 0;
-    for (const char* threads : {"1", "2", kHoldHashes ? "2" : nullptr}) {
-      if (threads == nullptr) break;
-      const std::string out = path(std::string(name) + "_" + std::to_string(k++) + ".ssv.json");
+    // Threads per run: 1, 2, and 2 again (the repeat only in the Release run).
+    const char* const threadCounts[] = {"1", "2", "2"};
+    const int runs = kHoldHashes ? 3 : 2;
+    for (int i = 0; i < runs; ++i) {
+      const char* threads = threadCounts[i];
+      const std::string out = path(std::string(name) + "_" + std::to_string(i) + ".ssv.json");
       const CmdResult r = run("approximate " + mesh + " -o " + out +
                               " --method medial --grid 64 -q --threads " + threads);
       ASSERT_EQ(r.code, 0) << name << ": " << r.err;
@@ -67,9 +70,10 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
       ASSERT_GT(bytes.size(), 100u);
       if (first.empty()) {
         first = bytes;
-        RecordProperty(std::string(name) + "_ssv_json_fnv1a", fnv1a(bytes));
+        const std::string h = fnv1a(bytes);
+        RecordProperty(std::string(name) + "_ssv_json_fnv1a", h);
         if (kHoldHashes) {
-          EXPECT_EQ(fnv1a(bytes), kExpectedSsvJson[m].ssvJsonHash) << name << ".ssv.json changed";
+          EXPECT_EQ(h, kExpectedSsvJson[m].ssvJsonHash) << name << ".ssv.json changed";
         }
       } else {
         EXPECT_EQ(bytes, first) << name << " with " << threads << " threads differs";
