@@ -285,13 +285,6 @@ Result<btCompoundShape*> makeHullCompound(const ConvexHullSet& hulls, ShapeStore
   return compound;
 }
 
-Result<btCompoundShape*> makeHullCompound(const TriangleMesh& mesh, ShapeStore* store,
-                                          const HullOptions& options) {
-  Result<HullDecompositionResult> d = decomposeConvexHulls(mesh, options);
-  if (!d) return Result<btCompoundShape*>::failure(d.error());
-  return makeHullCompound(d->hulls, store, options.margin);
-}
-
 void registerGImpactCollision(btCollisionDispatcher* dispatcher) {
   btGImpactCollisionAlgorithm::registerAlgorithm(dispatcher);
   static btGImpactCollisionAlgorithm::CreateFunc closestFunc;

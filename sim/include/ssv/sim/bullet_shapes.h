@@ -119,10 +119,6 @@ Result<HullDecompositionResult> decomposeConvexHulls(const TriangleMesh& mesh,
 Result<btCompoundShape*> makeHullCompound(const ConvexHullSet& hulls, ShapeStore* store,
                                           double margin = 0.004);
 
-/// decomposeConvexHulls + makeHullCompound (options.margin).
-Result<btCompoundShape*> makeHullCompound(const TriangleMesh& mesh, ShapeStore* store,
-                                          const HullOptions& options = {});
-
 /// Registers btGImpactCollisionAlgorithm for contacts (its registerAlgorithm) AND for closest
 /// points (registerAlgorithm registers none) in both orders for every shape type.
 void registerGImpactCollision(btCollisionDispatcher* dispatcher);
