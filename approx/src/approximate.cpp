@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <limits>
 #include <string>
 
 namespace ssv::approx {
@@ -22,9 +24,13 @@ const char* methodName(RegionMethod m) {
 Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
+  const std::clock_t cpuStart = std::clock();
   auto progress = [&](const char* fmt, auto... args) {
     if (!options.progress) return;
-    std::fprintf(stderr, "[ssv approximate] ");
+    // Elapsed wall time and process CPU time (all threads) since the call started.
+    std::fprintf(stderr, "[ssv approximate %6.2fs wall %6.2fs cpu] ",
+                 std::chrono::duration<double>(Clock::now() - start).count(),
+                 double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
     std::fprintf(stderr, fmt, args...);
     std::fprintf(stderr, "\n");
   };
@@ -130,13 +136,47 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   // does not depend on the thread count.
   res.fits.resize(static_cast<std::size_t>(regionCount));
   const int threads = options.method == RegionMethod::kMedial ? options.medial.threads : 0;
-  parallelRows(regionCount, threads, [&](int j) {
-    res.fits[std::size_t(j)] =
-        fitSSV(mesh, regions[std::size_t(j)], balls[std::size_t(j)], fit);
-  });
+  {
+    // One task per fit: a region with a medial prior is two independent fits (with and
+    // without the prior, fitComparesMedial), combined afterwards. Larger regions first, so
+    // that the biggest fits do not start last.
+    struct Task {
+      int region;
+      bool prior;  // the fit with the medial prior (or the only fit)
+    };
+    std::vector<Task> tasks;
+    std::vector<char> split(static_cast<std::size_t>(regionCount), 0);
+    for (int j = 0; j < regionCount; ++j) {
+      split[std::size_t(j)] = fitComparesMedial(balls[std::size_t(j)], fit) ? 1 : 0;
+      tasks.push_back({j, true});
+      if (split[std::size_t(j)]) tasks.push_back({j, false});
+    }
+    std::stable_sort(tasks.begin(), tasks.end(), [&](const Task& a, const Task& b) {
+      return regions[std::size_t(a.region)].size() > regions[std::size_t(b.region)].size();
+    });
+    FitOptions inner = fit;
+    inner.medialTolerance = std::numeric_limits<double>::infinity();
+    std::vector<FitResult> without(static_cast<std::size_t>(regionCount));
+    parallelRows(int(tasks.size()), threads, [&](int i) {
+      const Task& t = tasks[std::size_t(i)];
+      const std::size_t j = std::size_t(t.region);
+      if (!split[j]) {
+        res.fits[j] = fitSSV(mesh, regions[j], balls[j], fit);
+      } else if (t.prior) {
+        res.fits[j] = fitSSV(mesh, regions[j], balls[j], inner);
+      } else {
+        without[j] = fitSSV(mesh, regions[j], MedialBalls{}, inner);
+      }
+    });
+    for (int j = 0; j < regionCount; ++j)
+      if (split[std::size_t(j)])
+        res.fits[std::size_t(j)] = chooseMedialFit(std::move(res.fits[std::size_t(j)]),
+                                                   std::move(without[std::size_t(j)]), fit);
+  }
   for (const FitResult& f : res.fits) res.ssvs.push_back(f.ssv);
   progress("error (%d samples per SSV)", options.error.samplesPerSSV);
   res.error = computeError(mesh, res.ssvs, res.triangleRegion, options.error);
+  progress("done");
   res.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return res;
 }

@@ -8,7 +8,7 @@
 #include <limits>
 #include <numbers>
 
-#include "point_tree.h"
+#include "nearest_tree.h"
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/closest_point.h"
 
@@ -131,12 +131,21 @@ void stratifiedSamples(const SSV& s, const Mat3& U, std::vector<Vec3>& pts,
       const Vec3 e2 = U.col(2);
       constexpr int kRings = 8;
       constexpr int kAround = 12;
+      // cos/sin of φ_j = 2π(j + ½)/kAround, computed once (the same values every call).
+      static const std::array<std::array<double, 2>, kAround> around = [] {
+        std::array<std::array<double, 2>, kAround> t{};
+        for (int j = 0; j < kAround; ++j) {
+          const double phi = 2.0 * kPi * (j + 0.5) / kAround;
+          t[std::size_t(j)] = {std::cos(phi), std::sin(phi)};
+        }
+        return t;
+      }();
       const double cw = 2.0 * kPi * r * L / (kRings * kAround);
       for (int i = 0; i < kRings; ++i) {
         const Vec3 c = l.a + ((i + 0.5) / kRings) * ax;
         for (int j = 0; j < kAround; ++j) {
-          const double phi = 2.0 * kPi * (j + 0.5) / kAround;
-          pts.push_back(c + r * (std::cos(phi) * e1 + std::sin(phi) * e2));
+          const auto& cs = around[std::size_t(j)];
+          pts.push_back(c + r * (cs[0] * e1 + cs[1] * e2));
           w.push_back(cw);
         }
       }
@@ -173,14 +182,23 @@ void stratifiedSamples(const SSV& s, const Mat3& U, std::vector<Vec3>& pts,
       }};
       constexpr int kAlong = 6;
       constexpr int kAngles = 5;
+      // cos/sin of θ_j = −π/2 + π(j + ½)/kAngles, computed once.
+      static const std::array<std::array<double, 2>, kAngles> angles = [] {
+        std::array<std::array<double, 2>, kAngles> t{};
+        for (int j = 0; j < kAngles; ++j) {
+          const double th = -0.5 * kPi + kPi * (j + 0.5) / kAngles;
+          t[std::size_t(j)] = {std::cos(th), std::sin(th)};
+        }
+        return t;
+      }();
       for (const auto& e : edges) {
         const double len = e[1].norm();
         const double ew = len * kPi * r / (kAlong * kAngles);
         for (int i = 0; i < kAlong; ++i) {
           const Vec3 c = e[0] + ((i + 0.5) / kAlong) * e[1];
           for (int j = 0; j < kAngles; ++j) {
-            const double th = -0.5 * kPi + kPi * (j + 0.5) / kAngles;
-            pts.push_back(c + r * (std::cos(th) * e[2] + std::sin(th) * n));
+            const auto& cs = angles[std::size_t(j)];
+            pts.push_back(c + r * (cs[0] * e[2] + cs[1] * n));
             w.push_back(ew);
           }
         }
@@ -238,7 +256,7 @@ void setRadius(SSV& s, double r) {
 
 struct Objective {
   const std::vector<Vec3>* points = nullptr;  // vertices used in the loop
-  const detail::PointTree* tree = nullptr;    // all region vertices
+  const detail::NearestTree* tree = nullptr;  // all region vertices
   Vec3 mean = Vec3::Zero();
   Mat3 axes = Mat3::Identity();
   SSVKind kind = SSVKind::kPoint;
@@ -252,6 +270,7 @@ struct Objective {
   std::vector<double> d;
   std::vector<Vec3> spts;
   std::vector<double> sw;
+  std::vector<int> hint;  // per sample: slot of its nearest vertex in the last evaluation
 
   // J = ½(ε₁ + ε₂) with the radius from eq. (1). `out` (optional) receives the SSV.
   double operator()(const Params& p, SSV* out = nullptr, double* eps1 = nullptr) {
@@ -260,9 +279,48 @@ struct Objective {
     const auto& P = *points;
     d.resize(P.size());
     double sum = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      d[i] = distanceToCore(s, P[i]);
-      sum += d[i];
+    // distanceToCore(s, P[i]) with the core's constants hoisted out of the loop: the same
+    // expressions (closest_point.cpp) on the same values, so the same bits.
+    switch (kindOf(s)) {
+      case SSVKind::kPoint: {
+        const Vec3 c = std::get<PointSSV>(s).center;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          d[i] = (P[i] - c).norm();
+          sum += d[i];
+        }
+        break;
+      }
+      case SSVKind::kLine: {
+        const auto& l = std::get<LineSSV>(s);
+        const Vec3 a = l.a;
+        const Vec3 dv = l.b - l.a;
+        const double dd = dv.squaredNorm();
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          const Vec3& x = P[i];
+          double t = 0.0;
+          if (dd > 0.0) t = std::clamp((x - a).dot(dv) / dd, 0.0, 1.0);
+          const Vec3 c = a + t * dv;
+          d[i] = (x - c).norm();
+          sum += d[i];
+        }
+        break;
+      }
+      case SSVKind::kRect: {
+        const auto& q = std::get<RectSSV>(s);
+        const Vec3 o = q.origin, e0 = q.edge0, e1 = q.edge1;
+        const double l0 = e0.squaredNorm();
+        const double l1 = e1.squaredNorm();
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          const Vec3& x = P[i];
+          const Vec3 r = x - o;
+          const double u = l0 > 0.0 ? std::clamp(r.dot(e0) / l0, 0.0, 1.0) : 0.0;
+          const double v = l1 > 0.0 ? std::clamp(r.dot(e1) / l1, 0.0, 1.0) : 0.0;
+          const Vec3 c = o + u * e0 + v * e1;
+          d[i] = (x - c).norm();
+          sum += d[i];
+        }
+        break;
+      }
     }
     const double r = P.empty() ? 0.0 : sum / static_cast<double>(P.size());
     double e1 = 0.0;
@@ -270,11 +328,15 @@ struct Objective {
     if (!P.empty()) e1 /= static_cast<double>(P.size());
     setRadius(s, r);
     stratifiedSamples(s, axes, spts, sw);
+    if (hint.size() != spts.size()) hint.assign(spts.size(), -1);
     double wsum = 0.0;
     double e2 = 0.0;
     for (std::size_t k = 0; k < spts.size(); ++k) {
       if (sw[k] <= 0.0) continue;
-      e2 += sw[k] * tree->nearest(spts[k]);
+      // Warm start: the nearest vertex of this sample in the previous evaluation bounds the
+      // search (the sample moves little between evaluations); the distance is the exact
+      // minimum either way (nearest_tree.h).
+      e2 += sw[k] * std::sqrt(tree->nearestSquared(spts[k], &hint[k]));
       wsum += sw[k];
     }
     e2 = wsum > 0.0 ? e2 / wsum : 0.0;
@@ -417,6 +479,17 @@ Pca medialPca(const MedialBalls& m) {
 
 }  // namespace
 
+bool fitComparesMedial(const MedialBalls& medial, const FitOptions& options) {
+  return options.useMedial && !medial.centers.empty() && std::isfinite(options.medialTolerance);
+}
+
+FitResult chooseMedialFit(FitResult withPrior, FitResult without, const FitOptions& options) {
+  withPrior.evaluations += without.evaluations;
+  without.evaluations = withPrior.evaluations;
+  return withPrior.objective <= (1.0 + options.medialTolerance) * without.objective ? withPrior
+                                                                                   : without;
+}
+
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
                  const FitOptions& options) {
   return fitSSV(mesh, regionIn, MedialBalls{}, options);
@@ -425,17 +498,13 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
                  const MedialBalls& medial, const FitOptions& options) {
   SSV_ASSERT(medial.centers.size() == medial.radii.size());
-  const double tolerance = options.medialTolerance;
-  if (options.useMedial && !medial.centers.empty() && std::isfinite(tolerance)) {
+  if (fitComparesMedial(medial, options)) {
     // Both fits; the medial one is kept unless its J exceeds the surface fit's by more than
     // the tolerance (then the region's medial points do not describe its surface well).
     FitOptions inner = options;
     inner.medialTolerance = std::numeric_limits<double>::infinity();
-    FitResult withPrior = fitSSV(mesh, regionIn, medial, inner);
-    FitResult without = fitSSV(mesh, regionIn, MedialBalls{}, inner);
-    withPrior.evaluations += without.evaluations;
-    without.evaluations = withPrior.evaluations;
-    return withPrior.objective <= (1.0 + tolerance) * without.objective ? withPrior : without;
+    return chooseMedialFit(fitSSV(mesh, regionIn, medial, inner),
+                           fitSSV(mesh, regionIn, MedialBalls{}, inner), options);
   }
   std::vector<int> region = regionIn;
   if (region.empty()) {
@@ -529,7 +598,7 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
     return out;
   };
   const std::vector<Vec3> loopPts = strided(points, std::max(16, options.maxObjectiveVertices));
-  const detail::PointTree tree(strided(points, std::max(16, options.maxTreeVertices)));
+  const detail::NearestTree tree(strided(points, std::max(16, options.maxTreeVertices)));
 
   auto shrink = [](double l, double h, double by, double* a, double* b) {
     *a = l + by;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <queue>
 #include <set>
@@ -70,10 +71,13 @@ namespace {
 void say(bool on, const char* fmt, ...) {
   if (!on) return;
   static const auto start = std::chrono::steady_clock::now();
+  static const std::clock_t cpuStart = std::clock();
   std::va_list ap;
   va_start(ap, fmt);
-  std::fprintf(stderr, "[medial %6.2fs] ",
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  // Wall time and process CPU time (all threads) since the first message.
+  std::fprintf(stderr, "[medial %6.2fs wall %6.2fs cpu] ",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+               double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
   std::vfprintf(stderr, fmt, ap);
   std::fprintf(stderr, "\n");
   va_end(ap);

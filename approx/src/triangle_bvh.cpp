@@ -165,6 +165,13 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
     // Degenerate triangles get n = 0: their plane bound is 0 and never culls.
     tri.normal = len > 0.0 && std::isfinite(len) ? Vec3(nrm / len) : Vec3::Zero();
     tri.offset = tri.normal.dot(tri.a);
+    // Bounding sphere: centroid and the largest vertex distance, enlarged by the margin (far
+    // above the rounding of the distances compared against it).
+    tri.center = (tri.a + tri.b + tri.c) / 3.0;
+    tri.radius = std::sqrt(std::max({(tri.a - tri.center).squaredNorm(),
+                                     (tri.b - tri.center).squaredNorm(),
+                                     (tri.c - tri.center).squaredNorm()})) +
+                 margin_;
     slotOfTri_[std::size_t(t)] = s;
   }
 
@@ -293,6 +300,13 @@ ClosestHit TriangleBvh::closest(const Vec3& p, const int* hints, int hintCount) 
     // relative slack far above the rounding, so ties and near ties are still evaluated).
     const double pd = t.normal.dot(p) - t.offset;
     if (pd * pd > hit.distanceSquared * (1.0 + 1e-9)) return;
+    // In the triangle's plane the triangle lies within `radius` of its centroid, so with
+    // ℓ = |p' − centre| the distance of p's projection p' to it: distance² ≥ pd² + (ℓ − radius)².
+    const double ell2 = (p - t.center).squaredNorm() - pd * pd;
+    if (ell2 > t.radius * t.radius) {
+      const double lat = std::sqrt(ell2) - t.radius;
+      if (pd * pd + lat * lat > hit.distanceSquared * (1.0 + 1e-9)) return;
+    }
     const Vec3 q = closestPointOnTriangle(p, t.a, t.b, t.c);
     const double d2 = (q - p).squaredNorm();
     if (d2 < hit.distanceSquared || (d2 == hit.distanceSquared && t.id < hit.triangle)) {

@@ -121,6 +121,16 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& region,
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& region,
                  const MedialBalls& medial, const FitOptions& options = {});
 
+/// Whether fitSSV(mesh, region, medial, options) is the comparison of two fits (medial prior
+/// given and used, finite medialTolerance): then it equals chooseMedialFit(fitSSV(mesh, region,
+/// medial, o), fitSSV(mesh, region, {}, o), options) with o = options but an infinite
+/// medialTolerance, and the two fits can run in parallel.
+bool fitComparesMedial(const MedialBalls& medial, const FitOptions& options);
+
+/// The medial fit unless its J exceeds the surface-only fit's by more than
+/// options.medialTolerance (evaluations summed in both).
+FitResult chooseMedialFit(FitResult withPrior, FitResult without, const FitOptions& options);
+
 /// The type PCA picks for standard deviations σ (descending) under `similarityRatio`
 /// (rules in the file doc). `*ambiguous` (optional) says whether a ratio is within `band`.
 SSVKind chooseKindByPCA(const Vec3& sigma, double similarityRatio, double band = 0.75,

@@ -60,6 +60,8 @@ class TriangleBvh {
     Vec3 a, b, c;
     Vec3 normal;    ///< unit normal (0 for a degenerate triangle)
     double offset;  ///< normal · a
+    Vec3 center;    ///< bounding sphere: centroid
+    double radius;  ///< bounding sphere radius (enlarged by margin_)
     int id;
   };
   static constexpr std::int32_t kEmpty = INT32_MIN;
