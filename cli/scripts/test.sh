@@ -3,7 +3,10 @@
 #   1. Release build (g++, -Werror) + ctest;
 #   2. sanitizer build (cmake --preset asan: clang -O1, ASan + UBSan, plus the libFuzzer
 #      targets) + ctest of the whole suite again (except the README end-to-end script, which
-#      the Release run covers);
+#      the Release run covers). The preset raises the inliner's threshold: UBSan's null /
+#      alignment / object-size checks make Eigen's and nanoflann's one-line accessors too
+#      "big" to inline, and the approximation then runs ~2.3x slower (measured on the torus);
+#      tests compiled with SSV_SANITIZED=1 also skip repeats the Release run already makes;
 #   3. a short fuzz run of every target (SSV_FUZZ_SECONDS per target, default 10).
 # SSV_SKIP_SANITIZERS=1 stops after step 1; SSV_UNITY_BUILD=OFF builds file by file. Prints the
 # time of every phase.

@@ -4,7 +4,8 @@
 // The Release build (g++ -O3, the README's build) also holds the expected hashes: a change that
 // moves them (a new approximation version, a solver setting) must update them here, on purpose.
 // Under the sanitizers (clang, other code generation) the hashes legitimately differ, and the
-// runs are ~20x slower: there the test compares runs only, on one mesh and 240 steps.
+// runs are ~20x slower: there the test compares runs only, on one mesh and 240 steps, and the
+// second tori50 run reads the first one's cached SSVs.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -87,10 +88,14 @@ TEST_F(Determinism, Tori50StateAfter2000StepsIdenticalAcrossRuns) {
   // 8.333 s at 240 Hz = ceil(1999.92) = 2,000 steps (240 under the sanitizers).
   const long long steps = kHoldHashes ? 2000 : 240;
   const std::string seconds = kHoldHashes ? "8.333" : "1";
+  // Release: no cache, both runs approximate. Under the sanitizers the torus approximation
+  // takes over a minute, so the first run approximates into an empty cache folder and the
+  // second reads it back (the simulation and the cache's round trip are what is compared; the
+  // approximation's own run-to-run determinism is the test above, on cactus).
+  const std::string cache = kHoldHashes ? std::string("''") : path("cache");
   for (int run_ = 0; run_ < 2; ++run_) {
-    // No cache: both runs approximate.
-    const CmdResult r =
-        run("simulate tori50 --seconds " + seconds + " --hz 240 --json --quiet --cache ''");
+    const CmdResult r = run("simulate tori50 --seconds " + seconds +
+                            " --hz 240 --json --quiet --cache " + cache);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
     ASSERT_TRUE(j.is_object()) << r.out;

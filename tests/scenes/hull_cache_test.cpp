@@ -104,6 +104,10 @@ TEST(HullCache, NoCacheDirComputesEveryTime) {
 TEST(HullCache, BuildWorldHullModeWritesAndReusesTheCache) {
   Result<SceneSpec> spec = builtinScene("one_body");
   ASSERT_TRUE(spec.ok());
+  // Hull mode collides with the hulls only (the mass comes from the mesh), so the body's SSVs
+  // do not matter here: k-means ones are a fraction of a second where the medial torus takes
+  // ~3 s in Release and over a minute under the sanitizers.
+  spec->bodies[0].method = "kmeans";
   SceneOptions so;
   so.cacheDir = tempDir("world");
   Result<Scene> scene = realizeScene(*spec, so);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "ssv/io/atomic_file.h"
 #include "ssv/io/mesh_io.h"
@@ -81,7 +82,6 @@ TEST(Scenes, Tori10IsAStackOfPipelineTori) {
 }
 
 TEST(Scenes, CacheReturnsTheSameSSVs) {
-  const Scene& first = tori10();
   Result<SceneSpec> spec = builtinScene("tori10");
   ASSERT_TRUE(spec.ok());
   SceneOptions o;
@@ -93,12 +93,22 @@ TEST(Scenes, CacheReturnsTheSameSSVs) {
   EXPECT_EQ(files, 1);  // ten bodies, one mesh, one entry
   Result<Scene> again = realizeScene(*spec, o);  // read back from the cache
   ASSERT_TRUE(again.ok()) << again.error();
-  ASSERT_EQ(again->bodies[0].ssvs->size(), first.bodies[0].ssvs->size());
-  for (std::size_t i = 0; i < first.bodies[0].ssvs->size(); ++i) {
-    EXPECT_TRUE(sameSSV((*again->bodies[0].ssvs)[i], (*first.bodies[0].ssvs)[i]));
-  }
-  for (std::size_t i = 0; i < first.bodies.size(); ++i) {
-    EXPECT_EQ(again->bodies[i].pose.p, first.bodies[i].pose.p);
+  // The read-back scene is the computed one: the same SSVs, bit for bit, and the same poses.
+  // The Release run also compares with tori10() (the shared cache, or a second computation);
+  // under the sanitizers that second torus approximation (~1 min) is left out.
+  std::vector<const Scene*> refs = {&*computed};
+#ifndef SSV_SANITIZED
+  refs.push_back(&tori10());
+#endif
+  for (const Scene* ref : refs) {
+    ASSERT_EQ(again->bodies.size(), ref->bodies.size());
+    ASSERT_EQ(again->bodies[0].ssvs->size(), ref->bodies[0].ssvs->size());
+    for (std::size_t i = 0; i < ref->bodies[0].ssvs->size(); ++i) {
+      EXPECT_TRUE(sameSSV((*again->bodies[0].ssvs)[i], (*ref->bodies[0].ssvs)[i]));
+    }
+    for (std::size_t i = 0; i < ref->bodies.size(); ++i) {
+      EXPECT_EQ(again->bodies[i].pose.p, ref->bodies[i].pose.p);
+    }
   }
 }
 
