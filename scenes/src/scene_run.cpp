@@ -28,6 +28,7 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   wo.hz = options.hz;
   wo.mode = options.mode;
   if (options.solverIterations > 0) wo.solverIterations = options.solverIterations;
+  wo.contacts.reduce = options.reduceContacts;
   Result<std::unique_ptr<sim::World>> built = buildWorld(scene, wo, options.progress);
   if (!built.ok()) return Result<RunResult>::failure(built.error());
   sim::World& world = **built;

@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <new>
 
+#include "ssv/geometry/assert.h"
 #include "ssv/geometry/collide.h"
+#include "ssv/geometry/contact_reduction.h"
 #include "ssv/sim/bullet_convert.h"
 #include "ssv/sim/ssv_body_shape.h"
 
@@ -43,10 +45,36 @@ double sweepBound(const btCollisionObject* obj, double radius, double dt) {
                static_cast<double>(body->getAngularVelocity().length()) * radius);
 }
 
+// World velocity (m/s) of the material point of `obj` at world position `p`; 0 for static
+// objects and non-rigid bodies.
+Vec3 pointVelocity(const btCollisionObject* obj, const Vec3& p) {
+  const btRigidBody* body = btRigidBody::upcast(obj);
+  if (body == nullptr || body->isStaticOrKinematicObject()) return Vec3::Zero();
+  const Vec3 w = toEigen(body->getAngularVelocity());
+  return toEigen(body->getLinearVelocity()) + w.cross(p - toEigen(body->getCenterOfMassPosition()));
+}
+
 // Distance from point p to the solid box [-h, h] (0 inside).
 double pointBoxDistance(const Vec3& p, const Vec3& h) {
   const Vec3 d = (p.cwiseAbs() - h).cwiseMax(0.0);
   return d.norm();
+}
+
+// Feature keys of the points of `m`: (id, occurrence of that id within the whole narrow-phase
+// manifold, points dropped by the reduction included, so that the key of a kept point does not
+// depend on which of its siblings the reduction kept).
+std::array<int, kMaxManifoldPoints> featureOccurrence(const Manifold& m) {
+  std::array<int, kMaxManifoldPoints> occurrence{};
+  for (int k = 0; k < m.pointCount; ++k)
+    for (int l = 0; l < k; ++l)
+      occurrence[static_cast<size_t>(k)] += (m.points[static_cast<size_t>(l)].id == m.points[static_cast<size_t>(k)].id);
+  return occurrence;
+}
+
+// Whether Bullet point p holds the feature of point k of m (m_index0 = id, m_index1 = occurrence).
+bool isFeature(const btManifoldPoint& p, const Manifold& m, const std::array<int, kMaxManifoldPoints>& occurrence,
+               int k) {
+  return p.m_index0 == static_cast<int>(m.points[static_cast<size_t>(k)].id) && p.m_index1 == occurrence[static_cast<size_t>(k)];
 }
 
 }  // namespace
@@ -55,18 +83,21 @@ double pointBoxDistance(const Vec3& p, const Vec3& h) {
 struct SSVCollisionAlgorithm::Emit {
   const btCollisionObject* objA;
   const btCollisionObject* objB;
-  Transform worldA;      // pose of A's collision frame (the frame the SSV manifold is in)
-  btTransform invObjA;   // inverses of the collision objects' world transforms
-  btTransform invObjB;
+  // Pose of A's collision frame (the frame the SSV manifold is in) and A's frame in B's. Both
+  // objects are top-level (see the header), so their collision frames are their object frames
+  // and a point in A's frame IS Bullet's m_localPointA.
+  Transform worldA;
+  Transform aInB;
   btScalar friction, restitution, rollingFriction, spinningFriction;
   btManifoldResult* result;  // closest-points mode only
   bool closestPoints;
 
   // The geometry and material of a contact point (new or carried over from the last step).
-  void fill(btManifoldPoint& pt, const btVector3& wA, const btVector3& wB, const btVector3& normalOnB,
-            double separation, int partA, int partB) const {
-    pt.m_localPointA = invObjA * wA;
-    pt.m_localPointB = invObjB * wB;
+  void fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA, const btVector3& wB,
+            const btVector3& normalOnB, int partA, int partB) const {
+    pt.m_localPointA = toBt(mp.pointA);
+    pt.m_localPointB = toBt(aInB.apply(mp.pointB));
+    const double separation = mp.separation;
     pt.m_positionWorldOnA = wA;
     pt.m_positionWorldOnB = wB;
     pt.m_normalWorldOnB = normalOnB;
@@ -80,26 +111,25 @@ struct SSVCollisionAlgorithm::Emit {
     pt.m_contactPointFlags = 0;
   }
 
-  void operator()(btPersistentManifold* pm, const Manifold& m, int partA, int partB) const {
+  // Writes the points of `m` whose bit is set in `keepMask` (bit k = point k) into `pm`.
+  void operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask, int partA,
+                  int partB) const {
     if (closestPoints) {
       emitClosest(pm, m, partA, partB);
       return;
     }
-    // Feature keys of the new points: (id, occurrence of that id within this manifold).
-    std::array<int, kMaxManifoldPoints> occurrence{};
-    for (int k = 0; k < m.pointCount; ++k)
-      for (int l = 0; l < k; ++l) occurrence[static_cast<size_t>(k)] += (m.points[static_cast<size_t>(l)].id == m.points[static_cast<size_t>(k)].id);
-    auto sameFeature = [&](const btManifoldPoint& p, int k) {
-      return p.m_index0 == static_cast<int>(m.points[static_cast<size_t>(k)].id) && p.m_index1 == occurrence[static_cast<size_t>(k)];
-    };
-    // Drop points the narrow phase no longer reports.
+    const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(m);
+    auto kept = [&](int k) { return (keepMask >> k) & 1u; };
+    auto sameFeature = [&](const btManifoldPoint& p, int k) { return isFeature(p, m, occurrence, k); };
+    // Drop points the narrow phase no longer reports (or the reduction no longer keeps).
     for (int i = pm->getNumContacts() - 1; i >= 0; --i) {
       bool keep = false;
-      for (int k = 0; k < m.pointCount && !keep; ++k) keep = sameFeature(pm->getContactPoint(i), k);
+      for (int k = 0; k < m.pointCount && !keep; ++k) keep = kept(k) && sameFeature(pm->getContactPoint(i), k);
       if (!keep) pm->removeContactPoint(i);
     }
     const btVector3 normalOnB = toBt(-(worldA.R * m.normal));  // on B, pointing to A
     for (int k = 0; k < m.pointCount; ++k) {
+      if (!kept(k)) continue;
       const ManifoldPoint& mp = m.points[static_cast<size_t>(k)];
       const btVector3 wA = toBt(worldA.apply(mp.pointA));
       const btVector3 wB = toBt(worldA.apply(mp.pointB));
@@ -110,11 +140,11 @@ struct SSVCollisionAlgorithm::Emit {
         // Same feature as last step: update the geometry in place and keep the accumulated
         // impulses, lifetime and user data — what btPersistentManifold::replaceContactPoint does,
         // without building and copying a whole btManifoldPoint.
-        fill(pm->getContactPoint(slot), wA, wB, normalOnB, mp.separation, partA, partB);
+        fill(pm->getContactPoint(slot), mp, wA, wB, normalOnB, partA, partB);
         continue;
       }
-      btManifoldPoint pt(invObjA * wA, invObjB * wB, normalOnB, mp.separation);
-      fill(pt, wA, wB, normalOnB, mp.separation, partA, partB);
+      btManifoldPoint pt(btVector3(0, 0, 0), btVector3(0, 0, 0), normalOnB, mp.separation);  // zeroes the rest
+      fill(pt, mp, wA, wB, normalOnB, partA, partB);
       pt.m_index0 = static_cast<int>(mp.id);
       pt.m_index1 = occurrence[static_cast<size_t>(k)];
       pm->addManifoldPoint(pt);
@@ -143,8 +173,8 @@ struct SSVCollisionAlgorithm::Emit {
 };
 
 SSVCollisionAlgorithm::SSVCollisionAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
-                                             bool closestPoints)
-    : btCollisionAlgorithm(ci), closestPoints_(closestPoints) {}
+                                             bool closestPoints, const SSVContactOptions& options)
+    : btCollisionAlgorithm(ci), options_(options), closestPoints_(closestPoints) {}
 
 SSVCollisionAlgorithm::~SSVCollisionAlgorithm() {
   for (const Entry& e : entries_) m_dispatcher->releaseManifold(e.manifold);
@@ -189,8 +219,6 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   emit.objA = wA->getCollisionObject();
   emit.objB = wB->getCollisionObject();
   emit.worldA = toEigen(wA->getWorldTransform());
-  emit.invObjA = emit.objA->getWorldTransform().inverse();
-  emit.invObjB = emit.objB->getWorldTransform().inverse();
   emit.friction = btManifoldResult::calculateCombinedFriction(emit.objA, emit.objB);
   emit.restitution = btManifoldResult::calculateCombinedRestitution(emit.objA, emit.objB);
   emit.rollingFriction = btManifoldResult::calculateCombinedRollingFriction(emit.objA, emit.objB);
@@ -220,25 +248,26 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
 
   const Transform worldB = toEigen(wB->getWorldTransform());
   const Transform bInA = emit.worldA.inverse() * worldB;
+  emit.aInB = bInA.inverse();
   next_.clear();
   cursor_ = 0;
 
+  // Narrow phase for every candidate SSV pair (A's part, B's part), then the reduction, then
+  // the writes into the persistent manifolds.
+  pending_.clear();
   if (typeA == kSSVBodyShapeType) {
     const auto* shapeA = static_cast<const SSVBodyShape*>(wA->getCollisionShape());
     pairs_.clear();
     SSVBodyShape::overlappingPairs(*shapeA, *shapeB, bInA, margin, &pairs_);
-    for (const auto& [i, j] : pairs_) {
-      const Manifold m = collide(shapeA->ssvs()[static_cast<size_t>(i)], shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin);
-      emit(manifoldFor(pairKey(i, j), emit.objA, emit.objB, threshold), m, i, j);
-    }
+    for (const auto& [i, j] : pairs_)
+      pending_.push_back({i, j, collide(shapeA->ssvs()[static_cast<size_t>(i)], shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin)});
   } else if (typeA == STATIC_PLANE_PROXYTYPE) {
     const auto* plane = static_cast<const btStaticPlaneShape*>(wA->getCollisionShape());
     const Plane p{toEigen(plane->getPlaneNormal()), plane->getPlaneConstant()};
     for (int j = 0; j < shapeB->size(); ++j) {
       const BoundingSphere& s = shapeB->sphere(j);
       if (p.normal.dot(bInA.apply(s.center)) - p.offset - s.radius >= margin) continue;
-      const Manifold m = collidePlaneSSV(p, shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin);
-      emit(manifoldFor(pairKey(0, j), emit.objA, emit.objB, threshold), m, 0, j);
+      pending_.push_back({0, j, collidePlaneSSV(p, shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin)});
     }
   } else {
     const auto* box = static_cast<const btBoxShape*>(wA->getCollisionShape());
@@ -246,13 +275,70 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     for (int j = 0; j < shapeB->size(); ++j) {
       const BoundingSphere& s = shapeB->sphere(j);
       if (pointBoxDistance(bInA.apply(s.center), b.halfExtents) - s.radius >= margin) continue;
-      const Manifold m = collideBoxSSV(b, shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin);
-      emit(manifoldFor(pairKey(0, j), emit.objA, emit.objB, threshold), m, 0, j);
+      pending_.push_back({0, j, collideBoxSSV(b, shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin)});
     }
+  }
+  reduce(emit, dt);
+  for (const Pending& q : pending_) {
+    // No points, no manifold (an empty one would still go through Bullet's island sort and the
+    // solver's set-up every step); a manifold of the last step that gets none is released below.
+    if (q.keepMask == 0) continue;
+    emit(manifoldFor(pairKey(q.partA, q.partB), emit.objA, emit.objB, threshold), q.manifold, q.keepMask,
+         q.partA, q.partB);
   }
   for (; cursor_ < entries_.size(); ++cursor_) m_dispatcher->releaseManifold(entries_[cursor_].manifold);
   entries_.swap(next_);
   next_.clear();
+}
+
+void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
+  for (Pending& q : pending_) q.keepMask = (1u << q.manifold.pointCount) - 1u;
+  if (closestPoints_ || !options_.reduce) return;
+  // Candidates with their predicted gaps first; the persistence lookup only when the
+  // reduction can drop anything.
+  candidates_.clear();
+  int required = 0;
+  for (const Pending& q : pending_) {
+    for (int k = 0; k < q.manifold.pointCount; ++k) {
+      const ManifoldPoint& mp = q.manifold.points[static_cast<size_t>(k)];
+      ContactCandidate cand{0.5 * (mp.pointA + mp.pointB), q.manifold.normal, mp.separation, mp.separation, false};
+      if (dt > 0.0) {
+        // Gap after this step at the current velocities: a point about to close (an impact,
+        // including a speculative point of a fast body) is required, whatever its spread.
+        const Vec3 pw = emit.worldA.apply(cand.point);
+        const Vec3 vRel = pointVelocity(emit.objB, pw) - pointVelocity(emit.objA, pw);
+        cand.predictedSeparation = mp.separation + dt * (emit.worldA.R * q.manifold.normal).dot(vRel);
+      }
+      required += isRequiredContact(cand, options_.reduction);
+      candidates_.push_back(cand);
+    }
+  }
+  const int n = static_cast<int>(candidates_.size());
+  // Nothing worth dropping: at most a cluster's worth of optional points, or an impact / deep
+  // overlap where at least half the points are required anyway.
+  if (n - required <= options_.reduction.maxPointsPerCluster || 2 * required >= n) return;
+  size_t c = 0;
+  size_t e = 0;  // merge cursor in entries_ (last step's manifolds, sorted by key like pending_)
+  for (const Pending& q : pending_) {
+    const std::uint64_t key = pairKey(q.partA, q.partB);
+    while (e < entries_.size() && entries_[e].key < key) ++e;
+    const btPersistentManifold* last = (e < entries_.size() && entries_[e].key == key) ? entries_[e].manifold : nullptr;
+    const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(q.manifold);
+    for (int k = 0; k < q.manifold.pointCount; ++k, ++c) {
+      bool persistent = false;
+      for (int i = 0; last != nullptr && i < last->getNumContacts() && !persistent; ++i)
+        persistent = isFeature(last->getContactPoint(i), q.manifold, occurrence, k);
+      candidates_[c].persistent = persistent;
+    }
+  }
+  keep_.resize(candidates_.size());
+  reduceContacts(candidates_, keep_, options_.reduction);
+  c = 0;
+  for (Pending& q : pending_) {
+    q.keepMask = 0;
+    for (int k = 0; k < q.manifold.pointCount; ++k, ++c)
+      if (keep_[c]) q.keepMask |= 1u << k;
+  }
 }
 
 void SSVCollisionAlgorithm::getAllContactManifolds(btManifoldArray& manifoldArray) {
@@ -266,18 +352,24 @@ btCollisionAlgorithm* SSVCollisionAlgorithm::CreateFunc::CreateCollisionAlgorith
   // configuration and btPoolAllocator does not check it in release builds. The dispatcher's
   // freeCollisionAlgorithm falls back to btAlignedFree for pointers outside its pool.
   void* mem = btAlignedAlloc(sizeof(SSVCollisionAlgorithm), 16);
-  return new (mem) SSVCollisionAlgorithm(ci, closestPoints_);
+  return new (mem) SSVCollisionAlgorithm(ci, closestPoints_, options_);
+}
+
+void registerSSVCollision(btCollisionDispatcher* dispatcher, SSVCollisionAlgorithm::CreateFunc* contactFunc,
+                          SSVCollisionAlgorithm::CreateFunc* closestFunc) {
+  SSV_ASSERT(!contactFunc->closestPoints_ && closestFunc->closestPoints_);
+  for (int t = 0; t < MAX_BROADPHASE_COLLISION_TYPES; ++t) {
+    dispatcher->registerCollisionCreateFunc(kSSVBodyShapeType, t, contactFunc);
+    dispatcher->registerCollisionCreateFunc(t, kSSVBodyShapeType, contactFunc);
+    dispatcher->registerClosestPointsCreateFunc(kSSVBodyShapeType, t, closestFunc);
+    dispatcher->registerClosestPointsCreateFunc(t, kSSVBodyShapeType, closestFunc);
+  }
 }
 
 void registerSSVCollision(btCollisionDispatcher* dispatcher) {
   static SSVCollisionAlgorithm::CreateFunc contactFunc(false);
   static SSVCollisionAlgorithm::CreateFunc closestFunc(true);
-  for (int t = 0; t < MAX_BROADPHASE_COLLISION_TYPES; ++t) {
-    dispatcher->registerCollisionCreateFunc(kSSVBodyShapeType, t, &contactFunc);
-    dispatcher->registerCollisionCreateFunc(t, kSSVBodyShapeType, &contactFunc);
-    dispatcher->registerClosestPointsCreateFunc(kSSVBodyShapeType, t, &closestFunc);
-    dispatcher->registerClosestPointsCreateFunc(t, kSSVBodyShapeType, &closestFunc);
-  }
+  registerSSVCollision(dispatcher, &contactFunc, &closestFunc);
 }
 
 }  // namespace ssv::sim

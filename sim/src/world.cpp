@@ -44,6 +44,7 @@ struct World::Impl {
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+  std::unique_ptr<SSVCollisionAlgorithm::CreateFunc> ssvContactFunc, ssvClosestFunc;  // ssv mode
   std::unique_ptr<btDiscreteDynamicsWorld> world;
   ShapeStore shapes;
   std::vector<std::unique_ptr<SSVBodyShape>> ssvShapes;
@@ -83,7 +84,11 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.world->setGravity(toBt(options.gravity));
   s.world->getSolverInfo().m_numIterations = options.solverIterations;
   s.world->getSolverInfo().m_leastSquaresResidualThreshold = options.solverResidual;
-  if (options.mode == CollisionMode::kSsv) registerSSVCollision(s.dispatcher.get());
+  if (options.mode == CollisionMode::kSsv) {
+    s.ssvContactFunc = std::make_unique<SSVCollisionAlgorithm::CreateFunc>(false, options.contacts);
+    s.ssvClosestFunc = std::make_unique<SSVCollisionAlgorithm::CreateFunc>(true, options.contacts);
+    registerSSVCollision(s.dispatcher.get(), s.ssvContactFunc.get(), s.ssvClosestFunc.get());
+  }
   if (options.mode == CollisionMode::kMesh) registerGImpactCollision(s.dispatcher.get());
 }
 

@@ -199,9 +199,18 @@ TEST(World, HullModeDecomposesTorus) {
 
 // Contacts stack: 5 tori (8-LSS rings) stacked flat with seeded jitter stand for 10 s.
 TEST(World, TorusStackStands) {
-  for (CollisionMode mode : {CollisionMode::kSsv, CollisionMode::kBullet}) {
+  // ssv with the contact reduction (default), ssv with every narrow-phase point, bullet.
+  struct Case {
+    CollisionMode mode;
+    bool reduce;
+    const char* name;
+  };
+  for (const Case& c : {Case{CollisionMode::kSsv, true, "ssv"}, Case{CollisionMode::kSsv, false, "ssv, all contacts"},
+                        Case{CollisionMode::kBullet, true, "bullet"}}) {
+    const CollisionMode mode = c.mode;
     WorldOptions opt;
     opt.mode = mode;
+    opt.contacts.reduce = c.reduce;
     World w(opt);
     w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
     test::SplitMix64 rng(2024);
@@ -224,12 +233,21 @@ TEST(World, TorusStackStands) {
       for (int i = 0; i < n; ++i)
         maxTilt = std::max(maxTilt, std::acos(std::min(1.0, (w.bodyPose(i).R * Vec3::UnitZ()).z())));
     }
-    std::printf("torus stack (%s): settled top %.4f m, after 10 s %.4f m, max tilt %.3g deg, max penetration %.3g m\n",
-                collisionModeName(mode), settled, w.centerOfMass(n - 1).z(), maxTilt * 180 / 3.14159265, maxPen);
-    SCOPED_TRACE(collisionModeName(mode));
+    std::printf("torus stack (%s): settled top %.4f m, after 10 s %.4f m, max tilt %.3g deg, max penetration %.3g m, %d contact points\n",
+                c.name, settled, w.centerOfMass(n - 1).z(), maxTilt * 180 / 3.14159265, maxPen, w.contactPointCount());
+    SCOPED_TRACE(c.name);
     EXPECT_GE(w.centerOfMass(n - 1).z(), 0.98 * settled);
     EXPECT_LT(maxTilt * 180 / 3.14159265, 5.0);
     EXPECT_LT(maxPen, 1e-3);
+    // At rest nothing is ≥ 2 mm deep, so the reduction leaves one cluster of ≤ 4 points per
+    // interface (5 interfaces: ground + 4 torus pairs); without it every ring crossing counts.
+    if (mode == CollisionMode::kSsv) {
+      if (c.reduce) {
+        EXPECT_LE(w.contactPointCount(), 4 * n);
+      } else {
+        EXPECT_GT(w.contactPointCount(), 4 * n);
+      }
+    }
   }
 }
 

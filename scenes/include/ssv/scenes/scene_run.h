@@ -18,6 +18,7 @@ struct RunOptions {
   double sampleHz = 60.0;  ///< pose samples per second (replay, tilt/height curves)
   bool progress = false;   ///< progress on stderr
   int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 100)
+  bool reduceContacts = true;  ///< ssv mode: WorldOptions::contacts.reduce
 };
 
 struct RunResult {

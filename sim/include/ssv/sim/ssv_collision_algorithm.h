@@ -7,9 +7,12 @@
 ///
 /// Per body pair the algorithm keeps ONE btPersistentManifold PER SSV PAIR whose bounding spheres
 /// are within the speculative margin (as btCompoundCollisionAlgorithm keeps one child manifold per
-/// child pair). Each manifold receives the exact narrow-phase manifold of its SSV pair (≤ 4
-/// points, which is what btPersistentManifold holds), so Bullet's area-maximising point reduction
-/// never drops support points of a stack. Warm starting matches points by the narrow phase's
+/// child pair). The narrow-phase manifolds of all SSV pairs of the body pair are computed first;
+/// then the contact reduction (SSVContactOptions, ssv::reduceContacts) chooses the points the
+/// solver gets — per cluster of similar normals the ≤ 4 spread ones, plus every point that is
+/// ≥ 1 mm deep now or at the end of the step — and each SSV-pair manifold receives its chosen
+/// points (≤ 4, which is what btPersistentManifold holds, so Bullet's own point replacement never
+/// runs). Warm starting matches points by the narrow phase's
 /// feature ids (stored in btManifoldPoint::m_index0, occurrence in m_index1; m_partId0/1 are the
 /// SSV indices) instead of Bullet's nearest-point cache, so close points cannot steal each
 /// other's impulses; points the narrow phase no longer reports are removed.
@@ -27,7 +30,9 @@
 #include <utility>
 #include <vector>
 
+#include "ssv/geometry/contact_reduction.h"
 #include "ssv/geometry/manifold.h"
+#include "ssv/sim/ssv_contact_options.h"
 
 class btPersistentManifold;
 
@@ -37,8 +42,10 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
  public:
   /// `closestPoints`: created from the closest-points table (btCollisionWorld::contactTest,
   /// contactPairTest); then points go through the btManifoldResult given to processCollision
-  /// (honouring its m_closestPointDistanceThreshold) instead of into the persistent manifolds.
-  SSVCollisionAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, bool closestPoints);
+  /// (honouring its m_closestPointDistanceThreshold) instead of into the persistent manifolds,
+  /// unreduced.
+  SSVCollisionAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, bool closestPoints,
+                        const SSVContactOptions& options = {});
   ~SSVCollisionAlgorithm() override;
 
   void processCollision(const btCollisionObjectWrapper* body0Wrap,
@@ -55,11 +62,13 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   int manifoldCount() const { return static_cast<int>(entries_.size()); }
 
   struct CreateFunc : public btCollisionAlgorithmCreateFunc {
-    explicit CreateFunc(bool closestPoints) : closestPoints_(closestPoints) {}
+    explicit CreateFunc(bool closestPoints, const SSVContactOptions& options = {})
+        : closestPoints_(closestPoints), options_(options) {}
     btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                    const btCollisionObjectWrapper* body0Wrap,
                                                    const btCollisionObjectWrapper* body1Wrap) override;
     bool closestPoints_;
+    SSVContactOptions options_;
   };
 
  private:
@@ -68,12 +77,25 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
     btPersistentManifold* manifold;
   };
   struct Emit;
+  /// The narrow-phase manifold of one SSV pair (A's part, B's part) in this call.
+  struct Pending {
+    int partA, partB;
+    Manifold manifold;
+    unsigned keepMask = 0;  ///< bit k: point k survives the contact reduction
+  };
+  /// Sets every Pending's keepMask (all points in closest-points mode or with reduction off);
+  /// dt = the step (s), 0 when unknown.
+  void reduce(const Emit& emit, double dt);
   btPersistentManifold* manifoldFor(std::uint64_t key, const btCollisionObject* a,
                                     const btCollisionObject* b, double threshold);
 
   std::vector<Entry> entries_;  ///< sorted by key
   std::vector<Entry> next_;     ///< scratch: entries of the current call
   std::vector<std::pair<int, int>> pairs_;  ///< scratch: candidate SSV pairs
+  std::vector<Pending> pending_;           ///< scratch
+  std::vector<ContactCandidate> candidates_;  ///< scratch
+  std::vector<std::uint8_t> keep_;          ///< scratch
+  SSVContactOptions options_;
   size_t cursor_ = 0;           ///< merge position in entries_ during processCollision
   bool closestPoints_;
 };
@@ -82,5 +104,10 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
 /// shape type t, in both the contact-point and the closest-point tables (see ssv_body_shape.h
 /// for why all of them). The create functions are static objects; call once per dispatcher.
 void registerSSVCollision(btCollisionDispatcher* dispatcher);
+/// The same with caller-owned create functions (e.g. with non-default SSVContactOptions):
+/// `contactFunc` made with closestPoints = false, `closestFunc` with true; both must outlive
+/// the dispatcher.
+void registerSSVCollision(btCollisionDispatcher* dispatcher, SSVCollisionAlgorithm::CreateFunc* contactFunc,
+                          SSVCollisionAlgorithm::CreateFunc* closestFunc);
 
 }  // namespace ssv::sim

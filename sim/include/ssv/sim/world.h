@@ -17,6 +17,7 @@
 #include "ssv/geometry/ssv.h"
 #include "ssv/geometry/triangle_mesh.h"
 #include "ssv/sim/bullet_shapes.h"
+#include "ssv/sim/ssv_contact_options.h"
 
 class btDiscreteDynamicsWorld;
 class btRigidBody;
@@ -51,6 +52,7 @@ struct WorldOptions {
   double solverResidual = 1e-3;
   CollisionMode mode = CollisionMode::kSsv;
   double speculative = kSpeculativeDistance;  ///< ssv mode: contact margin (m)
+  SSVContactOptions contacts;            ///< ssv mode: contact reduction (ssv_contact_options.h)
   double friction = 0.5;                 ///< friction of every body and static (Bullet combines by product)
   double restitution = 0.0;
   /// Bullet's deactivation ("sleeping"). Off by default so a resting body is really simulated

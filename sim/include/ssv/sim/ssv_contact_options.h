@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// Options of the SSV narrow phase's Bullet adapter (ssv_collision_algorithm.h), without Bullet.
+
+#include "ssv/geometry/contact_reduction.h"
+
+namespace ssv::sim {
+
+/// How the adapter turns narrow-phase manifolds into solver contacts.
+struct SSVContactOptions {
+  /// Contact reduction per body pair (ssv::reduceContacts): of all the SSV-pair points, keep
+  /// the spread ones of every normal cluster plus every point that is deep or about to close.
+  /// A resting torus on a torus then gives the solver 4 points instead of 16. Skipped when it
+  /// could drop at most maxPointsPerCluster points, or when at least half the points are
+  /// required anyway (an impact or a deep overlap). false: every narrow-phase point becomes a
+  /// solver contact.
+  bool reduce = true;
+  ContactReductionOptions reduction;  ///< see contact_reduction.h (defaults: 4 per cluster)
+};
+
+}  // namespace ssv::sim
