@@ -298,6 +298,7 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
   // reduction can drop anything.
   candidates_.clear();
   int required = 0;
+  double deepest = 0.0;
   for (const Pending& q : pending_) {
     for (int k = 0; k < q.manifold.pointCount; ++k) {
       const ManifoldPoint& mp = q.manifold.points[static_cast<size_t>(k)];
@@ -310,13 +311,14 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
         cand.predictedSeparation = mp.separation + dt * (emit.worldA.R * q.manifold.normal).dot(vRel);
       }
       required += isRequiredContact(cand, options_.reduction);
+      deepest = std::min(deepest, mp.separation);
       candidates_.push_back(cand);
     }
   }
   const int n = static_cast<int>(candidates_.size());
-  // Nothing worth dropping: at most a cluster's worth of optional points, or an impact / deep
-  // overlap where at least half the points are required anyway.
-  if (n - required <= options_.reduction.maxPointsPerCluster || 2 * required >= n) return;
+  // Nothing worth dropping (at most a cluster's worth of optional points), or a deep overlap
+  // (bodies created interpenetrating, a blow-up), where the solver should see every point.
+  if (n - required <= options_.reduction.maxPointsPerCluster || deepest <= -options_.noReductionDeeperThan) return;
   size_t c = 0;
   size_t e = 0;  // merge cursor in entries_ (last step's manifolds, sorted by key like pending_)
   for (const Pending& q : pending_) {

@@ -11,10 +11,13 @@ struct SSVContactOptions {
   /// Contact reduction per body pair (ssv::reduceContacts): of all the SSV-pair points, keep
   /// the spread ones of every normal cluster plus every point that is deep or about to close.
   /// A resting torus on a torus then gives the solver 4 points instead of 16. Skipped when it
-  /// could drop at most maxPointsPerCluster points, or when at least half the points are
-  /// required anyway (an impact or a deep overlap). false: every narrow-phase point becomes a
-  /// solver contact.
+  /// could drop at most maxPointsPerCluster points, or for a deep overlap (below). false: every
+  /// narrow-phase point becomes a solver contact.
   bool reduce = true;
+  /// A body pair whose deepest point is at least this deep (m) is not reduced: that is no
+  /// resting contact but bodies created interpenetrating or a blow-up, and separating them
+  /// robustly wants every point. 1 cm = twice kLinearSlop.
+  double noReductionDeeperThan = 0.01;
   ContactReductionOptions reduction;  ///< see contact_reduction.h (defaults: 4 per cluster)
 };
 
