@@ -45,13 +45,25 @@ double sweepBound(const btCollisionObject* obj, double radius, double dt) {
                static_cast<double>(body->getAngularVelocity().length()) * radius);
 }
 
-// World velocity (m/s) of the material point of `obj` at world position `p`; 0 for static
-// objects and non-rigid bodies.
-Vec3 pointVelocity(const btCollisionObject* obj, const Vec3& p) {
+// Rigid motion of a collision object, expressed in some frame F: the velocity of F's material
+// point x is v + w × (x − c). Zero for static objects and non-rigid bodies.
+struct Motion {
+  Vec3 v = Vec3::Zero();  // linear velocity of the centre of mass (m/s)
+  Vec3 w = Vec3::Zero();  // angular velocity (rad/s)
+  Vec3 c = Vec3::Zero();  // centre of mass
+  Vec3 at(const Vec3& x) const { return v + w.cross(x - c); }
+};
+
+// The motion of `obj` in the frame whose world pose is `frame`.
+Motion motionIn(const btCollisionObject* obj, const Transform& frame) {
+  Motion m;
   const btRigidBody* body = btRigidBody::upcast(obj);
-  if (body == nullptr || body->isStaticOrKinematicObject()) return Vec3::Zero();
-  const Vec3 w = toEigen(body->getAngularVelocity());
-  return toEigen(body->getLinearVelocity()) + w.cross(p - toEigen(body->getCenterOfMassPosition()));
+  if (body == nullptr || body->isStaticOrKinematicObject()) return m;
+  const Mat3 Rt = frame.R.transpose();
+  m.v = Rt * toEigen(body->getLinearVelocity());
+  m.w = Rt * toEigen(body->getAngularVelocity());
+  m.c = Rt * (toEigen(body->getCenterOfMassPosition()) - frame.p);
+  return m;
 }
 
 // Distance from point p to the solid box [-h, h] (0 inside).
@@ -299,6 +311,11 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
   candidates_.clear();
   int required = 0;
   double deepest = 0.0;
+  Motion motionA, motionB;  // in A's frame, where the manifolds are
+  if (dt > 0.0) {
+    motionA = motionIn(emit.objA, emit.worldA);
+    motionB = motionIn(emit.objB, emit.worldA);
+  }
   for (const Pending& q : pending_) {
     for (int k = 0; k < q.manifold.pointCount; ++k) {
       const ManifoldPoint& mp = q.manifold.points[static_cast<size_t>(k)];
@@ -306,9 +323,8 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
       if (dt > 0.0) {
         // Gap after this step at the current velocities: a point about to close (an impact,
         // including a speculative point of a fast body) is required, whatever its spread.
-        const Vec3 pw = emit.worldA.apply(cand.point);
-        const Vec3 vRel = pointVelocity(emit.objB, pw) - pointVelocity(emit.objA, pw);
-        cand.predictedSeparation = mp.separation + dt * (emit.worldA.R * q.manifold.normal).dot(vRel);
+        const Vec3 vRel = motionB.at(cand.point) - motionA.at(cand.point);  // A's frame
+        cand.predictedSeparation = mp.separation + dt * q.manifold.normal.dot(vRel);
       }
       required += isRequiredContact(cand, options_.reduction);
       deepest = std::min(deepest, mp.separation);
