@@ -29,6 +29,7 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   wo.mode = options.mode;
   if (options.solverIterations > 0) wo.solverIterations = options.solverIterations;
   wo.contacts.reduce = options.reduceContacts;
+  if (!options.contactCache) wo.contacts.cacheTolerance = 0.0;
   Result<std::unique_ptr<sim::World>> built = buildWorld(scene, wo, options.progress);
   if (!built.ok()) return Result<RunResult>::failure(built.error());
   sim::World& world = **built;

@@ -66,6 +66,30 @@ Motion motionIn(const btCollisionObject* obj, const Transform& frame) {
   return m;
 }
 
+// Upper bound (m) on how far any point within `radius` of B's origin moves in A's frame when B's
+// pose there goes from `from` to `to`: |Δp| + ‖ΔR‖·radius, with the Frobenius norm bounding the
+// spectral one (no trigonometry, exact for tiny rotations).
+double relativeDisplacementBound(const Transform& from, const Transform& to, double radius) {
+  return (to.p - from.p).norm() + (to.R - from.R).norm() * radius;
+}
+
+// Upper bound (m/s) on the speed, relative to A, of any point within `radius` of B's centre of
+// mass: |v_B − v_A(c_B)| + |ω_B − ω_A|·radius (world frame; static or non-rigid objects do not move).
+double relativeSpeedBound(const btCollisionObject* objA, const btCollisionObject* objB, double radius) {
+  btVector3 vA(0, 0, 0), wA(0, 0, 0), cA(0, 0, 0), vB(0, 0, 0), wB(0, 0, 0), cB(0, 0, 0);
+  auto motion = [](const btCollisionObject* obj, btVector3& v, btVector3& w, btVector3& c) {
+    const btRigidBody* body = btRigidBody::upcast(obj);
+    if (body == nullptr || body->isStaticOrKinematicObject()) return;
+    v = body->getLinearVelocity();
+    w = body->getAngularVelocity();
+    c = body->getCenterOfMassPosition();
+  };
+  motion(objA, vA, wA, cA);
+  motion(objB, vB, wB, cB);
+  const btVector3 vRel = vB - (vA + wA.cross(cB - cA));
+  return static_cast<double>(vRel.length()) + static_cast<double>((wB - wA).length()) * radius;
+}
+
 // Distance from point p to the solid box [-h, h] (0 inside).
 double pointBoxDistance(const Vec3& p, const Vec3& h) {
   const Vec3 d = (p.cwiseAbs() - h).cwiseMax(0.0);
@@ -247,8 +271,9 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   // (drop15 hits at up to 14 m/s, 6 cm per 240 Hz step) stop at contact instead of a step deep.
   // Resting bodies have no sweep, so stacks keep the fixed margin.
   const double dt = static_cast<double>(dispatchInfo.m_timeStep);
+  double sweep = 0.0;  // bound on how far any point of B moves relative to A in this step (m)
   if (!closestPoints_ && dt > 0.0) {
-    double sweep = sweepBound(wB->getCollisionObject(), shapeB->boundingRadius(), dt);
+    sweep = sweepBound(wB->getCollisionObject(), shapeB->boundingRadius(), dt);
     if (typeA == kSSVBodyShapeType) {
       sweep += sweepBound(wA->getCollisionObject(),
                           static_cast<const SSVBodyShape*>(wA->getCollisionShape())->boundingRadius(), dt);
@@ -264,30 +289,57 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   next_.clear();
   cursor_ = 0;
 
+  // The narrow phase of one SSV pair (A's part i, B's part j; i = 0 for a static plane or box).
+  const SSVBodyShape* shapeA =
+      typeA == kSSVBodyShapeType ? static_cast<const SSVBodyShape*>(wA->getCollisionShape()) : nullptr;
+  Plane plane;
+  Box box;
+  if (typeA == STATIC_PLANE_PROXYTYPE) {
+    const auto* ps = static_cast<const btStaticPlaneShape*>(wA->getCollisionShape());
+    plane = Plane{toEigen(ps->getPlaneNormal()), ps->getPlaneConstant()};
+  } else if (typeA == BOX_SHAPE_PROXYTYPE) {
+    box = Box{toEigen(static_cast<const btBoxShape*>(wA->getCollisionShape())->getHalfExtentsWithMargin())};
+  }
+  auto collidePair = [&](int i, int j) {
+    const SSV& b = shapeB->ssvs()[static_cast<size_t>(j)];
+    if (shapeA != nullptr) return collide(shapeA->ssvs()[static_cast<size_t>(i)], b, bInA, margin);
+    if (typeA == STATIC_PLANE_PROXYTYPE) return collidePlaneSSV(plane, b, bInA, margin);
+    return collideBoxSSV(box, b, bInA, margin);
+  };
+
+  // Body-pair cache: B has hardly moved relative to A since the last full narrow phase and
+  // cannot move much relative to A in this step, and that narrow phase's choice of points did
+  // not depend on depth or velocity (no required points).
+  reused_ = !closestPoints_ && pendingReusable_ && options_.cacheTolerance > 0.0 && dt > 0.0 &&
+            relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) +
+                    dt * relativeSpeedBound(emit.objA, emit.objB, shapeB->boundingRadius()) <=
+                options_.cacheTolerance &&
+            refreshKeptPoints(collidePair);
+  if (reused_) {
+    for (const Pending& q : refreshed_)
+      emit(manifoldFor(pairKey(q.partA, q.partB), emit.objA, emit.objB, threshold), q.manifold, q.keepMask, q.partA,
+           q.partB);
+    for (; cursor_ < entries_.size(); ++cursor_) m_dispatcher->releaseManifold(entries_[cursor_].manifold);
+    entries_.swap(next_);
+    next_.clear();
+    return;
+  }
+
   // Narrow phase for every candidate SSV pair (A's part, B's part), then the reduction, then
   // the writes into the persistent manifolds.
   pending_.clear();
-  if (typeA == kSSVBodyShapeType) {
-    const auto* shapeA = static_cast<const SSVBodyShape*>(wA->getCollisionShape());
+  pendingBInA_ = bInA;
+  if (shapeA != nullptr) {
     pairs_.clear();
     SSVBodyShape::overlappingPairs(*shapeA, *shapeB, bInA, margin, &pairs_);
-    for (const auto& [i, j] : pairs_)
-      pending_.push_back({i, j, collide(shapeA->ssvs()[static_cast<size_t>(i)], shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin)});
-  } else if (typeA == STATIC_PLANE_PROXYTYPE) {
-    const auto* plane = static_cast<const btStaticPlaneShape*>(wA->getCollisionShape());
-    const Plane p{toEigen(plane->getPlaneNormal()), plane->getPlaneConstant()};
-    for (int j = 0; j < shapeB->size(); ++j) {
-      const BoundingSphere& s = shapeB->sphere(j);
-      if (p.normal.dot(bInA.apply(s.center)) - p.offset - s.radius >= margin) continue;
-      pending_.push_back({0, j, collidePlaneSSV(p, shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin)});
-    }
+    for (const auto& [i, j] : pairs_) pending_.push_back({i, j, collidePair(i, j)});
   } else {
-    const auto* box = static_cast<const btBoxShape*>(wA->getCollisionShape());
-    const Box b{toEigen(box->getHalfExtentsWithMargin())};
     for (int j = 0; j < shapeB->size(); ++j) {
-      const BoundingSphere& s = shapeB->sphere(j);
-      if (pointBoxDistance(bInA.apply(s.center), b.halfExtents) - s.radius >= margin) continue;
-      pending_.push_back({0, j, collideBoxSSV(b, shapeB->ssvs()[static_cast<size_t>(j)], bInA, margin)});
+      const BoundingSphere& sj = shapeB->sphere(j);
+      const Vec3 c = bInA.apply(sj.center);
+      const double gap = typeA == STATIC_PLANE_PROXYTYPE ? plane.normal.dot(c) - plane.offset : pointBoxDistance(c, box.halfExtents);
+      if (gap - sj.radius >= margin) continue;
+      pending_.push_back({0, j, collidePair(0, j)});
     }
   }
   reduce(emit, dt);
@@ -305,6 +357,7 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
 
 void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
   for (Pending& q : pending_) q.keepMask = (1u << q.manifold.pointCount) - 1u;
+  pendingReusable_ = !closestPoints_;
   if (closestPoints_ || !options_.reduce) return;
   // Candidates with their predicted gaps first; the persistence lookup only when the
   // reduction can drop anything.
@@ -332,6 +385,7 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
     }
   }
   const int n = static_cast<int>(candidates_.size());
+  pendingReusable_ = required == 0;
   // Nothing worth dropping (at most a cluster's worth of optional points), or a deep overlap
   // (bodies created interpenetrating, a blow-up), where the solver should see every point.
   if (n - required <= options_.reduction.maxPointsPerCluster || deepest <= -options_.noReductionDeeperThan) return;
@@ -357,6 +411,30 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
     for (int k = 0; k < q.manifold.pointCount; ++k, ++c)
       if (keep_[c]) q.keepMask |= 1u << k;
   }
+}
+
+template <class CollidePair>
+bool SSVCollisionAlgorithm::refreshKeptPoints(const CollidePair& collidePair) {
+  refreshed_.clear();
+  for (const Pending& q : pending_) {
+    if (q.keepMask == 0) continue;
+    Pending fresh{q.partA, q.partB, collidePair(q.partA, q.partB)};
+    // Each kept feature of the reference must still be there; it keeps its place in the choice.
+    const std::array<int, kMaxManifoldPoints> refOcc = featureOccurrence(q.manifold);
+    const std::array<int, kMaxManifoldPoints> occ = featureOccurrence(fresh.manifold);
+    for (int k = 0; k < q.manifold.pointCount; ++k) {
+      if (((q.keepMask >> k) & 1u) == 0) continue;
+      int found = -1;
+      for (int l = 0; l < fresh.manifold.pointCount && found < 0; ++l)
+        if (fresh.manifold.points[static_cast<size_t>(l)].id == q.manifold.points[static_cast<size_t>(k)].id &&
+            occ[static_cast<size_t>(l)] == refOcc[static_cast<size_t>(k)])
+          found = l;
+      if (found < 0) return false;
+      fresh.keepMask |= 1u << found;
+    }
+    refreshed_.push_back(fresh);
+  }
+  return true;
 }
 
 void SSVCollisionAlgorithm::getAllContactManifolds(btManifoldArray& manifoldArray) {

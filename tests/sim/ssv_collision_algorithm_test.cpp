@@ -15,6 +15,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -254,6 +255,115 @@ TEST(SSVCollisionAlgorithm, OneManifoldPerSSVPairWithBulletConventions) {
   EXPECT_EQ(f.dispatcher.getNumManifolds(), 0);
   f.world.removeCollisionObject(&o0);
   f.world.removeCollisionObject(&o1);
+}
+
+// The body-pair cache (SSVContactOptions::cacheTolerance): while no point of B has moved more
+// than the tolerance relative to A since the last full narrow phase, only the SSV pairs that kept
+// points are collided again (the points stay exact); beyond it, when the bodies move fast enough
+// to cover it within the step, or when the last choice held required (deep) points, the whole
+// narrow phase and the reduction run again.
+TEST(SSVCollisionAlgorithm, BodyPairCacheReusesTheChoiceOnlyWithinTolerance) {
+  SSVContactOptions options;
+  options.cacheTolerance = 5e-4;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  SSVCollisionAlgorithm::CreateFunc contactFunc(false, options), closestFunc(true, options);
+  registerSSVCollision(&dispatcher, &contactFunc, &closestFunc);
+  world.getDispatchInfo().m_timeStep = 1.0 / 240.0;
+
+  // Two 8-capsule rings (R = 1, r = 0.25), the upper one turned by 22.5° and 0.5 mm deep: 16
+  // crossings, of which the reduction keeps 4.
+  SSVBodyShape ring(test::torusRingSSVs(1.0, 0.25));
+  btRigidBody lower(btRigidBody::btRigidBodyConstructionInfo(1.0, nullptr, &ring, btVector3(1, 1, 1)));
+  btRigidBody upper(btRigidBody::btRigidBodyConstructionInfo(1.0, nullptr, &ring, btVector3(1, 1, 1)));
+  const btVector3 start(0, 0, 0.4995);
+  upper.setWorldTransform(btTransform(btQuaternion(btVector3(0, 0, 1), SIMD_PI / 8), start));
+  world.addCollisionObject(&lower);
+  world.addCollisionObject(&upper);
+  auto algorithm = [&] {
+    btBroadphasePairArray& pairs = broadphase.getOverlappingPairCache()->getOverlappingPairArray();
+    EXPECT_EQ(pairs.size(), 1);
+    return dynamic_cast<SSVCollisionAlgorithm*>(pairs[0].m_algorithm);
+  };
+  struct Pt {
+    Vec3 onLower;
+    double distance;
+  };
+  // Every solver point (its point on the lower ring), checked against Bullet's convention.
+  auto points = [&] {
+    std::vector<Pt> out;
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+      const btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(m);
+      for (int k = 0; k < pm->getNumContacts(); ++k) {
+        const btManifoldPoint& p = pm->getContactPoint(k);
+        const Vec3 a = toEigen(p.getPositionWorldOnA()), b = toEigen(p.getPositionWorldOnB());
+        EXPECT_NEAR(p.getDistance(), (a - b).dot(toEigen(p.m_normalWorldOnB)), 1e-12);
+        out.push_back({pm->getBody0() == &lower ? a : b, p.getDistance()});
+      }
+    }
+    return out;
+  };
+  // Each solver point is a point of the unreduced closest-points query at this pose.
+  auto expectExact = [&](const std::vector<Pt>& pts) {
+    ContactCollector exact;
+    world.contactPairTest(&lower, &upper, exact);
+    EXPECT_EQ(exact.points.size(), 16u);
+    for (const Pt& p : pts) {
+      double best = 1.0;
+      for (const auto& q : exact.points) {
+        const Vec3 onLower = q.a == &lower ? q.pointA : q.pointB;
+        best = std::min(best, (onLower - p.onLower).norm() + std::abs(q.distance - p.distance));
+      }
+      EXPECT_LT(best, 1e-12);
+    }
+  };
+  auto moveUpperTo = [&](const btVector3& origin) {
+    btTransform t = upper.getWorldTransform();
+    t.setOrigin(origin);
+    upper.setWorldTransform(t);
+    world.updateAabbs();
+    world.performDiscreteCollisionDetection();
+  };
+
+  world.updateAabbs();
+  world.performDiscreteCollisionDetection();
+  ASSERT_NE(algorithm(), nullptr);
+  EXPECT_FALSE(algorithm()->reusedLastPoints());
+  const std::vector<Pt> first = points();
+  ASSERT_EQ(first.size(), 4u);
+  for (const Pt& p : first) EXPECT_NEAR(p.distance, -5e-4, 1e-9);
+
+  // 0.2 mm sideways and 0.1 mm down: within the tolerance, the same 4 crossings, exact.
+  moveUpperTo(start + btVector3(2e-4, 0, -1e-4));
+  EXPECT_TRUE(algorithm()->reusedLastPoints());
+  const std::vector<Pt> carried = points();
+  ASSERT_EQ(carried.size(), first.size());
+  for (const Pt& p : carried) EXPECT_NEAR(p.distance, -6e-4, 1e-9);  // the normals are vertical
+  expectExact(carried);
+
+  // 0.6 mm from where the full narrow phase last ran: it runs again.
+  moveUpperTo(start + btVector3(6e-4, 0, 0));
+  EXPECT_FALSE(algorithm()->reusedLastPoints());
+  expectExact(points());
+  moveUpperTo(start + btVector3(6e-4, 0, 0));
+  EXPECT_TRUE(algorithm()->reusedLastPoints());
+
+  // Not moved, but moving: 0.5 m/s covers 2 mm in the step, so the narrow phase runs.
+  upper.setLinearVelocity(btVector3(0, 0, -0.5));
+  moveUpperTo(start + btVector3(6e-4, 0, 0));
+  EXPECT_FALSE(algorithm()->reusedLastPoints());
+  upper.setLinearVelocity(btVector3(0, 0, 0));
+
+  // 1.5 mm deep: every point is required (≥ 1 mm deep), so the choice is re-judged every step.
+  moveUpperTo(start + btVector3(6e-4, 0, -1e-3));
+  EXPECT_FALSE(algorithm()->reusedLastPoints());
+  EXPECT_EQ(points().size(), 16u);
+  moveUpperTo(start + btVector3(6e-4, 0, -1e-3));
+  EXPECT_FALSE(algorithm()->reusedLastPoints());
+  world.removeCollisionObject(&lower);
+  world.removeCollisionObject(&upper);
 }
 
 // The design claim of ssv_body_shape.h: as a btConcaveShape without triangles, an SSV body is

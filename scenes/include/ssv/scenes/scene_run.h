@@ -19,6 +19,7 @@ struct RunOptions {
   bool progress = false;   ///< progress on stderr
   int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 100)
   bool reduceContacts = true;  ///< ssv mode: WorldOptions::contacts.reduce
+  bool contactCache = true;    ///< ssv mode: false sets WorldOptions::contacts.cacheTolerance = 0
 };
 
 struct RunResult {

@@ -17,6 +17,11 @@
 /// SSV indices) instead of Bullet's nearest-point cache, so close points cannot steal each
 /// other's impulses; points the narrow phase no longer reports are removed.
 ///
+/// Body-pair cache (SSVContactOptions::cacheTolerance, as Jolt's body pair cache): while B has
+/// moved less than the tolerance relative to A since the full narrow phase last ran for the
+/// pair, and cannot move that much in this step, its choice of points is reused — only the SSV
+/// pairs that kept points are collided again, no candidate search, no reduction.
+///
 /// Supported pairs: SSV body–SSV body, SSV body–btStaticPlaneShape, SSV body–btBoxShape (static
 /// walls; the box is treated as solid, using getHalfExtentsWithMargin). Any other partner
 /// produces no contacts (reported once on stderr). SSV bodies must be top-level collision objects
@@ -60,6 +65,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
 
   /// Number of SSV-pair manifolds currently kept (for tests and statistics).
   int manifoldCount() const { return static_cast<int>(entries_.size()); }
+  /// Whether the last processCollision reused the previous points (the body-pair cache,
+  /// SSVContactOptions::cacheTolerance) instead of running the narrow phase (for tests).
+  bool reusedLastPoints() const { return reused_; }
 
   struct CreateFunc : public btCollisionAlgorithmCreateFunc {
     explicit CreateFunc(bool closestPoints, const SSVContactOptions& options = {})
@@ -86,13 +94,26 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// Sets every Pending's keepMask (all points in closest-points mode or with reduction off);
   /// dt = the step (s), 0 when unknown.
   void reduce(const Emit& emit, double dt);
+  /// The body-pair cache: runs the narrow phase again (collidePair(i, j) → Manifold) for the SSV
+  /// pairs of pending_ that kept points, into refreshed_ with the same kept features; false when
+  /// a kept feature is gone (then the whole narrow phase must run).
+  template <class CollidePair>
+  bool refreshKeptPoints(const CollidePair& collidePair);
   btPersistentManifold* manifoldFor(std::uint64_t key, const btCollisionObject* a,
                                     const btCollisionObject* b, double threshold);
 
   std::vector<Entry> entries_;  ///< sorted by key
   std::vector<Entry> next_;     ///< scratch: entries of the current call
   std::vector<std::pair<int, int>> pairs_;  ///< scratch: candidate SSV pairs
-  std::vector<Pending> pending_;           ///< scratch
+  /// The narrow-phase manifolds of the last full narrow phase, with their keep masks (the
+  /// body-pair cache's reference, SSVContactOptions::cacheTolerance).
+  std::vector<Pending> pending_;
+  Transform pendingBInA_;         ///< B's pose in A's frame when pending_ was computed
+  /// pending_'s choice of points may be reused: contact mode, and no point was required by
+  /// depth or velocity (those must be re-judged every step).
+  bool pendingReusable_ = false;
+  bool reused_ = false;            ///< the last call reused pending_'s choice
+  std::vector<Pending> refreshed_;  ///< scratch: the kept SSV pairs' manifolds now
   std::vector<ContactCandidate> candidates_;  ///< scratch
   std::vector<std::uint8_t> keep_;          ///< scratch
   SSVContactOptions options_;

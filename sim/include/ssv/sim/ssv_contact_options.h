@@ -19,6 +19,16 @@ struct SSVContactOptions {
   /// robustly wants every point. 1 cm = twice kLinearSlop.
   double noReductionDeeperThan = 0.01;
   ContactReductionOptions reduction;  ///< see contact_reduction.h (defaults: 4 per cluster)
+  /// Body-pair contact cache (Jolt's body pair cache, PhysicsSettings::mBodyPairCacheMaxDelta…):
+  /// when no point of B has moved relative to A by more than this (m) since the last full narrow
+  /// phase, and none can move that much in this step at the current velocities, that narrow
+  /// phase's CHOICE of points is reused: only the SSV pairs that kept points run the narrow phase
+  /// again (so the points themselves are exact), the candidate search over all SSV pairs and the
+  /// reduction are skipped. Not used when the choice held points required by depth or velocity
+  /// (they are re-judged every step) or when a kept feature disappears. A contact of another
+  /// SSV pair is thus seen at most this much late, against the 2 cm speculative margin. 0
+  /// disables it.
+  double cacheTolerance = 5e-4;
 };
 
 }  // namespace ssv::sim
