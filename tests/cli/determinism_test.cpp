@@ -43,7 +43,7 @@ struct Expected {
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "ad6aa83696371402"},
                                          {"anchor", "989fbf2911089d3b"},
                                          {"couplingdown", "69ac19d2cb6b902a"}};
-constexpr const char* kExpectedTori50Hash = "f52070a8d0b2d42a";
+constexpr const char* kExpectedTori50Hash = "7f76a348125feed5";
 
 class Determinism : public CliFixture {};
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -53,6 +54,27 @@ TEST(ContactReduction, DeepestPointIsTheSeed) {
   EXPECT_TRUE(keep[5]);
   // From (1, 1) the farthest point is (3, 3).
   EXPECT_TRUE(keep[15]);
+}
+
+// Gap weighting (spreadGapScale): of a ring of 8 crossings, the 4 touching ones (gap ≤ 0) and
+// not the 4 speculative ones 6 mm away that lie slightly farther out — a ring settling on those
+// would tip into the dropped near ones before the far ones close.
+TEST(ContactReduction, SpreadPrefersTouchingPointsOverFarSpeculativeOnes) {
+  std::vector<ContactCandidate> c;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * kPi / 4.0, radius = k % 2 == 0 ? 1.0 : 1.3;
+    const double gap = k == 0 ? -2e-4 : (k % 2 == 0 ? 0.0 : 6e-3);
+    c.push_back({Vec3(radius * std::cos(a), radius * std::sin(a), 0.0), Vec3::UnitZ(), gap, gap, false});
+  }
+  std::vector<std::uint8_t> keep(c.size());
+  EXPECT_EQ(reduceContacts(c, keep), 4);
+  EXPECT_EQ(keptIndices(keep), (std::vector<int>{0, 2, 4, 6}));
+  // Unweighted, the area alone picks speculative points (the farther-out ones).
+  ContactReductionOptions unweighted;
+  unweighted.spreadGapScale = 0.0;
+  EXPECT_EQ(reduceContacts(c, keep, unweighted), 4);
+  const std::vector<int> kept = keptIndices(keep);
+  EXPECT_TRUE(std::any_of(kept.begin(), kept.end(), [](int i) { return i % 2 == 1; }));
 }
 
 TEST(ContactReduction, DeepAndClosingPointsAreRequired) {

@@ -12,7 +12,7 @@ namespace {
 // A cluster member projected onto the plane normal to the cluster's seed normal.
 struct Projected {
   double x, y;          // coordinates in an orthonormal basis of that plane (m)
-  double weight;        // 1, or 1 + persistentSpreadBonus for persistent candidates
+  double weight;        // gap weight × (1, or 1 + persistentSpreadBonus for persistent candidates)
   int index;            // candidate index
   bool chosen = false;  // picked as a spread point
 };
@@ -126,7 +126,10 @@ int reduceContacts(std::span<const ContactCandidate> candidates, std::span<std::
     auto project = [&](int i) {
       const ContactCandidate& ci = candidates[static_cast<size_t>(i)];
       assigned[static_cast<size_t>(i)] = 1;
-      return Projected{ci.point.dot(u), ci.point.dot(v), ci.persistent ? sticky : 1.0, i};
+      // A point the solver can only use once the gap above the seed's has closed counts less.
+      const double above = std::max(0.0, ci.separation - candidates[static_cast<size_t>(seed)].separation);
+      const double gapWeight = options.spreadGapScale > 0.0 ? 1.0 / (1.0 + above / options.spreadGapScale) : 1.0;
+      return Projected{ci.point.dot(u), ci.point.dot(v), gapWeight * (ci.persistent ? sticky : 1.0), i};
     };
     members.clear();
     members.push_back(project(seed));  // the seed first, then the rest in index order

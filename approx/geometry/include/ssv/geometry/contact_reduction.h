@@ -47,6 +47,11 @@ struct ContactReductionOptions {
   /// Hysteresis (relative): a persistent candidate's spread score (distance, area) counts this
   /// much more (0.2 = 20 %), like Box2D's relative tolerance for the reference face.
   double persistentSpreadBonus = 0.3;
+  /// Gap weighting (m): a candidate whose gap is g above the cluster seed's has its spread
+  /// score divided by 1 + g / spreadGapScale, so the spread points are the ones that carry load
+  /// now rather than far speculative ones (a ring settling onto another kept 4 crossings 5–7 mm
+  /// apart and tipped 7 mm deep onto the dropped near ones). 0: no weighting.
+  double spreadGapScale = 1e-3;
   /// Candidates at least this deep (m, a penetration depth ≥ 0), now or predicted after the
   /// step, are always kept on top of the spread points: an impact's points (speculative ones
   /// of a fast body included) all need the solver; only the shallow points of resting contact
@@ -73,7 +78,8 @@ inline bool isRequiredContact(const ContactCandidate& c, const ContactReductionO
 /// candidate within clusterAngleDeg of the seed's normal. In a cluster of more than
 /// maxPointsPerCluster points, projected onto the plane normal to the seed's normal: the seed,
 /// then the point farthest from it, then the one making the largest triangle, then (up to
-/// maxPointsPerCluster) the ones adding the most area outside the polygon kept so far.
+/// maxPointsPerCluster) the ones adding the most area outside the polygon kept so far — each
+/// score weighted by the gap (spreadGapScale) and persistence (persistentSpreadBonus).
 /// Required points (isRequiredContact) are kept on top. Deterministic (depends only on the
 /// candidates and their order). `keep.size()` must equal `candidates.size()`.
 int reduceContacts(std::span<const ContactCandidate> candidates, std::span<std::uint8_t> keep,
