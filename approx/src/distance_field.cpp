@@ -80,24 +80,41 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
     for (std::size_t t = 0; t < boundaryToMesh.size(); ++t) boundaryToMesh[t] = int(t);
   }
   const TriangleBvh bvh(boundary);
-  // One z-slice per task, rows in increasing j: a cell's hints (the closest triangles of the
-  // already computed cells (i−1,j), (i−1,j−1), (i,j−1), (i+1,j−1) of its slice) depend only on
-  // the slice, so the result is the same for any thread count.
+  // One z-slice per task, rows in increasing j, a row's interior cells in packets of up to
+  // TriangleBvh::kPacket consecutive ones (one traversal for the packet). A cell's hints are
+  // the closest triangles of the cells (i−1,j), (i−1,j−1), (i,j−1), (i+1,j−1) of its slice where
+  // already computed (−1 otherwise); they depend only on the slice, and the answer does not
+  // depend on them anyway, so the result is the same for any thread count.
   parallelRows(g.nz, options.threads, [&](int k) {
+    constexpr int P = TriangleBvh::kPacket;
+    std::vector<int> row;
+    row.reserve(std::size_t(g.nx));
     for (int j = 0; j < g.ny; ++j) {
-      for (int i = 0; i < g.nx; ++i) {
-        const std::int32_t id = f.interiorIndex[std::size_t(g.index(i, j, k))];
-        if (id < 0) continue;
-        int hints[4];
-        int nh = 0;
-        const int nbr[4] = {f.at(i - 1, j, k), f.at(i - 1, j - 1, k), f.at(i, j - 1, k),
-                            f.at(i + 1, j - 1, k)};
-        for (int c : nbr)
-          if (c >= 0) hints[nh++] = f.closestTriangle[std::size_t(c)];  // boundary indices
-        const ClosestHit hit = bvh.closest(g.center(i, j, k), hints, nh);
-        f.distance[std::size_t(id)] = std::sqrt(hit.distanceSquared);
-        f.closestPoint[std::size_t(id)] = hit.point;
-        f.closestTriangle[std::size_t(id)] = hit.triangle;
+      row.clear();
+      for (int i = 0; i < g.nx; ++i)
+        if (f.interiorIndex[std::size_t(g.index(i, j, k))] >= 0) row.push_back(i);
+      for (std::size_t start = 0; start < row.size(); start += P) {
+        const int cnt = int(std::min<std::size_t>(P, row.size() - start));
+        Vec3 pts[P];
+        int hints[4 * P];
+        std::int32_t ids[P];
+        for (int m = 0; m < cnt; ++m) {
+          const int i = row[start + std::size_t(m)];
+          ids[m] = f.interiorIndex[std::size_t(g.index(i, j, k))];
+          pts[m] = g.center(i, j, k);
+          const int nbr[4] = {f.at(i - 1, j, k), f.at(i - 1, j - 1, k), f.at(i, j - 1, k),
+                              f.at(i + 1, j - 1, k)};
+          for (int h = 0; h < 4; ++h)  // boundary indices (−1: not computed yet)
+            hints[4 * m + h] = nbr[h] >= 0 ? f.closestTriangle[std::size_t(nbr[h])] : -1;
+        }
+        ClosestHit hits[P];
+        bvh.closestPacket(pts, cnt, hints, hits);
+        for (int m = 0; m < cnt; ++m) {
+          const std::size_t id = std::size_t(ids[m]);
+          f.distance[id] = std::sqrt(hits[m].distanceSquared);
+          f.closestPoint[id] = hits[m].point;
+          f.closestTriangle[id] = hits[m].triangle;
+        }
       }
     }
   });

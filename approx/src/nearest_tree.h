@@ -4,17 +4,27 @@
 // point moves only a little from one objective evaluation to the next.
 //
 // The squared distance is computed exactly as nanoflann's L2_Simple_Adaptor does it
-// (((qx−px)² + (qy−py)²) + (qz−pz)², in double), and the search returns the minimum of those
-// values over all points: a node is skipped only when the squared distance from the query to
-// its box, computed the same way from the clamped coordinate gaps, is ≥ the best so far. Since
-// rounding is monotonic, that box bound is ≤ the computed squared distance of every point in
-// the box, so nothing that could lower the minimum is skipped. The returned value therefore
-// does not depend on the tree's shape, the traversal order or the hint; only the index of an
-// equidistant point may differ (callers use the index only as the next query's hint).
+// (((qx−px)² + (qy−py)²) + (qz−pz)², in double, no fused operations), and the search returns
+// the minimum of those values over all points: a subtree is skipped only when the squared
+// distance from the query to its box, computed the same way from the clamped coordinate gaps,
+// is ≥ the best so far. Since rounding is monotonic, that box bound is ≤ the computed squared
+// distance of every point in the box, so nothing that could lower the minimum is skipped. The
+// returned value therefore does not depend on the tree's shape, the traversal order or the
+// hint; only the index of an equidistant point may differ (callers use the index only as the
+// next query's hint).
+//
+// Layout: a binary tree whose nodes hold the boxes of both children (structure of arrays, so
+// one SSE2 step bounds both), leaves of ≤ kLeaf points stored as coordinate arrays padded to
+// an even length with +∞ (their distance is +∞ and never the minimum), so a leaf is scanned
+// two points at a time.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "ssv/geometry/types.h"
 
@@ -25,76 +35,181 @@ class NearestTree {
   NearestTree() = default;
   explicit NearestTree(const std::vector<Vec3>& points) {
     const int n = int(points.size());
+    count_ = n;
     if (n == 0) return;
     std::vector<int> order(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) order[std::size_t(i)] = i;
-    nodes_.reserve(std::size_t(2 * (n / kLeaf + 1)));
-    build(points, order, 0, n);
-    x_.resize(std::size_t(n));
-    y_.resize(std::size_t(n));
-    z_.resize(std::size_t(n));
-    for (int s = 0; s < n; ++s) {
-      const Vec3& p = points[std::size_t(order[std::size_t(s)])];
-      x_[std::size_t(s)] = p.x();
-      y_[std::size_t(s)] = p.y();
-      z_[std::size_t(s)] = p.z();
+    nodes_.reserve(std::size_t(n / kLeaf + 2));
+    nodes_.push_back(emptyNode());
+    Box cell;
+    for (int a = 0; a < 3; ++a) {
+      cell.lo[a] = -std::numeric_limits<double>::infinity();
+      cell.hi[a] = std::numeric_limits<double>::infinity();
+    }
+    cells_.push_back({cell, -1});
+    if (n <= kLeaf) {
+      setChild(nodes_[0], 0, boxOf(points, order, 0, n), makeLeaf(points, order, 0, n, 0));
+    } else {
+      build(points, order, 0, n, 0);
     }
   }
 
-  bool empty() const { return x_.empty(); }
-  int size() const { return int(x_.size()); }
+  bool empty() const { return count_ == 0; }
+  int size() const { return count_; }
 
   /// Minimum squared distance from q to the points (+inf when empty). `*slot` (in/out): on
   /// entry a slot (≥ 0, from an earlier query) whose point seeds the bound, or −1; on exit the
   /// slot of a nearest point.
   double nearestSquared(const Vec3& q, int* slot) const {
     double best = std::numeric_limits<double>::infinity();
-    if (x_.empty()) return best;
+    if (count_ == 0) return best;
     const double qx = q.x(), qy = q.y(), qz = q.z();
     int bestSlot = -1;
+    std::int32_t ref = 0;  // where the search starts: the root, or with a hint, see below
     if (*slot >= 0 && *slot < int(x_.size())) {
       bestSlot = *slot;
       best = dist2(qx, qy, qz, bestSlot);
+      // Start at the lowest ancestor of the hint's leaf whose cell (the region its splits
+      // bound) holds the ball of radius √best around q with room to spare: every point outside
+      // it is farther than √best, so its computed squared distance exceeds best.
+      const double t = best * (1.0 + 1e-9);
+      std::int32_t a = nodeOfSlot_[std::size_t(bestSlot)];
+      while (a > 0) {
+        const Box& c = cells_[std::size_t(a)].cell;
+        const double gl[3] = {qx - c.lo[0], qy - c.lo[1], qz - c.lo[2]};
+        const double gh[3] = {c.hi[0] - qx, c.hi[1] - qy, c.hi[2] - qz};
+        bool inside = true;
+        for (int k = 0; k < 3; ++k)
+          inside = inside && gl[k] > 0.0 && gl[k] * gl[k] > t && gh[k] > 0.0 && gh[k] * gh[k] > t;
+        if (inside) break;
+        a = cells_[std::size_t(a)].parent;
+      }
+      ref = std::max<std::int32_t>(a, 0);
     }
-    int stack[64];
+#if defined(__SSE2__)
+    const __m128d vx = _mm_set1_pd(qx), vy = _mm_set1_pd(qy), vz = _mm_set1_pd(qz);
+#endif
+    struct Entry {
+      std::int32_t ref;
+      double d2;
+    };
+    Entry stack[64];
     int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& nd = nodes_[std::size_t(stack[--top])];
-      if (boxDist2(nd, qx, qy, qz) >= best) continue;
-      if (nd.count > 0) {
-        for (int s = nd.first; s < nd.first + nd.count; ++s) {
-          const double d = dist2(qx, qy, qz, s);
-          if (d < best) {
-            best = d;
-            bestSlot = s;
+    for (;;) {
+      if (ref >= 0) {
+        const Node& nd = nodes_[std::size_t(ref)];
+        double d[2];
+#if defined(__SSE2__)
+        {
+          const __m128d zero = _mm_setzero_pd();
+          auto gap = [zero](const double* lo, const double* hi, __m128d v) {
+            return _mm_max_pd(_mm_max_pd(_mm_sub_pd(_mm_loadu_pd(lo), v),
+                                         _mm_sub_pd(v, _mm_loadu_pd(hi))),
+                              zero);
+          };
+          const __m128d gx = gap(nd.lo[0], nd.hi[0], vx);
+          const __m128d gy = gap(nd.lo[1], nd.hi[1], vy);
+          const __m128d gz = gap(nd.lo[2], nd.hi[2], vz);
+          __m128d r = _mm_mul_pd(gx, gx);
+          r = _mm_add_pd(r, _mm_mul_pd(gy, gy));
+          r = _mm_add_pd(r, _mm_mul_pd(gz, gz));
+          _mm_storeu_pd(d, r);
+        }
+#else
+        for (int k = 0; k < 2; ++k) {
+          const double gx = std::max(std::max(nd.lo[0][k] - qx, qx - nd.hi[0][k]), 0.0);
+          const double gy = std::max(std::max(nd.lo[1][k] - qy, qy - nd.hi[1][k]), 0.0);
+          const double gz = std::max(std::max(nd.lo[2][k] - qz, qz - nd.hi[2][k]), 0.0);
+          double r = gx * gx;
+          r += gy * gy;
+          r += gz * gz;
+          d[k] = r;
+        }
+#endif
+        // Visit the nearer child next, keep the farther one for later.
+        const int nearK = d[1] < d[0] ? 1 : 0;
+        const double dn = d[nearK], df = d[1 - nearK];
+        if (dn < best) {
+          if (df < best) stack[top++] = {nd.child[1 - nearK], df};
+          ref = nd.child[nearK];
+          continue;
+        }
+      } else {
+        const std::int32_t code = ~ref;
+        const int first = code >> 5, cnt = code & 31;
+        double m = best;
+#if defined(__SSE2__)
+        __m128d vm = _mm_set1_pd(best);
+        for (int s = first; s < first + cnt; s += 2) {
+          const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(&x_[std::size_t(s)]));
+          const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(&y_[std::size_t(s)]));
+          const __m128d dz = _mm_sub_pd(vz, _mm_loadu_pd(&z_[std::size_t(s)]));
+          __m128d r = _mm_mul_pd(dx, dx);
+          r = _mm_add_pd(r, _mm_mul_pd(dy, dy));
+          r = _mm_add_pd(r, _mm_mul_pd(dz, dz));
+          vm = _mm_min_pd(vm, r);
+        }
+        double mm[2];
+        _mm_storeu_pd(mm, vm);
+        m = std::min(mm[0], mm[1]);
+#else
+        for (int s = first; s < first + cnt; ++s) m = std::min(m, dist2(qx, qy, qz, s));
+#endif
+        if (m < best) {
+          best = m;
+          for (int s = first; s < first + cnt; ++s) {
+            if (dist2(qx, qy, qz, s) == m) {
+              bestSlot = s;
+              break;
+            }
           }
         }
-        continue;
       }
-      const Node& l = nodes_[std::size_t(nd.left)];
-      const Node& r = nodes_[std::size_t(nd.right)];
-      const double dl = boxDist2(l, qx, qy, qz), dr = boxDist2(r, qx, qy, qz);
-      // Push the farther first so the nearer is visited first.
-      if (dl <= dr) {
-        if (dr < best) stack[top++] = nd.right;
-        if (dl < best) stack[top++] = nd.left;
-      } else {
-        if (dl < best) stack[top++] = nd.left;
-        if (dr < best) stack[top++] = nd.right;
+      // Next: the most recently deferred subtree that can still hold a nearer point.
+      for (;;) {
+        if (top == 0) {
+          *slot = bestSlot;
+          return best;
+        }
+        const Entry e = stack[--top];
+        if (e.d2 < best) {
+          ref = e.ref;
+          break;
+        }
       }
     }
-    *slot = bestSlot;
-    return best;
   }
 
  private:
   static constexpr int kLeaf = 16;
-  struct Node {
+  struct Box {
     double lo[3], hi[3];
-    int left = -1, right = -1;  // inner: children
-    int first = 0, count = 0;   // leaf: slot range (count > 0)
   };
+  /// Boxes of the two children (structure of arrays) and their references: ≥ 0 a node, < 0 a
+  /// leaf ~(first << 5 | count) over the padded point arrays.
+  struct Node {
+    double lo[3][2];
+    double hi[3][2];
+    std::int32_t child[2];
+  };
+
+  static Node emptyNode() {
+    Node nd;
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 2; ++k) {
+        nd.lo[a][k] = std::numeric_limits<double>::infinity();
+        nd.hi[a][k] = -std::numeric_limits<double>::infinity();
+      }
+    nd.child[0] = nd.child[1] = ~std::int32_t(0);  // an empty leaf (never visited)
+    return nd;
+  }
+  static void setChild(Node& nd, int k, const Box& b, std::int32_t ref) {
+    for (int a = 0; a < 3; ++a) {
+      nd.lo[a][k] = b.lo[a];
+      nd.hi[a][k] = b.hi[a];
+    }
+    nd.child[k] = ref;
+  }
 
   double dist2(double qx, double qy, double qz, int s) const {
     const double dx = qx - x_[std::size_t(s)];
@@ -105,59 +220,86 @@ class NearestTree {
     r += dz * dz;
     return r;
   }
-  static double gap(double q, double lo, double hi) {
-    if (q < lo) return lo - q;
-    if (q > hi) return q - hi;
-    return 0.0;
-  }
-  static double boxDist2(const Node& nd, double qx, double qy, double qz) {
-    const double gx = gap(qx, nd.lo[0], nd.hi[0]);
-    const double gy = gap(qy, nd.lo[1], nd.hi[1]);
-    const double gz = gap(qz, nd.lo[2], nd.hi[2]);
-    double r = gx * gx;
-    r += gy * gy;
-    r += gz * gz;
-    return r;
-  }
 
-  int build(const std::vector<Vec3>& pts, std::vector<int>& order, int begin, int end) {
-    const int self = int(nodes_.size());
-    nodes_.push_back({});
-    Node nd;
+  static Box boxOf(const std::vector<Vec3>& pts, const std::vector<int>& order, int begin,
+                   int end) {
+    Box b;
     for (int a = 0; a < 3; ++a) {
-      nd.lo[a] = std::numeric_limits<double>::infinity();
-      nd.hi[a] = -std::numeric_limits<double>::infinity();
+      b.lo[a] = std::numeric_limits<double>::infinity();
+      b.hi[a] = -std::numeric_limits<double>::infinity();
     }
     for (int s = begin; s < end; ++s) {
       const Vec3& p = pts[std::size_t(order[std::size_t(s)])];
       for (int a = 0; a < 3; ++a) {
-        nd.lo[a] = std::min(nd.lo[a], p[a]);
-        nd.hi[a] = std::max(nd.hi[a], p[a]);
+        b.lo[a] = std::min(b.lo[a], p[a]);
+        b.hi[a] = std::max(b.hi[a], p[a]);
       }
     }
-    if (end - begin <= kLeaf) {
-      nd.first = begin;
-      nd.count = end - begin;
-      nodes_[std::size_t(self)] = nd;
-      return self;
+    return b;
+  }
+
+  // Appends the points order[begin, end) as one leaf (padded to an even count); its reference.
+  std::int32_t makeLeaf(const std::vector<Vec3>& pts, const std::vector<int>& order, int begin,
+                        int end, int node) {
+    const int first = int(x_.size());
+    for (int s = begin; s < end; ++s) {
+      const Vec3& p = pts[std::size_t(order[std::size_t(s)])];
+      x_.push_back(p.x());
+      y_.push_back(p.y());
+      z_.push_back(p.z());
+      nodeOfSlot_.push_back(node);
     }
+    if ((end - begin) % 2 != 0) {
+      x_.push_back(std::numeric_limits<double>::infinity());
+      y_.push_back(std::numeric_limits<double>::infinity());
+      z_.push_back(std::numeric_limits<double>::infinity());
+      nodeOfSlot_.push_back(node);
+    }
+    return ~std::int32_t((first << 5) | (end - begin));
+  }
+
+  // Fills node `self` with the two halves of order[begin, end) (end − begin > kLeaf).
+  void build(const std::vector<Vec3>& pts, std::vector<int>& order, int begin, int end,
+             int self) {
+    const Box b = boxOf(pts, order, begin, end);
     int axis = 0;
     for (int a = 1; a < 3; ++a)
-      if (nd.hi[a] - nd.lo[a] > nd.hi[axis] - nd.lo[axis]) axis = a;
+      if (b.hi[a] - b.lo[a] > b.hi[axis] - b.lo[axis]) axis = a;
     const int mid = begin + (end - begin) / 2;
     std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
                      [&](int u, int v) {
                        const double cu = pts[std::size_t(u)][axis], cv = pts[std::size_t(v)][axis];
                        return cu < cv || (cu == cv && u < v);
                      });
-    nd.left = build(pts, order, begin, mid);
-    nd.right = build(pts, order, mid, end);
-    nodes_[std::size_t(self)] = nd;
-    return self;
+    // Left points have coordinate ≤ split, right ones ≥ split (the median goes right).
+    const double split = pts[std::size_t(order[std::size_t(mid)])][axis];
+    const int range[2][2] = {{begin, mid}, {mid, end}};
+    for (int k = 0; k < 2; ++k) {
+      const int b0 = range[k][0], b1 = range[k][1];
+      const Box cb = boxOf(pts, order, b0, b1);
+      if (b1 - b0 <= kLeaf) {
+        setChild(nodes_[std::size_t(self)], k, cb, makeLeaf(pts, order, b0, b1, self));
+      } else {
+        const int child = int(nodes_.size());
+        nodes_.push_back(emptyNode());
+        Box cell = cells_[std::size_t(self)].cell;
+        (k == 0 ? cell.hi : cell.lo)[axis] = split;
+        cells_.push_back({cell, self});
+        setChild(nodes_[std::size_t(self)], k, cb, std::int32_t(child));
+        build(pts, order, b0, b1, child);
+      }
+    }
   }
 
-  std::vector<Node> nodes_;
-  std::vector<double> x_, y_, z_;  ///< points in tree order
+  struct Cell {
+    Box cell;    ///< the node's region: the half-spaces of its ancestors' splits
+    int parent;  ///< −1 for the root
+  };
+  int count_ = 0;
+  std::vector<Node> nodes_;        ///< nodes_[0] is the root
+  std::vector<Cell> cells_;        ///< per node
+  std::vector<int> nodeOfSlot_;    ///< per point slot: the node holding its leaf
+  std::vector<double> x_, y_, z_;  ///< leaf points in tree order, each leaf padded to even size
 };
 
 }  // namespace ssv::approx::detail

@@ -151,11 +151,14 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
   Builder b{boxes, centroids, order, {}};
   b.nodes.reserve(std::size_t(n));
   b.build(0, n);
+  scale_ = scale;
   tris_.resize(std::size_t(n));
+  bounds_.resize(std::size_t(n));
   for (int s = 0; s < n; ++s) {
     const int t = order[std::size_t(s)];
     const auto& tr = mesh.triangles[std::size_t(t)];
     Tri& tri = tris_[std::size_t(s)];
+    TriBound& tb = bounds_[std::size_t(s)];
     tri.a = mesh.vertices[std::size_t(tr[0])];
     tri.b = mesh.vertices[std::size_t(tr[1])];
     tri.c = mesh.vertices[std::size_t(tr[2])];
@@ -163,15 +166,15 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
     const Vec3 nrm = (tri.b - tri.a).cross(tri.c - tri.a);
     const double len = nrm.norm();
     // Degenerate triangles get n = 0: their plane bound is 0 and never culls.
-    tri.normal = len > 0.0 && std::isfinite(len) ? Vec3(nrm / len) : Vec3::Zero();
-    tri.offset = tri.normal.dot(tri.a);
+    tb.normal = len > 0.0 && std::isfinite(len) ? Vec3(nrm / len) : Vec3::Zero();
+    tb.offset = tb.normal.dot(tri.a);
     // Bounding sphere: centroid and the largest vertex distance, enlarged by the margin (far
     // above the rounding of the distances compared against it).
-    tri.center = (tri.a + tri.b + tri.c) / 3.0;
-    tri.radius = std::sqrt(std::max({(tri.a - tri.center).squaredNorm(),
-                                     (tri.b - tri.center).squaredNorm(),
-                                     (tri.c - tri.center).squaredNorm()})) +
-                 margin_;
+    tb.center = (tri.a + tri.b + tri.c) / 3.0;
+    tb.radius = std::sqrt(std::max({(tri.a - tb.center).squaredNorm(),
+                                    (tri.b - tb.center).squaredNorm(),
+                                    (tri.c - tb.center).squaredNorm()})) +
+                margin_;
     slotOfTri_[std::size_t(t)] = s;
   }
 
@@ -203,6 +206,8 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
     nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
     nd.slo[k] = -kInf;
     nd.shi[k] = kInf;
+    nd.cx[k] = nd.cy[k] = nd.cz[k] = 0.0f;
+    nd.rad[k] = 0.0f;
     const double len = sum.norm();
     if (!(len > 0.3 * areaSum) || !std::isfinite(len)) return;  // wide normal cone: no slab
     const Vec3 n = sum / len;
@@ -222,6 +227,26 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
     nd.nz[k] = fz;
     nd.slo[k] = roundDown(lo - 4.0 * m);
     nd.shi[k] = roundUp(hi + 4.0 * m);
+    // Cylinder {z : |(z − c) × nf| ≤ rad} around the normal through the mean vertex c. It holds
+    // the triangles (the function is convex). The query evaluates |(p − c) × nf| in float for
+    // points with |p|∞ ≤ 2·scale_, off by less than 3·margin_ (including the rounding of p);
+    // the radius is enlarged by 8·margin_ to cover that.
+    Vec3 mean = Vec3::Zero();
+    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+      const Tri& t = tris_[std::size_t(s2)];
+      mean += t.a + t.b + t.c;
+    }
+    mean /= 3.0 * bn.count;
+    const Vec3 cf(double(float(mean.x())), double(float(mean.y())), double(float(mean.z())));
+    double rad = 0.0;
+    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+      const Tri& t = tris_[std::size_t(s2)];
+      for (const Vec3* v : {&t.a, &t.b, &t.c}) rad = std::max(rad, (*v - cf).cross(nf).norm());
+    }
+    nd.cx[k] = float(cf.x());
+    nd.cy[k] = float(cf.y());
+    nd.cz[k] = float(cf.z());
+    nd.rad[k] = roundUp(rad * (1.0 + 1e-12) + 8.0 * m);
   };
   // Empty slots: no child, an inverted box and an unbounded slab, so queries skip them.
   const auto clearNode = [](Node& nd) {
@@ -234,6 +259,8 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
       nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
       nd.slo[k] = -kInf;
       nd.shi[k] = kInf;
+      nd.cx[k] = nd.cy[k] = nd.cz[k] = 0.0f;
+      nd.rad[k] = 0.0f;
     }
   };
   nodes_.push_back({});
@@ -287,120 +314,223 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
   }
 }
 
-ClosestHit TriangleBvh::closest(const Vec3& p, int hintTriangle) const {
-  return closest(p, &hintTriangle, 1);
-}
-
-ClosestHit TriangleBvh::closest(const Vec3& p, const int* hints, int hintCount) const {
+/// One query point of a search: its best hit so far and the float culling bound.
+struct TriangleBvh::Query {
+  Vec3 p = Vec3::Zero();
   ClosestHit hit;
-  hit.distanceSquared = std::numeric_limits<double>::infinity();
-  if (nodes_.empty()) return hit;
-  auto consider = [&](const Tri& t) {
-    // |n·p − n·a| ≤ distance to the triangle: cull when it already exceeds the best (with a
-    // relative slack far above the rounding, so ties and near ties are still evaluated).
-    const double pd = t.normal.dot(p) - t.offset;
-    if (pd * pd > hit.distanceSquared * (1.0 + 1e-9)) return;
-    // In the triangle's plane the triangle lies within `radius` of its centroid, so with
-    // ℓ = |p' − centre| the distance of p's projection p' to it: distance² ≥ pd² + (ℓ − radius)².
-    const double ell2 = (p - t.center).squaredNorm() - pd * pd;
-    if (ell2 > t.radius * t.radius) {
-      const double lat = std::sqrt(ell2) - t.radius;
-      if (pd * pd + lat * lat > hit.distanceSquared * (1.0 + 1e-9)) return;
-    }
-    const Vec3 q = closestPointOnTriangle(p, t.a, t.b, t.c);
-    const double d2 = (q - p).squaredNorm();
-    if (d2 < hit.distanceSquared || (d2 == hit.distanceSquared && t.id < hit.triangle)) {
-      hit.point = q;
-      hit.distanceSquared = d2;
-      hit.triangle = t.id;
-    }
-  };
-  for (int h = 0; h < hintCount; ++h) {
-    const int id = hints[h];
-    if (id < 0 || id >= int(tris_.size()) || id == hit.triangle) continue;
-    consider(tris_[std::size_t(slotOfTri_[std::size_t(id)])]);
+  int bestSlot = -1;                      ///< slot of hit.triangle
+  float px = 0.0f, py = 0.0f, pz = 0.0f;  ///< p rounded to float
+  double slack = 0.0;     ///< rounding of p beyond margin_ (far points), widens the bound
+  bool cylinder = false;  ///< the cylinder bound's float error is covered (|p|∞ ≤ 2·scale_)
+  float bound = kInf;     ///< float bound ≥ the best squared distance (see updateBound)
+
+  void init(const Vec3& point, double margin, double scale) {
+    p = point;
+    hit = ClosestHit{};
+    bestSlot = -1;
+    hit.distanceSquared = std::numeric_limits<double>::infinity();
+    px = float(p.x());
+    py = float(p.y());
+    pz = float(p.z());
+    // Far from the mesh the rounding of p can exceed the margin: widen the bound by the excess.
+    slack = std::max(0.0, (Vec3(double(px), double(py), double(pz)) - p).norm() - margin);
+    cylinder = std::max({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())}) <= 2.0 * scale;
+    bound = kInf;
   }
   // Float bound ≥ the double bound, with slack for the float arithmetic of the box distances
   // (≤ a few ulps relative); the box distances are lower bounds of the true ones (outward
   // rounded boxes enlarged by margin_ ≥ the rounding of p), so nothing that could reach the
   // bound, ties included, is culled.
-  const float px = float(p.x()), py = float(p.y()), pz = float(p.z());
-  // Far from the mesh the rounding of p can exceed the margin: widen the bound by the excess.
-  const double slack =
-      std::max(0.0, (Vec3(double(px), double(py), double(pz)) - p).norm() - margin_);
-  auto floatBound = [slack](double d2) {
-    if (!(d2 < 1e38)) return kInf;
+  void updateBound() {
+    double d2 = hit.distanceSquared;
+    if (!(d2 < 1e38)) {
+      bound = kInf;
+      return;
+    }
     if (slack > 0.0) d2 = (std::sqrt(d2) + slack) * (std::sqrt(d2) + slack);
-    return roundUp(d2 * (1.0 + 1e-5) + 1e-30);
-  };
-  float bound = floatBound(hit.distanceSquared);
-#if defined(__SSE2__)
-  const __m128 vx = _mm_set1_ps(px), vy = _mm_set1_ps(py), vz = _mm_set1_ps(pz);
-#endif
+    bound = roundUp(d2 * (1.0 + 1e-5) + 1e-30);
+  }
+};
+
+inline void TriangleBvh::consider(Query& qs, int slot) const {
+  if (slot == qs.bestSlot) return;  // the current best again (from a hint): nothing to change
+  const TriBound& t = bounds_[std::size_t(slot)];
+  const Vec3& p = qs.p;
+  ClosestHit& hit = qs.hit;
+  // |n·p − n·a| ≤ distance to the triangle: cull when it already exceeds the best (with a
+  // relative slack far above the rounding, so ties and near ties are still evaluated).
+  const double pd = t.normal.dot(p) - t.offset;
+  if (pd * pd > hit.distanceSquared * (1.0 + 1e-9)) return;
+  // In the triangle's plane the triangle lies within `radius` of its centroid, so with
+  // ℓ = |p' − centre| the distance of p's projection p' to it: distance² ≥ pd² + (ℓ − radius)².
+  const double ell2 = (p - t.center).squaredNorm() - pd * pd;
+  if (ell2 > t.radius * t.radius) {
+    const double lat = std::sqrt(ell2) - t.radius;
+    if (pd * pd + lat * lat > hit.distanceSquared * (1.0 + 1e-9)) return;
+  }
+  const Tri& tri = tris_[std::size_t(slot)];
+  const Vec3 q = closestPointOnTriangle(p, tri.a, tri.b, tri.c);
+  const double d2 = (q - p).squaredNorm();
+  if (d2 < hit.distanceSquared || (d2 == hit.distanceSquared && tri.id < hit.triangle)) {
+    hit.point = q;
+    hit.distanceSquared = d2;
+    hit.triangle = tri.id;
+    qs.bestSlot = slot;
+  }
+}
+
+void TriangleBvh::seed(Query& qs, const int* hints, int hintCount) const {
+  for (int h = 0; h < hintCount; ++h) {
+    const int id = hints[h];
+    if (id < 0 || id >= int(tris_.size()) || id == qs.hit.triangle) continue;
+    consider(qs, slotOfTri_[std::size_t(id)]);
+  }
+  qs.updateBound();
+}
+
+ClosestHit TriangleBvh::closest(const Vec3& p, int hintTriangle) const {
+  return closest(p, &hintTriangle, 1);
+}
+
+ClosestHit TriangleBvh::closest(const Vec3& p, const int* hints, int hintCount) const {
+  Query qs;
+  qs.init(p, margin_, scale_);
+  if (nodes_.empty()) return qs.hit;
+  seed(qs, hints, hintCount);
+  search(&qs, 1);
+  return qs.hit;
+}
+
+void TriangleBvh::closestPacket(const Vec3* points, int count, const int* hints,
+                                ClosestHit* out) const {
+  SSV_ASSERT(count >= 0 && count <= kPacket);
+  Query qs[kPacket];
+  for (int i = 0; i < count; ++i) {
+    qs[i].init(points[i], margin_, scale_);
+    if (!nodes_.empty()) seed(qs[i], hints + 4 * i, 4);
+  }
+  if (!nodes_.empty() && count > 0) search(qs, count);
+  for (int i = 0; i < count; ++i) out[i] = qs[i].hit;
+}
+
+void TriangleBvh::search(Query* qs, int count) const {
+  // Each stack entry keeps, per query of the packet, whether the subtree is still of interest
+  // and its lower bound, re-checked against the (shrinking) bounds when it is popped.
   struct Entry {
     std::int32_t ref;
-    float d2;
+    std::uint32_t mask;
+    float d2[kPacket];
   };
   Entry stack[256];
   int top = 0;
-  stack[top++] = {0, 0.0f};
+  stack[top].ref = 0;
+  stack[top].mask = (1u << count) - 1u;
+  for (int q = 0; q < kPacket; ++q) stack[top].d2[q] = 0.0f;
+  ++top;
   while (top > 0) {
     const Entry e = stack[--top];
-    if (e.d2 > bound) continue;
+    std::uint32_t mask = 0;
+    for (int q = 0; q < count; ++q)
+      if ((e.mask >> q & 1u) && e.d2[q] <= qs[q].bound) mask |= 1u << q;
+    if (mask == 0) continue;
     if (e.ref < 0) {
       const std::int32_t code = ~e.ref;
-      const int first = code >> 3, count = code & 7;
-      for (int s = first; s < first + count; ++s) consider(tris_[std::size_t(s)]);
-      bound = floatBound(hit.distanceSquared);
+      const int first = code >> 3, n = code & 7;
+      for (int q = 0; q < count; ++q) {
+        if (!(mask >> q & 1u)) continue;
+        for (int s = first; s < first + n; ++s) consider(qs[q], s);
+        qs[q].updateBound();
+      }
       continue;
     }
     const Node& nd = nodes_[std::size_t(e.ref)];
-    float d2[4];
+    float d2[kPacket][4];
+    std::uint32_t childMask[4] = {0u, 0u, 0u, 0u};
+    for (int q = 0; q < count; ++q) {
+      if (!(mask >> q & 1u)) continue;
+      const Query& Q = qs[q];
+      float* d = d2[q];
 #if defined(__SSE2__)
-    {
-      const __m128 zero = _mm_setzero_ps();
-      auto gap = [zero](const float* lo, const float* hi, __m128 v) {
-        return _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(lo), v), _mm_sub_ps(v, _mm_loadu_ps(hi))),
-                          zero);
-      };
-      const __m128 gx = gap(nd.lo[0], nd.hi[0], vx);
-      const __m128 gy = gap(nd.lo[1], nd.hi[1], vy);
-      const __m128 gz = gap(nd.lo[2], nd.hi[2], vz);
-      const __m128 box = _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)),
-                                    _mm_mul_ps(gz, gz));
-      const __m128 np = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(nd.nx), vx),
-                                              _mm_mul_ps(_mm_loadu_ps(nd.ny), vy)),
-                                   _mm_mul_ps(_mm_loadu_ps(nd.nz), vz));
-      const __m128 gs = gap(nd.slo, nd.shi, np);
-      _mm_storeu_ps(d2, _mm_max_ps(box, _mm_mul_ps(gs, gs)));
-    }
+      {
+        const __m128 vx = _mm_set1_ps(Q.px), vy = _mm_set1_ps(Q.py), vz = _mm_set1_ps(Q.pz);
+        const __m128 zero = _mm_setzero_ps();
+        auto gap = [zero](const float* lo, const float* hi, __m128 v) {
+          return _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(lo), v), _mm_sub_ps(v, _mm_load_ps(hi))),
+                            zero);
+        };
+        const __m128 gx = gap(nd.lo[0], nd.hi[0], vx);
+        const __m128 gy = gap(nd.lo[1], nd.hi[1], vy);
+        const __m128 gz = gap(nd.lo[2], nd.hi[2], vz);
+        const __m128 box = _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)),
+                                      _mm_mul_ps(gz, gz));
+        const __m128 nx = _mm_load_ps(nd.nx), ny = _mm_load_ps(nd.ny), nz = _mm_load_ps(nd.nz);
+        const __m128 np = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, vx), _mm_mul_ps(ny, vy)),
+                                     _mm_mul_ps(nz, vz));
+        const __m128 gs = gap(nd.slo, nd.shi, np);
+        // Cylinder: lateral distance |(p − c) × n| beyond the radius.
+        const __m128 rx = _mm_sub_ps(vx, _mm_load_ps(nd.cx));
+        const __m128 ry = _mm_sub_ps(vy, _mm_load_ps(nd.cy));
+        const __m128 rz = _mm_sub_ps(vz, _mm_load_ps(nd.cz));
+        const __m128 ux = _mm_sub_ps(_mm_mul_ps(ry, nz), _mm_mul_ps(rz, ny));
+        const __m128 uy = _mm_sub_ps(_mm_mul_ps(rz, nx), _mm_mul_ps(rx, nz));
+        const __m128 uz = _mm_sub_ps(_mm_mul_ps(rx, ny), _mm_mul_ps(ry, nx));
+        const __m128 ell = _mm_sqrt_ps(
+            _mm_add_ps(_mm_add_ps(_mm_mul_ps(ux, ux), _mm_mul_ps(uy, uy)), _mm_mul_ps(uz, uz)));
+        __m128 lat = _mm_max_ps(_mm_sub_ps(ell, _mm_load_ps(nd.rad)), zero);
+        if (!Q.cylinder) lat = zero;
+        const __m128 cyl = _mm_add_ps(_mm_mul_ps(gs, gs), _mm_mul_ps(lat, lat));
+        const __m128 dd = _mm_max_ps(box, cyl);
+        _mm_storeu_ps(d, dd);
+        const int bits = _mm_movemask_ps(_mm_cmple_ps(dd, _mm_set1_ps(Q.bound)));
+        for (int k = 0; k < 4; ++k)
+          if ((bits >> k & 1) && nd.child[k] != kEmpty) childMask[k] |= 1u << q;
+      }
 #else
-    for (int k = 0; k < 4; ++k) {
-      const float gx = std::max(std::max(nd.lo[0][k] - px, px - nd.hi[0][k]), 0.0f);
-      const float gy = std::max(std::max(nd.lo[1][k] - py, py - nd.hi[1][k]), 0.0f);
-      const float gz = std::max(std::max(nd.lo[2][k] - pz, pz - nd.hi[2][k]), 0.0f);
-      const float np = nd.nx[k] * px + nd.ny[k] * py + nd.nz[k] * pz;
-      const float gs = std::max(std::max(nd.slo[k] - np, np - nd.shi[k]), 0.0f);
-      d2[k] = std::max(gx * gx + gy * gy + gz * gz, gs * gs);
-    }
+      for (int k = 0; k < 4; ++k) {
+        const float px = Q.px, py = Q.py, pz = Q.pz;
+        const float gx = std::max(std::max(nd.lo[0][k] - px, px - nd.hi[0][k]), 0.0f);
+        const float gy = std::max(std::max(nd.lo[1][k] - py, py - nd.hi[1][k]), 0.0f);
+        const float gz = std::max(std::max(nd.lo[2][k] - pz, pz - nd.hi[2][k]), 0.0f);
+        const float np = nd.nx[k] * px + nd.ny[k] * py + nd.nz[k] * pz;
+        const float gs = std::max(std::max(nd.slo[k] - np, np - nd.shi[k]), 0.0f);
+        const float rx = px - nd.cx[k], ry = py - nd.cy[k], rz = pz - nd.cz[k];
+        const float ux = ry * nd.nz[k] - rz * nd.ny[k];
+        const float uy = rz * nd.nx[k] - rx * nd.nz[k];
+        const float uz = rx * nd.ny[k] - ry * nd.nx[k];
+        const float lat =
+            Q.cylinder ? std::max(std::sqrt(ux * ux + uy * uy + uz * uz) - nd.rad[k], 0.0f) : 0.0f;
+        d[k] = std::max(gx * gx + gy * gy + gz * gz, gs * gs + lat * lat);
+        if (d[k] <= Q.bound && nd.child[k] != kEmpty) childMask[k] |= 1u << q;
+      }
 #endif
-    // Push the children within the bound, farthest first so the nearest is visited first.
+    }
+    // Push the children of interest, farthest (smallest bound over the packet) first, so the
+    // nearest is visited first.
     int idx[4];
+    float key[4];
     int n = 0;
     for (int k = 0; k < 4; ++k) {
-      if (d2[k] <= bound && nd.child[k] != kEmpty) {
-        int j = n++;
-        while (j > 0 && d2[idx[j - 1]] < d2[k]) {
-          idx[j] = idx[j - 1];
-          --j;
-        }
-        idx[j] = k;
+      if (childMask[k] == 0) continue;
+      float kk = kInf;
+      for (int q = 0; q < count; ++q)
+        if (childMask[k] >> q & 1u) kk = std::min(kk, d2[q][k]);
+      key[k] = kk;
+      int j = n++;
+      while (j > 0 && key[idx[j - 1]] < kk) {
+        idx[j] = idx[j - 1];
+        --j;
       }
+      idx[j] = k;
     }
     SSV_ASSERT(top + n <= 256);
-    for (int j = 0; j < n; ++j) stack[top++] = {nd.child[idx[j]], d2[idx[j]]};
+    for (int j = 0; j < n; ++j) {
+      const int k = idx[j];
+      Entry& out = stack[top++];
+      out.ref = nd.child[k];
+      out.mask = childMask[k];
+      for (int q = 0; q < count; ++q) out.d2[q] = d2[q][k];
+    }
   }
-  return hit;
 }
 
 }  // namespace ssv::approx

@@ -88,6 +88,38 @@ TEST(TriangleBvh, RandomSoupWithDegenerateTrianglesAndFarPoints) {
   }
 }
 
+TEST(TriangleBvh, PacketsMatchBruteForceBitForBit) {
+  // Packets of neighbouring grid points (as the distance field queries them), of scattered
+  // and far points, partial packets, and hints that are wrong, missing or exact.
+  const TriangleMesh m = makeTorus(1.0, 0.3, 48, 16);
+  const TriangleBvh bvh(m);
+  Rng rng(23);
+  for (int s = 0; s < 300; ++s) {
+    const int count = 1 + s % TriangleBvh::kPacket;
+    Vec3 pts[TriangleBvh::kPacket];
+    int hints[4 * TriangleBvh::kPacket];
+    const Vec3 start(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-0.5, 0.5));
+    for (int i = 0; i < count; ++i) {
+      if (s % 5 == 4) {  // scattered, some far away
+        const double r = i % 2 ? 2.0 : 1e4;
+        pts[i] = Vec3(rng.uniform(-r, r), rng.uniform(-r, r), rng.uniform(-r, r));
+      } else {
+        pts[i] = start + Vec3(0.03 * i, 0.0, 0.0);
+      }
+      for (int h = 0; h < 4; ++h)
+        hints[4 * i + h] = h == 0 ? int(rng.below(std::uint64_t(m.numTriangles()))) : -1;
+      if (s % 3 == 0) hints[4 * i + 1] = brute(m, pts[i]).triangle;
+    }
+    ClosestHit out[TriangleBvh::kPacket];
+    bvh.closestPacket(pts, count, hints, out);
+    for (int i = 0; i < count; ++i) {
+      const ClosestHit ref = brute(m, pts[i]);
+      expectSame(out[i], ref, pts[i]);
+      expectSame(bvh.closest(pts[i], hints + 4 * i, 4), ref, pts[i]);
+    }
+  }
+}
+
 TEST(TriangleBvh, EmptyAndSingleTriangle) {
   const TriangleMesh empty;
   const TriangleBvh e(empty);
@@ -100,6 +132,15 @@ TEST(TriangleBvh, EmptyAndSingleTriangle) {
   EXPECT_EQ(h.triangle, 0);
   EXPECT_DOUBLE_EQ(h.distanceSquared, 4.0);
   EXPECT_TRUE(h.point.isApprox(Vec3(0.25, 0.25, 0.0)));
+  const Vec3 pts[2] = {Vec3(0.25, 0.25, 2.0), Vec3(5, 5, 5)};
+  const int hints[8] = {-1, -1, -1, -1, 0, -1, -1, -1};
+  ClosestHit out[2];
+  b.closestPacket(pts, 2, hints, out);
+  expectSame(out[0], h, pts[0]);
+  expectSame(out[1], b.closest(pts[1]), pts[1]);
+  e.closestPacket(pts, 2, hints, out);
+  EXPECT_EQ(out[0].triangle, -1);
+  EXPECT_EQ(out[1].triangle, -1);
 }
 
 }  // namespace

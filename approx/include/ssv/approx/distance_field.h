@@ -44,8 +44,9 @@ struct DistanceField {
 /// cell centre, the exact closest point on the mesh using a triangle BVH (TriangleBvh: ties
 /// go to the smaller triangle index, so the answer does not depend on the search order). Each
 /// query is seeded with the closest triangles of its already computed neighbours in the same
-/// z-slice (the nearest of them bounds the search, usually exactly); z-slices are distributed
-/// over threads, and the result is identical for any thread count. Faces buried inside a union of
+/// z-slice (the nearest of them bounds the search, usually exactly), and runs of up to
+/// TriangleBvh::kPacket cells of a row share one traversal (TriangleBvh::closestPacket);
+/// z-slices are distributed over threads, and the result is identical for any thread count. Faces buried inside a union of
 /// overlapping components (all 27 cells around the centroid interior) are not boundary and are
 /// skipped. The mesh should be closed and outward oriented.
 DistanceField computeDistanceField(const TriangleMesh& mesh,
