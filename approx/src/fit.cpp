@@ -486,6 +486,10 @@ bool fitComparesMedial(const MedialBalls& medial, const FitOptions& options) {
 FitResult chooseMedialFit(FitResult withPrior, FitResult without, const FitOptions& options) {
   withPrior.evaluations += without.evaluations;
   without.evaluations = withPrior.evaluations;
+  // A surface fit much thinner than the medial one is a shell on the region's surface (e.g. a
+  // flat RSS on one face of a block): eq. (1) and ε then favour it, but it holds no volume.
+  if (radiusOf(without.ssv) < options.medialMinRadiusRatio * radiusOf(withPrior.ssv))
+    return withPrior;
   return withPrior.objective <= (1.0 + options.medialTolerance) * without.objective ? withPrior
                                                                                    : without;
 }
@@ -617,15 +621,31 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
       // Medial prior (Kim et al. §4: the region is a piece of the medial axis, i.e. of the
       // SSV's core): the core starts on the medial points' extent and is kept inside their box.
       const Vec3 mid = 0.5 * (mlo + mhi);
+      // The core's offsets across the region (PSS centre, LSS axis offsets, RSS normal
+      // offset) stay within medialCoreBand weighted standard deviations of the medial centres:
+      // the medial sheets of a block reach its convex edges, and a core slid there hugs one face.
+      const double band = options.medialCoreBand;
+      Vec3 blo = mlo, bhi = mhi;
+      if (band > 0.0) {
+        for (int k = 0; k < 3; ++k) {
+          const double sd = std::sqrt(pca.variance[k]);
+          blo[k] = std::max(mlo[k], -band * sd);
+          bhi[k] = std::min(mhi[k], band * sd);
+        }
+      }
+      const Vec3 bmid = mid.cwiseMax(blo).cwiseMin(bhi);
 
       switch (kind) {
         case SSVKind::kPoint:
-          x0.head<3>() = mid;
-          lower.head<3>() = mlo;
-          upper.head<3>() = mhi;
-          step.head<3>() = ((mhi - mlo) * 0.25).cwiseMax(minStep);
+          x0.head<3>() = bmid;
+          lower.head<3>() = blo;
+          upper.head<3>() = bhi;
+          step.head<3>() = ((bhi - blo) * 0.25).cwiseMax(minStep);
           break;
         case SSVKind::kLine:
+          // Not banded: the LSS of a ring (the tori50 torus) settle where the medial box lets
+          // them, and a 50-high stack of rings is sensitive to millimetres of that fit (banded,
+          // every tested seed of tori50 fell over).
           x0 << mlo[0], mhi[0], mid[1], mid[2], 0.0;
           lower << mlo[0], mlo[0], mlo[1], mlo[2], 0.0;
           upper << mhi[0], mhi[0], mhi[1], mhi[2], 0.0;
@@ -634,12 +654,12 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
           step[3] = std::max(0.25 * (mhi[2] - mlo[2]), minStep);
           break;
         case SSVKind::kRect:
-          x0 << mlo[0], mhi[0], mlo[1], mhi[1], mid[2];
-          lower << mlo[0], mlo[0], mlo[1], mlo[1], mlo[2];
-          upper << mhi[0], mhi[0], mhi[1], mhi[1], mhi[2];
+          x0 << mlo[0], mhi[0], mlo[1], mhi[1], bmid[2];
+          lower << mlo[0], mlo[0], mlo[1], mlo[1], blo[2];
+          upper << mhi[0], mhi[0], mhi[1], mhi[1], bhi[2];
           step[0] = step[1] = std::max(0.1 * (mhi[0] - mlo[0]), minStep);
           step[2] = step[3] = std::max(0.1 * (mhi[1] - mlo[1]), minStep);
-          step[4] = std::max(0.25 * (mhi[2] - mlo[2]), minStep);
+          step[4] = std::max(0.25 * (bhi[2] - blo[2]), minStep);
           break;
       }
     } else {

@@ -7,6 +7,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <ctime>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -52,7 +53,10 @@ MedialSegmentationOptions medialPreset(SegmentationLevel level) {
       g.gamma = 0.025;
       g.alpha = 0.45;
       g.beta = 0.020;
-      o.minRegionArea = 0.03;
+      // Fine surface regions; the merging by error then joins those one SSV fits as well, and
+      // at most 20 remain.
+      o.minRegionArea = 0.005;
+      o.levelMaxSSVs = 20;
       break;
     case SegmentationLevel::kCoarse:
       g.epsilon = 0.020;
@@ -62,6 +66,9 @@ MedialSegmentationOptions medialPreset(SegmentationLevel level) {
       o.minRegionArea = 0.05;
       break;
   }
+  // Region merging by the fits (merges that do not increase ε), then balancing.
+  o.mergeByError = true;
+  o.mergeIncrease = 0.0;
   return o;
 }
 
@@ -119,122 +126,200 @@ double extendedCoreDistance(const SSV& s, const Vec3& x) {
 
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   const FitOptions& fit) {
-  return reduceRegions(mesh, labels, maxRegions, fit, MedialAxis{}, {});
+  return reduceRegions(mesh, labels, maxRegions, -1.0, fit, MedialAxis{}, {});
 }
 
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   const FitOptions& fit, const MedialAxis& ma,
                   const std::vector<int>& triangleMedial) {
-  int L = 0;
-  for (int l : labels) L = std::max(L, l + 1);
-  if (maxRegions <= 0 || L <= maxRegions) return compactLabels(labels);
-  const bool withMedial = triangleMedial.size() == labels.size() && ma.size() > 0;
-  std::vector<std::vector<int>> tris(static_cast<std::size_t>(L));
-  for (std::size_t t = 0; t < labels.size(); ++t) tris[std::size_t(labels[t])].push_back(int(t));
-  const auto nb = triangleNeighbors(mesh);
-  std::vector<std::set<int>> adj(static_cast<std::size_t>(L));
-  for (std::size_t t = 0; t < labels.size(); ++t)
-    for (int u : nb[t])
-      if (u >= 0 && labels[std::size_t(u)] != labels[t]) adj[std::size_t(labels[t])].insert(labels[std::size_t(u)]);
+  return reduceRegions(mesh, labels, maxRegions, -1.0, fit, ma, triangleMedial);
+}
 
-  // Merge costs use a cheaper fit (fewer vertices and evaluations); the final SSVs are fitted
-  // again with the full options by the caller.
+int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
+                  double maxMeanIncrease, const FitOptions& fit, const MedialAxis& ma,
+                  const std::vector<int>& triangleMedial) {
+  int L0 = 0;
+  for (int l : labels) L0 = std::max(L0, l + 1);
+  const bool byCount = maxRegions > 0 && L0 > maxRegions;
+  const bool byError = maxMeanIncrease >= 0.0 && L0 > 1;
+  if (!byCount && !byError) return compactLabels(labels);
+  const bool withMedial = triangleMedial.size() == labels.size() && ma.size() > 0;
+  const auto nb = triangleNeighbors(mesh);
+
+  // Merge costs use a cheaper fit (a subset of the region's triangles, fewer vertices and
+  // evaluations, the medial prior only); the final SSVs are fitted again with the full options
+  // by the caller. The decisions compare fits of the same kind with each other, so they need
+  // no full-precision fits (this keeps the merging and balancing at a few seconds on 75k
+  // triangles, several times faster than with the full-region fits).
   FitOptions quick = fit;
-  quick.maxObjectiveVertices = std::min(quick.maxObjectiveVertices, 600);
-  quick.maxTreeVertices = std::min(quick.maxTreeVertices, 1200);
-  quick.maxEvaluations = std::min(quick.maxEvaluations, 150);
+  quick.maxObjectiveVertices = std::min(quick.maxObjectiveVertices, 300);
+  quick.maxTreeVertices = std::min(quick.maxTreeVertices, 600);
+  quick.maxEvaluations = std::min(quick.maxEvaluations, 80);
+  quick.medialTolerance = std::numeric_limits<double>::infinity();
+  constexpr int kMaxFitTriangles = 700;
+  const int V = int(mesh.vertices.size());
   // The region's own SSV (fitSSV with the medial prior of the medial points its triangles map
   // to) and its vertex count.
   auto fitRegion = [&](const std::vector<int>& region, int* vertexCount) {
+    // The medial balls of all the region's triangles, in index order, and its vertex count
+    // (marks instead of sorting: the region may hold most of the mesh).
     MedialBalls balls;
-    std::vector<int> ms;
     if (withMedial) {
-      for (int t : region) ms.push_back(triangleMedial[std::size_t(t)]);
-      std::sort(ms.begin(), ms.end());
-      ms.erase(std::unique(ms.begin(), ms.end()), ms.end());
-      for (int m : ms) {
-        if (m < 0) continue;
+      std::vector<char> seen(std::size_t(ma.size()), 0);
+      for (int t : region) {
+        const int m = triangleMedial[std::size_t(t)];
+        if (m >= 0) seen[std::size_t(m)] = 1;
+      }
+      for (int m = 0; m < ma.size(); ++m) {
+        if (!seen[std::size_t(m)]) continue;
         balls.centers.push_back(ma.points[std::size_t(m)]);
         balls.radii.push_back(ma.radius[std::size_t(m)]);
       }
     }
-    std::vector<int> vs;
-    vs.reserve(region.size() * 3);
-    for (int t : region)
-      for (int v : mesh.triangles[std::size_t(t)]) vs.push_back(v);
-    std::sort(vs.begin(), vs.end());
-    *vertexCount = int(std::unique(vs.begin(), vs.end()) - vs.begin());
-    return fitSSV(mesh, region, balls, quick);
+    {
+      std::vector<char> seen(std::size_t(V), 0);
+      int n = 0;
+      for (int t : region)
+        for (int v : mesh.triangles[std::size_t(t)])
+          if (!seen[std::size_t(v)]) {
+            seen[std::size_t(v)] = 1;
+            ++n;
+          }
+      *vertexCount = n;
+    }
+    // The fit itself sees a fixed-stride subset of at most kMaxFitTriangles triangles (the
+    // decisions compare errors; the final SSVs are fitted on the whole regions).
+    if (int(region.size()) <= kMaxFitTriangles)
+      return fitSSV(mesh, region, balls, quick);
+    std::vector<int> sub(static_cast<std::size_t>(kMaxFitTriangles));
+    const double stride = double(region.size()) / double(kMaxFitTriangles);
+    for (int k = 0; k < kMaxFitTriangles; ++k)
+      sub[std::size_t(k)] = region[std::size_t(std::floor(double(k) * stride))];
+    return fitSSV(mesh, sub, balls, quick);
   };
   // Σ J·|O_j| of one region: its own error ½(ε₁+ε₂) (fitSSV's objective) weighted by its
-  // vertex count.
-  auto cost = [&](const std::vector<int>& region) {
-    int n = 0;
-    const FitResult f = fitRegion(region, &n);
-    return f.objective * double(n);
+  // vertex count, and its SSV. Memoised by the region's content (its sorted triangle list;
+  // fitSSV is deterministic): the merge passes and the balancing meet the same regions again
+  // (a pair's union is the merged region, the balancing starts from the merged labelling, a
+  // later pass sees the pairs the balancing left alone). Lookups and insertions run on the
+  // calling thread, only the misses are fitted in parallel, so the result does not depend on
+  // the thread count.
+  struct QuickFit {
+    double cost = 0.0;
+    int vertices = 0;
+    SSV ssv = PointSSV{};
   };
-  std::vector<double> own(static_cast<std::size_t>(L));
-  parallelRows(L, 0, [&](int l) { own[std::size_t(l)] = cost(tris[std::size_t(l)]); });
-
-  std::vector<int> version(static_cast<std::size_t>(L), 0);
-  std::vector<bool> alive(static_cast<std::size_t>(L), true);
-  using Entry = std::tuple<double, int, int, int, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  auto pairCosts = [&](const std::vector<std::pair<int, int>>& pairs) {
-    std::vector<double> out(pairs.size());
-    parallelRows(int(pairs.size()), 0, [&](int i) {
-      const auto [a, b] = pairs[std::size_t(i)];
-      std::vector<int> u = tris[std::size_t(a)];
-      u.insert(u.end(), tris[std::size_t(b)].begin(), tris[std::size_t(b)].end());
-      std::sort(u.begin(), u.end());
-      out[std::size_t(i)] = cost(u) - own[std::size_t(a)] - own[std::size_t(b)];
+  std::map<std::vector<int>, QuickFit> memo;
+  auto fitMany = [&](const std::vector<const std::vector<int>*>& regions) {
+    std::vector<QuickFit> out(regions.size());
+    std::vector<std::size_t> miss;
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      const auto it = memo.find(*regions[i]);
+      if (it != memo.end()) out[i] = it->second;
+      else miss.push_back(i);
+    }
+    parallelRows(int(miss.size()), 0, [&](int k) {
+      QuickFit& q = out[miss[std::size_t(k)]];
+      const FitResult f = fitRegion(*regions[miss[std::size_t(k)]], &q.vertices);
+      q.cost = f.objective * double(q.vertices);
+      q.ssv = f.ssv;
     });
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      const int x = std::min(pairs[i].first, pairs[i].second);
-      const int y = std::max(pairs[i].first, pairs[i].second);
-      heap.emplace(out[i], x, y, version[std::size_t(x)], version[std::size_t(y)]);
-    }
+    for (std::size_t i : miss) memo.emplace(*regions[i], out[i]);
+    return out;
   };
-  {
-    std::vector<std::pair<int, int>> pairs;
-    for (int a = 0; a < L; ++a)
-      for (int b : adj[std::size_t(a)])
-        if (b > a) pairs.emplace_back(a, b);
-    pairCosts(pairs);
-  }
-  int count = L;
-  while (count > maxRegions && !heap.empty()) {
-    const auto [c, a, b, va, vb] = heap.top();
-    heap.pop();
-    (void)c;
-    if (!alive[std::size_t(a)] || !alive[std::size_t(b)] || version[std::size_t(a)] != va ||
-        version[std::size_t(b)] != vb)
-      continue;
-    auto& ta = tris[std::size_t(a)];
-    ta.insert(ta.end(), tris[std::size_t(b)].begin(), tris[std::size_t(b)].end());
-    std::sort(ta.begin(), ta.end());
-    tris[std::size_t(b)].clear();
-    alive[std::size_t(b)] = false;
-    ++version[std::size_t(a)];
-    --count;
-    for (int t : ta) labels[std::size_t(t)] = a;
-    for (int x : adj[std::size_t(b)]) {
-      adj[std::size_t(x)].erase(b);
-      if (x != a) {
-        adj[std::size_t(x)].insert(a);
-        adj[std::size_t(a)].insert(x);
-      }
+
+  // One merge pass: pairs of surface-adjacent regions, the smallest increase Δ of Σ J·|O_j|
+  // first; a pair merges while more than maxRegions remain (maxRegions > 0), and after that
+  // while Δ ≤ maxMeanIncrease · |O_a ∪ O_b| (the union's mean error rises by at most
+  // maxMeanIncrease: the two regions are one SSV, e.g. the two halves of a capsule split at a
+  // junction). Returns whether anything merged.
+  auto mergePass = [&]() {
+    int L = 0;
+    for (int l : labels) L = std::max(L, l + 1);
+    std::vector<std::vector<int>> tris(static_cast<std::size_t>(L));
+    for (std::size_t t = 0; t < labels.size(); ++t) tris[std::size_t(labels[t])].push_back(int(t));
+    std::vector<std::set<int>> adj(static_cast<std::size_t>(L));
+    for (std::size_t t = 0; t < labels.size(); ++t)
+      for (int u : nb[t])
+        if (u >= 0 && labels[std::size_t(u)] != labels[t])
+          adj[std::size_t(labels[t])].insert(labels[std::size_t(u)]);
+    std::vector<double> own(static_cast<std::size_t>(L));
+    {
+      std::vector<const std::vector<int>*> rs;
+      for (const auto& r : tris) rs.push_back(&r);
+      const std::vector<QuickFit> f = fitMany(rs);
+      for (int l = 0; l < L; ++l) own[std::size_t(l)] = f[std::size_t(l)].cost;
     }
-    adj[std::size_t(b)].clear();
-    adj[std::size_t(a)].erase(b);
-    own[std::size_t(a)] = cost(ta);
-    if (count > maxRegions) {
+    std::vector<int> version(static_cast<std::size_t>(L), 0);
+    std::vector<bool> alive(static_cast<std::size_t>(L), true);
+    using Entry = std::tuple<double, int, int, int, int, int>;  // Δ, a, b, va, vb, |O_a ∪ O_b|
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+    auto pairCosts = [&](const std::vector<std::pair<int, int>>& pairs) {
+      std::vector<std::vector<int>> unions(pairs.size());
+      std::vector<const std::vector<int>*> rs(pairs.size());
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const auto& ta = tris[std::size_t(pairs[i].first)];
+        const auto& tb = tris[std::size_t(pairs[i].second)];
+        unions[i].resize(ta.size() + tb.size());
+        std::merge(ta.begin(), ta.end(), tb.begin(), tb.end(), unions[i].begin());
+        rs[i] = &unions[i];
+      }
+      const std::vector<QuickFit> f = fitMany(rs);
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const int x = std::min(pairs[i].first, pairs[i].second);
+        const int y = std::max(pairs[i].first, pairs[i].second);
+        const double c = f[i].cost - own[std::size_t(x)] - own[std::size_t(y)];
+        heap.emplace(c, x, y, version[std::size_t(x)], version[std::size_t(y)], f[i].vertices);
+      }
+    };
+    {
       std::vector<std::pair<int, int>> pairs;
-      for (int x : adj[std::size_t(a)]) pairs.emplace_back(a, x);
+      for (int a = 0; a < L; ++a)
+        for (int b : adj[std::size_t(a)])
+          if (b > a) pairs.emplace_back(a, b);
       pairCosts(pairs);
     }
-  }
-  const int K = compactLabels(labels);
+    int count = L;
+    bool merged = false;
+    auto overCap = [&] { return maxRegions > 0 && count > maxRegions; };
+    while ((overCap() || byError) && !heap.empty()) {
+      const auto [c, a, b, va, vb, nu] = heap.top();
+      heap.pop();
+      if (!alive[std::size_t(a)] || !alive[std::size_t(b)] || version[std::size_t(a)] != va ||
+          version[std::size_t(b)] != vb)
+        continue;
+      if (!overCap() && !(c <= maxMeanIncrease * double(nu))) continue;
+      auto& ta = tris[std::size_t(a)];
+      {
+        std::vector<int> u(ta.size() + tris[std::size_t(b)].size());
+        std::merge(ta.begin(), ta.end(), tris[std::size_t(b)].begin(), tris[std::size_t(b)].end(),
+                   u.begin());
+        ta.swap(u);
+      }
+      tris[std::size_t(b)].clear();
+      alive[std::size_t(b)] = false;
+      ++version[std::size_t(a)];
+      --count;
+      merged = true;
+      for (int t : ta) labels[std::size_t(t)] = a;
+      for (int x : adj[std::size_t(b)]) {
+        adj[std::size_t(x)].erase(b);
+        if (x != a) {
+          adj[std::size_t(x)].insert(a);
+          adj[std::size_t(a)].insert(x);
+        }
+      }
+      adj[std::size_t(b)].clear();
+      adj[std::size_t(a)].erase(b);
+      own[std::size_t(a)] = fitMany({&ta})[0].cost;  // the pair's union: memoised
+      if (overCap() || byError) {
+        std::vector<std::pair<int, int>> pairs;
+        for (int x : adj[std::size_t(a)]) pairs.emplace_back(a, x);
+        pairCosts(pairs);
+      }
+    }
+    return merged;
+  };
 
   // Balancing: merging alone keeps the growing's boundaries, so e.g. 10 arcs of a ring merge
   // to 8 uneven ones. A few rounds of variational partitioning (Cohen-Steiner, Alliez &
@@ -245,75 +330,96 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   // vertices and centroid, the core extended along its longest direction
   // (extendedCoreDistance). The count stays K and every region stays edge-connected. Of the
   // start and the kBalanceRounds rounds, the labelling with the least Σ J·|O_j| is returned,
-  // so balancing never increases ε as measured by the (quick) fits.
+  // so balancing never increases ε as measured by the (quick) fits. Returns whether the
+  // labelling changed.
   constexpr int kBalanceRounds = 8;
-  auto fitAll = [&](const std::vector<int>& lab, std::vector<SSV>* ssvs) {
-    std::vector<std::vector<int>> rt(static_cast<std::size_t>(K));
-    for (std::size_t t = 0; t < lab.size(); ++t) rt[std::size_t(lab[t])].push_back(int(t));
-    std::vector<double> c(static_cast<std::size_t>(K), 0.0);
-    ssvs->assign(std::size_t(K), PointSSV{});
-    parallelRows(K, 0, [&](int j) {
-      int n = 0;
-      const FitResult f = fitRegion(rt[std::size_t(j)], &n);
-      (*ssvs)[std::size_t(j)] = f.ssv;
-      c[std::size_t(j)] = f.objective * double(n);
-    });
-    double sum = 0.0;
-    for (double x : c) sum += x;
-    return sum;
-  };
-  const int T = mesh.numTriangles();
-  auto distortion = [&](const SSV& s, int t) {
-    const double r = radiusOf(s);
-    const auto& f = mesh.triangles[std::size_t(t)];
-    double e = std::abs(extendedCoreDistance(s, mesh.triangleCentroid(t)) - r);
-    for (int v : f) e += std::abs(extendedCoreDistance(s, mesh.vertices[std::size_t(v)]) - r);
-    return 0.25 * e;
-  };
-  std::vector<SSV> ssvs;
-  double bestCost = fitAll(labels, &ssvs);
-  std::vector<int> best = labels;
-  for (int round = 0; round < kBalanceRounds; ++round) {
-    std::vector<int> next(static_cast<std::size_t>(T), -1);
-    using Grow = std::tuple<double, int, int>;  // distortion, triangle, region
-    std::priority_queue<Grow, std::vector<Grow>, std::greater<Grow>> q;
-    std::vector<int> seed(static_cast<std::size_t>(K), -1);
-    std::vector<double> seedE(static_cast<std::size_t>(K), 0.0);
-    for (int t = 0; t < T; ++t) {
-      const int j = labels[std::size_t(t)];
-      const double e = distortion(ssvs[std::size_t(j)], t);
-      if (seed[std::size_t(j)] < 0 || e < seedE[std::size_t(j)]) {
-        seed[std::size_t(j)] = t;
-        seedE[std::size_t(j)] = e;
+  auto balance = [&](int patience) {
+    const int K = compactLabels(labels);
+    int sinceBest = 0;
+    auto fitAll = [&](const std::vector<int>& lab, std::vector<SSV>* ssvs) {
+      std::vector<std::vector<int>> rt(static_cast<std::size_t>(K));
+      for (std::size_t t = 0; t < lab.size(); ++t) rt[std::size_t(lab[t])].push_back(int(t));
+      std::vector<const std::vector<int>*> rs;
+      for (const auto& r : rt) rs.push_back(&r);
+      const std::vector<QuickFit> f = fitMany(rs);
+      ssvs->assign(std::size_t(K), PointSSV{});
+      double sum = 0.0;
+      for (int j = 0; j < K; ++j) {
+        (*ssvs)[std::size_t(j)] = f[std::size_t(j)].ssv;
+        sum += f[std::size_t(j)].cost;
       }
+      return sum;
+    };
+    const int T = mesh.numTriangles();
+    auto distortion = [&](const SSV& s, int t) {
+      const double r = radiusOf(s);
+      const auto& f = mesh.triangles[std::size_t(t)];
+      double e = std::abs(extendedCoreDistance(s, mesh.triangleCentroid(t)) - r);
+      for (int v : f) e += std::abs(extendedCoreDistance(s, mesh.vertices[std::size_t(v)]) - r);
+      return 0.25 * e;
+    };
+    const std::vector<int> start = labels;
+    std::vector<SSV> ssvs;
+    double bestCost = fitAll(labels, &ssvs);
+    std::vector<int> best = labels;
+    for (int round = 0; round < kBalanceRounds; ++round) {
+      std::vector<int> next(static_cast<std::size_t>(T), -1);
+      using Grow = std::tuple<double, int, int>;  // distortion, triangle, region
+      std::priority_queue<Grow, std::vector<Grow>, std::greater<Grow>> q;
+      std::vector<int> seed(static_cast<std::size_t>(K), -1);
+      std::vector<double> seedE(static_cast<std::size_t>(K), 0.0);
+      for (int t = 0; t < T; ++t) {
+        const int j = labels[std::size_t(t)];
+        const double e = distortion(ssvs[std::size_t(j)], t);
+        if (seed[std::size_t(j)] < 0 || e < seedE[std::size_t(j)]) {
+          seed[std::size_t(j)] = t;
+          seedE[std::size_t(j)] = e;
+        }
+      }
+      for (int j = 0; j < K; ++j) q.emplace(seedE[std::size_t(j)], seed[std::size_t(j)], j);
+      while (!q.empty()) {
+        const auto [e, t, j] = q.top();
+        q.pop();
+        (void)e;
+        if (next[std::size_t(t)] >= 0) continue;
+        next[std::size_t(t)] = j;
+        for (int u : nb[std::size_t(t)])
+          if (u >= 0 && next[std::size_t(u)] < 0) q.emplace(distortion(ssvs[std::size_t(j)], u), u, j);
+      }
+      // Triangles of a component no seed reached cannot exist (every component holds a
+      // region), except through non-manifold edges that triangleNeighbors leaves unpaired:
+      // keep them.
+      for (int t = 0; t < T; ++t)
+        if (next[std::size_t(t)] < 0) next[std::size_t(t)] = labels[std::size_t(t)];
+      if (next == labels) break;
+      std::vector<SSV> nextSsvs;
+      const double c = fitAll(next, &nextSsvs);
+      // Σ J·|O_j| of the fits is noisy between rounds (ε₂ samples a discrete vertex set), so
+      // the rounds run on and the cheapest labelling seen, the start included, is kept.
+      if (c < bestCost) {
+        bestCost = c;
+        best = next;
+        sinceBest = 0;
+      } else if (++sinceBest >= patience) {
+        break;
+      }
+      labels.swap(next);
+      ssvs.swap(nextSsvs);
     }
-    for (int j = 0; j < K; ++j) q.emplace(seedE[std::size_t(j)], seed[std::size_t(j)], j);
-    while (!q.empty()) {
-      const auto [e, t, j] = q.top();
-      q.pop();
-      (void)e;
-      if (next[std::size_t(t)] >= 0) continue;
-      next[std::size_t(t)] = j;
-      for (int u : nb[std::size_t(t)])
-        if (u >= 0 && next[std::size_t(u)] < 0) q.emplace(distortion(ssvs[std::size_t(j)], u), u, j);
-    }
-    // Triangles of a component no seed reached cannot exist (every component holds a region),
-    // except through non-manifold edges that triangleNeighbors leaves unpaired: keep them.
-    for (int t = 0; t < T; ++t)
-      if (next[std::size_t(t)] < 0) next[std::size_t(t)] = labels[std::size_t(t)];
-    if (next == labels) break;
-    std::vector<SSV> nextSsvs;
-    const double c = fitAll(next, &nextSsvs);
-    // Σ J·|O_j| of the fits is noisy between rounds (ε₂ samples a discrete vertex set), so
-    // the rounds run on and the cheapest labelling seen, the start included, is kept.
-    if (c < bestCost) {
-      bestCost = c;
-      best = next;
-    }
-    labels.swap(next);
-    ssvs.swap(nextSsvs);
+    labels.swap(best);
+    return labels != start;
+  };
+
+  // Merge, balance; with the error bound, merge again after a balancing that moved the
+  // boundaries (a junction piece absorbed by one arm is handed back to the others, which then
+  // become adjacent), at most kPasses times.
+  constexpr int kPasses = 4;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    if (!mergePass()) break;
+    // The first balancing runs all its rounds; later ones (after merges by error) stop after
+    // two rounds without a cheaper labelling.
+    if (!balance(pass == 0 ? kBalanceRounds : 2) || !byError) break;
   }
-  labels.swap(best);
   return compactLabels(labels);
 }
 
@@ -381,10 +487,14 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
     res.mappedRegions =
         cleanSurfaceRegions(mesh, labels, options.minRegionArea, options.smoothingPasses);
     say(talk, "mapping: %d surface regions", res.mappedRegions);
-    if (options.maxSSVs > 0 && res.mappedRegions > options.maxSSVs) {
-      const int n = reduceRegions(mesh, labels, options.maxSSVs, options.fit, ma,
+    const int cap = options.maxSSVs > 0 ? options.maxSSVs : options.levelMaxSSVs;
+    if ((cap > 0 && res.mappedRegions > cap) || options.mergeByError) {
+      const double increase =
+          options.mergeByError ? std::max(0.0, options.mergeIncrease) * diag : -1.0;
+      const int n = reduceRegions(mesh, labels, cap, increase, options.fit, ma,
                                   res.triangleMedial);
-      say(talk, "max-ssvs: %d -> %d regions", res.mappedRegions, n);
+      say(talk, "merging (at most %d, by error %s): %d -> %d regions", cap,
+          options.mergeByError ? "on" : "off", res.mappedRegions, n);
     }
     compactLabels(labels);
 

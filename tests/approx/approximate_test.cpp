@@ -139,8 +139,9 @@ namespace {
 // Real CGAL demo meshes at the default (balanced, grid 128) with the IoU on a coarser 48-cell
 // grid to stay fast; skipped when data/meshes is missing (cli/scripts/setup.sh unpacks it).
 // The bounds are regression bounds a little looser than the values measured at the time of
-// writing (README "Results"); issue 3's targets (ε/diag ≤ 1.5 %, IoU ≥ 0.7 on all eight) are
-// NOT all met yet, so they are not what is asserted here except the SSV count 3–20.
+// writing (IoU on this test's 48-cell grid); issue 3's targets (ε/diag ≤ 1.5 %, IoU ≥ 0.7 on
+// all eight) are met by six of the eight (not hand: ε; not fandisk: ε and IoU), so they are
+// not what is asserted here except the SSV count 3–20.
 struct MeshCase {
   const char* file;
   double maxEps;   // ε/diag
@@ -150,9 +151,9 @@ struct MeshCase {
 TEST(ApproximateRealMeshes, MedialDefaultOnCgalMeshes) {
   const std::string dir = std::string(SSV_SOURCE_DIR) + "/data/meshes/";
   const MeshCase cases[] = {
-      {"armadillo.off", 0.017, 0.62}, {"bunny00.off", 0.025, 0.75}, {"dino.off", 0.015, 0.62},
-      {"homer.off", 0.015, 0.78},     {"elephant.off", 0.016, 0.66}, {"hand.off", 0.031, 0.68},
-      {"femur.off", 0.015, 0.72},     {"fandisk.off", 0.020, 0.33},
+      {"armadillo.off", 0.011, 0.76}, {"bunny00.off", 0.016, 0.80}, {"dino.off", 0.012, 0.67},
+      {"homer.off", 0.011, 0.79},     {"elephant.off", 0.014, 0.70}, {"hand.off", 0.026, 0.74},
+      {"femur.off", 0.015, 0.68},     {"fandisk.off", 0.023, 0.53},
       // multi-component / genus > 0: must work and give a sensible count
       {"knot1.off", 0.05, 0.3}, {"couplingdown.off", 0.05, 0.3},
       {"double-torus-example.off", 0.05, 0.3}};

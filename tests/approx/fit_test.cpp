@@ -150,5 +150,34 @@ TEST(FitSSV, RadiusSatisfiesEquationOne) {
   EXPECT_EQ(kindOf(f.ssv), SSVKind::kRect);
 }
 
+// One face of a thick plate with the plate's medial balls (its mid-plane rectangle, radius =
+// half the thickness): the SSV must be the plate, not a zero-thickness RSS on the face. The
+// surface-only fit (a flat RSS, J ≈ 0) beats the plate on ε, which is blind to the empty
+// volume; medialMinRadiusRatio rejects such shells.
+TEST(FitSSV, MedialPriorKeepsTheVolumeOfAOneSidedRegion) {
+  const double sx = 2.0, sy = 1.4, r = 0.2;
+  const TriangleMesh mesh = makeRoundedSlab(sx, sy, r, 24);
+  std::vector<int> top;
+  for (int t = 0; t < mesh.numTriangles(); ++t)
+    if (mesh.triangleNormal(t).normalized().z() > 0.99) top.push_back(t);
+  ASSERT_GT(top.size(), 10u);
+  MedialBalls balls;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) {
+      balls.centers.emplace_back(sx * (i / 10.0 - 0.5), sy * (j / 10.0 - 0.5), 0.0);
+      balls.radii.push_back(r);
+    }
+  const FitResult f = fitSSV(mesh, top, balls);
+  ASSERT_EQ(kindOf(f.ssv), SSVKind::kRect);
+  EXPECT_TRUE(f.medialPrior);
+  EXPECT_NEAR(radiusOf(f.ssv), r, 0.1 * r);
+  EXPECT_NEAR(std::get<RectSSV>(f.ssv).center().z(), 0.0, 0.02);
+  // Without the rule the shell wins.
+  FitOptions o;
+  o.medialMinRadiusRatio = 0.0;
+  const FitResult shell = fitSSV(mesh, top, balls, o);
+  EXPECT_LT(radiusOf(shell.ssv), 0.25 * r);
+}
+
 }  // namespace
 }  // namespace ssv::approx

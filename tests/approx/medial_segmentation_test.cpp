@@ -62,9 +62,11 @@ TEST(MedialSegmentation, CapsuleIsOneLineSSV) {
   }
 }
 
-// NOT YET MET (issue 3 target): the planar cross-shaped medial axis currently ends as 4 arms +
-// a junction piece (5 regions). Disabled so the suite stays green; run with
-// --gtest_also_run_disabled_tests.
+// The planar cross-shaped medial axis grows into 4 arms + a junction piece (5 regions); the
+// merging by error joins each arm with the junction and the opposite arm (one capsule fits the
+// union better than two), and the balancing hands the other capsule's junction triangles back.
+// DISABLED: that needs LSS axes banded to the medial centres (FitOptions::medialCoreBand), which
+// is off for LSS because it changes the tori50 rings enough to topple the stack (gives 3 SSVs).
 TEST(MedialSegmentation, DISABLED_TwoCrossingCapsulesAreTwoLineSSVs) {
   const TriangleMesh mesh =
       concatenate(makeCapsule(Vec3(-1.2, 0, 0), Vec3(1.2, 0, 0), 0.25, 32, 8),

@@ -40,10 +40,10 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "ad6aa83696371402"},
-                                         {"anchor", "989fbf2911089d3b"},
-                                         {"couplingdown", "69ac19d2cb6b902a"}};
-constexpr const char* kExpectedTori50Hash = "7f76a348125feed5";
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "8e036ba46550bb28"},
+                                         {"anchor", "2682a830ba217478"},
+                                         {"couplingdown", "70ed08605c816a53"}};
+constexpr const char* kExpectedTori50Hash = "a7150c837e60bab9";
 
 class Determinism : public CliFixture {};
 

@@ -47,7 +47,9 @@
 ///  region's vertices and the objective is still J. The surface-only fit is computed as well
 ///  and replaces the medial one when the latter's J is more than `medialTolerance` worse (the
 ///  region's medial points then do not describe its surface; e.g. pieces absorbed by the
-///  surface clean-up).
+///  surface clean-up), unless it is much thinner (`medialMinRadiusRatio`: a shell on the
+///  surface). The core's offsets across it (PSS centre, RSS normal offset; not an LSS's axis)
+///  stay near the medial centres' weighted mean (`medialCoreBand`).
 ///  Everything is deterministic (fixed iteration order, no randomness).
 
 #include <vector>
@@ -89,6 +91,18 @@ struct FitOptions {
   /// With the medial prior, the surface-only fit is computed too and wins when the medial
   /// fit's J exceeds it by more than this fraction (∞ = always the medial fit). Default 0.3.
   double medialTolerance = 0.3;
+  /// ... except when the surface-only fit's radius is below this fraction of the medial fit's:
+  /// then it is a shell on the region's surface (a flat RSS on one face of a block), which
+  /// eq. (1) and ε favour but which holds none of the volume. 0 = off. Default 0.5.
+  double medialMinRadiusRatio = 0.5;
+  /// With the medial prior, a PSS centre and an RSS's offset along its normal stay within this
+  /// many (radius-weighted) standard deviations of the medial centres about their mean, inside
+  /// their box (the medial sheets of a block reach its convex edges, and a core slid there hugs
+  /// one face); extents along the core keep the whole box. 0 = the whole box. Default 1.
+  /// LSS axes are not banded: the rings of the tori50 stack depend on millimetres of their fit
+  /// (with the band, every tested tori50 seed fell over), and the crossing-capsules case that
+  /// needed it is open again.
+  double medialCoreBand = 1.0;
 };
 
 /// Medial balls supporting a region (centres and radii, mesh units): the medial points its

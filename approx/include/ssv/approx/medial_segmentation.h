@@ -47,6 +47,15 @@ struct MedialSegmentationOptions {
   /// If > 0: merge surface-adjacent regions, cheapest increase of ε first (reduceRegions),
   /// until at most maxSSVs regions remain. Default 0 (no limit).
   int maxSSVs = 0;
+  /// The level's own limit, used when maxSSVs is 0 (balanced: 20). Default 0 (none).
+  int levelMaxSSVs = 0;
+  /// Surface-level region merging after the clean-up (§4.2 "region merging", measured by the
+  /// fits: reduceRegions with an error bound): two adjacent regions merge, cheapest first,
+  /// when one SSV fits their union with Σ J·|O| at most mergeIncrease·D·|O_a ∪ O_b| above the
+  /// two separate SSVs' (D = bbox diagonal; 0 = the union must fit no worse), with balancing.
+  /// The presets turn it on. Default false.
+  bool mergeByError = false;
+  double mergeIncrease = 0.0;
   /// Fitting options used for the maxSSVs merge costs.
   FitOptions fit;
   MedialStage stage = MedialStage::kFull;
@@ -61,10 +70,11 @@ struct MedialSegmentationOptions {
   std::vector<int> preGrowthCuts;
 };
 
-/// The options of a level preset (grid 128, θ 60°, and the level's thresholds):
-///   tight:    ε 0.008, γ 0.016, α 0.35, β 0.012, minRegionArea 0.005
-///   balanced: ε 0.012, γ 0.025, α 0.45, β 0.020, minRegionArea 0.01
-///   coarse:   ε 0.020, γ 0.040, α 0.55, β 0.035, minRegionArea 0.02
+/// The options of a level preset (grid 128, θ 60°, the level's thresholds, and the merging
+/// by error with mergeIncrease 0, i.e. merges that do not increase ε):
+///   tight:    ε 0.008, γ 0.016, α 0.35, β 0.012, minRegionArea 0.01
+///   balanced: ε 0.012, γ 0.025, α 0.45, β 0.020, minRegionArea 0.005, at most 20 SSVs
+///   coarse:   ε 0.020, γ 0.040, α 0.55, β 0.035, minRegionArea 0.05
 MedialSegmentationOptions medialPreset(SegmentationLevel level);
 
 struct MedialSegmentationResult {
@@ -123,6 +133,14 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
                   const FitOptions& fit);
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   const FitOptions& fit, const MedialAxis& ma,
+                  const std::vector<int>& triangleMedial);
+/// As above, and with maxMeanIncrease ≥ 0, after the count is reached (or with maxRegions ≤ 0)
+/// pairs keep merging, cheapest first, while the increase of Σ J·|O_j| is at most
+/// maxMeanIncrease (mesh units) times the union's vertex count; after such merges the
+/// balancing runs and merging resumes (a piece at a junction absorbed by one arm goes back to
+/// the other arms, which then become adjacent), at most 4 passes. Negative = off.
+int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
+                  double maxMeanIncrease, const FitOptions& fit, const MedialAxis& ma,
                   const std::vector<int>& triangleMedial);
 
 }  // namespace ssv::approx
