@@ -376,7 +376,10 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
           seedE[std::size_t(j)] = e;
         }
       }
-      for (int j = 0; j < K; ++j) q.emplace(seedE[std::size_t(j)], seed[std::size_t(j)], j);
+      // A region that lost all its triangles in the previous round (its seed was claimed first
+      // by a cheaper neighbour) has no seed and stays empty; compactLabels drops it.
+      for (int j = 0; j < K; ++j)
+        if (seed[std::size_t(j)] >= 0) q.emplace(seedE[std::size_t(j)], seed[std::size_t(j)], j);
       while (!q.empty()) {
         const auto [e, t, j] = q.top();
         q.pop();
