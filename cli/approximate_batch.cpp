@@ -180,7 +180,7 @@ std::vector<std::string> batchForwardedOptions(const CLI::App& app, std::string*
       return {};
     }
     const std::string flag = (name.size() == 1 ? "-" : "--") + name;
-    if (opt->get_type_size() == 0) {  // a flag
+    if (opt->get_expected_max() == 0) {  // a flag (CLI11 flags expect no value)
       for (std::size_t i = 0; i < opt->count(); ++i) out.push_back(flag);
     } else {
       for (const std::string& v : opt->results()) {

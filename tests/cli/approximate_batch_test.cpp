@@ -70,7 +70,8 @@ TEST_F(BatchTest, OutputsIndependentOfJobsAndEqualToSingleRuns) {
   writeFolder();
   fs::remove(dir_ / "in" / "open.off");
   fs::remove(dir_ / "in" / "empty.ply");
-  const std::string opts = " --method medial --grid 40 -q";
+  // --iou is a flag: forwarded without a value (it once reached the jobs as "--iou true").
+  const std::string opts = " --method medial --grid 40 --iou --iou-grid 24 -q";
   const CmdResult one = run("approximate " + path("in") + " -o " + path("j1") + " --jobs 1" + opts);
   ASSERT_EQ(one.code, 0) << one.err << one.out;
   const CmdResult two = run("approximate " + path("in") + " -o " + path("j2") + " --jobs 2" + opts);
@@ -90,6 +91,8 @@ TEST_F(BatchTest, OutputsIndependentOfJobsAndEqualToSingleRuns) {
   ASSERT_TRUE(f.ok()) << f.error();
   EXPECT_EQ(f->stats.at("method"), "medial");
   EXPECT_EQ(f->stats.at("grid"), 40);
+  ASSERT_TRUE(f->error.iou.has_value());
+  EXPECT_GT(*f->error.iou, 0.5);
 }
 
 TEST_F(BatchTest, JsonSummary) {
