@@ -9,6 +9,7 @@
 #include <ctime>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <queue>
 #include <set>
 #include <tuple>
@@ -66,9 +67,10 @@ MedialSegmentationOptions medialPreset(SegmentationLevel level) {
       o.minRegionArea = 0.05;
       break;
   }
-  // Region merging by the fits (merges that do not increase ε), then balancing.
+  // Region merging by the fits (merges that do not increase ε, and pieces of one capsule whose
+  // union's mean error rises by at most 0.2 % of the diagonal), then balancing.
   o.mergeByError = true;
-  o.mergeIncrease = 0.0;
+  o.mergeIncrease = 0.002;
   return o;
 }
 
@@ -120,6 +122,23 @@ double extendedCoreDistance(const SSV& s, const Vec3& x) {
     }
   }
   return 0.0;
+}
+
+// Whether `a`, `b` and the SSV fitted to their union are one capsule: all three LSS with
+// axes within 10° of each other (a capsule split in two at a junction, §4.2 region
+// merging; a bent tube such as two arcs of a torus fails on the angle).
+bool oneCapsule(const SSV& a, const SSV& b, const SSV& u) {
+  if (kindOf(a) != SSVKind::kLine || kindOf(b) != SSVKind::kLine || kindOf(u) != SSVKind::kLine)
+    return false;
+  const double cosMax = std::cos(10.0 * std::numbers::pi / 180.0);
+  const Vec3 du = std::get<LineSSV>(u).direction();
+  if (!(du.norm() > 0.0)) return false;
+  for (const SSV* s : {&a, &b}) {
+    const Vec3 d = std::get<LineSSV>(*s).direction();
+    if (!(d.norm() > 0.0) || !(std::abs(d.normalized().dot(du.normalized())) >= cosMax))
+      return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -230,10 +249,9 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 
   // One merge pass: pairs of surface-adjacent regions, the smallest increase Δ of Σ J·|O_j|
   // first; a pair merges while more than maxRegions remain (maxRegions > 0), and after that
-  // while Δ ≤ maxMeanIncrease · |O_a ∪ O_b| (the union's mean error rises by at most
-  // maxMeanIncrease: the two regions are one SSV, e.g. the two halves of a capsule split at a
-  // junction). Returns whether anything merged.
-  auto mergePass = [&]() {
+  // while Δ ≤ 0, or Δ ≤ increase · |O_a ∪ O_b| for two pieces of one capsule (oneCapsule: the
+  // two halves of a capsule split at a junction). Returns whether anything merged.
+  auto mergePass = [&](double increase) {
     int L = 0;
     for (int l : labels) L = std::max(L, l + 1);
     std::vector<std::vector<int>> tris(static_cast<std::size_t>(L));
@@ -244,15 +262,20 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
         if (u >= 0 && labels[std::size_t(u)] != labels[t])
           adj[std::size_t(labels[t])].insert(labels[std::size_t(u)]);
     std::vector<double> own(static_cast<std::size_t>(L));
+    std::vector<SSV> ownSsv(static_cast<std::size_t>(L), PointSSV{});
     {
       std::vector<const std::vector<int>*> rs;
       for (const auto& r : tris) rs.push_back(&r);
       const std::vector<QuickFit> f = fitMany(rs);
-      for (int l = 0; l < L; ++l) own[std::size_t(l)] = f[std::size_t(l)].cost;
+      for (int l = 0; l < L; ++l) {
+        own[std::size_t(l)] = f[std::size_t(l)].cost;
+        ownSsv[std::size_t(l)] = f[std::size_t(l)].ssv;
+      }
     }
     std::vector<int> version(static_cast<std::size_t>(L), 0);
     std::vector<bool> alive(static_cast<std::size_t>(L), true);
-    using Entry = std::tuple<double, int, int, int, int, int>;  // Δ, a, b, va, vb, |O_a ∪ O_b|
+    // Δ, a, b, va, vb, |O_a ∪ O_b|, whether a, b and their union are one capsule
+    using Entry = std::tuple<double, int, int, int, int, int, bool>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     auto pairCosts = [&](const std::vector<std::pair<int, int>>& pairs) {
       std::vector<std::vector<int>> unions(pairs.size());
@@ -269,7 +292,8 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
         const int x = std::min(pairs[i].first, pairs[i].second);
         const int y = std::max(pairs[i].first, pairs[i].second);
         const double c = f[i].cost - own[std::size_t(x)] - own[std::size_t(y)];
-        heap.emplace(c, x, y, version[std::size_t(x)], version[std::size_t(y)], f[i].vertices);
+        heap.emplace(c, x, y, version[std::size_t(x)], version[std::size_t(y)], f[i].vertices,
+                     oneCapsule(ownSsv[std::size_t(x)], ownSsv[std::size_t(y)], f[i].ssv));
       }
     };
     {
@@ -283,12 +307,12 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
     bool merged = false;
     auto overCap = [&] { return maxRegions > 0 && count > maxRegions; };
     while ((overCap() || byError) && !heap.empty()) {
-      const auto [c, a, b, va, vb, nu] = heap.top();
+      const auto [c, a, b, va, vb, nu, capsule] = heap.top();
       heap.pop();
       if (!alive[std::size_t(a)] || !alive[std::size_t(b)] || version[std::size_t(a)] != va ||
           version[std::size_t(b)] != vb)
         continue;
-      if (!overCap() && !(c <= maxMeanIncrease * double(nu))) continue;
+      if (!overCap() && !(c <= 0.0 || (capsule && c <= increase * double(nu)))) continue;
       auto& ta = tris[std::size_t(a)];
       {
         std::vector<int> u(ta.size() + tris[std::size_t(b)].size());
@@ -311,7 +335,11 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
       }
       adj[std::size_t(b)].clear();
       adj[std::size_t(a)].erase(b);
-      own[std::size_t(a)] = fitMany({&ta})[0].cost;  // the pair's union: memoised
+      {
+        const QuickFit q = fitMany({&ta})[0];  // the pair's union: memoised
+        own[std::size_t(a)] = q.cost;
+        ownSsv[std::size_t(a)] = q.ssv;
+      }
       if (overCap() || byError) {
         std::vector<std::pair<int, int>> pairs;
         for (int x : adj[std::size_t(a)]) pairs.emplace_back(a, x);
@@ -415,13 +443,19 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 
   // Merge, balance; with the error bound, merge again after a balancing that moved the
   // boundaries (a junction piece absorbed by one arm is handed back to the others, which then
-  // become adjacent), at most kPasses times.
+  // become adjacent), at most kPasses times. The first pass merges only at Δ ≤ 0: before the
+  // balancing the regions are the growing's, uneven (a short arc of a torus ring), and a short
+  // piece merges with its neighbour at a small Δ; the capsule tolerance starts with pass 1.
   constexpr int kPasses = 4;
   for (int pass = 0; pass < kPasses; ++pass) {
-    if (!mergePass()) break;
+    const double increase = pass == 0 ? std::min(maxMeanIncrease, 0.0) : maxMeanIncrease;
+    const bool merged = mergePass(increase);
+    if (!merged && (pass > 0 || !(maxMeanIncrease > 0.0))) break;
+    if (!merged) continue;
     // The first balancing runs all its rounds; later ones (after merges by error) stop after
     // two rounds without a cheaper labelling.
-    if (!balance(pass == 0 ? kBalanceRounds : 2) || !byError) break;
+    const bool moved = balance(pass == 0 ? kBalanceRounds : 2);
+    if (!byError || (!moved && !(pass == 0 && maxMeanIncrease > 0.0))) break;
   }
   return compactLabels(labels);
 }

@@ -62,12 +62,12 @@ TEST(MedialSegmentation, CapsuleIsOneLineSSV) {
   }
 }
 
-// The planar cross-shaped medial axis grows into 4 arms + a junction piece (5 regions); the
-// merging by error joins each arm with the junction and the opposite arm (one capsule fits the
-// union better than two), and the balancing hands the other capsule's junction triangles back.
-// DISABLED: that needs LSS axes banded to the medial centres (FitOptions::medialCoreBand), which
-// is off for LSS because it changes the tori50 rings enough to topple the stack (gives 3 SSVs).
-TEST(MedialSegmentation, DISABLED_TwoCrossingCapsulesAreTwoLineSSVs) {
+// The planar cross-shaped medial axis grows into arms and junction pieces; the merging by
+// error joins arms with the junction (one capsule fits the union better than two), and after
+// the balancing the two remaining pieces of the X capsule merge within the capsule tolerance
+// (MedialSegmentationOptions::mergeIncrease: the union fits as well up to the fits' noise, a
+// zero bound left them apart and gave 3 SSVs).
+TEST(MedialSegmentation, TwoCrossingCapsulesAreTwoLineSSVs) {
   const TriangleMesh mesh =
       concatenate(makeCapsule(Vec3(-1.2, 0, 0), Vec3(1.2, 0, 0), 0.25, 32, 8),
                   makeCapsule(Vec3(0, -1.2, 0), Vec3(0, 1.2, 0), 0.25, 32, 8));

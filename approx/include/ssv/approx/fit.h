@@ -100,8 +100,8 @@ struct FitOptions {
   /// their box (the medial sheets of a block reach its convex edges, and a core slid there hugs
   /// one face); extents along the core keep the whole box. 0 = the whole box. Default 1.
   /// LSS axes are not banded: the rings of the tori50 stack depend on millimetres of their fit
-  /// (with the band, every tested tori50 seed fell over), and the crossing-capsules case that
-  /// needed it is open again.
+  /// (with the band, every tested tori50 seed fell over); two crossing capsules come out as two
+  /// LSS through the merging's capsule tolerance instead (MedialSegmentationOptions::mergeIncrease).
   double medialCoreBand = 1.0;
 };
 

@@ -51,10 +51,15 @@ struct MedialSegmentationOptions {
   int levelMaxSSVs = 0;
   /// Surface-level region merging after the clean-up (§4.2 "region merging", measured by the
   /// fits: reduceRegions with an error bound): two adjacent regions merge, cheapest first,
-  /// when one SSV fits their union with Σ J·|O| at most mergeIncrease·D·|O_a ∪ O_b| above the
-  /// two separate SSVs' (D = bbox diagonal; 0 = the union must fit no worse), with balancing.
-  /// The presets turn it on. Default false.
+  /// when one SSV fits their union no worse (Σ J·|O| does not increase), with balancing. The
+  /// presets turn it on. Default false.
   bool mergeByError = false;
+  /// ... and, after the first balancing, two pieces of one capsule (both regions and their
+  /// union fit by LSS with axes within 10°) also merge when Σ J·|O| rises by at most
+  /// mergeIncrease·D·|O_a ∪ O_b| (D = bbox diagonal): a capsule cut at a junction (two crossing
+  /// capsules) fits as well in one piece up to the noise of the fits, which a zero bound leaves
+  /// to chance. Not before the first balancing: the growing's uneven regions (a short arc of a
+  /// torus) would merge too. Default 0; the presets use 0.002.
   double mergeIncrease = 0.0;
   /// Fitting options used for the maxSSVs merge costs.
   FitOptions fit;
@@ -71,7 +76,7 @@ struct MedialSegmentationOptions {
 };
 
 /// The options of a level preset (grid 128, θ 60°, the level's thresholds, and the merging
-/// by error with mergeIncrease 0, i.e. merges that do not increase ε):
+/// by error with mergeIncrease 0.002):
 ///   tight:    ε 0.008, γ 0.016, α 0.35, β 0.012, minRegionArea 0.01
 ///   balanced: ε 0.012, γ 0.025, α 0.45, β 0.020, minRegionArea 0.005, at most 20 SSVs
 ///   coarse:   ε 0.020, γ 0.040, α 0.55, β 0.035, minRegionArea 0.05
@@ -135,10 +140,12 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
                   const FitOptions& fit, const MedialAxis& ma,
                   const std::vector<int>& triangleMedial);
 /// As above, and with maxMeanIncrease ≥ 0, after the count is reached (or with maxRegions ≤ 0)
-/// pairs keep merging, cheapest first, while the increase of Σ J·|O_j| is at most
-/// maxMeanIncrease (mesh units) times the union's vertex count; after such merges the
+/// pairs keep merging, cheapest first, while Σ J·|O_j| does not increase; after such merges the
 /// balancing runs and merging resumes (a piece at a junction absorbed by one arm goes back to
-/// the other arms, which then become adjacent), at most 4 passes. Negative = off.
+/// the other arms, which then become adjacent), at most 4 passes. From the second pass on, two
+/// pieces of one capsule (both and their union LSS, axes within 10°) also merge when the
+/// increase is at most maxMeanIncrease (mesh units) times the union's vertex count (see
+/// MedialSegmentationOptions::mergeIncrease). Negative = off.
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   double maxMeanIncrease, const FitOptions& fit, const MedialAxis& ma,
                   const std::vector<int>& triangleMedial);
