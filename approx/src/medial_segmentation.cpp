@@ -156,7 +156,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   double maxMeanIncrease, const FitOptions& fit, const MedialAxis& ma,
-                  const std::vector<int>& triangleMedial) {
+                  const std::vector<int>& triangleMedial, int threads) {
   int L0 = 0;
   for (int l : labels) L0 = std::max(L0, l + 1);
   const bool byCount = maxRegions > 0 && L0 > maxRegions;
@@ -237,7 +237,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
       if (it != memo.end()) out[i] = it->second;
       else miss.push_back(i);
     }
-    parallelRows(int(miss.size()), 0, [&](int k) {
+    parallelRows(int(miss.size()), threads, [&](int k) {
       QuickFit& q = out[miss[std::size_t(k)]];
       const FitResult f = fitRegion(*regions[miss[std::size_t(k)]], &q.vertices);
       q.cost = f.objective * double(q.vertices);
@@ -529,7 +529,7 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
       const double increase =
           options.mergeByError ? std::max(0.0, options.mergeIncrease) * diag : -1.0;
       const int n = reduceRegions(mesh, labels, cap, increase, options.fit, ma,
-                                  res.triangleMedial);
+                                  res.triangleMedial, options.threads);
       say(talk, "merging (at most %d, by error %s): %d -> %d regions", cap,
           options.mergeByError ? "on" : "off", res.mappedRegions, n);
     }

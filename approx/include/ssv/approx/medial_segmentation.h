@@ -145,9 +145,10 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 /// the other arms, which then become adjacent), at most 4 passes. From the second pass on, two
 /// pieces of one capsule (both and their union LSS, axes within 10°) also merge when the
 /// increase is at most maxMeanIncrease (mesh units) times the union's vertex count (see
-/// MedialSegmentationOptions::mergeIncrease). Negative = off.
+/// MedialSegmentationOptions::mergeIncrease). Negative = off. `threads`: workers for the
+/// fits (0 = hardware concurrency); the result is the same for any value.
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
                   double maxMeanIncrease, const FitOptions& fit, const MedialAxis& ma,
-                  const std::vector<int>& triangleMedial);
+                  const std::vector<int>& triangleMedial, int threads = 0);
 
 }  // namespace ssv::approx
