@@ -14,6 +14,7 @@
 #include <set>
 #include <tuple>
 
+#include "region_adjacency.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/sketch.h"
 #include "ssv/geometry/assert.h"
@@ -326,15 +327,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
       --count;
       merged = true;
       for (int t : ta) labels[std::size_t(t)] = a;
-      for (int x : adj[std::size_t(b)]) {
-        adj[std::size_t(x)].erase(b);
-        if (x != a) {
-          adj[std::size_t(x)].insert(a);
-          adj[std::size_t(a)].insert(x);
-        }
-      }
-      adj[std::size_t(b)].clear();
-      adj[std::size_t(a)].erase(b);
+      detail::mergeAdjacency(adj, a, b);
       {
         const QuickFit q = fitMany({&ta})[0];  // the pair's union: memoised
         own[std::size_t(a)] = q.cost;

@@ -3,6 +3,7 @@
 #include <set>
 #include <tuple>
 
+#include "region_adjacency.h"
 #include "ssv/approx/region_growing.h"
 #include "ssv/geometry/assert.h"
 
@@ -68,15 +69,7 @@ int mergeRegions(const MedialAxis& ma, double diagonal, const RegionGrowingOptio
     moments[std::size_t(a)].add(moments[std::size_t(b)]);
     alive[std::size_t(b)] = false;
     ++version[std::size_t(a)];
-    for (int c : adj[std::size_t(b)]) {
-      adj[std::size_t(c)].erase(b);
-      if (c != a) {
-        adj[std::size_t(c)].insert(a);
-        adj[std::size_t(a)].insert(c);
-      }
-    }
-    adj[std::size_t(b)].clear();
-    adj[std::size_t(a)].erase(b);
+    detail::mergeAdjacency(adj, a, b);
     for (int p : ma_) region[std::size_t(p)] = a;
     for (int c : adj[std::size_t(a)]) evaluate(a, c);
   }
