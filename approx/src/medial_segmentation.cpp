@@ -174,7 +174,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   FitOptions quick = fit;
   quick.maxObjectiveVertices = std::min(quick.maxObjectiveVertices, 300);
   quick.maxTreeVertices = std::min(quick.maxTreeVertices, 600);
-  quick.maxEvaluations = std::min(quick.maxEvaluations, 80);
+  quick.maxEvaluations = std::min(quick.maxEvaluations, 50);
   quick.medialTolerance = std::numeric_limits<double>::infinity();
   constexpr int kMaxFitTriangles = 700;
   const int V = int(mesh.vertices.size());
@@ -353,7 +353,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   // start and the kBalanceRounds rounds, the labelling with the least Σ J·|O_j| is returned,
   // so balancing never increases ε as measured by the (quick) fits. Returns whether the
   // labelling changed.
-  constexpr int kBalanceRounds = 8;
+  constexpr int kBalanceRounds = 4;
   auto balance = [&](int patience) {
     const int K = compactLabels(labels);
     int sinceBest = 0;

@@ -40,10 +40,10 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "8e036ba46550bb28"},
-                                         {"anchor", "2682a830ba217478"},
-                                         {"couplingdown", "70ed08605c816a53"}};
-constexpr const char* kExpectedTori50Hash = "a7150c837e60bab9";
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "57fb95d82f757bd2"},
+                                         {"anchor", "244a39ef7d4477e6"},
+                                         {"couplingdown", "83b92ed50cf93f33"}};
+constexpr const char* kExpectedTori50Hash = "431681e4e542fe22";
 
 class Determinism : public CliFixture {};
 

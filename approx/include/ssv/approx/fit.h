@@ -80,12 +80,14 @@ struct FitOptions {
   /// than by a capsule — by 5–9 % on the 45° arcs of the R = 1, r = 0.25 torus — yet is a
   /// capsule. Wider rectangles keep complexityMargin. Default 15 %.
   double rectOverLineMargin = 0.15;
-  /// Vertices used inside the optimisation loop (strided subset of larger regions). Default 3000.
-  int maxObjectiveVertices = 3000;
-  /// Nelder–Mead objective evaluations per type (all restarts together). Default 400.
-  int maxEvaluations = 400;
-  /// Vertices in the nearest-vertex tree of ε₂ inside the loop (strided subset). Default 3000.
-  int maxTreeVertices = 3000;
+  /// Vertices used inside the optimisation loop (strided subset of larger regions). Default 1000
+  /// (3000 vertices and 400 evaluations gave the same ε/diag to within 0.003 % of the diagonal
+  /// on the eight meshes of the README table, at twice the fitting time).
+  int maxObjectiveVertices = 1000;
+  /// Nelder–Mead objective evaluations per type (all restarts together). Default 200.
+  int maxEvaluations = 200;
+  /// Vertices in the nearest-vertex tree of ε₂ inside the loop (strided subset). Default 1000.
+  int maxTreeVertices = 1000;
   /// Use the medial prior when medial balls are given (see file doc). Default true.
   bool useMedial = true;
   /// With the medial prior, the surface-only fit is computed too and wins when the medial
