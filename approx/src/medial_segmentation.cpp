@@ -174,7 +174,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   FitOptions quick = fit;
   quick.maxObjectiveVertices = std::min(quick.maxObjectiveVertices, 300);
   quick.maxTreeVertices = std::min(quick.maxTreeVertices, 600);
-  quick.maxEvaluations = std::min(quick.maxEvaluations, 50);
+  quick.maxEvaluations = std::min(quick.maxEvaluations, 80);
   quick.medialTolerance = std::numeric_limits<double>::infinity();
   constexpr int kMaxFitTriangles = 700;
   const int V = int(mesh.vertices.size());

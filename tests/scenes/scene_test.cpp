@@ -181,9 +181,9 @@ TEST(Scenes, StateHashDoesNotDependOnThreadCount) {
   EXPECT_EQ(hash[0], hash[1]);
 }
 
-// The issue's stack: 50 pipeline tori (medial, max 8 SSVs) stand for 10 s with the SSV narrow
-// phase (2,400 steps at 240 Hz).
-TEST(Scenes, Tori50StandsWithSsv) {
+// The issue's stack: 50 pipeline tori (medial, max 8 SSVs) stand for 10 s (2,400 steps at
+// 240 Hz) with `mode`.
+void expectTori50Stands(sim::CollisionMode mode, const char* label) {
   Result<SceneSpec> spec = builtinScene("tori50");
   ASSERT_TRUE(spec.ok());
   SceneOptions o;
@@ -191,10 +191,11 @@ TEST(Scenes, Tori50StandsWithSsv) {
   Result<Scene> s = realizeScene(*spec, o);
   ASSERT_TRUE(s.ok()) << s.error();
   RunOptions ro;
+  ro.mode = mode;
   ro.seconds = 10.0;
   Result<RunResult> r = runScene(*s, ro);
   ASSERT_TRUE(r.ok()) << r.error();
-  std::printf("tori50/ssv: top %.4f -> %.4f m, max tilt %.3g deg, penetration at end %.3g m\n",
+  std::printf("tori50/%s: top %.4f -> %.4f m, max tilt %.3g deg, penetration at end %.3g m\n", label,
               r->topHeightStart, r->topHeightEnd, r->maxTiltDeg, r->penetrationAtEnd);
   EXPECT_FALSE(r->nanDetected);
   EXPECT_GE(r->topHeightEnd, 0.98 * r->topHeightStart);
@@ -202,6 +203,14 @@ TEST(Scenes, Tori50StandsWithSsv) {
   EXPECT_LE(r->penetrationAtEnd, 1e-3);
   EXPECT_TRUE(r->standing);
 }
+
+TEST(Scenes, Tori50StandsWithSsv) { expectTori50Stands(sim::CollisionMode::kSsv, "ssv"); }
+
+// The same SSVs as Bullet's own shapes (btCapsule compound): the issue asks the stack to stand
+// with `bullet` too. Its margin is the thinner one (tilt 2.3–3.3° over seven jitter seeds with
+// the pipeline's ring, 4.3° with an earlier ring, and other rings topple it): a pipeline change
+// that moves the torus fit is checked here.
+TEST(Scenes, Tori50StandsWithBullet) { expectTori50Stands(sim::CollisionMode::kBullet, "bullet"); }
 
 TEST(Scenes, ReplayIsByteIdenticalAndValid) {
   Result<SceneSpec> spec = builtinScene("one_body");
