@@ -46,6 +46,7 @@ struct JobResult {
   long long triangles = -1;
   long long ssvs = -1;
   double epsOverDiag = -1.0;
+  double iou = -1.0;  ///< volume IoU when the job measured it (--iou), else −1
   double seconds = 0.0;
 };
 
@@ -131,6 +132,7 @@ void runJob(const std::string& exe, const BatchRequest& req, int threadsPerJob,
   job->triangles = j.value("triangles", -1LL);
   job->ssvs = j.value("ssvs", -1LL);
   job->epsOverDiag = j.value("epsilon_over_diag", -1.0);
+  if (j.contains("iou") && j["iou"].is_number()) job->iou = j["iou"].get<double>();
   if (j.contains("seconds") && j["seconds"].is_number()) job->seconds = j["seconds"].get<double>();
 }
 
@@ -288,6 +290,7 @@ int runApproximateBatch(const BatchRequest& req) {
         m["triangles"] = j.triangles;
         m["ssvs"] = j.ssvs;
         m["epsilon_over_diag"] = j.epsOverDiag;
+        if (j.iou >= 0.0) m["iou"] = j.iou;
       } else {
         m["error"] = j.error;
       }
@@ -300,16 +303,27 @@ int runApproximateBatch(const BatchRequest& req) {
     std::cout << out.dump() << "\n";
   } else {
     std::size_t w = 4;
-    for (const JobResult& j : jobs) w = std::max(w, j.mesh.size());
-    std::printf("%-*s %10s %5s %9s %8s  %s\n", static_cast<int>(w), "mesh", "triangles", "SSVs",
-                "eps/diag", "seconds", "result");
+    bool withIou = false;  // an IoU column when the jobs measured it (--iou)
+    for (const JobResult& j : jobs) {
+      w = std::max(w, j.mesh.size());
+      withIou = withIou || j.iou >= 0.0;
+    }
+    std::printf("%-*s %10s %5s %9s", static_cast<int>(w), "mesh", "triangles", "SSVs", "eps/diag");
+    if (withIou) std::printf(" %6s", "IoU");
+    std::printf(" %8s  %s\n", "seconds", "result");
     for (const JobResult& j : jobs) {
       if (j.ok) {
-        std::printf("%-*s %10lld %5lld %8.3f%% %8.2f  ok\n", static_cast<int>(w), j.mesh.c_str(),
-                    j.triangles, j.ssvs, 100.0 * j.epsOverDiag, j.seconds);
+        std::printf("%-*s %10lld %5lld %8.3f%%", static_cast<int>(w), j.mesh.c_str(), j.triangles,
+                    j.ssvs, 100.0 * j.epsOverDiag);
+        if (withIou) {
+          if (j.iou >= 0.0) std::printf(" %6.3f", j.iou);
+          else std::printf(" %6s", "-");
+        }
+        std::printf(" %8.2f  ok\n", j.seconds);
       } else {
-        std::printf("%-*s %10s %5s %9s %8.2f  %s\n", static_cast<int>(w), j.mesh.c_str(), "-",
-                    "-", "-", j.seconds, j.error.c_str());
+        std::printf("%-*s %10s %5s %9s", static_cast<int>(w), j.mesh.c_str(), "-", "-", "-");
+        if (withIou) std::printf(" %6s", "-");
+        std::printf(" %8.2f  %s\n", j.seconds, j.error.c_str());
       }
     }
     std::printf("%d of %d meshes approximated, %d failed, %.1f s, %d jobs\n", n - failed, n,

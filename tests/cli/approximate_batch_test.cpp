@@ -114,6 +114,34 @@ TEST_F(BatchTest, JsonSummary) {
   EXPECT_NE(open.at("error").get<std::string>().find("open.off: mesh is open"), std::string::npos);
 }
 
+// With --iou the jobs measure the volume IoU: the JSON summary has it per mesh and the table an
+// IoU column; without it neither.
+TEST_F(BatchTest, IouReportedWhenMeasured) {
+  writeFolder();
+  fs::remove(dir_ / "in" / "open.off");
+  fs::remove(dir_ / "in" / "empty.ply");
+  const std::string opts = " --grid 40 -q";
+  CmdResult r =
+      run("approximate " + path("in") + " -o " + path("j") + " --json --iou --iou-grid 24" + opts);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("meshes").size(), 2u);
+  for (const nlohmann::json& m : j["meshes"]) {
+    ASSERT_TRUE(m.contains("iou")) << m.dump();
+    EXPECT_GT(m["iou"].get<double>(), 0.5);
+    EXPECT_LE(m["iou"].get<double>(), 1.0);
+  }
+  r = run("approximate " + path("in") + " -o " + path("t") + " --iou --iou-grid 24" + opts);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find(" IoU "), std::string::npos) << r.out;
+  r = run("approximate " + path("in") + " -o " + path("u") + opts);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("IoU"), std::string::npos) << r.out;
+  const nlohmann::json none = nlohmann::json::parse(
+      run("approximate " + path("in") + " -o " + path("v") + " --json" + opts).out);
+  for (const nlohmann::json& m : none.at("meshes")) EXPECT_FALSE(m.contains("iou")) << m.dump();
+}
+
 TEST_F(BatchTest, Refusals) {
   writeFolder();
   // Per-mesh single-file outputs make no sense for a folder.
