@@ -74,20 +74,10 @@ double relativeDisplacementBound(const Transform& from, const Transform& to, dou
 }
 
 // Upper bound (m/s) on the speed, relative to A, of any point within `radius` of B's centre of
-// mass: |v_B − v_A(c_B)| + |ω_B − ω_A|·radius (world frame; static or non-rigid objects do not move).
-double relativeSpeedBound(const btCollisionObject* objA, const btCollisionObject* objB, double radius) {
-  btVector3 vA(0, 0, 0), wA(0, 0, 0), cA(0, 0, 0), vB(0, 0, 0), wB(0, 0, 0), cB(0, 0, 0);
-  auto motion = [](const btCollisionObject* obj, btVector3& v, btVector3& w, btVector3& c) {
-    const btRigidBody* body = btRigidBody::upcast(obj);
-    if (body == nullptr || body->isStaticOrKinematicObject()) return;
-    v = body->getLinearVelocity();
-    w = body->getAngularVelocity();
-    c = body->getCenterOfMassPosition();
-  };
-  motion(objA, vA, wA, cA);
-  motion(objB, vB, wB, cB);
-  const btVector3 vRel = vB - (vA + wA.cross(cB - cA));
-  return static_cast<double>(vRel.length()) + static_cast<double>((wB - wA).length()) * radius;
+// mass: |v_B − v_A(c_B)| + |ω_B − ω_A|·radius (both motions in the same frame; static or
+// non-rigid objects do not move).
+double relativeSpeedBound(const Motion& a, const Motion& b, double radius) {
+  return (b.v - a.at(b.c)).norm() + (b.w - a.w).norm() * radius;
 }
 
 // Distance from point p to the solid box [-h, h] (0 inside).
@@ -310,9 +300,14 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   // Body-pair cache: B has hardly moved relative to A since the last full narrow phase and
   // cannot move much relative to A in this step, and that narrow phase's choice of points did
   // not depend on depth or velocity (no required points).
+  Motion motionA, motionB;  // in A's frame (the cache test below)
+  if (dt > 0.0) {
+    motionA = motionIn(emit.objA, emit.worldA);
+    motionB = motionIn(emit.objB, emit.worldA);
+  }
   reused_ = !closestPoints_ && pendingReusable_ && options_.cacheTolerance > 0.0 && dt > 0.0 &&
             relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) +
-                    dt * relativeSpeedBound(emit.objA, emit.objB, shapeB->boundingRadius()) <=
+                    dt * relativeSpeedBound(motionA, motionB, shapeB->boundingRadius()) <=
                 options_.cacheTolerance &&
             refreshKeptPoints(collidePair);
   if (reused_) {
