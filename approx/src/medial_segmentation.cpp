@@ -250,9 +250,9 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 
   // One merge pass: pairs of surface-adjacent regions, the smallest increase Δ of Σ J·|O_j|
   // first; a pair merges while more than maxRegions remain (maxRegions > 0), and after that
-  // while Δ ≤ 0, or Δ ≤ increase · |O_a ∪ O_b| for two pieces of one capsule (oneCapsule: the
+  // while Δ ≤ 0, or Δ ≤ maxMeanIncrease · |O_a ∪ O_b| for two pieces of one capsule (oneCapsule: the
   // two halves of a capsule split at a junction). Returns whether anything merged.
-  auto mergePass = [&](double increase) {
+  auto mergePass = [&]() {
     int L = 0;
     for (int l : labels) L = std::max(L, l + 1);
     std::vector<std::vector<int>> tris(static_cast<std::size_t>(L));
@@ -313,7 +313,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
       if (!alive[std::size_t(a)] || !alive[std::size_t(b)] || version[std::size_t(a)] != va ||
           version[std::size_t(b)] != vb)
         continue;
-      if (!overCap() && !(c <= 0.0 || (capsule && c <= increase * double(nu)))) continue;
+      if (!overCap() && !(c <= 0.0 || (capsule && c <= maxMeanIncrease * double(nu)))) continue;
       auto& ta = tris[std::size_t(a)];
       {
         std::vector<int> u(ta.size() + tris[std::size_t(b)].size());
@@ -436,19 +436,13 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 
   // Merge, balance; with the error bound, merge again after a balancing that moved the
   // boundaries (a junction piece absorbed by one arm is handed back to the others, which then
-  // become adjacent), at most kPasses times. The first pass merges only at Δ ≤ 0: before the
-  // balancing the regions are the growing's, uneven (a short arc of a torus ring), and a short
-  // piece merges with its neighbour at a small Δ; the capsule tolerance starts with pass 1.
+  // become adjacent), at most kPasses times.
   constexpr int kPasses = 4;
   for (int pass = 0; pass < kPasses; ++pass) {
-    const double increase = pass == 0 ? std::min(maxMeanIncrease, 0.0) : maxMeanIncrease;
-    const bool merged = mergePass(increase);
-    if (!merged && (pass > 0 || !(maxMeanIncrease > 0.0))) break;
-    if (!merged) continue;
+    if (!mergePass()) break;
     // The first balancing runs all its rounds; later ones (after merges by error) stop after
     // two rounds without a cheaper labelling.
-    const bool moved = balance(pass == 0 ? kBalanceRounds : 2);
-    if (!byError || (!moved && !(pass == 0 && maxMeanIncrease > 0.0))) break;
+    if (!balance(pass == 0 ? kBalanceRounds : 2) || !byError) break;
   }
   return compactLabels(labels);
 }

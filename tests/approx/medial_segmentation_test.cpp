@@ -63,8 +63,8 @@ TEST(MedialSegmentation, CapsuleIsOneLineSSV) {
 }
 
 // The planar cross-shaped medial axis grows into arms and junction pieces; the merging by
-// error joins arms with the junction (one capsule fits the union better than two), and after
-// the balancing the two remaining pieces of the X capsule merge within the capsule tolerance
+// error joins arms with the junction (one capsule fits the union better than two), and the two
+// remaining pieces of the X capsule merge within the capsule tolerance
 // (MedialSegmentationOptions::mergeIncrease: the union fits as well up to the fits' noise, a
 // zero bound left them apart and gave 3 SSVs).
 TEST(MedialSegmentation, TwoCrossingCapsulesAreTwoLineSSVs) {

@@ -54,12 +54,11 @@ struct MedialSegmentationOptions {
   /// when one SSV fits their union no worse (Σ J·|O| does not increase), with balancing. The
   /// presets turn it on. Default false.
   bool mergeByError = false;
-  /// ... and, after the first balancing, two pieces of one capsule (both regions and their
-  /// union fit by LSS with axes within 10°) also merge when Σ J·|O| rises by at most
-  /// mergeIncrease·D·|O_a ∪ O_b| (D = bbox diagonal): a capsule cut at a junction (two crossing
-  /// capsules) fits as well in one piece up to the noise of the fits, which a zero bound leaves
-  /// to chance. Not before the first balancing: the growing's uneven regions (a short arc of a
-  /// torus) would merge too. Default 0; the presets use 0.002.
+  /// ... and two pieces of one capsule (both regions and their union fit by LSS with axes
+  /// within 10°) also merge when Σ J·|O| rises by at most mergeIncrease·D·|O_a ∪ O_b| (D = bbox
+  /// diagonal): a capsule cut at a junction (two crossing capsules) fits as well in one piece up
+  /// to the noise of the fits, which a zero bound leaves to chance. Neighbouring arcs of a bent
+  /// tube (a torus ring) fail the angle. Default 0; the presets use 0.002.
   double mergeIncrease = 0.0;
   /// Fitting options used for the maxSSVs merge costs.
   FitOptions fit;
@@ -142,7 +141,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 /// As above, and with maxMeanIncrease ≥ 0, after the count is reached (or with maxRegions ≤ 0)
 /// pairs keep merging, cheapest first, while Σ J·|O_j| does not increase; after such merges the
 /// balancing runs and merging resumes (a piece at a junction absorbed by one arm goes back to
-/// the other arms, which then become adjacent), at most 4 passes. From the second pass on, two
+/// the other arms, which then become adjacent), at most 4 passes. Two
 /// pieces of one capsule (both and their union LSS, axes within 10°) also merge when the
 /// increase is at most maxMeanIncrease (mesh units) times the union's vertex count (see
 /// MedialSegmentationOptions::mergeIncrease). Negative = off. `threads`: workers for the
