@@ -300,14 +300,11 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   // Body-pair cache: B has hardly moved relative to A since the last full narrow phase and
   // cannot move much relative to A in this step, and that narrow phase's choice of points did
   // not depend on depth or velocity (no required points).
-  Motion motionA, motionB;  // in A's frame (the cache test below)
-  if (dt > 0.0) {
-    motionA = motionIn(emit.objA, emit.worldA);
-    motionB = motionIn(emit.objB, emit.worldA);
-  }
   reused_ = !closestPoints_ && pendingReusable_ && options_.cacheTolerance > 0.0 && dt > 0.0 &&
             relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) +
-                    dt * relativeSpeedBound(motionA, motionB, shapeB->boundingRadius()) <=
+                    dt * relativeSpeedBound(motionIn(emit.objA, emit.worldA),
+                                            motionIn(emit.objB, emit.worldA),
+                                            shapeB->boundingRadius()) <=
                 options_.cacheTolerance &&
             refreshKeptPoints(collidePair);
   if (reused_) {
