@@ -91,6 +91,9 @@ TEST(ReadOff, Errors) {
   EXPECT_ERROR(readMesh(p), p, "not an OFF file");
   p = d.write("huge.off", "OFF\n1000000000 1 0\n0 0 0\n");
   EXPECT_ERROR(readMesh(p), p, "truncated?");
+  // A vertex count at the top of int64 (found by fuzz_off: n + 1 overflowed).
+  p = d.write("hugeface.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n");
+  EXPECT_ERROR(readMesh(p), p, "declares 9223372036854775807 vertices but lists 3");
   p = d.write("twovert.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n");
   EXPECT_ERROR(readMesh(p), p, "face 0 has 2 vertices");
   p = d.write("noface.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");

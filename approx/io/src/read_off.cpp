@@ -121,7 +121,7 @@ Result<TriangleMesh> parseOff(std::string_view data, const std::string& name) {
       return fail(lineTag(lr.lineNumber()) + "face " + std::to_string(f) + " has " +
                   std::to_string(n) + " vertices (at least 3 needed)");
     }
-    if (static_cast<std::int64_t>(tokens.size()) < n + 1) {
+    if (n >= static_cast<std::int64_t>(tokens.size())) {  // n + 1 tokens needed (no overflow)
       return fail(lineTag(lr.lineNumber()) + "face " + std::to_string(f) + " declares " +
                   std::to_string(n) + " vertices but lists " +
                   std::to_string(tokens.size() - 1));
