@@ -62,14 +62,24 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
   TriangleMesh boundary;
   boundary.vertices = mesh.vertices;
   std::vector<int> boundaryToMesh;
-  for (int t = 0; t < mesh.numTriangles(); ++t) {
-    const Vec3 u = (mesh.triangleCentroid(t) - g.origin) / g.cellSize;
-    const int ci = int(std::floor(u.x())), cj = int(std::floor(u.y())), ck = int(std::floor(u.z()));
-    bool buried = true;
-    for (int dk = -1; dk <= 1 && buried; ++dk)
-      for (int dj = -1; dj <= 1 && buried; ++dj)
-        for (int di = -1; di <= 1 && buried; ++di) buried = f.at(ci + di, cj + dj, ck + dk) >= 0;
-    if (!buried) {
+  {
+    const int T = mesh.numTriangles();
+    std::vector<char> buried(std::size_t(T), 0);
+    constexpr int kChunk = 4096;
+    parallelRows((T + kChunk - 1) / kChunk, options.threads, [&](int c) {
+      for (int t = c * kChunk; t < std::min(T, (c + 1) * kChunk); ++t) {
+        const Vec3 u = (mesh.triangleCentroid(t) - g.origin) / g.cellSize;
+        const int ci = int(std::floor(u.x())), cj = int(std::floor(u.y())),
+                  ck = int(std::floor(u.z()));
+        bool b = true;
+        for (int dk = -1; dk <= 1 && b; ++dk)
+          for (int dj = -1; dj <= 1 && b; ++dj)
+            for (int di = -1; di <= 1 && b; ++di) b = f.at(ci + di, cj + dj, ck + dk) >= 0;
+        buried[std::size_t(t)] = b ? 1 : 0;
+      }
+    });
+    for (int t = 0; t < T; ++t) {
+      if (buried[std::size_t(t)]) continue;
       boundary.triangles.push_back(mesh.triangles[std::size_t(t)]);
       boundaryToMesh.push_back(t);
     }
@@ -79,7 +89,7 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
     boundaryToMesh.resize(mesh.triangles.size());
     for (std::size_t t = 0; t < boundaryToMesh.size(); ++t) boundaryToMesh[t] = int(t);
   }
-  const TriangleBvh bvh(boundary);
+  const TriangleBvh bvh(boundary, options.threads);
   // One z-slice per task, rows in increasing j, a row's interior cells in packets of up to
   // TriangleBvh::kPacket consecutive ones (one traversal for the packet). A cell's hints are
   // the closest triangles of the cells (i−1,j), (i−1,j−1), (i,j−1), (i+1,j−1) of its slice where

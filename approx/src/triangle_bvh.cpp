@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
+#include "ssv/approx/distance_field.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
@@ -91,19 +93,19 @@ struct Builder {
   std::vector<int>& order;
   std::vector<BuildNode> nodes;
 
-  int build(int begin, int end) {
-    const int self = int(nodes.size());
-    nodes.push_back({});
+  // Fills `node`'s box and range for [begin, end); for more than 4 triangles also partitions
+  // the range at its median along the longest centroid axis and returns the split (else −1).
+  int splitRange(int begin, int end, BuildNode* node) {
     Aabb box, cbox;
     for (int s = begin; s < end; ++s) {
       const int t = order[std::size_t(s)];
       box.extend(triBox[std::size_t(t)]);
       cbox.extend(centroid[std::size_t(t)]);
     }
-    nodes[std::size_t(self)].box = box;
-    nodes[std::size_t(self)].first = begin;
-    nodes[std::size_t(self)].count = end - begin;
-    if (end - begin <= 4) return self;
+    node->box = box;
+    node->first = begin;
+    node->count = end - begin;
+    if (end - begin <= 4) return -1;
     int axis = 0;
     const Vec3 ext = cbox.extent();
     if (ext.y() > ext[axis]) axis = 1;
@@ -115,6 +117,14 @@ struct Builder {
                        const double cy = centroid[std::size_t(y)][axis];
                        return cx < cy || (cx == cy && x < y);
                      });
+    return mid;
+  }
+
+  int build(int begin, int end) {
+    const int self = int(nodes.size());
+    nodes.push_back({});
+    const int mid = splitRange(begin, end, &nodes[std::size_t(self)]);
+    if (mid < 0) return self;
     const int l = build(begin, mid);
     const int r = build(mid, end);
     nodes[std::size_t(self)].left = l;
@@ -125,19 +135,26 @@ struct Builder {
 
 }  // namespace
 
-TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
+TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
   const int n = mesh.numTriangles();
   std::vector<int> order(static_cast<std::size_t>(n));
   std::vector<Vec3> centroids(static_cast<std::size_t>(n));
   std::vector<Aabb> boxes(static_cast<std::size_t>(n));
+  // Work on ranges of kChunk triangles (or nodes) is spread over the threads; every range
+  // writes only its own entries, so the tree does not depend on the thread count.
+  constexpr int kChunk = 4096;
+  const int chunks = (n + kChunk - 1) / kChunk;
+  parallelRows(chunks, threads, [&](int c) {
+    for (int t = c * kChunk; t < std::min(n, (c + 1) * kChunk); ++t) {
+      order[std::size_t(t)] = t;
+      centroids[std::size_t(t)] = mesh.triangleCentroid(t);
+      const auto& tr = mesh.triangles[std::size_t(t)];
+      for (int k = 0; k < 3; ++k)
+        boxes[std::size_t(t)].extend(mesh.vertices[std::size_t(tr[std::size_t(k)])]);
+    }
+  });
   Aabb all;
-  for (int t = 0; t < n; ++t) {
-    order[std::size_t(t)] = t;
-    centroids[std::size_t(t)] = mesh.triangleCentroid(t);
-    const auto& tr = mesh.triangles[std::size_t(t)];
-    for (int k = 0; k < 3; ++k) boxes[std::size_t(t)].extend(mesh.vertices[std::size_t(tr[std::size_t(k)])]);
-    all.extend(boxes[std::size_t(t)]);
-  }
+  for (const Aabb& b : boxes) all.extend(b);
   tris_.clear();
   slotOfTri_.assign(std::size_t(n), -1);
   if (n == 0) return;
@@ -148,35 +165,64 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
                        all.extent().maxCoeff();
   margin_ = 1e-6 * scale;
 
+  // The binary tree in pre-order. For large meshes with two or more threads the root is split
+  // here and its two subtrees are built on two threads (on disjoint ranges of `order`), then
+  // concatenated: the same nodes, in the same order, as one recursive build.
   Builder b{boxes, centroids, order, {}};
   b.nodes.reserve(std::size_t(n));
-  b.build(0, n);
+  const int workers =
+      threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  if (workers >= 2 && n > 2 * kChunk) {
+    b.nodes.push_back({});
+    const int mid = b.splitRange(0, n, &b.nodes[0]);
+    Builder left{boxes, centroids, order, {}}, right{boxes, centroids, order, {}};
+    std::thread lt([&] { left.build(0, mid); });
+    right.build(mid, n);
+    lt.join();
+    auto append = [&](const std::vector<BuildNode>& sub) {
+      const int base = int(b.nodes.size());
+      for (BuildNode bn : sub) {
+        if (bn.left >= 0) {
+          bn.left += base;
+          bn.right += base;
+        }
+        b.nodes.push_back(bn);
+      }
+      return base;
+    };
+    b.nodes[0].left = append(left.nodes);
+    b.nodes[0].right = append(right.nodes);
+  } else {
+    b.build(0, n);
+  }
   scale_ = scale;
   tris_.resize(std::size_t(n));
   bounds_.resize(std::size_t(n));
-  for (int s = 0; s < n; ++s) {
-    const int t = order[std::size_t(s)];
-    const auto& tr = mesh.triangles[std::size_t(t)];
-    Tri& tri = tris_[std::size_t(s)];
-    TriBound& tb = bounds_[std::size_t(s)];
-    tri.a = mesh.vertices[std::size_t(tr[0])];
-    tri.b = mesh.vertices[std::size_t(tr[1])];
-    tri.c = mesh.vertices[std::size_t(tr[2])];
-    tri.id = t;
-    const Vec3 nrm = (tri.b - tri.a).cross(tri.c - tri.a);
-    const double len = nrm.norm();
-    // Degenerate triangles get n = 0: their plane bound is 0 and never culls.
-    tb.normal = len > 0.0 && std::isfinite(len) ? Vec3(nrm / len) : Vec3::Zero();
-    tb.offset = tb.normal.dot(tri.a);
-    // Bounding sphere: centroid and the largest vertex distance, enlarged by the margin (far
-    // above the rounding of the distances compared against it).
-    tb.center = (tri.a + tri.b + tri.c) / 3.0;
-    tb.radius = std::sqrt(std::max({(tri.a - tb.center).squaredNorm(),
-                                    (tri.b - tb.center).squaredNorm(),
-                                    (tri.c - tb.center).squaredNorm()})) +
-                margin_;
-    slotOfTri_[std::size_t(t)] = s;
-  }
+  parallelRows(chunks, threads, [&](int c) {
+    for (int s = c * kChunk; s < std::min(n, (c + 1) * kChunk); ++s) {
+      const int t = order[std::size_t(s)];
+      const auto& tr = mesh.triangles[std::size_t(t)];
+      Tri& tri = tris_[std::size_t(s)];
+      TriBound& tb = bounds_[std::size_t(s)];
+      tri.a = mesh.vertices[std::size_t(tr[0])];
+      tri.b = mesh.vertices[std::size_t(tr[1])];
+      tri.c = mesh.vertices[std::size_t(tr[2])];
+      tri.id = t;
+      const Vec3 nrm = (tri.b - tri.a).cross(tri.c - tri.a);
+      const double len = nrm.norm();
+      // Degenerate triangles get n = 0: their plane bound is 0 and never culls.
+      tb.normal = len > 0.0 && std::isfinite(len) ? Vec3(nrm / len) : Vec3::Zero();
+      tb.offset = tb.normal.dot(tri.a);
+      // Bounding sphere: centroid and the largest vertex distance, enlarged by the margin (far
+      // above the rounding of the distances compared against it).
+      tb.center = (tri.a + tri.b + tri.c) / 3.0;
+      tb.radius =
+          std::sqrt(std::max({(tri.a - tb.center).squaredNorm(), (tri.b - tb.center).squaredNorm(),
+                              (tri.c - tb.center).squaredNorm()})) +
+          margin_;
+      slotOfTri_[std::size_t(t)] = s;
+    }
+  });
 
   // Collapse to 4 children: repeatedly open the child inner node with the largest box.
   nodes_.clear();
@@ -263,6 +309,11 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
       nd.rad[k] = 0.0f;
     }
   };
+  // Structure first (which binary node fills which slot), bounds after.
+  struct BoxJob {
+    int node, slot, build;
+  };
+  std::vector<BoxJob> boxJobs;
   nodes_.push_back({});
   if (b.nodes[0].left < 0) {  // a single leaf: the root holds it in slot 0
     Node& nd = nodes_[0];
@@ -301,7 +352,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
     clearNode(nd);
     for (int k = 0; k < nk; ++k) {
       const BuildNode& bn = b.nodes[std::size_t(kids[k])];
-      setBox(nd, k, bn);
+      boxJobs.push_back({job.node, k, kids[k]});
       if (bn.left < 0) {
         nd.child[k] = leafRef(bn);
       } else {
@@ -312,6 +363,15 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
     }
     nodes_[std::size_t(job.node)] = nd;
   }
+  // The children's bounds (each reads its subtree's triangles once) in parallel.
+  const int boxChunks = int((boxJobs.size() + 255) / 256);
+  parallelRows(boxChunks, threads, [&](int c) {
+    for (std::size_t i = std::size_t(c) * 256;
+         i < std::min(boxJobs.size(), std::size_t(c + 1) * 256); ++i) {
+      const BoxJob& j = boxJobs[i];
+      setBox(nodes_[std::size_t(j.node)], j.slot, b.nodes[std::size_t(j.build)]);
+    }
+  });
 }
 
 /// One query point of a search: its best hit so far and the float culling bound.
@@ -455,17 +515,17 @@ void TriangleBvh::search(Query* qs, int count) const {
         const __m128 vx = _mm_set1_ps(Q.px), vy = _mm_set1_ps(Q.py), vz = _mm_set1_ps(Q.pz);
         const __m128 zero = _mm_setzero_ps();
         auto gap = [zero](const float* lo, const float* hi, __m128 v) {
-          return _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(lo), v), _mm_sub_ps(v, _mm_load_ps(hi))),
-                            zero);
+          return _mm_max_ps(
+              _mm_max_ps(_mm_sub_ps(_mm_load_ps(lo), v), _mm_sub_ps(v, _mm_load_ps(hi))), zero);
         };
         const __m128 gx = gap(nd.lo[0], nd.hi[0], vx);
         const __m128 gy = gap(nd.lo[1], nd.hi[1], vy);
         const __m128 gz = gap(nd.lo[2], nd.hi[2], vz);
-        const __m128 box = _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)),
-                                      _mm_mul_ps(gz, gz));
+        const __m128 box =
+            _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)), _mm_mul_ps(gz, gz));
         const __m128 nx = _mm_load_ps(nd.nx), ny = _mm_load_ps(nd.ny), nz = _mm_load_ps(nd.nz);
-        const __m128 np = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, vx), _mm_mul_ps(ny, vy)),
-                                     _mm_mul_ps(nz, vz));
+        const __m128 np =
+            _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, vx), _mm_mul_ps(ny, vy)), _mm_mul_ps(nz, vz));
         const __m128 gs = gap(nd.slo, nd.shi, np);
         // Cylinder: lateral distance |(p − c) × n| beyond the radius.
         const __m128 rx = _mm_sub_ps(vx, _mm_load_ps(nd.cx));

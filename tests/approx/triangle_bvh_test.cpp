@@ -52,6 +52,21 @@ TEST(TriangleBvh, BitwiseBruteForceOnTorusWithAnyHint) {
   }
 }
 
+// Above 8192 triangles the build splits the root and builds its two subtrees on two threads;
+// the answers must be the brute-force ones and the same as a one-thread build.
+TEST(TriangleBvh, ParallelBuildMatchesBruteForceAndOneThread) {
+  const TriangleMesh m = makeTorus(1.0, 0.3, 160, 40);  // 12 800 triangles
+  ASSERT_GT(m.numTriangles(), 8192);
+  const TriangleBvh one(m, 1), two(m, 2);
+  Rng rng(5);
+  for (int s = 0; s < 200; ++s) {
+    const Vec3 p(rng.uniform(-1.6, 1.6), rng.uniform(-1.6, 1.6), rng.uniform(-0.7, 0.7));
+    const ClosestHit ref = brute(m, p);
+    expectSame(one.closest(p), ref, p);
+    expectSame(two.closest(p), ref, p);
+  }
+}
+
 TEST(TriangleBvh, TiesGoToTheSmallerIndex) {
   // The centre of an icosphere is (nearly) equidistant to everything; a vertex direction gives
   // exact ties between the triangles sharing that vertex.

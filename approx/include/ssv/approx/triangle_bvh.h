@@ -36,7 +36,9 @@ struct ClosestHit {
 /// exact test. Immutable after construction; queries are thread-safe.
 class TriangleBvh {
  public:
-  explicit TriangleBvh(const TriangleMesh& mesh);
+  /// Builds the tree on `threads` workers (0 = hardware concurrency); the tree, and so every
+  /// answer, does not depend on the thread count.
+  explicit TriangleBvh(const TriangleMesh& mesh, int threads = 0);
 
   /// Exact closest point on the mesh to `p`: the triangle minimising the squared distance
   /// |closestPointOnTriangle(p, ·) − p|², ties broken by the smaller triangle index, so the
@@ -85,12 +87,12 @@ class TriangleBvh {
   void seed(Query& q, const int* hints, int hintCount) const;
   void search(Query* qs, int count) const;
 
-  std::vector<Node> nodes_;     ///< nodes_[0] is the root (when there are triangles)
+  std::vector<Node> nodes_;       ///< nodes_[0] is the root (when there are triangles)
   std::vector<TriBound> bounds_;  ///< in tree order
   std::vector<Tri> tris_;         ///< in tree order
-  std::vector<int> slotOfTri_;  ///< mesh triangle → slot in tris_
-  double margin_ = 0.0;         ///< absolute enlargement of the float boxes
-  double scale_ = 0.0;          ///< max |coordinate| + extent of the mesh
+  std::vector<int> slotOfTri_;    ///< mesh triangle → slot in tris_
+  double margin_ = 0.0;           ///< absolute enlargement of the float boxes
+  double scale_ = 0.0;            ///< max |coordinate| + extent of the mesh
 };
 
 }  // namespace ssv::approx
