@@ -69,3 +69,13 @@ endif()
 add_test(NAME readme_quickstart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_quickstart PROPERTIES LABELS cli TIMEOUT 1200 RUN_SERIAL TRUE)
+
+# cli/scripts/stack_check.py (the tori50 guard for fit changes): one re-jittered copy, ssv only,
+# a short run; it exits 0 only when every stack stands and the fitted ring was found.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME stack_check_script
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cli/scripts/stack_check.py
+                   --ssv $<TARGET_FILE:ssv> --seeds 1 --collision ssv --seconds 0.5)
+  set_tests_properties(stack_check_script PROPERTIES LABELS cli TIMEOUT 300)
+endif()
