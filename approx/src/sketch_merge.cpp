@@ -49,14 +49,60 @@ Result<MergeResult> mergeRegions(const TriangleMesh& mesh, const Segmentation& s
   if (stroke.empty()) return R::failure("merge: empty stroke");
   for (const Vec2& p : stroke)
     if (!p.allFinite()) return R::failure("merge: stroke point is not finite");
-  const double spacing = options.sampleSpacing > 0.0 ? options.sampleSpacing : 0.005;
+  // Spacings below kMinSpacing are raised to it (a view holds at most ~2.9/kMinSpacing samples
+  // per segment).
+  constexpr double kMinSpacing = 1e-5;
+  const double spacing =
+      options.sampleSpacing > 0.0 ? std::max(kMinSpacing, options.sampleSpacing) : 0.005;
 
-  // Resample the polyline (every vertex plus points at `spacing` along each segment).
-  std::vector<Vec2> samples{stroke.front()};
+  // Resample the polyline inside the view (every vertex plus points at `spacing` along each
+  // segment, each segment clipped to the NDC square [−1,1]²: what lies outside is not on screen,
+  // and a far-off point would otherwise ask for an unbounded number of samples).
+  std::vector<Vec2> samples;
+  auto inView = [](const Vec2& p) { return std::abs(p.x()) <= 1.0 && std::abs(p.y()) <= 1.0; };
+  if (stroke.size() == 1 && inView(stroke.front())) samples.push_back(stroke.front());
   for (std::size_t i = 1; i < stroke.size(); ++i) {
-    const Vec2 a = stroke[i - 1], b = stroke[i];
-    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
-    for (int k = 1; k <= steps; ++k) samples.push_back(a + (b - a) * (double(k) / steps));
+    const Vec2 a = stroke[i - 1], d = stroke[i] - stroke[i - 1];
+    if (!d.allFinite()) continue;  // both ends finite but the difference overflows: off screen
+    // Liang–Barsky: the parameter range [t0, t1] of a + t·d inside |x|, |y| ≤ 1, and the view
+    // edge each end lies on (−1: an end of the segment itself).
+    double t0 = 0.0, t1 = 1.0;
+    int axis0 = -1, axis1 = -1;
+    double edge0 = 0.0, edge1 = 0.0;
+    bool visible = true;
+    for (int axis = 0; axis < 2 && visible; ++axis) {
+      for (const double side : {-1.0, 1.0}) {
+        const double p = side * d[axis], q = 1.0 - side * a[axis];  // inside: t·p ≤ q
+        if (p == 0.0) {
+          if (q < 0.0) visible = false;
+        } else if (p < 0.0 && q / p > t0) {
+          t0 = q / p;
+          axis0 = axis;
+          edge0 = side;
+        } else if (p > 0.0 && q / p < t1) {
+          t1 = q / p;
+          axis1 = axis;
+          edge1 = side;
+        }
+      }
+      if (t0 > t1) visible = false;
+    }
+    if (!visible) continue;
+    // A clipped end is put on its edge exactly, its other coordinate from the slope (a + t·d
+    // would lose the edge to rounding when a is far away).
+    auto onEdge = [&](int axis, double edge, const Vec2& end) {
+      if (axis < 0) return end;
+      const int o = 1 - axis;
+      Vec2 r;
+      r[axis] = edge;
+      const double off = edge - a[axis];  // 0: the segment starts on this edge
+      r[o] = off == 0.0 ? a[o] : std::clamp(a[o] + off * (d[o] / d[axis]), -1.0, 1.0);
+      return r;
+    };
+    const Vec2 u = onEdge(axis0, edge0, a), v = onEdge(axis1, edge1, stroke[i]);
+    const int steps = std::max(1, static_cast<int>(std::ceil((v - u).norm() / spacing)));
+    samples.push_back(u);
+    for (int k = 1; k <= steps; ++k) samples.push_back(u + (v - u) * (double(k) / steps));
   }
   std::set<int> hit;
   for (const Vec2& s : samples) {
@@ -80,20 +126,23 @@ Result<MergeResult> mergeRegions(const TriangleMesh& mesh, const Segmentation& s
     if (hit.count(l) && l != target) continue;
     out.oldToNew[static_cast<std::size_t>(l)] = next++;
   }
-  for (int l : hit) out.oldToNew[static_cast<std::size_t>(l)] = out.oldToNew[static_cast<std::size_t>(target)];
+  for (int l : hit)
+    out.oldToNew[static_cast<std::size_t>(l)] = out.oldToNew[static_cast<std::size_t>(target)];
   for (int& l : out.segmentation.triangleRegion) l = out.oldToNew[static_cast<std::size_t>(l)];
   for (MedialPoint& m : out.segmentation.medial)
-    if (m.region >= 0 && m.region < seg.regionCount) m.region = out.oldToNew[static_cast<std::size_t>(m.region)];
+    if (m.region >= 0 && m.region < seg.regionCount)
+      m.region = out.oldToNew[static_cast<std::size_t>(m.region)];
   out.segmentation.regionCount = next;
   out.mergedRegion = out.oldToNew[static_cast<std::size_t>(target)];
   out.applied = true;
-  out.message = "merged " + std::to_string(hit.size()) + " regions into " +
-                std::to_string(out.mergedRegion);
+  out.message =
+      "merged " + std::to_string(hit.size()) + " regions into " + std::to_string(out.mergedRegion);
   return out;
 }
 
-void refitRegions(const TriangleMesh& mesh, const Segmentation& seg, const std::vector<int>& regions,
-                  std::vector<SSV>* ssvs, const FitOptions& options) {
+void refitRegions(const TriangleMesh& mesh, const Segmentation& seg,
+                  const std::vector<int>& regions, std::vector<SSV>* ssvs,
+                  const FitOptions& options) {
   ssvs->resize(static_cast<std::size_t>(seg.regionCount), SSV(PointSSV{}));
   std::vector<std::vector<int>> tris(static_cast<std::size_t>(seg.regionCount));
   for (int t = 0; t < static_cast<int>(seg.triangleRegion.size()); ++t) {
@@ -106,7 +155,8 @@ void refitRegions(const TriangleMesh& mesh, const Segmentation& seg, const std::
       (*ssvs)[static_cast<std::size_t>(r)] = PointSSV{};
       continue;
     }
-    (*ssvs)[static_cast<std::size_t>(r)] = fitSSV(mesh, tris[static_cast<std::size_t>(r)], options).ssv;
+    (*ssvs)[static_cast<std::size_t>(r)] =
+        fitSSV(mesh, tris[static_cast<std::size_t>(r)], options).ssv;
   }
 }
 

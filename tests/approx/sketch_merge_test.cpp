@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
+#include "side_camera.h"
 #include "ssv/approx/sketch.h"
 #include "ssv/geometry/mesh_primitives.h"
-#include "side_camera.h"
 
 namespace ssv::approx {
 namespace {
@@ -29,7 +29,8 @@ TEST(SketchMerge, CurveAcrossThreeRegionsYieldsOne) {
   const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
   const Segmentation s = threeRegions(m);
   // Screen x ≈ −z/(8·tan 22.5°): z ∈ [−2.9, 2.9] spans about x ∈ [−0.88, 0.88].
-  const auto r = mergeRegions(m, s, sideCamera(), {Vec2(-0.8, 0.0), Vec2(0.0, 0.02), Vec2(0.8, 0.0)});
+  const auto r =
+      mergeRegions(m, s, sideCamera(), {Vec2(-0.8, 0.0), Vec2(0.0, 0.02), Vec2(0.8, 0.0)});
   ASSERT_TRUE(r.ok()) << r.error();
   ASSERT_TRUE(r->applied) << r->message;
   EXPECT_EQ(r->hitRegions, (std::vector<int>{0, 1, 2}));
@@ -56,6 +57,34 @@ TEST(SketchMerge, CurveOverTwoRegionsCompactsLabels) {
   }
   EXPECT_GT(ones, 0);
   EXPECT_EQ(r->segmentation.medial[2].region, 1);
+}
+
+// Only the part of the curve inside the view counts: a segment to a far-off point (found by
+// fuzz_edit_script: 1e16 NDC units asked for 2e18 samples, an int overflow) merges what its
+// visible part crosses, and a curve entirely outside the view hits nothing.
+TEST(SketchMerge, CurveIsClippedToTheView) {
+  const TriangleMesh m = makeDumbbell(1.0, 0.4, 2.0, 32);
+  const Segmentation s = threeRegions(m);
+  const auto far = mergeRegions(m, s, sideCamera(), {Vec2(0.0, 0.0), Vec2(-1e16, 0.0)});
+  ASSERT_TRUE(far.ok()) << far.error();
+  ASSERT_TRUE(far->applied) << far->message;
+  const auto clipped = mergeRegions(m, s, sideCamera(), {Vec2(0.0, 0.0), Vec2(-1.0, 0.0)});
+  ASSERT_TRUE(clipped.ok());
+  EXPECT_EQ(far->hitRegions, (std::vector<int>{1, 2}));
+  EXPECT_EQ(far->hitRegions, clipped->hitRegions);
+  EXPECT_EQ(far->segmentation.triangleRegion, clipped->segmentation.triangleRegion);
+  // From far left to far right through the middle of the view: all three regions.
+  const auto across = mergeRegions(m, s, sideCamera(), {Vec2(-1e300, 0.0), Vec2(1e300, 0.0)});
+  ASSERT_TRUE(across.ok());
+  EXPECT_EQ(across->hitRegions, (std::vector<int>{0, 1, 2}));
+  // Outside the view (above it, and beyond a corner): nothing is hit.
+  const auto above = mergeRegions(m, s, sideCamera(), {Vec2(-5.0, 1.5), Vec2(5.0, 1.5)});
+  ASSERT_TRUE(above.ok());
+  EXPECT_FALSE(above->applied);
+  EXPECT_TRUE(above->hitRegions.empty());
+  const auto corner = mergeRegions(m, s, sideCamera(), {Vec2(3.0, 0.0), Vec2(0.0, 3.0)});
+  ASSERT_TRUE(corner.ok());
+  EXPECT_TRUE(corner->hitRegions.empty());
 }
 
 TEST(SketchMerge, CurveOverOneRegionOrNothingIsANoOp) {

@@ -178,6 +178,9 @@ def seeds_edit_script():
         {"op": "cut", "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "stroke": [[-0.2, 0.5], [0.3, -0.4]]},
         {"op": "grow", "level": "balanced", "max_ssvs": 4, "grid": 32}]))
     put("edit_script", "empty.json", "[]")
+    # Regression (fuzz_edit_script): a merge stroke to y = 1.1e16 NDC asked for 2e18 samples.
+    put("edit_script", "merge_far_stroke.json", json.dumps([
+        {"op": "merge", "camera": cam, "stroke": [[-0.1, 11111111111111111], [1.1, 0.0]]}]))
 
 
 def seeds_scene_file():

@@ -70,7 +70,8 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& segmen
                             const CutOptions& options = {});
 
 struct MergeOptions {
-  /// The stroke is resampled with this spacing (NDC units) before ray casting. Default 0.005.
+  /// The stroke is resampled with this spacing (NDC units) before ray casting; values below
+  /// 1e-5 are raised to 1e-5. Default 0.005.
   double sampleSpacing = 0.005;
 };
 
@@ -85,7 +86,8 @@ struct MergeResult {
 
 /// Region merging (§5.2). Each stroke sample is ray-cast into the mesh (nearest hit); all hit
 /// regions merge into the lowest hit label; labels above are compacted (order preserved);
-/// medial points follow their region. Errors: empty stroke, non-finite points, size mismatch.
+/// medial points follow their region. Only the part of the stroke inside the view (the NDC
+/// square |x|, |y| ≤ 1) is sampled. Errors: empty stroke, non-finite points, size mismatch.
 Result<MergeResult> mergeRegions(const TriangleMesh& mesh, const Segmentation& segmentation,
                                  const Camera& camera, const std::vector<Vec2>& stroke,
                                  const MergeOptions& options = {});
