@@ -31,7 +31,11 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     std::fprintf(stderr, "[ssv approximate %6.2fs wall %6.2fs cpu] ",
                  std::chrono::duration<double>(Clock::now() - start).count(),
                  double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
-    std::fprintf(stderr, fmt, args...);
+    if constexpr (sizeof...(args) == 0) {
+      std::fputs(fmt, stderr);  // no arguments: not a format (clang's -Wformat-security)
+    } else {
+      std::fprintf(stderr, fmt, args...);
+    }
     std::fprintf(stderr, "\n");
   };
   if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
