@@ -23,15 +23,8 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-
-def find_ssv():
-    for d in ("build", "build-lead", "build-release"):
-        p = os.path.join(ROOT, d, "cli", "ssv")
-        if os.access(p, os.X_OK):
-            return p
-    return "ssv"
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from approx_table import find_ssv  # noqa: E402  (the same build lookup as the quality table)
 
 
 def jittered_scene(seed, count=50, r=0.25):
