@@ -1,6 +1,7 @@
 // The approximation pipeline: regions (components / given / k-means / medial) → one SSV per
 // region (fitSSV) → error (computeError).
 #include "ssv/approx/approximate.h"
+#include "ssv/approx/parallel.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,39 +1,12 @@
 #include "ssv/approx/distance_field.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
-
-void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, rows));
-  if (threads <= 1) {
-    for (int r = 0; r < rows; ++r) body(r);
-    return;
-  }
-  // Dynamic chunks: every row's output is independent of which worker computes it.
-  std::atomic<int> next{0};
-  const int chunk = std::max(1, rows / (threads * 16));
-  auto worker = [&]() {
-    for (;;) {
-      const int begin = next.fetch_add(chunk);
-      if (begin >= rows) return;
-      const int end = std::min(rows, begin + chunk);
-      for (int r = begin; r < end; ++r) body(r);
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(std::size_t(threads - 1));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-}
 
 DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceFieldOptions& options) {
   DistanceField f;
@@ -65,9 +38,8 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
   {
     const int T = mesh.numTriangles();
     std::vector<char> buried(std::size_t(T), 0);
-    constexpr int kChunk = 4096;
-    parallelRows((T + kChunk - 1) / kChunk, options.threads, [&](int c) {
-      for (int t = c * kChunk; t < std::min(T, (c + 1) * kChunk); ++t) {
+    parallelRanges(T, 4096, options.threads, [&](int, int begin, int end) {
+      for (int t = begin; t < end; ++t) {
         const Vec3 u = (mesh.triangleCentroid(t) - g.origin) / g.cellSize;
         const int ci = int(std::floor(u.x())), cj = int(std::floor(u.y())),
                   ck = int(std::floor(u.z()));

@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "point_tree.h"
-#include "ssv/approx/distance_field.h"
+#include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/approx/voxelize.h"
 #include "ssv/geometry/assert.h"
@@ -19,7 +19,6 @@
 
 namespace ssv::approx {
 namespace {
-
 
 bool inside(const Aabb& b, const Vec3& x) {
   return (x.array() >= b.min.array()).all() && (x.array() <= b.max.array()).all();
@@ -62,7 +61,8 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     const double r = radiusOf(ssvs[j]);
-    for (int v : ids) sum1 += std::abs(distanceToCore(ssvs[j], mesh.vertices[static_cast<std::size_t>(v)]) - r);
+    for (int v : ids)
+      sum1 += std::abs(distanceToCore(ssvs[j], mesh.vertices[static_cast<std::size_t>(v)]) - r);
     n1 += ids.size();
   }
   err.epsilon1 = n1 > 0 ? sum1 / static_cast<double>(n1) : 0.0;
@@ -74,7 +74,8 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
     area[j] = ssvSurfaceArea(ssvs[j]);
     totalArea += area[j];
   }
-  const double totalSamples = static_cast<double>(std::max(1, options.samplesPerSSV)) * static_cast<double>(m);
+  const double totalSamples =
+      static_cast<double>(std::max(1, options.samplesPerSSV)) * static_cast<double>(m);
   std::vector<Aabb> boxes(m);
   for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
   const double tol = 1e-9 * std::max(err.bboxDiagonal, 1e-300);
@@ -146,11 +147,10 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
     // Vertices, then triangle centroids, in chunks; the maximum does not depend on the order.
     const int V = int(allUsed.size()), T = mesh.numTriangles();
     constexpr int kChunk = 1024;
-    const int chunks = (V + T + kChunk - 1) / kChunk;
-    std::vector<double> chunkMax(static_cast<std::size_t>(chunks), 0.0);
-    parallelRows(chunks, 0, [&](int c) {
+    std::vector<double> chunkMax(static_cast<std::size_t>((V + T + kChunk - 1) / kChunk), 0.0);
+    parallelRanges(V + T, kChunk, 0, [&](int c, int begin, int end) {
       double h = 0.0;
-      for (int i = c * kChunk; i < std::min(V + T, (c + 1) * kChunk); ++i) {
+      for (int i = begin; i < end; ++i) {
         h = std::max(h, toUnion(i < V ? allUsed[static_cast<std::size_t>(i)]
                                       : mesh.triangleCentroid(i - V)));
       }

@@ -1,4 +1,5 @@
 #include "ssv/approx/medial_axis.h"
+#include "ssv/approx/parallel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -16,6 +16,7 @@
 
 #include "region_adjacency.h"
 #include "ssv/approx/approximate.h"
+#include "ssv/approx/parallel.h"
 #include "ssv/approx/sketch.h"
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/closest_point.h"
@@ -250,8 +251,9 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 
   // One merge pass: pairs of surface-adjacent regions, the smallest increase Δ of Σ J·|O_j|
   // first; a pair merges while more than maxRegions remain (maxRegions > 0), and after that
-  // while Δ ≤ 0, or Δ ≤ maxMeanIncrease · |O_a ∪ O_b| for two pieces of one capsule (oneCapsule: the
-  // two halves of a capsule split at a junction). Returns whether anything merged.
+  // while Δ ≤ 0, or Δ ≤ maxMeanIncrease · |O_a ∪ O_b| for two pieces of one capsule
+  // (oneCapsule: the two halves of a capsule split at a junction). Returns whether anything
+  // merged.
   auto mergePass = [&]() {
     int L = 0;
     for (int l : labels) L = std::max(L, l + 1);

@@ -9,7 +9,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "ssv/approx/distance_field.h"
+#include "ssv/approx/parallel.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
@@ -143,9 +143,8 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
   // Work on ranges of kChunk triangles (or nodes) is spread over the threads; every range
   // writes only its own entries, so the tree does not depend on the thread count.
   constexpr int kChunk = 4096;
-  const int chunks = (n + kChunk - 1) / kChunk;
-  parallelRows(chunks, threads, [&](int c) {
-    for (int t = c * kChunk; t < std::min(n, (c + 1) * kChunk); ++t) {
+  parallelRanges(n, kChunk, threads, [&](int, int begin, int end) {
+    for (int t = begin; t < end; ++t) {
       order[std::size_t(t)] = t;
       centroids[std::size_t(t)] = mesh.triangleCentroid(t);
       const auto& tr = mesh.triangles[std::size_t(t)];
@@ -170,9 +169,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
   // concatenated: the same nodes, in the same order, as one recursive build.
   Builder b{boxes, centroids, order, {}};
   b.nodes.reserve(std::size_t(n));
-  const int workers =
-      threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  if (workers >= 2 && n > 2 * kChunk) {
+  if (workerCount(threads) >= 2 && n > 2 * kChunk) {
     b.nodes.push_back({});
     const int mid = b.splitRange(0, n, &b.nodes[0]);
     Builder left{boxes, centroids, order, {}}, right{boxes, centroids, order, {}};
@@ -198,8 +195,8 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
   scale_ = scale;
   tris_.resize(std::size_t(n));
   bounds_.resize(std::size_t(n));
-  parallelRows(chunks, threads, [&](int c) {
-    for (int s = c * kChunk; s < std::min(n, (c + 1) * kChunk); ++s) {
+  parallelRanges(n, kChunk, threads, [&](int, int begin, int end) {
+    for (int s = begin; s < end; ++s) {
       const int t = order[std::size_t(s)];
       const auto& tr = mesh.triangles[std::size_t(t)];
       Tri& tri = tris_[std::size_t(s)];
@@ -364,11 +361,9 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
     nodes_[std::size_t(job.node)] = nd;
   }
   // The children's bounds (each reads its subtree's triangles once) in parallel.
-  const int boxChunks = int((boxJobs.size() + 255) / 256);
-  parallelRows(boxChunks, threads, [&](int c) {
-    for (std::size_t i = std::size_t(c) * 256;
-         i < std::min(boxJobs.size(), std::size_t(c + 1) * 256); ++i) {
-      const BoxJob& j = boxJobs[i];
+  parallelRanges(int(boxJobs.size()), 256, threads, [&](int, int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const BoxJob& j = boxJobs[std::size_t(i)];
       setBox(nodes_[std::size_t(j.node)], j.slot, b.nodes[std::size_t(j.build)]);
     }
   });

@@ -12,6 +12,7 @@
 
 #include "point_tree.h"
 #include "ssv/approx/medial_segmentation.h"
+#include "ssv/approx/parallel.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
@@ -28,10 +29,8 @@ std::vector<int> mapTrianglesToMedial(const TriangleMesh& mesh, const DistanceFi
   for (double r : ma.radius) maxRadius = std::max(maxRadius, r);
   const double maxS = 2.0 * maxRadius + 3.0 * h;
   const int kNear = std::min(16, ma.size());
-  const int chunk = 256;
-  const int chunks = (T + chunk - 1) / chunk;
-  parallelRows(chunks, 0, [&](int ch) {
-    for (int t = ch * chunk; t < std::min(T, (ch + 1) * chunk); ++t) {
+  parallelRanges(T, 256, 0, [&](int, int begin, int end) {
+    for (int t = begin; t < end; ++t) {
       const Vec3 p = mesh.triangleCentroid(t);
       const Vec3 nrm = mesh.triangleNormal(t);
       Vec3 last = p;
@@ -41,8 +40,8 @@ std::vector<int> mapTrianglesToMedial(const TriangleMesh& mesh, const DistanceFi
         for (double s = 0.5 * h; s <= maxS; s += 0.5 * h) {
           const Vec3 x = p + s * dir;
           const Vec3 u = (x - g.origin) / h;
-          const int id = field.at(int(std::floor(u.x())), int(std::floor(u.y())),
-                                  int(std::floor(u.z())));
+          const int id =
+              field.at(int(std::floor(u.x())), int(std::floor(u.y())), int(std::floor(u.z())));
           if (id < 0) {
             if (s <= 2.0 * h) continue;
             break;
@@ -97,7 +96,8 @@ std::vector<std::array<int, 3>> triangleNeighbors(const TriangleMesh& mesh) {
       }
   }
   for (int v = 0; v < V; ++v)
-    std::stable_sort(edges.begin() + start[std::size_t(v)], edges.begin() + start[std::size_t(v) + 1],
+    std::stable_sort(edges.begin() + start[std::size_t(v)],
+                     edges.begin() + start[std::size_t(v) + 1],
                      [](const E& x, const E& y) { return x.b < y.b; });
   std::vector<std::array<int, 3>> nb(static_cast<std::size_t>(T), {-1, -1, -1});
   for (std::size_t i = 0; i < edges.size();) {
@@ -134,8 +134,8 @@ int compact(std::vector<int>& labels) {
 
 }  // namespace
 
-int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
-                        double minAreaFraction, int smoothingPasses) {
+int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels, double minAreaFraction,
+                        int smoothingPasses) {
   const int T = mesh.numTriangles();
   SSV_ASSERT(int(labels.size()) == T);
   if (T == 0) return 0;
@@ -153,11 +153,14 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
     for (int t = 0; t < T; ++t) {
       const auto& n = nb[std::size_t(t)];
       int l[3];
-      for (int e = 0; e < 3; ++e) l[e] = n[std::size_t(e)] >= 0 ? labels[std::size_t(n[std::size_t(e)])] : -1;
+      for (int e = 0; e < 3; ++e)
+        l[e] = n[std::size_t(e)] >= 0 ? labels[std::size_t(n[std::size_t(e)])] : -1;
       const int own = labels[std::size_t(t)];
       int take = own;
-      if (l[0] >= 0 && l[0] != own && (l[0] == l[1] || l[0] == l[2])) take = l[0];
-      else if (l[1] >= 0 && l[1] != own && l[1] == l[2]) take = l[1];
+      if (l[0] >= 0 && l[0] != own && (l[0] == l[1] || l[0] == l[2]))
+        take = l[0];
+      else if (l[1] >= 0 && l[1] != own && l[1] == l[2])
+        take = l[1];
       next[std::size_t(t)] = take;
     }
     labels.swap(next);
@@ -189,7 +192,8 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
         stack.pop_back();
         gArea[std::size_t(id)] += area[std::size_t(u)];
         for (int v : nb[std::size_t(u)])
-          if (v >= 0 && piece[std::size_t(v)] < 0 && labels[std::size_t(v)] == labels[std::size_t(u)]) {
+          if (v >= 0 && piece[std::size_t(v)] < 0 &&
+              labels[std::size_t(v)] == labels[std::size_t(u)]) {
             piece[std::size_t(v)] = id;
             stack.push_back(v);
           }
@@ -204,7 +208,8 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
     for (int e = 0; e < 3; ++e) {
       const int u = nb[std::size_t(t)][std::size_t(e)];
       if (u >= 0 && piece[std::size_t(u)] != piece[std::size_t(t)])
-        gAdj[std::size_t(piece[std::size_t(t)])][piece[std::size_t(u)]] += edgeLen[std::size_t(3 * t + e)];
+        gAdj[std::size_t(piece[std::size_t(t)])][piece[std::size_t(u)]] +=
+            edgeLen[std::size_t(3 * t + e)];
     }
   std::vector<int> parent(static_cast<std::size_t>(P));
   std::iota(parent.begin(), parent.end(), 0);
@@ -319,7 +324,8 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels,
     const int vt = ++labelVersion[std::size_t(to)];
     if (labelArea[std::size_t(to)] < minArea) heap.emplace(labelArea[std::size_t(to)], to, vt);
   }
-  for (int t = 0; t < T; ++t) labels[std::size_t(t)] = gLabel[std::size_t(find(piece[std::size_t(t)]))];
+  for (int t = 0; t < T; ++t)
+    labels[std::size_t(t)] = gLabel[std::size_t(find(piece[std::size_t(t)]))];
   return compact(labels);
 }
 

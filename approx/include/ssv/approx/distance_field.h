@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "ssv/approx/parallel.h"
 #include "ssv/approx/voxelize.h"
 #include "ssv/geometry/triangle_mesh.h"
 
@@ -51,9 +52,5 @@ struct DistanceField {
 /// skipped. The mesh should be closed and outward oriented.
 DistanceField computeDistanceField(const TriangleMesh& mesh,
                                    const DistanceFieldOptions& options = {});
-
-/// Runs `body(row)` for row = 0..rows−1 on `threads` workers (0 = hardware concurrency),
-/// interleaved row assignment. `body` must only write state owned by its row.
-void parallelRows(int rows, int threads, const std::function<void(int)>& body);
 
 }  // namespace ssv::approx

@@ -141,9 +141,9 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
 /// As above, and with maxMeanIncrease ≥ 0, after the count is reached (or with maxRegions ≤ 0)
 /// pairs keep merging, cheapest first, while Σ J·|O_j| does not increase; after such merges the
 /// balancing runs and merging resumes (a piece at a junction absorbed by one arm goes back to
-/// the other arms, which then become adjacent), at most 4 passes. Two
-/// pieces of one capsule (both and their union LSS, axes within 10°) also merge when the
-/// increase is at most maxMeanIncrease (mesh units) times the union's vertex count (see
+/// the other arms, which then become adjacent), at most 4 passes. Two pieces of one capsule
+/// (both and their union LSS, axes within 10°) also merge when the increase is at most
+/// maxMeanIncrease (mesh units) times the union's vertex count (see
 /// MedialSegmentationOptions::mergeIncrease). Negative = off. `threads`: workers for the
 /// fits (0 = hardware concurrency); the result is the same for any value.
 int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxRegions,
