@@ -13,6 +13,7 @@
 #include <map>
 
 #include "ssv/approx/approximate.h"
+#include "ssv/geometry/distance.h"
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/geometry/random.h"
 #include "ssv/io/atomic_file.h"
@@ -34,6 +35,11 @@ using detail::cachePath;
 constexpr const char* kTorus = "torus";
 constexpr double kTorusR = 1.0, kTorusr = 0.25;
 constexpr int kTorusMajor = 50, kTorusMinor = 20;
+// Gap between stacked bodies (and above the ground) at t = 0, m. Small, so that the top of a
+// 50-high stack does not fall far while the contacts below settle: with 1 mm gaps the top torus
+// of tori50 falls ~10 cm and lands hard enough to tilt in the bullet mode (2.4–3.6° against
+// 0.25–0.47° with 0.1 mm, tori50 and 12 re-jittered copies).
+constexpr double kStackGap = 1e-4;
 // Bump when the scenes' use of the pipeline (options, cache format) changes; changes inside the
 // pipeline bump approx::kApproximationVersion, which is part of the key as well.
 constexpr const char* kCacheVersion = "scenes-cache-v2";
@@ -257,6 +263,44 @@ std::pair<double, double> zRange(const TriangleMesh& mesh, const std::vector<SSV
   return {lo, hi};
 }
 
+// The lowest height z ≥ zMin at which `upper` (its SSVs at `at` with at.p.z() = z) keeps at
+// least `gap` from the SSVs of `lower` (at `lowerPose`): the largest z ≤ zTop where the closest
+// SSV pair is exactly `gap` apart, or zMin when no pair comes that close on [zMin, zTop]. zTop
+// must hold the gap already (SSV z-ranges ≥ gap apart guarantee it). Scans down in steps of
+// half the smallest radius of the two bodies (so no SSV pair passes through another within
+// one step), then bisects the first step that breaks the gap.
+double restHeightOn(const std::vector<SSV>& upper, Transform at, const std::vector<SSV>& lower,
+                    const Transform& lowerPose, double zMin, double zTop, double gap) {
+  if (upper.empty() || lower.empty() || zTop <= zMin) return zMin;
+  double rMin = INFINITY;
+  for (const SSV& s : upper) rMin = std::min(rMin, radiusOf(s));
+  for (const SSV& s : lower) rMin = std::min(rMin, radiusOf(s));
+  const double step = std::max(0.5 * rMin, 1e-4 * (zTop - zMin));
+  const Transform lowerInv = lowerPose.inverse();
+  auto closest = [&](double z) {
+    at.p.z() = z;
+    const Transform upperInLower = lowerInv * at;
+    double d = INFINITY;
+    for (const SSV& a : lower)
+      for (const SSV& b : upper) d = std::min(d, ssvDistance(a, b, upperInLower));
+    return d;
+  };
+  double hi = zTop;  // holds the gap
+  for (;;) {
+    const double lo = std::max(zMin, hi - step);
+    if (closest(lo) < gap) {
+      double a = lo, b = hi;  // closest(a) < gap <= closest(b)
+      for (int it = 0; it < 60 && b - a > 1e-12 * std::max(1.0, std::abs(b)); ++it) {
+        const double m = 0.5 * (a + b);
+        (closest(m) < gap ? a : b) = m;
+      }
+      return b;
+    }
+    if (lo <= zMin) return zMin;
+    hi = lo;
+  }
+}
+
 }  // namespace
 
 int Scene::totalTriangles() const {
@@ -276,7 +320,7 @@ std::vector<std::string> builtinSceneNames() { return {"one_body", "tori10", "to
 Result<SceneSpec> builtinScene(const std::string& name) {
   if (name == "one_body") {
     SceneSpec s = toriStack("one_body", 1);
-    s.bodies[0].pose = Transform();  // flat, resting 1 mm above the ground (stack placement)
+    s.bodies[0].pose = Transform();  // flat, resting kStackGap above the ground (stack placement)
     return s;
   }
   if (name == "tori10") return toriStack(name, 10);
@@ -348,15 +392,33 @@ Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
     scene.bodies.push_back(std::move(body));
   }
   if (spec.stack) {
-    // Re-stack in body order so that neither the mesh nor the SSVs overlap at t = 0 (1 mm gaps):
-    // every collision mode starts from the same poses.
-    double top = 0.0;
-    for (SceneBody& b : scene.bodies) {
+    // Re-stack in body order, every body as low as it goes with kStackGap gaps: its SSVs
+    // kStackGap from the SSVs of every body below (exact SSV distances, restHeightOn), its
+    // lowest point kStackGap above the ground and its mesh's z-range kStackGap above the meshes'
+    // below (so the mesh and hull modes start without overlap too). Every collision mode starts
+    // from the same poses. The gaps are measured on the SSVs themselves, not on their z-ranges:
+    // a fitted ring's highest point is not where the next ring touches it, and z-range gaps
+    // (2–3 mm per layer, different for every fitted ring) added up to a 19 cm free fall of the
+    // top of tori50, whose impact threw the top tori up in the bullet mode.
+    double meshTop = -INFINITY;
+    std::vector<double> ssvTop;  // per body placed so far: its SSVs' highest point
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+      SceneBody& b = scene.bodies[i];
       Transform at = b.pose;
       at.p.z() = 0.0;
-      const auto [lo, hi] = zRange(*b.mesh, *b.ssvs, at);
-      b.pose.p.z() = top + 0.001 - lo;
-      top = b.pose.p.z() + hi;
+      const double lo = zRange(*b.mesh, *b.ssvs, at).first;
+      const auto [mlo, mhi] = zRange(*b.mesh, {}, at);
+      const auto [slo, shi] = zRange(TriangleMesh{}, *b.ssvs, at);
+      double z = std::max(kStackGap - lo, meshTop + kStackGap - mlo);
+      for (std::size_t j = 0; j < i; ++j) {
+        const double zTop = ssvTop[j] + kStackGap - slo;  // z-ranges kStackGap apart: it holds
+        if (zTop <= z) continue;
+        z = std::max(z, restHeightOn(*b.ssvs, at, *scene.bodies[j].ssvs, scene.bodies[j].pose,
+                                     z, zTop, kStackGap));
+      }
+      b.pose.p.z() = z;
+      meshTop = std::max(meshTop, z + mhi);
+      ssvTop.push_back(z + shi);
     }
   }
   return scene;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "ssv/geometry/distance.h"
 #include "ssv/io/atomic_file.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/replay_gltf.h"
@@ -78,6 +79,52 @@ TEST(Scenes, Tori10IsAStackOfPipelineTori) {
     EXPECT_LT(std::hypot(b.pose.p.x(), b.pose.p.y()), 0.003);  // ±2 mm jitter
     EXPECT_DOUBLE_EQ(b.pose.R(2, 2), 1.0);                      // flat: yaw only
     prevZ = b.pose.p.z();
+  }
+}
+
+// The re-stack measures its 0.1 mm gaps on the SSVs: every torus's SSVs are exactly 0.1 mm from
+// the torus below (not from its z-range, which is higher than where the next ring touches), no
+// closer to any other, the first one's lowest point 0.1 mm above the ground, and the meshes'
+// z-ranges do not overlap (the mesh and hull modes start apart too).
+TEST(Scenes, StackGapsAreMeasuredOnTheSSVs) {
+  const Scene& s = tori10();
+  constexpr double kGap = 1e-4;
+  auto closest = [&](std::size_t i, std::size_t j) {
+    const Transform jInI = s.bodies[i].pose.inverse() * s.bodies[j].pose;
+    double d = INFINITY;
+    for (const SSV& a : *s.bodies[i].ssvs)
+      for (const SSV& b : *s.bodies[j].ssvs) d = std::min(d, ssvDistance(a, b, jInI));
+    return d;
+  };
+  auto zRangeOf = [&](std::size_t i, bool ssvs) {
+    double lo = INFINITY, hi = -INFINITY;
+    const Transform& T = s.bodies[i].pose;
+    if (ssvs) {
+      for (const SSV& v : *s.bodies[i].ssvs) {
+        std::vector<Vec3> core;  // the core's extreme points
+        if (const auto* p = std::get_if<PointSSV>(&v)) core = {p->center};
+        if (const auto* l = std::get_if<LineSSV>(&v)) core = {l->a, l->b};
+        if (const auto* q = std::get_if<RectSSV>(&v)) {
+          for (const Vec3& c : q->corners()) core.push_back(c);
+        }
+        for (const Vec3& p : core) {
+          lo = std::min(lo, T.apply(p).z() - radiusOf(v));
+          hi = std::max(hi, T.apply(p).z() + radiusOf(v));
+        }
+      }
+    } else {
+      for (const Vec3& v : s.bodies[i].mesh->vertices) {
+        lo = std::min(lo, T.apply(v).z());
+        hi = std::max(hi, T.apply(v).z());
+      }
+    }
+    return std::make_pair(lo, hi);
+  };
+  EXPECT_NEAR(std::min(zRangeOf(0, true).first, zRangeOf(0, false).first), kGap, 1e-12);
+  for (std::size_t i = 1; i < s.bodies.size(); ++i) {
+    EXPECT_NEAR(closest(i, i - 1), kGap, 1e-9) << "torus " << i;
+    for (std::size_t j = 0; j + 1 < i; ++j) EXPECT_GT(closest(i, j), kGap) << i << " " << j;
+    EXPECT_GE(zRangeOf(i, false).first, zRangeOf(i - 1, false).second + kGap - 1e-12);
   }
 }
 

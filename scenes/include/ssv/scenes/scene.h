@@ -90,8 +90,8 @@ struct SceneOptions {
 std::vector<std::string> builtinSceneNames();
 
 /// The description of a built-in scene, or a one-line error naming the unknown scene.
-///   one_body: one torus flat 1 mm above the ground (a stack of one).
-///   toriN (tori10, tori50): N tori stacked flat (axis Z) 1 mm apart, seeded jitter of
+///   one_body: one torus flat 0.1 mm above the ground (a stack of one).
+///   toriN (tori10, tori50): N tori stacked flat (axis Z) 0.1 mm apart, seeded jitter of
 ///     ±2 mm in x/y and ±1° yaw (seed 50), torus i turned by i·202.5° (rings cross, and the
 ///     lean of one pair is undone by the next; see scene.cpp); SSVs: the pipeline's
 ///     medial method with maxSSVs = 8.
