@@ -442,9 +442,10 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   constexpr int kPasses = 4;
   for (int pass = 0; pass < kPasses; ++pass) {
     if (!mergePass()) break;
-    // The first balancing runs all its rounds; later ones (after merges by error) stop after
-    // two rounds without a cheaper labelling.
-    if (!balance(pass == 0 ? kBalanceRounds : 2) || !byError) break;
+    // Every balancing stops after two rounds without a cheaper labelling (on the large organic
+    // meshes no round beats the merged start, so the last rounds only cost fits: −0.2 s of
+    // bunny00's 1.8 s; of the 43 CGAL meshes only anchor_dense and pinion change).
+    if (!balance(2) || !byError) break;
   }
   return compactLabels(labels);
 }
