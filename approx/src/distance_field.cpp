@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/geometry/assert.h"
 

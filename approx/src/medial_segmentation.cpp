@@ -356,7 +356,8 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   // so balancing never increases ε as measured by the (quick) fits. Returns whether the
   // labelling changed.
   constexpr int kBalanceRounds = 4;
-  auto balance = [&](int patience) {
+  constexpr int kBalancePatience = 2;  // rounds without a cheaper labelling before stopping
+  auto balance = [&]() {
     const int K = compactLabels(labels);
     int sinceBest = 0;
     auto fitAll = [&](const std::vector<int>& lab, std::vector<SSV>* ssvs) {
@@ -426,7 +427,7 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
         bestCost = c;
         best = next;
         sinceBest = 0;
-      } else if (++sinceBest >= patience) {
+      } else if (++sinceBest >= kBalancePatience) {
         break;
       }
       labels.swap(next);
@@ -442,10 +443,10 @@ int reduceRegions(const TriangleMesh& mesh, std::vector<int>& labels, int maxReg
   constexpr int kPasses = 4;
   for (int pass = 0; pass < kPasses; ++pass) {
     if (!mergePass()) break;
-    // Every balancing stops after two rounds without a cheaper labelling (on the large organic
-    // meshes no round beats the merged start, so the last rounds only cost fits: −0.2 s of
-    // bunny00's 1.8 s; of the 43 CGAL meshes only anchor_dense and pinion change).
-    if (!balance(2) || !byError) break;
+    // Every balancing stops after kBalancePatience rounds without a cheaper labelling (on the
+    // large organic meshes no round beats the merged start, so later rounds only cost fits:
+    // −0.2 s of bunny00's 1.8 s; of the 43 CGAL meshes only anchor_dense and pinion change).
+    if (!balance() || !byError) break;
   }
   return compactLabels(labels);
 }

@@ -37,8 +37,8 @@ constexpr double kTorusR = 1.0, kTorusr = 0.25;
 constexpr int kTorusMajor = 50, kTorusMinor = 20;
 // Gap between stacked bodies (and above the ground) at t = 0, m. Small, so that the top of a
 // 50-high stack does not fall far while the contacts below settle: with 1 mm gaps the top torus
-// of tori50 falls ~10 cm and lands hard enough to tilt in the bullet mode (2.4–3.6° against
-// 0.25–0.47° with 0.1 mm, tori50 and 12 re-jittered copies).
+// of tori50 falls ~10 cm and lands hard enough to tilt in the bullet mode (tori50 and 6
+// re-jittered copies: 3.2–5.3°, one fell; with 0.1 mm 2.7–3.3°, all standing).
 constexpr double kStackGap = 1e-4;
 // Bump when the scenes' use of the pipeline (options, cache format) changes; changes inside the
 // pipeline bump approx::kApproximationVersion, which is part of the key as well.
@@ -406,10 +406,9 @@ Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
       SceneBody& b = scene.bodies[i];
       Transform at = b.pose;
       at.p.z() = 0.0;
-      const double lo = zRange(*b.mesh, *b.ssvs, at).first;
       const auto [mlo, mhi] = zRange(*b.mesh, {}, at);
       const auto [slo, shi] = zRange(TriangleMesh{}, *b.ssvs, at);
-      double z = std::max(kStackGap - lo, meshTop + kStackGap - mlo);
+      double z = std::max(kStackGap - std::min(mlo, slo), meshTop + kStackGap - mlo);
       for (std::size_t j = 0; j < i; ++j) {
         const double zTop = ssvTop[j] + kStackGap - slo;  // z-ranges kStackGap apart: it holds
         if (zTop <= z) continue;

@@ -4,10 +4,8 @@
 /// (Kim et al. §4.1; the basis of the distance-field medial axis of Foskey et al. 2003).
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
-#include "ssv/approx/parallel.h"
 #include "ssv/approx/voxelize.h"
 #include "ssv/geometry/triangle_mesh.h"
 
