@@ -13,6 +13,7 @@
 #include <map>
 
 #include "ssv/approx/approximate.h"
+#include "ssv/geometry/assert.h"
 #include "ssv/geometry/distance.h"
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/geometry/random.h"
@@ -220,11 +221,20 @@ Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::
     std::fprintf(stderr, "scenes: %s -> %zu SSVs in %.1f s\n", label.c_str(), r->ssvs.size(),
                  r->seconds);
   }
+  // The SSVs as the cache file holds them: an RSS is stored by its corners, so its edges come
+  // back rounded in the last bits; returning the stored form makes the run that computes them
+  // simulate exactly what every later run (reading them) does, and the same without a cache.
+  std::vector<SSV> stored;
+  nlohmann::json j;
+  j["key"] = key;
+  j["ssvs"] = nlohmann::json::array();
+  for (const SSV& s : r->ssvs) {
+    j["ssvs"].push_back(io::ssvToJson(s));
+    Result<SSV> back = io::ssvFromJson(j["ssvs"].back(), label);
+    SSV_ASSERT(back.ok());
+    stored.push_back(*back);
+  }
   if (!file.empty()) {
-    nlohmann::json j;
-    j["key"] = key;
-    j["ssvs"] = nlohmann::json::array();
-    for (const SSV& s : r->ssvs) j["ssvs"].push_back(io::ssvToJson(s));
     std::error_code ec;
     std::filesystem::create_directories(options.cacheDir, ec);
     Status st = io::writeFileAtomic(file, j.dump(1) + "\n");
@@ -232,7 +242,7 @@ Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::
       std::fprintf(stderr, "scenes: warning: cache not written: %s\n", st.error().c_str());
     }
   }
-  return r->ssvs;
+  return stored;
 }
 
 /// Lowest and highest world z of the body's SSVs and mesh at `pose`.

@@ -3,13 +3,16 @@
 // that must stand with the ssv narrow phase, determinism, and byte-identical, valid replays.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "ssv/geometry/distance.h"
+#include "ssv/geometry/mesh_primitives.h"
 #include "ssv/io/atomic_file.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/replay_gltf.h"
@@ -157,6 +160,46 @@ TEST(Scenes, CacheReturnsTheSameSSVs) {
       EXPECT_EQ(again->bodies[i].pose.p, ref->bodies[i].pose.p);
     }
   }
+}
+
+// An RSS is stored by its corners (origin, origin + edge0, origin + edge1), so its edges come
+// back from the cache rounded; the scene must use the stored SSVs in every case, so that the
+// run that computes them simulates exactly what later runs (reading them) do.
+TEST(Scenes, ComputedAndCachedSSVsAreTheSameBits) {
+  const std::string dir = tempDir("cache_slab");
+  ASSERT_TRUE(io::writeMesh(dir + "/slab.off", makeRoundedSlab(1.0, 0.6, 0.1, 16)).ok());
+  std::ofstream(dir + "/slab.json") << R"({"name": "slab", "bodies": [{"mesh": "slab.off",
+    "position": [0, 0, 0.2], "rotation": [0.1, 0.2, 0.3, 0.927361849549570]}]})";
+  Result<SceneSpec> spec = findScene(dir + "/slab.json");
+  ASSERT_TRUE(spec.ok()) << spec.error();
+  SceneOptions cached, off;
+  cached.cacheDir = dir + "/cache";
+  off.cacheDir = "";
+  Result<Scene> computed = realizeScene(*spec, cached);
+  Result<Scene> read = realizeScene(*spec, cached);
+  Result<Scene> uncached = realizeScene(*spec, off);
+  ASSERT_TRUE(computed.ok() && read.ok() && uncached.ok());
+  auto bits = [](const Scene& s) {  // radius, origin, edges of every RSS, as bit patterns
+    std::vector<std::uint64_t> out;
+    auto put = [&out](double x) {
+      std::uint64_t b;
+      std::memcpy(&b, &x, sizeof b);
+      out.push_back(b);
+    };
+    for (const SSV& v : *s.bodies.at(0).ssvs) {
+      put(radiusOf(v));
+      if (const auto* q = std::get_if<RectSSV>(&v)) {
+        for (const Vec3* p : {&q->origin, &q->edge0, &q->edge1})
+          for (int k = 0; k < 3; ++k) put((*p)[k]);
+      }
+    }
+    return out;
+  };
+  int rects = 0;
+  for (const SSV& v : *computed->bodies.at(0).ssvs) rects += kindOf(v) == SSVKind::kRect;
+  EXPECT_GE(rects, 1);  // a thick plate: an RSS
+  EXPECT_EQ(bits(*computed), bits(*read));
+  EXPECT_EQ(bits(*uncached), bits(*read));
 }
 
 class Tori10Stands : public ::testing::TestWithParam<sim::CollisionMode> {};
