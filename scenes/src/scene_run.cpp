@@ -30,6 +30,7 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   if (options.solverIterations > 0) wo.solverIterations = options.solverIterations;
   wo.contacts.reduce = options.reduceContacts;
   if (!options.contactCache) wo.contacts.cacheTolerance = 0.0;
+  wo.contacts.marginForHits = options.marginForHits;
   Result<std::unique_ptr<sim::World>> built = buildWorld(scene, wo, options.progress);
   if (!built.ok()) return Result<RunResult>::failure(built.error());
   sim::World& world = **built;

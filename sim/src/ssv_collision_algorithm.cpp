@@ -18,6 +18,7 @@
 #include "ssv/geometry/contact_reduction.h"
 #include "ssv/sim/bullet_convert.h"
 #include "ssv/sim/ssv_body_shape.h"
+#include "ssv/sim/ssv_collision_dispatcher.h"
 
 namespace ssv::sim {
 namespace {
@@ -34,15 +35,6 @@ void warnUnsupportedOnce(int otherType) {
     std::fprintf(stderr, "ssv::sim: SSV body vs Bullet shape type %d is not supported (no contacts)\n",
                  otherType);
   }
-}
-
-// Upper bound (m) on how far any point of `obj` (within `radius` of its centre of mass) moves in
-// `dt` at its current velocity; 0 for static objects and non-rigid bodies.
-double sweepBound(const btCollisionObject* obj, double radius, double dt) {
-  const btRigidBody* body = btRigidBody::upcast(obj);
-  if (body == nullptr || body->isStaticOrKinematicObject()) return 0.0;
-  return dt * (static_cast<double>(body->getLinearVelocity().length()) +
-               static_cast<double>(body->getAngularVelocity().length()) * radius);
 }
 
 // Rigid motion of a collision object, expressed in some frame F: the velocity of F's material
@@ -259,16 +251,22 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   // of both bodies' sweep bounds, so points up to that much further apart are emitted too; the
   // solver lets a speculative point (distance > 0) close only by its distance, so fast bodies
   // (drop15 hits at up to 14 m/s, 6 cm per 240 Hz step) stop at contact instead of a step deep.
-  // Resting bodies have no sweep, so stacks keep the fixed margin.
+  // Resting bodies have no sweep, so stacks keep the fixed margin. A body about to be hit by
+  // a moving neighbour in this step can be thrown by that hit before the next detection: the
+  // dispatcher's struck sweep (SSVCollisionDispatcher) widens its margin for that.
   const double dt = static_cast<double>(dispatchInfo.m_timeStep);
-  double sweep = 0.0;  // bound on how far any point of B moves relative to A in this step (m)
+  double struck = 0.0;  // how far a hit within this step can throw A or B (m)
   if (!closestPoints_ && dt > 0.0) {
-    sweep = sweepBound(wB->getCollisionObject(), shapeB->boundingRadius(), dt);
+    double sweep = sweepBound(wB->getCollisionObject(), shapeB->boundingRadius(), dt);
     if (typeA == kSSVBodyShapeType) {
       sweep += sweepBound(wA->getCollisionObject(),
                           static_cast<const SSVBodyShape*>(wA->getCollisionShape())->boundingRadius(), dt);
     }
-    margin += sweep;
+    const auto* d =
+        options_.marginForHits ? dynamic_cast<const SSVCollisionDispatcher*>(m_dispatcher) : nullptr;
+    if (d != nullptr)
+      struck = d->struckSweep(wA->getCollisionObject()) + d->struckSweep(wB->getCollisionObject());
+    margin += sweep + struck;
   }
   const double threshold = margin;
   if (closestPoints_) margin = std::max(margin, static_cast<double>(resultOut->m_closestPointDistanceThreshold));
@@ -299,9 +297,9 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
 
   // Body-pair cache: B has hardly moved relative to A since the last full narrow phase and
   // cannot move much relative to A in this step, and that narrow phase's choice of points did
-  // not depend on depth or velocity (no required points).
+  // not depend on depth or velocity (no required points); a coming hit (struck) counts as motion.
   reused_ = !closestPoints_ && pendingReusable_ && options_.cacheTolerance > 0.0 && dt > 0.0 &&
-            relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) +
+            relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) + struck +
                     dt * relativeSpeedBound(motionIn(emit.objA, emit.worldA),
                                             motionIn(emit.objB, emit.worldA),
                                             shapeB->boundingRadius()) <=
@@ -334,7 +332,7 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
       pending_.push_back({0, j, collidePair(0, j)});
     }
   }
-  reduce(emit, dt);
+  reduce(emit, dt, struck);
   for (const Pending& q : pending_) {
     // No points, no manifold (an empty one would still go through Bullet's island sort and the
     // solver's set-up every step); a manifold of the last step that gets none is released below.
@@ -347,7 +345,7 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   next_.clear();
 }
 
-void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
+void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt, double struck) {
   for (Pending& q : pending_) q.keepMask = (1u << q.manifold.pointCount) - 1u;
   pendingReusable_ = !closestPoints_;
   if (closestPoints_ || !options_.reduce) return;
@@ -370,6 +368,10 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt) {
         // including a speculative point of a fast body) is required, whatever its spread.
         const Vec3 vRel = motionB.at(cand.point) - motionA.at(cand.point);  // A's frame
         cand.predictedSeparation = mp.separation + dt * q.manifold.normal.dot(vRel);
+        // A hit within the step can close the gap by up to `struck` more (a body about to be
+        // struck swings points that are still apart now into the partner): such points are
+        // required too, or the hit drives them a step deep (drop15: 8 mm).
+        cand.predictedSeparation = std::min(cand.predictedSeparation, mp.separation - struck);
       }
       required += isRequiredContact(cand, options_.reduction);
       deepest = std::min(deepest, mp.separation);

@@ -18,6 +18,7 @@
 #include "ssv/sim/rigid_body_info.h"
 #include "ssv/sim/ssv_body_shape.h"
 #include "ssv/sim/ssv_collision_algorithm.h"
+#include "ssv/sim/ssv_collision_dispatcher.h"
 
 namespace ssv::sim {
 
@@ -76,7 +77,7 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.opt = options;
   SSV_ASSERT(options.hz > 0.0 && options.solverIterations > 0 && options.solverResidual >= 0.0);
   s.config = std::make_unique<btDefaultCollisionConfiguration>();
-  s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
+  s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
   s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
   s.world = std::make_unique<btDiscreteDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(),

@@ -43,7 +43,7 @@ struct Expected {
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "024af7c318c6476b"},
                                          {"anchor", "1ac00de34c4e1983"},
                                          {"couplingdown", "60f269c62ae216bb"}};
-constexpr const char* kExpectedTori50Hash = "7e4872cd98a8fe21";
+constexpr const char* kExpectedTori50Hash = "d49363aef26a7b15";
 
 class Determinism : public CliFixture {};
 

@@ -92,8 +92,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
     unsigned keepMask = 0;  ///< bit k: point k survives the contact reduction
   };
   /// Sets every Pending's keepMask (all points in closest-points mode or with reduction off);
-  /// dt = the step (s), 0 when unknown.
-  void reduce(const Emit& emit, double dt);
+  /// dt = the step (s), 0 when unknown; struck = how far a hit within the step can move the
+  /// bodies' points towards each other beyond their current motion (m, SSVCollisionDispatcher).
+  void reduce(const Emit& emit, double dt, double struck);
   /// The body-pair cache: runs the narrow phase again (collidePair(i, j) → Manifold) for the SSV
   /// pairs of pending_ that kept points, into refreshed_ with the same kept features; false when
   /// a kept feature is gone (then the whole narrow phase must run).

@@ -29,6 +29,14 @@ struct SSVContactOptions {
   /// SSV pair is thus seen at most this much late, against the 2 cm speculative margin. 0
   /// disables it.
   double cacheTolerance = 5e-4;
+  /// Margin for coming hits (needs the world's dispatcher to be an SSVCollisionDispatcher, as
+  /// ssv::sim::World's is): a pair's speculative margin grows by both bodies' struck sweeps (how
+  /// far a moving neighbour can throw them within the step), its points within that reach are
+  /// required by the reduction, and the cache counts the reach as motion. A body lying on the
+  /// ground and hit from above then keeps its ground points where the hit drives it (drop15:
+  /// 8 mm → 3.8 mm deepest contact with the 120-evaluation fits). false: margins from the
+  /// bodies' own velocities only.
+  bool marginForHits = true;
 };
 
 }  // namespace ssv::sim

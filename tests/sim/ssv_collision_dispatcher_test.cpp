@@ -1,0 +1,113 @@
+// SSVCollisionDispatcher: the struck sweeps it derives from the broadphase pairs, and what they
+// are for — a body lying on the ground and hit from above keeps the ground contact of a part
+// that the hit drives down (the drop15 case), which it loses without them.
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "ssv/geometry/mesh_primitives.h"
+#include "ssv/sim/ssv_body_shape.h"
+#include "ssv/sim/ssv_collision_algorithm.h"
+#include "ssv/sim/ssv_collision_dispatcher.h"
+#include "ssv/sim/world.h"
+
+namespace ssv::sim {
+namespace {
+
+TEST(SSVCollisionDispatcher, StruckSweepIsTwiceTheFastestNeighboursSweep) {
+  btDefaultCollisionConfiguration config;
+  SSVCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  registerSSVCollision(&dispatcher);
+  const double dt = 1.0 / 240.0;
+  world.getDispatchInfo().m_timeStep = dt;
+
+  // Unit spheres (bounding radius 0.2 about the centre of mass): a fast one falling onto one
+  // at rest, which a slow one touches from the side; a fourth far away.
+  SSVBodyShape ball({PointSSV{Vec3::Zero(), 0.2}});
+  const btRigidBody::btRigidBodyConstructionInfo ci(1.0, nullptr, &ball, btVector3(1, 1, 1));
+  btRigidBody fast(ci), rest(ci), slow(ci), far(ci);
+  // setCenterOfMassTransform also sets the interpolation pose Bullet's boxes span to.
+  fast.setCenterOfMassTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.45)));
+  rest.setCenterOfMassTransform(btTransform::getIdentity());
+  slow.setCenterOfMassTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.41, 0, -0.3)));
+  far.setCenterOfMassTransform(btTransform(btQuaternion::getIdentity(), btVector3(5, 0, 0)));
+  fast.setLinearVelocity(btVector3(0, 0, -6));
+  fast.setAngularVelocity(btVector3(0, 5, 0));  // 5 rad/s · 0.2 m = 1 m/s more at the surface
+  for (btRigidBody* b : {&fast, &rest, &slow, &far}) world.addCollisionObject(b);
+  world.updateAabbs();
+  world.performDiscreteCollisionDetection();
+  EXPECT_NEAR(dispatcher.struckSweep(&rest), 2.0 * dt * (6.0 + 1.0), 1e-12);
+  EXPECT_EQ(dispatcher.struckSweep(&fast), 0.0);  // its neighbour does not move
+  EXPECT_EQ(dispatcher.struckSweep(&slow), 0.0);  // nor does its neighbour
+  EXPECT_EQ(dispatcher.struckSweep(&far), 0.0);   // no neighbour
+
+  // Only the slow one moves: 0.05 m/s is 2 · 0.21 mm per step, below kMinStruckSweep (resting
+  // contact, not a hit); 0.1 m/s is 2 · 0.42 mm and counts.
+  fast.setLinearVelocity(btVector3(0, 0, 0));
+  fast.setAngularVelocity(btVector3(0, 0, 0));
+  slow.setLinearVelocity(btVector3(0.05, 0, 0));
+  world.performDiscreteCollisionDetection();
+  EXPECT_EQ(dispatcher.struckSweep(&rest), 0.0);
+  slow.setLinearVelocity(btVector3(0.1, 0, 0));
+  world.performDiscreteCollisionDetection();
+  EXPECT_NEAR(dispatcher.struckSweep(&rest), 2.0 * dt * 0.1, 1e-15);
+  EXPECT_EQ(dispatcher.struckSweep(&slow), 0.0);
+
+  // Closest-point queries between steps have no time step: the dispatch computes none.
+  world.getDispatchInfo().m_timeStep = 0.0;
+  world.performDiscreteCollisionDetection();
+  EXPECT_EQ(dispatcher.struckSweep(&rest), 0.0);
+  for (btRigidBody* b : {&fast, &rest, &slow, &far}) world.removeCollisionObject(b);
+}
+
+// A light plank lying on the ground with a ball fixed 0.3 m beyond one end, 1 cm above the
+// ground; a heavy ball falls on it at 10 m/s. The plank's ground pair has five points (four
+// corners and the fixed ball's, 1 cm up), of which the reduction keeps the four touching
+// corners; the hit then swings the fixed ball down about the plank's end within the step.
+// Returns the deepest contact over 1 s.
+double lyingPlankStruckFromAbove(bool marginForHits) {
+  WorldOptions opt;
+  opt.contacts.marginForHits = marginForHits;
+  World w(opt);
+  w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
+  BodyDesc plank;
+  plank.mesh =
+      concatenate(makeRoundedSlab(1.0, 0.2, 0.02, 16), makeIcosphere(Vec3(0.8, 0, 0.04), 0.05, 2));
+  plank.ssvs = {RectSSV{Vec3(-0.5, -0.1, 0), Vec3(1.0, 0, 0), Vec3(0, 0.2, 0), 0.02},
+                PointSSV{Vec3(0.8, 0, 0.04), 0.05}};
+  plank.pose = Transform{Mat3::Identity(), Vec3(0, 0, 0.0201)};
+  EXPECT_TRUE(w.addBody(plank));
+  BodyDesc striker;
+  striker.mesh = makeIcosphere(Vec3::Zero(), 0.1, 2);
+  striker.ssvs = {PointSSV{Vec3::Zero(), 0.1}};
+  striker.density = 8000.0;
+  striker.pose = Transform{Mat3::Identity(), Vec3(0.8, 0, 0.5)};
+  striker.linearVelocity = Vec3(0, 0, -10.0);
+  EXPECT_TRUE(w.addBody(striker));
+  double worst = 0.0;
+  for (int i = 0; i < 240; ++i) {
+    w.step();
+    worst = std::max(worst, w.maxPenetration());
+  }
+  return worst;
+}
+
+TEST(SSVCollisionDispatcher, StruckBodyKeepsTheGroundContactOfTheHitPart) {
+  const double with = lyingPlankStruckFromAbove(true);
+  const double without = lyingPlankStruckFromAbove(false);
+  std::printf(
+      "plank struck from above: deepest contact %.3g m with the hit margin, %.3g m without\n", with,
+      without);
+  EXPECT_LT(with, 2e-3);
+  EXPECT_GT(without, 5e-3);  // the case is real: without the margin the hit part sinks
+}
+
+}  // namespace
+}  // namespace ssv::sim
