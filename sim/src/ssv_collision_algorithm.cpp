@@ -19,9 +19,15 @@
 #include "ssv/sim/bullet_convert.h"
 #include "ssv/sim/ssv_body_shape.h"
 #include "ssv/sim/ssv_collision_dispatcher.h"
+#include "rigid_motion.h"
 
 namespace ssv::sim {
 namespace {
+
+using detail::Motion;
+using detail::motionIn;
+using detail::relativeSpeedBound;
+using detail::sweepBound;
 
 std::uint64_t pairKey(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
@@ -37,39 +43,11 @@ void warnUnsupportedOnce(int otherType) {
   }
 }
 
-// Rigid motion of a collision object, expressed in some frame F: the velocity of F's material
-// point x is v + w × (x − c). Zero for static objects and non-rigid bodies.
-struct Motion {
-  Vec3 v = Vec3::Zero();  // linear velocity of the centre of mass (m/s)
-  Vec3 w = Vec3::Zero();  // angular velocity (rad/s)
-  Vec3 c = Vec3::Zero();  // centre of mass
-  Vec3 at(const Vec3& x) const { return v + w.cross(x - c); }
-};
-
-// The motion of `obj` in the frame whose world pose is `frame`.
-Motion motionIn(const btCollisionObject* obj, const Transform& frame) {
-  Motion m;
-  const btRigidBody* body = btRigidBody::upcast(obj);
-  if (body == nullptr || body->isStaticOrKinematicObject()) return m;
-  const Mat3 Rt = frame.R.transpose();
-  m.v = Rt * toEigen(body->getLinearVelocity());
-  m.w = Rt * toEigen(body->getAngularVelocity());
-  m.c = Rt * (toEigen(body->getCenterOfMassPosition()) - frame.p);
-  return m;
-}
-
 // Upper bound (m) on how far any point within `radius` of B's origin moves in A's frame when B's
 // pose there goes from `from` to `to`: |Δp| + ‖ΔR‖·radius, with the Frobenius norm bounding the
 // spectral one (no trigonometry, exact for tiny rotations).
 double relativeDisplacementBound(const Transform& from, const Transform& to, double radius) {
   return (to.p - from.p).norm() + (to.R - from.R).norm() * radius;
-}
-
-// Upper bound (m/s) on the speed, relative to A, of any point within `radius` of B's centre of
-// mass: |v_B − v_A(c_B)| + |ω_B − ω_A|·radius (both motions in the same frame; static or
-// non-rigid objects do not move).
-double relativeSpeedBound(const Motion& a, const Motion& b, double radius) {
-  return (b.v - a.at(b.c)).norm() + (b.w - a.w).norm() * radius;
 }
 
 // Distance from point p to the solid box [-h, h] (0 inside).

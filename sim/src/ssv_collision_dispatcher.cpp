@@ -2,21 +2,17 @@
 
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
-#include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include <algorithm>
 
+#include "rigid_motion.h"
 #include "ssv/sim/ssv_body_shape.h"
 
 namespace ssv::sim {
+namespace {
 
-double sweepBound(const btCollisionObject* obj, double radius, double dt) {
-  const btRigidBody* body = btRigidBody::upcast(obj);
-  if (body == nullptr || body->isStaticOrKinematicObject()) return 0.0;
-  return dt * (static_cast<double>(body->getLinearVelocity().length()) +
-               static_cast<double>(body->getAngularVelocity().length()) * radius);
-}
-
+// Radius (m) of a sphere about `obj`'s centre of mass (its collision frame's origin) holding
+// its collision shape.
 double boundingRadiusOf(const btCollisionObject* obj) {
   const btCollisionShape* shape = obj->getCollisionShape();
   if (shape->getShapeType() == kSSVBodyShapeType)
@@ -27,6 +23,8 @@ double boundingRadiusOf(const btCollisionObject* obj) {
   return static_cast<double>(center.length() + radius);
 }
 
+}  // namespace
+
 void SSVCollisionDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairCache,
                                                        const btDispatcherInfo& dispatchInfo,
                                                        btDispatcher* dispatcher) {
@@ -35,19 +33,24 @@ void SSVCollisionDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* p
   if (dt > 0.0) {
     const int n = pairCache->getNumOverlappingPairs();
     const btBroadphasePair* pairs = pairCache->getOverlappingPairArrayPtr();
+    const Transform world;  // identity: motions in the world frame
     for (int i = 0; i < n; ++i) {
       const auto* a = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
       const auto* b = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
       if (a->isStaticOrKinematicObject() || b->isStaticOrKinematicObject()) continue;
-      const double sa = kStruckFactor * sweepBound(a, boundingRadiusOf(a), dt);
-      const double sb = kStruckFactor * sweepBound(b, boundingRadiusOf(b), dt);
-      if (sa >= kMinStruckSweep) {
-        double& v = struck_[b];
-        v = std::max(v, sa);
-      }
-      if (sb >= kMinStruckSweep) {
+      const detail::Motion ma = detail::motionIn(a, world), mb = detail::motionIn(b, world);
+      // b's points relative to a (a is struck by b), and a's relative to b.
+      const double byB =
+          kStruckFactor * dt * detail::relativeSpeedBound(ma, mb, boundingRadiusOf(b));
+      const double byA =
+          kStruckFactor * dt * detail::relativeSpeedBound(mb, ma, boundingRadiusOf(a));
+      if (byB >= kMinStruckSweep) {
         double& v = struck_[a];
-        v = std::max(v, sb);
+        v = std::max(v, byB);
+      }
+      if (byA >= kMinStruckSweep) {
+        double& v = struck_[b];
+        v = std::max(v, byA);
       }
     }
   }

@@ -43,7 +43,7 @@ struct Expected {
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "fe334594dd0a90c7"},
                                          {"anchor", "5bef38ef5c8b05eb"},
                                          {"couplingdown", "9a1ebc1472de2f37"}};
-constexpr const char* kExpectedTori50Hash = "2ba4f430191d94a1";
+constexpr const char* kExpectedTori50Hash = "75834c6ddd10b6f5";
 
 class Determinism : public CliFixture {};
 

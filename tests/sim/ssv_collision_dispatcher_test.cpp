@@ -8,6 +8,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "ssv/geometry/mesh_primitives.h"
@@ -19,7 +20,7 @@
 namespace ssv::sim {
 namespace {
 
-TEST(SSVCollisionDispatcher, StruckSweepIsTwiceTheFastestNeighboursSweep) {
+TEST(SSVCollisionDispatcher, StruckSweepIsTwiceTheFastestRelativeSweep) {
   btDefaultCollisionConfiguration config;
   SSVCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;
@@ -43,13 +44,16 @@ TEST(SSVCollisionDispatcher, StruckSweepIsTwiceTheFastestNeighboursSweep) {
   for (btRigidBody* b : {&fast, &rest, &slow, &far}) world.addCollisionObject(b);
   world.updateAabbs();
   world.performDiscreteCollisionDetection();
+  // The fast ball's points move relative to the resting one by at most |v| + |ω|·0.2 = 7 m/s;
+  // the resting ball's relative to the fast one by |v_fast(c_rest)| + |ω|·0.2, with
+  // v_fast(c_rest) = v + ω × (0, 0, −0.45) = (−2.25, 0, −6).
   EXPECT_NEAR(dispatcher.struckSweep(&rest), 2.0 * dt * (6.0 + 1.0), 1e-12);
-  EXPECT_EQ(dispatcher.struckSweep(&fast), 0.0);  // its neighbour does not move
-  EXPECT_EQ(dispatcher.struckSweep(&slow), 0.0);  // nor does its neighbour
+  EXPECT_NEAR(dispatcher.struckSweep(&fast), 2.0 * dt * (std::hypot(2.25, 6.0) + 1.0), 1e-12);
+  EXPECT_EQ(dispatcher.struckSweep(&slow), 0.0);  // its neighbour does not move
   EXPECT_EQ(dispatcher.struckSweep(&far), 0.0);   // no neighbour
 
   // Only the slow one moves: 0.05 m/s is 2 · 0.21 mm per step, below kMinStruckSweep (resting
-  // contact, not a hit); 0.1 m/s is 2 · 0.42 mm and counts.
+  // contact, not a hit); 0.1 m/s is 2 · 0.42 mm and counts, for both.
   fast.setLinearVelocity(btVector3(0, 0, 0));
   fast.setAngularVelocity(btVector3(0, 0, 0));
   slow.setLinearVelocity(btVector3(0.05, 0, 0));
@@ -58,7 +62,13 @@ TEST(SSVCollisionDispatcher, StruckSweepIsTwiceTheFastestNeighboursSweep) {
   slow.setLinearVelocity(btVector3(0.1, 0, 0));
   world.performDiscreteCollisionDetection();
   EXPECT_NEAR(dispatcher.struckSweep(&rest), 2.0 * dt * 0.1, 1e-15);
-  EXPECT_EQ(dispatcher.struckSweep(&slow), 0.0);
+  EXPECT_NEAR(dispatcher.struckSweep(&slow), 2.0 * dt * 0.1, 1e-15);
+  EXPECT_EQ(dispatcher.struckSweep(&fast), 0.0);  // at rest, and so is its neighbour
+
+  // Moving together (a settling stack): no relative motion, no struck sweep.
+  for (btRigidBody* b : {&fast, &rest, &slow}) b->setLinearVelocity(btVector3(0, 0, -3));
+  world.performDiscreteCollisionDetection();
+  for (btRigidBody* b : {&fast, &rest, &slow}) EXPECT_NEAR(dispatcher.struckSweep(b), 0.0, 0.0);
 
   // Closest-point queries between steps have no time step: the dispatch computes none.
   world.getDispatchInfo().m_timeStep = 0.0;

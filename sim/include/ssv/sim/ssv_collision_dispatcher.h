@@ -1,16 +1,17 @@
 #pragma once
 /// \file
 /// A btCollisionDispatcher that, before the narrow phase of each step, bounds for every body how
-/// far a contact with a moving neighbour can throw it within the step (the "struck sweep"), so
-/// that SSVCollisionAlgorithm can widen its speculative margin for a body at rest that is about
-/// to be hit.
+/// far a contact with a neighbour moving towards it can throw it within the step (the "struck
+/// sweep"), so that SSVCollisionAlgorithm can widen its speculative margin for a body at rest
+/// that is about to be hit.
 ///
 /// Why: the speculative margin of a pair (Catto 2013) covers the motion of both bodies at the
 /// velocities they have when the contacts are found. A resting body hit within the step (drop15:
 /// a falling body lands on one lying on the ground) gets its velocity from the solver of that
-/// same step, so points of it that were beyond the fixed margin from the ground get no contact
-/// and can swing a step deep into it. With the struck sweep the resting body's ground pairs see
-/// those points as speculative contacts, and the same solve stops them.
+/// same step, so points of it that were beyond the margin from the ground, or whose ground
+/// points the contact reduction dropped, get no contact and can swing a step deep into it. With
+/// the struck sweep the resting body's ground pairs keep those points as speculative contacts,
+/// and the same solve stops them.
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 
@@ -20,28 +21,20 @@ class btCollisionObject;
 
 namespace ssv::sim {
 
-/// Bound (m) on how far any point of `obj` moves in `dt` at its current velocity:
-/// dt·(|v| + |ω|·radius), with `radius` bounding the distance of its points from the centre of
-/// mass; 0 for static and kinematic objects and for non-rigid bodies.
-double sweepBound(const btCollisionObject* obj, double radius, double dt);
-
-/// Radius (m) of a sphere about `obj`'s centre of mass holding its collision shape (the shape's
-/// bounding sphere, whose centre need not be the origin).
-double boundingRadiusOf(const btCollisionObject* obj);
-
 class SSVCollisionDispatcher : public btCollisionDispatcher {
  public:
-  /// How much a contact can speed up a struck body relative to its neighbour's sweep: with no
-  /// restitution a hit gives the struck body at most the striker's normal velocity at the
-  /// contact point, and the struck body's rotation about the contact can move its far points up
-  /// to about twice as fast (a rod hit at one end: the other end moves at twice the speed of its
-  /// centre, in the opposite direction). Heuristic, not a proof: a chain of hits within one step
+  /// How much a contact can speed up a struck body relative to its neighbour's relative sweep:
+  /// with no restitution a hit gives the struck body at most the striker's relative normal
+  /// velocity at the contact point, and the struck body's rotation about the contact can move
+  /// its far points up to about twice as fast (a rod hit at one end: the other end moves at
+  /// twice the speed of its centre). Heuristic, not a proof: a chain of hits within one step
   /// (A hits B hits C) is bounded for B only.
   static constexpr double kStruckFactor = 2.0;
-  /// Struck sweeps below this (m) count as 0: a neighbour that moves so little within the step
-  /// rests on the body rather than hitting it (the tori50 stack while it settles), and its
-  /// pairs keep the fixed margin, the contact reduction and the body-pair cache unchanged.
-  /// 0.5 mm per step = 0.12 m/s at 240 Hz, as ContactReductionOptions::keepClosingBy.
+  /// Struck sweeps below this (m) count as 0: a neighbour that moves so little relative to the
+  /// body within the step rests on it rather than hitting it (the tori50 stack while it
+  /// settles), and their pairs keep the fixed margin, the contact reduction and the body-pair
+  /// cache unchanged. 0.5 mm per step = 0.12 m/s at 240 Hz, as
+  /// ContactReductionOptions::keepClosingBy.
   static constexpr double kMinStruckSweep = 0.5e-3;
 
   explicit SSVCollisionDispatcher(btCollisionConfiguration* config)
@@ -53,10 +46,12 @@ class SSVCollisionDispatcher : public btCollisionDispatcher {
                                  const btDispatcherInfo& dispatchInfo,
                                  btDispatcher* dispatcher) override;
 
-  /// kStruckFactor × the largest sweepBound (dispatchInfo.m_timeStep of the last
-  /// dispatchAllCollisionPairs) of the dynamic bodies whose broadphase boxes overlapped `obj`'s
-  /// then, when at least kMinStruckSweep; else 0 (always 0 for static objects). Closest-point
-  /// queries (contactTest and friends) do not use it.
+  /// For a body: kStruckFactor × the largest relative sweep (how far a point of the neighbour
+  /// can move relative to the body in dispatchInfo.m_timeStep of the last
+  /// dispatchAllCollisionPairs: dt·(|v_n − v_b(c_n)| + |ω_n − ω_b|·R_n), R_n the neighbour's
+  /// bounding radius about its centre of mass) over the dynamic bodies whose broadphase boxes
+  /// overlapped its box then, when at least kMinStruckSweep; else 0 (always 0 for static
+  /// objects). Closest-point queries (contactTest and friends) do not use it.
   double struckSweep(const btCollisionObject* obj) const;
 
  private:
