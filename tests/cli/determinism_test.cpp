@@ -40,10 +40,10 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "fe334594dd0a90c7"},
-                                         {"anchor", "5bef38ef5c8b05eb"},
-                                         {"couplingdown", "9a1ebc1472de2f37"}};
-constexpr const char* kExpectedTori50Hash = "75834c6ddd10b6f5";
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "024af7c318c6476b"},
+                                         {"anchor", "1ac00de34c4e1983"},
+                                         {"couplingdown", "60f269c62ae216bb"}};
+constexpr const char* kExpectedTori50Hash = "25a96d9c4621c01a";
 
 class Determinism : public CliFixture {};
 

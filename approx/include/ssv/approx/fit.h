@@ -84,10 +84,8 @@ struct FitOptions {
   /// (3000 vertices and 400 evaluations gave the same ε/diag to within 0.003 % of the diagonal
   /// on the eight meshes of the README table, at twice the fitting time).
   int maxObjectiveVertices = 1000;
-  /// Nelder–Mead objective evaluations per type (all restarts together). Default 120 (200 gave
-  /// the same ε/diag to within 0.012 % of the diagonal, median difference 0, on the 43 CGAL
-  /// meshes of the README table, at 14 % more approximation time; 80–100 lost up to 0.07 %).
-  int maxEvaluations = 120;
+  /// Nelder–Mead objective evaluations per type (all restarts together). Default 200.
+  int maxEvaluations = 200;
   /// Vertices in the nearest-vertex tree of ε₂ inside the loop (strided subset). Default 1000.
   int maxTreeVertices = 1000;
   /// Use the medial prior when medial balls are given (see file doc). Default true.
