@@ -348,7 +348,8 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt, double struck) {
         cand.predictedSeparation = mp.separation + dt * q.manifold.normal.dot(vRel);
         // A hit within the step can close the gap by up to `struck` more (a body about to be
         // struck swings points that are still apart now into the partner): such points are
-        // required too, or the hit drives them a step deep (drop15: 8 mm).
+        // required too, or the hit drives them a step deep (drop15 with 120-evaluation fits:
+        // a lying body's SSV 1.1 cm above the ground, 8 mm into it one step later).
         cand.predictedSeparation = std::min(cand.predictedSeparation, mp.separation - struck);
       }
       required += isRequiredContact(cand, options_.reduction);

@@ -77,7 +77,11 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.opt = options;
   SSV_ASSERT(options.hz > 0.0 && options.solverIterations > 0 && options.solverResidual >= 0.0);
   s.config = std::make_unique<btDefaultCollisionConfiguration>();
-  s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get());
+  // ssv mode: the dispatcher that bounds coming hits for the SSV algorithm's margins.
+  if (options.mode == CollisionMode::kSsv)
+    s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get());
+  else
+    s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
   s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
   s.world = std::make_unique<btDiscreteDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(),

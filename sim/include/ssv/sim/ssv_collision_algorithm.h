@@ -22,6 +22,12 @@
 /// pair, and cannot move that much in this step, its choice of points is reused — only the SSV
 /// pairs that kept points are collided again, no candidate search, no reduction.
 ///
+/// Speculative margin: the fixed SSVBodyShape::speculative() plus both bodies' sweeps in the step
+/// at their current velocities, plus — when the world's dispatcher is an SSVCollisionDispatcher
+/// and SSVContactOptions::marginForHits is on — both bodies' struck sweeps (how far a neighbour
+/// moving towards them can throw them within the step); points within the struck reach are also
+/// required by the reduction, and the cache counts the reach as motion.
+///
 /// Supported pairs: SSV body–SSV body, SSV body–btStaticPlaneShape, SSV body–btBoxShape (static
 /// walls; the box is treated as solid, using getHalfExtentsWithMargin). Any other partner
 /// produces no contacts (reported once on stderr). SSV bodies must be top-level collision objects
