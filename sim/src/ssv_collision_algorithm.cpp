@@ -170,7 +170,11 @@ struct SSVCollisionAlgorithm::Emit {
 
 SSVCollisionAlgorithm::SSVCollisionAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                              bool closestPoints, const SSVContactOptions& options)
-    : btCollisionAlgorithm(ci), options_(options), closestPoints_(closestPoints) {}
+    : btCollisionAlgorithm(ci),
+      options_(options),
+      closestPoints_(closestPoints),
+      hitDispatcher_(options.marginForHits ? dynamic_cast<const SSVCollisionDispatcher*>(ci.m_dispatcher1)
+                                           : nullptr) {}
 
 SSVCollisionAlgorithm::~SSVCollisionAlgorithm() {
   for (const Entry& e : entries_) m_dispatcher->releaseManifold(e.manifold);
@@ -240,10 +244,9 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
       sweep += sweepBound(wA->getCollisionObject(),
                           static_cast<const SSVBodyShape*>(wA->getCollisionShape())->boundingRadius(), dt);
     }
-    const auto* d =
-        options_.marginForHits ? dynamic_cast<const SSVCollisionDispatcher*>(m_dispatcher) : nullptr;
-    if (d != nullptr)
-      struck = d->struckSweep(wA->getCollisionObject()) + d->struckSweep(wB->getCollisionObject());
+    if (hitDispatcher_ != nullptr)
+      struck = hitDispatcher_->struckSweep(wA->getCollisionObject()) +
+               hitDispatcher_->struckSweep(wB->getCollisionObject());
     margin += sweep + struck;
   }
   const double threshold = margin;

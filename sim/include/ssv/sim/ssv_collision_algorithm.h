@@ -49,6 +49,8 @@ class btPersistentManifold;
 
 namespace ssv::sim {
 
+class SSVCollisionDispatcher;
+
 class SSVCollisionAlgorithm : public btCollisionAlgorithm {
  public:
   /// `closestPoints`: created from the closest-points table (btCollisionWorld::contactTest,
@@ -126,6 +128,8 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   SSVContactOptions options_;
   size_t cursor_ = 0;           ///< merge position in entries_ during processCollision
   bool closestPoints_;
+  /// The world's dispatcher when it bounds coming hits and options_.marginForHits, else null.
+  const SSVCollisionDispatcher* hitDispatcher_;
 };
 
 /// Registers SSVCollisionAlgorithm on `dispatcher` for (SSV, t) and (t, SSV) for every Bullet

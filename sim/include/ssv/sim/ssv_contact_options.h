@@ -34,8 +34,8 @@ struct SSVContactOptions {
   /// far a moving neighbour can throw them within the step), its points within that reach are
   /// required by the reduction, and the cache counts the reach as motion. A body lying on the
   /// ground and hit from above then keeps its ground points where the hit drives it (drop15:
-  /// 8 mm → 3.8 mm deepest contact with the 120-evaluation fits). false: margins from the
-  /// bodies' own velocities only.
+  /// 1.7 → 1.5 mm deepest contact; with 120-evaluation fits 12.7 → 9.0 mm). false: margins
+  /// from the bodies' own velocities only.
   bool marginForHits = true;
 };
 
