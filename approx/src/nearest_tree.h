@@ -26,6 +26,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "ssv/geometry/assert.h"
 #include "ssv/geometry/types.h"
 
 namespace ssv::approx::detail {
@@ -136,7 +137,7 @@ class NearestTree {
         }
       } else {
         const std::int32_t code = ~ref;
-        const int first = code >> 5, cnt = code & 31;
+        const int first = code >> kCountBits, cnt = code & ((1 << kCountBits) - 1);
         double m = best;
 #if defined(__SSE2__)
         __m128d vm = _mm_set1_pd(best);
@@ -181,12 +182,17 @@ class NearestTree {
   }
 
  private:
-  static constexpr int kLeaf = 16;
+  // 48 points per leaf (was 16; the distances are the same either way): bunny00's merge and
+  // final fits take 0.30 and 0.20 s instead of 0.36 and 0.22 s; the traversal, not the leaf
+  // scan, is the cost (leaves of 32–64 are within noise of each other, 160 is slower again).
+  static constexpr int kLeaf = 48;
+  static constexpr int kCountBits = 6;  // a leaf reference packs (first slot, count)
+  static_assert(kLeaf < (1 << kCountBits));
   struct Box {
     double lo[3], hi[3];
   };
   /// Boxes of the two children (structure of arrays) and their references: ≥ 0 a node, < 0 a
-  /// leaf ~(first << 5 | count) over the padded point arrays.
+  /// leaf ~(first << kCountBits | count) over the padded point arrays.
   struct Node {
     double lo[3][2];
     double hi[3][2];
@@ -255,7 +261,8 @@ class NearestTree {
       z_.push_back(std::numeric_limits<double>::infinity());
       nodeOfSlot_.push_back(node);
     }
-    return ~std::int32_t((first << 5) | (end - begin));
+    SSV_ASSERT(first < (1 << (30 - kCountBits)));
+    return ~std::int32_t((first << kCountBits) | (end - begin));
   }
 
   // Fills node `self` with the two halves of order[begin, end) (end − begin > kLeaf).

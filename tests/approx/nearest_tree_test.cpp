@@ -28,7 +28,7 @@ double bruteNearest(const std::vector<Vec3>& pts, const Vec3& q) {
 
 TEST(NearestTree, BitwiseBruteForceWithWarmStarts) {
   Rng rng(7);
-  for (int n : {1, 2, 15, 16, 17, 33, 500, 3000}) {
+  for (int n : {1, 2, 15, 16, 17, 33, 47, 48, 49, 97, 500, 3000}) {
     std::vector<Vec3> pts;
     for (int i = 0; i < n; ++i) {
       // Points on a wavy sheet (like surface vertices), some duplicated and on grid lines.
