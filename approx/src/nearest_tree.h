@@ -14,16 +14,17 @@
 // next query's hint).
 //
 // Layout: a binary tree whose nodes hold the boxes of both children (structure of arrays, so
-// one SSE2 step bounds both), leaves of ≤ kLeaf points stored as coordinate arrays padded to
-// an even length with +∞ (their distance is +∞ and never the minimum), so a leaf is scanned
-// two points at a time.
+// one SSE2 step bounds both), leaves of ≤ 48 (SSE2) or 96 (AVX2) points stored as coordinate arrays
+// padded to a multiple of four with +∞ (their distance is +∞ and never the minimum), so a leaf is
+// scanned two (SSE2) or four (AVX2, where the CPU has it: the same IEEE operations per point,
+// hence the same bits) points at a time.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
 #endif
 
 #include "ssv/geometry/assert.h"
@@ -34,13 +35,20 @@ namespace ssv::approx::detail {
 class NearestTree {
  public:
   NearestTree() = default;
-  explicit NearestTree(const std::vector<Vec3>& points) {
+  /// `allowAvx2` = false keeps to the SSE2 scan (tests compare both).
+  explicit NearestTree(const std::vector<Vec3>& points, bool allowAvx2 = true) {
+#if defined(__x86_64__)
+    avx2_ = allowAvx2 && hasAvx2();
+#else
+    (void)allowAvx2;
+#endif
     const int n = int(points.size());
     count_ = n;
     if (n == 0) return;
     std::vector<int> order(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) order[std::size_t(i)] = i;
-    nodes_.reserve(std::size_t(n / kLeaf + 2));
+    leaf_ = avx2_ ? 96 : 48;
+    nodes_.reserve(std::size_t(n / leaf_ + 2));
     nodes_.push_back(emptyNode());
     Box cell;
     for (int a = 0; a < 3; ++a) {
@@ -48,7 +56,7 @@ class NearestTree {
       cell.hi[a] = std::numeric_limits<double>::infinity();
     }
     cells_.push_back({cell, -1});
-    if (n <= kLeaf) {
+    if (n <= leaf_) {
       setChild(nodes_[0], 0, boxOf(points, order, 0, n), makeLeaf(points, order, 0, n, 0));
     } else {
       build(points, order, 0, n, 0);
@@ -104,9 +112,8 @@ class NearestTree {
         {
           const __m128d zero = _mm_setzero_pd();
           auto gap = [zero](const double* lo, const double* hi, __m128d v) {
-            return _mm_max_pd(_mm_max_pd(_mm_sub_pd(_mm_loadu_pd(lo), v),
-                                         _mm_sub_pd(v, _mm_loadu_pd(hi))),
-                              zero);
+            return _mm_max_pd(
+                _mm_max_pd(_mm_sub_pd(_mm_loadu_pd(lo), v), _mm_sub_pd(v, _mm_loadu_pd(hi))), zero);
           };
           const __m128d gx = gap(nd.lo[0], nd.hi[0], vx);
           const __m128d gy = gap(nd.lo[1], nd.hi[1], vy);
@@ -139,31 +146,45 @@ class NearestTree {
         const std::int32_t code = ~ref;
         const int first = code >> kCountBits, cnt = code & ((1 << kCountBits) - 1);
         double m = best;
-#if defined(__SSE2__)
-        __m128d vm = _mm_set1_pd(best);
-        for (int s = first; s < first + cnt; s += 2) {
-          const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(&x_[std::size_t(s)]));
-          const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(&y_[std::size_t(s)]));
-          const __m128d dz = _mm_sub_pd(vz, _mm_loadu_pd(&z_[std::size_t(s)]));
-          __m128d r = _mm_mul_pd(dx, dx);
-          r = _mm_add_pd(r, _mm_mul_pd(dy, dy));
-          r = _mm_add_pd(r, _mm_mul_pd(dz, dz));
-          vm = _mm_min_pd(vm, r);
-        }
-        double mm[2];
-        _mm_storeu_pd(mm, vm);
-        m = std::min(mm[0], mm[1]);
-#else
-        for (int s = first; s < first + cnt; ++s) m = std::min(m, dist2(qx, qy, qz, s));
+#if defined(__x86_64__)
+        if (avx2_) {
+          m = leafMinAvx2(&x_[std::size_t(first)], &y_[std::size_t(first)], &z_[std::size_t(first)],
+                          cnt, qx, qy, qz, best);
+        } else
 #endif
+        {
+#if defined(__SSE2__)
+          __m128d vm = _mm_set1_pd(best);
+          for (int s = first; s < first + cnt; s += 2) {
+            const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(&x_[std::size_t(s)]));
+            const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(&y_[std::size_t(s)]));
+            const __m128d dz = _mm_sub_pd(vz, _mm_loadu_pd(&z_[std::size_t(s)]));
+            __m128d r = _mm_mul_pd(dx, dx);
+            r = _mm_add_pd(r, _mm_mul_pd(dy, dy));
+            r = _mm_add_pd(r, _mm_mul_pd(dz, dz));
+            vm = _mm_min_pd(vm, r);
+          }
+          double mm[2];
+          _mm_storeu_pd(mm, vm);
+          m = std::min(mm[0], mm[1]);
+#else
+          for (int s = first; s < first + cnt; ++s) m = std::min(m, dist2(qx, qy, qz, s));
+#endif
+        }
         if (m < best) {
           best = m;
-          for (int s = first; s < first + cnt; ++s) {
-            if (dist2(qx, qy, qz, s) == m) {
-              bestSlot = s;
-              break;
+#if defined(__x86_64__)
+          if (avx2_) {
+            bestSlot = first + leafFindAvx2(&x_[std::size_t(first)], &y_[std::size_t(first)],
+                                            &z_[std::size_t(first)], cnt, qx, qy, qz, m);
+          } else
+#endif
+            for (int s = first; s < first + cnt; ++s) {
+              if (dist2(qx, qy, qz, s) == m) {
+                bestSlot = s;
+                break;
+              }
             }
-          }
         }
       }
       // Next: the most recently deferred subtree that can still hold a nearer point.
@@ -182,12 +203,55 @@ class NearestTree {
   }
 
  private:
-  // 48 points per leaf (was 16; the distances are the same either way): bunny00's merge and
-  // final fits take 0.30 and 0.20 s instead of 0.36 and 0.22 s; the traversal, not the leaf
-  // scan, is the cost (leaves of 32–64 are within noise of each other, 160 is slower again).
-  static constexpr int kLeaf = 48;
-  static constexpr int kCountBits = 6;  // a leaf reference packs (first slot, count)
-  static_assert(kLeaf < (1 << kCountBits));
+#if defined(__x86_64__)
+  static bool hasAvx2() {
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has;
+  }
+  // The SSE2 scan four points at a time: the same IEEE operations per point, so the same bits.
+  __attribute__((target("avx2"))) static double leafMinAvx2(const double* x, const double* y,
+                                                            const double* z, int cnt, double qx,
+                                                            double qy, double qz, double best) {
+    const __m256d vx = _mm256_set1_pd(qx), vy = _mm256_set1_pd(qy), vz = _mm256_set1_pd(qz);
+    __m256d vm = _mm256_set1_pd(best);
+    for (int s = 0; s < cnt; s += 4) {
+      const __m256d dx = _mm256_sub_pd(vx, _mm256_loadu_pd(x + s));
+      const __m256d dy = _mm256_sub_pd(vy, _mm256_loadu_pd(y + s));
+      const __m256d dz = _mm256_sub_pd(vz, _mm256_loadu_pd(z + s));
+      __m256d r = _mm256_mul_pd(dx, dx);
+      r = _mm256_add_pd(r, _mm256_mul_pd(dy, dy));
+      r = _mm256_add_pd(r, _mm256_mul_pd(dz, dz));
+      vm = _mm256_min_pd(vm, r);
+    }
+    double mm[4];
+    _mm256_storeu_pd(mm, vm);
+    return std::min(std::min(mm[0], mm[1]), std::min(mm[2], mm[3]));
+  }
+  // The first of the `cnt` points whose squared distance is `m` (one exists).
+  __attribute__((target("avx2"))) static int leafFindAvx2(const double* x, const double* y,
+                                                          const double* z, int cnt, double qx,
+                                                          double qy, double qz, double m) {
+    const __m256d vx = _mm256_set1_pd(qx), vy = _mm256_set1_pd(qy), vz = _mm256_set1_pd(qz);
+    const __m256d vm = _mm256_set1_pd(m);
+    for (int s = 0; s < cnt; s += 4) {
+      const __m256d dx = _mm256_sub_pd(vx, _mm256_loadu_pd(x + s));
+      const __m256d dy = _mm256_sub_pd(vy, _mm256_loadu_pd(y + s));
+      const __m256d dz = _mm256_sub_pd(vz, _mm256_loadu_pd(z + s));
+      __m256d r = _mm256_mul_pd(dx, dx);
+      r = _mm256_add_pd(r, _mm256_mul_pd(dy, dy));
+      r = _mm256_add_pd(r, _mm256_mul_pd(dz, dz));
+      if (const int hit = _mm256_movemask_pd(_mm256_cmp_pd(r, vm, _CMP_EQ_OQ)))
+        return s + __builtin_ctz(unsigned(hit));
+    }
+    SSV_ASSERT(false);
+    return 0;
+  }
+#endif
+  // Points per leaf (leaf_): the traversal, not the leaf scan, is the cost, so leaves are large (16
+  // before; the distances are the same for any size). bunny00's merge and final fits: 0.36 and
+  // 0.22 s with 16, 0.30 and 0.20 s with 48 (SSE2; 32–64 within noise, 160 slower again), 0.25
+  // and 0.17 s with 96 and the AVX2 scan (96–128 within noise).
+  static constexpr int kCountBits = 7;  // a leaf reference packs (first slot, count)
   struct Box {
     double lo[3], hi[3];
   };
@@ -255,19 +319,19 @@ class NearestTree {
       z_.push_back(p.z());
       nodeOfSlot_.push_back(node);
     }
-    if ((end - begin) % 2 != 0) {
+    for (int pad = end - begin; pad % 4 != 0; ++pad) {
       x_.push_back(std::numeric_limits<double>::infinity());
       y_.push_back(std::numeric_limits<double>::infinity());
       z_.push_back(std::numeric_limits<double>::infinity());
       nodeOfSlot_.push_back(node);
     }
     SSV_ASSERT(first < (1 << (30 - kCountBits)));
+    SSV_ASSERT(end - begin < (1 << kCountBits));
     return ~std::int32_t((first << kCountBits) | (end - begin));
   }
 
-  // Fills node `self` with the two halves of order[begin, end) (end − begin > kLeaf).
-  void build(const std::vector<Vec3>& pts, std::vector<int>& order, int begin, int end,
-             int self) {
+  // Fills node `self` with the two halves of order[begin, end) (end − begin > leaf_).
+  void build(const std::vector<Vec3>& pts, std::vector<int>& order, int begin, int end, int self) {
     const Box b = boxOf(pts, order, begin, end);
     int axis = 0;
     for (int a = 1; a < 3; ++a)
@@ -284,7 +348,7 @@ class NearestTree {
     for (int k = 0; k < 2; ++k) {
       const int b0 = range[k][0], b1 = range[k][1];
       const Box cb = boxOf(pts, order, b0, b1);
-      if (b1 - b0 <= kLeaf) {
+      if (b1 - b0 <= leaf_) {
         setChild(nodes_[std::size_t(self)], k, cb, makeLeaf(pts, order, b0, b1, self));
       } else {
         const int child = int(nodes_.size());
@@ -303,6 +367,8 @@ class NearestTree {
     int parent;  ///< −1 for the root
   };
   int count_ = 0;
+  bool avx2_ = false;              ///< scan leaves with AVX2
+  int leaf_ = 48;                  ///< points per leaf: 96 with AVX2
   std::vector<Node> nodes_;        ///< nodes_[0] is the root
   std::vector<Cell> cells_;        ///< per node
   std::vector<int> nodeOfSlot_;    ///< per point slot: the node holding its leaf

@@ -28,7 +28,7 @@ double bruteNearest(const std::vector<Vec3>& pts, const Vec3& q) {
 
 TEST(NearestTree, BitwiseBruteForceWithWarmStarts) {
   Rng rng(7);
-  for (int n : {1, 2, 15, 16, 17, 33, 47, 48, 49, 97, 500, 3000}) {
+  for (int n : {1, 2, 15, 16, 17, 33, 47, 48, 49, 95, 96, 97, 193, 500, 3000}) {
     std::vector<Vec3> pts;
     for (int i = 0; i < n; ++i) {
       // Points on a wavy sheet (like surface vertices), some duplicated and on grid lines.
@@ -36,19 +36,22 @@ TEST(NearestTree, BitwiseBruteForceWithWarmStarts) {
       pts.emplace_back(i % 7 == 0 ? std::round(u * 8) / 8 : u, v, 0.1 * std::sin(3 * u));
       if (i % 11 == 0) pts.push_back(pts.back());
     }
-    const detail::NearestTree tree(pts);
-    ASSERT_EQ(tree.size(), int(pts.size()));
-    std::vector<int> hint(40, -1);
-    Vec3 q0(0.1, -0.2, 0.3);
-    for (int step = 0; step < 60; ++step) {
-      for (int k = 0; k < 40; ++k) {
-        // A "sample" moving a little per step (warm start), jumping sometimes, far now and then.
-        const double far = (k % 13 == 0) ? 50.0 : 1.0;
-        const Vec3 q = q0 + far * Vec3(0.05 * k - 1.0, 0.02 * step - 0.5, 0.3 * std::cos(k + 0.1 * step));
-        if (k % 17 == 5) hint[std::size_t(k)] = int(rng.below(std::uint64_t(tree.size())));
-        const double d = tree.nearestSquared(q, &hint[std::size_t(k)]);
-        ASSERT_EQ(d, bruteNearest(pts, q)) << n << " " << step << " " << k;
-        ASSERT_GE(hint[std::size_t(k)], 0);
+    for (bool avx2 : {true, false}) {  // the AVX2 scan where the CPU has it, and SSE2
+      const detail::NearestTree tree(pts, avx2);
+      ASSERT_EQ(tree.size(), int(pts.size()));
+      std::vector<int> hint(40, -1);
+      Vec3 q0(0.1, -0.2, 0.3);
+      for (int step = 0; step < 60; ++step) {
+        for (int k = 0; k < 40; ++k) {
+          // A "sample" moving a little per step (warm start), jumping sometimes, far now and then.
+          const double far = (k % 13 == 0) ? 50.0 : 1.0;
+          const Vec3 q =
+              q0 + far * Vec3(0.05 * k - 1.0, 0.02 * step - 0.5, 0.3 * std::cos(k + 0.1 * step));
+          if (k % 17 == 5) hint[std::size_t(k)] = int(rng.below(std::uint64_t(tree.size())));
+          const double d = tree.nearestSquared(q, &hint[std::size_t(k)]);
+          ASSERT_EQ(d, bruteNearest(pts, q)) << n << " " << step << " " << k;
+          ASSERT_GE(hint[std::size_t(k)], 0);
+        }
       }
     }
   }
