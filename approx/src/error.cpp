@@ -113,7 +113,9 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
     double h = 0.0;
     for (const Vec3& s : samples) {
       dist.push_back(tree.nearest(s));
-      if (!bvh) continue;
+      // The distance to a vertex bounds the distance to the mesh: a sample whose nearest vertex
+      // is closer than the running maximum cannot raise it (with room for rounding).
+      if (!bvh || dist.back() * (1.0 + 1e-9) < h) continue;
       bool onUnionSurface = true;
       for (std::size_t k = 0; k < m && onUnionSurface; ++k) {
         if (k == j || !inside(boxes[k], s)) continue;
