@@ -32,8 +32,14 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
   f.closestTriangle.assign(n, -1);
   if (n == 0) return f;
 
-  // Faces buried inside the union of overlapping components (every cell around the centroid
-  // is interior) are not part of the boundary: leave them out of the closest-point search.
+  // Faces buried inside the union of overlapping (or self-intersecting) components are not
+  // part of the boundary: leave them out of the closest-point search. A face is buried when
+  // the interior lies on both of its sides: the winding number just outside it (10⁻³ cells
+  // along its outward normal) is neither 0 (outside) nor −1 (the face's inner side at 0).
+  // Only faces whose 27 surrounding cells are all interior are tested (the others have an
+  // exterior cell within a cell and are kept); up to approximation version 9 all of those
+  // were dropped, which also dropped the walls of tunnels and gaps narrower than a cell
+  // (femur: 76 faces, camel: 37 of 41).
   TriangleMesh boundary;
   boundary.vertices = mesh.vertices;
   std::vector<int> boundaryToMesh;
@@ -52,6 +58,19 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
         buried[std::size_t(t)] = b ? 1 : 0;
       }
     });
+    std::vector<int> candidates;
+    std::vector<Vec3> outside;
+    for (int t = 0; t < T; ++t) {
+      if (!buried[std::size_t(t)]) continue;
+      const Vec3 n = mesh.triangleNormal(t);
+      const double len = n.norm();
+      if (!(len > 0.0)) continue;  // degenerate: no side to test, stays out
+      candidates.push_back(t);
+      outside.push_back(mesh.triangleCentroid(t) + (1e-3 * g.cellSize / len) * n);
+    }
+    const std::vector<int> w = windingNumbers(mesh, g, outside);
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      if (w[c] == 0 || w[c] == -1) buried[std::size_t(candidates[c])] = 0;
     for (int t = 0; t < T; ++t) {
       if (buried[std::size_t(t)]) continue;
       boundary.triangles.push_back(mesh.triangles[std::size_t(t)]);

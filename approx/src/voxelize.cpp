@@ -47,6 +47,46 @@ int edgeSign(int ia, int ib, const Q2& a, const Q2& b, const Q2& p) {
   return -perturbedSign(b, a, p);
 }
 
+// Vertices' (y,z) snapped to the lattice of `grid` (kLatticePerCell units per cell from its
+// origin).
+std::vector<Q2> snapYZ(const TriangleMesh& mesh, const GridSpec& grid) {
+  const double scale = kLatticePerCell / grid.cellSize;
+  std::vector<Q2> q(mesh.vertices.size());
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const Vec3& p = mesh.vertices[v];
+    q[v].y = std::llround((p.y() - grid.origin.y()) * scale);
+    q[v].z = std::llround((p.z() - grid.origin.z()) * scale);
+  }
+  return q;
+}
+
+// Triangle t's contribution to the +x ray through the lattice point p: 0 when its (snapped)
+// YZ projection does not contain p (symbolically perturbed), else the sign os of its
+// projected orientation, with *x the ray's crossing (x coordinate in mesh units). Entering
+// through a face with n_x < 0 (os < 0) raises the winding number by one.
+int rayCrossing(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const Q2& p,
+                double* x) {
+  const auto& tri = mesh.triangles[std::size_t(t)];
+  const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
+  const i128 orient = edgeFunction(a, b, c);
+  if (orient == 0) return 0;  // projects to a segment: never strictly contains a point
+  const int os = orient > 0 ? 1 : -1;
+  if (p.y < std::min({a.y, b.y, c.y}) || p.y > std::max({a.y, b.y, c.y}) ||
+      p.z < std::min({a.z, b.z, c.z}) || p.z > std::max({a.z, b.z, c.z}))
+    return 0;
+  if (edgeSign(tri[0], tri[1], a, b, p) != os || edgeSign(tri[1], tri[2], b, c, p) != os ||
+      edgeSign(tri[2], tri[0], c, a, p) != os)
+    return 0;
+  // Barycentric coordinates (exact numerators, rounded quotient) → crossing x.
+  const double inv = 1.0 / double(orient);
+  const double la = double(edgeFunction(b, c, p)) * inv;
+  const double lb = double(edgeFunction(c, a, p)) * inv;
+  const double lc = 1.0 - la - lb;
+  *x = la * mesh.vertices[std::size_t(tri[0])].x() + lb * mesh.vertices[std::size_t(tri[1])].x() +
+       lc * mesh.vertices[std::size_t(tri[2])].x();
+  return os;
+}
+
 }  // namespace
 
 GridSpec makeGridSpec(const Aabb& box, int cellsAlongLongest, int padCells) {
@@ -77,15 +117,8 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   if (cells == 0) return out;
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const double h = grid.cellSize;
-  const double scale = kLatticePerCell / h;
 
-  // Snap (y,z) of every vertex to the lattice.
-  std::vector<Q2> q(mesh.vertices.size());
-  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    const Vec3& p = mesh.vertices[v];
-    q[v].y = std::llround((p.y() - grid.origin.y()) * scale);
-    q[v].z = std::llround((p.z() - grid.origin.z()) * scale);
-  }
+  const std::vector<Q2> q = snapYZ(mesh, grid);
 
   // Winding-number increments per column, nx+1 slots (slot i affects cells ≥ i).
   const std::int64_t stride = nx + 1;
@@ -94,9 +127,6 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   for (int t = 0; t < mesh.numTriangles(); ++t) {
     const auto& tri = mesh.triangles[std::size_t(t)];
     const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
-    const i128 orient = edgeFunction(a, b, c);
-    if (orient == 0) continue;  // projects to a segment: never strictly contains a point
-    const int os = orient > 0 ? 1 : -1;
     const std::int64_t ylo = std::min({a.y, b.y, c.y}), yhi = std::max({a.y, b.y, c.y});
     const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
     // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
@@ -104,29 +134,15 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
     int j1 = std::min(ny - 1, int(std::ceil(double(yhi) / kLatticePerCell - 0.5)));
     int k0 = std::max(0, int(std::floor(double(zlo) / kLatticePerCell - 0.5)));
     int k1 = std::min(nz - 1, int(std::ceil(double(zhi) / kLatticePerCell - 0.5)));
-    const Vec3& xa = mesh.vertices[std::size_t(tri[0])];
-    const Vec3& xb = mesh.vertices[std::size_t(tri[1])];
-    const Vec3& xc = mesh.vertices[std::size_t(tri[2])];
     for (int k = k0; k <= k1; ++k) {
       for (int j = j0; j <= j1; ++j) {
         const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
-        if (p.y < ylo || p.y > yhi || p.z < zlo || p.z > zhi) continue;
-        const int s0 = edgeSign(tri[0], tri[1], a, b, p);
-        if (s0 != os) continue;
-        const int s1 = edgeSign(tri[1], tri[2], b, c, p);
-        if (s1 != os) continue;
-        const int s2 = edgeSign(tri[2], tri[0], c, a, p);
-        if (s2 != os) continue;
-        // Barycentric coordinates (exact numerators, rounded quotient) → crossing x.
-        const double inv = 1.0 / double(orient);
-        const double la = double(edgeFunction(b, c, p)) * inv;
-        const double lb = double(edgeFunction(c, a, p)) * inv;
-        const double lc = 1.0 - la - lb;
-        const double x = la * xa.x() + lb * xb.x() + lc * xc.x();
+        double x = 0.0;
+        const int os = rayCrossing(mesh, q, t, p, &x);
+        if (os == 0) continue;
         // First cell whose centre lies beyond the crossing.
         double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
         int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
-        // Entering through a face with n_x < 0 (orient < 0) raises the winding number.
         diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
       }
     }
@@ -147,6 +163,56 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   }
   out.insideCount = count;
   return out;
+}
+
+std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
+                                const std::vector<Vec3>& points) {
+  std::vector<int> w(points.size(), 0);
+  if (points.empty() || mesh.triangles.empty() || grid.ny <= 0 || grid.nz <= 0) return w;
+  const std::vector<Q2> q = snapYZ(mesh, grid);
+  const int ny = grid.ny, nz = grid.nz;
+  // Triangles per (y,z) column cell of the grid, by their snapped YZ boxes (CSR).
+  auto cellOf = [](std::int64_t v, int n) {
+    return int(std::clamp<std::int64_t>(v >= 0 ? v / std::int64_t(kLatticePerCell) : -1, -1, n));
+  };
+  const int T = mesh.numTriangles();
+  std::vector<int> start(std::size_t(ny) * nz + 1, 0);
+  auto forCells = [&](int t, auto&& f) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
+    const int j0 = std::max(0, cellOf(std::min({a.y, b.y, c.y}), ny));
+    const int j1 = std::min(ny - 1, cellOf(std::max({a.y, b.y, c.y}), ny));
+    const int k0 = std::max(0, cellOf(std::min({a.z, b.z, c.z}), nz));
+    const int k1 = std::min(nz - 1, cellOf(std::max({a.z, b.z, c.z}), nz));
+    for (int k = k0; k <= k1; ++k)
+      for (int j = j0; j <= j1; ++j) f(std::size_t(j) + std::size_t(ny) * std::size_t(k));
+  };
+  for (int t = 0; t < T; ++t) forCells(t, [&](std::size_t col) { ++start[col + 1]; });
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+  std::vector<int> tris(std::size_t(start.back()));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int t = 0; t < T; ++t)
+      forCells(t, [&](std::size_t col) { tris[std::size_t(fill[col]++)] = t; });
+  }
+  const double scale = kLatticePerCell / grid.cellSize;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& x = points[i];
+    if (!x.allFinite()) continue;
+    const Q2 p{std::llround((x.y() - grid.origin.y()) * scale),
+               std::llround((x.z() - grid.origin.z()) * scale)};
+    const int j = cellOf(p.y, ny), k = cellOf(p.z, nz);
+    if (j < 0 || j >= ny || k < 0 || k >= nz) continue;  // beyond the grid: outside the mesh
+    const std::size_t col = std::size_t(j) + std::size_t(ny) * std::size_t(k);
+    int sum = 0;
+    for (int s = start[col]; s < start[col + 1]; ++s) {
+      double cx = 0.0;
+      const int os = rayCrossing(mesh, q, tris[std::size_t(s)], p, &cx);
+      if (os != 0 && cx < x.x()) sum -= os;
+    }
+    w[i] = sum;
+  }
+  return w;
 }
 
 double volumeIoU(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells) {

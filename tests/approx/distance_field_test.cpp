@@ -16,8 +16,9 @@ namespace {
 double bruteDistance(const TriangleMesh& m, const Vec3& p) {
   double best = 1e300;
   for (const auto& t : m.triangles) {
-    const Vec3 q = closestPointOnTriangle(p, m.vertices[std::size_t(t[0])], m.vertices[std::size_t(t[1])],
-                                          m.vertices[std::size_t(t[2])]);
+    const Vec3 q =
+        closestPointOnTriangle(p, m.vertices[std::size_t(t[0])], m.vertices[std::size_t(t[1])],
+                               m.vertices[std::size_t(t[2])]);
     best = std::min(best, (q - p).norm());
   }
   return best;
@@ -68,6 +69,42 @@ TEST(DistanceField, SphereDistanceIsRadiusMinusOffset) {
     int i, j, k;
     f.grid.coords(f.cell[std::size_t(c)], &i, &j, &k);
     EXPECT_NEAR(f.distance[std::size_t(c)], 1.0 - f.grid.center(i, j, k).norm(), 2e-3);
+  }
+}
+
+// Two boxes with a gap narrower than a cell between them: every cell around the gap's faces
+// is interior, yet the faces are boundary (the winding number in the gap is 0) and must stay in
+// the closest-point search; a face inside the other box's volume (an overlap) must not.
+TEST(DistanceField, KeepsTheFacesOfGapsNarrowerThanACellAndDropsBuriedOnes) {
+  const double gap = 0.0375;  // 0.3 cells at grid 16 over x ∈ [−1, 1]
+  const TriangleMesh m =
+      concatenate(makeBox(Vec3(-0.5 - gap / 4, 0, 0), Vec3(0.5 - gap / 4, 0.5, 0.5)),
+                  makeBox(Vec3(0.5 + gap / 4, 0, 0), Vec3(0.5 - gap / 4, 0.5, 0.5)));
+  DistanceFieldOptions o;
+  o.grid = 16;
+  const DistanceField f = computeDistanceField(m, o);
+  ASSERT_NEAR(f.grid.cellSize, 0.125, 1e-12);
+  int nearGap = 0;
+  for (int c = 0; c < f.interiorCount(); ++c) {
+    int i, j, k;
+    f.grid.coords(f.cell[std::size_t(c)], &i, &j, &k);
+    const Vec3 x = f.grid.center(i, j, k);
+    ASSERT_NEAR(f.distance[std::size_t(c)], bruteDistance(m, x), 1e-12) << x.transpose();
+    nearGap +=
+        std::abs(std::abs(x.x()) - 0.0625) < 1e-9 && std::abs(x.y()) < 0.3 && std::abs(x.z()) < 0.3;
+  }
+  EXPECT_GT(nearGap, 10);  // cells whose closest face is a gap face (0.04375 away)
+
+  // Overlapping boxes: the faces of each inside the other are buried.
+  const TriangleMesh u = concatenate(makeBox(Vec3(-0.3, 0, 0), Vec3(0.6, 0.5, 0.5)),
+                                     makeBox(Vec3(0.3, 0, 0), Vec3(0.6, 0.5, 0.5)));
+  const DistanceField fu = computeDistanceField(u, o);
+  for (int c = 0; c < fu.interiorCount(); ++c) {
+    int i, j, k;
+    fu.grid.coords(fu.cell[std::size_t(c)], &i, &j, &k);
+    const Vec3 x = fu.grid.center(i, j, k);
+    const Vec3 d = Vec3(0.9, 0.5, 0.5) - x.cwiseAbs();  // the union [−0.9, 0.9]×[−0.5, 0.5]²
+    ASSERT_NEAR(fu.distance[std::size_t(c)], d.minCoeff(), 1e-12) << x.transpose();
   }
 }
 

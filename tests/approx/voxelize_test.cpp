@@ -78,7 +78,9 @@ TEST(Voxelize, RandomRotatedBoxes) {
   Rng rng(7);
   for (int trial = 0; trial < 8; ++trial) {
     const Vec3 half(0.3 + rng.uniform(), 0.3 + rng.uniform(), 0.3 + rng.uniform());
-    const Quat q = Quat(Eigen::AngleAxisd(6.28 * rng.uniform(), Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5).normalized()));
+    const Quat q = Quat(Eigen::AngleAxisd(
+        6.28 * rng.uniform(),
+        Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5).normalized()));
     Transform xf;
     xf.R = q.toRotationMatrix();
     xf.p = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
@@ -112,6 +114,51 @@ TEST(Voxelize, OverlappingComponentsGiveTheUnion) {
   const int j = int((0.0 - g.origin.y()) / g.cellSize);
   const int k = int((0.0 - g.origin.z()) / g.cellSize);
   EXPECT_EQ(v.inside[std::size_t(g.index(i, j, k))], 1);
+}
+
+TEST(Voxelize, WindingNumbersCountTheComponentsAroundAPoint) {
+  // Two overlapping boxes, a disjoint sphere and an inward-facing (flipped) box.
+  const Vec3 ca(-0.4, 0, 0), cb(0.4, 0.1, 0), ha(0.7, 0.5, 0.5), hb(0.6, 0.45, 0.4);
+  const Vec3 cs(2.2, 0, 0), cf(0, 1.6, 0), hf(0.5, 0.3, 0.3);
+  TriangleMesh flipped = makeBox(cf, hf);
+  for (auto& t : flipped.triangles) std::swap(t[1], t[2]);
+  const TriangleMesh m = concatenate(concatenate(makeBox(ca, ha), makeBox(cb, hb)),
+                                     concatenate(makeIcosphere(cs, 0.5, 3), flipped));
+  const GridSpec g = makeGridSpec(m.bounds(), 20, 1);
+  auto inBox = [](const Vec3& p, const Vec3& c, const Vec3& h, double* gap) {
+    const Vec3 d = (h - (p - c).cwiseAbs());
+    *gap = std::min(*gap, std::abs(d.minCoeff()));
+    return d.minCoeff() > 0.0;
+  };
+  Rng rng(11);
+  std::vector<Vec3> pts;
+  std::vector<int> expected;
+  while (pts.size() < 3000) {
+    const Vec3 p(rng.uniform(-1.5, 3.0), rng.uniform(-0.8, 2.2), rng.uniform(-0.8, 0.8));
+    double gap = 1e300;
+    int w = int(inBox(p, ca, ha, &gap)) + int(inBox(p, cb, hb, &gap)) - int(inBox(p, cf, hf, &gap));
+    // The sphere: count only points clearly inside the inscribed polyhedron or outside the sphere.
+    const double r = (p - cs).norm();
+    if (r > 0.48 && r < 0.501) continue;
+    w += r < 0.48 ? 1 : 0;
+    if (gap < 1e-6) continue;
+    pts.push_back(p);
+    expected.push_back(w);
+  }
+  pts.push_back(Vec3(0.0, 50.0, 0.0));  // beyond the grid
+  expected.push_back(0);
+  pts.push_back(Vec3(std::nan(""), 0.0, 0.0));
+  expected.push_back(0);
+  const std::vector<int> w = windingNumbers(m, g, pts);
+  ASSERT_EQ(w.size(), pts.size());
+  int overlap = 0, flippedInside = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(w[i], expected[i]) << pts[i].transpose();
+    overlap += expected[i] == 2;
+    flippedInside += expected[i] == -1;
+  }
+  EXPECT_GT(overlap, 20);  // the cases of interest occur
+  EXPECT_GT(flippedInside, 20);
 }
 
 TEST(Voxelize, VolumeIoUOfASphereAndItsSSV) {

@@ -29,7 +29,7 @@ const char* methodName(RegionMethod m);
 /// Version of the pipeline's output: bump whenever a change to segmentation, fitting or their
 /// defaults changes the SSVs approximate() returns for the same input. Caches of results (e.g.
 /// ssv::scenes' .cache/ssv) include it in their key, so a bump invalidates them.
-inline constexpr int kApproximationVersion = 9;
+inline constexpr int kApproximationVersion = 10;
 
 struct ApproximateOptions {
   RegionMethod method = RegionMethod::kMedial;  ///< default: the paper's method

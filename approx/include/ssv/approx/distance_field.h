@@ -61,9 +61,11 @@ struct DistanceField {
 /// neighbours in the same z-slice (the nearest of them bounds the search, usually exactly), and
 /// runs of up to TriangleBvh::kPacket cells of a row share one traversal
 /// (TriangleBvh::closestPacket); z-slices are distributed over threads, and the result is identical
-/// for any thread count. Faces buried inside a union of overlapping components (all 27 cells around
-/// the centroid interior) are not boundary and are skipped. The mesh should be closed and outward
-/// oriented.
+/// for any thread count. Faces buried inside a union of overlapping or self-intersecting
+/// components are not boundary and are skipped: a face whose 27 surrounding cells are all
+/// interior is buried when the winding number (windingNumbers) 10⁻³ cells outside it along its
+/// normal is neither 0 nor −1, i.e. the interior lies on both of its sides (the walls of gaps
+/// and tunnels narrower than a cell stay). The mesh should be closed and consistently oriented.
 DistanceField computeDistanceField(const TriangleMesh& mesh,
                                    const DistanceFieldOptions& options = {});
 

@@ -57,6 +57,16 @@ struct VoxelGrid {
 /// The mesh should be closed; for open meshes the result is whatever the rays count.
 VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 
+/// Winding numbers of `mesh` at `points` by the rule of voxelizeInterior (the +x ray from
+/// −∞ to the point, the point's (y,z) snapped to the lattice of `grid`, containment exact with
+/// the same symbolic perturbation; each crossing before the point adds −sign(n_x)): +1 inside
+/// an outward-oriented closed mesh, 0 outside, the overlap count for overlapping components.
+/// The crossing abscissae are rounded, so points within rounding of the surface may go either
+/// way. `grid` should cover the mesh (points beyond its (y,z) range get 0); non-finite points
+/// get 0. Cost: one pass over the triangles, then per point the triangles of its column.
+std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
+                                const std::vector<Vec3>& points);
+
 /// Volume intersection-over-union of the union of `ssvs` and the interior of `mesh`, measured
 /// on cell centres of a grid with `gridCells` cells along the longest axis of the bounding box
 /// of mesh and SSVs. Deterministic. Returns 0 when both are empty.
