@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "half_edges.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/geometry/assert.h"
@@ -118,35 +119,9 @@ bool characteristicCpt(const TriangleMesh& mesh, const GridSpec& g,
     normal[std::size_t(t)] = cr / len;
   }
   // Edges: each undirected edge in exactly two triangles, once in each direction.
-  struct HalfEdge {
-    int lo, hi, tri, k;  // vertices lo < hi, triangle, edge k (vertices k, k+1)
-    bool forward;        // the triangle runs lo → hi
-  };
-  // Sorted by (lo, hi, tri): a counting sort by lo (triangles in increasing order, so each
-  // bucket is already sorted by tri), then each small bucket stably by hi.
-  const int nv0 = int(V.size());
-  std::vector<int> heStart(static_cast<std::size_t>(nv0) + 1, 0);
   for (const auto& tr : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int u = tr[std::size_t(k)], v = tr[std::size_t((k + 1) % 3)];
-      if (u == v) return false;
-      ++heStart[std::size_t(std::min(u, v)) + 1];
-    }
-  for (int v = 0; v < nv0; ++v) heStart[std::size_t(v) + 1] += heStart[std::size_t(v)];
-  std::vector<HalfEdge> he(static_cast<std::size_t>(3 * T));
-  {
-    std::vector<int> fill(heStart.begin(), heStart.end() - 1);
-    for (int t = 0; t < T; ++t)
-      for (int k = 0; k < 3; ++k) {
-        const int u = mesh.triangles[std::size_t(t)][std::size_t(k)];
-        const int v = mesh.triangles[std::size_t(t)][std::size_t((k + 1) % 3)];
-        he[std::size_t(fill[std::size_t(std::min(u, v))]++)] = {std::min(u, v), std::max(u, v), t,
-                                                                k, u < v};
-      }
-  }
-  for (int v = 0; v < nv0; ++v)
-    std::stable_sort(he.begin() + heStart[std::size_t(v)], he.begin() + heStart[std::size_t(v) + 1],
-                     [](const HalfEdge& a, const HalfEdge& b) { return a.hi < b.hi; });
+    if (tr[0] == tr[1] || tr[1] == tr[2] || tr[2] == tr[0]) return false;
+  const std::vector<HalfEdge> he = sortedHalfEdges(mesh);
   for (std::size_t i = 0; i < he.size(); i += 2) {
     if (i + 1 >= he.size() || he[i].lo != he[i + 1].lo || he[i].hi != he[i + 1].hi ||
         he[i].forward == he[i + 1].forward ||

@@ -208,21 +208,25 @@ class NearestTree {
     static const bool has = __builtin_cpu_supports("avx2");
     return has;
   }
-  // The SSE2 scan four points at a time: the same IEEE operations per point, so the same bits.
+  // Squared distances of the points s … s+3 to (vx, vy, vz), the SSE2 scan's IEEE operations
+  // four at a time (so the same bits).
+  __attribute__((target("avx2"), always_inline)) static inline __m256d squared4(
+      const double* x, const double* y, const double* z, int s, __m256d vx, __m256d vy,
+      __m256d vz) {
+    const __m256d dx = _mm256_sub_pd(vx, _mm256_loadu_pd(x + s));
+    const __m256d dy = _mm256_sub_pd(vy, _mm256_loadu_pd(y + s));
+    const __m256d dz = _mm256_sub_pd(vz, _mm256_loadu_pd(z + s));
+    __m256d r = _mm256_mul_pd(dx, dx);
+    r = _mm256_add_pd(r, _mm256_mul_pd(dy, dy));
+    return _mm256_add_pd(r, _mm256_mul_pd(dz, dz));
+  }
+  // min(best, the `cnt` points' squared distances to q).
   __attribute__((target("avx2"))) static double leafMinAvx2(const double* x, const double* y,
                                                             const double* z, int cnt, double qx,
                                                             double qy, double qz, double best) {
     const __m256d vx = _mm256_set1_pd(qx), vy = _mm256_set1_pd(qy), vz = _mm256_set1_pd(qz);
     __m256d vm = _mm256_set1_pd(best);
-    for (int s = 0; s < cnt; s += 4) {
-      const __m256d dx = _mm256_sub_pd(vx, _mm256_loadu_pd(x + s));
-      const __m256d dy = _mm256_sub_pd(vy, _mm256_loadu_pd(y + s));
-      const __m256d dz = _mm256_sub_pd(vz, _mm256_loadu_pd(z + s));
-      __m256d r = _mm256_mul_pd(dx, dx);
-      r = _mm256_add_pd(r, _mm256_mul_pd(dy, dy));
-      r = _mm256_add_pd(r, _mm256_mul_pd(dz, dz));
-      vm = _mm256_min_pd(vm, r);
-    }
+    for (int s = 0; s < cnt; s += 4) vm = _mm256_min_pd(vm, squared4(x, y, z, s, vx, vy, vz));
     double mm[4];
     _mm256_storeu_pd(mm, vm);
     return std::min(std::min(mm[0], mm[1]), std::min(mm[2], mm[3]));
@@ -234,12 +238,7 @@ class NearestTree {
     const __m256d vx = _mm256_set1_pd(qx), vy = _mm256_set1_pd(qy), vz = _mm256_set1_pd(qz);
     const __m256d vm = _mm256_set1_pd(m);
     for (int s = 0; s < cnt; s += 4) {
-      const __m256d dx = _mm256_sub_pd(vx, _mm256_loadu_pd(x + s));
-      const __m256d dy = _mm256_sub_pd(vy, _mm256_loadu_pd(y + s));
-      const __m256d dz = _mm256_sub_pd(vz, _mm256_loadu_pd(z + s));
-      __m256d r = _mm256_mul_pd(dx, dx);
-      r = _mm256_add_pd(r, _mm256_mul_pd(dy, dy));
-      r = _mm256_add_pd(r, _mm256_mul_pd(dz, dz));
+      const __m256d r = squared4(x, y, z, s, vx, vy, vz);
       if (const int hit = _mm256_movemask_pd(_mm256_cmp_pd(r, vm, _CMP_EQ_OQ)))
         return s + __builtin_ctz(unsigned(hit));
     }

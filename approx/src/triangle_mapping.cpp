@@ -10,6 +10,7 @@
 #include <set>
 #include <tuple>
 
+#include "half_edges.h"
 #include "point_tree.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/parallel.h"
@@ -68,45 +69,15 @@ std::vector<int> mapTrianglesToMedial(const TriangleMesh& mesh, const DistanceFi
 
 std::vector<std::array<int, 3>> triangleNeighbors(const TriangleMesh& mesh) {
   const int T = mesh.numTriangles();
-  struct E {
-    int a, b, t, e;
-  };
-  // Half-edges in (a, b, t, e) order (a < b the edge's vertices): a counting sort by a keeps
-  // the (t, e) order within a bucket, then each small bucket is sorted stably by b.
-  int V = 0;
-  for (const auto& tr : mesh.triangles)
-    for (int v : tr) V = std::max(V, v + 1);
-  std::vector<int> start(static_cast<std::size_t>(V) + 1, 0);
-  for (int t = 0; t < T; ++t)
-    for (int e = 0; e < 3; ++e) {
-      const int a = mesh.triangles[std::size_t(t)][std::size_t(e)];
-      const int b = mesh.triangles[std::size_t(t)][std::size_t((e + 1) % 3)];
-      ++start[std::size_t(std::min(a, b)) + 1];
-    }
-  for (int v = 0; v < V; ++v) start[std::size_t(v) + 1] += start[std::size_t(v)];
-  std::vector<E> edges(static_cast<std::size_t>(3 * T));
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int t = 0; t < T; ++t)
-      for (int e = 0; e < 3; ++e) {
-        int a = mesh.triangles[std::size_t(t)][std::size_t(e)];
-        int b = mesh.triangles[std::size_t(t)][std::size_t((e + 1) % 3)];
-        if (a > b) std::swap(a, b);
-        edges[std::size_t(fill[std::size_t(a)]++)] = {a, b, t, e};
-      }
-  }
-  for (int v = 0; v < V; ++v)
-    std::stable_sort(edges.begin() + start[std::size_t(v)],
-                     edges.begin() + start[std::size_t(v) + 1],
-                     [](const E& x, const E& y) { return x.b < y.b; });
+  const std::vector<detail::HalfEdge> edges = detail::sortedHalfEdges(mesh);
   std::vector<std::array<int, 3>> nb(static_cast<std::size_t>(T), {-1, -1, -1});
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
-    while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
     // Pair consecutive entries (exactly two for a manifold edge).
     for (std::size_t k = i; k + 1 < j; k += 2) {
-      nb[std::size_t(edges[k].t)][std::size_t(edges[k].e)] = edges[k + 1].t;
-      nb[std::size_t(edges[k + 1].t)][std::size_t(edges[k + 1].e)] = edges[k].t;
+      nb[std::size_t(edges[k].tri)][std::size_t(edges[k].k)] = edges[k + 1].tri;
+      nb[std::size_t(edges[k + 1].tri)][std::size_t(edges[k + 1].k)] = edges[k].tri;
     }
     i = j;
   }
