@@ -144,48 +144,7 @@ class NearestTree {
         }
       } else {
         const std::int32_t code = ~ref;
-        const int first = code >> kCountBits, cnt = code & ((1 << kCountBits) - 1);
-        double m = best;
-#if defined(__x86_64__)
-        if (avx2_) {
-          m = leafMinAvx2(&x_[std::size_t(first)], &y_[std::size_t(first)], &z_[std::size_t(first)],
-                          cnt, qx, qy, qz, best);
-        } else
-#endif
-        {
-#if defined(__SSE2__)
-          __m128d vm = _mm_set1_pd(best);
-          for (int s = first; s < first + cnt; s += 2) {
-            const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(&x_[std::size_t(s)]));
-            const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(&y_[std::size_t(s)]));
-            const __m128d dz = _mm_sub_pd(vz, _mm_loadu_pd(&z_[std::size_t(s)]));
-            __m128d r = _mm_mul_pd(dx, dx);
-            r = _mm_add_pd(r, _mm_mul_pd(dy, dy));
-            r = _mm_add_pd(r, _mm_mul_pd(dz, dz));
-            vm = _mm_min_pd(vm, r);
-          }
-          double mm[2];
-          _mm_storeu_pd(mm, vm);
-          m = std::min(mm[0], mm[1]);
-#else
-          for (int s = first; s < first + cnt; ++s) m = std::min(m, dist2(qx, qy, qz, s));
-#endif
-        }
-        if (m < best) {
-          best = m;
-#if defined(__x86_64__)
-          if (avx2_) {
-            bestSlot = first + leafFindAvx2(&x_[std::size_t(first)], &y_[std::size_t(first)],
-                                            &z_[std::size_t(first)], cnt, qx, qy, qz, m);
-          } else
-#endif
-            for (int s = first; s < first + cnt; ++s) {
-              if (dist2(qx, qy, qz, s) == m) {
-                bestSlot = s;
-                break;
-              }
-            }
-        }
+        scanLeaf(code >> kCountBits, code & ((1 << kCountBits) - 1), qx, qy, qz, &best, &bestSlot);
       }
       // Next: the most recently deferred subtree that can still hold a nearer point.
       for (;;) {
@@ -203,6 +162,51 @@ class NearestTree {
   }
 
  private:
+  // Scans the leaf of `cnt` points from slot `first`: where one is nearer than *best, lowers
+  // *best to its squared distance and sets *bestSlot to the first such point.
+  void scanLeaf(int first, int cnt, double qx, double qy, double qz, double* best,
+                int* bestSlot) const {
+    const double *x = &x_[std::size_t(first)], *y = &y_[std::size_t(first)],
+                 *z = &z_[std::size_t(first)];
+#if defined(__x86_64__)
+    if (avx2_) {
+      const double m = leafMinAvx2(x, y, z, cnt, qx, qy, qz, *best);
+      if (m < *best) {
+        *best = m;
+        *bestSlot = first + leafFindAvx2(x, y, z, cnt, qx, qy, qz, m);
+      }
+      return;
+    }
+#endif
+    double m = *best;
+#if defined(__SSE2__)
+    const __m128d vx = _mm_set1_pd(qx), vy = _mm_set1_pd(qy), vz = _mm_set1_pd(qz);
+    __m128d vm = _mm_set1_pd(m);
+    for (int s = 0; s < cnt; s += 2) {
+      const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(x + s));
+      const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(y + s));
+      const __m128d dz = _mm_sub_pd(vz, _mm_loadu_pd(z + s));
+      __m128d r = _mm_mul_pd(dx, dx);
+      r = _mm_add_pd(r, _mm_mul_pd(dy, dy));
+      r = _mm_add_pd(r, _mm_mul_pd(dz, dz));
+      vm = _mm_min_pd(vm, r);
+    }
+    double mm[2];
+    _mm_storeu_pd(mm, vm);
+    m = std::min(mm[0], mm[1]);
+#else
+    for (int s = first; s < first + cnt; ++s) m = std::min(m, dist2(qx, qy, qz, s));
+#endif
+    if (m < *best) {
+      *best = m;
+      for (int s = first; s < first + cnt; ++s)
+        if (dist2(qx, qy, qz, s) == m) {
+          *bestSlot = s;
+          break;
+        }
+    }
+  }
+
 #if defined(__x86_64__)
   static bool hasAvx2() {
     static const bool has = __builtin_cpu_supports("avx2");
@@ -246,10 +250,6 @@ class NearestTree {
     return 0;
   }
 #endif
-  // Points per leaf (leaf_): the traversal, not the leaf scan, is the cost, so leaves are large (16
-  // before; the distances are the same for any size). bunny00's merge and final fits: 0.36 and
-  // 0.22 s with 16, 0.30 and 0.20 s with 48 (SSE2; 32–64 within noise, 160 slower again), 0.25
-  // and 0.17 s with 96 and the AVX2 scan (96–128 within noise).
   static constexpr int kCountBits = 7;  // a leaf reference packs (first slot, count)
   struct Box {
     double lo[3], hi[3];
@@ -366,8 +366,12 @@ class NearestTree {
     int parent;  ///< −1 for the root
   };
   int count_ = 0;
-  bool avx2_ = false;              ///< scan leaves with AVX2
-  int leaf_ = 48;                  ///< points per leaf: 96 with AVX2
+  bool avx2_ = false;  ///< scan leaves with AVX2
+  // Points per leaf, 96 with AVX2 and 48 without: the traversal, not the leaf scan, is the cost, so
+  // leaves are large (16 before; the distances are the same for any size). bunny00's merge and
+  // final fits: 0.36 and 0.22 s with 16, 0.30 and 0.20 s with 48 (SSE2; 32–64 within noise, 160
+  // slower again), 0.25 and 0.17 s with 96 and the AVX2 scan (96–128 within noise).
+  int leaf_ = 48;
   std::vector<Node> nodes_;        ///< nodes_[0] is the root
   std::vector<Cell> cells_;        ///< per node
   std::vector<int> nodeOfSlot_;    ///< per point slot: the node holding its leaf

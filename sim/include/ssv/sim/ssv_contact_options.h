@@ -34,8 +34,9 @@ struct SSVContactOptions {
   /// far a moving neighbour can throw them within the step), its points within that reach are
   /// required by the reduction, and the cache counts the reach as motion. A body lying on the
   /// ground and hit from above then keeps its ground points where the hit drives it (drop15:
-  /// 2.4 → 1.7 mm deepest contact; with approximation version 8's SSVs 1.7 → 1.5 mm, and with
-  /// its 120-evaluation variant 12.7 → 9.0 mm). false: margins
+  /// 2.4 → 2.3 mm deepest contact with approximation version 10's SSVs, 2.4 → 1.7 mm with
+  /// version 9's, 1.7 → 1.5 mm with version 8's and 12.7 → 9.0 mm with its 120-evaluation
+  /// variant). false: margins
   /// from the bodies' own velocities only.
   bool marginForHits = true;
 };
