@@ -65,6 +65,11 @@ class NearestTree {
 
   bool empty() const { return count_ == 0; }
   int size() const { return count_; }
+  /// The point stored in `slot` (a slot nearestSquared returned; padding slots are +∞).
+  Vec3 slotPoint(int slot) const {
+    SSV_ASSERT(slot >= 0 && slot < int(x_.size()));
+    return Vec3(x_[std::size_t(slot)], y_[std::size_t(slot)], z_[std::size_t(slot)]);
+  }
 
   /// Minimum squared distance from q to the points (+inf when empty). `*slot` (in/out): on
   /// entry a slot (≥ 0, from an earlier query) whose point seeds the bound, or −1; on exit the

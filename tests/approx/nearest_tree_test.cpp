@@ -1,5 +1,6 @@
 // Exact nearest-point queries of the fit's warm-started tree (approx/src/nearest_tree.h)
-// against brute force, bit for bit on the squared distance, with good, bad and missing hints.
+// against brute force, bit for bit on the squared distance, with good, bad and missing hints;
+// the slot returned holds a nearest point.
 #include "../../approx/src/nearest_tree.h"
 
 #include <gtest/gtest.h>
@@ -51,6 +52,9 @@ TEST(NearestTree, BitwiseBruteForceWithWarmStarts) {
           const double d = tree.nearestSquared(q, &hint[std::size_t(k)]);
           ASSERT_EQ(d, bruteNearest(pts, q)) << n << " " << step << " " << k;
           ASSERT_GE(hint[std::size_t(k)], 0);
+          // The returned slot holds a nearest point (the next query's hint).
+          ASSERT_EQ(bruteNearest({tree.slotPoint(hint[std::size_t(k)])}, q), d)
+              << n << " " << step << " " << k;
         }
       }
     }
