@@ -99,8 +99,10 @@ class ViewApp {
     }
   }
 
+  // Fits the bodies as they are at the shown time (a replay's screenshot at --time T frames the
+  // bodies where they are then, not where they started).
   void fitView() {
-    const Aabb box = replayBounds(replay_, isReplay_ ? 0.0 : time_);
+    const Aabb box = replayBounds(replay_, time_);
     orbit_.fit(box);
     ground_ = box.empty() ? 0.0 : box.min.y();
   }
