@@ -15,3 +15,8 @@ if(SSV_BENCH_SOURCES)
     target_link_libraries(ssv_bench PRIVATE ssv::scenes)
   endif()
 endif()
+
+# ssv_option_search: seeded random search over the medial pipeline's options on one mesh
+# (which ε/diag–IoU pairs the method reaches; README "Results").
+add_executable(ssv_option_search tools/option_search.cpp)
+target_link_libraries(ssv_option_search PRIVATE ssv::approx ssv::io)
