@@ -4,7 +4,7 @@ project(ssv_toolkit VERSION 0.1.0 LANGUAGES CXX)
 # ---- Build options -------------------------------------------------------------------------
 option(SSV_WERROR "Treat warnings as errors (-Wall -Wextra -Werror)" ON)
 option(SSV_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SSV_BUILD_BENCHMARKS "Build the Google Benchmark executable ssv_bench" ON)
+option(SSV_BUILD_BENCHMARKS "Build the Google Benchmark executable ssv_bench and ssv_option_search" ON)
 option(SSV_BUILD_VIEWER "Build the GLFW/OpenGL viewer" ON)
 option(SSV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SSV_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)

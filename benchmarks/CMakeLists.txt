@@ -20,3 +20,10 @@ endif()
 # (which ε/diag–IoU pairs the method reaches; README "Results").
 add_executable(ssv_option_search tools/option_search.cpp)
 target_link_libraries(ssv_option_search PRIVATE ssv::approx ssv::io)
+if(SSV_BUILD_TESTS)
+  add_test(NAME option_search_test
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/benchmarks/option_search_test.sh
+                   $<TARGET_FILE:ssv_option_search> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(option_search_test PROPERTIES LABELS benchmarks SKIP_RETURN_CODE 77
+                       TIMEOUT 300)
+endif()

@@ -57,8 +57,11 @@ int main(int argc, char** argv) {
                    : a == "--threads" ? &threads
                                       : nullptr;
     if (target) {
-      if (i + 1 >= argc || !parseInt(argv[i + 1], a == "--configs" ? 1 : 0, 1000000, target))
-        return usage((a + " needs an integer in range").c_str());
+      const long lo = a == "--configs" ? 1 : 0, hi = a == "--threads" ? 1024 : 1000000;
+      if (i + 1 >= argc || !parseInt(argv[i + 1], lo, hi, target))
+        return usage(
+            (a + " needs an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]")
+                .c_str());
       ++i;
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
