@@ -19,7 +19,7 @@ endif()
 # ssv_option_search: seeded random search over the medial pipeline's options on one mesh
 # (which ε/diag–IoU pairs the method reaches; README "Results").
 add_executable(ssv_option_search tools/option_search.cpp)
-target_link_libraries(ssv_option_search PRIVATE ssv::approx ssv::io)
+target_link_libraries(ssv_option_search PRIVATE ssv::approx ssv::io CLI11::CLI11)
 if(SSV_BUILD_TESTS)
   add_test(NAME option_search_test
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/benchmarks/option_search_test.sh

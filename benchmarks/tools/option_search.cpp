@@ -7,9 +7,9 @@
 // pipeline both are). Progress on stderr.
 //
 //   ssv_option_search MESH [--configs N (100)] [--seed S (1)] [--threads T (0 = all cores)]
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -22,22 +22,6 @@
 
 namespace {
 
-int usage(const char* why) {
-  std::fprintf(stderr,
-               "ssv_option_search: %s\nusage: ssv_option_search MESH [--configs N] [--seed S] "
-               "[--threads T]\n",
-               why);
-  return 2;
-}
-
-bool parseInt(const char* text, long lo, long hi, long* out) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < lo || v > hi) return false;
-  *out = v;
-  return true;
-}
-
 struct Row {
   int ssvs = 0;
   double eps = 0.0, eps1 = 0.0, eps2 = 0.0, iou = 0.0;
@@ -47,31 +31,28 @@ struct Row {
 
 int main(int argc, char** argv) {
   using namespace ssv;
-  if (argc < 2) return usage("missing MESH");
+  CLI::App app{"Seeded random search over the medial pipeline's options on one mesh.",
+               "ssv_option_search"};
   std::string path;
   long configs = 100, seed = 1, threads = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    long* target = a == "--configs"   ? &configs
-                   : a == "--seed"    ? &seed
-                   : a == "--threads" ? &threads
-                                      : nullptr;
-    if (target) {
-      const long lo = a == "--configs" ? 1 : 0, hi = a == "--threads" ? 1024 : 1000000;
-      if (i + 1 >= argc || !parseInt(argv[i + 1], lo, hi, target))
-        return usage(
-            (a + " needs an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]")
-                .c_str());
-      ++i;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage(("unknown option " + a).c_str());
-    } else if (path.empty()) {
-      path = a;
-    } else {
-      return usage("more than one MESH");
-    }
+  app.add_option("mesh", path, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
+  app.add_option("--configs", configs, "configurations to try (100)")
+      ->check(CLI::Range(1L, 1000000L));
+  app.add_option("--seed", seed, "seed of the configurations (1)")->check(CLI::Range(0L, 1000000L));
+  app.add_option("--threads", threads, "worker threads (0 = all cores; same rows)")
+      ->check(CLI::Range(0L, 1024L));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n' || c == '\r') c = ' ';
+    std::fprintf(stderr, "ssv_option_search: %s (run 'ssv_option_search --help')\n", what.c_str());
+    return 2;
   }
-  if (path.empty()) return usage("missing MESH");
   auto read = io::readMesh(path);
   if (!read) {
     std::fprintf(stderr, "ssv_option_search: %s\n", read.error().c_str());

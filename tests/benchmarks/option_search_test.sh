@@ -21,12 +21,15 @@ awk -F'\t' 'NR > 1 {
 grep -q 'IoU >= 0.7: ' "$tmp/a.err"
 # A different seed draws different options.
 "$tool" "$mesh" --configs 2 --seed 4 --threads 2 >"$tmp/c.tsv" 2>/dev/null
-! cmp -s "$tmp/a.tsv" "$tmp/c.tsv"
+# (`!` and `&&` lists do not trip set -e, hence the explicit exits.)
+if cmp -s "$tmp/a.tsv" "$tmp/c.tsv"; then echo "seeds 3 and 4 gave the same rows"; exit 1; fi
 # Bad input: exit 2 (usage) / 1 (mesh), one message naming the problem.
 set +e
 "$tool" "$mesh" --configs 0 2>"$tmp/e1"; rc1=$?
 "$tool" "$tmp/missing.off" 2>"$tmp/e2"; rc2=$?
 set -e
-[ $rc1 -eq 2 ] && grep -q -- '--configs needs an integer in \[1, 1000000\]' "$tmp/e1"
-[ $rc2 -eq 1 ] && grep -q 'missing.off' "$tmp/e2"
+[ $rc1 -eq 2 ] || { echo "--configs 0: exit $rc1, expected 2"; exit 1; }
+grep -q -- '--configs: Value 0 not in range 1 to 1000000' "$tmp/e1"
+[ $rc2 -eq 1 ] || { echo "missing mesh: exit $rc2, expected 1"; exit 1; }
+grep -q 'missing.off' "$tmp/e2"
 echo "option_search_test: ok"
