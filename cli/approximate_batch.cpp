@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -260,7 +261,14 @@ int runApproximateBatch(const BatchRequest& req) {
       const int i = next.fetch_add(1);
       if (i >= n) return;
       JobResult& j = jobs[static_cast<std::size_t>(i)];
-      if (j.error.empty()) runJob(exe, req, threadsPerJob, tmpDir, i, &j);
+      if (j.error.empty()) {
+        try {  // e.g. std::bad_alloc: this mesh fails, the others go on
+          runJob(exe, req, threadsPerJob, tmpDir, i, &j);
+        } catch (const std::exception& e) {
+          j.ok = false;
+          j.error = j.mesh + ": " + e.what();
+        }
+      }
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
       failed += j.ok ? 0 : 1;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -19,15 +21,25 @@ void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
     for (int r = 0; r < rows; ++r) body(r);
     return;
   }
-  // Dynamic chunks: every row's output is independent of which worker computes it.
+  // Dynamic chunks: every row's output is independent of which worker computes it. The first
+  // exception of any worker (e.g. std::bad_alloc) stops the others and is rethrown here, so it
+  // reaches the command's handler instead of std::terminate.
   std::atomic<int> next{0};
   const int chunk = std::max(1, rows / (threads * 16));
+  std::mutex mutex;
+  std::exception_ptr failure;
   auto worker = [&]() {
-    for (;;) {
-      const int begin = next.fetch_add(chunk);
-      if (begin >= rows) return;
-      const int end = std::min(rows, begin + chunk);
-      for (int r = begin; r < end; ++r) body(r);
+    try {
+      for (;;) {
+        const int begin = next.fetch_add(chunk);
+        if (begin >= rows) return;
+        const int end = std::min(rows, begin + chunk);
+        for (int r = begin; r < end; ++r) body(r);
+      }
+    } catch (...) {
+      next = rows;
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
     }
   };
   std::vector<std::thread> pool;
@@ -35,6 +47,7 @@ void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 void parallelRanges(int count, int chunk, int threads,

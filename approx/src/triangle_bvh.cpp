@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <thread>
 
@@ -173,9 +174,22 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
     b.nodes.push_back({});
     const int mid = b.splitRange(0, n, &b.nodes[0]);
     Builder left{boxes, centroids, order, {}}, right{boxes, centroids, order, {}};
-    std::thread lt([&] { left.build(0, mid); });
-    right.build(mid, n);
+    std::exception_ptr leftFailure;  // rethrown here, not std::terminate in the thread
+    std::thread lt([&] {
+      try {
+        left.build(0, mid);
+      } catch (...) {
+        leftFailure = std::current_exception();
+      }
+    });
+    try {
+      right.build(mid, n);
+    } catch (...) {
+      lt.join();
+      throw;
+    }
     lt.join();
+    if (leftFailure) std::rethrow_exception(leftFailure);
     auto append = [&](const std::vector<BuildNode>& sub) {
       const int base = int(b.nodes.size());
       for (BuildNode bn : sub) {

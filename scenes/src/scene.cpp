@@ -17,6 +17,7 @@
 #include "ssv/geometry/distance.h"
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/geometry/random.h"
+#include "ssv/io/asset_path.h"
 #include "ssv/io/atomic_file.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
@@ -147,14 +148,18 @@ TriangleMesh normalised(TriangleMesh m, double size) {
   return m;
 }
 
-Result<TriangleMesh> loadMesh(const BodySpec& b, const std::string& folder) {
+Result<TriangleMesh> loadMesh(const BodySpec& b, const std::string& folder,
+                              const std::string& scene) {
   if (b.mesh == kTorus) {
     return normalised(makeTorus(kTorusR, kTorusr, kTorusMajor, kTorusMinor), b.size);
   }
   std::string path = b.mesh;
-  if (!folder.empty() && std::filesystem::path(path).is_relative() &&
-      std::filesystem::exists(std::filesystem::path(folder) / path)) {
-    path = (std::filesystem::path(folder) / path).string();
+  if (!folder.empty()) {  // a scene file's mesh: in its folder or the current directory only
+    const Result<std::filesystem::path> r = io::resolveReferencedMesh(folder, b.mesh);
+    if (!r) {
+      return Result<TriangleMesh>::failure(scene + ": body '" + b.name + "' mesh " + r.error());
+    }
+    path = r->string();
   }
   Result<TriangleMesh> raw = io::readMesh(path);
   if (!raw.ok()) return Result<TriangleMesh>::failure(raw.error());
@@ -380,7 +385,7 @@ Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
         std::fprintf(stderr, "scenes: loading %s (%zu/%zu)\n", b.mesh.c_str(), i + 1,
                      spec.bodies.size());
       }
-      Result<TriangleMesh> mesh = loadMesh(b, spec.folder);
+      Result<TriangleMesh> mesh = loadMesh(b, spec.folder, spec.name);
       if (!mesh.ok()) return Result<Scene>::failure(mesh.error());
       if (b.maxSSVs < 1) {
         return Result<Scene>::failure(spec.name + ": body '" + b.name + "' max_ssvs must be ≥ 1");

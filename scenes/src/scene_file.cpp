@@ -69,6 +69,7 @@ Result<SceneSpec> readSceneFile(const std::string& path) {
   SceneSpec s;
   s.name = std::filesystem::path(path).stem().string();
   s.folder = std::filesystem::path(path).parent_path().string();
+  if (s.folder.empty()) s.folder = ".";  // "" means a built-in scene (no folder restriction)
   try {
     if (j.contains("name")) s.name = j.at("name").get<std::string>();
     if (j.contains("ground")) s.ground = j.at("ground").get<bool>();

@@ -4,10 +4,13 @@
 // never a crash. Repaired classes (degenerate / duplicate triangles, orientation) give exit 0
 // and a warning line naming the file; --strict refuses the orientation ones instead.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
 #include "ssv/geometry/mesh_primitives.h"
@@ -145,6 +148,117 @@ TEST_F(BadInput, MalformedGltfAndGlb) {
   write("m.glb", glb);
   expectMeshRefused("m.glb", {"m.glb: malformed glTF"});
 }
+
+// ---- hostile assets (issue 24) --------------------------------------------------------------
+
+// A .gltf with one external buffer.
+std::string gltfWithBuffer(const std::string& uri, std::uint64_t byteLength) {
+  nlohmann::json j = {{"asset", {{"version", "2.0"}}},
+                      {"buffers", {{{"uri", uri}, {"byteLength", byteLength}}}}};
+  return j.dump();
+}
+
+TEST_F(BadInput, GltfUriDecodingToAFolderBesideIt) {
+  // The fuzz_gltf finding: "%%" decodes to NUL, so the path became the folder data/ beside the
+  // file; reading a folder gave std::bad_alloc and exit 134. Now a one-line refusal, exit 1.
+  fs::create_directories(dir_ / "data");
+  write("x.gltf", gltfWithBuffer("data%%%%%%:application/octet-stream;base65,AAAA", 4));
+  expectMeshRefused("x.gltf", {"x.gltf: buffer 0 uri 'data%%%%%%:application", "NUL byte"});
+  write("d.gltf", gltfWithBuffer("data", 4));
+  expectMeshRefused("d.gltf", {"d.gltf: buffer 0 uri 'data' is a folder, not a file"});
+}
+
+TEST_F(BadInput, GltfUrisLeavingTheAssetFolder) {
+  fs::create_symlink("/etc/hostname", dir_ / "host");
+  fs::create_directory_symlink("/etc", dir_ / "etc");
+  fs::create_symlink("/dev/zero", dir_ / "zero");
+  fs::create_symlink("/dev/urandom", dir_ / "urandom");
+  const struct {
+    const char* uri;
+    const char* problem;
+  } cases[] = {
+      {"../../../../../../etc/hostname", "leaves the asset's folder"},
+      {"/etc/hostname", "is an absolute path"},
+      {"/dev/zero", "is an absolute path"},
+      {"host", "leaves the asset's folder"},
+      {"etc/passwd", "leaves the asset's folder"},
+      {"zero", "leaves the asset's folder"},
+      {"urandom", "leaves the asset's folder"},
+      {"..", "leaves the asset's folder"},
+  };
+  for (const auto& c : cases) {
+    write("x.gltf", gltfWithBuffer(c.uri, 16));
+    expectMeshRefused("x.gltf", {"x.gltf: buffer 0 uri '", c.uri, c.problem});
+  }
+}
+
+TEST_F(BadInput, GltfDeclaredByteLengthHuge) {
+  write("a.bin", std::string(36, '\0'));
+  write("x.gltf", gltfWithBuffer("a.bin", 1ull << 62));
+  expectMeshRefused("x.gltf", {"x.gltf: buffer 0 uri 'a.bin' has 36 bytes but byteLength "
+                               "declares 4611686018427387904"});
+  write("y.gltf", gltfWithBuffer("a.bin", 8));
+  expectMeshRefused("y.gltf", {"y.gltf: buffer 0 uri 'a.bin' has 36 bytes, more than the 8"});
+}
+
+TEST_F(BadInput, MeshThatIsADeviceOrFifo) {
+  // The named file itself: a link to /dev/zero or a fifo is refused without reading (or
+  // blocking on) it.
+  fs::create_symlink("/dev/zero", dir_ / "zero.stl");
+  expectMeshRefused("zero.stl", {"zero.stl: is not a regular file"});
+  ASSERT_EQ(::mkfifo(path("pipe.off").c_str(), 0600), 0);
+  expectMeshRefused("pipe.off", {"pipe.off: is not a regular file"});
+}
+
+TEST_F(BadInput, BatchWithAHostileGltf) {
+  // Batch mode: the hostile mesh fails, the good one is written.
+  fs::create_directories(dir_ / "in" / "data");
+  spit(dir_ / "in" / "bad.gltf", gltfWithBuffer("data%%%%:x", 4));
+  spit(dir_ / "in" / "good.off", offText(cube()));
+  const CmdResult r = run("approximate " + path("in") + " -o " + path("out") +
+                          " --method components -q");
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE((r.out + r.err).find("bad.gltf: buffer 0 uri 'data%%%%:x' contains a NUL byte"),
+            std::string::npos)
+      << r.out << r.err;
+  EXPECT_EQ(files("out"), std::vector<std::string>{"good.ssv.json"});
+}
+
+TEST_F(BadInput, SceneFileMeshOutOfItsFolder) {
+  // A scene file's body mesh, like a glTF's buffers, stays inside the scene's folder (or the
+  // current directory, the source root here); scene errors exit 2 like the others (row 20).
+  fs::create_directories(dir_ / "sub");
+  writeOff("cube.off", cube());
+  write("sub/s.json", "{\"bodies\": [{\"mesh\": \"../cube.off\"}]}");
+  expectRefused("simulate " + path("sub/s.json") + " --quiet --cache ''", 2,
+                {"s: body '", "mesh '../cube.off' leaves the asset's folder"});
+  write("s.json", "{\"bodies\": [{\"mesh\": \"/dev/zero\"}]}");
+  expectRefused("simulate " + path("s.json") + " --quiet --cache ''", 2,
+                {"mesh '/dev/zero' leaves the asset's folder"});
+}
+
+#ifndef SSV_SANITIZED  // the sanitizers reserve terabytes of address space; no ulimit -v there
+TEST_F(BadInput, OutOfMemoryIsAOneLineError) {
+  // A distance field of 1024^3 cells does not fit in 1 GB of address space: std::bad_alloc
+  // reaches main, which prints one line and exits 1 (it used to be std::terminate, exit 134).
+  writeOff("cube.off", cube());
+  const std::vector<std::string> before = files();
+  const std::string err = (dir_ / "logs" / "oom.txt").string();
+  const std::string cmd = "ulimit -v 1000000; " + std::string(SSV_EXE) + " approximate " +
+                          path("cube.off") + " -o " + path("out.ssv.json") +
+                          " --grid 1024 -q 2>" + err;
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string text = slurp(err);
+  EXPECT_EQ(lineCount(text), 1) << text;
+  EXPECT_NE(text.find("ssv approximate " + path("cube.off") + ": out of memory"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(files(), before);
+}
+#endif
 
 TEST_F(BadInput, MissingFileAndUnknownFormat) {
   expectMeshRefused("missing.off", {"missing.off: cannot open"});

@@ -453,6 +453,91 @@ TEST(ReadGltf, Errors) {
   EXPECT_FALSE(readMesh(p).ok());
 }
 
+// Issue 24: external buffers are read only when they are regular files inside the .gltf's
+// folder of exactly the declared byteLength; every other reference is a one-line refusal that
+// names the file and the reference.
+TEST(ReadGltf, ExternalBufferInsideTheFolderIsRead) {
+  TempDir d;
+  GltfFixture fx;
+  fx.j["nodes"] = {{{"mesh", 0}}};
+  fx.j["scenes"] = {{{"nodes", {0}}}};
+  fx.j["images"] = {{{"uri", "zero"}}, {{"uri", "../../../../../../etc/hostname"}}};
+  std::filesystem::create_symlink("/dev/zero", d.file("zero"));  // images are never opened
+  d.write("cube bin.bin", fx.bin);
+  for (const char* uri : {"cube%20bin.bin", "cube+bin.bin", "./cube bin.bin"}) {
+    fx.j["buffers"][0]["uri"] = uri;
+    const Result<TriangleMesh> m = readMesh(d.write("c.gltf", fx.j.dump()));
+    ASSERT_TRUE(m.ok()) << uri << ": " << m.error();
+    EXPECT_EQ(m->numTriangles(), 12);
+    EXPECT_NEAR(analyzeMesh(*m).volume, 8.0, 1e-12);
+  }
+}
+
+TEST(ReadGltf, ExternalReferencesOutOfTheFolderAreRefused) {
+  TempDir d;
+  GltfFixture fx;
+  fx.j["nodes"] = {{{"mesh", 0}}};
+  fx.j["scenes"] = {{{"nodes", {0}}}};
+  d.write("c.bin", fx.bin);
+  std::filesystem::create_directories(d.file("data"));
+  std::filesystem::create_directories(d.file("sub"));
+  std::filesystem::create_symlink("/etc/hostname", d.file("host"));
+  std::filesystem::create_directory_symlink("/etc", d.file("etc"));
+  std::filesystem::create_symlink("/dev/zero", d.file("zero"));
+  std::filesystem::create_symlink("/dev/urandom", d.file("urandom"));
+  const struct {
+    const char* uri;
+    std::uint64_t byteLength;  // 0: the real size
+    const char* problem;
+  } cases[] = {
+      // the fuzzing finding: "%%" decodes to a NUL byte, which made the path the folder data/
+      {"data%%%%%%:application/octet-stream;base65,AAAA", 0, "contains a NUL byte"},
+      {"data", 0, "is a folder, not a file"},
+      {"../../../../../../etc/hostname", 0, "leaves the asset's folder"},
+      {"/etc/hostname", 0, "is an absolute path"},
+      {"/dev/zero", 0, "is an absolute path"},
+      {"host", 0, "leaves the asset's folder"},
+      {"etc/hostname", 0, "leaves the asset's folder"},
+      {"zero", 0, "leaves the asset's folder"},
+      {"urandom", 0, "leaves the asset's folder"},
+      {"sub", 0, "is a folder"},
+      {"missing.bin", 0, "does not exist"},
+      {"c.bin", 1ull << 62, "bytes but byteLength declares 4611686018427387904"},
+      {"c.bin", 100, "more than the 100 declared"},
+  };
+  for (const auto& c : cases) {
+    fx.j["buffers"][0] = {{"uri", c.uri}, {"byteLength", c.byteLength ? c.byteLength : fx.bin.size()}};
+    for (const std::string& file : {d.write("x.gltf", fx.j.dump()), d.write("x.glb", fx.glb())}) {
+      SCOPED_TRACE(file + " uri " + c.uri);
+      EXPECT_ERROR(readMesh(file), file, c.problem);
+      EXPECT_ERROR(readMesh(file), file, std::string("buffer 0 uri '") + std::string(c.uri).substr(0, 20));
+    }
+  }
+  // From a sub-folder, ../c.bin leaves the asset's folder too.
+  fx.j["buffers"][0] = {{"uri", "../c.bin"}, {"byteLength", fx.bin.size()}};
+  const std::string p = d.write("sub/x.gltf", fx.j.dump());
+  EXPECT_ERROR(readMesh(p), p, "leaves the asset's folder");
+}
+
+TEST(ReadGltf, InstancingBeyondTheBudgetIsRefused) {
+  TempDir d;
+  GltfFixture fx;
+  // 1000 nodes x 1000 primitives of the cube: 10^6 cubes (336 MB of mesh) from ~60 KB of JSON.
+  nlohmann::json prims = nlohmann::json::array();
+  for (int i = 0; i < 1000; ++i) prims.push_back(fx.j["meshes"][0]["primitives"][0]);
+  fx.j["meshes"][0]["primitives"] = prims;
+  fx.j["nodes"] = nlohmann::json::array();
+  for (int i = 0; i < 1000; ++i) fx.j["nodes"].push_back({{"mesh", 0}});
+  const std::string p = d.write("many.gltf", fx.gltfText());
+  EXPECT_ERROR(readMesh(p), p, "instances its meshes beyond 64 times the file's size");
+  // A few instances are fine: 3 nodes x 2 primitives = 6 coincident cubes, welded.
+  fx.j["meshes"][0]["primitives"] = {prims[0], prims[1]};
+  fx.j["nodes"] = {{{"mesh", 0}}, {{"mesh", 0}}, {{"mesh", 0}}};
+  const Result<TriangleMesh> m = readMesh(d.write("few.gltf", fx.gltfText()));
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_EQ(m->numTriangles(), 6 * 12);
+}
+
 TEST(ReadMesh, PathErrors) {
   TempDir d;
   std::string p = d.write("x.xyz", "hello");

@@ -9,6 +9,7 @@
 
 #include "app_common.h"
 #include "ssv/approx/sketch.h"
+#include "ssv/io/asset_path.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/ssv_json.h"
 #include "ssv/viewer/app.h"
@@ -53,12 +54,14 @@ class ViewApp {
         *error = a.error();
         return false;
       }
-      std::string meshPath = a->sourcePath;
-      if (!std::filesystem::exists(meshPath)) {
-        const auto alt = std::filesystem::path(f).parent_path() / meshPath;
-        if (std::filesystem::exists(alt)) meshPath = alt.string();
+      // Only a regular file in the JSON's folder or the current directory (issue 24).
+      const Result<std::filesystem::path> meshPath =
+          io::resolveReferencedMesh(std::filesystem::path(f).parent_path(), a->sourcePath);
+      if (!meshPath) {
+        *error = f + ": source.path " + meshPath.error();
+        return false;
       }
-      auto m = io::readMesh(meshPath);
+      auto m = io::readMesh(meshPath->string());
       if (!m) {
         *error = f + ": cannot read its mesh: " + m.error();
         return false;

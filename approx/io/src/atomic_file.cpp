@@ -1,11 +1,13 @@
 #include "ssv/io/atomic_file.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 
@@ -39,22 +41,30 @@ Status writeFileAtomic(const std::string& path, std::string_view bytes) {
 
 Result<std::string> readFile(const std::string& path) {
   using R = Result<std::string>;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return R::failure(path + ": cannot open (" + std::strerror(errno) + ")");
+  // O_NONBLOCK: opening a fifo must not wait for a writer (it is then refused as not regular).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return R::failure(path + ": cannot open (" + std::strerror(errno) + ")");
   struct stat st {};
-  if (::fstat(::fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-    std::fclose(f);
-    return R::failure(path + ": is a directory, not a file");
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const bool dir = S_ISDIR(st.st_mode);
+    ::close(fd);
+    return R::failure(path + (dir ? ": is a directory, not a file"
+                                  : ": is not a regular file (a device, fifo or socket)"));
+  }
+  if (st.st_size > static_cast<off_t>(INT32_MAX)) {
+    ::close(fd);
+    return R::failure(path + ": is larger than 2 GiB, which is not supported");
   }
   std::string data;
   if (st.st_size > 0) data.reserve(static_cast<size_t>(st.st_size));
   char buf[1 << 16];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  const bool failed = std::ferror(f) != 0;
-  const std::string reason = failed ? std::strerror(errno) : "";
-  std::fclose(f);
-  if (failed) return R::failure(path + ": read error (" + reason + ")");
+  ssize_t n = 0;
+  while ((n = ::read(fd, buf, sizeof buf)) > 0 && data.size() <= static_cast<size_t>(INT32_MAX)) {
+    data.append(buf, static_cast<size_t>(n));
+  }
+  const std::string reason = n < 0 ? std::strerror(errno) : "";
+  ::close(fd);
+  if (n < 0) return R::failure(path + ": read error (" + reason + ")");
   return data;
 }
 

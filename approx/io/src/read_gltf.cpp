@@ -3,15 +3,22 @@
 // node when the file has no scenes), with node transforms (matrix or TRS) applied; subtrees
 // hidden with KHR_node_visibility are skipped. A mirroring
 // transform (negative determinant) reverses the winding so triangles stay outward-facing.
-// Images are not decoded. Every accessor read is bounds-checked here, independently of
-// tinygltf, so a malformed file gives an error and never an out-of-range read.
+// Images are neither read nor decoded. Every accessor read is bounds-checked here, independently
+// of tinygltf, so a malformed file gives an error and never an out-of-range read. External
+// files go through the toolkit's own tinygltf::FsCallbacks (GltfFiles below): only the buffers'
+// URIs, each a regular file inside the asset's folder of exactly its declared byteLength.
 #include <tiny_gltf.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
 #include "mesh_readers.h"
+#include "ssv/io/asset_path.h"
 
 namespace ssv::io::detail {
 
@@ -30,6 +37,128 @@ std::string oneLine(std::string s) {
   if (s.size() > 300) s = s.substr(0, 300) + "...";
   return s;
 }
+
+/// A URI for messages: printable ASCII, at most 120 characters.
+std::string shownUri(std::string_view uri) {
+  std::string r = "'";
+  for (char c : uri.substr(0, 120)) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    r += (u >= 32 && u < 127) ? c : '?';
+  }
+  return r + (uri.size() > 120 ? "...'" : "'");
+}
+
+/// tinygltf's URI decoding of external file names (dlib::urldecode: '+' is a space, "%XY" a
+/// byte, a non-hex digit counting as 0), so the files checked here are the ones it asks for.
+std::string urlDecode(std::string_view s) {
+  auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return 0;
+  };
+  std::string r;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '+') {
+      r += ' ';
+    } else if (s[i] == '%' && s.size() > i + 2) {
+      r += static_cast<char>((hex(s[i + 1]) << 4) | hex(s[i + 2]));
+      i += 2;
+    } else {
+      r += s[i];
+    }
+  }
+  return r;
+}
+
+/// The JSON text of a .gltf, or the JSON chunk of a .glb ("" when there is none).
+std::string_view gltfJson(std::string_view data, bool binary) {
+  if (!binary) return data;
+  if (data.size() < 20) return {};
+  std::uint32_t length = 0;
+  std::memcpy(&length, data.data() + 12, 4);
+  if (data.substr(16, 4) != "JSON" || length > data.size() - 20) return {};
+  return data.substr(20, length);
+}
+
+/// The external files a glTF may read (tinygltf::FsCallbacks user data): every buffer URI that
+/// is not a data URI, checked with resolveAssetReference against the asset's folder and its
+/// declared byteLength before tinygltf allocates anything for it. The callbacks open nothing
+/// else: image URIs and tinygltf's fallback search in "." find no file.
+class GltfFiles {
+ public:
+  /// Checks the buffers of `json`; a refusal names the buffer and its URI. A JSON that does not
+  /// parse allows no external file (tinygltf then reports the syntax error).
+  Status check(std::string_view json, const std::string& baseDir, const std::string& name) {
+    const nlohmann::json j = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
+    if (!j.is_object() || !j.contains("buffers") || !j["buffers"].is_array()) return {};
+    const nlohmann::json& buffers = j["buffers"];
+    for (size_t i = 0; i < buffers.size(); ++i) {
+      const nlohmann::json& b = buffers[i];
+      if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+      const std::string uri = b["uri"].get<std::string>();
+      if (tinygltf::IsDataURI(uri)) continue;
+      const std::string what = name + ": buffer " + std::to_string(i) + " uri " + shownUri(uri);
+      if (!b.contains("byteLength") || !b["byteLength"].is_number_unsigned()) {
+        return Status::failure(what + " has no valid byteLength");
+      }
+      const std::uintmax_t declared = b["byteLength"].get<std::uintmax_t>();
+      Result<std::filesystem::path> file = resolveAssetReference(baseDir, urlDecode(uri), declared);
+      if (!file) return Status::failure(what + " " + file.error());
+      std::error_code ec;
+      const std::uintmax_t size = std::filesystem::file_size(*file, ec);
+      if (ec || size != declared) {
+        return Status::failure(what + " has " + std::to_string(size) +
+                               " bytes but byteLength declares " + std::to_string(declared));
+      }
+      allowed_[file->string()] = declared;
+    }
+    return {};
+  }
+
+  tinygltf::FsCallbacks callbacks() {
+    return {&exists, &expand, &read, &write, this};
+  }
+
+ private:
+  // The allowed entry for a path tinygltf asks for (canonical paths compared), or nullptr.
+  const std::pair<const std::string, std::uintmax_t>* find(const std::string& path) const {
+    if (path.find('\0') != std::string::npos) return nullptr;
+    std::error_code ec;
+    const std::filesystem::path c = std::filesystem::canonical(path, ec);
+    if (ec) return nullptr;
+    const auto it = allowed_.find(c.string());
+    return it == allowed_.end() ? nullptr : &*it;
+  }
+  static bool exists(const std::string& path, void* self) {
+    return static_cast<GltfFiles*>(self)->find(path) != nullptr;
+  }
+  static std::string expand(const std::string& path, void*) { return path; }  // no ~ or $VAR
+  static bool read(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                   void* self) {
+    const auto* entry = static_cast<GltfFiles*>(self)->find(path);
+    std::error_code ec;
+    if (!entry || !std::filesystem::is_regular_file(entry->first, ec) ||
+        std::filesystem::file_size(entry->first, ec) != entry->second) {
+      if (err) *err = "not a file this asset may read";
+      return false;
+    }
+    std::ifstream in(entry->first, std::ios::binary);
+    out->resize(static_cast<size_t>(entry->second));
+    in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(out->size()));
+    if (!in || in.gcount() != static_cast<std::streamsize>(out->size())) {
+      out->clear();
+      if (err) *err = "read error";
+      return false;
+    }
+    return true;
+  }
+  static bool write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+    return false;
+  }
+
+  std::map<std::string, std::uintmax_t> allowed_;
+};
 
 Eigen::Matrix4d nodeMatrix(const tinygltf::Node& n) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
@@ -51,10 +180,15 @@ Eigen::Matrix4d nodeMatrix(const tinygltf::Node& n) {
   return t * r * s;
 }
 
+/// The mesh built from a glTF takes at most this many times the bytes of the file and its buffers.
+constexpr size_t kBudgetFactor = 64;
+
 class GltfMeshBuilder {
  public:
-  GltfMeshBuilder(const tinygltf::Model& model, const std::string& name)
-      : model_(model), name_(name) {}
+  /// `budgetBytes`: the most the triangles and vertices built may take (instancing a mesh
+  /// from many nodes or primitives must not make a small file allocate without bound).
+  GltfMeshBuilder(const tinygltf::Model& model, const std::string& name, size_t budgetBytes)
+      : model_(model), name_(name), budgetBytes_(budgetBytes) {}
 
   Status addNode(int nodeIndex, const Eigen::Matrix4d& parent, int depth) {
     if (nodeIndex < 0 || nodeIndex >= static_cast<int>(model_.nodes.size())) {
@@ -104,6 +238,13 @@ class GltfMeshBuilder {
 
  private:
   Status fail(const std::string& msg) const { return Status::failure(name_ + ": " + msg); }
+
+  Status charge(size_t bytes, const std::string& what) {
+    used_ += bytes;
+    if (used_ <= budgetBytes_) return {};
+    return fail(what + ": the scene instances its meshes beyond " + std::to_string(kBudgetFactor) +
+                " times the file's size, which is not supported");
+  }
 
   struct View {
     const unsigned char* data = nullptr;  // nullptr: accessor without bufferView (all zeros)
@@ -194,6 +335,7 @@ class GltfMeshBuilder {
     if (pv.count > static_cast<size_t>(INT32_MAX) - static_cast<size_t>(base)) {
       return fail(what + " has too many vertices");
     }
+    if (Status s = charge(pv.count * sizeof(Vec3), what); !s) return s;
     const Mat3 lin = world.block<3, 3>(0, 0);
     const Vec3 off = world.block<3, 1>(0, 3);
     for (size_t i = 0; i < pv.count; ++i) {
@@ -224,6 +366,7 @@ class GltfMeshBuilder {
       idx.resize(pv.count);
       for (size_t i = 0; i < pv.count; ++i) idx[i] = static_cast<std::int64_t>(i);
     }
+    if (Status s = charge(idx.size() * sizeof(std::array<int, 3>), what); !s) return s;
     const bool mirror = lin.determinant() < 0;
     auto emit = [&](std::int64_t a, std::int64_t b, std::int64_t c) {
       std::array<int, 3> t = {base + static_cast<int>(a), base + static_cast<int>(b),
@@ -250,6 +393,8 @@ class GltfMeshBuilder {
   TriangleMesh out_;
   std::set<int> onPath_;
   size_t visits_ = 0;
+  size_t budgetBytes_ = 0;
+  size_t used_ = 0;
 };
 
 }  // namespace
@@ -258,11 +403,14 @@ Result<TriangleMesh> parseGltf(std::string_view data, const std::string& name,
                                const std::string& baseDir) {
   using R = Result<TriangleMesh>;
   if (data.size() > 0xFFFFFFFFull) return R::failure(name + ": file too large for glTF");
+  const bool binary = data.size() >= 4 && data.substr(0, 4) == "glTF";
+  GltfFiles files;
+  if (Status s = files.check(gltfJson(data, binary), baseDir, name); !s) return R::failure(s.error());
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skipImage, nullptr);
+  loader.SetFsCallbacks(files.callbacks());
   tinygltf::Model model;
   std::string err, warn;
-  const bool binary = data.size() >= 4 && data.substr(0, 4) == "glTF";
   bool ok = false;
   if (binary) {
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn,
@@ -280,7 +428,9 @@ Result<TriangleMesh> parseGltf(std::string_view data, const std::string& name,
       return R::failure(name + ": requires the glTF extension " + ext + ", which is not supported");
     }
   }
-  GltfMeshBuilder builder(model, name);
+  size_t inputBytes = data.size();
+  for (const tinygltf::Buffer& b : model.buffers) inputBytes += b.data.size();
+  GltfMeshBuilder builder(model, name, kBudgetFactor * inputBytes);
   std::vector<int> roots;
   if (!model.scenes.empty()) {
     int s = model.defaultScene;

@@ -226,12 +226,24 @@ Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
   if (vx < 0 || vy < 0 || vz < 0) return fail("the vertex element lacks an x, y or z property");
   if (!faceEl || faceEl->count == 0) return fail("PLY file has no faces (a point cloud?)");
   if (faceList < 0) return fail("the face element has no integer list of vertex indices");
-  // Every element instance takes at least one byte: refuse absurd counts before allocating.
+  // Every element instance takes at least one byte and at least its properties' bytes (binary:
+  // the scalars and list counts; ASCII: a digit and a separator each): refuse counts that the
+  // data after the header cannot hold before allocating anything for them.
+  const std::uint64_t dataBytes = data.size() - std::min(data.size(), lr.position());
   for (const PlyElement& e : elements) {
-    if (e.count > static_cast<std::int64_t>(data.size())) {
+    std::uint64_t minBytes = 0;
+    bool scalars = true;  // binary scalar vertices get the exact message further down
+    for (const PlyProperty& p : e.properties) {
+      scalars = scalars && !p.isList();
+      minBytes += format == Format::kAscii ? 2 : typeSize(p.isList() ? p.countType : p.type);
+    }
+    minBytes = std::max<std::uint64_t>(minBytes, 1);
+    const bool exactLater = format != Format::kAscii && scalars && &e == vertexEl;
+    if (e.count > static_cast<std::int64_t>(data.size()) ||
+        (!exactLater && static_cast<std::uint64_t>(e.count) > (dataBytes + 1) / minBytes)) {
       return fail("header declares " + std::to_string(e.count) + " " + e.name +
-                  " elements but the file has only " + std::to_string(data.size()) +
-                  " bytes (truncated?)");
+                  " elements but the file has only " + std::to_string(dataBytes) +
+                  " bytes of data (truncated?)");
     }
   }
 

@@ -25,7 +25,8 @@ namespace ssv::scenes {
 struct BodySpec {
   std::string name;
   /// "torus" (makeTorus(1, 0.25, 50, 20): 2,000 triangles, R = 1 m, r = 0.25 m) or a mesh
-  /// file path (relative paths are resolved against the scene file's folder, then the cwd).
+  /// file path (relative paths are resolved against the scene file's folder, then the cwd; the
+  /// file must lie inside one of the two: io::resolveReferencedMesh).
   std::string mesh;
   /// Scale: > 0 → the longest bounding-box edge becomes `size` metres; ≤ 0 → unit scale.
   /// The mesh is always re-centred on its bounding-box centre.

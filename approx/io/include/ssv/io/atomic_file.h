@@ -13,7 +13,8 @@ namespace ssv::io {
 /// Writes `bytes` to `path` atomically. Error message names the path and the OS reason.
 Status writeFileAtomic(const std::string& path, std::string_view bytes);
 
-/// Reads a whole file. Error message names the path and the OS reason.
+/// Reads a whole regular file (a folder, device, fifo or socket is refused without blocking).
+/// Error message names the path and the OS reason.
 Result<std::string> readFile(const std::string& path);
 
 }  // namespace ssv::io
