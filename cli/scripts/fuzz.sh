@@ -1,18 +1,30 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of a fuzzer build for SECONDS each, nproc targets at a time:
+# Runs every libFuzzer target of a fuzzer build for SECONDS each, SSV_FUZZ_JOBS (nproc) at a time:
 #   bash cli/scripts/fuzz.sh [SECONDS_PER_TARGET=60] [BUILD_DIR=build-asan]
+# and folds a campaign's corpus into the committed seeds:
+#   bash cli/scripts/fuzz.sh merge [BUILD_DIR=build-asan]
 # CI (cli/scripts/test.sh) runs it for a few seconds per target; for a real campaign run e.g.
-#   bash cli/scripts/fuzz.sh 600
+#   SSV_FUZZ_JOBS=1 bash cli/scripts/fuzz.sh 600 2>&1 | tee out/fuzz/campaign.log
 # The build comes from `cmake --preset asan && cmake --build --preset asan --target fuzzers`
 # (clang, ASan + UBSan, SSV_BUILD_FUZZERS=ON). Seeds: tests/fuzz/corpus/<target>/ (read only);
-# new corpus units go to out/fuzz/corpus/<target>/ (kept between runs), crashes to
-# out/fuzz/crashes/<target>/ (reproduce: BUILD_DIR/tests/fuzz/fuzz_<target> CRASH_FILE).
+# the corpus grows in out/fuzz/corpus/<target>/ (kept between runs and minimised with
+# -merge=1 after each run), crashes go to out/fuzz/crashes/<target>/ (reproduce:
+# BUILD_DIR/tests/fuzz/fuzz_<target> CRASH_FILE). `merge` adds to tests/fuzz/corpus/<target>/
+# only the units of out/fuzz/corpus/<target>/ that reach coverage the seeds do not (-merge=1).
 # Exit status: non-zero when any target found a crash, leak, timeout or failed invariant.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+MODE=fuzz
+if [ "${1:-}" = merge ]; then
+  MODE=merge
+  shift
+fi
 SECONDS_PER_TARGET=${1:-60}
+[ "$MODE" = merge ] && SECONDS_PER_TARGET=0
 BUILD=${2:-build-asan}
+[ "$MODE" = merge ] && BUILD=${1:-build-asan}
 OUT=${SSV_FUZZ_OUT:-out/fuzz}
+JOBS=${SSV_FUZZ_JOBS:-$(nproc)}
 targets=()
 for f in "$BUILD"/tests/fuzz/fuzz_*; do
   [ -x "$f" ] || continue
@@ -29,22 +41,50 @@ if [ ${#targets[@]} -eq 0 ]; then
 fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
+FLAGS="-max_len=65536 -timeout=20 -rss_limit_mb=2048"
 run_one() {  # target
   local t=$1 name=${1#fuzz_}
   mkdir -p "$OUT/corpus/$name" "$OUT/crashes/$name" "$OUT/logs"
-  local seeds=tests/fuzz/corpus/$name
+  local seeds=tests/fuzz/corpus/$name log=$OUT/logs/$name.log
   [ -d "$seeds" ] || seeds=
-  if "$BUILD/tests/fuzz/$t" -max_total_time="$SECONDS_PER_TARGET" -max_len=65536 -timeout=20 \
-      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$OUT/crashes/$name/" \
-      "$OUT/corpus/$name" $seeds >"$OUT/logs/$name.log" 2>&1; then
-    echo "fuzz: $t ok ($(grep -o 'stat::number_of_executed_units: *[0-9]*' "$OUT/logs/$name.log" | grep -o '[0-9]*$') runs, corpus $(ls "$OUT/corpus/$name" | wc -l))"
-  else
-    echo "fuzz: $t FAILED, log $OUT/logs/$name.log, inputs in $OUT/crashes/$name/:" >&2
-    grep -E "ERROR|fuzz invariant|runtime error|SUMMARY" "$OUT/logs/$name.log" | head -5 >&2
+  if ! "$BUILD/tests/fuzz/$t" -max_total_time="$SECONDS_PER_TARGET" $FLAGS -print_final_stats=1 \
+      -artifact_prefix="$OUT/crashes/$name/" "$OUT/corpus/$name" $seeds >"$log" 2>&1; then
+    echo "fuzz: $t FAILED, log $log, inputs in $OUT/crashes/$name/:" >&2
+    grep -E "ERROR|fuzz invariant|runtime error|SUMMARY" "$log" | head -5 >&2
     return 1
   fi
+  local runs rss before
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$')
+  rss=$(grep -o 'stat::peak_rss_mb: *[0-9]*' "$log" | grep -o '[0-9]*$')
+  before=$(ls "$OUT/corpus/$name" | wc -l)
+  # Minimise the kept corpus: a fresh folder with the units that cover everything it did.
+  rm -rf "$OUT/corpus/$name.min" && mkdir -p "$OUT/corpus/$name.min"
+  if "$BUILD/tests/fuzz/$t" -merge=1 $FLAGS "$OUT/corpus/$name.min" "$OUT/corpus/$name" \
+      >"$OUT/logs/$name.merge.log" 2>&1; then
+    rm -rf "$OUT/corpus/$name" && mv "$OUT/corpus/$name.min" "$OUT/corpus/$name"
+  else
+    echo "fuzz: $t corpus merge failed (log $OUT/logs/$name.merge.log); corpus kept as is" >&2
+    rm -rf "$OUT/corpus/$name.min"
+  fi
+  echo "fuzz: $t ok ($runs runs in ${SECONDS_PER_TARGET} s, peak RSS ${rss} MB, corpus $before -> $(ls "$OUT/corpus/$name" | wc -l) units, $(du -sk "$OUT/corpus/$name" | cut -f1) KiB)"
 }
-export -f run_one
-export BUILD OUT SECONDS_PER_TARGET
-echo "fuzz: ${#targets[@]} targets x ${SECONDS_PER_TARGET} s, $(nproc) at a time" >&2
-printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} bash -c 'run_one {}'
+merge_one() {  # target: seeds += the campaign units with new coverage
+  local t=$1 name=${1#fuzz_}
+  [ -d "$OUT/corpus/$name" ] || { echo "fuzz: $t no corpus in $OUT/corpus/$name" >&2; return 0; }
+  mkdir -p "tests/fuzz/corpus/$name"
+  local before
+  before=$(ls "tests/fuzz/corpus/$name" | wc -l)
+  "$BUILD/tests/fuzz/$t" -merge=1 $FLAGS "tests/fuzz/corpus/$name" "$OUT/corpus/$name" \
+    >"$OUT/logs/$name.commit-merge.log" 2>&1 || { echo "fuzz: $t merge FAILED" >&2; return 1; }
+  echo "fuzz: $t tests/fuzz/corpus/$name $before -> $(ls "tests/fuzz/corpus/$name" | wc -l) units, $(du -sk "tests/fuzz/corpus/$name" | cut -f1) KiB"
+}
+export -f run_one merge_one
+export BUILD OUT SECONDS_PER_TARGET FLAGS
+mkdir -p "$OUT/logs"
+if [ "$MODE" = merge ]; then
+  printf '%s\n' "${targets[@]}" | xargs -P "$JOBS" -I{} bash -c 'merge_one {}'
+  exit
+fi
+echo "fuzz: ${#targets[@]} targets x ${SECONDS_PER_TARGET} s, $JOBS at a time" >&2
+printf '%s\n' "${targets[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_one {}'

@@ -144,6 +144,21 @@ def seeds_gltf():
     glb = b"glTF" + struct.pack("<II", 2, 12 + len(glb)) + glb
     put("gltf", "tet_nodes.glb", glb)
     put("gltf", "truncated.glb", glb[: len(glb) // 2])
+    # External URIs against the fuzzer's scratch folder (mesh_reader_fuzzer.cpp): a.bin is one
+    # triangle (42 bytes); the others must be refused (folder, links out, devices, sizes).
+    doc, _ = gltf_doc([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2)])
+    for name, uri, length in [("ext_ok", "a.bin", 42), ("ext_space", "a+b.bin", 42),
+                              ("ext_inlink", "inlink/a.bin", 42), ("ext_sub", "sub/../a.bin", 42),
+                              ("ext_folder", "data", 42), ("ext_nul", "data%%%%%%:x", 42),
+                              ("ext_host", "host", 42), ("ext_outdir", "outdir/hostname", 42),
+                              ("ext_up", "up/etc/hostname", 42),
+                              ("ext_dotdot", "../../../../../../etc/hostname", 42),
+                              ("ext_abs", "/etc/hostname", 42), ("ext_zero", "zero", 42),
+                              ("ext_urandom", "urandom", 42), ("ext_huge", "a.bin", 2 ** 62),
+                              ("ext_short", "a.bin", 41)]:
+        d = json.loads(json.dumps(doc))
+        d["buffers"][0].update({"uri": uri, "byteLength": length})
+        put("gltf", name + ".gltf", json.dumps(d))
 
 
 def seeds_ssv_json():

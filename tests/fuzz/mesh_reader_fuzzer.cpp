@@ -1,20 +1,74 @@
 // libFuzzer target for one mesh reader (compiled once per format with SSV_FUZZ_FORMAT = kOff,
 // kObj, kStl, kPly, kGltf): readMeshFromMemory must refuse or return a valid mesh, and on
 // success analyzeMesh / prepareMesh must not crash and keep their own invariants.
+// The input is named inside a scratch folder (made once, removed at exit) that holds what a
+// glTF's external URIs may decode to: a valid buffer a.bin (one triangle: 3 float VEC3 + 3
+// ushort indices, 42 bytes) also as "a b.bin" and sub/a.bin, folders data/ and sub/, links to
+// /etc/hostname, /etc, .., sub, /dev/zero and /dev/urandom (no fifo: opening one blocks).
+// The reader may read a.bin, "a b.bin", sub/a.bin and inlink/a.bin, and nothing else.
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
 #include <string_view>
 
 #include "fuzz_check.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
 
+namespace {
+
+std::string& scratchFolder() {
+  static std::string folder;
+  return folder;
+}
+
+void removeScratch() {
+  std::error_code ec;
+  std::filesystem::remove_all(scratchFolder(), ec);
+}
+
+void makeScratch() {
+  namespace fs = std::filesystem;
+  std::string tmpl = (fs::temp_directory_path() / "ssv_fuzz_XXXXXX").string();
+  if (::mkdtemp(tmpl.data()) == nullptr) std::abort();
+  const fs::path d = tmpl;
+  scratchFolder() = tmpl;
+  std::atexit(removeScratch);
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::uint16_t idx[3] = {0, 1, 2};
+  fs::create_directories(d / "data");
+  fs::create_directories(d / "sub" / "data");
+  for (const fs::path& p : {d / "a.bin", d / "a b.bin", d / "sub" / "a.bin"}) {
+    std::ofstream f(p, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(v), sizeof v);
+    f.write(reinterpret_cast<const char*>(idx), sizeof idx);
+  }
+  std::error_code ec;  // links whose target is missing on this machine are still made
+  fs::create_symlink("/etc/hostname", d / "host", ec);
+  fs::create_directory_symlink("/etc", d / "outdir", ec);
+  fs::create_directory_symlink("..", d / "up", ec);
+  fs::create_directory_symlink("sub", d / "inlink", ec);
+  fs::create_symlink("/dev/zero", d / "zero", ec);
+  fs::create_symlink("/dev/urandom", d / "urandom", ec);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  makeScratch();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ssv;
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  // A name in a folder that does not exist: glTF external URIs cannot reach real files.
   const Result<TriangleMesh> mesh = io::readMeshFromMemory(
-      bytes, io::MeshFormat::SSV_FUZZ_FORMAT, "/nonexistent-ssv-fuzz/input");
+      bytes, io::MeshFormat::SSV_FUZZ_FORMAT, scratchFolder() + "/input");
   if (!mesh.ok()) {
     SSV_FUZZ_CHECK(!mesh.error().empty(), "empty error message");
     return 0;
