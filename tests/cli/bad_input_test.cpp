@@ -362,6 +362,26 @@ TEST_F(BadInput, SsvJsonMalformedAndSchemaViolations) {
   EXPECT_FALSE(fs::exists(path("x.png")));
 }
 
+TEST_F(BadInput, SsvJsonSourcePathOutOfItsFolder) {
+  // `ssv view X.ssv.json` opens source.path only inside the JSON's folder or the current
+  // directory (the source root here), before any window.
+  writeOff("cube.off", cube());
+  ASSERT_EQ(run("approximate " + path("cube.off") + " -o " + path("c.ssv.json") +
+                " --method components -q")
+                .code,
+            0);
+  fs::create_symlink("/etc/hostname", dir_ / "host.off");
+  nlohmann::json j = nlohmann::json::parse(slurp(dir_ / "c.ssv.json"));
+  for (const char* source : {"/etc/hostname", "../../../../../../etc/hostname", "host.off"}) {
+    j["source"]["path"] = source;
+    write("c.ssv.json", j.dump());
+    CmdResult r = run("view " + path("c.ssv.json") + " --screenshot " + path("x.png"));
+    if (r.err.find("built without the viewer") != std::string::npos) GTEST_SKIP();
+    expectRefused("view " + path("c.ssv.json") + " --screenshot " + path("x.png"), 1,
+                  {"c.ssv.json: source.path '", source, "' leaves the asset's folder"});
+  }
+}
+
 TEST_F(BadInput, EditScriptSchemaViolation) {
   writeOff("caps.off", capsule());
   write("edits.json", "[{\"op\": \"explode\", \"stroke\": [[0, 0]]}]");
