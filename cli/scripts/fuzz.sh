@@ -67,7 +67,7 @@ run_one() {  # target
     echo "fuzz: $t corpus merge failed (log $OUT/logs/$name.merge.log); corpus kept as is" >&2
     rm -rf "$OUT/corpus/$name.min"
   fi
-  echo "fuzz: $t ok ($runs runs in ${SECONDS_PER_TARGET} s, peak RSS ${rss} MB, corpus $before -> $(ls "$OUT/corpus/$name" | wc -l) units, $(du -sk "$OUT/corpus/$name" | cut -f1) KiB)"
+  echo "fuzz: $t ok ($runs runs in ${SECONDS_PER_TARGET} s, peak RSS ${rss} MB, corpus $before -> $(ls "$OUT/corpus/$name" | wc -l) units, $(cat "$OUT/corpus/$name"/* 2>/dev/null | wc -c) bytes)"
 }
 merge_one() {  # target: seeds += the campaign units with new coverage
   local t=$1 name=${1#fuzz_}
@@ -77,7 +77,7 @@ merge_one() {  # target: seeds += the campaign units with new coverage
   before=$(ls "tests/fuzz/corpus/$name" | wc -l)
   "$BUILD/tests/fuzz/$t" -merge=1 $FLAGS "tests/fuzz/corpus/$name" "$OUT/corpus/$name" \
     >"$OUT/logs/$name.commit-merge.log" 2>&1 || { echo "fuzz: $t merge FAILED" >&2; return 1; }
-  echo "fuzz: $t tests/fuzz/corpus/$name $before -> $(ls "tests/fuzz/corpus/$name" | wc -l) units, $(du -sk "tests/fuzz/corpus/$name" | cut -f1) KiB"
+  echo "fuzz: $t tests/fuzz/corpus/$name $before -> $(ls "tests/fuzz/corpus/$name" | wc -l) units, $(cat "tests/fuzz/corpus/$name"/* 2>/dev/null | wc -c) bytes"
 }
 export -f run_one merge_one
 export BUILD OUT SECONDS_PER_TARGET FLAGS
