@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <new>
+#include <stdexcept>
 #include <vector>
 
 namespace ssv::approx {
@@ -38,6 +40,26 @@ TEST(Parallel, RowsRunEveryRowOnceAndWorkerCountResolvesZero) {
   for (const auto& s : seen) EXPECT_EQ(s.load(), 1);
   EXPECT_EQ(workerCount(3), 3);
   EXPECT_GE(workerCount(0), 1);
+}
+
+TEST(Parallel, AWorkersExceptionReachesTheCaller) {
+  // std::bad_alloc in one row (on a worker thread or the caller's) is rethrown by
+  // parallelRows, not std::terminate; the other workers stop taking rows.
+  for (int threads : {1, 2, 4}) {
+    std::atomic<int> ran{0};
+    EXPECT_THROW(parallelRows(10000, threads,
+                              [&](int r) {
+                                ran.fetch_add(1);
+                                if (r == 37) throw std::bad_alloc();
+                              }),
+                 std::bad_alloc)
+        << threads << " threads";
+    EXPECT_LT(ran.load(), 10000) << threads << " threads";
+  }
+  EXPECT_THROW(parallelRanges(100, 7, 3, [](int, int b, int) {
+                 if (b >= 50) throw std::runtime_error("range");
+               }),
+               std::runtime_error);
 }
 
 }  // namespace
