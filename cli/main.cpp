@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
                  oneLine(e.what()).c_str());
     return 1;
   } catch (...) {
-    std::fprintf(stderr, "%s: internal error (unknown exception)\n", commandLine(argc, argv).c_str());
+    std::fprintf(stderr, "%s: internal error (unknown exception)\n",
+                 commandLine(argc, argv).c_str());
     return 1;
   }
   std::fprintf(stderr, "ssv: unknown command '%s' (run 'ssv --help')\n", cmd.c_str());

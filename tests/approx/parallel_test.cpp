@@ -56,9 +56,10 @@ TEST(Parallel, AWorkersExceptionReachesTheCaller) {
         << threads << " threads";
     EXPECT_LT(ran.load(), 10000) << threads << " threads";
   }
-  EXPECT_THROW(parallelRanges(100, 7, 3, [](int, int b, int) {
-                 if (b >= 50) throw std::runtime_error("range");
-               }),
+  EXPECT_THROW(parallelRanges(100, 7, 3,
+                              [](int, int b, int) {
+                                if (b >= 50) throw std::runtime_error("range");
+                              }),
                std::runtime_error);
 }
 

@@ -215,8 +215,8 @@ TEST_F(BadInput, BatchWithAHostileGltf) {
   fs::create_directories(dir_ / "in" / "data");
   spit(dir_ / "in" / "bad.gltf", gltfWithBuffer("data%%%%:x", 4));
   spit(dir_ / "in" / "good.off", offText(cube()));
-  const CmdResult r = run("approximate " + path("in") + " -o " + path("out") +
-                          " --method components -q");
+  const CmdResult r =
+      run("approximate " + path("in") + " -o " + path("out") + " --method components -q");
   EXPECT_EQ(r.signal, 0);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE((r.out + r.err).find("bad.gltf: buffer 0 uri 'data%%%%:x' contains a NUL byte"),
@@ -246,15 +246,14 @@ TEST_F(BadInput, OutOfMemoryIsAOneLineError) {
   const std::vector<std::string> before = files();
   const std::string err = (dir_ / "logs" / "oom.txt").string();
   const std::string cmd = "ulimit -v 1000000; " + std::string(SSV_EXE) + " approximate " +
-                          path("cube.off") + " -o " + path("out.ssv.json") +
-                          " --grid 1024 -q 2>" + err;
+                          path("cube.off") + " -o " + path("out.ssv.json") + " --grid 1024 -q 2>" +
+                          err;
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string text = slurp(err);
   EXPECT_EQ(lineCount(text), 1) << text;
-  EXPECT_NE(text.find("ssv approximate " + path("cube.off") + ": out of memory"),
-            std::string::npos)
+  EXPECT_NE(text.find("ssv approximate " + path("cube.off") + ": out of memory"), std::string::npos)
       << text;
   EXPECT_EQ(files(), before);
 }

@@ -67,8 +67,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ssv;
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  const Result<TriangleMesh> mesh = io::readMeshFromMemory(
-      bytes, io::MeshFormat::SSV_FUZZ_FORMAT, scratchFolder() + "/input");
+  const Result<TriangleMesh> mesh =
+      io::readMeshFromMemory(bytes, io::MeshFormat::SSV_FUZZ_FORMAT, scratchFolder() + "/input");
   if (!mesh.ok()) {
     SSV_FUZZ_CHECK(!mesh.error().empty(), "empty error message");
     return 0;

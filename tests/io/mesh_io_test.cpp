@@ -506,11 +506,13 @@ TEST(ReadGltf, ExternalReferencesOutOfTheFolderAreRefused) {
       {"c.bin", 100, "more than the 100 declared"},
   };
   for (const auto& c : cases) {
-    fx.j["buffers"][0] = {{"uri", c.uri}, {"byteLength", c.byteLength ? c.byteLength : fx.bin.size()}};
+    fx.j["buffers"][0] = {{"uri", c.uri},
+                          {"byteLength", c.byteLength ? c.byteLength : fx.bin.size()}};
     for (const std::string& file : {d.write("x.gltf", fx.j.dump()), d.write("x.glb", fx.glb())}) {
       SCOPED_TRACE(file + " uri " + c.uri);
       EXPECT_ERROR(readMesh(file), file, c.problem);
-      EXPECT_ERROR(readMesh(file), file, std::string("buffer 0 uri '") + std::string(c.uri).substr(0, 20));
+      EXPECT_ERROR(readMesh(file), file,
+                   std::string("buffer 0 uri '") + std::string(c.uri).substr(0, 20));
     }
   }
   // From a sub-folder, ../c.bin leaves the asset's folder too.

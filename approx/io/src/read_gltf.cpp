@@ -116,9 +116,7 @@ class GltfFiles {
     return {};
   }
 
-  tinygltf::FsCallbacks callbacks() {
-    return {&exists, &expand, &read, &write, this};
-  }
+  tinygltf::FsCallbacks callbacks() { return {&exists, &expand, &read, &write, this}; }
 
  private:
   // The allowed entry for a path tinygltf asks for (canonical paths compared), or nullptr.
@@ -405,7 +403,9 @@ Result<TriangleMesh> parseGltf(std::string_view data, const std::string& name,
   if (data.size() > 0xFFFFFFFFull) return R::failure(name + ": file too large for glTF");
   const bool binary = data.size() >= 4 && data.substr(0, 4) == "glTF";
   GltfFiles files;
-  if (Status s = files.check(gltfJson(data, binary), baseDir, name); !s) return R::failure(s.error());
+  if (Status s = files.check(gltfJson(data, binary), baseDir, name); !s) {
+    return R::failure(s.error());
+  }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skipImage, nullptr);
   loader.SetFsCallbacks(files.callbacks());
