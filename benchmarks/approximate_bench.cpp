@@ -50,7 +50,7 @@ void BM_Approximate(benchmark::State& state, const std::string& name) {
     return;
   }
   ssv::approx::ApproximateOptions ao;
-  ao.method = ssv::approx::RegionMethod::kMedial;
+  ao.method = ssv::approx::RegionMethod::kAuto;  // the default (medial on organic meshes)
   ao.medial = ssv::approx::medialPreset(ssv::approx::SegmentationLevel::kBalanced);
   int ssvs = 0;
   double eps = 0.0;

@@ -151,7 +151,7 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
 
 int runApproximate(int argc, char** argv) {
   CLI::App app{"Fit swept sphere volumes (Kim et al.) to a closed triangle mesh.", "approximate"};
-  std::string meshPath, outPath, gltfPath, regionsPath, method = "medial";
+  std::string meshPath, outPath, gltfPath, regionsPath, method = "auto";
   bool json = false, quiet = false, allowOpen = false, iou = false;
   approx::ApproximateOptions opt;
   app.add_option("mesh", meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
@@ -164,8 +164,10 @@ int runApproximate(int argc, char** argv) {
                  "bytes as 'ssv edit' saves");
   app.add_option("--regions", regionsPath,
                  "one integer label per input triangle, one per line (implies --method given)");
-  app.add_option("--method", method, "region method (default medial, Kim et al. §4)")
-      ->check(CLI::IsMember({"components", "medial", "kmeans", "given"}));
+  app.add_option("--method", method,
+                 "region method (default auto: medial, Kim et al. §4, or on machined parts the "
+                 "best by the union error of medial, components, kmeans and slab stacks)")
+      ->check(CLI::IsMember({"auto", "components", "medial", "kmeans", "given", "slabs"}));
   app.add_option("--clusters", opt.clusters, "clusters for --method kmeans (default 12)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--seed", opt.seed, "seed of k-means++ (default 1)");
@@ -192,7 +194,7 @@ int runApproximate(int argc, char** argv) {
                  "surface samples per SSV for eps2 / Hausdorff (default 2000)")
       ->check(CLI::Range(1, 10000000));
   app.add_flag("--iou", iou, "also measure the volume IoU of the SSV union vs the mesh");
-  app.add_option("--iou-grid", opt.error.iouGrid, "IoU grid cells along the longest axis (96)")
+  app.add_option("--iou-grid", opt.error.iouGrid, "IoU grid cells along the longest axis (128)")
       ->check(CLI::Range(4, 2048));
   app.add_flag("--allow-open", allowOpen, "accept meshes with boundary edges");
   app.add_flag("--json", json, "print the stats as one JSON object on stdout");
@@ -255,9 +257,11 @@ int runApproximate(int argc, char** argv) {
     std::fprintf(stderr, "ssv approximate: --method given needs --regions LABELS.txt\n");
     return kExitUsage;
   }
-  opt.method = method == "medial"   ? approx::RegionMethod::kMedial
+  opt.method = method == "auto"     ? approx::RegionMethod::kAuto
+               : method == "medial" ? approx::RegionMethod::kMedial
                : method == "kmeans" ? approx::RegionMethod::kKMeans
                : method == "given"  ? approx::RegionMethod::kGiven
+               : method == "slabs"  ? approx::RegionMethod::kSlabs
                                     : approx::RegionMethod::kComponents;
   opt.error.computeIoU = iou;
   {
@@ -298,12 +302,13 @@ int runApproximate(int argc, char** argv) {
   }
   for (const std::string& w : prepared->warnings) progress("warning: " + w);
   if (!editsPath.empty())
-    return runApproximateEdits(meshPath, *input, *prepared, editsPath, outPath, gltfPath,
-                               methodGiven || !regionsPath.empty() ? method : "medial", level, opt,
-                               json, quiet);
+    return runApproximateEdits(
+        meshPath, *input, *prepared, editsPath, outPath, gltfPath,
+        (methodGiven && method != "auto") || !regionsPath.empty() ? method : "medial", level, opt,
+        json, quiet);
 
   if (stage == "medial") {  // --stage medial: the simplified medial axis only (issue 3)
-    if (methodGiven && method != "medial") {
+    if (methodGiven && method != "medial" && method != "auto") {
       std::fprintf(stderr, "ssv approximate: --stage medial needs --method medial, not '%s'\n",
                    method.c_str());
       return kExitUsage;
@@ -388,6 +393,8 @@ int runApproximate(int argc, char** argv) {
   const double diag = res->error.bboxDiagonal > 0.0 ? res->error.bboxDiagonal : 1.0;
   nlohmann::json& st = file.stats;
   st["method"] = approx::methodName(opt.method);
+  st["decomposition"] = res->decomposition;
+  if (res->planarFraction >= 0.0) st["planar_fraction"] = res->planarFraction;
   st["triangles"] = input->numTriangles();
   st["triangles_used"] = prepared->mesh.numTriangles();
   st["vertices"] = input->numVertices();
@@ -403,10 +410,17 @@ int runApproximate(int argc, char** argv) {
   st["epsilon2_over_diag"] = res->error.epsilon2 / diag;
   st["hausdorff_over_diag"] = res->error.hausdorff / diag;
   if (res->error.iou) st["iou"] = *res->error.iou;
+  if (const auto& u = res->error.unionError) {
+    st["union_epsilon"] = u->epsilon;
+    st["union_epsilon_over_diag"] = u->epsilon / diag;
+    st["union_mesh_to_ssv_over_diag"] = u->meshToSsv / diag;
+    st["union_ssv_to_mesh_over_diag"] = u->ssvToMesh / diag;
+    st["union_hausdorff_over_diag"] = u->hausdorff / diag;
+  }
   st["samples_per_ssv"] = opt.error.samplesPerSSV;
   st["similarity_ratio"] = opt.fit.similarityRatio;
   if (opt.method == approx::RegionMethod::kKMeans) st["clusters"] = opt.clusters;
-  if (opt.method == approx::RegionMethod::kMedial) {
+  if (opt.method == approx::RegionMethod::kMedial || opt.method == approx::RegionMethod::kAuto) {
     st["level"] = level;
     st["grid"] = opt.medial.grid;
     st["separation_angle"] = opt.medial.separationAngleDeg;
@@ -446,9 +460,10 @@ int runApproximate(int argc, char** argv) {
   } else {
     std::printf(
         "%s: %d triangles -> %zu SSVs (%d point, %d line, %d rectangle), eps %.6g (%.3f%% of "
-        "diag), hausdorff %.3f%% of diag%s, %.2f s\n",
-        meshPath.c_str(), input->numTriangles(), res->ssvs.size(), counts[0], counts[1],
-        counts[2], res->error.epsilon, 100.0 * res->error.epsilon / diag,
+        "diag), union eps %.3f%% of diag, hausdorff %.3f%% of diag%s, %.2f s\n",
+        meshPath.c_str(), input->numTriangles(), res->ssvs.size(), counts[0], counts[1], counts[2],
+        res->error.epsilon, 100.0 * res->error.epsilon / diag,
+        res->error.unionError ? 100.0 * res->error.unionError->epsilon / diag : 0.0,
         100.0 * res->error.hausdorff / diag,
         res->error.iou ? (", iou " + std::to_string(*res->error.iou)).c_str() : "", seconds);
   }

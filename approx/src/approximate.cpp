@@ -18,9 +18,105 @@ const char* methodName(RegionMethod m) {
     case RegionMethod::kGiven: return "given";
     case RegionMethod::kMedial: return "medial";
     case RegionMethod::kKMeans: return "kmeans";
+    case RegionMethod::kAuto: return "auto";
+    case RegionMethod::kSlabs: return "slabs";
   }
   return "?";
 }
+
+namespace {
+
+/// One SSV per region (plain fits, no medial prior), regions given as labels 0..count−1.
+std::vector<FitResult> fitRegions(const TriangleMesh& mesh, const std::vector<int>& labels,
+                                  int count, const FitOptions& fit, int threads) {
+  std::vector<std::vector<int>> regions(static_cast<std::size_t>(count));
+  for (std::size_t t = 0; t < labels.size(); ++t)
+    regions[static_cast<std::size_t>(labels[t])].push_back(static_cast<int>(t));
+  std::vector<FitResult> fits(static_cast<std::size_t>(count));
+  parallelRows(count, threads,
+               [&](int j) { fits[std::size_t(j)] = fitSSV(mesh, regions[std::size_t(j)], fit); });
+  return fits;
+}
+
+Decomposition candidateOf(const char* name, const std::vector<FitResult>& fits,
+                          std::vector<int> labels) {
+  Decomposition c;
+  c.name = name;
+  for (const FitResult& f : fits) c.ssvs.push_back(f.ssv);
+  c.triangleRegion = std::move(labels);
+  return c;
+}
+
+/// kAuto / kSlabs: the candidate decompositions of machined parts (machined.h), scored by the
+/// union error; replaces res's SSVs, regions and fits by the winner's. `res` holds the medial
+/// result for kAuto and nothing for kSlabs.
+void chooseMachined(const TriangleMesh& mesh, const ApproximateOptions& options,
+                    ApproximateResult* res) {
+  const int threads = options.medial.threads;
+  const MachinedOptions& mo = options.machined;
+  std::vector<Decomposition> cands;
+  const bool autoMethod = options.method == RegionMethod::kAuto;
+  if (autoMethod) cands.push_back(candidateOf("medial", res->fits, res->triangleRegion));
+  int componentCount = 0;
+  const std::vector<int> components = connectedComponents(mesh, &componentCount);
+  const std::vector<FitResult> componentFits =
+      fitRegions(mesh, components, componentCount, options.fit, threads);
+  const int budget = options.medial.maxSSVs > 0 ? options.medial.maxSSVs : mo.maxSSVs;
+  if (autoMethod) {
+    cands.push_back(candidateOf("components", componentFits, components));
+    std::vector<int> km = kMeansRegions(mesh, int(res->ssvs.size()), options.seed);
+    const int kmCount = compactLabels(km);
+    FitOptions line = options.fit;
+    line.forceKind = static_cast<int>(SSVKind::kLine);
+    cands.push_back(candidateOf("kmeans", fitRegions(mesh, km, kmCount, line, threads), km));
+  }
+  std::vector<Mat3> pcaFrames;
+  for (const FitResult& f : componentFits) pcaFrames.push_back(f.axes);
+  for (Decomposition& c : slabDecompositions(mesh, components, componentCount, pcaFrames,
+                                             std::max(budget, componentCount)))
+    cands.push_back(std::move(c));
+  const UnionScorer scorer(mesh, mo.score);
+  parallelRows(int(cands.size()), threads, [&](int i) {
+    cands[std::size_t(i)].score = scorer.score(cands[std::size_t(i)].ssvs);
+  });
+  // kSlabs keeps only slab stacks (components' fits were only for their frames).
+  int winner = pickDecomposition(cands, mesh.bounds().diagonal(), mo);
+  // The k-means baseline at the winner's count too, when that differs from the medial count.
+  if (autoMethod && cands[std::size_t(winner)].ssvs.size() != res->ssvs.size() &&
+      cands[std::size_t(winner)].name != "components") {
+    std::vector<int> km =
+        kMeansRegions(mesh, int(cands[std::size_t(winner)].ssvs.size()), options.seed);
+    const int kmCount = compactLabels(km);
+    FitOptions line = options.fit;
+    line.forceKind = static_cast<int>(SSVKind::kLine);
+    Decomposition c = candidateOf("kmeans", fitRegions(mesh, km, kmCount, line, threads), km);
+    c.score = scorer.score(c.ssvs);
+    if (c.score.score < cands[std::size_t(winner)].score.score) {
+      cands.push_back(std::move(c));
+      winner = int(cands.size()) - 1;
+    }
+  }
+  Decomposition& win = cands[std::size_t(winner)];
+  win.ssvs = refineAgainstUnion(scorer, std::move(win.ssvs), &win.score, mo.refinePasses);
+  res->decomposition = win.name;
+  if (autoMethod && win.name == "medial") {
+    res->ssvs = win.ssvs;  // the medial regions, fits and axis stay
+    for (std::size_t j = 0; j < res->fits.size(); ++j) res->fits[j].ssv = win.ssvs[j];
+    return;
+  }
+  if (win.triangleRegion.empty()) win.triangleRegion = nearestSSVRegions(mesh, win.ssvs);
+  res->ssvs = win.ssvs;
+  res->triangleRegion = win.triangleRegion;
+  res->fits.clear();
+  for (const SSV& s : win.ssvs) {
+    FitResult f;
+    f.ssv = s;
+    res->fits.push_back(f);
+  }
+  res->medialAxis.reset();  // its labels are the medial regions'
+}
+
+}  // namespace
 
 Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -92,6 +188,11 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
       for (int l : labels) regionCount = std::max(regionCount, l + 1);
       break;
     }
+    case RegionMethod::kSlabs:  // no regions of its own: chooseMachined below
+      labels.assign(mesh.triangles.size(), 0);
+      regionCount = 1;
+      break;
+    case RegionMethod::kAuto:
     case RegionMethod::kMedial: {
       MedialSegmentationOptions mo = options.medial;
       mo.progress = mo.progress || options.progress;
@@ -140,7 +241,9 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   // Regions are fitted in parallel; every fit is a pure function of its inputs, so the output
   // does not depend on the thread count.
   res.fits.resize(static_cast<std::size_t>(regionCount));
-  const int threads = options.method == RegionMethod::kMedial ? options.medial.threads : 0;
+  const bool medialThreads =
+      options.method == RegionMethod::kMedial || options.method == RegionMethod::kAuto;
+  const int threads = medialThreads ? options.medial.threads : 0;
   {
     // One task per fit: a region with a medial prior is two independent fits (with and
     // without the prior, fitComparesMedial), combined afterwards. Larger regions first, so
@@ -179,6 +282,21 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
                                                    std::move(without[std::size_t(j)]), fit);
   }
   for (const FitResult& f : res.fits) res.ssvs.push_back(f.ssv);
+  res.decomposition = methodName(options.method);
+  if (options.method == RegionMethod::kAuto) {
+    res.planarFraction = planarPatchFraction(mesh);
+    if (res.planarFraction >= options.machined.minPlanarFraction) {
+      progress("machined part (planar fraction %.2f): scoring candidate decompositions",
+               res.planarFraction);
+      chooseMachined(mesh, options, &res);
+      progress("kept %s: %d SSVs", res.decomposition.c_str(), int(res.ssvs.size()));
+    } else {
+      res.decomposition = "medial";
+    }
+  } else if (options.method == RegionMethod::kSlabs) {
+    progress("scoring slab stacks");
+    chooseMachined(mesh, options, &res);
+  }
   progress("error (%d samples per SSV)", options.error.samplesPerSSV);
   res.error = computeError(mesh, res.ssvs, res.triangleRegion, options.error);
   progress("done");

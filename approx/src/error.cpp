@@ -26,6 +26,20 @@ bool inside(const Aabb& b, const Vec3& x) {
 
 }  // namespace
 
+bool onUnionSurface(const std::vector<SSV>& ssvs, const std::vector<Aabb>& boxes, std::size_t j,
+                    const Vec3& p, const Vec3& n, double tol) {
+  for (std::size_t k = 0; k < ssvs.size(); ++k) {
+    if (k == j || !inside(boxes[k], p)) continue;
+    const double sd = signedDistance(ssvs[k], p);
+    if (sd < -tol) return false;
+    if (sd > tol) continue;
+    const Vec3 out = p - closestPointOnCore(ssvs[k], p);  // k's outward direction at p
+    const double dot = out.dot(n);
+    if (dot < 0.0 || (dot > 0.0 && k < j)) return false;
+  }
+  return true;
+}
+
 bool iouAvailable() { return true; }
 
 io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
@@ -82,7 +96,8 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
 
   // ε₂ (eq. 4) and the SSV → mesh half of the Hausdorff distance.
   std::unique_ptr<TriangleBvh> bvh;
-  if (options.computeHausdorff) bvh = std::make_unique<TriangleBvh>(mesh);
+  const bool toUnionSurface = options.computeHausdorff || options.computeUnion;
+  if (toUnionSurface) bvh = std::make_unique<TriangleBvh>(mesh);
   bool anyEmpty = false;
   for (const auto& ids : regionVerts) anyEmpty = anyEmpty || ids.empty();
   const detail::PointTree allTree(anyEmpty ? allUsed : std::vector<Vec3>{});
@@ -92,7 +107,8 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
   std::uint64_t seedState = options.seed;
   for (std::size_t j = 0; j < m; ++j) seeds[j] = splitmix64(seedState);
   std::vector<std::vector<double>> sampleDist(m);
-  std::vector<double> hOf(m, 0.0);
+  std::vector<double> hOf(m, 0.0), unionSumOf(m, 0.0);
+  std::vector<std::size_t> unionCountOf(m, 0);
   parallelRows(int(m), 0, [&](int jj) {
     const std::size_t j = static_cast<std::size_t>(jj);
     int count = options.minSamples;
@@ -101,7 +117,7 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
                        static_cast<int>(std::lround(totalSamples * area[j] / totalArea)));
     }
     count = std::max(1, count);
-    const std::vector<Vec3> samples = sampleSurface(ssvs[j], count, seeds[j]);
+    const std::vector<SurfaceSample> samples = sampleSurfaceWithNormals(ssvs[j], count, seeds[j]);
     std::vector<Vec3> pts;
     pts.reserve(regionVerts[j].size());
     for (int v : regionVerts[j]) pts.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
@@ -110,57 +126,79 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
     std::vector<double>& dist = sampleDist[j];
     dist.reserve(samples.size());
     int hint = -1;
-    double h = 0.0;
-    for (const Vec3& s : samples) {
+    double h = 0.0, unionSum = 0.0;
+    std::size_t unionCount = 0;
+    for (const SurfaceSample& sample : samples) {
+      const Vec3& s = sample.point;
       dist.push_back(tree.nearest(s));
-      // The distance to a vertex bounds the distance to the mesh: a sample whose nearest vertex
-      // is closer than the running maximum cannot raise it (with room for rounding).
-      if (!bvh || dist.back() * (1.0 + 1e-9) < h) continue;
-      bool onUnionSurface = true;
-      for (std::size_t k = 0; k < m && onUnionSurface; ++k) {
-        if (k == j || !inside(boxes[k], s)) continue;
-        if (signedDistance(ssvs[k], s) < -tol) onUnionSurface = false;
-      }
-      if (!onUnionSurface) continue;
+      // Without the union mean only the maximum is wanted: the distance to a vertex bounds the
+      // distance to the mesh, so a sample whose nearest vertex is closer than the running
+      // maximum cannot raise it (with room for rounding).
+      if (!bvh || (!options.computeUnion && dist.back() * (1.0 + 1e-9) < h)) continue;
+      if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
       const ClosestHit hit = bvh->closest(s, hint);
       hint = hit.triangle;
-      h = std::max(h, std::sqrt(hit.distanceSquared));
+      const double d = std::sqrt(hit.distanceSquared);
+      h = std::max(h, d);
+      unionSum += d;
+      ++unionCount;
     }
     hOf[j] = h;
+    unionSumOf[j] = unionSum;
+    unionCountOf[j] = unionCount;
   });
   double sum2 = 0.0;
   std::size_t n2 = 0;
-  double hSsvToMesh = 0.0;
+  double hSsvToMesh = 0.0, unionSum = 0.0;
+  std::size_t unionCount = 0;
   for (std::size_t j = 0; j < m; ++j) {
     for (double d : sampleDist[j]) sum2 += d;
     n2 += sampleDist[j].size();
     hSsvToMesh = std::max(hSsvToMesh, hOf[j]);
+    unionSum += unionSumOf[j];
+    unionCount += unionCountOf[j];
   }
   err.epsilon2 = n2 > 0 ? sum2 / static_cast<double>(n2) : 0.0;
   err.epsilon = 0.5 * (err.epsilon1 + err.epsilon2);
 
-  // Mesh → SSV union half: vertices and triangle centroids.
-  if (options.computeHausdorff) {
+  // Mesh → SSV union half: vertices (the union mean and the maximum), then triangle centroids
+  // (the maximum only), in chunks; per-chunk sums are added in chunk order afterwards.
+  if (toUnionSurface) {
     auto toUnion = [&](const Vec3& x) {
       double best = std::numeric_limits<double>::infinity();
       for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
       return std::abs(best);
     };
-    // Vertices, then triangle centroids, in chunks; the maximum does not depend on the order.
     const int V = int(allUsed.size()), T = mesh.numTriangles();
     constexpr int kChunk = 1024;
-    std::vector<double> chunkMax(static_cast<std::size_t>((V + T + kChunk - 1) / kChunk), 0.0);
+    const std::size_t chunks = static_cast<std::size_t>((V + T + kChunk - 1) / kChunk);
+    std::vector<double> chunkMax(chunks, 0.0), chunkSum(chunks, 0.0);
     parallelRanges(V + T, kChunk, 0, [&](int c, int begin, int end) {
-      double h = 0.0;
+      double h = 0.0, sum = 0.0;
       for (int i = begin; i < end; ++i) {
-        h = std::max(h, toUnion(i < V ? allUsed[static_cast<std::size_t>(i)]
-                                      : mesh.triangleCentroid(i - V)));
+        const double d =
+            toUnion(i < V ? allUsed[static_cast<std::size_t>(i)] : mesh.triangleCentroid(i - V));
+        h = std::max(h, d);
+        if (i < V) sum += d;
       }
       chunkMax[static_cast<std::size_t>(c)] = h;
+      chunkSum[static_cast<std::size_t>(c)] = sum;
     });
-    double hMeshToSsv = 0.0;
-    for (double h : chunkMax) hMeshToSsv = std::max(hMeshToSsv, h);
-    err.hausdorff = std::max(hMeshToSsv, hSsvToMesh);
+    double hMeshToSsv = 0.0, meshSum = 0.0;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      hMeshToSsv = std::max(hMeshToSsv, chunkMax[c]);
+      meshSum += chunkSum[c];
+    }
+    const double hausdorff = std::max(hMeshToSsv, hSsvToMesh);
+    if (options.computeHausdorff) err.hausdorff = hausdorff;
+    if (options.computeUnion) {
+      io::UnionError u;
+      u.meshToSsv = V > 0 ? meshSum / static_cast<double>(V) : 0.0;
+      u.ssvToMesh = unionCount > 0 ? unionSum / static_cast<double>(unionCount) : 0.0;
+      u.epsilon = 0.5 * (u.meshToSsv + u.ssvToMesh);
+      u.hausdorff = hausdorff;
+      err.unionError = u;
+    }
   }
 
   if (options.computeIoU) err.iou = volumeIoU(mesh, ssvs, std::max(1, options.iouGrid));

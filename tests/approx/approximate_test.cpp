@@ -43,7 +43,7 @@ TEST(Approximate, TwoDisjointCapsulesGiveTwoLSS) {
   const TriangleMesh b = makeCapsule(Vec3(0, 3, 0), Vec3(0, 3, 2.5), 0.3, 32, 8);
   const TriangleMesh mesh = concatenate(a, b);
   ApproximateOptions opt;
-  EXPECT_EQ(opt.method, RegionMethod::kMedial);  // the paper's method is the default
+  EXPECT_EQ(opt.method, RegionMethod::kAuto);  // the paper's method, or what the union error prefers
   opt.method = RegionMethod::kComponents;
   const Result<ApproximateResult> r = approximate(mesh, opt);
   ASSERT_TRUE(r.ok()) << r.error();

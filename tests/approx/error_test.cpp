@@ -125,5 +125,84 @@ TEST(ComputeError, IoUOfExactSphereIsNearOne) {
   EXPECT_NEAR(*half.iou, 0.5, 0.03);  // half the volume, nested
 }
 
+TEST(UnionError, SphereSsvOnSphereMeshIsTessellationOnly) {
+  const double R = 1.0, delta = 0.05;
+  const TriangleMesh mesh = makeIcosphere(Vec3::Zero(), R, 4);
+  const std::vector<int> regions(mesh.triangles.size(), 0);
+  ErrorOptions opt;
+  opt.samplesPerSSV = 20000;
+  const io::ApproximationError e = computeError(mesh, {PointSSV{Vec3::Zero(), R}}, regions, opt);
+  ASSERT_TRUE(e.unionError.has_value());
+  // The vertices lie on the sphere; a sphere point is at most the sagitta of the largest
+  // triangle outside the mesh (circumradius ρ < the longest edge / √3 ≈ 0.04 at level 4).
+  EXPECT_LT(e.unionError->meshToSsv, 1e-12);
+  EXPECT_GT(e.unionError->ssvToMesh, 0.0);
+  EXPECT_LT(e.unionError->ssvToMesh, R - std::sqrt(R * R - 0.05 * 0.05));
+  EXPECT_NEAR(e.unionError->epsilon, 0.5 * e.unionError->ssvToMesh, 1e-12);
+  EXPECT_EQ(e.unionError->hausdorff, e.hausdorff);
+  // A radius δ larger: every vertex is exactly δ inside, every sample δ (plus the bulge) out.
+  const io::ApproximationError big =
+      computeError(mesh, {PointSSV{Vec3::Zero(), R + delta}}, regions, opt);
+  EXPECT_NEAR(big.unionError->meshToSsv, delta, 1e-12);
+  EXPECT_GE(big.unionError->ssvToMesh, delta - 1e-12);
+  EXPECT_LT(big.unionError->ssvToMesh, delta + 0.002);
+}
+
+TEST(UnionError, BuriedPartsOfOverlappingCapsulesDoNotCount) {
+  // Two capsules whose union is exactly the meshed capsule: each one's inner cap lies inside
+  // the other and must not count. Counted, those caps (a fifth of the surface, up to r deep)
+  // would add ~0.03 to the mean.
+  const double r = 0.5;
+  const TriangleMesh mesh = makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 2), r, 48, 12);
+  const std::vector<int> regions(mesh.triangles.size(), 0);
+  const std::vector<SSV> two = {LineSSV{Vec3(0, 0, 0), Vec3(0, 0, 1.2), r},
+                                LineSSV{Vec3(0, 0, 0.8), Vec3(0, 0, 2), r}};
+  const io::ApproximationError e = computeError(mesh, two, regions);
+  ASSERT_TRUE(e.unionError.has_value());
+  const double sagitta = r * (1.0 - std::cos(kPi / 48));  // 0.0011: bulge between vertices
+  EXPECT_LT(e.unionError->ssvToMesh, 2.0 * sagitta);
+  EXPECT_LT(e.unionError->meshToSsv, 1e-9);  // the vertices lie on the union's surface
+  EXPECT_LT(e.unionError->hausdorff, 3.0 * sagitta);
+  // The paper's ε₂ counts every sample of each SSV, buried ones included.
+  EXPECT_GT(e.epsilon2, 0.02);
+}
+
+TEST(UnionError, RssInsideABoxIsHandComputed) {
+  // Box [−1,1]²×[−0.2,0.2]; RSS of radius 0.2 on the core [−0.8,0.8]² at z = 0: flat faces
+  // on the box faces, half-cylinders and corner spheres rounding the box's edges.
+  const double r = 0.2, c = 0.8;
+  const TriangleMesh box = makeBox(Vec3::Zero(), Vec3(1, 1, r));
+  const std::vector<int> regions(box.triangles.size(), 0);
+  const SSV rss = RectSSV{Vec3(-c, -c, 0), Vec3(2 * c, 0, 0), Vec3(0, 2 * c, 0), r};
+  ErrorOptions opt;
+  opt.samplesPerSSV = 400000;
+  const io::ApproximationError e = computeError(box, {rss}, regions, opt);
+  ASSERT_TRUE(e.unionError.has_value());
+  // The 8 box corners: distance √(0.2²·3) − r to the RSS.
+  const double corner = std::sqrt(3 * r * r) - r;
+  EXPECT_NEAR(e.unionError->meshToSsv, corner, 1e-12);
+  EXPECT_NEAR(e.unionError->hausdorff, corner, 1e-12);
+  // Samples: flat parts at distance 0; a half-cylinder point at angle θ from the face normal
+  // is r·min(1 − sin θ, 1 − |cos θ|) from the box, mean r(1 − 2√2/π); a corner sphere point
+  // with normal n is r(1 − max|n_i|) away, the mean of max|n_i| over the sphere by quadrature.
+  const double flat = 2 * (2 * c) * (2 * c), cyl = 4 * (2 * c) * kPi * r, sph = 4 * kPi * r * r;
+  const double cylMean = r * (1.0 - 2.0 * std::sqrt(2.0) / kPi);
+  double maxN = 0.0, weight = 0.0;
+  const int n = 400;
+  for (int i = 0; i < n; ++i) {
+    const double th = kPi * (i + 0.5) / n;
+    for (int k = 0; k < 2 * n; ++k) {
+      const double ph = kPi * (k + 0.5) / n;
+      const Vec3 u(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      maxN += std::sin(th) * u.cwiseAbs().maxCoeff();
+      weight += std::sin(th);
+    }
+  }
+  const double sphMean = r * (1.0 - maxN / weight);
+  const double expected = (cyl * cylMean + sph * sphMean) / (flat + cyl + sph);
+  EXPECT_NEAR(e.unionError->ssvToMesh, expected, 0.01 * expected);
+  EXPECT_NEAR(e.unionError->epsilon, 0.5 * (corner + expected), 0.01 * expected);
+}
+
 }  // namespace
 }  // namespace ssv::approx

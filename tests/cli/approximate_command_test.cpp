@@ -98,7 +98,9 @@ TEST_F(CliTest, ApproximateWritesSchemaValidFile) {
   EXPECT_EQ(f->triangleRegion.size(), mesh.triangles.size());
   EXPECT_GT(f->error.epsilon, 0.0);
   EXPECT_LT(f->error.epsilon / f->error.bboxDiagonal, 0.005);
-  EXPECT_EQ(f->stats.at("method"), "medial");  // the default
+  EXPECT_EQ(f->stats.at("method"), "auto");      // the default
+  ASSERT_TRUE(f->error.unionError.has_value());  // issue 21's union error is always written
+  EXPECT_LT(f->error.unionError->epsilon / f->error.bboxDiagonal, 0.005);
   // No temporary files left behind by the atomic write.
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir_)) files += e.path().string().find(".tmp") != std::string::npos;

@@ -40,9 +40,9 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "57fb95d82f757bd2"},
-                                         {"anchor", "244a39ef7d4477e6"},
-                                         {"couplingdown", "83b92ed50cf93f33"}};
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "b5f707942599fa9f"},
+                                         {"anchor", "0143d760d8a90bd2"},
+                                         {"couplingdown", "3e4e69d9574200d9"}};
 constexpr const char* kExpectedTori50Hash = "51c46b5ff7b8235c";
 
 class Determinism : public CliFixture {};
@@ -64,8 +64,8 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
     for (int i = 0; i < runs; ++i) {
       const char* threads = threadCounts[i];
       const std::string out = path(std::string(name) + "_" + std::to_string(i) + ".ssv.json");
-      const CmdResult r = run("approximate " + mesh + " -o " + out +
-                              " --method medial --grid 64 -q --threads " + threads);
+      const CmdResult r = run("approximate " + mesh + " -o " + out + " --grid 64 -q --threads " +
+                              threads);  // the default method (auto)
       ASSERT_EQ(r.code, 0) << name << ": " << r.err;
       const std::string bytes = slurp(out);
       ASSERT_GT(bytes.size(), 100u);

@@ -52,7 +52,9 @@ ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
   }
   f.sourceTriangles = 500;
   for (int t = 0; t < f.sourceTriangles; ++t) f.triangleRegion.push_back(rng.below(30));
-  f.error = {randomDouble(rng), randomDouble(rng), randomDouble(rng), randomDouble(rng), 1.60244, 0.93};
+  f.error = {randomDouble(rng), randomDouble(rng), randomDouble(rng), randomDouble(rng), 1.60244, 0.93, {}};
+  // Half the files carry the union error (issue 21), half are like older files without it.
+  if (seed % 4 < 2) f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125};
   f.stats = {{"seconds", 1.25}, {"ssvs", {{"point", 10}, {"line", 10}, {"rectangle", 10}}}, {"note", "ok"}};
   if (withMedialAxis) {
     MedialAxisData m;
@@ -107,6 +109,13 @@ TEST(SsvJson, RoundTripIsExactAndTextIsDeterministic) {
     EXPECT_EQ(g->error.hausdorff, f.error.hausdorff);
     EXPECT_EQ(g->error.bboxDiagonal, f.error.bboxDiagonal);
     EXPECT_EQ(g->error.iou, f.error.iou);
+    ASSERT_EQ(g->error.unionError.has_value(), f.error.unionError.has_value());
+    if (f.error.unionError) {
+      EXPECT_EQ(g->error.unionError->epsilon, f.error.unionError->epsilon);
+      EXPECT_EQ(g->error.unionError->meshToSsv, f.error.unionError->meshToSsv);
+      EXPECT_EQ(g->error.unionError->ssvToMesh, f.error.unionError->ssvToMesh);
+      EXPECT_EQ(g->error.unionError->hausdorff, f.error.unionError->hausdorff);
+    }
     EXPECT_EQ(g->stats, f.stats);
     ASSERT_EQ(g->medialAxis.has_value(), f.medialAxis.has_value());
     if (f.medialAxis) {
@@ -201,6 +210,13 @@ TEST(SsvJson, SchemaViolationsNameTheField) {
   j = minimal();
   j["error"]["hausdorff"] = "big";
   EXPECT_EQ(parseError(j), "out.ssv.json: error.hausdorff must be a number");
+  j = minimal();
+  j["error"]["union_epsilon"] = 0.5;  // one union key implies all four
+  EXPECT_EQ(parseError(j), "out.ssv.json: error.union_mesh_to_ssv is missing");
+  j["error"]["union_mesh_to_ssv"] = 0.4;
+  j["error"]["union_ssv_to_mesh"] = 0.6;
+  j["error"]["union_hausdorff"] = "far";
+  EXPECT_EQ(parseError(j), "out.ssv.json: error.union_hausdorff must be a number");
   j = minimal();
   j["source"].erase("path");
   EXPECT_EQ(parseError(j), "out.ssv.json: source.path is missing");

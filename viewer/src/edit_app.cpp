@@ -345,6 +345,12 @@ class EditApp {
     const double diag = s.error.bboxDiagonal;
     ImGui::Text("epsilon %.4g = %.3f%% of diagonal", s.error.epsilon, diag > 0 ? 100.0 * s.error.epsilon / diag : 0.0);
     ImGui::Text("eps1 %.4g  eps2 %.4g  Hausdorff %.4g", s.error.epsilon1, s.error.epsilon2, s.error.hausdorff);
+    if (const auto& u = s.error.unionError) {
+      ImGui::Text("union eps %.4g = %.3f%% of diagonal (mesh->SSVs %.4g, SSVs->mesh %.4g)",
+                  u->epsilon, diag > 0 ? 100.0 * u->epsilon / diag : 0.0, u->meshToSsv,
+                  u->ssvToMesh);
+    }
+    if (s.error.iou) ImGui::Text("IoU %.3f", *s.error.iou);
     ImGui::Text("edits %d / %d   base: %s", history_.cursor(), int(history_.all().size()), baseName_.c_str());
     ImGui::TextWrapped("%s", s.message.c_str());
     ImGui::Separator();

@@ -258,6 +258,12 @@ json toJson(const ApproximationFile& file) {
               {"hausdorff", file.error.hausdorff},
               {"bbox_diagonal", file.error.bboxDiagonal}};
   if (file.error.iou) err["iou"] = *file.error.iou;
+  if (const auto& u = file.error.unionError) {
+    err["union_epsilon"] = u->epsilon;
+    err["union_mesh_to_ssv"] = u->meshToSsv;
+    err["union_ssv_to_mesh"] = u->ssvToMesh;
+    err["union_hausdorff"] = u->hausdorff;
+  }
   j["error"] = std::move(err);
   j["stats"] = file.stats.is_null() ? json::object() : file.stats;
   if (file.medialAxis) {
@@ -353,6 +359,14 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
     double iou = 0;
     if (std::string e = ck.number((*err)["iou"], "error.iou", iou); failIf(e)) return R::failure(e);
     f.error.iou = iou;
+  }
+  if (err->contains("union_epsilon")) {  // then all four union keys
+    UnionError u;
+    if (std::string e = ck.number(*err, "union_epsilon", "error.union_epsilon", u.epsilon); failIf(e)) return R::failure(e);
+    if (std::string e = ck.number(*err, "union_mesh_to_ssv", "error.union_mesh_to_ssv", u.meshToSsv); failIf(e)) return R::failure(e);
+    if (std::string e = ck.number(*err, "union_ssv_to_mesh", "error.union_ssv_to_mesh", u.ssvToMesh); failIf(e)) return R::failure(e);
+    if (std::string e = ck.number(*err, "union_hausdorff", "error.union_hausdorff", u.hausdorff); failIf(e)) return R::failure(e);
+    f.error.unionError = u;
   }
   if (auto st = j.find("stats"); st != j.end()) {
     if (!st->is_object()) return R::failure(ck.err("stats", "must be an object"));

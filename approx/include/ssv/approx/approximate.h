@@ -9,6 +9,7 @@
 
 #include "ssv/approx/error.h"
 #include "ssv/approx/fit.h"
+#include "ssv/approx/machined.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
@@ -21,18 +22,24 @@ enum class RegionMethod {
   kGiven,       ///< regions supplied by the caller (--regions)
   kMedial,      ///< medial-axis region growing (Kim et al. §4), the default
   kKMeans,      ///< baseline: k-means of vertices
+  /// The default: kMedial, and on machined parts (planarPatchFraction ≥
+  /// MachinedOptions::minPlanarFraction) the best by the union error (machined.h) of the
+  /// medial result, one SSV per component, k-means at the medial count and slab stacks.
+  kAuto,
+  kSlabs,  ///< the best slab stack only (machined.h), same scoring as kAuto
 };
 
-/// "components", "given", "medial", "kmeans".
+/// "components", "given", "medial", "kmeans", "auto", "slabs".
 const char* methodName(RegionMethod m);
 
 /// Version of the pipeline's output: bump whenever a change to segmentation, fitting or their
 /// defaults changes the SSVs approximate() returns for the same input. Caches of results (e.g.
 /// ssv::scenes' .cache/ssv) include it in their key, so a bump invalidates them.
-inline constexpr int kApproximationVersion = 10;
+inline constexpr int kApproximationVersion = 11;
 
 struct ApproximateOptions {
-  RegionMethod method = RegionMethod::kMedial;  ///< default: the paper's method
+  RegionMethod method = RegionMethod::kAuto;  ///< default: the paper's method, or on machined
+                                              ///< parts what the union error prefers
   std::vector<int> givenRegions;  ///< for kGiven: one label per triangle (any ints ≥ 0)
   /// For kGiven (optional): medial points labelled with the given regions (labels as in
   /// givenRegions before compaction, e.g. Segmentation::medial); each region's points become
@@ -43,6 +50,7 @@ struct ApproximateOptions {
   MedialSegmentationOptions medial = medialPreset(SegmentationLevel::kBalanced);  ///< kMedial
   FitOptions fit;
   ErrorOptions error;
+  MachinedOptions machined;  ///< kAuto and kSlabs
   bool progress = false;  ///< print stage progress on stderr
 };
 
@@ -53,6 +61,10 @@ struct ApproximateResult {
   io::ApproximationError error;
   /// kMedial: the medial points with their region labels (for the file's "medial_axis").
   std::optional<io::MedialAxisData> medialAxis;
+  /// The decomposition kept: "medial", "components", "kmeans", "slabs" (kAuto, kSlabs), or
+  /// the method's name.
+  std::string decomposition;
+  double planarFraction = -1.0;  ///< kAuto: planarPatchFraction of the mesh (−1: not computed)
   double seconds = 0.0;  ///< wall time of the whole call (not deterministic; not for files)
 };
 

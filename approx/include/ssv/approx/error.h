@@ -18,9 +18,18 @@ struct ErrorOptions {
   int minSamples = 64;
   std::uint64_t seed = 1;
   bool computeIoU = false;
-  int iouGrid = 96;  ///< voxels along the longest bbox axis for the IoU
+  int iouGrid = 128;  ///< voxels along the longest bbox axis for the IoU
   bool computeHausdorff = true;
+  bool computeUnion = true;  ///< the union error (issue 21), `unionError`
 };
+
+/// Whether sample `p` (outward normal `n`) of SSV `j` lies on the surface of the union of
+/// `ssvs` (boxes[k] = ssvBounds(ssvs[k])): not inside another SSV k (signed distance < −tol),
+/// and, where it lies on another's surface too (|sd| ≤ tol), not where the two touch back to
+/// back (the other's outward normal there opposes `n`: the union's interior, e.g. two slabs
+/// sharing a face) nor where they coincide with a lower k (duplicates count once).
+bool onUnionSurface(const std::vector<SSV>& ssvs, const std::vector<Aabb>& boxes, std::size_t j,
+                    const Vec3& p, const Vec3& n, double tol);
 
 /// Whether computeError can fill `iou` (a voxeliser is linked in).
 bool iouAvailable();
@@ -43,6 +52,14 @@ bool iouAvailable();
 ///     (b) max over the ε₂ samples s that lie on ∂U (not strictly inside another SSV) of the
 ///         exact distance from s to the mesh triangles (TriangleBvh closest point).
 ///   Unlike ε it compares against the union of all SSVs, not each region's own SSV.
+/// - unionError (when computeUnion is set): the mesh surface against ∂U, two-sided:
+///     meshToSsv = mean over the mesh vertices x of |min_j sd_j(x)| (as in (a); exact outside U
+///                 and where one SSV covers x, a lower bound inside overlaps),
+///     ssvToMesh = mean over the ε₂ samples on ∂U (onUnionSurface: the parts of an SSV
+///                 buried in another, or pressed against another's face, do not count) of the
+///                 exact distance to the mesh triangles (as in (b)),
+///     epsilon = ½(meshToSsv + ssvToMesh), hausdorff = the two-sided maximum (the same value as
+///     `hausdorff`). The score the pipeline's candidate decompositions are ranked by.
 /// - iou: only when computeIoU is set: volumeIoU (voxelize.h) on an iouGrid grid.
 /// - bboxDiagonal: of the mesh; divide by it for the relative numbers.
 io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,

@@ -1,0 +1,433 @@
+// Machined parts: slab stacks, the dominant frame, planar patches and the union scorer. See
+// machined.h.
+#include "ssv/approx/machined.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "ssv/approx/error.h"
+#include "ssv/approx/medial_segmentation.h"
+#include "ssv/approx/triangle_bvh.h"
+#include "ssv/approx/voxelize.h"
+#include "ssv/geometry/assert.h"
+#include "ssv/geometry/closest_point.h"
+#include "ssv/geometry/mass_properties.h"
+#include "ssv/geometry/random.h"
+#include "ssv/geometry/sampling.h"
+
+namespace ssv::approx {
+namespace {
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[std::size_t(x)] != x) {
+    parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+    x = parent[std::size_t(x)];
+  }
+  return x;
+}
+
+/// Normal groups (either sign) by total area, for dominantFrame.
+struct NormalGroup {
+  Vec3 normal;
+  double area;
+};
+
+std::vector<NormalGroup> normalGroups(const TriangleMesh& mesh, const std::vector<int>& tris) {
+  constexpr int kMaxGroups = 48;
+  const double cosTol = std::cos(2.0 * kPi / 180.0);
+  std::vector<NormalGroup> groups;
+  for (int t : tris) {
+    const double a = mesh.triangleArea(t);
+    if (!(a > 0.0)) continue;
+    const Vec3 n = mesh.triangleNormal(t).normalized();
+    bool found = false;
+    for (NormalGroup& g : groups) {
+      if (std::abs(g.normal.dot(n)) >= cosTol) {
+        g.area += a;
+        found = true;
+        break;
+      }
+    }
+    if (!found && int(groups.size()) < kMaxGroups) groups.push_back({n, a});
+  }
+  return groups;
+}
+
+/// Bounds along frame axes of triangle t clipped to lo ≤ (frameᵀx)[axis] ≤ hi.
+void addClipped(const std::array<Vec3, 3>& p, int axis, double lo, double hi, Vec3* bmin,
+                Vec3* bmax, bool* any) {
+  // Sutherland–Hodgman against the two planes, in frame coordinates.
+  std::vector<Vec3> poly(p.begin(), p.end()), next;
+  for (int side = 0; side < 2; ++side) {
+    next.clear();
+    auto in = [&](const Vec3& x) { return side == 0 ? x[axis] >= lo : x[axis] <= hi; };
+    const double plane = side == 0 ? lo : hi;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec3& a = poly[i];
+      const Vec3& b = poly[(i + 1) % poly.size()];
+      if (in(a)) next.push_back(a);
+      if (in(a) != in(b)) {
+        const double s = (plane - a[axis]) / (b[axis] - a[axis]);
+        next.push_back(a + s * (b - a));
+      }
+    }
+    poly.swap(next);
+    if (poly.empty()) return;
+  }
+  for (const Vec3& x : poly) {
+    *bmin = bmin->cwiseMin(x);
+    *bmax = bmax->cwiseMax(x);
+  }
+  *any = true;
+}
+
+}  // namespace
+
+double planarPatchFraction(const TriangleMesh& mesh) {
+  const int T = mesh.numTriangles();
+  if (T == 0) return 0.0;
+  const std::vector<std::array<int, 3>> nb = triangleNeighbors(mesh);
+  std::vector<Vec3> normal(static_cast<std::size_t>(T));
+  std::vector<double> area(static_cast<std::size_t>(T));
+  for (int t = 0; t < T; ++t) {
+    normal[std::size_t(t)] = mesh.triangleNormal(t).normalized();
+    area[std::size_t(t)] = mesh.triangleArea(t);
+  }
+  const double cosTol = std::cos(kPi / 180.0);
+  std::vector<int> parent(static_cast<std::size_t>(T));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int t = 0; t < T; ++t)
+    for (int u : nb[std::size_t(t)])
+      if (u > t && normal[std::size_t(t)].dot(normal[std::size_t(u)]) > cosTol)
+        parent[std::size_t(findRoot(parent, t))] = findRoot(parent, u);
+  std::vector<double> patch(std::size_t(T), 0.0);
+  double total = 0.0;
+  for (int t = 0; t < T; ++t) {
+    patch[std::size_t(findRoot(parent, t))] += area[std::size_t(t)];
+    total += area[std::size_t(t)];
+  }
+  if (!(total > 0.0)) return 0.0;
+  double planar = 0.0;
+  for (double a : patch)
+    if (a >= 0.002 * total) planar += a;
+  return planar / total;
+}
+
+SSV inscribedSSV(const Vec3& center, const Mat3& frame, const Vec3& halfExtents) {
+  std::array<int, 3> order = {0, 1, 2};  // axes by decreasing half extent
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return halfExtents[a] > halfExtents[b]; });
+  const double r = std::max(0.0, halfExtents[order[2]]);
+  const double h0 = std::max(0.0, halfExtents[order[0]] - r);
+  const double h1 = std::max(0.0, halfExtents[order[1]] - r);
+  const Vec3 u0 = frame.col(order[0]), u1 = frame.col(order[1]);
+  if (h0 <= 1e-12 * std::max(r, 1e-300)) return PointSSV{center, r};
+  if (h1 <= 1e-12 * std::max(h0, 1e-300)) return LineSSV{center - h0 * u0, center + h0 * u0, r};
+  return RectSSV{center - h0 * u0 - h1 * u1, 2.0 * h0 * u0, 2.0 * h1 * u1, r};
+}
+
+Mat3 dominantFrame(const TriangleMesh& mesh, const std::vector<int>& triangles,
+                   const Mat3& fallback) {
+  const std::vector<NormalGroup> groups = normalGroups(mesh, triangles);
+  const double sinTol = std::sin(2.0 * kPi / 180.0);
+  int first = -1;
+  for (int g = 0; g < int(groups.size()); ++g)
+    if (first < 0 || groups[std::size_t(g)].area > groups[std::size_t(first)].area) first = g;
+  Vec3 e0 = first >= 0 ? groups[std::size_t(first)].normal : Vec3(fallback.col(0));
+  int second = -1;
+  for (int g = 0; g < int(groups.size()); ++g) {
+    if (g == first || std::abs(groups[std::size_t(g)].normal.dot(e0)) > sinTol) continue;
+    if (second < 0 || groups[std::size_t(g)].area > groups[std::size_t(second)].area) second = g;
+  }
+  Vec3 e1;
+  if (second >= 0) {
+    e1 = groups[std::size_t(second)].normal;
+  } else {
+    // The fallback axis least parallel to e0.
+    int k = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(fallback.col(c).dot(e0)) < std::abs(fallback.col(k).dot(e0))) k = c;
+    e1 = fallback.col(k);
+  }
+  e1 = (e1 - e1.dot(e0) * e0).normalized();
+  Mat3 f;
+  f.col(0) = e0;
+  f.col(1) = e1;
+  f.col(2) = e0.cross(e1);
+  return f;
+}
+
+std::vector<SSV> slabStack(const TriangleMesh& mesh, const std::vector<int>& triangles,
+                           const Mat3& frame, int axis, int n) {
+  SSV_ASSERT(n >= 1 && axis >= 0 && axis < 3);
+  const Mat3 toFrame = frame.transpose();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int t : triangles)
+    for (int v : mesh.triangles[std::size_t(t)]) {
+      const double c = (toFrame * mesh.vertices[std::size_t(v)])[axis];
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
+    }
+  std::vector<SSV> out;
+  if (!(hi >= lo)) return out;
+  const double w = (hi - lo) / n;
+  for (int i = 0; i < n; ++i) {
+    const double a = lo + w * i, b = i + 1 == n ? hi : lo + w * (i + 1);
+    Vec3 bmin = Vec3::Constant(std::numeric_limits<double>::infinity()), bmax = -bmin;
+    bool any = false;
+    for (int t : triangles) {
+      const auto& tr = mesh.triangles[std::size_t(t)];
+      const std::array<Vec3, 3> p = {toFrame * mesh.vertices[std::size_t(tr[0])],
+                                     toFrame * mesh.vertices[std::size_t(tr[1])],
+                                     toFrame * mesh.vertices[std::size_t(tr[2])]};
+      if (std::max({p[0][axis], p[1][axis], p[2][axis]}) < a ||
+          std::min({p[0][axis], p[1][axis], p[2][axis]}) > b)
+        continue;
+      addClipped(p, axis, a, b, &bmin, &bmax, &any);
+    }
+    if (!any) continue;
+    bmin[axis] = a;
+    bmax[axis] = b;
+    out.push_back(inscribedSSV(frame * (0.5 * (bmin + bmax)), frame, 0.5 * (bmax - bmin)));
+  }
+  return out;
+}
+
+std::vector<int> nearestSSVRegions(const TriangleMesh& mesh, const std::vector<SSV>& ssvs) {
+  SSV_ASSERT(!ssvs.empty());
+  std::vector<int> region(mesh.triangles.size(), 0);
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    const Vec3 c = mesh.triangleCentroid(t);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+      const double d = std::abs(signedDistance(ssvs[j], c));
+      if (d < best) {
+        best = d;
+        region[std::size_t(t)] = int(j);
+      }
+    }
+  }
+  return region;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct UnionScorer::Data {
+  UnionScoreOptions options;
+  double diagonal = 1.0;
+  std::unique_ptr<TriangleBvh> bvh;
+  std::vector<Vec3> vertices;  // strided subset
+  VoxelGrid interior;          // coarse inside flags of the mesh
+};
+
+UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options)
+    : d_(std::make_unique<Data>()) {
+  d_->options = options;
+  const Aabb box = mesh.bounds();
+  d_->diagonal = std::max(box.diagonal(), 1e-300);
+  d_->bvh = std::make_unique<TriangleBvh>(mesh);
+  const int V = mesh.numVertices();
+  const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
+  for (int v = 0; v < V; v += stride) d_->vertices.push_back(mesh.vertices[std::size_t(v)]);
+  // Padded by an eighth of the grid on every side, so that SSV volume beyond the mesh's box
+  // counts against the IoU too.
+  const int cells = std::max(2, options.grid);
+  d_->interior = voxelizeInterior(mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
+}
+
+UnionScorer::~UnionScorer() = default;
+
+UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
+  const Data& d = *d_;
+  UnionScore out;
+  const std::size_t m = ssvs.size();
+  if (m == 0) {
+    out.epsilon = d.diagonal;
+    out.score = 1.0 + d.options.volumeWeight;
+    return out;
+  }
+  std::vector<Aabb> boxes(m);
+  for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
+  // Mesh → union: |min_j sd_j| over the vertex subset.
+  double meshSum = 0.0;
+  for (const Vec3& x : d.vertices) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
+    meshSum += std::abs(best);
+  }
+  const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
+  // Union → mesh: area-proportional samples not strictly inside another SSV.
+  double totalArea = 0.0;
+  std::vector<double> area(m);
+  for (std::size_t j = 0; j < m; ++j) totalArea += area[j] = ssvSurfaceArea(ssvs[j]);
+  std::uint64_t seedState = d.options.seed;
+  const double tol = 1e-9 * d.diagonal;
+  double sampleSum = 0.0;
+  std::size_t sampleCount = 0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const int count = std::max(
+        16, totalArea > 0.0 ? int(std::lround(d.options.samples * area[j] / totalArea)) : 16);
+    int hint = -1;
+    for (const SurfaceSample& sample :
+         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState))) {
+      const Vec3& s = sample.point;
+      if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
+      const ClosestHit hit = d.bvh->closest(s, hint);
+      hint = hit.triangle;
+      sampleSum += std::sqrt(hit.distanceSquared);
+      ++sampleCount;
+    }
+  }
+  const double ssvToMesh = sampleCount > 0 ? sampleSum / double(sampleCount) : 0.0;
+  out.epsilon = 0.5 * (meshToSsv + ssvToMesh);
+  // Coarse IoU: cells of the mesh's grid inside any SSV (each SSV visits its bbox's cells).
+  const GridSpec& g = d.interior.grid;
+  std::vector<std::uint8_t> covered(d.interior.inside.size(), 0);
+  for (std::size_t j = 0; j < m; ++j) {
+    auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
+    const int i0 = std::max(0, cell(boxes[j].min.x(), g.origin.x()));
+    const int i1 = std::min(g.nx - 1, cell(boxes[j].max.x(), g.origin.x()));
+    const int j0 = std::max(0, cell(boxes[j].min.y(), g.origin.y()));
+    const int j1 = std::min(g.ny - 1, cell(boxes[j].max.y(), g.origin.y()));
+    const int k0 = std::max(0, cell(boxes[j].min.z(), g.origin.z()));
+    const int k1 = std::min(g.nz - 1, cell(boxes[j].max.z(), g.origin.z()));
+    for (int k = k0; k <= k1; ++k)
+      for (int jj = j0; jj <= j1; ++jj)
+        for (int i = i0; i <= i1; ++i) {
+          std::uint8_t& c = covered[std::size_t(g.index(i, jj, k))];
+          if (!c && signedDistance(ssvs[j], g.center(i, jj, k)) <= 0.0) c = 1;
+        }
+  }
+  std::int64_t both = 0, either = 0;
+  for (std::size_t c = 0; c < covered.size(); ++c) {
+    both += covered[c] && d.interior.inside[c];
+    either += covered[c] || d.interior.inside[c];
+  }
+  // SSV volume beyond the padded grid is not counted (ε_union sees it).
+  out.iou = either > 0 ? double(both) / double(either) : 0.0;
+  out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou);
+  return out;
+}
+
+SSV scaledSSV(const SSV& s, double radiusFactor, double coreFactor) {
+  if (const auto* p = std::get_if<PointSSV>(&s))
+    return PointSSV{p->center, p->radius * radiusFactor};
+  if (const auto* l = std::get_if<LineSSV>(&s)) {
+    const Vec3 c = 0.5 * (l->a + l->b), h = 0.5 * coreFactor * (l->b - l->a);
+    return LineSSV{c - h, c + h, l->radius * radiusFactor};
+  }
+  const RectSSV& r = std::get<RectSSV>(s);
+  const Vec3 c = r.origin + 0.5 * (r.edge0 + r.edge1);
+  return RectSSV{c - 0.5 * coreFactor * (r.edge0 + r.edge1), coreFactor * r.edge0,
+                 coreFactor * r.edge1, r.radius * radiusFactor};
+}
+
+std::vector<SSV> refineAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                    UnionScore* score, int passes, double step) {
+  for (int pass = 0; pass < passes; ++pass, step *= 0.5) {
+    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+      const SSV original = ssvs[j];
+      const std::array<std::array<double, 2>, 4> moves = {
+          {{1.0 - step, 1.0}, {1.0 + step, 1.0}, {1.0, 1.0 - step}, {1.0, 1.0 + step}}};
+      for (const auto& mv : moves) {
+        if (mv[1] != 1.0 && kindOf(original) == SSVKind::kPoint) continue;
+        const SSV before = ssvs[j];
+        ssvs[j] = scaledSSV(before, mv[0], mv[1]);
+        const UnionScore s = scorer.score(ssvs);
+        if (s.score < score->score) {
+          *score = s;
+        } else {
+          ssvs[j] = before;
+        }
+      }
+    }
+  }
+  return ssvs;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+std::vector<Decomposition> slabDecompositions(const TriangleMesh& mesh,
+                                              const std::vector<int>& components,
+                                              int componentCount,
+                                              const std::vector<Mat3>& pcaFrames, int budget) {
+  SSV_ASSERT(int(pcaFrames.size()) == componentCount);
+  std::vector<std::vector<int>> parts(static_cast<std::size_t>(componentCount));
+  for (std::size_t t = 0; t < components.size(); ++t)
+    parts[std::size_t(components[t])].push_back(int(t));
+  // Frames per component: dominant normals, then PCA.
+  std::vector<std::array<Mat3, 2>> frames(static_cast<std::size_t>(componentCount));
+  std::vector<std::array<Vec3, 2>> extent(static_cast<std::size_t>(componentCount));
+  for (int c = 0; c < componentCount; ++c) {
+    const auto& tri = parts[std::size_t(c)];
+    frames[std::size_t(c)] = {dominantFrame(mesh, tri, pcaFrames[std::size_t(c)]),
+                              pcaFrames[std::size_t(c)]};
+    for (int f = 0; f < 2; ++f) {
+      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+      for (int t : tri)
+        for (int v : mesh.triangles[std::size_t(t)]) {
+          const Vec3 p =
+              frames[std::size_t(c)][std::size_t(f)].transpose() * mesh.vertices[std::size_t(v)];
+          lo = lo.cwiseMin(p);
+          hi = hi.cwiseMax(p);
+        }
+      extent[std::size_t(c)][std::size_t(f)] = hi - lo;
+    }
+  }
+  std::vector<Decomposition> out;
+  static constexpr int kCounts[] = {1, 2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 16, 20};
+  for (int f = 0; f < 2; ++f)
+    for (int axis = 0; axis < 3; ++axis) {
+      double maxExtent = 0.0;
+      for (int c = 0; c < componentCount; ++c)
+        maxExtent = std::max(maxExtent, extent[std::size_t(c)][std::size_t(f)][axis]);
+      for (int n : kCounts) {
+        std::vector<int> perPart(static_cast<std::size_t>(componentCount));
+        int total = 0;
+        for (int c = 0; c < componentCount; ++c) {
+          const double e = extent[std::size_t(c)][std::size_t(f)][axis];
+          perPart[std::size_t(c)] =
+              std::max(1, int(std::lround(n * (maxExtent > 0.0 ? e / maxExtent : 1.0))));
+          total += perPart[std::size_t(c)];
+        }
+        if (total > budget) break;
+        Decomposition cand;
+        cand.name = "slabs";
+        for (int c = 0; c < componentCount; ++c) {
+          const std::vector<SSV> s =
+              slabStack(mesh, parts[std::size_t(c)], frames[std::size_t(c)][std::size_t(f)], axis,
+                        perPart[std::size_t(c)]);
+          cand.ssvs.insert(cand.ssvs.end(), s.begin(), s.end());
+        }
+        if (!cand.ssvs.empty()) out.push_back(std::move(cand));
+      }
+    }
+  return out;
+}
+
+int pickDecomposition(const std::vector<Decomposition>& candidates, double bboxDiagonal,
+                      const MachinedOptions& options) {
+  SSV_ASSERT(!candidates.empty());
+  const double diag = std::max(bboxDiagonal, 1e-300);
+  int good = -1, best = 0;
+  for (int i = 0; i < int(candidates.size()); ++i) {
+    const Decomposition& c = candidates[std::size_t(i)];
+    if (c.score.score < candidates[std::size_t(best)].score.score) best = i;
+    if (c.score.epsilon / diag <= options.goodEpsilon && c.score.iou >= options.goodIoU) {
+      if (good < 0) {
+        good = i;
+        continue;
+      }
+      const Decomposition& g = candidates[std::size_t(good)];
+      if (c.ssvs.size() < g.ssvs.size() ||
+          (c.ssvs.size() == g.ssvs.size() && c.score.score < g.score.score))
+        good = i;
+    }
+  }
+  return good >= 0 ? good : best;
+}
+
+}  // namespace ssv::approx
