@@ -128,18 +128,24 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
     int hint = -1;
     double h = 0.0, unionSum = 0.0;
     std::size_t unionCount = 0;
-    for (const SurfaceSample& sample : samples) {
-      const Vec3& s = sample.point;
+    // The union mean uses every stride-th sample (at most unionSamplesPerSSV per SSV).
+    const std::size_t stride = static_cast<std::size_t>(
+        (samples.size() + std::size_t(std::max(1, options.unionSamplesPerSSV)) - 1) /
+        std::size_t(std::max(1, options.unionSamplesPerSSV)));
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Vec3& s = samples[i].point;
       dist.push_back(tree.nearest(s));
-      // Without the union mean only the maximum is wanted: the distance to a vertex bounds the
-      // distance to the mesh, so a sample whose nearest vertex is closer than the running
-      // maximum cannot raise it (with room for rounding).
-      if (!bvh || (!options.computeUnion && dist.back() * (1.0 + 1e-9) < h)) continue;
-      if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
+      const bool forUnion = options.computeUnion && i % std::max<std::size_t>(1, stride) == 0;
+      // Otherwise only the maximum is wanted: the distance to a vertex bounds the distance to
+      // the mesh, so a sample whose nearest vertex is closer than the running maximum cannot
+      // raise it (with room for rounding).
+      if (!bvh || (!forUnion && dist.back() * (1.0 + 1e-9) < h)) continue;
+      if (!onUnionSurface(ssvs, boxes, j, s, samples[i].normal, tol)) continue;
       const ClosestHit hit = bvh->closest(s, hint);
       hint = hit.triangle;
       const double d = std::sqrt(hit.distanceSquared);
       h = std::max(h, d);
+      if (!forUnion) continue;
       unionSum += d;
       ++unionCount;
     }

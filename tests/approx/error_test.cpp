@@ -130,7 +130,7 @@ TEST(UnionError, SphereSsvOnSphereMeshIsTessellationOnly) {
   const TriangleMesh mesh = makeIcosphere(Vec3::Zero(), R, 4);
   const std::vector<int> regions(mesh.triangles.size(), 0);
   ErrorOptions opt;
-  opt.samplesPerSSV = 20000;
+  opt.samplesPerSSV = opt.unionSamplesPerSSV = 20000;
   const io::ApproximationError e = computeError(mesh, {PointSSV{Vec3::Zero(), R}}, regions, opt);
   ASSERT_TRUE(e.unionError.has_value());
   // The vertices lie on the sphere; a sphere point is at most the sagitta of the largest
@@ -175,7 +175,7 @@ TEST(UnionError, RssInsideABoxIsHandComputed) {
   const std::vector<int> regions(box.triangles.size(), 0);
   const SSV rss = RectSSV{Vec3(-c, -c, 0), Vec3(2 * c, 0, 0), Vec3(0, 2 * c, 0), r};
   ErrorOptions opt;
-  opt.samplesPerSSV = 400000;
+  opt.samplesPerSSV = opt.unionSamplesPerSSV = 400000;
   const io::ApproximationError e = computeError(box, {rss}, regions, opt);
   ASSERT_TRUE(e.unionError.has_value());
   // The 8 box corners: distance √(0.2²·3) − r to the RSS.

@@ -40,9 +40,9 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "b5f707942599fa9f"},
-                                         {"anchor", "0143d760d8a90bd2"},
-                                         {"couplingdown", "3e4e69d9574200d9"}};
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "ba569776b43794a5"},
+                                         {"anchor", "f1ff17d2e9b75175"},
+                                         {"couplingdown", "f7ea86261dd9dbde"}};
 constexpr const char* kExpectedTori50Hash = "51c46b5ff7b8235c";
 
 class Determinism : public CliFixture {};

@@ -21,6 +21,9 @@ struct ErrorOptions {
   int iouGrid = 128;  ///< voxels along the longest bbox axis for the IoU
   bool computeHausdorff = true;
   bool computeUnion = true;  ///< the union error (issue 21), `unionError`
+  /// Samples per SSV in the union mean (every k-th of the ε₂ samples, k the smallest stride
+  /// that leaves at most this many); the Hausdorff maximum still sees all of them.
+  int unionSamplesPerSSV = 1000;
 };
 
 /// Whether sample `p` (outward normal `n`) of SSV `j` lies on the surface of the union of
@@ -55,7 +58,7 @@ bool iouAvailable();
 /// - unionError (when computeUnion is set): the mesh surface against ∂U, two-sided:
 ///     meshToSsv = mean over the mesh vertices x of |min_j sd_j(x)| (as in (a); exact outside U
 ///                 and where one SSV covers x, a lower bound inside overlaps),
-///     ssvToMesh = mean over the ε₂ samples on ∂U (onUnionSurface: the parts of an SSV
+///     ssvToMesh = mean over (every stride-th of) the ε₂ samples on ∂U (onUnionSurface: the parts of an SSV
 ///                 buried in another, or pressed against another's face, do not count) of the
 ///                 exact distance to the mesh triangles (as in (b)),
 ///     epsilon = ½(meshToSsv + ssvToMesh), hausdorff = the two-sided maximum (the same value as
