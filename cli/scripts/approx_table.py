@@ -9,6 +9,12 @@ usage: cli/scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
 The mesh list is the TSV written by the mesh survey (columns file, T, closed, manifold, ...);
 without it every *.off in --meshes is tried. Python 3 standard library only.
 
+--compare-union [--set cad|organic] (issue 21): per mesh the default method (auto) and, with
+--iou, `--method medial` (the paper's path), `--method kmeans --clusters <auto's count>` and
+`--method components` (one SSV per component); columns SSVs, union eps/diag, IoU,
+Hausdorff/diag and the paper's eps/diag of each, and a median row. --set cad is the 13 CGAL
+machined parts of issue 21, --set organic the eight organic meshes it must not regress.
+
 --compare-kmeans (like the paper's Fig. 11): runs the medial method, then the k-means baseline
 (`--method kmeans --clusters <medial SSV count>`) on each mesh, both with --iou, and prints one
 table with the columns of both methods and a median row.
@@ -104,6 +110,66 @@ def compare(args, extra, out_dir):
     return 1 if failures else 0
 
 
+SETS = {
+    "cad": ["cube-meshed", "anchor", "couplingdown", "cheese", "fandisk", "fandisk_large", "handle",
+            "helmet", "pinion", "rotor", "rotor_small", "spool", "turbine"],
+    "organic": ["armadillo", "bunny00", "dino", "homer", "elephant", "hand", "femur", "knot1"],
+}
+UNION_METHODS = (("auto", []), ("medial", ["--method", "medial"]), ("kmeans", None),
+                 ("components", ["--method", "components"]))
+
+
+def union_cells(j):
+    return "%d | %.2f %% | %.3f | %.1f %% | %.2f %%" % (
+        j["ssvs"], 100.0 * j["union_epsilon_over_diag"], j["iou"],
+        100.0 * j["union_hausdorff_over_diag"], 100.0 * j["epsilon_over_diag"])
+
+
+def compare_union(args, extra, out_dir):
+    """Default (auto) vs medial vs k-means at auto's count vs one SSV per component."""
+    if "--iou" not in extra:
+        extra = extra + ["--iou"]
+    names = args.files or [n + ".off" for n in SETS[args.set]]
+    cols = ("SSVs", "union ε/diag", "IoU", "Hausdorff/diag", "paper ε/diag")
+    print("| mesh | " + " | ".join("%s %s" % (m, c) for m, _ in UNION_METHODS for c in cols)
+          + " | auto kept |")
+    print("|---|" + "---:|" * (len(cols) * len(UNION_METHODS)) + "---|")
+    failures = 0
+    rows = []
+    for name in names:
+        path = name if os.path.sep in name else os.path.join(args.meshes, name)
+        stem = os.path.splitext(os.path.basename(name))[0]
+        row = []
+        for label, margs in UNION_METHODS:
+            if margs is None:  # k-means at the default's SSV count
+                margs = ["--method", "kmeans", "--clusters", str(row[0]["ssvs"])]
+            j, err = run(args, path, os.path.join(out_dir, "%s.%s.ssv.json" % (stem, label)),
+                         margs, extra)
+            if j is None:
+                print("| %s | FAILED (%s): %s |" % (stem, label, err))
+                failures += 1
+                break
+            row.append(j)
+        if len(row) != len(UNION_METHODS):
+            continue
+        rows.append(row)
+        print("| %s | %s | %s |" % (stem, " | ".join(union_cells(j) for j in row),
+                                   row[0].get("decomposition", "?")))
+        sys.stdout.flush()
+    if rows:
+        med = []
+        for k in range(len(UNION_METHODS)):
+            js = [r[k] for r in rows]
+            med.append("%g | **%.2f %%** | **%.3f** | **%.1f %%** | %.2f %%" % (
+                median([j["ssvs"] for j in js]),
+                100.0 * median([j["union_epsilon_over_diag"] for j in js]),
+                median([j["iou"] for j in js]),
+                100.0 * median([j["union_hausdorff_over_diag"] for j in js]),
+                100.0 * median([j["epsilon_over_diag"] for j in js])))
+        print("| **median** | %s | |" % " | ".join(med))
+    return 1 if failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--ssv", default=find_ssv())
@@ -114,6 +180,10 @@ def main():
     ap.add_argument("--method", default="medial")
     ap.add_argument("--compare-kmeans", action="store_true",
                     help="medial vs k-means at the same SSV count, one table with a median row")
+    ap.add_argument("--compare-union", action="store_true",
+                    help="auto vs medial vs k-means vs components by the union error (issue 21)")
+    ap.add_argument("--set", choices=sorted(SETS), default="cad",
+                    help="meshes of --compare-union when none are given (default cad)")
     ap.add_argument("--out-dir", default=None, help="keep the .ssv.json files here")
     ap.add_argument("--with-gltf", action="store_true", help="also write <out-dir>/<mesh>.glb")
     args, extra = ap.parse_known_args()
@@ -122,6 +192,8 @@ def main():
     os.makedirs(out_dir, exist_ok=True)
     if args.compare_kmeans:
         return compare(args, extra, out_dir)
+    if args.compare_union:
+        return compare_union(args, extra, out_dir)
     iou = "--iou" in extra
     print("| mesh | triangles | SSVs | ε/diag | Hausdorff/diag |%s seconds |" % (" IoU |" if iou else ""))
     print("|---|---:|---:|---:|---:|%s---:|" % ("---:|" if iou else ""))
