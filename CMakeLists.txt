@@ -46,6 +46,22 @@ find_package(PkgConfig REQUIRED)
 # (Bullet's own CONFIG file gives paths relative to its prefix; CMake's FindBullet is single
 # precision only).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64>=3.24)
+# MuJoCo (Debian's libmujoco-dev): the peer of the benchmarks and the loader of the MJCF tests;
+# never linked by the toolkit's libraries (the MJCF writer is plain text, approx/io).
+if(SSV_BUILD_TESTS OR SSV_BUILD_BENCHMARKS)
+  find_package(mujoco 2.2 REQUIRED)
+  # Debian's mujocoConfig also names /usr/include/libqhull_r/ (qhull's headers, which MuJoCo's
+  # public headers do not include and libmujoco-dev does not pull in): keep existing paths only.
+  get_target_property(_ssv_mujoco_include mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(_ssv_mujoco_existing "")
+  foreach(_dir ${_ssv_mujoco_include})
+    if(EXISTS "${_dir}")
+      list(APPEND _ssv_mujoco_existing "${_dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
+                        "${_ssv_mujoco_existing}")
+endif()
 
 include(tests/ssv_add_test.cmake)
 

@@ -7,6 +7,8 @@ if(SSV_BENCH_SOURCES)
   target_compile_definitions(ssv_bench PRIVATE SSV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # collide_bench.cpp compares against Bullet directly (benchmarks may see Bullet).
   target_link_libraries(ssv_bench PRIVATE PkgConfig::BULLET)
+  # scene_bench.cpp steps the exported scenes in MuJoCo (the peer; mujoco_peer.h).
+  target_link_libraries(ssv_bench PRIVATE mujoco::mujoco)
   if(TARGET ssv_sim)
     target_link_libraries(ssv_bench PRIVATE ssv::sim)
     target_compile_definitions(ssv_bench PRIVATE SSV_HAVE_SIM=1)
@@ -27,3 +29,9 @@ if(SSV_BUILD_TESTS)
   set_tests_properties(option_search_test PROPERTIES LABELS benchmarks SKIP_RETURN_CODE 77
                        TIMEOUT 300)
 endif()
+
+# ssv_mujoco_run: steps an exported MJCF in MuJoCo and prints ssv simulate's metrics (the
+# MuJoCo rows of cli/scripts/bench_report.py).
+add_executable(ssv_mujoco_run tools/mujoco_run.cpp)
+target_include_directories(ssv_mujoco_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssv_mujoco_run PRIVATE mujoco::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -4,15 +4,26 @@
 // ~1.5 min), stepped through a fixed warm-up (tori50 0.25 s, drop15 2 s) so
 // the bodies are in contact and settling has started, then `items` = steps are timed over a fixed window of
 // 240 steps (1 s of simulated time). Counters: contacts and max_penetration_m at the end.
+// BM_SceneStep/<scene>/mujoco: the same scene exported by ssv::scenes::writeSceneMjcf (as
+// `ssv simulate SCENE --mjcf`) and stepped by MuJoCo 2.2 (mj_step with the model's defaults:
+// Newton solver, pyramidal cones; the same timestep, warm-up and window; buffers raised in the
+// model); also max_penetration_run_m (deepest contact over warm-up and window) and
+// mujoco_warnings (full buffers etc.; 0 in a valid run).
 #if __has_include("ssv/scenes/scene.h")  // ssv::scenes is only built with ssv::sim
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "mujoco_peer.h"
 #include "ssv/scenes/scene.h"
+#include "ssv/scenes/scene_export.h"
 
 namespace {
 
@@ -57,6 +68,44 @@ void BM_SceneStep(benchmark::State& state, const std::string& scene, ssv::sim::C
   state.counters["top_height_m"] = ssv::scenes::topHeight(**world);
 }
 
+void BM_SceneStepMujoco(benchmark::State& state, const std::string& scene) {
+  const Scene* s = cachedScene(scene);
+  if (s == nullptr) {
+    state.SkipWithError("scene could not be realised");
+    return;
+  }
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ssv_bench_mjcf_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (scene + ".xml")).string();
+  const ssv::Result<ssv::io::MjcfResult> written = ssv::scenes::writeSceneMjcf(path, *s, ssv::sim::WorldOptions().hz);
+  if (!written.ok()) {
+    state.SkipWithError(written.error().c_str());
+    return;
+  }
+  const auto mj = ssv::bench::loadMujoco(path);
+  std::filesystem::remove_all(dir);
+  if (!mj->ok()) {
+    state.SkipWithError(("MuJoCo: " + mj->error).c_str());
+    return;
+  }
+  double deepest = 0;
+  for (int i = 0; i < (scene == "drop15" ? 480 : 60); ++i) {
+    mj_step(mj->m, mj->d);
+    deepest = std::max(deepest, ssv::bench::mujocoDeepestContact(mj->d));
+  }
+  for (auto _ : state) {  // (the deepest-contact scan is O(contacts), ~0.1 % of a step)
+    mj_step(mj->m, mj->d);
+    deepest = std::max(deepest, ssv::bench::mujocoDeepestContact(mj->d));
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["contacts"] = mj->d->ncon;
+  state.counters["max_penetration_m"] = ssv::bench::mujocoDeepestContact(mj->d);
+  state.counters["max_penetration_run_m"] = deepest;
+  state.counters["top_height_m"] = ssv::bench::mujocoTopHeight(mj->m, mj->d);
+  state.counters["mujoco_warnings"] = ssv::bench::mujocoDataWarnings(mj->d) + static_cast<double>(ssv::bench::mujocoWarnings().size());
+}
+
 const int kRegistered = [] {
   for (const char* scene : {"tori50", "drop15"}) {
     for (auto mode : {ssv::sim::CollisionMode::kSsv, ssv::sim::CollisionMode::kBullet,
@@ -67,6 +116,10 @@ const int kRegistered = [] {
         BM_SceneStep(st, scene, mode);
       })->Iterations(240)->Unit(benchmark::kMillisecond);
     }
+    const std::string name = std::string("BM_SceneStep/") + scene + "/mujoco";
+    benchmark::RegisterBenchmark(name.c_str(), [scene](benchmark::State& st) {
+      BM_SceneStepMujoco(st, scene);
+    })->Iterations(240)->Unit(benchmark::kMillisecond);
   }
   return 0;
 }();

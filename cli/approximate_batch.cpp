@@ -97,6 +97,10 @@ void runJob(const std::string& exe, const BatchRequest& req, int threadsPerJob,
   std::vector<std::string> args = {exe, "approximate", (fs::path(req.folder) / job->mesh).string(),
                                    "-o", job->output, "--json", "-q"};
   args.insert(args.end(), req.forwarded.begin(), req.forwarded.end());
+  if (!req.mjcfFolder.empty()) {
+    args.push_back("--mjcf");
+    args.push_back((fs::path(req.mjcfFolder) / (fs::path(job->mesh).stem().string() + ".xml")).string());
+  }
   if (!req.threadsGiven) {
     args.push_back("--threads");
     args.push_back(std::to_string(threadsPerJob));
@@ -161,7 +165,7 @@ std::string executablePath() {
 }  // namespace
 
 std::vector<std::string> batchForwardedOptions(const CLI::App& app, std::string* error) {
-  static const char* const kOwn[] = {"output", "jobs", "json", "quiet", "help"};
+  static const char* const kOwn[] = {"output", "jobs", "json", "quiet", "help", "mjcf"};
   static const char* const kSingleFile[] = {"gltf", "bullet", "regions", "edits"};
   std::vector<std::string> out;
   for (const CLI::Option* opt : app.get_options()) {
@@ -215,11 +219,14 @@ int runApproximateBatch(const BatchRequest& req) {
                  req.folder.c_str());
     return kExitFailure;
   }
-  fs::create_directories(req.outFolder, ec);
-  if (ec || !fs::is_directory(req.outFolder)) {
-    std::fprintf(stderr, "%s: cannot create the output folder (%s)\n", req.outFolder.c_str(),
-                 ec ? ec.message().c_str() : "exists and is not a folder");
-    return kExitFailure;
+  for (const std::string& folder : {req.outFolder, req.mjcfFolder}) {
+    if (folder.empty()) continue;
+    fs::create_directories(folder, ec);
+    if (ec || !fs::is_directory(folder)) {
+      std::fprintf(stderr, "%s: cannot create the output folder (%s)\n", folder.c_str(),
+                   ec ? ec.message().c_str() : "exists and is not a folder");
+      return kExitFailure;
+    }
   }
   const std::string exe = executablePath();
   if (exe.empty()) {

@@ -18,10 +18,13 @@ struct BatchRequest {
   /// Per-mesh options forwarded verbatim to every job (e.g. {"--method", "medial"}).
   std::vector<std::string> forwarded;
   bool threadsGiven = false;  ///< --threads was given (else each job gets cores / jobs)
+  /// --mjcf MJDIR: every job also writes MJDIR/<stem>.xml (and its .stl; MJDIR is created).
+  std::string mjcfFolder;
 };
 
 /// The forwarded per-mesh options of a parsed `ssv approximate` command line: every option
-/// that was given except the positional MESH, -o/--output, --jobs, --json and -q/--quiet.
+/// that was given except the positional MESH, -o/--output, --jobs, --json, -q/--quiet and
+/// --mjcf (a folder in batch mode, see BatchRequest::mjcfFolder).
 /// Sets *error (and returns {}) when an option that names one output file (--gltf, --bullet,
 /// --regions, --edits) was given, as those make no sense for a folder.
 std::vector<std::string> batchForwardedOptions(const CLI::App& app, std::string* error);

@@ -145,7 +145,7 @@ std::string checkCoordinateRange(const TriangleMesh& mesh, const std::string& pa
 // edit_command_replay.cpp: `--edits`, the editor's save path run headless.
 int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
                         const io::PreparedMesh& prepared, const std::string& editsPath,
-                        const std::string& outPath, const std::string& gltfPath,
+                        const std::string& outPath, const ExtraOutputs& extra,
                         const std::string& baseMethod, const std::string& level,
                         const approx::ApproximateOptions& opt, bool json, bool quiet);
 
@@ -157,6 +157,13 @@ int runApproximate(int argc, char** argv) {
   app.add_option("mesh", meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
   app.add_option("-o,--output", outPath, "output .ssv.json")->required();
   app.add_option("--gltf", gltfPath, "also write a .glb with the render mesh and colliders");
+  std::string mjcfPath;
+  double density = 1000.0;
+  app.add_option("--mjcf", mjcfPath,
+                 "also write a MuJoCo model OUT.xml (SSVs as sphere/capsule/box geoms, mass of the "
+                 "mesh, render mesh OUT.stl beside it); a folder when MESH is a folder");
+  app.add_option("--density", density, "kg/m^3 for the mass in --mjcf and --gltf (default 1000)")
+      ->check(CLI::Range(1e-12, 1e12));
   std::string editsPath;
   app.add_option("--edits", editsPath,
                  "replay an ssv edit script (cut/merge/grow) on the editor's base segmentation "
@@ -211,7 +218,7 @@ int runApproximate(int argc, char** argv) {
       ->check(CLI::Range(0, 1024));
   if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
   if (std::filesystem::is_directory(meshPath)) {
-    BatchRequest batch{meshPath, outPath, jobs, json, quiet, {}, app.count("--threads") > 0};
+    BatchRequest batch{meshPath, outPath, jobs, json, quiet, {}, app.count("--threads") > 0, mjcfPath};
     std::string error;
     batch.forwarded = batchForwardedOptions(app, &error);
     if (!error.empty()) {
@@ -226,7 +233,7 @@ int runApproximate(int argc, char** argv) {
     return kExitUsage;
   }
   // Refuse unwritable outputs before any work (and so never write one file of several).
-  for (const std::string* out : {&outPath, &gltfPath, &bulletPath}) {
+  for (const std::string* out : {&outPath, &gltfPath, &bulletPath, &mjcfPath}) {
     if (out->empty()) continue;
     const std::filesystem::path folder = std::filesystem::path(*out).parent_path();
     const std::string f = folder.empty() ? "." : folder.string();
@@ -275,6 +282,7 @@ int runApproximate(int argc, char** argv) {
     if (!quiet) std::fprintf(stderr, "[ssv approximate] %s\n", msg.c_str());
   };
   const auto start = std::chrono::steady_clock::now();
+  const ExtraOutputs extra{gltfPath, mjcfPath, density};
 
   progress("reading " + meshPath);
   Result<TriangleMesh> input = io::readMesh(meshPath);
@@ -298,7 +306,7 @@ int runApproximate(int argc, char** argv) {
   }
   for (const std::string& w : prepared->warnings) progress("warning: " + w);
   if (!editsPath.empty())
-    return runApproximateEdits(meshPath, *input, *prepared, editsPath, outPath, gltfPath,
+    return runApproximateEdits(meshPath, *input, *prepared, editsPath, outPath, extra,
                                methodGiven || !regionsPath.empty() ? method : "medial", level, opt,
                                json, quiet);
 
@@ -424,7 +432,7 @@ int runApproximate(int argc, char** argv) {
     }
     bulletBytes = std::move(*bytes);
   }
-  if (!cli::writeApproximationOutputs(outPath, file, gltfPath, meshPath, prepared->mesh, res->ssvs, progress))
+  if (!cli::writeApproximationOutputs(outPath, file, extra, meshPath, prepared->mesh, res->ssvs, progress))
     return kExitFailure;
   if (!bulletPath.empty()) {
     progress("writing " + bulletPath);
@@ -441,6 +449,7 @@ int runApproximate(int argc, char** argv) {
     j["mesh"] = meshPath;
     j["output"] = outPath;
     if (!gltfPath.empty()) j["gltf"] = gltfPath;
+    if (!mjcfPath.empty()) j["mjcf"] = mjcfPath;
     j["seconds"] = seconds;
     std::cout << j.dump() << "\n";
   } else {

@@ -22,7 +22,7 @@ namespace ssv::cli {
 /// a usage error.
 int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
                         const io::PreparedMesh& prepared, const std::string& editsPath,
-                        const std::string& outPath, const std::string& gltfPath,
+                        const std::string& outPath, const ExtraOutputs& extra,
                         const std::string& baseMethod, const std::string& level,
                         const approx::ApproximateOptions& opt, bool json, bool quiet) {
   auto progress = [&](const std::string& msg) {
@@ -65,7 +65,7 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
   src.level = level;
   src.maxSSVs = bo.medial ? opt.medial.maxSSVs : 0;
   const io::ApproximationFile file = approx::editedApproximationFile(*edited, src);
-  if (!cli::writeApproximationOutputs(outPath, file, gltfPath, meshPath, prepared.mesh, edited->ssvs, progress))
+  if (!cli::writeApproximationOutputs(outPath, file, extra, meshPath, prepared.mesh, edited->ssvs, progress))
     return kExitFailure;
   const double diag = edited->error.bboxDiagonal > 0.0 ? edited->error.bboxDiagonal : 1.0;
   if (json) {

@@ -1,5 +1,5 @@
 // ssv simulate SCENE [--collision ssv|bullet|mesh|hull] [--seconds S] [--hz H]
-//                    [--replay OUT.glb] [--json]
+//                    [--replay OUT.glb] [--mjcf OUT.xml] [--json]
 // SCENE is a built-in scene (one_body, tori10, tori50, drop15) or a scene .json file
 // (ssv::scenes). Approximations are computed on first use and cached in .cache/ssv/.
 // Fixed-step, deterministic simulation; progress on stderr; --json prints the run's metrics.
@@ -14,6 +14,7 @@
 
 #include "ssv/io/replay_gltf.h"
 #include "ssv/scenes/scene.h"
+#include "ssv/scenes/scene_export.h"
 #include "ssv/scenes/scene_run.h"
 #endif
 
@@ -21,7 +22,7 @@ namespace ssv::cli {
 
 int runSimulate(int argc, char** argv) {
   CLI::App app{"Simulate a scene with one of the collision modes.", "simulate"};
-  std::string sceneName, collision = "ssv", replay, cacheDir = ".cache/ssv";
+  std::string sceneName, collision = "ssv", replay, mjcf, cacheDir = ".cache/ssv";
   double seconds = 10.0, hz = 240.0;
   int iterations = 0;
   bool json = false, quiet = false, samples = false, allContacts = false, noCache = false,
@@ -37,6 +38,9 @@ int runSimulate(int argc, char** argv) {
   app.add_flag("--no-hit-margin", noHitMargin,
                "ssv mode: speculative margins from the bodies' own velocities only (not widened for coming hits)");
   app.add_option("--replay", replay, "write a glTF binary replay (60 Hz animation)");
+  app.add_option("--mjcf", mjcf,
+                 "write the scene as a MuJoCo model (ground, walls, bodies with freejoints, "
+                 "timestep 1/hz; render meshes beside it) before simulating (--seconds 0: only that)");
   app.add_option("--cache", cacheDir, "approximation cache folder (default .cache/ssv; '' = off)");
   app.add_flag("--json", json, "print the metrics as one JSON object on stdout");
   app.add_flag("--quiet", quiet, "no progress on stderr");
@@ -73,6 +77,18 @@ int runSimulate(int argc, char** argv) {
                  scene->name.c_str(), scene->bodies.size(), scene->totalTriangles(),
                  scene->totalSSVs(), scene->method.c_str(), collision.c_str(), seconds, hz);
   }
+  if (!mjcf.empty()) {
+    Result<io::MjcfResult> written = scenes::writeSceneMjcf(mjcf, *scene, hz);
+    if (!written.ok()) {
+      std::fprintf(stderr, "ssv simulate: %s\n", written.error().c_str());
+      return kExitFailure;
+    }
+    if (!quiet) {
+      for (const std::string& w : written->warnings) std::fprintf(stderr, "simulate: warning: %s: %s\n", mjcf.c_str(), w.c_str());
+      std::fprintf(stderr, "simulate: wrote %s (%zu bodies, %zu meshes)\n", mjcf.c_str(),
+                   scene->bodies.size(), written->meshPaths.size());
+    }
+  }
   scenes::RunOptions ro;
   ro.mode = *mode;
   ro.seconds = seconds;
@@ -89,11 +105,9 @@ int runSimulate(int argc, char** argv) {
   }
   const scenes::RunResult& r = *run;
   if (!replay.empty()) {
-    std::vector<io::GltfBody> bodies;
-    for (const scenes::SceneBody& b : scene->bodies) {
-      bodies.push_back(io::GltfBody{b.name, b.mesh.get(), *b.ssvs});
-    }
-    Status st = io::writeReplayGltf(replay, bodies, r.sampleTimes, r.samplePoses);
+    io::ReplayOptions rep;
+    rep.statics = scenes::sceneStaticBoxes(*scene);
+    Status st = io::writeReplayGltf(replay, scenes::sceneGltfBodies(*scene), r.sampleTimes, r.samplePoses, rep);
     if (!st.ok()) {
       std::fprintf(stderr, "ssv simulate: %s\n", st.error().c_str());
       return kExitFailure;

@@ -11,6 +11,9 @@ endmacro()
 
 ssv_add_tests_in(geometry ssv::geometry)
 ssv_add_tests_in(io ssv::io)
+# The MJCF export test loads the models with MuJoCo's own parser (benchmarks/mujoco_peer.h).
+target_link_libraries(mjcf_export_test PRIVATE mujoco::mujoco)
+target_include_directories(mjcf_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 ssv_add_tests_in(approx ssv::approx)
 if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim ssv::io)
@@ -24,6 +27,8 @@ if(TARGET ssv_sim)
 endif()
 if(TARGET ssv_scenes)
   ssv_add_tests_in(scenes ssv::scenes)
+  target_link_libraries(scene_export_test PRIVATE mujoco::mujoco)
+  target_include_directories(scene_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 endif()
 # Command-line tests run the built `ssv` executable (path in SSV_EXE).
 file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
@@ -33,6 +38,8 @@ foreach(_t ${_cli_tests})
   add_dependencies(${_n} ssv)
   target_compile_definitions(${_n} PRIVATE SSV_EXE="$<TARGET_FILE:ssv>")
 endforeach()
+target_link_libraries(mjcf_command_test PRIVATE mujoco::mujoco)
+target_include_directories(mjcf_command_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 # Viewer tests (tests/viewer/*_test.cpp): link the viewer library, run under `xvfb-run -a` so the
 # hidden GLFW window gets a display (Mesa llvmpipe); they also run the built `ssv` (SSV_EXE).
 if(TARGET ssv_viewer)

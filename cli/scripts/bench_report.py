@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Runs the scene benchmarks and writes benchmarks/results/<machine>.json, a Markdown table
 (<machine>.md) and PNG plots (matplotlib): time per step by collision mode and scene, and
-penetration / stack height over time (from `ssv simulate --json --samples`).
+penetration / stack height over time (from `ssv simulate --json --samples`). MuJoCo is the
+peer: BM_SceneStep/<scene>/mujoco in the benchmarks, and a `--sim` item SCENE:mujoco exports the
+scene (`ssv simulate SCENE --mjcf ... --seconds 0`) and steps it with ssv_mujoco_run.
 
 Usage (Debian python3 with python3-matplotlib): cli/scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
                                [--seconds S] [--skip-bench] [--skip-sim]
@@ -15,6 +17,7 @@ import re
 import socket
 import subprocess
 import sys
+import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -28,6 +31,15 @@ def run_bench(build, regex):
 
 def run_sim(build, scene, mode, seconds):
     exe = os.path.join(build, "cli", "ssv")
+    if mode == "mujoco":
+        with tempfile.TemporaryDirectory() as tmp:
+            xml = os.path.join(tmp, scene + ".xml")
+            subprocess.run([exe, "simulate", scene, "--mjcf", xml, "--seconds", "0", "--quiet"],
+                           cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+            out = subprocess.run([os.path.join(build, "benchmarks", "ssv_mujoco_run"), xml,
+                                  "--seconds", str(seconds), "--samples", "--scene", scene],
+                                 cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True).stdout
+        return json.loads(out)
     out = subprocess.run([exe, "simulate", scene, "--collision", mode, "--seconds", str(seconds),
                           "--json", "--samples"], cwd=ROOT, check=True,
                          stdout=subprocess.PIPE, text=True).stdout
@@ -40,7 +52,8 @@ def main():
     ap.add_argument("--machine", default=socket.gethostname())
     ap.add_argument("--filter", default="BM_SceneStep/(tori50|drop15)/")
     ap.add_argument("--seconds", type=float, default=10.0)
-    ap.add_argument("--sim", default="tori50:ssv,tori50:bullet,tori50:mesh",
+    ap.add_argument("--sim", default="tori50:ssv,tori50:bullet,tori50:mesh,tori50:mujoco,"
+                    "drop15:ssv,drop15:bullet,drop15:mujoco",
                     help="scene:mode list for the over-time plots")
     ap.add_argument("--skip-bench", action="store_true")
     ap.add_argument("--skip-sim", action="store_true")
@@ -70,8 +83,9 @@ def main():
             old[(m.group(1), m.group(2))] = {
                 "scene": m.group(1), "collision": m.group(2), "ms_per_step": ms,
                 "steps": b["iterations"], "contacts": b.get("contacts"),
-                "max_penetration_m": b.get("max_penetration_m")}
-        order = {"tori50": 0, "drop15": 1, "ssv": 0, "bullet": 1, "mesh": 2, "hull": 3}
+                "max_penetration_m": b.get("max_penetration_m"),
+                "max_penetration_run_m": b.get("max_penetration_run_m")}
+        order = {"tori50": 0, "drop15": 1, "ssv": 0, "bullet": 1, "mesh": 2, "hull": 3, "mujoco": 4}
         result["benchmarks"] = sorted(old.values(), key=lambda b: (order.get(b["scene"], 9),
                                                                    order.get(b["collision"], 9)))
     if not args.skip_sim:
@@ -88,6 +102,7 @@ def main():
     # Markdown table.
     lines = ["| scene | collision | ms/step | steps | contacts | max penetration (m) |",
              "|---|---|---:|---:|---:|---:|"]
+    # (max penetration: the deepest contact after the timed window; MuJoCo's is −min dist)
     by = {(b["scene"], b["collision"]): b for b in result["benchmarks"]}
     for b in result["benchmarks"]:
         lines.append("| %s | %s | %.3f | %d | %s | %s |" % (
@@ -97,7 +112,7 @@ def main():
     ratios = []
     for scene in ("tori50", "drop15"):
         s = by.get((scene, "ssv"))
-        for other in ("bullet", "mesh", "hull"):
+        for other in ("bullet", "mesh", "hull", "mujoco"):
             o = by.get((scene, other))
             if s and o:
                 ratios.append("- %s: ssv / %s = %.4f" % (scene, other, s["ms_per_step"] / o["ms_per_step"]))
@@ -124,13 +139,13 @@ def main():
     if result["benchmarks"]:
         fig, ax = plt.subplots(figsize=(7, 4))
         scenes = sorted({b["scene"] for b in result["benchmarks"]}, reverse=True)
-        modes = ["ssv", "bullet", "mesh", "hull"]
-        w = 0.2
+        modes = ["ssv", "bullet", "mesh", "hull", "mujoco"]
+        w = 0.16
         for k, mode in enumerate(modes):
             xs, ys = [], []
             for i, sc in enumerate(scenes):
                 if (sc, mode) in by:
-                    xs.append(i + (k - 1.5) * w)
+                    xs.append(i + (k - 2) * w)
                     ys.append(by[(sc, mode)]["ms_per_step"])
             if xs:
                 ax.bar(xs, ys, w, label=mode, color="C%d" % k)

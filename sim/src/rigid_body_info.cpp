@@ -1,7 +1,5 @@
 #include "ssv/sim/rigid_body_info.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <string>
 
 #include "ssv/geometry/mass_properties.h"
@@ -17,17 +15,9 @@ Result<BodyMass> computeBodyMass(const TriangleMesh& mesh, double density) {
                                      " (mesh is open or inward-facing)");
   BodyMass out;
   out.mass = density * mp.volume;
-  const Mat3 I = density * mp.inertia;
-  const double offDiag = std::abs(I(0, 1)) + std::abs(I(0, 2)) + std::abs(I(1, 2));
-  Mat3 axes = Mat3::Identity();
-  if (offDiag <= 1e-12 * I.trace()) {
-    out.principalInertia = I.diagonal();
-  } else {
-    const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()));
-    axes = eig.eigenvectors();
-    if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
-    out.principalInertia = eig.eigenvalues();
-  }
+  const PrincipalInertia pi = principalInertia(density * mp.inertia);
+  out.principalInertia = pi.moments;
+  const Mat3& axes = pi.axes;
   // x_body = axesᵀ (x_mesh − centroid)
   out.meshToBody = Transform{axes.transpose(), -(axes.transpose() * mp.centroid)};
   return out;

@@ -325,5 +325,22 @@ TEST(SSVBounds, ExactAndAttained) {
   }
 }
 
+// The principal frame of a tensor: a diagonal one keeps the axes (exactly), a rotated one gives a
+// proper rotation and ascending moments that rebuild it.
+TEST(PrincipalInertia, DiagonalKeepsTheAxesRotatedIsRebuilt) {
+  const Vec3 moments(3.0, 1.0, 2.0);
+  const PrincipalInertia d = principalInertia(Mat3(moments.asDiagonal()));
+  EXPECT_EQ(d.moments, moments);
+  EXPECT_EQ(d.axes, Mat3::Identity());
+  const Mat3 R = Eigen::AngleAxisd(0.9, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
+  const Mat3 I = R * moments.asDiagonal() * R.transpose();
+  const PrincipalInertia p = principalInertia(I);
+  EXPECT_NEAR(p.axes.determinant(), 1.0, 1e-12);
+  EXPECT_NEAR(p.moments.x(), 1.0, 1e-12);
+  EXPECT_NEAR(p.moments.y(), 2.0, 1e-12);
+  EXPECT_NEAR(p.moments.z(), 3.0, 1e-12);
+  EXPECT_LT((p.axes * p.moments.asDiagonal() * p.axes.transpose() - I).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace ssv

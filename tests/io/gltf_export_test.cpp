@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io_test_util.h"
+#include "ssv/geometry/mass_properties.h"
 #include "ssv/io/atomic_file.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
@@ -236,6 +237,80 @@ TEST(RssHullMesh, ClosedOutwardOnTheSurfaceAndCloseInVolume) {
   }
 }
 
+
+Vec3 vec3(const json& a) { return Vec3(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); }
+
+TEST(WriteGltf, MotionCarriesTheMassPropertiesOfTheMesh) {
+  test::TempDir d;
+  // a 2 × 4 × 1 box, rotated and moved: mass 8ρ, I = m/12 (b² + c², a² + c², a² + b²) in its axes
+  const Mat3 R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const Vec3 c(0.3, -0.2, 1.1);
+  TriangleMesh mesh = test::cubeMesh(1.0);
+  for (Vec3& v : mesh.vertices) v = R * Vec3(1, 2, 0.5).cwiseProduct(v) + c;
+  GltfBody body;
+  body.name = "box";
+  body.mesh = &mesh;
+  body.ssvs.push_back(PointSSV{c, 0.5});
+  body.density = 750;
+  for (const bool zUp : {false, true}) {
+    GltfExportOptions opt;
+    opt.zUp = zUp;
+    opt.unitScale = zUp ? 2.0 : 1.0;  // lengths × 2: mass × 8, inertia × 32
+    const std::string path = d.file("m.glb");
+    ASSERT_TRUE(writeGltf(path, {body}, opt).ok());
+    const json j = glbJson(path);
+    const json& motion = j["nodes"][0]["extensions"]["KHR_physics_rigid_bodies"]["motion"];
+    Mat3 C = Mat3::Identity();
+    if (zUp) C << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+    const double s = opt.unitScale, mass = 750.0 * 8.0 * s * s * s;
+    EXPECT_NEAR(motion["mass"].get<double>(), mass, 1e-9 * mass);
+    EXPECT_LT((vec3(motion["centerOfMass"]) - C * (s * c)).norm(), 1e-9);
+    const auto& q = motion["inertiaOrientation"];
+    const Mat3 axes = Quat(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(), q[2].get<double>()).toRotationMatrix();
+    const Mat3 I = axes * vec3(motion["inertiaDiagonal"]).asDiagonal() * axes.transpose();
+    const Mat3 expected = s * s * C * R * (mass / 12.0 * Vec3(17, 5, 20)).asDiagonal() * R.transpose() * C.transpose();
+    EXPECT_LT((I - expected).norm() / expected.norm(), 1e-9) << I << "\n" << expected;
+  }
+  body.density = 0;  // no density: the engine computes the mass
+  ASSERT_TRUE(writeGltf(d.file("n.glb"), {body}).ok());
+  EXPECT_EQ(glbJson(d.file("n.glb"))["nodes"][0]["extensions"]["KHR_physics_rigid_bodies"]["motion"],
+            json({{"isKinematic", false}}));
+}
+
+TEST(WriteGltf, StaticBoxesAreDrawnCollidersWithoutMotion) {
+  test::TempDir d;
+  Scene s;
+  GltfExportOptions opt;
+  opt.zUp = true;
+  const Transform wallPose{Eigen::AngleAxisd(0.5, Vec3::UnitZ()).toRotationMatrix(), Vec3(0, 3.25, 2)};
+  opt.statics = {GltfStaticBox{"ground", Vec3(5, 5, 0.5), Transform{Mat3::Identity(), Vec3(0, 0, -0.5)}},
+                 GltfStaticBox{"wall0", Vec3(3, 0.25, 2), wallPose}};
+  const std::string path = d.file("w.glb");
+  ASSERT_TRUE(writeGltf(path, s.bodies, opt).ok());
+  const json j = glbJson(path);
+  const json& roots = j["scenes"][0]["nodes"];
+  ASSERT_EQ(roots.size(), 4u);  // two bodies, then the statics
+  const json& ground = j["nodes"][roots[2].get<int>()];
+  const json& wall = j["nodes"][roots[3].get<int>()];
+  EXPECT_EQ(ground["name"], "ground");
+  EXPECT_TRUE(ground.contains("mesh"));
+  EXPECT_FALSE(ground["extensions"]["KHR_physics_rigid_bodies"].contains("motion"));
+  const json& shapes = j["extensions"]["KHR_implicit_shapes"]["shapes"];
+  const json& gshape = shapes[ground["extensions"]["KHR_physics_rigid_bodies"]["collider"]["geometry"]["shape"].get<int>()];
+  EXPECT_EQ(gshape["type"], "box");
+  EXPECT_LT((vec3(gshape["box"]["size"]) - Vec3(10, 1, 10)).norm(), 1e-12);  // Y-up: z extent → y
+  EXPECT_LT((translation(ground) - Vec3(0, -0.5, 0)).norm(), 1e-12);
+  // the wall's box corner (3, 0.25, 2) lands where the Z-up pose puts it, mapped to Y-up
+  const json& wshape = shapes[wall["extensions"]["KHR_physics_rigid_bodies"]["collider"]["geometry"]["shape"].get<int>()];
+  const Vec3 half = 0.5 * vec3(wshape["box"]["size"]);
+  Mat3 C;
+  C << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  const Vec3 cornerZUp = wallPose.apply(Vec3(3, 0.25, 2));
+  const Vec3 cornerLocalYUp = C * Vec3(3, 0.25, 2);
+  EXPECT_LT((half - cornerLocalYUp.cwiseAbs()).norm(), 1e-12);
+  EXPECT_LT((rotate(wall, cornerLocalYUp) + translation(wall) - C * cornerZUp).norm(), 1e-12);
+}
+
 TEST(WriteGltf, PassesKhronosValidator) {
   const std::string root = SSV_SOURCE_DIR;
   if (!std::filesystem::exists(root + "/tests/tools/node_modules/gltf-validator")) {
@@ -255,8 +330,11 @@ TEST(WriteGltf, PassesKhronosValidator) {
   b.name = "big";
   b.mesh = &big;
   b.ssvs.push_back(RectSSV{Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 2), 0.5});
+  b.density = 1000;  // the motion's mass properties
   const std::string bigPath = d.file("big.glb");
   opt.zUp = true;
+  opt.mass = 0;
+  opt.statics = {GltfStaticBox{"ground", Vec3(5, 5, 0.5), Transform{Mat3::Identity(), Vec3(0, 0, -0.5)}}};
   ASSERT_TRUE(writeGltf(bigPath, {b}, opt).ok());
   for (const std::string& f : {path, bigPath}) {
     const std::string report = d.file("report.json");
@@ -268,6 +346,7 @@ TEST(WriteGltf, PassesKhronosValidator) {
       const json r = json::parse(*out, nullptr, false);
       ASSERT_FALSE(r.is_discarded()) << *out;
       EXPECT_EQ(r["numErrors"], 0) << *out;
+      EXPECT_EQ(r["numWarnings"], 0) << *out;
     }
   }
 }

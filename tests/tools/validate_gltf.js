@@ -15,7 +15,8 @@ validator.validateBytes(data, {
   }),
 }).then((report) => {
   const errors = report.issues.messages.filter((m) => m.severity === 0);
+  const warnings = report.issues.messages.filter((m) => m.severity === 1);
   console.log(JSON.stringify({numErrors: report.issues.numErrors, numWarnings: report.issues.numWarnings,
-                              errors: errors.slice(0, 20)}));
+                              errors: errors.slice(0, 20), warnings: warnings.slice(0, 20)}));
   process.exit(report.issues.numErrors > 0 ? 1 : 0);
 }, (err) => { console.error(String(err)); process.exit(2); });

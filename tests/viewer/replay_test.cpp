@@ -8,6 +8,7 @@
 
 #include "replay_fixture.h"
 #include "ssv/geometry/closest_point.h"
+#include "ssv/io/replay_gltf.h"
 #include "ssv/viewer/replay.h"
 #include "ssv/viewer/tessellate.h"
 
@@ -59,6 +60,36 @@ TEST(Replay, LoadsBodiesProxiesAndAnimation) {
   EXPECT_NEAR((end.R * Vec3::UnitX() - Vec3(0, 0, -1)).norm(), 0.0, 1e-6);
   const Aabb box = replayBounds(*r, 0.0);
   EXPECT_LT(box.min.x(), -1.3);
+}
+
+// A replay of ssv simulate carries its static world: the ground box loads as a static drawn
+// body (no proxies), the moving body keeps its mass, and the view bounds leave the ground out.
+TEST(Replay, StaticWorldLoadsAsDrawnStaticBodies) {
+  const std::string path = testing::TempDir() + "replay_world.glb";
+  const TriangleMesh cube = makeBox(Vec3::Zero(), Vec3(0.5, 0.5, 0.5));
+  io::GltfBody body;
+  body.name = "cube";
+  body.mesh = &cube;
+  body.ssvs.push_back(PointSSV{Vec3::Zero(), 0.5});
+  body.density = 1000;
+  io::ReplayOptions rep;
+  rep.statics = {io::GltfStaticBox{"ground", Vec3(20, 20, 0.5), Transform{Mat3::Identity(), Vec3(0, 0, -0.5)}}};
+  const std::vector<Transform> poses{Transform{Mat3::Identity(), Vec3(0, 0, 0.5)}};
+  ASSERT_TRUE(io::writeReplayGltf(path, {body}, {0.0, 1.0}, {poses, poses}, rep).ok());
+  auto r = loadReplay(path);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r->bodies.size(), 2u);
+  EXPECT_FALSE(r->bodies[0].isStatic);
+  EXPECT_NEAR(r->bodies[0].mass, 1000.0, 1e-9);
+  const ReplayBody& ground = r->bodies[1];
+  EXPECT_EQ(ground.name, "ground");
+  EXPECT_TRUE(ground.isStatic);
+  EXPECT_EQ(ground.mesh.numTriangles(), 12);  // the box is drawn
+  EXPECT_TRUE(ground.ssvs.empty());
+  EXPECT_TRUE(ground.hullProxies.empty());
+  const Aabb box = replayBounds(*r, 0.0);
+  EXPECT_NEAR(box.min.x(), -0.5, 1e-6);  // the cube, not the 40 m ground
+  EXPECT_NEAR(box.max.x(), 0.5, 1e-6);
 }
 
 TEST(Replay, MissingFileFailsWithItsName) {

@@ -233,6 +233,7 @@ Result<Replay> loadReplay(const std::string& path) {
     body.rest = rootXf.xf;
     bodyOfNode[static_cast<std::size_t>(root)] = static_cast<int>(out.bodies.size());
     std::string failure;
+    bool hasMotion = false, hasCollider = false;
     std::vector<int> hiddenNodes;  // collider geometry nodes: not part of the render mesh
     // Walk the subtree; `xf`/`scale` map the node's local frame into the body frame.
     std::function<void(int, const Transform&, double, bool)> walk = [&](int ni, const Transform& xf,
@@ -248,9 +249,13 @@ Result<Replay> loadReplay(const std::string& path) {
       bool collider = false;
       if (auto it = n.extensions.find("KHR_physics_rigid_bodies"); it != n.extensions.end()) {
         const Value& ext = it->second;
-        if (ext.Has("motion")) body.mass = std::max(body.mass, number(ext.Get("motion"), "mass", 0.0));
+        if (ext.Has("motion")) {
+          hasMotion = true;
+          body.mass = std::max(body.mass, number(ext.Get("motion"), "mass", 0.0));
+        }
         if (ext.Has("collider")) {
           collider = true;
+          hasCollider = true;
           const Value& col = ext.Get("collider");
           const Value& geom = col.Has("geometry") ? col.Get("geometry") : col;
           const int shapeIndex = integer(geom, "shape");
@@ -282,6 +287,9 @@ Result<Replay> loadReplay(const std::string& path) {
             }
             if (!done && type == "sphere") {
               body.ssvs.push_back(PointSSV{here.p, s * number(sh.Get("sphere"), "radius", 0.0)});
+              done = true;
+            } else if (!done && type == "box") {
+              collider = false;  // a static box: its node's mesh is the drawn box itself
               done = true;
             } else if (!done && type == "capsule") {
               const Value& c = sh.Get("capsule");
@@ -322,6 +330,7 @@ Result<Replay> loadReplay(const std::string& path) {
         if (c >= 0 && c < static_cast<int>(model.nodes.size())) walk(c, here, s, false);
     };
     walk(root, Transform::identity(), rootXf.scale, true);
+    body.isStatic = hasCollider && !hasMotion;
     if (!failure.empty()) return R::failure(path + ": body '" + body.name + "': " + failure);
     out.bodies.push_back(std::move(body));
   }
@@ -390,7 +399,9 @@ Transform bodyPose(const ReplayBody& body, double t) {
 
 Aabb replayBounds(const Replay& replay, double t) {
   Aabb box;
+  const bool anyMoving = std::any_of(replay.bodies.begin(), replay.bodies.end(), [](const ReplayBody& b) { return !b.isStatic; });
   for (const ReplayBody& b : replay.bodies) {
+    if (b.isStatic && anyMoving) continue;
     const Transform x = bodyPose(b, t);
     for (const Vec3& v : b.mesh.vertices) box.extend(x.apply(v));
     for (const TriangleMesh& h : b.hullProxies)

@@ -43,6 +43,7 @@ class ViewApp {
       }
       replay_ = std::move(*r);
       isReplay_ = replay_.duration > 0.0;
+      hasStatic_ = std::any_of(replay_.bodies.begin(), replay_.bodies.end(), [](const ReplayBody& b) { return b.isStatic; });
       return true;
     }
     ReplayBody body;
@@ -116,6 +117,7 @@ class ViewApp {
     }
     const bool mesh = display_ != ProxyDisplay::kProxies, prox = display_ != ProxyDisplay::kMesh;
     for (std::size_t i = 0; i < replay_.bodies.size(); ++i) {
+      if (replay_.bodies[i].isStatic) continue;  // drawn last, translucent (walls would hide the pile)
       const Mat4f M = poseMatrix(bodyPose(replay_.bodies[i], time_));
       if (mesh) renderer().drawTriangles(showRegions_ && gpu_[i].regions.count ? gpu_[i].regions : gpu_[i].mesh, M, cam, false);
     }
@@ -124,6 +126,9 @@ class ViewApp {
       // Proxies drawn alone are opaque-ish so their shape reads; over the mesh translucent.
       if (prox) renderer().drawTriangles(gpu_[i].proxies, M, cam, true, mesh ? 1.0f : 1.8f);
       if (static_cast<int>(i) == picked_ && mesh) renderer().drawTriangles(gpu_[i].proxies, M, cam, true, 0.6f);
+    }
+    for (std::size_t i = 0; i < replay_.bodies.size() && showWorld_; ++i) {
+      if (replay_.bodies[i].isStatic) renderer().drawTriangles(gpu_[i].mesh, poseMatrix(bodyPose(replay_.bodies[i], time_)), cam, true, 0.5f);
     }
   }
 
@@ -156,6 +161,10 @@ class ViewApp {
     ImGui::RadioButton("both", &d, 2);
     display_ = static_cast<ProxyDisplay>(d);
     ImGui::Checkbox("grid", &grid_);
+    if (hasStatic_) {
+      ImGui::SameLine();
+      ImGui::Checkbox("static world", &showWorld_);
+    }
     if (!regions_.empty()) {
       ImGui::SameLine();
       ImGui::Checkbox("region colours", &showRegions_);
@@ -208,6 +217,7 @@ class ViewApp {
                        {"1 / 2 / 3", "render mesh / SSV proxies / both"},
                        {"G", "toggle ground grid"},
                        {"R", "toggle region colours (.ssv.json)"},
+                       {"W", "toggle the static world (replay ground and walls)"},
                        {"space", "play / pause"},
                        {"left / right", "step one frame"},
                        {"home", "rewind"},
@@ -230,6 +240,7 @@ class ViewApp {
     picked_ = -1;
     for (std::size_t i = 0; i < replay_.bodies.size(); ++i) {
       const ReplayBody& b = replay_.bodies[i];
+      if (b.isStatic) continue;  // the ground and walls are not picked
       const Transform x = bodyPose(b, time_);
       const approx::Ray local{x.R.transpose() * (ray.origin - x.p), x.R.transpose() * ray.direction};
       double t = 0;
@@ -302,6 +313,7 @@ class ViewApp {
         if (ImGui::IsKeyPressed(GLFW_KEY_3, false)) display_ = ProxyDisplay::kBoth;
         if (ImGui::IsKeyPressed(GLFW_KEY_G, false)) grid_ = !grid_;
         if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) showRegions_ = !showRegions_;
+        if (ImGui::IsKeyPressed(GLFW_KEY_W, false)) showWorld_ = !showWorld_;
         if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false) && isReplay_) playing_ = !playing_;
         if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT) && isReplay_) step(1);
         if (ImGui::IsKeyPressed(GLFW_KEY_LEFT) && isReplay_) step(-1);
@@ -340,6 +352,8 @@ class ViewApp {
   ProxyDisplay display_;
   bool grid_;
   bool showRegions_ = false;
+  bool hasStatic_ = false;   ///< the replay carries a static world (ground, walls)
+  bool showWorld_ = true;    ///< draw it (panel checkbox, W)
   double time_;
   bool playing_ = false, loop_ = true, help_ = false, userMoved_ = false;
   double speed_ = 1.0;

@@ -1,5 +1,6 @@
 #include "ssv/geometry/mass_properties.h"
 
+#include <Eigen/Eigenvalues>
 #include <numbers>
 
 #include "core_frame.h"
@@ -161,6 +162,20 @@ Aabb ssvBounds(const SSV& s) {
   box.min -= r;
   box.max += r;
   return box;
+}
+
+PrincipalInertia principalInertia(const Mat3& I) {
+  PrincipalInertia out;
+  const double offDiag = std::abs(I(0, 1)) + std::abs(I(0, 2)) + std::abs(I(1, 2));
+  if (offDiag <= 1e-12 * I.trace()) {
+    out.moments = I.diagonal();
+    return out;
+  }
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (I + I.transpose()));
+  out.axes = eig.eigenvectors();
+  if (out.axes.determinant() < 0.0) out.axes.col(2) = -out.axes.col(2);
+  out.moments = eig.eigenvalues();
+  return out;
 }
 
 }  // namespace ssv

@@ -28,6 +28,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "ssv/geometry/mass_properties.h"
+#include "ssv/geometry/mesh_primitives.h"
 #include "ssv/io/atomic_file.h"
 
 namespace ssv::io {
@@ -252,6 +254,35 @@ class GlbBuilder {
   Value::Array shapes_;
 };
 
+Value numbers(const Vec3& v) { return Value(Value::Array{num(v.x()), num(v.y()), num(v.z())}); }
+
+/// KHR_physics_rigid_bodies motion of a body: mass properties of its closed mesh at `density`
+/// (mapped by `up`·scale into the glTF frame), or an explicit mass, or {"isKinematic": false}.
+Result<Value> motionOf(const GltfBody& body, double mass, const Mat3& up, double scale) {
+  Value::Object motion;
+  if (body.density > 0 && body.mesh && body.mesh->numTriangles() > 0) {
+    const MassProperties mp = meshMassProperties(*body.mesh);
+    if (!(mp.volume > 0)) {
+      return Result<Value>::failure("body '" + body.name + "': mesh volume is " + std::to_string(mp.volume) +
+                                    " (mesh is open or inward-facing)");
+    }
+    const double s3 = scale * scale * scale;
+    const PrincipalInertia pi = principalInertia(body.density * s3 * scale * scale * (up * mp.inertia * up.transpose()));
+    motion["mass"] = num(body.density * s3 * mp.volume);
+    motion["centerOfMass"] = numbers(up * (scale * mp.centroid));
+    motion["inertiaDiagonal"] = numbers(pi.moments);
+    const std::vector<double> q = quatXYZW(pi.axes);
+    motion["inertiaOrientation"] = Value(Value::Array{num(q[0]), num(q[1]), num(q[2]), num(q[3])});
+  } else if (mass > 0) {
+    motion["mass"] = num(mass);
+  } else {
+    // tinygltf writes an empty object as null, so "no mass" is the explicit default
+    // {"isKinematic": false} (a dynamic body whose mass the engine computes).
+    motion["isKinematic"] = Value(false);
+  }
+  return Value(motion);
+}
+
 Value colliderWithShape(int shape) {
   return obj({{"collider", obj({{"geometry", obj({{"shape", integer(shape)}})}})}});
 }
@@ -295,12 +326,10 @@ Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,
       }
       bodyNode.mesh = glb.addMesh(name, pos, m.triangles, true);
     }
-    // tinygltf writes an empty object as null, so "no mass" is the explicit default
-    // {"isKinematic": false} (a dynamic body whose mass the engine computes).
-    Value::Object motion;
-    if (options.mass > 0) motion["mass"] = num(options.mass);
-    else motion["isKinematic"] = Value(false);
-    bodyNode.extensions["KHR_physics_rigid_bodies"] = obj({{"motion", Value(motion)}});
+    if (!std::isfinite(body.density) || body.density < 0) return fail("body '" + name + "': density must be >= 0");
+    Result<Value> motion = motionOf(body, options.mass, up, s);
+    if (!motion.ok()) return fail(motion.error());
+    bodyNode.extensions["KHR_physics_rigid_bodies"] = obj({{"motion", *motion}});
     const int bodyIndex = glb.addNode(bodyNode);
     glb.addRoot(bodyIndex);
 
@@ -391,6 +420,28 @@ Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,
             obj({{"collider", obj({{"geometry", geometry}})}});
       }
     }
+  }
+  for (size_t k = 0; k < options.statics.size(); ++k) {
+    const GltfStaticBox& st = options.statics[k];
+    const std::string name = st.name.empty() ? std::string("static").append(std::to_string(k)) : st.name;
+    if (!st.halfExtents.allFinite() || !(st.halfExtents.minCoeff() > 0) || !st.pose.p.allFinite() ||
+        !st.pose.R.allFinite()) {
+      return fail("static box '" + name + "' needs finite positive half extents and a finite pose");
+    }
+    const TriangleMesh box = makeBox(Vec3::Zero(), st.halfExtents);
+    std::vector<Vec3> pos;
+    for (const Vec3& v : box.vertices) pos.push_back(map(v));
+    tinygltf::Node node;
+    node.name = name;
+    node.mesh = glb.addMesh(name, pos, box.triangles, true);
+    const Vec3 t = map(st.pose.p);
+    node.translation = {t.x(), t.y(), t.z()};
+    const Mat3 R = up * st.pose.R * up.transpose();
+    if (!R.isIdentity(0.0)) node.rotation = quatXYZW(R);
+    const Vec3 size = (up * (2.0 * s * st.halfExtents)).cwiseAbs();
+    const int sh = glb.addShape(obj({{"type", Value(std::string("box"))}, {"box", obj({{"size", numbers(size)}})}}));
+    node.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);  // no motion: static
+    glb.addRoot(glb.addNode(node));
   }
   Result<std::string> bytes = glb.serialize();
   if (!bytes) return fail(bytes.error());

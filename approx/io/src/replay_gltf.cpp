@@ -81,6 +81,7 @@ Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bod
                           std::to_string(counter++);
   GltfExportOptions go;
   go.zUp = options.zUp;
+  go.statics = options.statics;
   Status st = writeGltf(tmp, bodies, go);
   if (!st.ok()) {
     std::remove(tmp.c_str());
@@ -97,7 +98,7 @@ Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bod
                                    static_cast<unsigned int>(bytes->size()))) {
     return fail("could not re-read the body glTF (" + err + ")");
   }
-  if (model.scenes.empty() || model.scenes[0].nodes.size() != bodies.size() ||
+  if (model.scenes.empty() || model.scenes[0].nodes.size() != bodies.size() + options.statics.size() ||
       model.buffers.size() != 1) {
     return fail("unexpected body glTF layout");
   }

@@ -28,6 +28,10 @@ struct ReplayBody {
   std::vector<double> rotationTimes;
   std::vector<Quat> rotations;
   double mass = 0.0;  ///< from KHR_physics_rigid_bodies motion.mass, 0 if absent
+  /// Part of the static world (a replay's ground or wall): a KHR_physics_rigid_bodies collider
+  /// and no motion in the node's subtree. Its KHR_implicit_shapes box collider is the node's
+  /// render mesh itself (drawn, not a proxy).
+  bool isStatic = false;
   bool animated() const { return !translationTimes.empty() || !rotationTimes.empty(); }
 };
 
@@ -44,7 +48,8 @@ Result<Replay> loadReplay(const std::string& path);
 /// Pose of `body` at time `t` (clamped to the keyframes): linear translation, slerp rotation.
 Transform bodyPose(const ReplayBody& body, double t);
 
-/// World-space bounding box of all bodies (render meshes and proxies) at time t.
+/// World-space bounding box of all moving bodies (render meshes and proxies) at time t: the
+/// static world is left out (a ground box would dwarf the bodies); all bodies when none moves.
 Aabb replayBounds(const Replay& replay, double t);
 
 }  // namespace ssv::viewer

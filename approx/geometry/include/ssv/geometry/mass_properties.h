@@ -23,6 +23,18 @@ struct MassProperties {
 /// centroid = bbox centre and zero inertia.
 MassProperties meshMassProperties(const TriangleMesh& mesh);
 
+/// Principal frame of a symmetric inertia tensor: I = axes · diag(moments) · axesᵀ with `axes`
+/// a proper rotation (its columns are the principal axes in the input frame).
+struct PrincipalInertia {
+  Vec3 moments = Vec3::Zero();
+  Mat3 axes = Mat3::Identity();
+};
+
+/// When I is already diagonal (|off-diagonals| ≤ 1e-12 · trace) the axes are the identity and
+/// the moments its diagonal; otherwise the eigenvectors (Eigen's SelfAdjointEigenSolver,
+/// ascending eigenvalues, last column flipped to make a rotation).
+PrincipalInertia principalInertia(const Mat3& I);
+
 /// Exact volume of an SSV. With core edge lengths a, b (b = 0 for a segment, a = b = 0 for a
 /// point) and radius r: 2r·a·b (slab) + πr²(a + b) (four half-cylinders on the edges)
 /// + 4/3 πr³ (four corner wedges = one ball).

@@ -14,10 +14,20 @@
 
 namespace ssv::io {
 
+/// A static collider that is also drawn (a replay's ground or wall): a box of half extents
+/// `halfExtents` at `pose` (the input frame, before the Y-up mapping). Written as a root node
+/// with the box as render mesh and a KHR_implicit_shapes box collider, without motion.
+struct GltfStaticBox {
+  std::string name;
+  Vec3 halfExtents = Vec3::Ones();
+  Transform pose;
+};
+
 struct GltfExportOptions {
   double unitScale = 1.0;  ///< metres per mesh unit
   bool zUp = false;        ///< input is Z-up (rotate to glTF's Y-up)
   double mass = 0.0;       ///< 0: no mass written (the engine computes it)
+  std::vector<GltfStaticBox> statics;  ///< root nodes after the bodies'
 };
 
 /// One body: its render mesh and its SSV colliders, both in the body's frame.
@@ -25,10 +35,15 @@ struct GltfBody {
   std::string name;
   const TriangleMesh* mesh = nullptr;
   std::vector<SSV> ssvs;
+  /// kg/m³; > 0 (and a closed mesh): the motion gets mass, centerOfMass, inertiaDiagonal and
+  /// inertiaOrientation of the mesh (ssv::meshMassProperties, principalInertia: the same as
+  /// ssv simulate's bodies), in the node's (glTF, scaled) frame.
+  double density = 0.0;
 };
 
 /// Writes `bodies` as a .glb (atomically): per body a node with the render mesh (POSITION,
-/// NORMAL, indices) and KHR_physics_rigid_bodies "motion", and one child collider node per SSV
+/// NORMAL, indices) and KHR_physics_rigid_bodies "motion" (GltfBody::density, or
+/// GltfExportOptions::mass), and one child collider node per SSV
 /// (see gltf_export.cpp for the exact layout and the SSV_rect_swept_sphere vendor extension).
 /// Errors name `path` (non-finite data, bad options, unwritable path).
 Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,

@@ -16,6 +16,8 @@ namespace ssv::io {
 
 struct ReplayOptions {
   bool zUp = true;  ///< the simulation is Z-up (rotated to glTF's Y-up like writeGltf's zUp)
+  /// The static world (ground, walls): root nodes after the bodies, not animated.
+  std::vector<GltfStaticBox> statics;
 };
 
 /// Writes the replay atomically. `bodies[b].mesh`/`ssvs` are in body-mesh coordinates (metres);

@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// Exports of a realised scene. As one MuJoCo model (`ssv simulate SCENE --mjcf OUT.xml`): the ground plane,
+/// the walls as static boxes, every body with a `<freejoint>` at its start pose (SSV geoms, mass
+/// and inertia of its mesh, the render mesh as a visual geom), the solver's timestep, the
+/// world's sliding friction and contact buffers raised for the scene (see sceneMjcfModel).
+
+#include <string>
+
+#include <vector>
+
+#include "ssv/geometry/result.h"
+#include "ssv/io/gltf_export.h"
+#include "ssv/io/mjcf_export.h"
+#include "ssv/scenes/scene.h"
+
+namespace ssv::scenes {
+
+/// The model of `scene` stepped at `hz`. Friction: Bullet multiplies the two bodies' friction
+/// (WorldOptions::friction, 0.5 → 0.25 per contact), MuJoCo takes the larger: every geom gets
+/// the product. Buffers: nconmax = 24 contacts per body + 200 and njmax = 4 rows per contact
+/// (MuJoCo's default pyramidal cone at condim 3), what a user raises them to after MuJoCo's
+/// "contact buffer full" (measured peaks: tori50 440 contacts / 1,760 rows; MuJoCo 2.2
+/// allocates njmax² doubles for the constraint matrix, so they are not raised further).
+io::MjcfModel sceneMjcfModel(const Scene& scene, double hz, const sim::WorldOptions& world = {});
+
+/// Writes sceneMjcfModel to `path` (and the render meshes beside it).
+Result<io::MjcfResult> writeSceneMjcf(const std::string& path, const Scene& scene, double hz);
+
+/// The bodies of a replay (io::writeReplayGltf): render mesh, SSVs and density, so that each
+/// motion carries the mass, centre of mass and inertia of its mesh (as sim::computeBodyMass).
+std::vector<io::GltfBody> sceneGltfBodies(const Scene& scene);
+
+/// The static world of a replay: the ground as a box 1 m thick under z = 0 ("ground", centred
+/// under the bodies' start positions, half width 2 m beyond the walls and the bodies' start
+/// positions plus their meshes' size, at least 5 m) when the scene has one, then "wall<i>".
+std::vector<io::GltfStaticBox> sceneStaticBoxes(const Scene& scene);
+
+}  // namespace ssv::scenes
