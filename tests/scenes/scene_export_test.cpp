@@ -57,14 +57,19 @@ nlohmann::json glbJson(const std::string& path) {
   return nlohmann::json::parse(bytes->substr(20, jsonLength));
 }
 
+/// A built-in torus stack with scene_test's shared torus cache.
+Result<Scene> realizeTori(const std::string& name) {
+  Result<SceneSpec> spec = builtinScene(name);
+  if (!spec.ok()) return Result<Scene>::failure(spec.error());
+  SceneOptions o;
+  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_torus_shared";
+  return realizeScene(*spec, o);
+}
+
 Vec3 vec3(const nlohmann::json& a) { return Vec3(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); }
 
 TEST(SceneExport, ReplayCarriesTheGroundAndTheMassOfSsvSimulate) {
-  Result<SceneSpec> spec = builtinScene("tori10");
-  ASSERT_TRUE(spec.ok());
-  SceneOptions o;
-  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_torus_shared";  // scene_test's
-  Result<Scene> s = realizeScene(*spec, o);
+  Result<Scene> s = realizeTori("tori10");
   ASSERT_TRUE(s.ok()) << s.error();
   RunOptions ro;
   ro.seconds = 0.1;
@@ -103,11 +108,7 @@ TEST(SceneExport, ReplayCarriesTheGroundAndTheMassOfSsvSimulate) {
 }
 
 TEST(SceneExport, Tori50LoadsWithTheBodiesOfSsvSimulateAndStandsFor2s) {
-  Result<SceneSpec> spec = builtinScene("tori50");
-  ASSERT_TRUE(spec.ok());
-  SceneOptions o;
-  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_torus_shared";  // scene_test's
-  Result<Scene> s = realizeScene(*spec, o);
+  Result<Scene> s = realizeTori("tori50");
   ASSERT_TRUE(s.ok()) << s.error();
   const auto mj = bench::loadMujoco(exportScene(*s, "tori50"));
   ASSERT_TRUE(mj->ok()) << mj->error;
