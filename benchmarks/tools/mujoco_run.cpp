@@ -6,7 +6,8 @@
 // start and tilt ≤ 5°, as ssv::scenes::runScene), mujoco_warnings (full buffers and the like),
 // peak contacts / constraint rows against nconmax / njmax, and with --samples 60 Hz samples. The model and data are MuJoCo's defaults as written.
 //
-//   ssv_mujoco_run MODEL.xml [--seconds S (10)] [--samples] [--scene NAME] [--quiet]
+//   ssv_mujoco_run MODEL.xml [--seconds S (10)] [--samples] [--stack] [--scene NAME] [--quiet]
+// (top heights, tilt and standing only with --stack, as ssv simulate reports them for stacks)
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -23,12 +24,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Step an MJCF model in MuJoCo and print ssv simulate's metrics as JSON.", "ssv_mujoco_run"};
   std::string path, scene;
   double seconds = 10.0;
-  bool samples = false, quiet = false;
+  bool samples = false, quiet = false, stack = false;
   app.add_option("model", path, "MJCF file (ssv simulate SCENE --mjcf OUT.xml)")->required();
   app.add_option("--seconds", seconds, "simulated time (10)")->check(CLI::Range(0.0, 1e6));
   app.add_option("--scene", scene, "scene name for the JSON (default: the model's file stem)");
   app.add_flag("--samples", samples, "add 60 Hz samples (t, top_height, penetration)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_flag("--stack", stack, "the model is a stack: report top height, tilt and standing");
   CLI11_PARSE(app, argc, argv);
   const auto mj = ssv::bench::loadMujoco(path);
   if (!mj->ok()) {
@@ -82,10 +84,12 @@ int main(int argc, char** argv) {
   j["max_penetration"] = deepest;
   j["penetration_at_end"] = ssv::bench::mujocoDeepestContact(d);
   j["kinetic_energy_end"] = d->energy[1];
-  j["top_height_start"] = top0;
-  j["top_height_end"] = top1;
-  j["max_tilt_deg"] = tilt;
-  j["standing"] = top1 >= 0.98 * top0 && tilt <= 5.0;
+  if (stack) {
+    j["top_height_start"] = top0;
+    j["top_height_end"] = top1;
+    j["max_tilt_deg"] = tilt;
+    j["standing"] = top1 >= 0.98 * top0 && tilt <= 5.0;
+  }
   j["mujoco_warnings"] = ssv::bench::mujocoDataWarnings(d) + static_cast<int>(ssv::bench::mujocoWarnings().size());
   j["contacts_at_end"] = d->ncon;
   j["peak_contacts"] = peakContacts;  // against the model's nconmax

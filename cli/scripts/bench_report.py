@@ -34,10 +34,12 @@ def run_sim(build, scene, mode, seconds):
     if mode == "mujoco":
         with tempfile.TemporaryDirectory() as tmp:
             xml = os.path.join(tmp, scene + ".xml")
-            subprocess.run([exe, "simulate", scene, "--mjcf", xml, "--seconds", "0", "--quiet"],
-                           cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+            info = json.loads(subprocess.run(
+                [exe, "simulate", scene, "--mjcf", xml, "--seconds", "0", "--quiet", "--json"],
+                cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True).stdout)
+            stack = ["--stack"] if "standing" in info else []
             out = subprocess.run([os.path.join(build, "benchmarks", "ssv_mujoco_run"), xml,
-                                  "--seconds", str(seconds), "--samples", "--scene", scene],
+                                  "--seconds", str(seconds), "--samples", "--scene", scene] + stack,
                                  cwd=ROOT, check=True, stdout=subprocess.PIPE, text=True).stdout
         return json.loads(out)
     out = subprocess.run([exe, "simulate", scene, "--collision", mode, "--seconds", str(seconds),
@@ -118,12 +120,12 @@ def main():
                 ratios.append("- %s: ssv / %s = %.4f" % (scene, other, s["ms_per_step"] / o["ms_per_step"]))
     if result["runs"]:
         lines += ["", "| scene | collision | s | ms/step mean | max penetration (m) | "
-                  "penetration at end (m) | top start (m) | top end (m) | max tilt (°) | standing |",
-                  "|---|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+                  "penetration at end (m) | KE at end (J) | top start (m) | top end (m) | max tilt (°) | standing |",
+                  "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
         for r in result["runs"]:
-            lines.append("| %s | %s | %g | %.3f | %.3g | %.3g | %s | %s | %s | %s |" % (
+            lines.append("| %s | %s | %g | %.3f | %.3g | %.3g | %.3g | %s | %s | %s | %s |" % (
                 r["scene"], r["collision"], r["seconds"], r["ms_per_step"]["mean"],
-                r["max_penetration"], r["penetration_at_end"],
+                r["max_penetration"], r["penetration_at_end"], r["kinetic_energy_end"],
                 "%.3f" % r["top_height_start"] if "top_height_start" in r else "",
                 "%.3f" % r["top_height_end"] if "top_height_end" in r else "",
                 "%.2f" % r["max_tilt_deg"] if "max_tilt_deg" in r else "", r.get("standing", "")))
