@@ -1,8 +1,8 @@
 // BM_SceneStep/<scene>/<collision>: one fixed 240 Hz step of a built-in scene (ssv::scenes) with
-// each collision mode. The world is built (approximations and hull-mode convex decompositions
-// from the .cache/ssv cache; the first run computes them: drop15's 15 decompositions take
-// ~1.5 min), stepped through a fixed warm-up (tori50 0.25 s, drop15 2 s) so
-// the bodies are in contact and settling has started, then `items` = steps are timed over a fixed window of
+// each collision mode (pile250 and pile1000: ssv and bullet only). The world is built
+// (approximations and hull-mode convex decompositions from the .cache/ssv cache; the first run
+// computes them: drop15's 15 decompositions take ~1.5 min), stepped through a fixed warm-up
+// (tori50 0.25 s, drop15 2 s, pile250 and pile1000 1 s) so the bodies are in contact and settling has started, then `items` = steps are timed over a fixed window of
 // 240 steps (1 s of simulated time). Counters: contacts and max_penetration_m at the end.
 #if __has_include("ssv/scenes/scene.h")  // ssv::scenes is only built with ssv::sim
 #include <benchmark/benchmark.h>
@@ -48,8 +48,9 @@ void BM_SceneStep(benchmark::State& state, const std::string& scene, ssv::sim::C
     return;
   }
   // Warm-up until settling has started: the tori are in contact at once; the drop15 bodies
-  // fall for about 1.5 s before the pile forms.
-  (*world)->step(scene == "drop15" ? 480 : 60);
+  // fall for about 1.5 s before the pile forms, the pile bodies (lowest layers at 0.6 m) land
+  // within 0.4 s and the upper layers keep landing for ~1.5 s more.
+  (*world)->step(scene == "drop15" ? 480 : scene.rfind("pile", 0) == 0 ? 240 : 60);
   for (auto _ : state) (*world)->step(1);
   state.SetItemsProcessed(state.iterations());
   state.counters["contacts"] = (*world)->contactPointCount();
@@ -58,9 +59,12 @@ void BM_SceneStep(benchmark::State& state, const std::string& scene, ssv::sim::C
 }
 
 const int kRegistered = [] {
-  for (const char* scene : {"tori50", "drop15"}) {
+  for (const char* scene : {"tori50", "drop15", "pile250", "pile1000"}) {
     for (auto mode : {ssv::sim::CollisionMode::kSsv, ssv::sim::CollisionMode::kBullet,
                       ssv::sim::CollisionMode::kMesh, ssv::sim::CollisionMode::kHull}) {
+      // The piles are compared in the ssv and bullet modes only (issue 20).
+      const bool pile = std::string(scene).rfind("pile", 0) == 0;
+      if (pile && mode != ssv::sim::CollisionMode::kSsv && mode != ssv::sim::CollisionMode::kBullet) continue;
       const std::string name =
           std::string("BM_SceneStep/") + scene + "/" + ssv::sim::collisionModeName(mode);
       benchmark::RegisterBenchmark(name.c_str(), [scene, mode](benchmark::State& st) {

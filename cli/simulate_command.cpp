@@ -1,6 +1,6 @@
 // ssv simulate SCENE [--collision ssv|bullet|mesh|hull] [--seconds S] [--hz H]
 //                    [--replay OUT.glb] [--json]
-// SCENE is a built-in scene (one_body, tori10, tori50, drop15) or a scene .json file
+// SCENE is a built-in scene (one_body, tori10, tori50, drop15, pile250, pile1000) or a scene .json file
 // (ssv::scenes). Approximations are computed on first use and cached in .cache/ssv/.
 // Fixed-step, deterministic simulation; progress on stderr; --json prints the run's metrics.
 #include "commands.h"
@@ -26,7 +26,7 @@ int runSimulate(int argc, char** argv) {
   int iterations = 0;
   bool json = false, quiet = false, samples = false, allContacts = false, noCache = false,
        noHitMargin = false;
-  app.add_option("scene", sceneName, "built-in scene (one_body, tori10, tori50, drop15) or scene .json")
+  app.add_option("scene", sceneName, "built-in scene (one_body, tori10, tori50, drop15, pile250, pile1000) or scene .json")
       ->required();
   app.add_option("--collision", collision, "ssv | bullet | mesh | hull (default ssv)");
   app.add_option("--seconds", seconds, "simulated time in s (default 10)");
@@ -116,7 +116,10 @@ int runSimulate(int argc, char** argv) {
       j["contact_cache"] = !noCache;
       j["hit_margin"] = !noHitMargin;
     }
-    j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95}};
+    j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95},
+                        {"p99", r.msP99}, {"max", r.msMax}};
+    j["sleeping_bodies"] = r.sleepingBodiesEnd;
+    j["threads"] = 1;  // a step runs on one thread (Bullet's single-threaded world)
     j["max_penetration"] = r.maxPenetration;
     j["penetration_at_end"] = r.penetrationAtEnd;
     j["kinetic_energy_end"] = r.kineticEnergyEnd;

@@ -5,7 +5,10 @@ penetration / stack height over time (from `ssv simulate --json --samples`).
 
 Usage (Debian python3 with python3-matplotlib): cli/scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
                                [--seconds S] [--skip-bench] [--skip-sim]
-Default filter: every BM_SceneStep (drop15/hull decomposes once, ~90 s, then uses the cache).
+Default filter: every BM_SceneStep (drop15/hull decomposes once, ~90 s, then uses the cache;
+pile250/pile1000 run in the ssv and bullet modes only). Plots: time per step by mode and scene,
+step time against body count (drop15 15, pile250 250, pile1000 1,000) for ssv and bullet, and
+penetration / stack height over time.
 """
 import argparse
 import json
@@ -38,7 +41,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--machine", default=socket.gethostname())
-    ap.add_argument("--filter", default="BM_SceneStep/(tori50|drop15)/")
+    ap.add_argument("--filter", default="BM_SceneStep/(tori50|drop15|pile250|pile1000)/")
     ap.add_argument("--seconds", type=float, default=10.0)
     ap.add_argument("--sim", default="tori50:ssv,tori50:bullet,tori50:mesh",
                     help="scene:mode list for the over-time plots")
@@ -71,7 +74,8 @@ def main():
                 "scene": m.group(1), "collision": m.group(2), "ms_per_step": ms,
                 "steps": b["iterations"], "contacts": b.get("contacts"),
                 "max_penetration_m": b.get("max_penetration_m")}
-        order = {"tori50": 0, "drop15": 1, "ssv": 0, "bullet": 1, "mesh": 2, "hull": 3}
+        order = {"tori50": 0, "drop15": 1, "pile250": 2, "pile1000": 3,
+                 "ssv": 0, "bullet": 1, "mesh": 2, "hull": 3}
         result["benchmarks"] = sorted(old.values(), key=lambda b: (order.get(b["scene"], 9),
                                                                    order.get(b["collision"], 9)))
     if not args.skip_sim:
@@ -95,7 +99,7 @@ def main():
             "%d" % b["contacts"] if b.get("contacts") is not None else "",
             "%.2g" % b["max_penetration_m"] if b.get("max_penetration_m") is not None else ""))
     ratios = []
-    for scene in ("tori50", "drop15"):
+    for scene in ("tori50", "drop15", "pile250", "pile1000"):
         s = by.get((scene, "ssv"))
         for other in ("bullet", "mesh", "hull"):
             o = by.get((scene, other))
@@ -113,8 +117,9 @@ def main():
                 "%.3f" % r["top_height_end"] if "top_height_end" in r else "",
                 "%.2f" % r["max_tilt_deg"] if "max_tilt_deg" in r else "", r.get("standing", "")))
     md = "\n".join(lines + [""] + ratios) + "\n"
-    md += "\n![time per step](%s_ms_per_step.png) ![over time](%s_over_time.png)\n" % (
-        args.machine, args.machine)
+    md += ("\n![time per step](%s_ms_per_step.png) ![over time](%s_over_time.png)"
+           " ![step time against body count](%s_scaling.png)\n") % (
+        args.machine, args.machine, args.machine)
     with open(base + ".md", "w") as f:
         f.write(md)
 
@@ -141,6 +146,22 @@ def main():
         ax.legend()
         fig.tight_layout()
         fig.savefig(base + "_ms_per_step.png", dpi=100)
+    # Step time against body count (drop15, pile250, pile1000) for ssv and bullet.
+    counts = [("drop15", 15), ("pile250", 250), ("pile1000", 1000)]
+    if any((sc, m) in by for sc, _ in counts for m in ("ssv", "bullet")):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for k, mode in enumerate(("ssv", "bullet")):
+            pts = [(n, by[(sc, mode)]["ms_per_step"]) for sc, n in counts if (sc, mode) in by]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=mode, color="C%d" % k)
+        ax.plot([15, 1000], [1000.0 / 240] * 2, "k--", linewidth=0.8, label="real time (240 Hz)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("bodies (drop15, pile250, pile1000)")
+        ax.set_ylabel("ms per 240 Hz step")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(base + "_scaling.png", dpi=100)
     runs = [r for r in result["runs"] if "samples" in r]
     if runs:
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)

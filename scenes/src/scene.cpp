@@ -137,6 +137,48 @@ SceneSpec drop15() {
   return s;
 }
 
+/// pileN: the five meshes torus, bunny00, armadillo, elephant, knot1 in turn (longest edge
+/// 0.8 m, medial method, at most 8 SSVs), seeded uniform random orientations (seed = side), on a
+/// side × side × 10 grid 1 m apart whose lowest layer is at z = 0.6 m, inside four walls around
+/// a side × side m floor (as issue 20 tried it with a scene file). Body i is at column i % side,
+/// row (i / side) % side, layer i / side²: the mesh changes from one body to the next.
+SceneSpec pile(const std::string& name, int side) {
+  static const char* kMeshes[5] = {kTorus, "bunny00", "armadillo", "elephant", "knot1"};
+  constexpr int kLayers = 10;
+  constexpr double kPitch = 1.0, kLowest = 0.6, kThick = 0.25;
+  SceneSpec s;
+  s.name = name;
+  const double inner = 0.5 * side * kPitch;                       // half interior, m
+  const double wallHeight = kLowest + kLayers * kPitch + kPitch;  // above the highest body
+  for (int k = 0; k < 4; ++k) {
+    WallSpec w;
+    const bool alongX = k < 2;
+    const double sign = (k % 2 == 0) ? 1.0 : -1.0;
+    w.halfExtents = alongX ? Vec3(inner + 2 * kThick, kThick, 0.5 * wallHeight)
+                           : Vec3(kThick, inner + 2 * kThick, 0.5 * wallHeight);
+    w.pose.p = alongX ? Vec3(0, sign * (inner + kThick), 0.5 * wallHeight)
+                      : Vec3(sign * (inner + kThick), 0, 0.5 * wallHeight);
+    s.walls.push_back(w);
+  }
+  Rng rng(static_cast<std::uint64_t>(side));
+  const int count = side * side * kLayers;
+  for (int i = 0; i < count; ++i) {
+    BodySpec b;
+    const char* mesh = kMeshes[i % 5];
+    b.name = std::string(mesh) + "_" + std::to_string(i);
+    b.mesh = mesh == kTorus ? std::string(kTorus) : meshPath(mesh);
+    b.size = 0.8;
+    b.maxSSVs = 8;
+    b.method = "medial";
+    b.pose.R = randomRotation(rng);
+    const int col = i % side, row = (i / side) % side, layer = i / (side * side);
+    b.pose.p = Vec3((col - 0.5 * (side - 1)) * kPitch, (row - 0.5 * (side - 1)) * kPitch,
+                    kLowest + layer * kPitch);
+    s.bodies.push_back(b);
+  }
+  return s;
+}
+
 /// Scaled and centred copy.
 TriangleMesh normalised(TriangleMesh m, double size) {
   const Aabb box = m.bounds();
@@ -325,7 +367,9 @@ int Scene::totalSSVs() const {
   return n;
 }
 
-std::vector<std::string> builtinSceneNames() { return {"one_body", "tori10", "tori50", "drop15"}; }
+std::vector<std::string> builtinSceneNames() {
+  return {"one_body", "tori10", "tori50", "drop15", "pile250", "pile1000"};
+}
 
 Result<SceneSpec> builtinScene(const std::string& name) {
   if (name == "one_body") {
@@ -336,6 +380,8 @@ Result<SceneSpec> builtinScene(const std::string& name) {
   if (name == "tori10") return toriStack(name, 10);
   if (name == "tori50") return toriStack(name, 50);
   if (name == "drop15") return drop15();
+  if (name == "pile250") return pile(name, 5);
+  if (name == "pile1000") return pile(name, 10);
   std::string known;
   for (const std::string& n : builtinSceneNames()) known += (known.empty() ? "" : ", ") + n;
   return Result<SceneSpec>::failure("unknown scene '" + name + "' (built-in: " + known +

@@ -93,6 +93,7 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   if (!finitePose(world)) r.nanDetected = true;
   r.penetrationAtEnd = world.maxPenetration();
   r.kineticEnergyEnd = world.kineticEnergy();
+  r.sleepingBodiesEnd = world.sleepingBodyCount();
   if (!std::isfinite(r.kineticEnergyEnd)) r.nanDetected = true;
   r.topHeightEnd = topHeight(world);
   if (scene.stack) r.maxTiltDeg = std::max(r.maxTiltDeg, maxTiltDeg(world));
@@ -113,7 +114,12 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     r.msMedian = sorted[sorted.size() / 2];
-    r.msP95 = sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(sorted.size())))];
+    auto percentile = [&](double q) {
+      return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * static_cast<double>(sorted.size())))];
+    };
+    r.msP95 = percentile(0.95);
+    r.msP99 = percentile(0.99);
+    r.msMax = sorted.back();
   }
   return r;
 }

@@ -220,6 +220,12 @@ int World::contactPointCount() const {
   return n;
 }
 
+int World::sleepingBodyCount() const {
+  int n = 0;
+  for (const auto& b : impl_->bodies) n += b->getActivationState() == ISLAND_SLEEPING;
+  return n;
+}
+
 double World::kineticEnergy() const {
   double e = 0.0;
   for (int i = 0; i < bodyCount(); ++i) {

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <tuple>
 #include <sstream>
 #include <vector>
 
@@ -380,6 +382,75 @@ TEST(Scenes, SceneFileRoundTrip) {
     ASSERT_FALSE(b.ok()) << text;
     EXPECT_EQ(b.error().rfind(dir + "/bad.json: ", 0), 0u) << b.error();
     EXPECT_EQ(b.error().find('\n'), std::string::npos);
+  }
+}
+
+// pile250 / pile1000 as issue 20 describes them: side × side × 10 bodies on a 1 m grid from
+// z = 0.6 m, the five meshes in turn, 0.8 m, max 8 SSVs, inside four walls around a side × side m
+// floor; the same spec (orientations included) every time.
+TEST(Scenes, PileLayout) {
+  for (const auto& [name, side] : {std::pair<const char*, int>{"pile250", 5}, {"pile1000", 10}}) {
+    Result<SceneSpec> s = builtinScene(name);
+    ASSERT_TRUE(s.ok()) << name;
+    ASSERT_EQ(s->bodies.size(), static_cast<std::size_t>(side * side * 10)) << name;
+    ASSERT_EQ(s->walls.size(), 4u);
+    EXPECT_FALSE(s->stack);
+    // Wall faces at ±side/2 (the floor is side × side m).
+    for (const WallSpec& w : s->walls) {
+      const double face = std::max(std::abs(w.pose.p.x()) - w.halfExtents.x(),
+                                   std::abs(w.pose.p.y()) - w.halfExtents.y());
+      EXPECT_NEAR(face, 0.5 * side, 1e-12) << name;
+    }
+    const char* meshes[5] = {"torus", "bunny00", "armadillo", "elephant", "knot1"};
+    std::set<std::tuple<long, long, long>> cells;
+    for (std::size_t i = 0; i < s->bodies.size(); ++i) {
+      const BodySpec& b = s->bodies[i];
+      EXPECT_NE(b.mesh.find(meshes[i % 5]), std::string::npos) << b.mesh;
+      EXPECT_DOUBLE_EQ(b.size, 0.8);
+      EXPECT_EQ(b.maxSSVs, 8);
+      EXPECT_NEAR((b.pose.R.transpose() * b.pose.R - Mat3::Identity()).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(b.pose.R.determinant(), 1.0, 1e-12);
+      const Vec3 g = (b.pose.p - Vec3(-0.5 * (side - 1), -0.5 * (side - 1), 0.6));  // grid units
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(g[k], std::round(g[k]), 1e-12) << name << " " << i;
+      EXPECT_LE(std::abs(b.pose.p.x()), 0.5 * side - 0.5 + 1e-12);
+      EXPECT_LE(std::abs(b.pose.p.y()), 0.5 * side - 0.5 + 1e-12);
+      EXPECT_GE(g.z(), -1e-12);
+      EXPECT_LE(g.z(), 9 + 1e-12);
+      cells.insert({std::lround(g.x()), std::lround(g.y()), std::lround(g.z())});
+    }
+    EXPECT_EQ(cells.size(), s->bodies.size()) << name << ": one body per grid cell";
+    Result<SceneSpec> again = builtinScene(name);
+    ASSERT_TRUE(again.ok());
+    EXPECT_EQ(again->bodies[7].pose.R, s->bodies[7].pose.R);  // seeded
+    EXPECT_NE(s->bodies[7].pose.R, s->bodies[8].pose.R);      // random orientations
+  }
+}
+
+// A short run (0.1 s, 24 steps: the lowest layer is still falling) of pile250 in both modes:
+// no NaN, every body inside the walls, and the only contacts are the touching neighbours of t = 0
+// (bounded by the bodies' reach, not a blow-up).
+TEST(Scenes, Pile250ShortRunStaysFiniteAndInside) {
+  Result<SceneSpec> spec = builtinScene("pile250");
+  ASSERT_TRUE(spec.ok());
+  for (const BodySpec& b : spec->bodies) {
+    if (b.mesh != "torus" && !std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing";
+  }
+  SceneOptions o;
+  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_pile_shared";
+  Result<Scene> s = realizeScene(*spec, o);
+  ASSERT_TRUE(s.ok()) << s.error();
+  for (sim::CollisionMode mode : {sim::CollisionMode::kSsv, sim::CollisionMode::kBullet}) {
+    RunOptions ro;
+    ro.mode = mode;
+    ro.seconds = 0.1;
+    Result<RunResult> r = runScene(*s, ro);
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_EQ(r->steps, 24);
+    EXPECT_FALSE(r->nanDetected) << sim::collisionModeName(mode);
+    EXPECT_TRUE(r->allInside) << sim::collisionModeName(mode);
+    EXPECT_LT(r->maxPenetration, 0.1) << sim::collisionModeName(mode);
+    EXPECT_GT(r->kineticEnergyEnd, 0.0);  // still falling (nothing asleep after 0.1 s)
+    EXPECT_EQ(r->sleepingBodiesEnd, 0);
   }
 }
 

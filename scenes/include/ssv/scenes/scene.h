@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// Scenes for `ssv simulate`, the viewer, tests and benchmarks, defined once: the built-in
-/// scenes `one_body`, `tori10`, `tori50` and `drop15` (Kim et al. §6, Figure 12) and scene
+/// scenes `one_body`, `tori10`, `tori50`, `drop15` (Kim et al. §6, Figure 12), `pile250` and
+/// `pile1000` (issue 20's dropped piles) and scene
 /// files (JSON, format in scene_file.h / the README). A scene is first described by a
 /// SceneSpec (mesh sources, sizes, poses); realizeScene() loads the meshes, scales them to
 /// metres and approximates each by the project's pipeline (cached on disk, keyed by a hash of
@@ -86,7 +87,7 @@ struct SceneOptions {
   int threads = 0;
 };
 
-/// "one_body", "tori10", "tori50", "drop15".
+/// "one_body", "tori10", "tori50", "drop15", "pile250", "pile1000".
 std::vector<std::string> builtinSceneNames();
 
 /// The description of a built-in scene, or a one-line error naming the unknown scene.
@@ -97,6 +98,11 @@ std::vector<std::string> builtinSceneNames();
 ///     medial method with maxSSVs = 8.
 ///   drop15: 15 closed CGAL meshes (546,852 triangles) scaled to 0.5–1.5 m (seeded), seeded
 ///     uniform random orientations, in 4 layers of ≤ 4 above a 6 m × 6 m box with 4 m walls.
+///   pile250, pile1000: 5 × 5 × 10 and 10 × 10 × 10 dropped bodies, the meshes torus, bunny00,
+///     armadillo, elephant, knot1 in turn (longest edge 0.8 m, medial, max 8 SSVs), seeded
+///     uniform random orientations, a grid 1 m apart from z = 0.6 m, four 11.6 m high walls
+///     around a 5 × 5 m (10 × 10 m) floor. Bodies of neighbouring cells may touch at t = 0 in
+///     unlucky orientations (0.8 m bodies reach up to 0.69 m from their centre).
 Result<SceneSpec> builtinScene(const std::string& name);
 
 /// Parses a scene file (JSON; see README "Scene files"). Errors name the file in one line.

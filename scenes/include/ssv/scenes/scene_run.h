@@ -25,10 +25,12 @@ struct RunOptions {
 
 struct RunResult {
   std::int64_t steps = 0;
-  double msMean = 0, msMedian = 0, msP95 = 0;  ///< wall time per step (ms; not deterministic)
+  /// Wall time per step (ms; not deterministic): mean, median, 95th / 99th percentile, max.
+  double msMean = 0, msMedian = 0, msP95 = 0, msP99 = 0, msMax = 0;
   double maxPenetration = 0;     ///< deepest contact over the run (m)
   double penetrationAtEnd = 0;   ///< deepest contact after the last step (m)
   double kineticEnergyEnd = 0;   ///< J
+  int sleepingBodiesEnd = 0;     ///< bodies asleep (deactivated) after the last step
   bool nanDetected = false;
   // Stacks (Scene::stack): top = highest centre of mass.
   double topHeightStart = 0, topHeightEnd = 0, maxTiltDeg = 0;

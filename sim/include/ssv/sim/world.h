@@ -117,6 +117,8 @@ class World {
   double maxPenetration() const;
   /// Number of contact points currently in Bullet's manifolds (including speculative ones).
   int contactPointCount() const;
+  /// Number of bodies asleep (Bullet ISLAND_SLEEPING: deactivated, not simulated until touched).
+  int sleepingBodyCount() const;
   /// Total kinetic energy (J): Σ ½ m v² + ½ ωᵀ I ω.
   double kineticEnergy() const;
   /// FNV-1a hash of the bit patterns of every body's position, orientation and velocities in
