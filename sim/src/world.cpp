@@ -89,6 +89,13 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.world->setGravity(toBt(options.gravity));
   s.world->getSolverInfo().m_numIterations = options.solverIterations;
   s.world->getSolverInfo().m_leastSquaresResidualThreshold = options.solverResidual;
+  if (options.allowSleeping) {
+    SSV_ASSERT(options.sleepLinearSpeed >= 0.0 && options.sleepAngularSpeed >= 0.0 && options.sleepTime > 0.0);
+    gDeactivationTime = static_cast<btScalar>(options.sleepTime);
+    // Sleeping bodies do not move: their broadphase boxes stay valid (Bullet's default updates
+    // every box every step).
+    s.world->setForceUpdateAllAabbs(false);
+  }
   if (options.mode == CollisionMode::kSsv) {
     s.ssvContactFunc = std::make_unique<SSVCollisionAlgorithm::CreateFunc>(false, options.contacts);
     s.ssvClosestFunc = std::make_unique<SSVCollisionAlgorithm::CreateFunc>(true, options.contacts);
@@ -165,7 +172,10 @@ Result<int> World::addBody(const BodyDesc& desc) {
   auto body = std::make_unique<btRigidBody>(ci);
   body->setLinearVelocity(toBt(desc.linearVelocity));
   body->setAngularVelocity(toBt(desc.angularVelocity));
-  if (!s.opt.allowSleeping) body->setActivationState(DISABLE_DEACTIVATION);
+  if (s.opt.allowSleeping)
+    body->setSleepingThresholds(s.opt.sleepLinearSpeed, s.opt.sleepAngularSpeed);
+  else
+    body->setActivationState(DISABLE_DEACTIVATION);
   s.world->addRigidBody(body.get());
   s.bodies.push_back(std::move(body));
   s.masses.push_back(*mass);

@@ -43,7 +43,8 @@ struct Expected {
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "57fb95d82f757bd2"},
                                          {"anchor", "244a39ef7d4477e6"},
                                          {"couplingdown", "83b92ed50cf93f33"}};
-constexpr const char* kExpectedTori50Hash = "51c46b5ff7b8235c";
+// Moved on purpose by sleeping on by default (issue 20): the stack is asleep at 2,000 steps.
+constexpr const char* kExpectedTori50Hash = "b14676e14ac19603";
 
 class Determinism : public CliFixture {};
 

@@ -1,5 +1,5 @@
 // ssv::sim::World: resting contact (LSS on a plane, RSS on an RSS) without penetration or drift,
-// determinism of the state hash, and the baseline collision modes.
+// sleeping (a resting body sleeps, a hit wakes it), determinism of the state hash, and the baseline collision modes.
 
 #include <gtest/gtest.h>
 
@@ -45,6 +45,7 @@ WorldOptions convergedSolver() {
   WorldOptions opt;
   opt.solverIterations = 20;
   opt.solverResidual = 0.0;
+  opt.allowSleeping = false;  // a sleeping body would not drift by construction
   return opt;
 }
 
@@ -62,6 +63,47 @@ BodyDesc slabBody(double sx, double sy, double r, const Transform& pose) {
   d.ssvs = {RectSSV{Vec3(-sx / 2, -sy / 2, 0), Vec3(sx, 0, 0), Vec3(0, sy, 0), r}};
   d.pose = pose;
   return d;
+}
+
+// Sleeping (WorldOptions::allowSleeping, default on), in both SSV modes: a capsule dropped on the
+// ground falls asleep (velocities exactly 0, not simulated), a ball dropped on it wakes it (the
+// hit moves it), and both sleep again once they rest.
+TEST(World, RestingBodySleepsAndAHitWakesIt) {
+  for (CollisionMode mode : {CollisionMode::kSsv, CollisionMode::kBullet}) {
+    WorldOptions opt;
+    opt.mode = mode;
+    World w(opt);
+    w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
+    const Transform pose{Eigen::AngleAxisd(0.05, Vec3::UnitY()).toRotationMatrix(), Vec3(0, 0, 0.15)};
+    ASSERT_TRUE(w.addBody(capsuleBody(pose)));
+    int asleepAt = -1;
+    for (int i = 0; i < 3 * 240 && asleepAt < 0; ++i) {
+      w.step();
+      if (w.sleepingBodyCount() == 1) asleepAt = i;
+    }
+    ASSERT_GE(asleepAt, 0) << collisionModeName(mode) << ": did not sleep within 3 s";
+    EXPECT_GE(asleepAt, 120) << "asleep before resting 0.5 s";  // lands at ~0.1 s
+    EXPECT_EQ(w.linearVelocity(0), Vec3::Zero());
+    const Transform rest = w.bodyFrame(0);
+    w.step(240);
+    EXPECT_EQ(w.bodyFrame(0).p, rest.p);  // asleep: not integrated at all
+    // A ball dropped on one end of the capsule.
+    BodyDesc ball;
+    ball.mesh = makeIcosphere(Vec3::Zero(), 0.08, 3);
+    ball.ssvs = {PointSSV{Vec3(0, 0, 0), 0.08}};
+    ball.pose.p = rest.p + Vec3(0.25, 0, 0.4);
+    ball.linearVelocity = Vec3(0, 0, -2.0);
+    ASSERT_TRUE(w.addBody(ball));
+    bool woke = false;
+    for (int i = 0; i < 240 && !woke; ++i) {
+      w.step();
+      woke = w.sleepingBodyCount() == 0 && w.linearVelocity(0).norm() > 1e-3;
+    }
+    EXPECT_TRUE(woke) << collisionModeName(mode);
+    EXPECT_GT((w.bodyFrame(0).p - rest.p).norm() + (w.bodyFrame(0).R - rest.R).norm(), 0.0);
+    w.step(5 * 240);
+    EXPECT_EQ(w.sleepingBodyCount(), 2) << collisionModeName(mode) << ": at rest again";
+  }
 }
 
 TEST(World, LssRestsOnPlane) {

@@ -55,9 +55,21 @@ struct WorldOptions {
   SSVContactOptions contacts;            ///< ssv mode: contact reduction (ssv_contact_options.h)
   double friction = 0.5;                 ///< friction of every body and static (Bullet combines by product)
   double restitution = 0.0;
-  /// Bullet's deactivation ("sleeping"). Off by default so a resting body is really simulated
-  /// (drift tests, per-step timings of settled stacks).
-  bool allowSleeping = false;
+  /// Sleeping (Bullet's deactivation), on by default as in game engines: a body whose speed
+  /// stays below sleepLinearSpeed and whose angular speed stays below sleepAngularSpeed for
+  /// sleepTime goes to sleep once every body of its island (bodies linked by contacts) does;
+  /// sleeping bodies are neither integrated nor collided with each other (their AABBs are not
+  /// updated either) until an awake body touches their island. The same in every collision mode.
+  /// Defaults as Box2D v3 (b2_timeToSleep 0.5 s, sleep threshold 0.05 m/s) and Jolt
+  /// (mTimeBeforeSleep 0.5 s, 0.03 m/s point velocity); Bullet's own 0.8 m/s, 1 rad/s, 2 s let
+  /// a body still sliding at 0.5 m/s fall asleep. false: every body is simulated every step
+  /// (drift tests of resting contacts).
+  bool allowSleeping = true;
+  double sleepLinearSpeed = 0.05;   ///< m/s (btRigidBody::setSleepingThresholds)
+  double sleepAngularSpeed = 0.05;  ///< rad/s
+  /// s. Bullet reads it from the process-wide gDeactivationTime, which World sets on
+  /// construction: worlds in one process share the last one's value.
+  double sleepTime = 0.5;
   HullOptions hull;                      ///< hull mode: simplification + HACD parameters
 };
 
