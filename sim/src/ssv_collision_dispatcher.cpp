@@ -30,7 +30,7 @@ void SSVCollisionDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* p
                                                        btDispatcher* dispatcher) {
   struck_.clear();
   const double dt = static_cast<double>(dispatchInfo.m_timeStep);
-  if (dt > 0.0) {
+  if (struckSweeps_ && dt > 0.0) {
     const int n = pairCache->getNumOverlappingPairs();
     const btBroadphasePair* pairs = pairCache->getOverlappingPairArrayPtr();
     const Transform world;  // identity: motions in the world frame

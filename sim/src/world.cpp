@@ -79,7 +79,7 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.config = std::make_unique<btDefaultCollisionConfiguration>();
   // ssv mode: the dispatcher that bounds coming hits for the SSV algorithm's margins.
   if (options.mode == CollisionMode::kSsv)
-    s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get());
+    s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get(), options.contacts.marginForHits);
   else
     s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();

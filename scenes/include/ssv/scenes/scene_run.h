@@ -20,7 +20,7 @@ struct RunOptions {
   int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 100)
   bool reduceContacts = true;  ///< ssv mode: WorldOptions::contacts.reduce
   bool contactCache = true;    ///< ssv mode: false sets WorldOptions::contacts.cacheTolerance = 0
-  bool marginForHits = true;   ///< ssv mode: WorldOptions::contacts.marginForHits
+  bool marginForHits = false;  ///< ssv mode: WorldOptions::contacts.marginForHits
 };
 
 struct RunResult {

@@ -37,8 +37,10 @@ class SSVCollisionDispatcher : public btCollisionDispatcher {
   /// ContactReductionOptions::keepClosingBy.
   static constexpr double kMinStruckSweep = 0.5e-3;
 
-  explicit SSVCollisionDispatcher(btCollisionConfiguration* config)
-      : btCollisionDispatcher(config) {}
+  /// `struckSweeps` false: dispatchAllCollisionPairs computes none (struckSweep is 0 for every
+  /// object; SSVContactOptions::marginForHits off, the default).
+  explicit SSVCollisionDispatcher(btCollisionConfiguration* config, bool struckSweeps = true)
+      : btCollisionDispatcher(config), struckSweeps_(struckSweeps) {}
 
   /// Computes the struck sweeps from the broadphase pairs (the pairs whose boxes, which Bullet
   /// extends by the predicted motion, overlap), then runs the narrow phase of every pair.
@@ -56,6 +58,7 @@ class SSVCollisionDispatcher : public btCollisionDispatcher {
 
  private:
   std::unordered_map<const btCollisionObject*, double> struck_;
+  bool struckSweeps_;
 };
 
 }  // namespace ssv::sim
