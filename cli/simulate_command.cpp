@@ -121,6 +121,7 @@ int runSimulate(int argc, char** argv) {
     }
     j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95},
                         {"p99", r.msP99}, {"max", r.msMax}};
+    j["cpu_ms_per_step"] = r.cpuMsMean;
     j["sleeping_bodies"] = r.sleepingBodiesEnd;
     j["threads"] = 1;  // a step runs on one thread (Bullet's single-threaded world)
     j["max_penetration"] = r.maxPenetration;

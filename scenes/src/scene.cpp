@@ -98,6 +98,23 @@ std::string meshPath(const std::string& name) {
   return std::string(SSV_SOURCE_DIR_FOR_SCENES) + "/" + rel;
 }
 
+/// Four walls `thick` m thick and `height` m high standing on the ground around the square
+/// floor |x|, |y| ≤ inner (m).
+std::vector<WallSpec> boxWalls(double inner, double height, double thick) {
+  std::vector<WallSpec> walls;
+  for (int k = 0; k < 4; ++k) {
+    WallSpec w;
+    const bool alongX = k < 2;
+    const double sign = (k % 2 == 0) ? 1.0 : -1.0;
+    w.halfExtents = alongX ? Vec3(inner + 2 * thick, thick, 0.5 * height)
+                           : Vec3(thick, inner + 2 * thick, 0.5 * height);
+    w.pose.p = alongX ? Vec3(0, sign * (inner + thick), 0.5 * height)
+                      : Vec3(sign * (inner + thick), 0, 0.5 * height);
+    walls.push_back(w);
+  }
+  return walls;
+}
+
 SceneSpec drop15() {
   // 15 closed, manifold CGAL demo meshes; sum of triangles = 546,852 (bunny00 twice).
   static const char* kMeshes[15] = {
@@ -107,16 +124,7 @@ SceneSpec drop15() {
   SceneSpec s;
   s.name = "drop15";
   const double inner = 3.0, wallHeight = 4.0, thick = 0.25;  // half interior, m
-  for (int k = 0; k < 4; ++k) {
-    WallSpec w;
-    const bool alongX = k < 2;
-    const double sign = (k % 2 == 0) ? 1.0 : -1.0;
-    w.halfExtents = alongX ? Vec3(inner + 2 * thick, thick, 0.5 * wallHeight)
-                           : Vec3(thick, inner + 2 * thick, 0.5 * wallHeight);
-    w.pose.p = alongX ? Vec3(0, sign * (inner + thick), 0.5 * wallHeight)
-                      : Vec3(sign * (inner + thick), 0, 0.5 * wallHeight);
-    s.walls.push_back(w);
-  }
+  s.walls = boxWalls(inner, wallHeight, thick);
   Rng rng(15);
   // Layers of 4 on a 2 × 2 grid with 2.9 m pitch: a body of longest edge ≤ 1.5 m fits in a
   // sphere of radius ≤ 0.75·√3 ≈ 1.3 m, so no two bodies overlap at t = 0 in any orientation.
@@ -150,16 +158,7 @@ SceneSpec pile(const std::string& name, int side) {
   s.name = name;
   const double inner = 0.5 * side * kPitch;                       // half interior, m
   const double wallHeight = kLowest + kLayers * kPitch + kPitch;  // above the highest body
-  for (int k = 0; k < 4; ++k) {
-    WallSpec w;
-    const bool alongX = k < 2;
-    const double sign = (k % 2 == 0) ? 1.0 : -1.0;
-    w.halfExtents = alongX ? Vec3(inner + 2 * kThick, kThick, 0.5 * wallHeight)
-                           : Vec3(kThick, inner + 2 * kThick, 0.5 * wallHeight);
-    w.pose.p = alongX ? Vec3(0, sign * (inner + kThick), 0.5 * wallHeight)
-                      : Vec3(sign * (inner + kThick), 0, 0.5 * wallHeight);
-    s.walls.push_back(w);
-  }
+  s.walls = boxWalls(inner, wallHeight, kThick);
   Rng rng(static_cast<std::uint64_t>(side));
   const int count = side * side * kLayers;
   for (int i = 0; i < count; ++i) {

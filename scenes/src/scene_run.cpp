@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 namespace ssv::scenes {
 
@@ -16,6 +17,12 @@ bool finitePose(const sim::World& w) {
     if (!t.p.allFinite() || !t.R.allFinite() || !w.linearVelocity(i).allFinite()) return false;
   }
   return true;
+}
+
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace
@@ -57,13 +64,16 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   };
   sample(0.0, world.maxPenetration());
   std::vector<double> ms;
+  double cpuMs = 0.0;
   ms.reserve(static_cast<std::size_t>(steps));
   std::int64_t nextSample = 1;
   double penSinceSample = 0.0;
   int lastPercent = -1;
   for (std::int64_t s = 1; s <= steps; ++s) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = processCpuMs();
     world.step(1);
+    cpuMs += processCpuMs() - c0;
     const auto t1 = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     const double pen = world.maxPenetration();
@@ -111,6 +121,7 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
     double sum = 0;
     for (double v : ms) sum += v;
     r.msMean = sum / static_cast<double>(ms.size());
+    r.cpuMsMean = cpuMs / static_cast<double>(ms.size());
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
     r.msMedian = sorted[sorted.size() / 2];

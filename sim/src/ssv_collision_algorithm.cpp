@@ -24,6 +24,19 @@
 namespace ssv::sim {
 namespace {
 
+// Scratch buffers shared by all algorithms of a thread (one body pair is processed at a time):
+// per-algorithm buffers sized for the largest call ever made cost tens of kB per broadphase
+// pair (pile1000: hundreds of MB).
+struct Scratch {
+  std::vector<std::pair<int, int>> pairs;  // candidate SSV pairs
+  std::vector<ContactCandidate> candidates;
+  std::vector<std::uint8_t> keep;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 using detail::Motion;
 using detail::motionIn;
 using detail::relativeSpeedBound;
@@ -301,9 +314,10 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   pending_.clear();
   pendingBInA_ = bInA;
   if (shapeA != nullptr) {
-    pairs_.clear();
-    SSVBodyShape::overlappingPairs(*shapeA, *shapeB, bInA, margin, &pairs_);
-    for (const auto& [i, j] : pairs_) pending_.push_back({i, j, collidePair(i, j)});
+    std::vector<std::pair<int, int>>& pairs = scratch().pairs;
+    pairs.clear();
+    SSVBodyShape::overlappingPairs(*shapeA, *shapeB, bInA, margin, &pairs);
+    for (const auto& [i, j] : pairs) pending_.push_back({i, j, collidePair(i, j)});
   } else {
     for (int j = 0; j < shapeB->size(); ++j) {
       const BoundingSphere& sj = shapeB->sphere(j);
@@ -324,6 +338,9 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   for (; cursor_ < entries_.size(); ++cursor_) m_dispatcher->releaseManifold(entries_[cursor_].manifold);
   entries_.swap(next_);
   next_.clear();
+  // The cache's reference needs the SSV pairs that kept points only (refreshKeptPoints).
+  std::erase_if(pending_, [](const Pending& q) { return q.keepMask == 0; });
+  if (pending_.capacity() > 2 * pending_.size() + 4) pending_.shrink_to_fit();
 }
 
 void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt, double struck) {
@@ -332,7 +349,9 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt, double struck) {
   if (closestPoints_ || !options_.reduce) return;
   // Candidates with their predicted gaps first; the persistence lookup only when the
   // reduction can drop anything.
-  candidates_.clear();
+  std::vector<ContactCandidate>& candidates = scratch().candidates;
+  std::vector<std::uint8_t>& keep = scratch().keep;
+  candidates.clear();
   int required = 0;
   double deepest = 0.0;
   Motion motionA, motionB;  // in A's frame, where the manifolds are
@@ -357,10 +376,10 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt, double struck) {
       }
       required += isRequiredContact(cand, options_.reduction);
       deepest = std::min(deepest, mp.separation);
-      candidates_.push_back(cand);
+      candidates.push_back(cand);
     }
   }
-  const int n = static_cast<int>(candidates_.size());
+  const int n = static_cast<int>(candidates.size());
   pendingReusable_ = required == 0;
   // Nothing worth dropping (at most a cluster's worth of optional points), or a deep overlap
   // (bodies created interpenetrating, a blow-up), where the solver should see every point.
@@ -376,16 +395,16 @@ void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt, double struck) {
       bool persistent = false;
       for (int i = 0; last != nullptr && i < last->getNumContacts() && !persistent; ++i)
         persistent = isFeature(last->getContactPoint(i), q.manifold, occurrence, k);
-      candidates_[c].persistent = persistent;
+      candidates[c].persistent = persistent;
     }
   }
-  keep_.resize(candidates_.size());
-  reduceContacts(candidates_, keep_, options_.reduction);
+  keep.resize(candidates.size());
+  reduceContacts(candidates, keep, options_.reduction);
   c = 0;
   for (Pending& q : pending_) {
     q.keepMask = 0;
     for (int k = 0; k < q.manifold.pointCount; ++k, ++c)
-      if (keep_[c]) q.keepMask |= 1u << k;
+      if (keep[c]) q.keepMask |= 1u << k;
   }
 }
 

@@ -43,8 +43,9 @@ struct Expected {
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "57fb95d82f757bd2"},
                                          {"anchor", "244a39ef7d4477e6"},
                                          {"couplingdown", "83b92ed50cf93f33"}};
-// Moved on purpose by sleeping on by default (issue 20): the stack is asleep at 2,000 steps.
-constexpr const char* kExpectedTori50Hash = "b14676e14ac19603";
+// Moved on purpose by issue 20: sleeping on by default (the stack is asleep at 2,000 steps) and
+// the margin for coming hits off by default.
+constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";
 
 class Determinism : public CliFixture {};
 

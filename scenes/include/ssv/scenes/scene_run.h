@@ -27,6 +27,9 @@ struct RunResult {
   std::int64_t steps = 0;
   /// Wall time per step (ms; not deterministic): mean, median, 95th / 99th percentile, max.
   double msMean = 0, msMedian = 0, msP95 = 0, msP99 = 0, msMax = 0;
+  /// Process CPU time per step (ms, mean): on a shared machine the wall times above include the
+  /// time other processes held the cores; this does not.
+  double cpuMsMean = 0;
   double maxPenetration = 0;     ///< deepest contact over the run (m)
   double penetrationAtEnd = 0;   ///< deepest contact after the last step (m)
   double kineticEnergyEnd = 0;   ///< J

@@ -113,9 +113,10 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
 
   std::vector<Entry> entries_;  ///< sorted by key
   std::vector<Entry> next_;     ///< scratch: entries of the current call
-  std::vector<std::pair<int, int>> pairs_;  ///< scratch: candidate SSV pairs
   /// The narrow-phase manifolds of the last full narrow phase, with their keep masks (the
-  /// body-pair cache's reference, SSVContactOptions::cacheTolerance).
+  /// body-pair cache's reference, SSVContactOptions::cacheTolerance). After the call only the
+  /// SSV pairs that kept points stay (the cache re-collides those alone), so a body pair keeps
+  /// a few hundred bytes, not every candidate SSV pair's manifold.
   std::vector<Pending> pending_;
   Transform pendingBInA_;         ///< B's pose in A's frame when pending_ was computed
   /// pending_'s choice of points may be reused: contact mode, and no point was required by
@@ -123,8 +124,6 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   bool pendingReusable_ = false;
   bool reused_ = false;            ///< the last call reused pending_'s choice
   std::vector<Pending> refreshed_;  ///< scratch: the kept SSV pairs' manifolds now
-  std::vector<ContactCandidate> candidates_;  ///< scratch
-  std::vector<std::uint8_t> keep_;          ///< scratch
   SSVContactOptions options_;
   size_t cursor_ = 0;           ///< merge position in entries_ during processCollision
   bool closestPoints_;
