@@ -1,6 +1,6 @@
 // ssv simulate SCENE [--collision ssv|bullet|mesh|hull] [--seconds S] [--hz H]
 //                    [--replay OUT.glb] [--mjcf OUT.xml] [--json]
-// SCENE is a built-in scene (one_body, tori10, tori50, drop15) or a scene .json file
+// SCENE is a built-in scene (one_body, tori10, tori50, drop15, pile250, pile1000) or a scene .json file
 // (ssv::scenes). Approximations are computed on first use and cached in .cache/ssv/.
 // Fixed-step, deterministic simulation; progress on stderr; --json prints the run's metrics.
 #include "commands.h"
@@ -26,8 +26,8 @@ int runSimulate(int argc, char** argv) {
   double seconds = 10.0, hz = 240.0;
   int iterations = 0;
   bool json = false, quiet = false, samples = false, allContacts = false, noCache = false,
-       noHitMargin = false;
-  app.add_option("scene", sceneName, "built-in scene (one_body, tori10, tori50, drop15) or scene .json")
+       noHitMargin = false, hitMargin = false;
+  app.add_option("scene", sceneName, "built-in scene (one_body, tori10, tori50, drop15, pile250, pile1000) or scene .json")
       ->required();
   app.add_option("--collision", collision, "ssv | bullet | mesh | hull (default ssv)");
   app.add_option("--seconds", seconds, "simulated time in s (default 10)");
@@ -35,8 +35,11 @@ int runSimulate(int argc, char** argv) {
   app.add_option("--solver-iterations", iterations, "most sequential-impulse iterations per step (default 100; stops when converged)");
   app.add_flag("--all-contacts", allContacts, "ssv mode: no contact reduction (every narrow-phase point goes to the solver)");
   app.add_flag("--no-contact-cache", noCache, "ssv mode: run the narrow phase for every body pair every step (no body-pair cache)");
+  app.add_flag("--hit-margin", hitMargin,
+               "ssv mode: widen the speculative margins for coming hits (struck sweeps; default off)");
   app.add_flag("--no-hit-margin", noHitMargin,
-               "ssv mode: speculative margins from the bodies' own velocities only (not widened for coming hits)");
+               "ssv mode: speculative margins from the bodies' own velocities only (the default)")
+      ->excludes("--hit-margin");
   app.add_option("--replay", replay, "write a glTF binary replay (60 Hz animation)");
   app.add_option("--mjcf", mjcf,
                  "write the scene as a MuJoCo model (ground, walls, bodies with freejoints, "
@@ -97,7 +100,7 @@ int runSimulate(int argc, char** argv) {
   ro.solverIterations = iterations;
   ro.reduceContacts = !allContacts;
   ro.contactCache = !noCache;
-  ro.marginForHits = !noHitMargin;
+  ro.marginForHits = hitMargin && !noHitMargin;
   Result<scenes::RunResult> run = scenes::runScene(*scene, ro);
   if (!run.ok()) {
     std::fprintf(stderr, "ssv simulate: %s\n", run.error().c_str());
@@ -128,9 +131,13 @@ int runSimulate(int argc, char** argv) {
     if (ro.mode == sim::CollisionMode::kSsv) {
       j["contact_reduction"] = !allContacts;
       j["contact_cache"] = !noCache;
-      j["hit_margin"] = !noHitMargin;
+      j["hit_margin"] = ro.marginForHits;
     }
-    j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95}};
+    j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95},
+                        {"p99", r.msP99}, {"max", r.msMax}};
+    j["cpu_ms_per_step"] = r.cpuMsMean;
+    j["sleeping_bodies"] = r.sleepingBodiesEnd;
+    j["threads"] = 1;  // a step runs on one thread (Bullet's single-threaded world)
     j["max_penetration"] = r.maxPenetration;
     j["penetration_at_end"] = r.penetrationAtEnd;
     j["kinetic_energy_end"] = r.kineticEnergyEnd;

@@ -79,7 +79,7 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.config = std::make_unique<btDefaultCollisionConfiguration>();
   // ssv mode: the dispatcher that bounds coming hits for the SSV algorithm's margins.
   if (options.mode == CollisionMode::kSsv)
-    s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get());
+    s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get(), options.contacts.marginForHits);
   else
     s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -89,6 +89,13 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.world->setGravity(toBt(options.gravity));
   s.world->getSolverInfo().m_numIterations = options.solverIterations;
   s.world->getSolverInfo().m_leastSquaresResidualThreshold = options.solverResidual;
+  if (options.allowSleeping) {
+    SSV_ASSERT(options.sleepLinearSpeed >= 0.0 && options.sleepAngularSpeed >= 0.0 && options.sleepTime > 0.0);
+    gDeactivationTime = static_cast<btScalar>(options.sleepTime);
+    // Sleeping bodies do not move: their broadphase boxes stay valid (Bullet's default updates
+    // every box every step).
+    s.world->setForceUpdateAllAabbs(false);
+  }
   if (options.mode == CollisionMode::kSsv) {
     s.ssvContactFunc = std::make_unique<SSVCollisionAlgorithm::CreateFunc>(false, options.contacts);
     s.ssvClosestFunc = std::make_unique<SSVCollisionAlgorithm::CreateFunc>(true, options.contacts);
@@ -165,7 +172,10 @@ Result<int> World::addBody(const BodyDesc& desc) {
   auto body = std::make_unique<btRigidBody>(ci);
   body->setLinearVelocity(toBt(desc.linearVelocity));
   body->setAngularVelocity(toBt(desc.angularVelocity));
-  if (!s.opt.allowSleeping) body->setActivationState(DISABLE_DEACTIVATION);
+  if (s.opt.allowSleeping)
+    body->setSleepingThresholds(s.opt.sleepLinearSpeed, s.opt.sleepAngularSpeed);
+  else
+    body->setActivationState(DISABLE_DEACTIVATION);
   s.world->addRigidBody(body.get());
   s.bodies.push_back(std::move(body));
   s.masses.push_back(*mass);
@@ -217,6 +227,12 @@ int World::contactPointCount() const {
   int n = 0;
   btDispatcher* d = impl_->world->getDispatcher();
   for (int m = 0; m < d->getNumManifolds(); ++m) n += d->getManifoldByIndexInternal(m)->getNumContacts();
+  return n;
+}
+
+int World::sleepingBodyCount() const {
+  int n = 0;
+  for (const auto& b : impl_->bodies) n += b->getActivationState() == ISLAND_SLEEPING;
   return n;
 }
 

@@ -43,7 +43,9 @@ struct Expected {
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "ba569776b43794a5"},
                                          {"anchor", "f1ff17d2e9b75175"},
                                          {"couplingdown", "f7ea86261dd9dbde"}};
-constexpr const char* kExpectedTori50Hash = "51c46b5ff7b8235c";
+// Moved on purpose by issue 20: sleeping on by default (the stack is asleep at 2,000 steps) and
+// the margin for coming hits off by default.
+constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";
 
 class Determinism : public CliFixture {};
 

@@ -20,15 +20,20 @@ struct RunOptions {
   int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 100)
   bool reduceContacts = true;  ///< ssv mode: WorldOptions::contacts.reduce
   bool contactCache = true;    ///< ssv mode: false sets WorldOptions::contacts.cacheTolerance = 0
-  bool marginForHits = true;   ///< ssv mode: WorldOptions::contacts.marginForHits
+  bool marginForHits = false;  ///< ssv mode: WorldOptions::contacts.marginForHits
 };
 
 struct RunResult {
   std::int64_t steps = 0;
-  double msMean = 0, msMedian = 0, msP95 = 0;  ///< wall time per step (ms; not deterministic)
+  /// Wall time per step (ms; not deterministic): mean, median, 95th / 99th percentile, max.
+  double msMean = 0, msMedian = 0, msP95 = 0, msP99 = 0, msMax = 0;
+  /// Process CPU time per step (ms, mean): on a shared machine the wall times above include the
+  /// time other processes held the cores; this does not.
+  double cpuMsMean = 0;
   double maxPenetration = 0;     ///< deepest contact over the run (m)
   double penetrationAtEnd = 0;   ///< deepest contact after the last step (m)
   double kineticEnergyEnd = 0;   ///< J
+  int sleepingBodiesEnd = 0;     ///< bodies asleep (deactivated) after the last step
   bool nanDetected = false;
   // Stacks (Scene::stack): top = highest centre of mass.
   double topHeightStart = 0, topHeightEnd = 0, maxTiltDeg = 0;
