@@ -70,9 +70,18 @@ add_test(NAME readme_quickstart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_quickstart PROPERTIES LABELS cli TIMEOUT 1200 RUN_SERIAL TRUE)
 
+# README.md and docs/ (tests/cli/docs_test.py, no build needed): every relative link and image
+# resolves, README.md stays within 15,000 characters, the Quick start holds exactly the two
+# commands and .ci/run calls the test one.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs_links
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_links PROPERTIES LABELS cli TIMEOUT 60)
+endif()
+
 # cli/scripts/stack_check.py (the tori50 guard for fit changes): one re-jittered copy, ssv only,
 # a short run; it exits 0 only when every stack stands and the fitted ring was found.
-find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME stack_check_script
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cli/scripts/stack_check.py
