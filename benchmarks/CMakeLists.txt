@@ -17,7 +17,7 @@ if(SSV_BENCH_SOURCES)
 endif()
 
 # ssv_option_search: seeded random search over the medial pipeline's options on one mesh
-# (which ε/diag–IoU pairs the method reaches; README "Results").
+# (which ε/diag–IoU pairs the method reaches; docs/results.md).
 add_executable(ssv_option_search tools/option_search.cpp)
 target_link_libraries(ssv_option_search PRIVATE ssv::approx ssv::io CLI11::CLI11)
 if(SSV_BUILD_TESTS)

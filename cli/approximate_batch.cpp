@@ -2,8 +2,8 @@
 // Each job is this executable run as `ssv approximate MESH -o OUTDIR/<stem>.ssv.json --json -q
 // ...` in a child process (posix_spawn), its stdout/stderr captured in a private temporary
 // folder; `jobs` worker threads each run one child at a time. The jobs are pure functions of
-// (mesh, options), which is also how a render-farm / workflow engine distributes them (README
-// "Batch runs").
+// (mesh, options), which is also how a render-farm / workflow engine distributes them
+// (docs/commands.md "Batch runs").
 #include "approximate_batch.h"
 
 #include <fcntl.h>

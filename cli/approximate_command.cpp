@@ -197,7 +197,7 @@ int runApproximate(int argc, char** argv) {
   app.add_flag("--allow-open", allowOpen, "accept meshes with boundary edges");
   app.add_flag("--json", json, "print the stats as one JSON object on stdout");
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
-  // Batch mode, Bullet export, strict input, threads (approximate_batch.cpp, README "Batch runs").
+  // Batch mode, Bullet export, strict input, threads (approximate_batch.cpp, docs/commands.md).
   std::string bulletPath;
   bool strict = false;
   int jobs = 0, threads = 0;

@@ -1,5 +1,5 @@
 // ssv_option_search: seeded random search over the medial pipeline's options on one mesh, to
-// see which (ε/diag, IoU) pairs the method can reach at all (README "Results"). Each
+// see which (ε/diag, IoU) pairs the method can reach at all (docs/results.md). Each
 // configuration draws the region-growing thresholds (ε, γ, α, β), the surface clean-up, the
 // merging by error, grid, separation angle and the fit's type and medial-prior options from
 // fixed ranges, runs approximate() with at most 20 SSVs and prints one TSV row; at the end the

@@ -3,7 +3,7 @@
 
 The stack of 50 tori can depend on the fitted 8-capsule torus ring (before the scenes measured
 the stacking gaps on the SSVs, the ring set how far the top fell and so the bullet mode's tilt;
-see README "Results"). Any change to the fitting or the region merging changes the ring, so
+see docs/results.md). Any change to the fitting or the region merging changes the ring, so
 run this before committing one:
 
     python3 cli/scripts/stack_check.py [--ssv build/cli/ssv] [--seeds 6] [--collision ssv,bullet]

@@ -1,4 +1,4 @@
-// The README's bad-input matrix, one test per class, through the built `ssv` (SSV_EXE): a
+// The bad-input matrix (docs/commands.md), one test per class, through the built `ssv` (SSV_EXE): a
 // refused input gives exit 1 (input) or 2 (command line), exactly ONE stderr line naming the
 // file and the problem (with --quiet), no output file and no temporary file left behind, and
 // never a crash. Repaired classes (degenerate / duplicate triangles, orientation) give exit 0

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Writes the seed corpora of the libFuzzer targets into tests/fuzz/corpus/<target>/ (committed;
 re-run after changing a format). Small valid files of every reader's variants (the same cases
-as tests/io and the README examples) plus a few near-misses, so fuzzing starts deep inside the
-parsers. Deterministic: same bytes every run."""
+as tests/io and the docs/formats.md examples) plus a few near-misses, so fuzzing starts deep
+inside the parsers. Deterministic: same bytes every run."""
 import base64, json, os, random, struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))

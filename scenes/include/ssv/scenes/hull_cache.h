@@ -2,7 +2,7 @@
 /// \file
 /// The `hull` baseline's convex decompositions (sim::decomposeConvexHulls: vertex-clustering
 /// simplification + HACD), cached on disk next to the SSV approximations so that only the first
-/// use of a mesh pays for the decomposition (seconds per mesh; drop15: see README).
+/// use of a mesh pays for the decomposition (seconds per mesh; drop15: see docs/design.md).
 
 #include <memory>
 #include <string>

@@ -2,7 +2,7 @@
 /// \file
 /// Scenes for `ssv simulate`, the viewer, tests and benchmarks, defined once: the built-in
 /// scenes `one_body`, `tori10`, `tori50` and `drop15` (Kim et al. §6, Figure 12) and scene
-/// files (JSON, format in scene_file.h / the README). A scene is first described by a
+/// files (JSON, format in scene_file.h / docs/formats.md). A scene is first described by a
 /// SceneSpec (mesh sources, sizes, poses); realizeScene() loads the meshes, scales them to
 /// metres and approximates each by the project's pipeline (cached on disk, keyed by a hash of
 /// the mesh and the options). Frames: Z up, metres, a body pose maps its (scaled, centred)
@@ -99,7 +99,7 @@ std::vector<std::string> builtinSceneNames();
 ///     uniform random orientations, in 4 layers of ≤ 4 above a 6 m × 6 m box with 4 m walls.
 Result<SceneSpec> builtinScene(const std::string& name);
 
-/// Parses a scene file (JSON; see README "Scene files"). Errors name the file in one line.
+/// Parses a scene file (JSON; see docs/formats.md "Scene files"). Errors name the file in one line.
 Result<SceneSpec> readSceneFile(const std::string& path);
 
 /// A built-in name or a path to a scene file (anything ending in .json).
