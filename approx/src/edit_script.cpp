@@ -9,9 +9,17 @@
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/geometry/assert.h"
 #include "ssv/io/atomic_file.h"
+#include "ssv/io/json_int.h"
 #include "point_tree.h"
 
 namespace ssv::approx {
+
+namespace {
+// A grow edit's limits, those of `ssv approximate --max-ssvs` (0 = no limit here) and --grid.
+constexpr int kMaxEditSSVs = 100000;
+constexpr int kMinEditGrid = 8;
+constexpr int kMaxEditGrid = 1024;
+}  // namespace
 
 nlohmann::json editToJson(const Edit& e) {
   nlohmann::json j = nlohmann::json::object();
@@ -57,14 +65,14 @@ Result<Edit> editFromJson(const nlohmann::json& j, const std::string& where) {
       e.level = j["level"].get<std::string>();
     }
     if (j.contains("max_ssvs")) {
-      if (!j["max_ssvs"].is_number_integer() || j["max_ssvs"].get<int>() < 0)
-        return R::failure(where + ": 'max_ssvs' must be an integer >= 0");
-      e.maxSSVs = j["max_ssvs"].get<int>();
+      if (!io::jsonIntInRange(j["max_ssvs"], 0, kMaxEditSSVs, &e.maxSSVs))
+        return R::failure(where + ": 'max_ssvs' must be an integer from 0 to " +
+                          std::to_string(kMaxEditSSVs));
     }
     if (j.contains("grid")) {
-      if (!j["grid"].is_number_integer() || j["grid"].get<int>() < 8)
-        return R::failure(where + ": 'grid' must be an integer >= 8");
-      e.grid = j["grid"].get<int>();
+      if (!io::jsonIntInRange(j["grid"], kMinEditGrid, kMaxEditGrid, &e.grid))
+        return R::failure(where + ": 'grid' must be an integer from " +
+                          std::to_string(kMinEditGrid) + " to " + std::to_string(kMaxEditGrid));
     }
     return e;
   } else

@@ -20,6 +20,7 @@
 #include <filesystem>
 
 #include "ssv/io/atomic_file.h"
+#include "ssv/io/json_int.h"
 #include "ssv/scenes/scene.h"
 
 namespace ssv::scenes {
@@ -27,6 +28,9 @@ namespace ssv::scenes {
 namespace {
 
 using nlohmann::json;
+
+/// Most SSVs per body a scene file may ask for (the limit of `ssv approximate --max-ssvs`).
+constexpr int kMaxSceneSSVs = 100000;
 
 bool readVec(const json& j, int n, double* out) {
   if (!j.is_array() || static_cast<int>(j.size()) != n) return false;
@@ -116,8 +120,10 @@ Result<SceneSpec> readSceneFile(const std::string& path) {
         }
       }
       if (b.contains("max_ssvs")) {
-        bs.maxSSVs = b["max_ssvs"].get<int>();
-        if (bs.maxSSVs < 1) return fail(where + "'max_ssvs' must be >= 1");
+        if (!io::jsonIntInRange(b["max_ssvs"], 1, kMaxSceneSSVs, &bs.maxSSVs)) {
+          return fail(where + "'max_ssvs' must be an integer from 1 to " +
+                      std::to_string(kMaxSceneSSVs));
+        }
       }
       if (b.contains("method")) {
         bs.method = b["method"].get<std::string>();

@@ -60,6 +60,15 @@ TEST(EditScript, RejectsMalformedScripts) {
                                "e.json")
                    .ok());
   EXPECT_FALSE(parseEditScript("not json", "e.json").ok());
+  // Counts must be integers in the CLI's ranges: 2^32 + 8 must not wrap to a valid grid of 8.
+  for (const char* grow : {R"([{"op":"grow","grid":4294967304}])", R"([{"op":"grow","grid":2048}])",
+                           R"([{"op":"grow","grid":64.5}])", R"([{"op":"grow","max_ssvs":1e30}])",
+                           R"([{"op":"grow","max_ssvs":-1}])"}) {
+    const auto g = parseEditScript(grow, "e.json");
+    ASSERT_FALSE(g.ok()) << grow;
+    EXPECT_NE(g.error().find("e.json: edit 0"), std::string::npos) << g.error();
+  }
+  EXPECT_TRUE(parseEditScript(R"([{"op":"grow","grid":1024,"max_ssvs":0}])", "e.json").ok());
 }
 
 TEST(EditScript, ReplayIsDeterministicAndByteIdentical) {

@@ -375,7 +375,13 @@ TEST(Scenes, SceneFileRoundTrip) {
 
   const char* bad[] = {R"({"bodies": []})", R"({"bodies": [{"mesh": 3}]})",
                        R"({"bodies": [{"mesh": "torus", "size": -1}]})",
-                       R"({"bodies": [{"mesh": "torus", "position": [0, 0]}]})", "[1, 2"};
+                       R"({"bodies": [{"mesh": "torus", "position": [0, 0]}]})", "[1, 2",
+                       // Fuzz finding: a float or an out-of-range integer count (get<int>() of
+                       // 5.5e94 was undefined behaviour).
+                       R"({"bodies": [{"mesh": "torus", "max_ssvs": 5.5e94}]})",
+                       R"({"bodies": [{"mesh": "torus", "max_ssvs": 2.5}]})",
+                       R"({"bodies": [{"mesh": "torus", "max_ssvs": 4294967300}]})",
+                       R"({"bodies": [{"mesh": "torus", "max_ssvs": 0}]})"};
   for (const char* text : bad) {
     std::ofstream(dir + "/bad.json") << text;
     Result<SceneSpec> b = readSceneFile(dir + "/bad.json");
