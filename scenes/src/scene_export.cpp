@@ -15,7 +15,7 @@ io::MjcfModel sceneMjcfModel(const Scene& scene, double hz, const sim::WorldOpti
   for (const SceneBody& b : scene.bodies) {
     model.bodies.push_back(io::MjcfBody{b.name, b.mesh.get(), *b.ssvs, b.pose, b.density});
   }
-  model.nconmax = 24 * static_cast<int>(scene.bodies.size()) + 200;
+  model.nconmax = std::min(24 * static_cast<int>(scene.bodies.size()) + 200, kMjcfMaxContacts);
   model.njmax = 4 * model.nconmax;
   return model;
 }

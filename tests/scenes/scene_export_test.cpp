@@ -163,3 +163,30 @@ TEST(SceneExport, Drop15LoadsAndFallsIntoItsBox) {
 
 }  // namespace
 }  // namespace ssv::scenes
+
+namespace ssv::scenes {
+namespace {
+
+// The largest built-in scene: MuJoCo 2.2 allocates njmax² doubles when it makes its data, so the
+// buffers of 24 contacts per body (24,200 contacts, 96,800 rows) could not be allocated; capped at
+// kMjcfMaxContacts the model loads and its data is made.
+TEST(SceneExport, Pile1000LoadsWithCappedBuffers) {
+  Result<SceneSpec> spec = builtinScene("pile1000");
+  ASSERT_TRUE(spec.ok());
+  for (const BodySpec& b : spec->bodies) {
+    if (b.mesh != "torus" && !std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing";
+  }
+  Result<Scene> s = realizeScene(*spec, SceneOptions{});
+  ASSERT_TRUE(s.ok()) << s.error();
+  const io::MjcfModel model = sceneMjcfModel(*s, 240.0);
+  EXPECT_EQ(model.nconmax, kMjcfMaxContacts);
+  EXPECT_EQ(model.njmax, 4 * kMjcfMaxContacts);
+  const auto mj = bench::loadMujoco(exportScene(*s, "pile1000"));
+  ASSERT_TRUE(mj->ok()) << mj->error;
+  EXPECT_TRUE(bench::mujocoWarnings().empty()) << bench::mujocoWarnings().front();
+  EXPECT_EQ(mj->m->nbody, 1001);
+  EXPECT_EQ(mj->m->njmax, 4 * kMjcfMaxContacts);
+}
+
+}  // namespace
+}  // namespace ssv::scenes
