@@ -25,6 +25,7 @@ int runSimulate(int argc, char** argv) {
   std::string sceneName, collision = "ssv", replay, mjcf, cacheDir = ".cache/ssv";
   double seconds = 10.0, hz = 240.0;
   int iterations = 0;
+  int threads = 0;
   bool json = false, quiet = false, samples = false, allContacts = false, noCache = false,
        noHitMargin = false, hitMargin = false;
   app.add_option("scene", sceneName, "built-in scene (one_body, tori10, tori50, drop15, pile250, pile1000) or scene .json")
@@ -40,6 +41,9 @@ int runSimulate(int argc, char** argv) {
   app.add_flag("--no-hit-margin", noHitMargin,
                "ssv mode: speculative margins from the bodies' own velocities only (the default)")
       ->excludes("--hit-margin");
+  app.add_option("--threads", threads,
+                 "ssv mode: threads of the narrow phase (0 = all cores; the same results for every count)")
+      ->check(CLI::Range(0, 1024));
   app.add_option("--replay", replay, "write a glTF binary replay (60 Hz animation)");
   app.add_option("--mjcf", mjcf,
                  "write the scene as a MuJoCo model (ground, walls, bodies with freejoints, "
@@ -101,6 +105,7 @@ int runSimulate(int argc, char** argv) {
   ro.reduceContacts = !allContacts;
   ro.contactCache = !noCache;
   ro.marginForHits = hitMargin && !noHitMargin;
+  ro.threads = threads;
   Result<scenes::RunResult> run = scenes::runScene(*scene, ro);
   if (!run.ok()) {
     std::fprintf(stderr, "ssv simulate: %s\n", run.error().c_str());
@@ -137,7 +142,7 @@ int runSimulate(int argc, char** argv) {
                         {"p99", r.msP99}, {"max", r.msMax}};
     j["cpu_ms_per_step"] = r.cpuMsMean;
     j["sleeping_bodies"] = r.sleepingBodiesEnd;
-    j["threads"] = 1;  // a step runs on one thread (Bullet's single-threaded world)
+    j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
     j["max_penetration"] = r.maxPenetration;
     j["penetration_at_end"] = r.penetrationAtEnd;
     j["kinetic_energy_end"] = r.kineticEnergyEnd;

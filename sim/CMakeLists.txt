@@ -6,6 +6,9 @@ if(SSV_SIM_SOURCES)
   add_library(ssv::sim ALIAS ssv_sim)
   target_include_directories(ssv_sim PUBLIC include)
   target_link_libraries(ssv_sim PUBLIC ssv::geometry PkgConfig::BULLET)
+  # The parallel narrow phase (SSVCollisionDispatcher).
+  find_package(TBB REQUIRED)
+  target_link_libraries(ssv_sim PRIVATE TBB::tbb)
 endif()
 if(TARGET ssv_sim)
   # HACD convex decomposition (Bullet extras, libbullet-extras-dev) for the `hull` baseline.

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <new>
 
@@ -48,9 +49,9 @@ std::uint64_t pairKey(int a, int b) {
 }
 
 void warnUnsupportedOnce(int otherType) {
-  static bool warned[MAX_BROADPHASE_COLLISION_TYPES] = {};
-  if (otherType >= 0 && otherType < MAX_BROADPHASE_COLLISION_TYPES && !warned[otherType]) {
-    warned[otherType] = true;
+  // Atomic: the dispatcher may run the narrow phase of several pairs at once.
+  static std::atomic<bool> warned[MAX_BROADPHASE_COLLISION_TYPES] = {};
+  if (otherType >= 0 && otherType < MAX_BROADPHASE_COLLISION_TYPES && !warned[otherType].exchange(true)) {
     std::fprintf(stderr, "ssv::sim: SSV body vs Bullet shape type %d is not supported (no contacts)\n",
                  otherType);
   }
@@ -88,98 +89,87 @@ bool isFeature(const btManifoldPoint& p, const Manifold& m, const std::array<int
 
 }  // namespace
 
-// Writes one narrow-phase manifold (A's frame) into a Bullet manifold or a closest-point result.
-struct SSVCollisionAlgorithm::Emit {
-  const btCollisionObject* objA;
-  const btCollisionObject* objB;
-  // Pose of A's collision frame (the frame the SSV manifold is in) and A's frame in B's. Both
-  // objects are top-level (see the header), so their collision frames are their object frames
-  // and a point in A's frame IS Bullet's m_localPointA.
-  Transform worldA;
-  Transform aInB;
-  btScalar friction, restitution, rollingFriction, spinningFriction;
-  btManifoldResult* result;  // closest-points mode only
-  bool closestPoints;
+// The geometry and material of a contact point (new or carried over from the last step). Both
+// objects are top-level (see the header), so their collision frames are their object frames and
+// a point in A's frame IS Bullet's m_localPointA.
+void SSVCollisionAlgorithm::Emit::fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA,
+                                       const btVector3& wB, const btVector3& normalOnB, int partA,
+                                       int partB) const {
+  pt.m_localPointA = toBt(mp.pointA);
+  pt.m_localPointB = toBt(aInB.apply(mp.pointB));
+  const double separation = mp.separation;
+  pt.m_positionWorldOnA = wA;
+  pt.m_positionWorldOnB = wB;
+  pt.m_normalWorldOnB = normalOnB;
+  pt.m_distance1 = separation;
+  pt.m_combinedFriction = friction;
+  pt.m_combinedRestitution = restitution;
+  pt.m_combinedRollingFriction = rollingFriction;
+  pt.m_combinedSpinningFriction = spinningFriction;
+  pt.m_partId0 = partA;
+  pt.m_partId1 = partB;
+  pt.m_contactPointFlags = 0;
+}
 
-  // The geometry and material of a contact point (new or carried over from the last step).
-  void fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA, const btVector3& wB,
-            const btVector3& normalOnB, int partA, int partB) const {
-    pt.m_localPointA = toBt(mp.pointA);
-    pt.m_localPointB = toBt(aInB.apply(mp.pointB));
-    const double separation = mp.separation;
-    pt.m_positionWorldOnA = wA;
-    pt.m_positionWorldOnB = wB;
-    pt.m_normalWorldOnB = normalOnB;
-    pt.m_distance1 = separation;
-    pt.m_combinedFriction = friction;
-    pt.m_combinedRestitution = restitution;
-    pt.m_combinedRollingFriction = rollingFriction;
-    pt.m_combinedSpinningFriction = spinningFriction;
-    pt.m_partId0 = partA;
-    pt.m_partId1 = partB;
-    pt.m_contactPointFlags = 0;
+void SSVCollisionAlgorithm::Emit::operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask,
+                                           int partA, int partB) const {
+  if (closestPoints) {
+    emitClosest(pm, m, partA, partB);
+    return;
   }
+  const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(m);
+  auto kept = [&](int k) { return (keepMask >> k) & 1u; };
+  auto sameFeature = [&](const btManifoldPoint& p, int k) { return isFeature(p, m, occurrence, k); };
+  // Drop points the narrow phase no longer reports (or the reduction no longer keeps).
+  for (int i = pm->getNumContacts() - 1; i >= 0; --i) {
+    bool keep = false;
+    for (int k = 0; k < m.pointCount && !keep; ++k) keep = kept(k) && sameFeature(pm->getContactPoint(i), k);
+    if (!keep) pm->removeContactPoint(i);
+  }
+  const btVector3 normalOnB = toBt(-(worldA.R * m.normal));  // on B, pointing to A
+  for (int k = 0; k < m.pointCount; ++k) {
+    if (!kept(k)) continue;
+    const ManifoldPoint& mp = m.points[static_cast<size_t>(k)];
+    const btVector3 wA = toBt(worldA.apply(mp.pointA));
+    const btVector3 wB = toBt(worldA.apply(mp.pointB));
+    int slot = -1;
+    for (int i = 0; i < pm->getNumContacts(); ++i)
+      if (sameFeature(pm->getContactPoint(i), k)) slot = i;
+    if (slot >= 0) {
+      // Same feature as last step: update the geometry in place and keep the accumulated
+      // impulses, lifetime and user data — what btPersistentManifold::replaceContactPoint does,
+      // without building and copying a whole btManifoldPoint.
+      fill(pm->getContactPoint(slot), mp, wA, wB, normalOnB, partA, partB);
+      continue;
+    }
+    btManifoldPoint pt(btVector3(0, 0, 0), btVector3(0, 0, 0), normalOnB, mp.separation);  // zeroes the rest
+    fill(pt, mp, wA, wB, normalOnB, partA, partB);
+    pt.m_index0 = static_cast<int>(mp.id);
+    pt.m_index1 = occurrence[static_cast<size_t>(k)];
+    pm->addManifoldPoint(pt);
+  }
+}
 
-  // Writes the points of `m` whose bit is set in `keepMask` (bit k = point k) into `pm`.
-  void operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask, int partA,
-                  int partB) const {
-    if (closestPoints) {
-      emitClosest(pm, m, partA, partB);
-      return;
-    }
-    const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(m);
-    auto kept = [&](int k) { return (keepMask >> k) & 1u; };
-    auto sameFeature = [&](const btManifoldPoint& p, int k) { return isFeature(p, m, occurrence, k); };
-    // Drop points the narrow phase no longer reports (or the reduction no longer keeps).
-    for (int i = pm->getNumContacts() - 1; i >= 0; --i) {
-      bool keep = false;
-      for (int k = 0; k < m.pointCount && !keep; ++k) keep = kept(k) && sameFeature(pm->getContactPoint(i), k);
-      if (!keep) pm->removeContactPoint(i);
-    }
-    const btVector3 normalOnB = toBt(-(worldA.R * m.normal));  // on B, pointing to A
-    for (int k = 0; k < m.pointCount; ++k) {
-      if (!kept(k)) continue;
-      const ManifoldPoint& mp = m.points[static_cast<size_t>(k)];
-      const btVector3 wA = toBt(worldA.apply(mp.pointA));
-      const btVector3 wB = toBt(worldA.apply(mp.pointB));
-      int slot = -1;
-      for (int i = 0; i < pm->getNumContacts(); ++i)
-        if (sameFeature(pm->getContactPoint(i), k)) slot = i;
-      if (slot >= 0) {
-        // Same feature as last step: update the geometry in place and keep the accumulated
-        // impulses, lifetime and user data — what btPersistentManifold::replaceContactPoint does,
-        // without building and copying a whole btManifoldPoint.
-        fill(pm->getContactPoint(slot), mp, wA, wB, normalOnB, partA, partB);
-        continue;
-      }
-      btManifoldPoint pt(btVector3(0, 0, 0), btVector3(0, 0, 0), normalOnB, mp.separation);  // zeroes the rest
-      fill(pt, mp, wA, wB, normalOnB, partA, partB);
-      pt.m_index0 = static_cast<int>(mp.id);
-      pt.m_index1 = occurrence[static_cast<size_t>(k)];
-      pm->addManifoldPoint(pt);
-    }
+void SSVCollisionAlgorithm::Emit::emitClosest(btPersistentManifold* pm, const Manifold& m, int partA,
+                                            int partB) const {
+  // btManifoldResult::addContactPoint takes the normal and point of the MANIFOLD's body1
+  // (here always objB; the manifold was created as (objA, objB)), whatever the order of the
+  // wrappers; only the shape identifiers refer to the wrappers.
+  result->setPersistentManifold(pm);
+  if (result->getBody0Internal() == objA) {
+    result->setShapeIdentifiersA(partA, 0);
+    result->setShapeIdentifiersB(partB, 0);
+  } else {
+    result->setShapeIdentifiersA(partB, 0);
+    result->setShapeIdentifiersB(partA, 0);
   }
-
-  void emitClosest(btPersistentManifold* pm, const Manifold& m, int partA, int partB) const {
-    // btManifoldResult::addContactPoint takes the normal and point of the MANIFOLD's body1
-    // (here always objB; the manifold was created as (objA, objB)), whatever the order of the
-    // wrappers; only the shape identifiers refer to the wrappers.
-    result->setPersistentManifold(pm);
-    if (result->getBody0Internal() == objA) {
-      result->setShapeIdentifiersA(partA, 0);
-      result->setShapeIdentifiersB(partB, 0);
-    } else {
-      result->setShapeIdentifiersA(partB, 0);
-      result->setShapeIdentifiersB(partA, 0);
-    }
-    const btVector3 normalOnB = toBt(-(worldA.R * m.normal));
-    for (int k = 0; k < m.pointCount; ++k) {
-      const ManifoldPoint& mp = m.points[static_cast<size_t>(k)];
-      if (mp.separation > result->m_closestPointDistanceThreshold) continue;
-      result->addContactPoint(normalOnB, toBt(worldA.apply(mp.pointB)), mp.separation);
-    }
+  const btVector3 normalOnB = toBt(-(worldA.R * m.normal));
+  for (int k = 0; k < m.pointCount; ++k) {
+    const ManifoldPoint& mp = m.points[static_cast<size_t>(k)];
+    if (mp.separation > result->m_closestPointDistanceThreshold) continue;
+    result->addContactPoint(normalOnB, toBt(worldA.apply(mp.pointB)), mp.separation);
   }
-};
+}
 
 SSVCollisionAlgorithm::SSVCollisionAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                              bool closestPoints, const SSVContactOptions& options)
@@ -214,6 +204,14 @@ btPersistentManifold* SSVCollisionAlgorithm::manifoldFor(std::uint64_t key, cons
 void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* body0Wrap,
                                              const btCollisionObjectWrapper* body1Wrap,
                                              const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut) {
+  computeContacts(body0Wrap, body1Wrap, dispatchInfo, resultOut);
+  writeContacts();
+}
+
+void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
+                                            const btCollisionObjectWrapper* body1Wrap,
+                                            const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut) {
+  toWrite_ = false;
   const int t0 = body0Wrap->getCollisionShape()->getShapeType();
   const int t1 = body1Wrap->getCollisionShape()->getShapeType();
   // Roles: A = first argument of the narrow-phase function (body0 for SSV–SSV, the static shape
@@ -228,7 +226,8 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   }
   const auto* shapeB = static_cast<const SSVBodyShape*>(wB->getCollisionShape());
 
-  Emit emit;
+  Emit& emit = emit_;
+  emit = Emit{};
   emit.objA = wA->getCollisionObject();
   emit.objB = wB->getCollisionObject();
   emit.worldA = toEigen(wA->getWorldTransform());
@@ -262,14 +261,13 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
                hitDispatcher_->struckSweep(wB->getCollisionObject());
     margin += sweep + struck;
   }
-  const double threshold = margin;
+  threshold_ = margin;
   if (closestPoints_) margin = std::max(margin, static_cast<double>(resultOut->m_closestPointDistanceThreshold));
 
   const Transform worldB = toEigen(wB->getWorldTransform());
   const Transform bInA = emit.worldA.inverse() * worldB;
   emit.aInB = bInA.inverse();
-  next_.clear();
-  cursor_ = 0;
+  toWrite_ = true;
 
   // The narrow phase of one SSV pair (A's part i, B's part j; i = 0 for a static plane or box).
   const SSVBodyShape* shapeA =
@@ -299,15 +297,7 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
                                             shapeB->boundingRadius()) <=
                 options_.cacheTolerance &&
             refreshKeptPoints(collidePair);
-  if (reused_) {
-    for (const Pending& q : refreshed_)
-      emit(manifoldFor(pairKey(q.partA, q.partB), emit.objA, emit.objB, threshold), q.manifold, q.keepMask, q.partA,
-           q.partB);
-    for (; cursor_ < entries_.size(); ++cursor_) m_dispatcher->releaseManifold(entries_[cursor_].manifold);
-    entries_.swap(next_);
-    next_.clear();
-    return;
-  }
+  if (reused_) return;
 
   // Narrow phase for every candidate SSV pair (A's part, B's part), then the reduction, then
   // the writes into the persistent manifolds.
@@ -328,16 +318,24 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     }
   }
   reduce(emit, dt, struck);
-  for (const Pending& q : pending_) {
+}
+
+void SSVCollisionAlgorithm::writeContacts() {
+  if (!toWrite_) return;
+  toWrite_ = false;
+  next_.clear();
+  cursor_ = 0;
+  for (const Pending& q : reused_ ? refreshed_ : pending_) {
     // No points, no manifold (an empty one would still go through Bullet's island sort and the
     // solver's set-up every step); a manifold of the last step that gets none is released below.
     if (q.keepMask == 0) continue;
-    emit(manifoldFor(pairKey(q.partA, q.partB), emit.objA, emit.objB, threshold), q.manifold, q.keepMask,
-         q.partA, q.partB);
+    emit_(manifoldFor(pairKey(q.partA, q.partB), emit_.objA, emit_.objB, threshold_), q.manifold, q.keepMask,
+          q.partA, q.partB);
   }
   for (; cursor_ < entries_.size(); ++cursor_) m_dispatcher->releaseManifold(entries_[cursor_].manifold);
   entries_.swap(next_);
   next_.clear();
+  if (reused_) return;
   // The cache's reference needs the SSV pairs that kept points only (refreshKeptPoints).
   std::erase_if(pending_, [](const Pending& q) { return q.keepMask == 0; });
   if (pending_.capacity() > 2 * pending_.size() + 4) pending_.shrink_to_fit();

@@ -2,11 +2,19 @@
 
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <typeinfo>
 
 #include "rigid_motion.h"
+#include "ssv/geometry/assert.h"
 #include "ssv/sim/ssv_body_shape.h"
+#include "ssv/sim/ssv_collision_algorithm.h"
 
 namespace ssv::sim {
 namespace {
@@ -23,7 +31,75 @@ double boundingRadiusOf(const btCollisionObject* obj) {
   return static_cast<double>(center.length() + radius);
 }
 
+// Bullet's view of one object of a pair at its current pose (as defaultNearCallback makes it).
+btCollisionObjectWrapper wrapperOf(const btCollisionObject* obj) {
+  return btCollisionObjectWrapper(nullptr, obj->getCollisionShape(), obj, obj->getWorldTransform(), -1, -1);
+}
+
 }  // namespace
+
+struct SSVCollisionDispatcher::Parallel {
+  explicit Parallel(int threads) : arena(threads) {}
+  tbb::task_arena arena;
+};
+
+SSVCollisionDispatcher::SSVCollisionDispatcher(btCollisionConfiguration* config, bool struckSweeps, int threads)
+    : btCollisionDispatcher(config), struckSweeps_(struckSweeps), threads_(threads) {
+  SSV_ASSERT(threads >= 1);
+  if (threads > 1) parallel_ = std::make_unique<Parallel>(threads);
+}
+
+SSVCollisionDispatcher::~SSVCollisionDispatcher() = default;
+
+void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, const btDispatcherInfo& dispatchInfo) {
+  // (1) Bullet's defaultNearCallback up to the algorithm, pair by pair in the cache's order.
+  items_.clear();
+  const int n = pairCache->getNumOverlappingPairs();
+  btBroadphasePair* pairs = pairCache->getOverlappingPairArrayPtr();
+  for (int i = 0; i < n; ++i) {
+    btBroadphasePair& pair = pairs[i];
+    const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+    const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+    if (!needsCollision(a, b)) continue;
+    if (pair.m_algorithm == nullptr) {
+      const btCollisionObjectWrapper wa = wrapperOf(a), wb = wrapperOf(b);
+      pair.m_algorithm = findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+      if (pair.m_algorithm == nullptr) continue;
+    }
+    auto* ssv = typeid(*pair.m_algorithm) == typeid(SSVCollisionAlgorithm)
+                    ? static_cast<SSVCollisionAlgorithm*>(pair.m_algorithm)
+                    : nullptr;
+    items_.push_back({&pair, ssv});
+  }
+  // (2) The SSV pairs' narrow phase, each into its own algorithm.
+  auto compute = [&](size_t k) {
+    const Item& item = items_[k];
+    if (item.ssv == nullptr) return;
+    const btCollisionObjectWrapper wa = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy0->m_clientObject));
+    const btCollisionObjectWrapper wb = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy1->m_clientObject));
+    item.ssv->computeContacts(&wa, &wb, dispatchInfo, nullptr);
+  };
+  if (parallel_ && items_.size() > 1) {
+    parallel_->arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, items_.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t k = r.begin(); k != r.end(); ++k) compute(k);
+      });
+    });
+  } else {
+    for (size_t k = 0; k < items_.size(); ++k) compute(k);
+  }
+  // (3) The writes, in the order of (1).
+  for (const Item& item : items_) {
+    if (item.ssv != nullptr) {
+      item.ssv->writeContacts();
+      continue;
+    }
+    const btCollisionObjectWrapper wa = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy0->m_clientObject));
+    const btCollisionObjectWrapper wb = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy1->m_clientObject));
+    btManifoldResult result(&wa, &wb);
+    item.pair->m_algorithm->processCollision(&wa, &wb, dispatchInfo, &result);
+  }
+}
 
 void SSVCollisionDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairCache,
                                                        const btDispatcherInfo& dispatchInfo,
@@ -54,7 +130,12 @@ void SSVCollisionDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* p
       }
     }
   }
-  btCollisionDispatcher::dispatchAllCollisionPairs(pairCache, dispatchInfo, dispatcher);
+  if (getNearCallback() != &btCollisionDispatcher::defaultNearCallback ||
+      dispatchInfo.m_dispatchFunc != btDispatcherInfo::DISPATCH_DISCRETE || dispatchInfo.m_deterministicOverlappingPairs) {
+    btCollisionDispatcher::dispatchAllCollisionPairs(pairCache, dispatchInfo, dispatcher);
+    return;
+  }
+  dispatchInOrder(pairCache, dispatchInfo);
 }
 
 double SSVCollisionDispatcher::struckSweep(const btCollisionObject* obj) const {

@@ -11,6 +11,9 @@
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
+#include <tbb/info.h>
+
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -75,11 +78,16 @@ struct World::Impl {
 World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.opt = options;
-  SSV_ASSERT(options.hz > 0.0 && options.solverIterations > 0 && options.solverResidual >= 0.0);
+  SSV_ASSERT(options.hz > 0.0 && options.solverIterations > 0 && options.solverResidual >= 0.0 &&
+             options.threads >= 0);
   s.config = std::make_unique<btDefaultCollisionConfiguration>();
   // ssv mode: the dispatcher that bounds coming hits for the SSV algorithm's margins.
+  // More workers than cores would only wait for each other (and TBB caps them anyway).
+  const int cores = std::max(1, tbb::info::default_concurrency());
   if (options.mode == CollisionMode::kSsv)
-    s.dispatcher = std::make_unique<SSVCollisionDispatcher>(s.config.get(), options.contacts.marginForHits);
+    s.dispatcher = std::make_unique<SSVCollisionDispatcher>(
+        s.config.get(), options.contacts.marginForHits,
+        std::clamp(options.threads > 0 ? options.threads : cores, 1, cores));
   else
     s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -228,6 +236,11 @@ int World::contactPointCount() const {
   btDispatcher* d = impl_->world->getDispatcher();
   for (int m = 0; m < d->getNumManifolds(); ++m) n += d->getManifoldByIndexInternal(m)->getNumContacts();
   return n;
+}
+
+int World::threads() const {
+  const auto* d = dynamic_cast<const SSVCollisionDispatcher*>(impl_->dispatcher.get());
+  return d != nullptr ? d->threads() : 1;
 }
 
 int World::sleepingBodyCount() const {

@@ -1,6 +1,7 @@
 // Determinism (issue 7): the `.ssv.json` of three real CGAL meshes (medial method) is byte-
 // identical across runs and for 1 vs 2 worker threads, and the state of tori50 after 2,000
-// fixed steps (FNV-1a state hash printed by `ssv simulate --json`) is identical across runs.
+// fixed steps (FNV-1a state hash printed by `ssv simulate --json`) is identical across runs
+// and for 1 vs 2 narrow-phase threads.
 // The Release build (g++ -O3, the README's build) also holds the expected hashes: a change that
 // moves them (a new approximation version, a solver setting) must update them here, on purpose.
 // Under the sanitizers (clang, other code generation) the hashes legitimately differ, and the
@@ -85,7 +86,8 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
   }
 }
 
-TEST_F(Determinism, Tori50StateAfter2000StepsIdenticalAcrossRuns) {
+// The two runs use 1 and 2 narrow-phase threads (--threads): the state must not depend on it.
+TEST_F(Determinism, Tori50StateAfter2000StepsIdenticalAcrossRunsAndThreadCounts) {
   std::string hash;
   // 8.333 s at 240 Hz = ceil(1999.92) = 2,000 steps (240 under the sanitizers).
   const long long steps = kHoldHashes ? 2000 : 240;
@@ -96,12 +98,14 @@ TEST_F(Determinism, Tori50StateAfter2000StepsIdenticalAcrossRuns) {
   // approximation's own run-to-run determinism is the test above, on cactus).
   const std::string cache = kHoldHashes ? std::string("''") : path("cache");
   for (int run_ = 0; run_ < 2; ++run_) {
-    const CmdResult r = run("simulate tori50 --seconds " + seconds +
+    const CmdResult r = run("simulate tori50 --seconds " + seconds + " --threads " + std::to_string(run_ + 1) +
                             " --hz 240 --json --quiet --cache " + cache);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
     ASSERT_TRUE(j.is_object()) << r.out;
     EXPECT_EQ(j.at("steps").get<long long>(), steps);
+    const int threads = j.at("threads").get<int>();
+    EXPECT_TRUE(threads >= 1 && threads <= run_ + 1) << threads;  // at most the cores
     const std::string h = j.at("state_hash").get<std::string>();
     ASSERT_EQ(h.size(), 16u);
     if (hash.empty()) {

@@ -1,10 +1,12 @@
 // SSVCollisionDispatcher: the struck sweeps it derives from the broadphase pairs, and what they
 // are for — a body lying on the ground and hit from above keeps the ground contact of a part
-// that the hit drives down (the drop15 case), which it loses without them.
+// that the hit drives down (the drop15 case), which it loses without them; and the parallel
+// narrow phase, bit-identical to Bullet's own serial dispatch for every thread count.
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
@@ -16,6 +18,7 @@
 #include "ssv/sim/ssv_collision_algorithm.h"
 #include "ssv/sim/ssv_collision_dispatcher.h"
 #include "ssv/sim/world.h"
+#include "sim_test_util.h"
 
 namespace ssv::sim {
 namespace {
@@ -117,6 +120,63 @@ TEST(SSVCollisionDispatcher, StruckBodyKeepsTheGroundContactOfTheHitPart) {
       without);
   EXPECT_LT(with, 2e-3);
   EXPECT_GT(without, 5e-3);  // the case is real: without the margin the hit part sinks
+}
+
+// Bullet's own serial dispatch: any near callback other than Bullet's default makes the
+// dispatcher fall back to btCollisionDispatcher::dispatchAllCollisionPairs.
+void forwardToDefaultNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                                  const btDispatcherInfo& info) {
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
+// 48 bodies (tori of 8 LSS, rounded slabs, balls, seeded random orientations) dropped in a 4 × 4
+// × 3 grid into a walled 2.4 m box, 1.5 s at 240 Hz: landing, piling and rolling against the
+// walls. Returns the state hash; `contacts` receives the contact point count at the end.
+std::uint64_t pileStateHash(int threads, bool bulletsSerialDispatch, int* contacts) {
+  WorldOptions opt;
+  opt.threads = threads;
+  World w(opt);
+  w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 axis = k < 2 ? Vec3::UnitX() : Vec3::UnitY();
+    const double side = (k % 2 == 0 ? -1.0 : 1.0) * 1.3;
+    const Vec3 half = k < 2 ? Vec3(0.1, 1.4, 1.5) : Vec3(1.4, 0.1, 1.5);
+    w.addStaticBox(Box{half}, Transform{Mat3::Identity(), side * axis + Vec3(0, 0, 1.5)});
+  }
+  test::SplitMix64 rng(20);
+  for (int i = 0; i < 48; ++i) {
+    BodyDesc d;
+    if (i % 3 == 0) {
+      d.mesh = makeTorus(0.25, 0.07, 24, 12);
+      d.ssvs = test::torusRingSSVs(0.25, 0.07);
+    } else if (i % 3 == 1) {
+      d.mesh = makeRoundedSlab(0.4, 0.25, 0.06, 8);
+      d.ssvs = {RectSSV{Vec3(-0.2, -0.125, 0), Vec3(0.4, 0, 0), Vec3(0, 0.25, 0), 0.06}};
+    } else {
+      d.mesh = makeIcosphere(Vec3::Zero(), 0.15, 2);
+      d.ssvs = {PointSSV{Vec3::Zero(), 0.15}};
+    }
+    const Vec3 at(-0.9 + 0.6 * (i % 4), -0.9 + 0.6 * ((i / 4) % 4), 0.4 + 0.6 * (i / 16));
+    d.pose = Transform{rng.rotation(), at + rng.vec(-0.05, 0.05)};
+    EXPECT_TRUE(w.addBody(d));
+  }
+  if (bulletsSerialDispatch)
+    static_cast<btCollisionDispatcher*>(w.bulletWorld()->getDispatcher())->setNearCallback(&forwardToDefaultNearCallback);
+  EXPECT_TRUE(w.threads() >= 1 && w.threads() <= threads);  // at most the cores
+  w.step(360);
+  *contacts = w.contactPointCount();
+  return w.stateHash();
+}
+
+TEST(SSVCollisionDispatcher, ParallelNarrowPhaseIsBitIdenticalToBulletsSerialDispatch) {
+  int contacts = 0;
+  const std::uint64_t reference = pileStateHash(1, true, &contacts);
+  EXPECT_GT(contacts, 60);  // a pile, not bodies falling apart
+  for (int threads : {1, 2, 3, 8}) {
+    int c = 0;
+    EXPECT_EQ(pileStateHash(threads, false, &c), reference) << threads << " threads";
+    EXPECT_EQ(c, contacts) << threads << " threads";
+  }
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ struct RunOptions {
   bool reduceContacts = true;  ///< ssv mode: WorldOptions::contacts.reduce
   bool contactCache = true;    ///< ssv mode: false sets WorldOptions::contacts.cacheTolerance = 0
   bool marginForHits = false;  ///< ssv mode: WorldOptions::contacts.marginForHits
+  int threads = 0;             ///< ssv mode: WorldOptions::threads (0 = all cores; same results)
 };
 
 struct RunResult {
@@ -34,6 +35,7 @@ struct RunResult {
   double penetrationAtEnd = 0;   ///< deepest contact after the last step (m)
   double kineticEnergyEnd = 0;   ///< J
   int sleepingBodiesEnd = 0;     ///< bodies asleep (deactivated) after the last step
+  int threads = 1;               ///< threads the steps ran on (World::threads)
   bool nanDetected = false;
   // Stacks (Scene::stack): top = highest centre of mass.
   double topHeightStart = 0, topHeightEnd = 0, maxTiltDeg = 0;

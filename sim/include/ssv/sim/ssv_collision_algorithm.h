@@ -43,9 +43,11 @@
 
 #include "ssv/geometry/contact_reduction.h"
 #include "ssv/geometry/manifold.h"
+#include "ssv/geometry/types.h"
 #include "ssv/sim/ssv_contact_options.h"
 
 class btPersistentManifold;
+class btManifoldPoint;
 
 namespace ssv::sim {
 
@@ -61,9 +63,23 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
                         const SSVContactOptions& options = {});
   ~SSVCollisionAlgorithm() override;
 
+  /// computeContacts, then writeContacts.
   void processCollision(const btCollisionObjectWrapper* body0Wrap,
                         const btCollisionObjectWrapper* body1Wrap, const btDispatcherInfo& dispatchInfo,
                         btManifoldResult* resultOut) override;
+  /// First half of processCollision: the narrow phase of the candidate SSV pairs, the body-pair
+  /// cache and the contact reduction, into this algorithm's own buffers. Reads the two bodies and
+  /// this pair's own manifolds only and writes nothing another pair reads, so the algorithms of
+  /// different body pairs may run it concurrently (SSVCollisionDispatcher's parallel narrow
+  /// phase). `resultOut` is used in closest-points mode only (may be null otherwise).
+  void computeContacts(const btCollisionObjectWrapper* body0Wrap, const btCollisionObjectWrapper* body1Wrap,
+                       const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut);
+  /// Second half: moves the points chosen by the last computeContacts into the persistent
+  /// manifolds (getting and releasing them from the dispatcher, which is not thread-safe: call
+  /// serially, in the dispatcher's pair order, so the manifold order and hence the solver's
+  /// result do not depend on the thread count). Does nothing when computeContacts found the pair
+  /// unsupported.
+  void writeContacts();
   /// No continuous collision: returns 1 (no time of impact before the end of the step).
   btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
                                  btManifoldResult*) override {
@@ -92,7 +108,23 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
     std::uint64_t key;  ///< (part index of A) << 32 | (part index of B)
     btPersistentManifold* manifold;
   };
-  struct Emit;
+  /// How a narrow-phase manifold (A's frame) becomes Bullet points: the bodies' roles, poses and
+  /// materials of the current call (set by computeContacts, used by writeContacts).
+  struct Emit {
+    const btCollisionObject* objA = nullptr;
+    const btCollisionObject* objB = nullptr;
+    // Pose of A's collision frame (the frame the SSV manifold is in) and A's frame in B's.
+    Transform worldA;
+    Transform aInB;
+    btScalar friction = 0, restitution = 0, rollingFriction = 0, spinningFriction = 0;
+    btManifoldResult* result = nullptr;  ///< closest-points mode only
+    bool closestPoints = false;
+    void fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA, const btVector3& wB,
+              const btVector3& normalOnB, int partA, int partB) const;
+    /// Writes the points of `m` whose bit is set in `keepMask` (bit k = point k) into `pm`.
+    void operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask, int partA, int partB) const;
+    void emitClosest(btPersistentManifold* pm, const Manifold& m, int partA, int partB) const;
+  };
   /// The narrow-phase manifold of one SSV pair (A's part, B's part) in this call.
   struct Pending {
     int partA, partB;
@@ -125,6 +157,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   bool reused_ = false;            ///< the last call reused pending_'s choice
   std::vector<Pending> refreshed_;  ///< scratch: the kept SSV pairs' manifolds now
   SSVContactOptions options_;
+  Emit emit_;               ///< the current call's bodies (computeContacts → writeContacts)
+  double threshold_ = 0.0;  ///< contact breaking threshold of new manifolds (m), this call
+  bool toWrite_ = false;    ///< computeContacts left points (or releases) for writeContacts
   size_t cursor_ = 0;           ///< merge position in entries_ during processCollision
   bool closestPoints_;
   /// The world's dispatcher when it bounds coming hits and options_.marginForHits, else null.

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// A btCollisionDispatcher that, before the narrow phase of each step, bounds for every body how
+/// A btCollisionDispatcher that runs the narrow phase of the SSV body pairs on several threads,
+/// and that, before the narrow phase of each step, bounds for every body how
 /// far a contact with a neighbour moving towards it can throw it within the step (the "struck
 /// sweep"), so that SSVCollisionAlgorithm can widen its speculative margin for a body at rest
 /// that is about to be hit.
@@ -12,14 +13,30 @@
 /// points the contact reduction dropped, get no contact and can swing a step deep into it. With
 /// the struck sweep the resting body's ground pairs keep those points as speculative contacts,
 /// and the same solve stops them.
+///
+/// Parallel narrow phase (the mjraw_/mjc_ split applied to time: pure work in parallel, writes in
+/// order): Bullet 3.24 as Debian builds it has no BT_THREADSAFE, so its dispatcher, manifold pool
+/// and solver are single-threaded. dispatchAllCollisionPairs therefore (1) walks the broadphase
+/// pairs in Bullet's order on the calling thread, filtering and creating algorithms as Bullet's
+/// defaultNearCallback does, (2) runs SSVCollisionAlgorithm::computeContacts of every SSV pair on
+/// `threads` workers (TBB; each writes only its own algorithm), then (3) walks the pairs again in
+/// the same order on the calling thread: SSVCollisionAlgorithm::writeContacts, or Bullet's own
+/// processCollision for any other pair. Every manifold is thus created, filled and released in
+/// the same order whatever the thread count, and the simulation is bit-identical for every
+/// `threads` (tests/sim/ssv_collision_dispatcher_test.cpp).
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 
+#include <memory>
 #include <unordered_map>
+#include <vector>
 
 class btCollisionObject;
+struct btBroadphasePair;
 
 namespace ssv::sim {
+
+class SSVCollisionAlgorithm;
 
 class SSVCollisionDispatcher : public btCollisionDispatcher {
  public:
@@ -39,11 +56,14 @@ class SSVCollisionDispatcher : public btCollisionDispatcher {
 
   /// `struckSweeps` false: dispatchAllCollisionPairs computes none (struckSweep is 0 for every
   /// object; SSVContactOptions::marginForHits off, the default).
-  explicit SSVCollisionDispatcher(btCollisionConfiguration* config, bool struckSweeps = true)
-      : btCollisionDispatcher(config), struckSweeps_(struckSweeps) {}
+  /// `threads`: workers of the narrow phase (≥ 1; 1 = all on the calling thread).
+  explicit SSVCollisionDispatcher(btCollisionConfiguration* config, bool struckSweeps = true, int threads = 1);
+  ~SSVCollisionDispatcher() override;
 
   /// Computes the struck sweeps from the broadphase pairs (the pairs whose boxes, which Bullet
-  /// extends by the predicted motion, overlap), then runs the narrow phase of every pair.
+  /// extends by the predicted motion, overlap), then runs the narrow phase of every pair (see the
+  /// file comment for the parallel order). A near callback other than Bullet's default, or a
+  /// continuous dispatch, goes through btCollisionDispatcher's own serial path.
   void dispatchAllCollisionPairs(btOverlappingPairCache* pairCache,
                                  const btDispatcherInfo& dispatchInfo,
                                  btDispatcher* dispatcher) override;
@@ -56,9 +76,22 @@ class SSVCollisionDispatcher : public btCollisionDispatcher {
   /// objects). Closest-point queries (contactTest and friends) do not use it.
   double struckSweep(const btCollisionObject* obj) const;
 
+  /// Workers of the narrow phase.
+  int threads() const { return threads_; }
+
  private:
+  struct Parallel;  // the TBB arena (threads > 1)
+  struct Item {
+    btBroadphasePair* pair;
+    SSVCollisionAlgorithm* ssv;  ///< null: a pair of Bullet's own algorithms
+  };
+  void dispatchInOrder(btOverlappingPairCache* pairCache, const btDispatcherInfo& dispatchInfo);
+
   std::unordered_map<const btCollisionObject*, double> struck_;
   bool struckSweeps_;
+  int threads_;
+  std::unique_ptr<Parallel> parallel_;
+  std::vector<Item> items_;  ///< scratch: this step's pairs that need the narrow phase
 };
 
 }  // namespace ssv::sim

@@ -71,6 +71,11 @@ struct WorldOptions {
   /// construction: worlds in one process share the last one's value.
   double sleepTime = 0.5;
   HullOptions hull;                      ///< hull mode: simplification + HACD parameters
+  /// ssv mode: threads of the narrow phase (SSVCollisionDispatcher; 0 = all cores, at most the
+  /// cores: tbb::info::default_concurrency). The results
+  /// are bit-identical for every value. Bullet's own modes step on one thread (Debian's Bullet
+  /// is built without BT_THREADSAFE).
+  int threads = 0;
 };
 
 /// A dynamic body. The mesh must be closed and outward-oriented (mass properties); the SSVs are
@@ -129,6 +134,8 @@ class World {
   double maxPenetration() const;
   /// Number of contact points currently in Bullet's manifolds (including speculative ones).
   int contactPointCount() const;
+  /// Threads the narrow phase runs on (WorldOptions::threads resolved; 1 outside ssv mode).
+  int threads() const;
   /// Number of bodies asleep (Bullet ISLAND_SLEEPING: deactivated, not simulated until touched).
   int sleepingBodyCount() const;
   /// Total kinetic energy (J): Σ ½ m v² + ½ ωᵀ I ω.
