@@ -1,6 +1,7 @@
 #include "ssv/sim/ssv_body_shape.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "ssv/geometry/assert.h"
@@ -65,6 +66,7 @@ SSVBodyShape::SSVBodyShape(std::vector<SSV> ssvs, double speculative)
     const int n = corePoints(s, &pts);
     const double r = radiusOf(s);
     for (int i = 0; i < n; ++i) {
+      corePoints_.push_back({pts[static_cast<size_t>(i)], r});
       boundingRadius_ = std::max(boundingRadius_, pts[static_cast<size_t>(i)].norm() + r);
       localBounds_.extend(pts[static_cast<size_t>(i)] - Vec3::Constant(r));
       localBounds_.extend(pts[static_cast<size_t>(i)] + Vec3::Constant(r));
@@ -141,6 +143,17 @@ void SSVBodyShape::overlappingPairsBruteForce(const SSVBodyShape& a, const SSVBo
   }
 }
 
+double SSVBodyShape::minSphereGap(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA) {
+  thread_local std::vector<Vec3> centers;
+  centers.resize(b.spheres_.size());
+  for (size_t j = 0; j < b.spheres_.size(); ++j) centers[j] = bInA.apply(b.spheres_[j].center);
+  double gap = INFINITY;
+  for (const BoundingSphere& sa : a.spheres_)
+    for (size_t j = 0; j < centers.size(); ++j)
+      gap = std::min(gap, (centers[j] - sa.center).norm() - sa.radius - b.spheres_[j].radius);
+  return gap;
+}
+
 void SSVBodyShape::overlappingPairs(const SSVBodyShape& a, const SSVBodyShape& b,
                                     const Transform& bInA, double margin,
                                     std::vector<std::pair<int, int>>* out) {
@@ -155,13 +168,19 @@ void SSVBodyShape::overlappingPairs(const SSVBodyShape& a, const SSVBodyShape& b
 }
 
 void SSVBodyShape::getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const {
-  const Vec3 c = localBounds_.center();
-  const Vec3 h = 0.5 * localBounds_.extent() + Vec3::Constant(speculative_);
+  // The exact box of the SSVs at this pose: every core corner moved, grown by its radius (a
+  // rotated local box would be up to √3 times wider, and in piles each extra broadphase pair is
+  // a pair the narrow phase must look at).
   const Mat3 R = toEigen(t.getBasis());
-  const Vec3 wc = R * c + toEigen(t.getOrigin());
-  const Vec3 wh = R.cwiseAbs() * h;
-  aabbMin = toBt(wc - wh);
-  aabbMax = toBt(wc + wh);
+  const Vec3 p = toEigen(t.getOrigin());
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const CorePoint& c : corePoints_) {
+    const Vec3 w = R * c.point;
+    lo = lo.cwiseMin(w - Vec3::Constant(c.radius));
+    hi = hi.cwiseMax(w + Vec3::Constant(c.radius));
+  }
+  aabbMin = toBt(p + lo - Vec3::Constant(speculative_));
+  aabbMax = toBt(p + hi + Vec3::Constant(speculative_));
 }
 
 void SSVBodyShape::calculateLocalInertia(btScalar mass, btVector3& inertia) const {

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <new>
 
@@ -226,18 +227,6 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   }
   const auto* shapeB = static_cast<const SSVBodyShape*>(wB->getCollisionShape());
 
-  Emit& emit = emit_;
-  emit = Emit{};
-  emit.objA = wA->getCollisionObject();
-  emit.objB = wB->getCollisionObject();
-  emit.worldA = toEigen(wA->getWorldTransform());
-  emit.friction = btManifoldResult::calculateCombinedFriction(emit.objA, emit.objB);
-  emit.restitution = btManifoldResult::calculateCombinedRestitution(emit.objA, emit.objB);
-  emit.rollingFriction = btManifoldResult::calculateCombinedRollingFriction(emit.objA, emit.objB);
-  emit.spinningFriction = btManifoldResult::calculateCombinedSpinningFriction(emit.objA, emit.objB);
-  emit.result = resultOut;
-  emit.closestPoints = closestPoints_;
-
   double margin = shapeB->speculative();
   if (typeA == kSSVBodyShapeType)
     margin = std::max(margin, static_cast<const SSVBodyShape*>(wA->getCollisionShape())->speculative());
@@ -264,9 +253,38 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   threshold_ = margin;
   if (closestPoints_) margin = std::max(margin, static_cast<double>(resultOut->m_closestPointDistanceThreshold));
 
-  const Transform worldB = toEigen(wB->getWorldTransform());
-  const Transform bInA = emit.worldA.inverse() * worldB;
+  const Transform worldA = toEigen(wA->getWorldTransform());
+  const Transform bInA = worldA.inverse() * toEigen(wB->getWorldTransform());
+  const btCollisionObject* objA = wA->getCollisionObject();
+  const btCollisionObject* objB = wB->getCollisionObject();
+
+  // Separated pair (the broadphase boxes overlap, no SSV pair is near): at the last full narrow
+  // phase every bounding-sphere pair was pendingMinGap_ apart; no sphere of B has moved by more
+  // than `moved` relative to A since, so while moved + margin < pendingMinGap_ no sphere pair is
+  // within the margin now and the full narrow phase would find no candidate (and the pair has
+  // no manifolds to update): nothing to do. Checked before anything else is touched, since in
+  // piles most broadphase pairs are such pairs.
+  const bool cacheable = !closestPoints_ && pendingReusable_ && options_.cacheTolerance > 0.0 && dt > 0.0;
+  const double moved = cacheable ? relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) : 0.0;
+  if (cacheable && pending_.empty() && moved + margin < pendingMinGap_) {
+    SSV_ASSERT(entries_.empty());
+    reused_ = true;
+    refreshed_.clear();
+    return;
+  }
+
+  Emit& emit = emit_;
+  emit = Emit{};
+  emit.objA = objA;
+  emit.objB = objB;
+  emit.worldA = worldA;
   emit.aInB = bInA.inverse();
+  emit.friction = btManifoldResult::calculateCombinedFriction(objA, objB);
+  emit.restitution = btManifoldResult::calculateCombinedRestitution(objA, objB);
+  emit.rollingFriction = btManifoldResult::calculateCombinedRollingFriction(objA, objB);
+  emit.spinningFriction = btManifoldResult::calculateCombinedSpinningFriction(objA, objB);
+  emit.result = resultOut;
+  emit.closestPoints = closestPoints_;
   toWrite_ = true;
 
   // The narrow phase of one SSV pair (A's part i, B's part j; i = 0 for a static plane or box).
@@ -290,8 +308,8 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   // Body-pair cache: B has hardly moved relative to A since the last full narrow phase and
   // cannot move much relative to A in this step, and that narrow phase's choice of points did
   // not depend on depth or velocity (no required points); a coming hit (struck) counts as motion.
-  reused_ = !closestPoints_ && pendingReusable_ && options_.cacheTolerance > 0.0 && dt > 0.0 &&
-            relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) + struck +
+  reused_ = cacheable &&
+            moved + struck +
                     dt * relativeSpeedBound(motionIn(emit.objA, emit.worldA),
                                             motionIn(emit.objB, emit.worldA),
                                             shapeB->boundingRadius()) <=
@@ -307,15 +325,19 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
     std::vector<std::pair<int, int>>& pairs = scratch().pairs;
     pairs.clear();
     SSVBodyShape::overlappingPairs(*shapeA, *shapeB, bInA, margin, &pairs);
+    pendingMinGap_ = pairs.empty() ? SSVBodyShape::minSphereGap(*shapeA, *shapeB, bInA) : -INFINITY;
     for (const auto& [i, j] : pairs) pending_.push_back({i, j, collidePair(i, j)});
   } else {
+    double minGap = INFINITY;
     for (int j = 0; j < shapeB->size(); ++j) {
       const BoundingSphere& sj = shapeB->sphere(j);
       const Vec3 c = bInA.apply(sj.center);
       const double gap = typeA == STATIC_PLANE_PROXYTYPE ? plane.normal.dot(c) - plane.offset : pointBoxDistance(c, box.halfExtents);
+      minGap = std::min(minGap, gap - sj.radius);
       if (gap - sj.radius >= margin) continue;
       pending_.push_back({0, j, collidePair(0, j)});
     }
+    pendingMinGap_ = pending_.empty() ? minGap : -INFINITY;
   }
   reduce(emit, dt, struck);
 }

@@ -27,7 +27,7 @@ std::vector<SSV> randomBody(test::SplitMix64& rng, int n) {
   return out;
 }
 
-TEST(SSVBodyShape, SpheresAndAabbContainSurface) {
+TEST(SSVBodyShape, SpheresAndAabbContainSurfaceAndTheAabbIsTight) {
   test::SplitMix64 rng(3);
   const SSVBodyShape shape(randomBody(rng, 12));
   const btTransform t(btQuaternion(btVector3(1, 2, 3).normalized(), 0.7), btVector3(1, -2, 0.5));
@@ -40,6 +40,28 @@ TEST(SSVBodyShape, SpheresAndAabbContainSurface) {
       EXPECT_LE(p.norm(), shape.boundingRadius() + 1e-12);
       const Vec3 w = toEigen(t * toBt(p));
       EXPECT_TRUE((w.array() >= toEigen(lo).array()).all() && (w.array() <= toEigen(hi).array()).all());
+    }
+  }
+  // Tight: each face of the box (less the speculative margin) touches the SSVs, i.e. equals the
+  // largest support value of a world SSV along that axis (a core corner plus its radius).
+  const Transform pose = toEigen(t);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {1.0, -1.0}) {
+      const Vec3 d = sign * Vec3::Unit(axis);
+      double support = -INFINITY;
+      for (const SSV& local : shape.ssvs()) {
+        const SSV w = transformed(local, pose);
+        std::vector<Vec3> corners;
+        if (const auto* p = std::get_if<PointSSV>(&w)) corners = {p->center};
+        if (const auto* l = std::get_if<LineSSV>(&w)) corners = {l->a, l->b};
+        if (const auto* r = std::get_if<RectSSV>(&w)) {
+          const std::array<Vec3, 4> c = r->corners();
+          corners.assign(c.begin(), c.end());
+        }
+        for (const Vec3& c : corners) support = std::max(support, d.dot(c) + radiusOf(w));
+      }
+      const double face = sign > 0 ? toEigen(hi)[axis] : -toEigen(lo)[axis];
+      EXPECT_NEAR(face - shape.speculative(), support, 1e-9) << "axis " << axis << " sign " << sign;
     }
   }
   EXPECT_EQ(shape.getShapeType(), CUSTOM_CONCAVE_SHAPE_TYPE);

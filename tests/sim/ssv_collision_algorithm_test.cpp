@@ -366,6 +366,52 @@ TEST(SSVCollisionAlgorithm, BodyPairCacheReusesTheChoiceOnlyWithinTolerance) {
   world.removeCollisionObject(&upper);
 }
 
+// Separated pairs: two balls whose broadphase boxes overlap (boxes grown by the 2 cm margin)
+// while their bounding spheres are 3 cm apart. The pair is skipped while its spheres cannot
+// have come within the margin since the last full narrow phase, and each time that bound runs
+// out the full narrow phase runs again; a contact is never missed.
+TEST(SSVCollisionAlgorithm, SeparatedPairIsSkippedOnlyWhileItCannotBeNear) {
+  Fixture f;
+  f.world.getDispatchInfo().m_timeStep = 1.0 / 240.0;
+  SSVBodyShape ball({PointSSV{Vec3::Zero(), 0.1}});
+  btRigidBody a(btRigidBody::btRigidBodyConstructionInfo(1.0, nullptr, &ball, btVector3(1, 1, 1)));
+  btRigidBody b(btRigidBody::btRigidBodyConstructionInfo(1.0, nullptr, &ball, btVector3(1, 1, 1)));
+  b.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.23, 0, 0)));  // gap 3 cm
+  f.world.addCollisionObject(&a);
+  f.world.addCollisionObject(&b);
+  auto algorithm = [&] {
+    btBroadphasePairArray& pairs = f.broadphase.getOverlappingPairCache()->getOverlappingPairArray();
+    EXPECT_EQ(pairs.size(), 1);  // the boxes overlap
+    return pairs.size() == 1 ? dynamic_cast<SSVCollisionAlgorithm*>(pairs[0].m_algorithm) : nullptr;
+  };
+  auto detectAt = [&](double x) {
+    b.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(x, 0, 0)));
+    f.world.updateAabbs();
+    f.world.performDiscreteCollisionDetection();
+  };
+  detectAt(0.23);
+  ASSERT_NE(algorithm(), nullptr);
+  EXPECT_FALSE(algorithm()->reusedLastPoints());  // first call: full narrow phase, nothing near
+  EXPECT_EQ(f.dispatcher.getNumManifolds(), 0);
+  // 1 cm gap to the 2 cm margin: 5 mm closer is skipped, 1 cm closer (as far as the bound goes,
+  // since moved + margin < gap is strict) runs the narrow phase again.
+  detectAt(0.225);
+  EXPECT_TRUE(algorithm()->reusedLastPoints());
+  detectAt(0.22);
+  EXPECT_FALSE(algorithm()->reusedLastPoints());
+  EXPECT_EQ(f.dispatcher.getNumManifolds(), 0);  // 2 cm apart: not yet within the margin
+  // Now the reference gap is 2 cm = the margin: any motion runs the narrow phase, which finds
+  // the speculative contact 1.9 cm apart.
+  detectAt(0.219);
+  EXPECT_FALSE(algorithm()->reusedLastPoints());
+  ASSERT_EQ(f.dispatcher.getNumManifolds(), 1);
+  const btPersistentManifold* pm = f.dispatcher.getManifoldByIndexInternal(0);
+  ASSERT_EQ(pm->getNumContacts(), 1);
+  EXPECT_NEAR(pm->getContactPoint(0).getDistance(), 0.019, 1e-12);
+  f.world.removeCollisionObject(&a);
+  f.world.removeCollisionObject(&b);
+}
+
 // The design claim of ssv_body_shape.h: as a btConcaveShape without triangles, an SSV body is
 // invisible to (and does not crash) Bullet's generic ray and convex-sweep queries.
 TEST(SSVCollisionAlgorithm, RayAndSweepQueriesIgnoreSsvBodies) {

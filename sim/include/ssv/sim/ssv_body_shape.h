@@ -72,12 +72,16 @@ class SSVBodyShape : public btConcaveShape {
   /// (i, j). Uses the trees when a.size()*b.size() > kFlatPairLimit; same result either way.
   static void overlappingPairs(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA,
                                double margin, std::vector<std::pair<int, int>>* out);
+  /// Smallest gap (m) between a bounding sphere of `a` and one of `b` (centre distance minus
+  /// both radii; negative when some overlap), `bInA` mapping b's body frame into a's.
+  static double minSphereGap(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA);
   /// Reference version of overlappingPairs (always all-against-all); for tests.
   static void overlappingPairsBruteForce(const SSVBodyShape& a, const SSVBodyShape& b,
                                          const Transform& bInA, double margin,
                                          std::vector<std::pair<int, int>>* out);
 
   // ---- btCollisionShape / btConcaveShape interface ----
+  /// The exact world box of the SSVs at pose `t`, grown by speculative().
   void getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const override;
   /// Inertia tensor diagonal for `mass` (see setInertiaPerUnitMass).
   void calculateLocalInertia(btScalar mass, btVector3& inertia) const override;
@@ -103,6 +107,11 @@ class SSVBodyShape : public btConcaveShape {
   std::vector<SSV> ssvs_;
   std::vector<BoundingSphere> spheres_;
   std::vector<Node> tree_;  ///< root = tree_.back(); empty for a single SSV
+  struct CorePoint {
+    Vec3 point;     ///< a corner of an SSV's core (body frame)
+    double radius;  ///< that SSV's radius
+  };
+  std::vector<CorePoint> corePoints_;  ///< every SSV's core corners (getAabb)
   Aabb localBounds_;
   double boundingRadius_ = 0.0;
   double speculative_;

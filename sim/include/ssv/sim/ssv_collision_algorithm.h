@@ -22,6 +22,12 @@
 /// pair, and cannot move that much in this step, its choice of points is reused — only the SSV
 /// pairs that kept points are collided again, no candidate search, no reduction.
 ///
+/// Separated pairs: when the last full narrow phase found no SSV pair within the margin, the
+/// smallest bounding-sphere gap is kept; while B's spheres cannot have moved relative to A by
+/// that gap minus the current margin, the pair is skipped (no candidates can exist, so the
+/// result is exactly what the full narrow phase would give). In piles most broadphase pairs are
+/// such boxes-overlap-but-apart pairs.
+///
 /// Speculative margin: the fixed SSVBodyShape::speculative() plus both bodies' sweeps in the step
 /// at their current velocities, plus — when the world's dispatcher is an SSVCollisionDispatcher
 /// and SSVContactOptions::marginForHits is on — both bodies' struck sweeps (how far a neighbour
@@ -151,6 +157,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// a few hundred bytes, not every candidate SSV pair's manifold.
   std::vector<Pending> pending_;
   Transform pendingBInA_;         ///< B's pose in A's frame when pending_ was computed
+  /// When that narrow phase had no candidate SSV pair: the smallest gap between a bounding
+  /// sphere of A (or the plane / box) and one of B then (m; the separated-pair cache); else −∞.
+  double pendingMinGap_ = -1e300;
   /// pending_'s choice of points may be reused: contact mode, and no point was required by
   /// depth or velocity (those must be re-judged every step).
   bool pendingReusable_ = false;
