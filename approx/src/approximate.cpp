@@ -97,7 +97,22 @@ void chooseMachined(const TriangleMesh& mesh, const ApproximateOptions& options,
     }
   }
   Decomposition& win = cands[std::size_t(winner)];
+  int edits = 0;
+  if (mo.editMoves > 0) {
+    // The pool: the SSVs of the other kinds of candidate (medial, components, k-means).
+    std::vector<SSV> pool;
+    for (const Decomposition& c : cands)
+      if (c.name != "slabs" && c.name != "sections" && &c != &win)
+        pool.insert(pool.end(), c.ssvs.begin(), c.ssvs.end());
+    win.ssvs = editAgainstUnion(scorer, std::move(win.ssvs), pool,
+                                std::max(budget, componentCount), &win.score, mo.editMoves,
+                                threads, &edits);
+  }
   win.ssvs = refineAgainstUnion(scorer, std::move(win.ssvs), &win.score, mo.refinePasses);
+  if (edits > 0) {  // edited: regions from the nearest SSV
+    win.triangleRegion.clear();
+    win.name += "+edit";
+  }
   res->decomposition = win.name;
   if (autoMethod && win.name == "medial") {
     res->ssvs = win.ssvs;  // the medial regions, fits and axis stay

@@ -10,6 +10,7 @@
 
 #include "ssv/approx/error.h"
 #include "ssv/approx/medial_segmentation.h"
+#include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/approx/voxelize.h"
 #include "ssv/geometry/assert.h"
@@ -82,6 +83,38 @@ void addClipped(const std::array<Vec3, 3>& p, int axis, double lo, double hi, Ve
     *bmax = bmax->cwiseMax(x);
   }
   *any = true;
+}
+
+/// Largest rectangle of set cells of the nu × nv mask (u fastest), by the histogram method;
+/// ties to the first found (lowest top row v1, then lowest u). Returns its area (0: none).
+int largestRectangle(const std::vector<std::uint8_t>& mask, int nu, int nv, int* u0, int* v0,
+                     int* u1, int* v1) {
+  std::vector<int> height(std::size_t(nu), 0), stack;
+  int best = 0;
+  for (int v = 0; v < nv; ++v) {
+    for (int u = 0; u < nu; ++u)
+      height[std::size_t(u)] = mask[std::size_t(u + nu * v)] ? height[std::size_t(u)] + 1 : 0;
+    stack.clear();
+    for (int u = 0; u <= nu; ++u) {
+      const int h = u < nu ? height[std::size_t(u)] : 0;
+      while (!stack.empty() && height[std::size_t(stack.back())] >= h) {
+        const int top = stack.back();
+        stack.pop_back();
+        const int hh = height[std::size_t(top)];
+        const int left = stack.empty() ? 0 : stack.back() + 1;
+        const int area = hh * (u - left);
+        if (area > best) {
+          best = area;
+          *u0 = left;
+          *u1 = u - 1;
+          *v0 = v - hh + 1;
+          *v1 = v;
+        }
+      }
+      stack.push_back(u);
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -196,6 +229,87 @@ std::vector<SSV> slabStack(const TriangleMesh& mesh, const std::vector<int>& tri
   return out;
 }
 
+SectionVolume::SectionVolume(const TriangleMesh& mesh, const std::vector<int>& triangles,
+                             const Mat3& frame, int cells)
+    : frame_(frame) {
+  TriangleMesh part;
+  const Mat3 toFrame = frame.transpose();
+  part.vertices.reserve(mesh.vertices.size());
+  for (const Vec3& v : mesh.vertices) part.vertices.push_back(toFrame * v);
+  Aabb box;
+  for (int t : triangles) {
+    part.triangles.push_back(mesh.triangles[std::size_t(t)]);
+    for (int v : mesh.triangles[std::size_t(t)]) box.extend(part.vertices[std::size_t(v)]);
+  }
+  for (int a = 0; a < 3; ++a) {
+    lo_[a] = box.min[a];
+    hi_[a] = box.max[a];
+  }
+  if (part.triangles.empty()) return;
+  voxels_ = voxelizeInterior(part, makeGridSpec(box, std::max(2, cells), 1));
+}
+
+std::vector<SSV> SectionVolume::sectionSlabs(int axis, int n, int maxPerSlab,
+                                             double minFraction) const {
+  SSV_ASSERT(n >= 1 && axis >= 0 && axis < 3 && maxPerSlab >= 1);
+  std::vector<SSV> out;
+  if (voxels_.insideCount == 0) return out;
+  const GridSpec& g = voxels_.grid;
+  const int dims[3] = {g.nx, g.ny, g.nz};
+  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
+  const int nu = dims[p], nv = dims[q];
+  const double h = g.cellSize;
+  const double w = (hi_[axis] - lo_[axis]) / n;
+  std::vector<int> count(std::size_t(nu) * std::size_t(nv));
+  std::vector<std::uint8_t> mask(count.size());
+  for (int i = 0; i < n; ++i) {
+    const double a = lo_[axis] + w * i, b = i + 1 == n ? hi_[axis] : lo_[axis] + w * (i + 1);
+    // Cell layers whose centres lie in [a, b]; else the one nearest the middle.
+    int k0 = int(std::ceil((a - g.origin[axis]) / h - 0.5));
+    int k1 = int(std::floor((b - g.origin[axis]) / h - 0.5));
+    if (k1 < k0) k0 = k1 = int(std::floor((0.5 * (a + b) - g.origin[axis]) / h));
+    k0 = std::clamp(k0, 0, dims[axis] - 1);
+    k1 = std::clamp(k1, 0, dims[axis] - 1);
+    std::fill(count.begin(), count.end(), 0);
+    for (int k = k0; k <= k1; ++k)
+      for (int v = 0; v < nv; ++v)
+        for (int u = 0; u < nu; ++u) {
+          int idx[3];
+          idx[axis] = k;
+          idx[p] = u;
+          idx[q] = v;
+          count[std::size_t(u + nu * v)] += voxels_.inside[std::size_t(g.index(idx[0], idx[1], idx[2]))];
+        }
+    const int layers = k1 - k0 + 1;
+    int occupied = 0;
+    for (std::size_t c = 0; c < count.size(); ++c) {
+      mask[c] = 2 * count[c] >= layers && count[c] > 0;
+      occupied += mask[c];
+    }
+    if (occupied == 0) continue;
+    for (int r = 0; r < maxPerSlab; ++r) {
+      int u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+      const int area = largestRectangle(mask, nu, nv, &u0, &v0, &u1, &v1);
+      if (area == 0 || area < minFraction * occupied) break;
+      for (int v = v0; v <= v1; ++v)
+        for (int u = u0; u <= u1; ++u) mask[std::size_t(u + nu * v)] = 0;
+      Vec3 bmin, bmax;
+      bmin[axis] = a;
+      bmax[axis] = b;
+      bmin[p] = g.origin[p] + h * u0;
+      bmax[p] = g.origin[p] + h * (u1 + 1);
+      bmin[q] = g.origin[q] + h * v0;
+      bmax[q] = g.origin[q] + h * (v1 + 1);
+      for (int c : {p, q}) {  // the outer cells reach beyond the part by up to half a cell
+        bmin[c] = std::max(bmin[c], lo_[c]);
+        bmax[c] = std::min(bmax[c], hi_[c]);
+      }
+      out.push_back(inscribedSSV(frame_ * (0.5 * (bmin + bmax)), frame_, 0.5 * (bmax - bmin)));
+    }
+  }
+  return out;
+}
+
 std::vector<int> nearestSSVRegions(const TriangleMesh& mesh, const std::vector<SSV>& ssvs) {
   SSV_ASSERT(!ssvs.empty());
   std::vector<int> region(mesh.triangles.size(), 0);
@@ -257,6 +371,7 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
     double best = std::numeric_limits<double>::infinity();
     for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
     meshSum += std::abs(best);
+    out.hausdorff = std::max(out.hausdorff, std::abs(best));
   }
   const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
   // Union → mesh: area-proportional samples not strictly inside another SSV.
@@ -277,7 +392,9 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
       if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
       const ClosestHit hit = d.bvh->closest(s, hint);
       hint = hit.triangle;
-      sampleSum += std::sqrt(hit.distanceSquared);
+      const double dist = std::sqrt(hit.distanceSquared);
+      sampleSum += dist;
+      out.hausdorff = std::max(out.hausdorff, dist);
       ++sampleCount;
     }
   }
@@ -308,7 +425,8 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   }
   // SSV volume beyond the padded grid is not counted (ε_union sees it).
   out.iou = either > 0 ? double(both) / double(either) : 0.0;
-  out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou);
+  out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou) +
+              d.options.hausdorffWeight * out.hausdorff / d.diagonal;
   return out;
 }
 
@@ -349,6 +467,84 @@ std::vector<SSV> refineAgainstUnion(const UnionScorer& scorer, std::vector<SSV> 
 }
 
 // ---------------------------------------------------------------------------------------------
+
+std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                  const std::vector<SSV>& pool, int budget, UnionScore* score,
+                                  int maxMoves, int threads, int* moves) {
+  int made = 0;
+  std::vector<UnionScore> with(pool.size());
+  for (int move = 0; move < maxMoves && int(ssvs.size()) < budget && !pool.empty(); ++move) {
+    parallelRows(int(pool.size()), threads, [&](int i) {
+      std::vector<SSV> trial = ssvs;
+      trial.push_back(pool[std::size_t(i)]);
+      with[std::size_t(i)] = scorer.score(trial);
+    });
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < pool.size(); ++i)
+      if (with[i].score < with[best].score) best = i;
+    if (!(with[best].score < score->score)) break;
+    ssvs.push_back(pool[best]);
+    *score = with[best];
+    ++made;
+  }
+  for (std::size_t j = 0; j < ssvs.size() && ssvs.size() > 1;) {
+    std::vector<SSV> trial = ssvs;
+    trial.erase(trial.begin() + std::ptrdiff_t(j));
+    const UnionScore s = scorer.score(trial);
+    if (s.score < score->score) {
+      ssvs = std::move(trial);
+      *score = s;
+      ++made;
+    } else {
+      ++j;
+    }
+  }
+  if (moves) *moves = made;
+  return ssvs;
+}
+
+namespace {
+
+/// slabDecompositions' hole-aware half: per frame, axis, slab count and rectangles per slab,
+/// each component's SectionVolume slabs (a component too thin for its grid: its slabStack).
+void sectionDecompositions(const TriangleMesh& mesh, const std::vector<std::vector<int>>& parts,
+                           const std::vector<std::array<Mat3, 2>>& frames,
+                           const std::vector<std::array<Vec3, 2>>& extent, int budget,
+                           std::vector<Decomposition>* out) {
+  static constexpr int kSlabs[] = {1, 2, 3, 4, 5, 6, 8, 10};
+  static constexpr int kPerSlab[] = {1, 2, 3, 4, 6, 8};
+  const std::size_t C = parts.size();
+  for (int f = 0; f < 2; ++f) {
+    std::vector<std::unique_ptr<SectionVolume>> volumes;
+    for (std::size_t c = 0; c < C; ++c)
+      volumes.push_back(std::make_unique<SectionVolume>(mesh, parts[c], frames[c][std::size_t(f)]));
+    for (int axis = 0; axis < 3; ++axis) {
+      double maxExtent = 0.0;
+      for (std::size_t c = 0; c < C; ++c)
+        maxExtent = std::max(maxExtent, extent[c][std::size_t(f)][axis]);
+      for (int n : kSlabs) {
+        std::size_t previous = 0;  // more rectangles allowed but none added: the same SSVs
+        for (int k : kPerSlab) {
+          Decomposition cand;
+          cand.name = "sections";
+          for (std::size_t c = 0; c < C; ++c) {
+            const double e = extent[c][std::size_t(f)][axis];
+            const int nc =
+                std::max(1, int(std::lround(n * (maxExtent > 0.0 ? e / maxExtent : 1.0))));
+            std::vector<SSV> s = volumes[c]->sectionSlabs(axis, nc, k);
+            if (s.empty()) s = slabStack(mesh, parts[c], frames[c][std::size_t(f)], axis, nc);
+            cand.ssvs.insert(cand.ssvs.end(), s.begin(), s.end());
+          }
+          if (cand.ssvs.size() == previous || int(cand.ssvs.size()) > budget) break;
+          previous = cand.ssvs.size();
+          out->push_back(std::move(cand));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<Decomposition> slabDecompositions(const TriangleMesh& mesh,
                                               const std::vector<int>& components,
@@ -405,6 +601,7 @@ std::vector<Decomposition> slabDecompositions(const TriangleMesh& mesh,
         if (!cand.ssvs.empty()) out.push_back(std::move(cand));
       }
     }
+  sectionDecompositions(mesh, parts, frames, extent, budget, &out);
   return out;
 }
 

@@ -119,6 +119,111 @@ TEST(UnionScorer, ExactFillScoresBetterThanASphere) {
   EXPECT_EQ(scorer.score({PointSSV{Vec3::Zero(), 1.0}}).score, ball.score);
 }
 
+/// `a` and `b` as one mesh (two components).
+TriangleMesh joined(TriangleMesh a, const TriangleMesh& b) {
+  const int base = a.numVertices();
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (const auto& t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return a;
+}
+
+/// A washer: the annulus inner ≤ ρ ≤ outer, 0 ≤ z ≤ height (a surface of revolution).
+TriangleMesh makeWasher(double inner, double outer, double height, int segments) {
+  return makeSurfaceOfRevolution({{inner, 0.0}, {outer, 0.0}, {outer, height}, {inner, height}},
+                                 segments);
+}
+
+TEST(SectionVolume, WasherSlabsGoAroundTheHole) {
+  // Four slabs across x of the washer 1 ≤ ρ ≤ 2, 0 ≤ z ≤ 0.5: the outer two (1 ≤ |x| ≤ 2) have
+  // one solid section each, the middle two (|x| ≤ 1) a section in two pieces, one each side of
+  // the hole, so six SSVs with the hole left empty. A section cell of a middle slab is occupied
+  // when inside in half its layers: |y| ≥ √(1 − 0.5²) = 0.866, less half a cell (4/64 wide), so
+  // the middle pieces keep 0.8 from the hole's point (−0.5, 0, 0.25), in the middle of slab 1.
+  // slabStack's middle slabs run across the hole.
+  const TriangleMesh washer = makeWasher(1.0, 2.0, 0.5, 64);
+  const SectionVolume volume(washer, allTriangles(washer), Mat3::Identity(), 64);
+  ASSERT_GT(volume.insideCount(), 0);
+  const std::vector<SSV> s = volume.sectionSlabs(0, 4, 2);
+  ASSERT_EQ(s.size(), 6u);
+  const Vec3 hole(-0.5, 0.0, 0.25);
+  for (const SSV& x : s) {
+    EXPECT_GT(signedDistance(x, hole), 0.45);  // 0.5 to the outer slabs (|x| ≥ 1), 0.8 to the rest
+    EXPECT_NEAR(radiusOf(x), 0.25, 1e-12);  // half the washer's height: plates in x, y
+  }
+  const std::vector<SSV> filled = slabStack(washer, allTriangles(washer), Mat3::Identity(), 0, 4);
+  ASSERT_EQ(filled.size(), 4u);
+  EXPECT_LT(signedDistance(filled[1], hole), 0.0);
+  // With the hole empty the union is closer (ε) and overlaps the ring better (IoU; a union
+  // that fills the hole has IoU ≤ |annulus| / |disk| = 3/4).
+  const UnionScorer scorer(washer);
+  const UnionScore around = scorer.score(s), across = scorer.score(filled);
+  EXPECT_GT(around.iou, across.iou + 0.1);
+  EXPECT_LT(around.score, across.score);
+  // A single slab across z: the strips go around the hole too.
+  for (const SSV& x : volume.sectionSlabs(2, 1, 8)) EXPECT_GT(signedDistance(x, hole), 0.0);
+}
+
+TEST(SectionVolume, TwoBlocksAreTwoRectangles) {
+  // Two boxes 1 × 1 × 0.5 side by side with a gap of 1 along x: one slab across z gives one
+  // rectangle per block (the gap is empty), each touching its block's top and bottom.
+  const TriangleMesh two = joined(makeBox(Vec3(-1, 0, 0), Vec3(0.5, 0.5, 0.25)),
+                                  makeBox(Vec3(1, 0, 0), Vec3(0.5, 0.5, 0.25)));
+  const SectionVolume volume(two, allTriangles(two), Mat3::Identity(), 48);
+  const std::vector<SSV> s = volume.sectionSlabs(2, 1, 4);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_GT(signedDistance(s[0], Vec3::Zero()), 0.0);
+  EXPECT_GT(signedDistance(s[1], Vec3::Zero()), 0.0);
+  for (const SSV& x : s) {
+    ASSERT_EQ(kindOf(x), SSVKind::kRect);
+    EXPECT_NEAR(radiusOf(x), 0.25, 1e-12);
+    // The cell rectangle is clipped to the part's box, so it spans a block within a cell.
+    const RectSSV& r = std::get<RectSSV>(x);
+    EXPECT_NEAR(r.edge0.norm() + 2 * r.radius, 1.0, 3.0 / 48);
+    EXPECT_NEAR(r.edge1.norm() + 2 * r.radius, 1.0, 3.0 / 48);
+  }
+}
+
+TEST(UnionScorer, HausdorffIsTheFarthestPoint) {
+  // A unit sphere against the box ±(1, 1, 0.5): the farthest points are the box corners, at
+  // √2.25 − 1 from the sphere (none of the sphere lies farther than 0.5 from the box).
+  const TriangleMesh box = subdivide(makeBox(Vec3::Zero(), Vec3(1, 1, 0.5)), 2);
+  UnionScoreOptions plain;
+  plain.hausdorffWeight = 0.0;
+  const UnionScore s = UnionScorer(box, plain).score({PointSSV{Vec3::Zero(), 1.0}});
+  EXPECT_NEAR(s.hausdorff, std::sqrt(2.25) - 1.0, 1e-9);
+  UnionScoreOptions weighted = plain;
+  weighted.hausdorffWeight = 0.5;
+  const UnionScore w = UnionScorer(box, weighted).score({PointSSV{Vec3::Zero(), 1.0}});
+  EXPECT_NEAR(w.score - s.score, 0.5 * s.hausdorff / box.bounds().diagonal(), 1e-12);
+}
+
+TEST(EditAgainstUnion, AddsTheMissingPartDropsTheStray) {
+  // Two unit cubes centred at x = ∓2; the start covers the left one with its inscribed ball. Of
+  // the pool (a ball far off, the right cube's ball) only the right cube's lowers the score;
+  // a stray ball above the gap adds only volume outside the mesh and is dropped.
+  const TriangleMesh two = joined(subdivide(makeBox(Vec3(-2, 0, 0), Vec3(0.5, 0.5, 0.5)), 2),
+                                  subdivide(makeBox(Vec3(2, 0, 0), Vec3(0.5, 0.5, 0.5)), 2));
+  const UnionScorer scorer(two);
+  const SSV left = PointSSV{Vec3(-2, 0, 0), 0.5}, stray = PointSSV{Vec3(0, 2, 0), 0.4};
+  const std::vector<SSV> pool = {PointSSV{Vec3(10, 0, 0), 0.5}, PointSSV{Vec3(2, 0, 0), 0.5}};
+  for (int threads : {1, 2}) {
+    UnionScore score = scorer.score({left, stray});
+    const double before = score.score;
+    int moves = 0;
+    const std::vector<SSV> out =
+        editAgainstUnion(scorer, {left, stray}, pool, 3, &score, 8, threads, &moves);
+    ASSERT_EQ(out.size(), 2u) << threads;
+    EXPECT_EQ(moves, 2);  // one addition, one removal
+    EXPECT_NEAR(std::get<PointSSV>(out[0]).center.x(), -2.0, 1e-12);
+    EXPECT_NEAR(std::get<PointSSV>(out[1]).center.x(), 2.0, 1e-12);
+    EXPECT_LT(score.score, before);
+    EXPECT_EQ(score.score, scorer.score(out).score);
+  }
+  // The budget caps the additions.
+  UnionScore score = scorer.score({left});
+  EXPECT_EQ(editAgainstUnion(scorer, {left}, pool, 1, &score).size(), 1u);
+}
+
 TEST(ChooseCandidate, FewestGoodElseLowestScore) {
   MachinedOptions o;
   std::vector<Decomposition> c(3);
@@ -157,6 +262,23 @@ TEST(ApproximateAuto, BoxGetsSlabsSphereStaysMedial) {
   EXPECT_EQ(a->decomposition, "medial");
   ASSERT_EQ(a->ssvs.size(), m->ssvs.size());
   EXPECT_EQ(a->error.epsilon, m->error.epsilon);
+}
+
+TEST(ApproximateAuto, WasherKeepsItsHole) {
+  // The automatic method on a washer (planar top, bottom and outer facets; each inner facet is
+  // below 0.2 % of the area, and the inner wall is π/(2π + π + 2·3π) = 1/9 of it): the hole's
+  // centre lies outside every SSV, and the IoU is above the slab stacks' that fill the hole
+  // (at most 0.62 on this 0.5-thick washer).
+  const TriangleMesh washer = makeWasher(1.0, 2.0, 0.5, 64);
+  ApproximateOptions opt;
+  opt.error.computeIoU = true;
+  opt.error.iouGrid = 64;
+  const Result<ApproximateResult> r = approximate(washer, opt);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_NEAR(r->planarFraction, 8.0 / 9.0, 0.01);
+  EXPECT_LE(r->ssvs.size(), 20u);
+  for (const SSV& x : r->ssvs) EXPECT_GT(signedDistance(x, Vec3(0, 0, 0.25)), 0.0);
+  EXPECT_GT(*r->error.iou, 0.7);
 }
 
 }  // namespace

@@ -40,9 +40,11 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "ba569776b43794a5"},
-                                         {"anchor", "f1ff17d2e9b75175"},
-                                         {"couplingdown", "f7ea86261dd9dbde"}};
+// Moved on purpose by issue 21's section slabs, edit and Hausdorff term (approximation
+// version 12; cactus's planar patches cover 58 % of its area, so it is scored as well).
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "38f33afcda37ed91"},
+                                         {"anchor", "2a15d2120075cd59"},
+                                         {"couplingdown", "cfd45663470bced0"}};
 // Moved on purpose by issue 20: sleeping on by default (the stack is asleep at 2,000 steps) and
 // the margin for coming hits off by default.
 constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";

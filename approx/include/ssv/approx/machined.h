@@ -4,13 +4,17 @@
 /// stack of rectangle SSVs (slabs), a plate one thin rectangle, a shaft a stack of strips; each
 /// slab is the SSV inscribed in the box bounding the part's cross-section over the slab, so the
 /// union stays inside the part's flat faces (its radius is half the box's smallest side, not
-/// eq. (1)'s mean). approximate()'s automatic method scores these, the medial result, one SSV
-/// per component and the k-means baseline with UnionScorer and keeps the best.
+/// eq. (1)'s mean). Section slabs (SectionVolume) split each slab's cross-section into
+/// rectangles of the part's interior, so holes and gaps stay empty. approximate()'s automatic
+/// method scores these, the medial result, one SSV per component and the k-means baseline with
+/// UnionScorer, keeps the best, edits it with the other candidates' SSVs (editAgainstUnion) and
+/// refines it (refineAgainstUnion).
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "ssv/approx/voxelize.h"
 #include "ssv/geometry/ssv.h"
 #include "ssv/geometry/triangle_mesh.h"
 
@@ -40,6 +44,31 @@ Mat3 dominantFrame(const TriangleMesh& mesh, const std::vector<int>& triangles,
 std::vector<SSV> slabStack(const TriangleMesh& mesh, const std::vector<int>& triangles,
                            const Mat3& frame, int axis, int n);
 
+/// The interior of a part (`triangles`, closed) on a grid aligned with `frame`, for slab stacks
+/// that follow the part's cross-sections: a slab's section is split into rectangles of inside
+/// cells, so holes, gaps and notches of the section stay empty (a washer's slab becomes four
+/// strips around its hole, not one plate across it).
+class SectionVolume {
+ public:
+  /// `cells` along the part's longest extent in `frame` (plus one cell of padding).
+  SectionVolume(const TriangleMesh& mesh, const std::vector<int>& triangles, const Mat3& frame,
+                int cells = 64);
+  /// Inside cells of the part (0: too thin for the grid; sectionSlabs then gives nothing).
+  std::int64_t insideCount() const { return voxels_.insideCount; }
+  /// `n` ≥ 1 slabs of equal thickness across frame column `axis` (the part's extent along it,
+  /// as slabStack). A cell of slab i's section is occupied when it is inside in at least half
+  /// of the slab's cell layers (the layer nearest the slab's middle when no cell centre lies in
+  /// it). Greedy, up to `maxPerSlab` times: the largest rectangle of occupied cells not yet
+  /// taken (ties to the lowest cell index), kept while it holds at least `minFraction` of the
+  /// section's cells; each rectangle × the slab is a box, and the SSV its inscribedSSV.
+  std::vector<SSV> sectionSlabs(int axis, int n, int maxPerSlab, double minFraction = 0.04) const;
+
+ private:
+  Mat3 frame_;
+  double lo_[3], hi_[3];  // the part's extent along the frame axes
+  VoxelGrid voxels_;      // of the part mapped to frame coordinates
+};
+
 /// Each triangle's SSV: the one whose surface is nearest its centroid (|signed distance|,
 /// ties to the lower index). `ssvs` must not be empty.
 std::vector<int> nearestSSVRegions(const TriangleMesh& mesh, const std::vector<SSV>& ssvs);
@@ -47,8 +76,12 @@ std::vector<int> nearestSSVRegions(const TriangleMesh& mesh, const std::vector<S
 struct UnionScoreOptions {
   int samples = 6000;          ///< SSV surface samples in total (by area, at least 16 per SSV)
   int maxVertices = 3000;      ///< mesh vertices for the mesh → union mean (strided subset)
-  int grid = 32;               ///< cells along the longest bbox axis of the coarse IoU grid
+  int grid = 48;               ///< cells along the longest bbox axis of the coarse IoU grid
   double volumeWeight = 0.05;  ///< score = ε_union / diagonal + volumeWeight · (1 − IoU)
+  /// … + hausdorffWeight · hausdorff / diagonal. On the 13 CAD meshes of issue 21 (grid 48)
+  /// 0.1 gives medians ε 0.92 %, IoU 0.754, Hausdorff 8.9 %; 0.15 lowers the Hausdorff median
+  /// to 8.2 % but picks k-means on fandisk (IoU 0.60 → 0.51); 0 keeps it at 10.2 % (grid 32).
+  double hausdorffWeight = 0.1;
   std::uint64_t seed = 1;      ///< sampling seed
 };
 
@@ -56,6 +89,7 @@ struct UnionScore {
   double epsilon = 0.0;  ///< ε_union (computeError's definition, on fewer points), mesh units
   double iou = 0.0;      ///< volume IoU on the coarse grid (the mesh's box padded by grid/8 cells)
   double score = 0.0;    ///< see UnionScoreOptions::volumeWeight
+  double hausdorff = 0.0;  ///< max over the same points of both halves, mesh units
 };
 
 /// Cheap, deterministic union error of candidate SSV sets against one mesh (the BVH, vertex
@@ -82,6 +116,17 @@ SSV scaledSSV(const SSV& s, double radiusFactor, double coreFactor);
 std::vector<SSV> refineAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
                                     UnionScore* score, int passes = 2, double step = 0.15);
 
+/// Greedy edit of `ssvs` against the union error: while below `budget` SSVs, adds the SSV of
+/// `pool` that lowers scorer.score most (ties to the lower pool index), then drops, one at a
+/// time in order, each SSV whose removal lowers the score. Stops when no move helps; at most
+/// `maxMoves` additions. `score` holds the score of `ssvs` on entry and of the result on
+/// return. Pool entries are scored on `threads` (0 = all) and picked in pool order, so the
+/// result does not depend on the thread count. `moves` (optional) receives the number of
+/// additions plus removals made.
+std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                  const std::vector<SSV>& pool, int budget, UnionScore* score,
+                                  int maxMoves = 8, int threads = 0, int* moves = nullptr);
+
 struct MachinedOptions {
   /// The automatic method tries the candidates when planarPatchFraction ≥ this (0: always).
   double minPlanarFraction = 0.2;
@@ -91,12 +136,15 @@ struct MachinedOptions {
   double goodEpsilon = 0.008;
   double goodIoU = 0.9;
   int refinePasses = 2;  ///< refineAgainstUnion sweeps over the winner (0 = none)
+  /// editAgainstUnion's additions to the winner from the medial, component and k-means SSVs
+  /// (0 = no edit), before the refinement.
+  int editMoves = 8;
   UnionScoreOptions score;
 };
 
 /// One candidate decomposition of a mesh.
 struct Decomposition {
-  std::string name;  ///< "medial", "components", "kmeans", "slabs"
+  std::string name;  ///< "medial", "components", "kmeans", "slabs", "sections"
   std::vector<SSV> ssvs;
   std::vector<int> triangleRegion;  ///< one per triangle, into ssvs
   UnionScore score;
@@ -105,7 +153,8 @@ struct Decomposition {
 /// Slab-stack candidates of a mesh for frames × axes × slab counts, at most `budget` SSVs each:
 /// per connected component (`components`: one label per triangle) its dominant frame and the
 /// PCA frame `pcaFrames[c]`, each component's slab count in proportion to its bounding-box
-/// extent along the axis (at least 1).
+/// extent along the axis (at least 1). "slabs": slabStack; "sections": SectionVolume's
+/// sectionSlabs with 1–8 rectangles per slab (a component too thin for its grid: slabStack).
 std::vector<Decomposition> slabDecompositions(const TriangleMesh& mesh,
                                               const std::vector<int>& components,
                                               int componentCount,
