@@ -104,9 +104,8 @@ void chooseMachined(const TriangleMesh& mesh, const ApproximateOptions& options,
     for (const Decomposition& c : cands)
       if (c.name != "slabs" && c.name != "sections" && &c != &win)
         pool.insert(pool.end(), c.ssvs.begin(), c.ssvs.end());
-    win.ssvs = editAgainstUnion(scorer, std::move(win.ssvs), pool,
-                                std::max(budget, componentCount), &win.score, mo.editMoves,
-                                threads, &edits);
+    win.ssvs = editAgainstUnion(scorer, std::move(win.ssvs), pool, std::max(budget, componentCount),
+                                &win.score, mo.editMoves, threads, &edits);
   }
   win.ssvs = refineAgainstUnion(scorer, std::move(win.ssvs), &win.score, mo.refinePasses);
   if (edits > 0) {  // edited: regions from the nearest SSV

@@ -278,7 +278,8 @@ std::vector<SSV> SectionVolume::sectionSlabs(int axis, int n, int maxPerSlab,
           idx[axis] = k;
           idx[p] = u;
           idx[q] = v;
-          count[std::size_t(u + nu * v)] += voxels_.inside[std::size_t(g.index(idx[0], idx[1], idx[2]))];
+          count[std::size_t(u + nu * v)] +=
+              voxels_.inside[std::size_t(g.index(idx[0], idx[1], idx[2]))];
         }
     const int layers = k1 - k0 + 1;
     int occupied = 0;

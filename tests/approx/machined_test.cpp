@@ -148,7 +148,7 @@ TEST(SectionVolume, WasherSlabsGoAroundTheHole) {
   const Vec3 hole(-0.5, 0.0, 0.25);
   for (const SSV& x : s) {
     EXPECT_GT(signedDistance(x, hole), 0.45);  // 0.5 to the outer slabs (|x| ≥ 1), 0.8 to the rest
-    EXPECT_NEAR(radiusOf(x), 0.25, 1e-12);  // half the washer's height: plates in x, y
+    EXPECT_NEAR(radiusOf(x), 0.25, 1e-12);     // half the washer's height: plates in x, y
   }
   const std::vector<SSV> filled = slabStack(washer, allTriangles(washer), Mat3::Identity(), 0, 4);
   ASSERT_EQ(filled.size(), 4u);

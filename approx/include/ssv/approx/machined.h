@@ -82,7 +82,7 @@ struct UnionScoreOptions {
   /// 0.1 gives medians ε 0.92 %, IoU 0.754, Hausdorff 8.9 %; 0.15 lowers the Hausdorff median
   /// to 8.2 % but picks k-means on fandisk (IoU 0.60 → 0.51); 0 keeps it at 10.2 % (grid 32).
   double hausdorffWeight = 0.1;
-  std::uint64_t seed = 1;      ///< sampling seed
+  std::uint64_t seed = 1;  ///< sampling seed
 };
 
 struct UnionScore {
