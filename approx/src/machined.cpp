@@ -232,14 +232,25 @@ std::vector<SSV> slabStack(const TriangleMesh& mesh, const std::vector<int>& tri
 SectionVolume::SectionVolume(const TriangleMesh& mesh, const std::vector<int>& triangles,
                              const Mat3& frame, int cells)
     : frame_(frame) {
+  // The part's own vertices only (a mesh of many small parts must not copy all of them each).
+  std::vector<int> used;
+  for (int t : triangles)
+    for (int v : mesh.triangles[std::size_t(t)]) used.push_back(v);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
   TriangleMesh part;
   const Mat3 toFrame = frame.transpose();
-  part.vertices.reserve(mesh.vertices.size());
-  for (const Vec3& v : mesh.vertices) part.vertices.push_back(toFrame * v);
   Aabb box;
+  for (int v : used) {
+    part.vertices.push_back(toFrame * mesh.vertices[std::size_t(v)]);
+    box.extend(part.vertices.back());
+  }
+  auto local = [&](int v) {
+    return int(std::lower_bound(used.begin(), used.end(), v) - used.begin());
+  };
   for (int t : triangles) {
-    part.triangles.push_back(mesh.triangles[std::size_t(t)]);
-    for (int v : mesh.triangles[std::size_t(t)]) box.extend(part.vertices[std::size_t(v)]);
+    const auto& tr = mesh.triangles[std::size_t(t)];
+    part.triangles.push_back({local(tr[0]), local(tr[1]), local(tr[2])});
   }
   for (int a = 0; a < 3; ++a) {
     lo_[a] = box.min[a];
