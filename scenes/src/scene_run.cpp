@@ -38,11 +38,13 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   wo.contacts.reduce = options.reduceContacts;
   if (!options.contactCache) wo.contacts.cacheTolerance = 0.0;
   wo.contacts.marginForHits = options.marginForHits;
+  wo.threads = options.threads;
   Result<std::unique_ptr<sim::World>> built = buildWorld(scene, wo, options.progress);
   if (!built.ok()) return Result<RunResult>::failure(built.error());
   sim::World& world = **built;
 
   RunResult r;
+  r.threads = world.threads();
   const std::int64_t steps = static_cast<std::int64_t>(std::ceil(options.seconds * options.hz - 1e-9));
   r.steps = steps;
   r.topHeightStart = topHeight(world);
