@@ -1,6 +1,6 @@
 // libFuzzer target for one mesh reader (compiled once per format with SSV_FUZZ_FORMAT = kOff,
 // kObj, kStl, kPly, kGltf): readMeshFromMemory must refuse or return a valid mesh, and on
-// success analyzeMesh / prepareMesh must not crash and keep their own invariants.
+// success prepareMesh (which runs analyzeMesh first) must not crash and keep its invariants.
 // The input is named inside a scratch folder (made once, removed at exit) that holds what a
 // glTF's external URIs may decode to: a valid buffer a.bin (one triangle: 3 float VEC3 + 3
 // ushort indices, 42 bytes) also as "a b.bin" and sub/a.bin, folders data/ and sub/, links to
@@ -75,13 +75,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   fuzz::checkMesh(*mesh);
   if (mesh->numTriangles() > 20000) return 0;  // keep executions fast
-  const io::MeshReport report = io::analyzeMesh(*mesh);
-  SSV_FUZZ_CHECK(report.triangles == mesh->numTriangles(), "report counts %d triangles",
-                 report.triangles);
+  // prepareMesh starts with analyzeMesh(*mesh) on every mesh (its report is prepared->report),
+  // so analyzing the mesh here as well would only run the same code twice.
   io::PrepareMeshOptions options;
   options.allowOpen = true;
   const Result<io::PreparedMesh> prepared = io::prepareMesh(*mesh, "input", options);
-  if (prepared.ok()) {
+  if (!prepared.ok()) {
+    SSV_FUZZ_CHECK(!prepared.error().empty(), "empty prepareMesh error message");
+  } else {
+    SSV_FUZZ_CHECK(prepared->report.triangles == mesh->numTriangles(), "report counts %d triangles",
+                   prepared->report.triangles);
     fuzz::checkMesh(prepared->mesh);
     SSV_FUZZ_CHECK(prepared->originalTriangle.size() == prepared->mesh.triangles.size(),
                    "originalTriangle has %zu entries", prepared->originalTriangle.size());

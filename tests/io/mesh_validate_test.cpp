@@ -106,6 +106,76 @@ TEST(AnalyzeMesh, NonManifoldVertex) {
   EXPECT_FALSE(r.manifold());
 }
 
+/// Reference count of non-manifold vertices straight from the definition: for each vertex, a
+/// flood fill over its incident proper triangles (three distinct indices) through triangles
+/// that share a second vertex with each other (an edge at the vertex); more than one fill is
+/// non-manifold.
+int bruteForceNonManifoldVertices(const TriangleMesh& m) {
+  auto proper = [&](const std::array<int, 3>& f) {
+    return f[0] != f[1] && f[1] != f[2] && f[0] != f[2];
+  };
+  int bad = 0;
+  for (int v = 0; v < m.numVertices(); ++v) {
+    std::vector<int> fan;
+    for (int t = 0; t < m.numTriangles(); ++t) {
+      const auto& f = m.triangles[static_cast<size_t>(t)];
+      if (proper(f) && (f[0] == v || f[1] == v || f[2] == v)) fan.push_back(t);
+    }
+    std::vector<char> seen(fan.size(), 0);
+    int fills = 0;
+    for (size_t s = 0; s < fan.size(); ++s) {
+      if (seen[s]) continue;
+      ++fills;
+      std::vector<size_t> stack{s};
+      seen[s] = 1;
+      while (!stack.empty()) {
+        const auto& a = m.triangles[static_cast<size_t>(fan[stack.back()])];
+        stack.pop_back();
+        for (size_t j = 0; j < fan.size(); ++j) {
+          const auto& b = m.triangles[static_cast<size_t>(fan[j])];
+          bool shareEdge = false;  // a vertex other than v in both triangles
+          for (int x : a) {
+            if (x != v && (x == b[0] || x == b[1] || x == b[2])) shareEdge = true;
+          }
+          if (!seen[j] && shareEdge) seen[j] = 1, stack.push_back(j);
+        }
+      }
+    }
+    if (fills > 1) ++bad;
+  }
+  return bad;
+}
+
+TEST(AnalyzeMesh, NonManifoldVerticesMatchTheDefinitionOnRandomMeshes) {
+  // Random triangles over few vertices: fans split, joined through non-manifold edges, repeated
+  // indices (degenerate, ignored) and duplicates all occur. Seeded, so the cases are fixed.
+  test::SplitMix64 rng(24);
+  int nonManifoldSeen = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    TriangleMesh m;
+    const int nv = 3 + trial % 12;
+    for (int v = 0; v < nv; ++v) m.vertices.push_back(Vec3(v, v * v % 7, v % 3));
+    const int nt = 1 + rng.below(3 * nv);
+    for (int t = 0; t < nt; ++t) {
+      std::array<int, 3> f;
+      for (int& c : f) c = rng.below(nv);
+      m.triangles.push_back(f);
+    }
+    const int expected = bruteForceNonManifoldVertices(m);
+    nonManifoldSeen += expected > 0;
+    const MeshReport r = analyzeMesh(m);
+    EXPECT_EQ(r.nonManifoldVertices, expected) << "trial " << trial;
+    const TopologyDefects d = countTopologyDefects(m);
+    EXPECT_EQ(d.nonManifoldVertices, expected) << "trial " << trial;
+    EXPECT_EQ(d.boundaryEdges, r.boundaryEdges) << "trial " << trial;
+    EXPECT_EQ(d.nonManifoldEdges, r.nonManifoldEdges) << "trial " << trial;
+  }
+  EXPECT_GT(nonManifoldSeen, 50);  // the random meshes do exercise the split-fan case
+  EXPECT_EQ(countTopologyDefects(twoTetrahedraSharingAVertex()).nonManifoldVertices, 1);
+  const TopologyDefects cube = countTopologyDefects(test::cubeMesh(1.0));
+  EXPECT_EQ(cube.boundaryEdges + cube.nonManifoldEdges + cube.nonManifoldVertices, 0);
+}
+
 TEST(PrepareMesh, RefusesEachDefectWithOneLine) {
   TriangleMesh open = test::cubeMesh();
   open.triangles.pop_back();

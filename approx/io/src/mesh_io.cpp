@@ -115,10 +115,15 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
     TriangleMesh welded = *r;
     detail::weldCoincidentVertices(welded);
     if (welded.numVertices() != r->numVertices()) {
-      const MeshReport before = analyzeMesh(*r), after = analyzeMesh(welded);
-      const bool worse = after.nonManifoldEdges + after.nonManifoldVertices >
-                             before.nonManifoldEdges + before.nonManifoldVertices ||
-                         after.boundaryEdges > before.boundaryEdges;
+      // A welded mesh without defects cannot be worse: the input's counts are then not needed.
+      const TopologyDefects after = countTopologyDefects(welded);
+      bool worse = false;
+      if (after.nonManifoldEdges + after.nonManifoldVertices + after.boundaryEdges > 0) {
+        const TopologyDefects before = countTopologyDefects(*r);
+        worse = after.nonManifoldEdges + after.nonManifoldVertices >
+                    before.nonManifoldEdges + before.nonManifoldVertices ||
+                after.boundaryEdges > before.boundaryEdges;
+      }
       if (!worse) *r = std::move(welded);
     }
   }

@@ -20,7 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <queue>
+#include <span>
 
 namespace ssv::io {
 
@@ -122,55 +122,61 @@ std::vector<int> triangleComponents(const TriangleMesh& m, const Topology& topo,
   return comp;
 }
 
-/// Vertices whose incident proper triangles do not form one edge-connected fan.
+/// The proper triangles of each component, ascending: component c's are
+/// tris[start[c]] .. tris[start[c + 1] - 1] (two allocations, not one list per component).
+struct ComponentTriangles {
+  std::vector<int> start, tris;
+  std::span<const int> of(int c) const {
+    const auto b = static_cast<size_t>(start[static_cast<size_t>(c)]);
+    return {tris.data() + b, static_cast<size_t>(start[static_cast<size_t>(c) + 1]) - b};
+  }
+};
+
+ComponentTriangles groupByComponent(const std::vector<int>& comp, int components) {
+  ComponentTriangles g;
+  g.start.assign(static_cast<size_t>(components) + 1, 0);
+  for (int c : comp) {
+    if (c >= 0) ++g.start[static_cast<size_t>(c) + 1];
+  }
+  for (size_t c = 0; c < static_cast<size_t>(components); ++c) g.start[c + 1] += g.start[c];
+  g.tris.resize(static_cast<size_t>(g.start.back()));
+  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+  for (size_t t = 0; t < comp.size(); ++t) {
+    if (comp[t] < 0) continue;
+    g.tris[static_cast<size_t>(fill[static_cast<size_t>(comp[t])]++)] = static_cast<int>(t);
+  }
+  return g;
+}
+
+/// Vertices whose incident proper triangles do not form one edge-connected fan. The corners
+/// (3 t + k: triangle t's k-th vertex) of each vertex are joined across every edge at it (the
+/// half-edges are sorted by edge, so triangles sharing an edge are adjacent in topo.half); a
+/// vertex whose corners stay in more than one group is non-manifold. O(F α(F)), no per-vertex
+/// sorting or lists.
 int countNonManifoldVertices(const TriangleMesh& m, const Topology& topo) {
-  const int nv = m.numVertices();
-  // Incidence lists in CSR form.
-  std::vector<int> start(static_cast<size_t>(nv) + 1, 0);
-  for (int t = 0; t < m.numTriangles(); ++t) {
+  const int nt = m.numTriangles();
+  std::vector<int> groups(static_cast<size_t>(m.numVertices()), 0);  // corners minus joins
+  for (int t = 0; t < nt; ++t) {
     if (!topo.proper[static_cast<size_t>(t)]) continue;
-    for (int c : m.triangles[static_cast<size_t>(t)]) ++start[static_cast<size_t>(c) + 1];
+    for (int c : m.triangles[static_cast<size_t>(t)]) ++groups[static_cast<size_t>(c)];
   }
-  for (int v = 0; v < nv; ++v) start[static_cast<size_t>(v) + 1] += start[static_cast<size_t>(v)];
-  std::vector<int> inc(static_cast<size_t>(start.back()));
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int t = 0; t < m.numTriangles(); ++t) {
-    if (!topo.proper[static_cast<size_t>(t)]) continue;
-    for (int c : m.triangles[static_cast<size_t>(t)]) inc[static_cast<size_t>(fill[static_cast<size_t>(c)]++)] = t;
-  }
-  int bad = 0;
-  std::vector<std::pair<int, int>> spokes;  // (other vertex, local triangle)
-  std::vector<int> parent;
-  for (int v = 0; v < nv; ++v) {
-    const int b = start[static_cast<size_t>(v)], e = start[static_cast<size_t>(v) + 1];
-    const int k = e - b;
-    if (k <= 1) continue;
-    spokes.clear();
-    for (int i = 0; i < k; ++i) {
-      const auto& f = m.triangles[static_cast<size_t>(inc[static_cast<size_t>(b + i)])];
-      for (int c : f) {
-        if (c != v) spokes.emplace_back(c, i);
-      }
+  auto corner = [&](int t, int v) {
+    const auto& f = m.triangles[static_cast<size_t>(t)];
+    return 3 * t + (f[0] == v ? 0 : f[1] == v ? 1 : 2);
+  };
+  UnionFind corners(3 * nt);
+  for (size_t i = 0; i + 1 < topo.half.size(); ++i) {
+    const HalfEdge& x = topo.half[i];
+    const HalfEdge& y = topo.half[i + 1];
+    if (x.lo != y.lo || x.hi != y.hi) continue;
+    for (int v : {x.lo, x.hi}) {
+      const int a = corners.find(corner(x.tri, v)), b = corners.find(corner(y.tri, v));
+      if (a == b) continue;
+      corners.unite(a, b);
+      --groups[static_cast<size_t>(v)];
     }
-    std::sort(spokes.begin(), spokes.end());
-    parent.resize(static_cast<size_t>(k));
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int x) {
-      while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
-      return x;
-    };
-    int groups = k;
-    for (size_t i = 0; i + 1 < spokes.size(); ++i) {
-      if (spokes[i].first != spokes[i + 1].first) continue;
-      const int x = find(spokes[i].second), y = find(spokes[i + 1].second);
-      if (x != y) {
-        parent[static_cast<size_t>(std::max(x, y))] = std::min(x, y);
-        --groups;
-      }
-    }
-    if (groups > 1) ++bad;
   }
-  return bad;
+  return static_cast<int>(std::count_if(groups.begin(), groups.end(), [](int g) { return g > 1; }));
 }
 
 bool zeroArea(const TriangleMesh& m, int t) {
@@ -203,7 +209,7 @@ std::vector<char> duplicateFlags(const TriangleMesh& m, const std::vector<char>&
   return dup;
 }
 
-double signedVolumeOf(const TriangleMesh& m, const std::vector<int>& tris, const Vec3& origin) {
+double signedVolumeOf(const TriangleMesh& m, std::span<const int> tris, const Vec3& origin) {
   double v = 0.0;
   for (int t : tris) {
     const auto& f = m.triangles[static_cast<size_t>(t)];
@@ -217,7 +223,7 @@ double signedVolumeOf(const TriangleMesh& m, const std::vector<int>& tris, const
 
 /// Generalised winding number of the closed triangle set `tris` at `p` (van Oosterom and
 /// Strackee's solid angle per triangle, summed, over 4π): ±1 inside, 0 outside.
-double windingNumber(const TriangleMesh& m, const std::vector<int>& tris, const Vec3& p) {
+double windingNumber(const TriangleMesh& m, std::span<const int> tris, const Vec3& p) {
   double omega = 0.0;
   for (int t : tris) {
     const auto& f = m.triangles[static_cast<size_t>(t)];
@@ -261,21 +267,21 @@ Adjacency manifoldAdjacency(int triangles, const Topology& topo) {
 }
 
 /// Breadth-first 2-colouring from `seed`: flip[t] = 1 when t must be reversed to agree with the
-/// seed. Returns false when a conflict shows the component is not orientable.
-bool orientFrom(int seed, const Adjacency& adj, std::vector<int>& flip) {
+/// seed. Returns false when a conflict shows the component is not orientable. `queue` is
+/// scratch space (a FIFO kept across calls, so a mesh of many components allocates it once).
+bool orientFrom(int seed, const Adjacency& adj, std::vector<int>& flip, std::vector<int>& queue) {
   bool ok = true;
-  std::queue<int> q;
+  queue.clear();
   flip[static_cast<size_t>(seed)] = 0;
-  q.push(seed);
-  while (!q.empty()) {
-    const int t = q.front();
-    q.pop();
+  queue.push_back(seed);
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int t = queue[head];
     for (int k = 0; k < adj.count[static_cast<size_t>(t)]; ++k) {
       const auto [u, same] = adj.nb[static_cast<size_t>(t)][static_cast<size_t>(k)];
       const int want = flip[static_cast<size_t>(t)] ^ (same ? 1 : 0);
       if (flip[static_cast<size_t>(u)] < 0) {
         flip[static_cast<size_t>(u)] = want;
-        q.push(u);
+        queue.push_back(u);
       } else if (flip[static_cast<size_t>(u)] != want) {
         ok = false;
       }
@@ -326,17 +332,14 @@ MeshReport analyzeMesh(const TriangleMesh& mesh) {
 
   // Geometry (only meaningful with finite coordinates).
   const Vec3 origin = box.empty() ? Vec3::Zero() : box.center();
-  std::vector<std::vector<int>> compTris(static_cast<size_t>(components));
-  for (int t = 0; t < r.triangles; ++t) {
-    if (comp[static_cast<size_t>(t)] >= 0) compTris[static_cast<size_t>(comp[static_cast<size_t>(t)])].push_back(t);
-  }
+  const ComponentTriangles compTris = groupByComponent(comp, components);
   if (r.nonFiniteVertices == 0) {
     for (int t = 0; t < r.triangles; ++t) {
       if (!topo.proper[static_cast<size_t>(t)]) continue;
       if (zeroArea(mesh, t)) ++r.zeroAreaTriangles;
       r.area += mesh.triangleArea(t);
     }
-    for (const auto& tris : compTris) r.volume += signedVolumeOf(mesh, tris, origin);
+    for (int c = 0; c < components; ++c) r.volume += signedVolumeOf(mesh, compTris.of(c), origin);
   }
   r.degenerateTriangles += r.zeroAreaTriangles;
 
@@ -345,9 +348,11 @@ MeshReport analyzeMesh(const TriangleMesh& mesh) {
   r.orientable = true;
   {
     const Adjacency adj = manifoldAdjacency(r.triangles, topo);
+    std::vector<int> queue;
+    queue.reserve(static_cast<size_t>(r.triangles));
     for (int seed = 0; seed < r.triangles; ++seed) {
       if (!topo.proper[static_cast<size_t>(seed)] || flip[static_cast<size_t>(seed)] >= 0) continue;
-      if (!orientFrom(seed, adj, flip)) r.orientable = false;
+      if (!orientFrom(seed, adj, flip, queue)) r.orientable = false;
     }
   }
   if (r.closed() && r.manifold() && r.orientable && components > 0) {
@@ -379,6 +384,11 @@ MeshReport analyzeMesh(const TriangleMesh& mesh) {
     r.genus = ok ? genus : -1;
   }
   return r;
+}
+
+TopologyDefects countTopologyDefects(const TriangleMesh& mesh) {
+  const Topology topo = buildTopology(mesh);
+  return {topo.boundaryEdges, topo.nonManifoldEdges, countNonManifoldVertices(mesh, topo)};
 }
 
 Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& path,
@@ -448,10 +458,17 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
   }
   // 3. Compact: kept triangles, referenced vertices (in input order).
   std::vector<int> newIndex(static_cast<size_t>(in.vertices), -1);
+  size_t keptTriangles = 0;
   for (int t = 0; t < nt; ++t) {
     if (!keep[static_cast<size_t>(t)]) continue;
+    ++keptTriangles;
     for (int c : mesh.triangles[static_cast<size_t>(t)]) newIndex[static_cast<size_t>(c)] = 0;
   }
+  const auto keptVertices = static_cast<size_t>(std::count(newIndex.begin(), newIndex.end(), 0));
+  out.mesh.vertices.reserve(keptVertices);
+  out.originalVertex.reserve(keptVertices);
+  out.mesh.triangles.reserve(keptTriangles);
+  out.originalTriangle.reserve(keptTriangles);
   for (int v = 0; v < in.vertices; ++v) {
     if (newIndex[static_cast<size_t>(v)] == 0) {
       newIndex[static_cast<size_t>(v)] = static_cast<int>(out.mesh.vertices.size());
@@ -503,12 +520,13 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
   const std::vector<int> comp = triangleComponents(out.mesh, topo, components);
   const Adjacency adj = manifoldAdjacency(ft, topo);
   std::vector<int> flip(static_cast<size_t>(ft), -1);
-  std::vector<std::vector<int>> compTris(static_cast<size_t>(components));
-  for (int t = 0; t < ft; ++t) compTris[static_cast<size_t>(comp[static_cast<size_t>(t)])].push_back(t);
+  const ComponentTriangles compTris = groupByComponent(comp, components);
+  std::vector<int> queue;
+  queue.reserve(static_cast<size_t>(ft));
   int reoriented = 0;
   for (int c = 0; c < components; ++c) {
-    const auto& tris = compTris[static_cast<size_t>(c)];
-    if (!orientFrom(tris.front(), adj, flip)) {
+    const std::span<const int> tris = compTris.of(c);
+    if (!orientFrom(tris.front(), adj, flip, queue)) {
       return R::failure(path + ": mesh is not orientable (component " + std::to_string(c) +
                         " is a Moebius- or Klein-like surface); the method needs a closed "
                         "orientable mesh");
@@ -540,13 +558,13 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
     const Vec3 origin = out.mesh.bounds().center();
     std::vector<Aabb> boxes(static_cast<size_t>(components));
     for (int c = 0; c < components; ++c) {
-      for (int t : compTris[static_cast<size_t>(c)]) {
+      for (int t : compTris.of(c)) {
         for (int v : out.mesh.triangles[static_cast<size_t>(t)]) boxes[static_cast<size_t>(c)].extend(out.mesh.vertices[static_cast<size_t>(v)]);
       }
     }
     int inward = 0;
     for (int c = 0; c < components; ++c) {
-      const auto& tris = compTris[static_cast<size_t>(c)];
+      const std::span<const int> tris = compTris.of(c);
       const double vol = signedVolumeOf(out.mesh, tris, origin);
       if (vol == 0.0) continue;
       // Nested in shell j: c's box inside j's box and up to 9 spread-out vertices of c inside j
@@ -561,7 +579,7 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
         for (size_t k = 0; k < nS && inside; ++k) {
           const int t = tris[k * tris.size() / nS];
           const Vec3& p = out.mesh.vertices[static_cast<size_t>(out.mesh.triangles[static_cast<size_t>(t)][0])];
-          inside = std::abs(windingNumber(out.mesh, compTris[static_cast<size_t>(j)], p)) > 0.5;
+          inside = std::abs(windingNumber(out.mesh, compTris.of(j), p)) > 0.5;
         }
         if (inside) ++depth;
       }

@@ -39,6 +39,16 @@ struct MeshReport {
 
 MeshReport analyzeMesh(const TriangleMesh& mesh);
 
+/// The topology counts of analyzeMesh alone (same definitions as MeshReport's fields), without
+/// its geometry, components, orientation and genus: for callers that only compare topologies.
+struct TopologyDefects {
+  int boundaryEdges = 0;
+  int nonManifoldEdges = 0;
+  int nonManifoldVertices = 0;
+};
+
+TopologyDefects countTopologyDefects(const TriangleMesh& mesh);
+
 struct PrepareMeshOptions {
   bool allowOpen = false;      ///< accept boundary edges (the medial axis then is unreliable)
   bool fixOrientation = true;  ///< re-orient inconsistent / inward-facing closed meshes
