@@ -44,14 +44,16 @@ void weldCoincidentVertices(TriangleMesh& mesh) {
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   const auto& v = mesh.vertices;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+  // By coordinates, then index (the order of a stable sort, without its buffer).
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
     const Vec3& p = v[static_cast<size_t>(a)];
     const Vec3& q = v[static_cast<size_t>(b)];
     if (p.x() != q.x()) return p.x() < q.x();
     if (p.y() != q.y()) return p.y() < q.y();
-    return p.z() < q.z();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
   });
-  // canon[i]: the lowest original index with the same coordinates (stable sort keeps it first).
+  // canon[i]: the lowest original index with the same coordinates (sorted first of its run).
   std::vector<int> canon(n);
   for (size_t i = 0; i < n;) {
     size_t j = i + 1;

@@ -446,7 +446,9 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
       if (keep[static_cast<size_t>(t)] && zeroArea(mesh, t)) trial[static_cast<size_t>(t)] = 0, ++zero;
     }
     if (zero > 0) {
-      const int boundaryBefore = buildTopology(mesh, &keep).boundaryEdges;
+      // Without duplicates `keep` is exactly the proper triangles analyzeMesh counted edges of.
+      const int boundaryBefore =
+          duplicates == 0 ? in.boundaryEdges : buildTopology(mesh, &keep).boundaryEdges;
       if (buildTopology(mesh, &trial).boundaryEdges <= boundaryBefore) {
         keep = trial;
         out.warnings.push_back(path + ": dropped " + plural(zero, "zero-area triangle", "zero-area triangles"));
