@@ -10,7 +10,9 @@
 # the corpus grows in out/fuzz/corpus/<target>/ (kept between runs and minimised with
 # -merge=1 after each run), crashes go to out/fuzz/crashes/<target>/ (reproduce:
 # BUILD_DIR/tests/fuzz/fuzz_<target> CRASH_FILE). `merge` adds to tests/fuzz/corpus/<target>/
-# only the units of out/fuzz/corpus/<target>/ that reach coverage the seeds do not (-merge=1).
+# only the units of out/fuzz/corpus/<target>/ of at most SSV_FUZZ_MERGE_MAX_LEN (4096) bytes
+# that reach edges the seeds do not (-merge=1 -use_counters=0: new code, not new hit counts),
+# so the committed corpus stays small (~100 KB a target) while CI's short run starts deep.
 # Exit status: non-zero when any target found a crash, leak, timeout or failed invariant.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -69,18 +71,22 @@ run_one() {  # target
   fi
   echo "fuzz: $t ok ($runs runs in ${SECONDS_PER_TARGET} s, peak RSS ${rss} MB, corpus $before -> $(ls "$OUT/corpus/$name" | wc -l) units, $(cat "$OUT/corpus/$name"/* 2>/dev/null | wc -c) bytes)"
 }
-merge_one() {  # target: seeds += the campaign units with new coverage
+merge_one() {  # target: seeds += the campaign's small units with new edges
   local t=$1 name=${1#fuzz_}
   [ -d "$OUT/corpus/$name" ] || { echo "fuzz: $t no corpus in $OUT/corpus/$name" >&2; return 0; }
   mkdir -p "tests/fuzz/corpus/$name"
-  local before
+  local before pool=$OUT/corpus/$name.pool
   before=$(ls "tests/fuzz/corpus/$name" | wc -l)
-  "$BUILD/tests/fuzz/$t" -merge=1 $FLAGS "tests/fuzz/corpus/$name" "$OUT/corpus/$name" \
+  rm -rf "$pool" && mkdir -p "$pool"
+  find "$OUT/corpus/$name" -maxdepth 1 -type f -size -$((MERGE_MAX_LEN + 1))c -exec cp {} "$pool/" \;
+  "$BUILD/tests/fuzz/$t" -merge=1 -use_counters=0 $FLAGS "tests/fuzz/corpus/$name" "$pool" \
     >"$OUT/logs/$name.commit-merge.log" 2>&1 || { echo "fuzz: $t merge FAILED" >&2; return 1; }
+  rm -rf "$pool"
   echo "fuzz: $t tests/fuzz/corpus/$name $before -> $(ls "tests/fuzz/corpus/$name" | wc -l) units, $(cat "tests/fuzz/corpus/$name"/* 2>/dev/null | wc -c) bytes"
 }
 export -f run_one merge_one
-export BUILD OUT SECONDS_PER_TARGET FLAGS
+MERGE_MAX_LEN=${SSV_FUZZ_MERGE_MAX_LEN:-4096}
+export BUILD OUT SECONDS_PER_TARGET FLAGS MERGE_MAX_LEN
 mkdir -p "$OUT/logs"
 if [ "$MODE" = merge ]; then
   printf '%s\n' "${targets[@]}" | xargs -P "$JOBS" -I{} bash -c 'merge_one {}'
