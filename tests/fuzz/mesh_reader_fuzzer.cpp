@@ -74,7 +74,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   fuzz::checkMesh(*mesh);
-  if (mesh->numTriangles() > 20000) return 0;  // keep executions fast
+  // The reader (with its weld check) runs on every input, the analysis up to 2,000 triangles:
+  // it costs 5-10 us a triangle in this build, no branch of it needs a larger mesh, and OBJ fans
+  // (2 bytes a triangle) would otherwise spend up to 0.2 s an input there (20,000 triangles).
+  if (mesh->numTriangles() > 2000) return 0;
   // prepareMesh starts with analyzeMesh(*mesh) on every mesh (its report is prepared->report),
   // so analyzing the mesh here as well would only run the same code twice.
   io::PrepareMeshOptions options;

@@ -48,6 +48,23 @@ bool properTriangle(const TriangleMesh& m, int t) {
   return f[0] != f[1] && f[1] != f[2] && f[0] != f[2];
 }
 
+/// Sorts half-edges made in increasing triangle order by (lo, hi, tri): a stable counting sort
+/// by hi, then one by lo (LSD radix over vertex indices < `vertices`). Linear, where a
+/// comparison sort was most of the analysis time of a mesh (keys are unique: a proper
+/// triangle has three distinct edges, so the order is the same).
+void sortByEdge(std::vector<HalfEdge>& half, int vertices) {
+  std::vector<HalfEdge> tmp(half.size());
+  std::vector<int> start(static_cast<size_t>(vertices) + 1);
+  auto pass = [&](const std::vector<HalfEdge>& in, std::vector<HalfEdge>& out, auto key) {
+    std::fill(start.begin(), start.end(), 0);
+    for (const HalfEdge& h : in) ++start[static_cast<size_t>(key(h)) + 1];
+    for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+    for (const HalfEdge& h : in) out[static_cast<size_t>(start[static_cast<size_t>(key(h))]++)] = h;
+  };
+  pass(half, tmp, [](const HalfEdge& h) { return h.hi; });
+  pass(tmp, half, [](const HalfEdge& h) { return h.lo; });
+}
+
 Topology buildTopology(const TriangleMesh& m, const std::vector<char>* keep = nullptr) {
   Topology topo;
   const int nt = m.numTriangles();
@@ -63,11 +80,7 @@ Topology buildTopology(const TriangleMesh& m, const std::vector<char>* keep = nu
       topo.half.push_back({std::min(a, b), std::max(a, b), t, a < b});
     }
   }
-  std::sort(topo.half.begin(), topo.half.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    if (x.lo != y.lo) return x.lo < y.lo;
-    if (x.hi != y.hi) return x.hi < y.hi;
-    return x.tri < y.tri;
-  });
+  sortByEdge(topo.half, m.numVertices());
   for (size_t i = 0; i < topo.half.size();) {
     size_t j = i + 1;
     while (j < topo.half.size() && topo.half[j].lo == topo.half[i].lo &&
