@@ -31,8 +31,14 @@ double boundingRadiusOf(const btCollisionObject* obj) {
   return static_cast<double>(center.length() + radius);
 }
 
+// The collision object behind one side of a broadphase pair.
+const btCollisionObject* objectOf(const btBroadphaseProxy* proxy) {
+  return static_cast<const btCollisionObject*>(proxy->m_clientObject);
+}
+
 // Bullet's view of one object of a pair at its current pose (as defaultNearCallback makes it).
-btCollisionObjectWrapper wrapperOf(const btCollisionObject* obj) {
+btCollisionObjectWrapper wrapperOf(const btBroadphaseProxy* proxy) {
+  const btCollisionObject* obj = objectOf(proxy);
   return btCollisionObjectWrapper(nullptr, obj->getCollisionShape(), obj, obj->getWorldTransform(), -1, -1);
 }
 
@@ -58,11 +64,9 @@ void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, 
   btBroadphasePair* pairs = pairCache->getOverlappingPairArrayPtr();
   for (int i = 0; i < n; ++i) {
     btBroadphasePair& pair = pairs[i];
-    const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
-    const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
-    if (!needsCollision(a, b)) continue;
+    if (!needsCollision(objectOf(pair.m_pProxy0), objectOf(pair.m_pProxy1))) continue;
     if (pair.m_algorithm == nullptr) {
-      const btCollisionObjectWrapper wa = wrapperOf(a), wb = wrapperOf(b);
+      const btCollisionObjectWrapper wa = wrapperOf(pair.m_pProxy0), wb = wrapperOf(pair.m_pProxy1);
       pair.m_algorithm = findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
       if (pair.m_algorithm == nullptr) continue;
     }
@@ -75,8 +79,7 @@ void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, 
   auto compute = [&](size_t k) {
     const Item& item = items_[k];
     if (item.ssv == nullptr) return;
-    const btCollisionObjectWrapper wa = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy0->m_clientObject));
-    const btCollisionObjectWrapper wb = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy1->m_clientObject));
+    const btCollisionObjectWrapper wa = wrapperOf(item.pair->m_pProxy0), wb = wrapperOf(item.pair->m_pProxy1);
     item.ssv->computeContacts(&wa, &wb, dispatchInfo, nullptr);
   };
   if (parallel_ && items_.size() > 1) {
@@ -94,8 +97,7 @@ void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, 
       item.ssv->writeContacts();
       continue;
     }
-    const btCollisionObjectWrapper wa = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy0->m_clientObject));
-    const btCollisionObjectWrapper wb = wrapperOf(static_cast<const btCollisionObject*>(item.pair->m_pProxy1->m_clientObject));
+    const btCollisionObjectWrapper wa = wrapperOf(item.pair->m_pProxy0), wb = wrapperOf(item.pair->m_pProxy1);
     btManifoldResult result(&wa, &wb);
     item.pair->m_algorithm->processCollision(&wa, &wb, dispatchInfo, &result);
   }
@@ -111,8 +113,8 @@ void SSVCollisionDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* p
     const btBroadphasePair* pairs = pairCache->getOverlappingPairArrayPtr();
     const Transform world;  // identity: motions in the world frame
     for (int i = 0; i < n; ++i) {
-      const auto* a = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
-      const auto* b = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
+      const btCollisionObject* a = objectOf(pairs[i].m_pProxy0);
+      const btCollisionObject* b = objectOf(pairs[i].m_pProxy1);
       if (a->isStaticOrKinematicObject() || b->isStaticOrKinematicObject()) continue;
       const detail::Motion ma = detail::motionIn(a, world), mb = detail::motionIn(b, world);
       // b's points relative to a (a is struck by b), and a's relative to b.
