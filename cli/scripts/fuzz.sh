@@ -44,9 +44,19 @@ fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
-FLAGS="-max_len=65536 -timeout=20 -rss_limit_mb=2048"
+# Inputs up to 8 KiB for the mesh readers (every branch of a reader is reachable in a few hundred
+# bytes, and longer inputs only halve a campaign's executions), 64 KiB for the other targets;
+# SSV_FUZZ_MAX_LEN overrides both.
+FLAGS="-timeout=20 -rss_limit_mb=2048"
+max_len_of() {  # target
+  case $1 in
+    fuzz_off | fuzz_obj | fuzz_stl | fuzz_ply | fuzz_gltf) echo "${SSV_FUZZ_MAX_LEN:-8192}" ;;
+    *) echo "${SSV_FUZZ_MAX_LEN:-65536}" ;;
+  esac
+}
 run_one() {  # target
   local t=$1 name=${1#fuzz_}
+  local FLAGS="$FLAGS -max_len=$(max_len_of "$t")"
   mkdir -p "$OUT/corpus/$name" "$OUT/crashes/$name" "$OUT/logs"
   local seeds=tests/fuzz/corpus/$name log=$OUT/logs/$name.log
   [ -d "$seeds" ] || seeds=
@@ -73,6 +83,7 @@ run_one() {  # target
 }
 merge_one() {  # target: seeds += the campaign's small units with new edges
   local t=$1 name=${1#fuzz_}
+  local FLAGS="$FLAGS -max_len=$(max_len_of "$t")"
   [ -d "$OUT/corpus/$name" ] || { echo "fuzz: $t no corpus in $OUT/corpus/$name" >&2; return 0; }
   mkdir -p "tests/fuzz/corpus/$name"
   local before pool=$OUT/corpus/$name.pool
@@ -84,7 +95,7 @@ merge_one() {  # target: seeds += the campaign's small units with new edges
   rm -rf "$pool"
   echo "fuzz: $t tests/fuzz/corpus/$name $before -> $(ls "tests/fuzz/corpus/$name" | wc -l) units, $(cat "tests/fuzz/corpus/$name"/* 2>/dev/null | wc -c) bytes"
 }
-export -f run_one merge_one
+export -f run_one merge_one max_len_of
 MERGE_MAX_LEN=${SSV_FUZZ_MERGE_MAX_LEN:-4096}
 export BUILD OUT SECONDS_PER_TARGET FLAGS MERGE_MAX_LEN
 mkdir -p "$OUT/logs"

@@ -74,10 +74,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   fuzz::checkMesh(*mesh);
-  // The reader (with its weld check) runs on every input, the analysis up to 2,000 triangles:
-  // it costs 5-10 us a triangle in this build, no branch of it needs a larger mesh, and OBJ fans
-  // (2 bytes a triangle) would otherwise spend up to 0.2 s an input there (20,000 triangles).
-  if (mesh->numTriangles() > 2000) return 0;
+  // The reader (with its weld check) runs on every input, the analysis up to 256 triangles: it
+  // costs 5-10 us a triangle in this build and no branch of it needs a larger mesh, while an
+  // 8 KiB OBJ fan (2 bytes a triangle) would spend 20-40 ms an input there and cut the campaign's
+  // executions by half (the readers' size checks still see every input).
+  if (mesh->numTriangles() > 256) return 0;
   // prepareMesh starts with analyzeMesh(*mesh) on every mesh (its report is prepared->report),
   // so analyzing the mesh here as well would only run the same code twice.
   io::PrepareMeshOptions options;
