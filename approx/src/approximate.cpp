@@ -98,16 +98,21 @@ void chooseMachined(const TriangleMesh& mesh, const ApproximateOptions& options,
   }
   Decomposition& win = cands[std::size_t(winner)];
   int edits = 0;
-  if (mo.editMoves > 0) {
-    // The pool: the SSVs of the other kinds of candidate (medial, components, k-means).
-    std::vector<SSV> pool;
-    for (const Decomposition& c : cands)
-      if (c.name != "slabs" && c.name != "sections" && &c != &win)
-        pool.insert(pool.end(), c.ssvs.begin(), c.ssvs.end());
+  // The pool: the SSVs of the other kinds of candidate (medial, components, k-means).
+  std::vector<SSV> pool;
+  for (const Decomposition& c : cands)
+    if (c.name != "slabs" && c.name != "sections" && &c != &win)
+      pool.insert(pool.end(), c.ssvs.begin(), c.ssvs.end());
+  if (mo.editMoves > 0)
     win.ssvs = editAgainstUnion(scorer, std::move(win.ssvs), pool, std::max(budget, componentCount),
                                 &win.score, mo.editMoves, threads, &edits);
-  }
   win.ssvs = refineAgainstUnion(scorer, std::move(win.ssvs), &win.score, mo.refinePasses);
+  int repairs = 0;  // SSVs the repair added or removed: an edit too
+  if (mo.repairRounds > 0)
+    win.ssvs = repairFarthest(scorer, std::move(win.ssvs), pool, std::max(budget, componentCount),
+                              &win.score, mesh.bounds().diagonal(), mo.repairWeight,
+                              mo.repairRounds, threads, &repairs);
+  edits += repairs;
   if (edits > 0) {  // edited: regions from the nearest SSV
     win.triangleRegion.clear();
     win.name += "+edit";

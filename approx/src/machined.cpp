@@ -383,7 +383,11 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
     double best = std::numeric_limits<double>::infinity();
     for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
     meshSum += std::abs(best);
-    out.hausdorff = std::max(out.hausdorff, std::abs(best));
+    if (std::abs(best) > out.hausdorff) {
+      out.hausdorff = std::abs(best);
+      out.farthestPoint = x;
+      out.farthestSSV = -1;
+    }
   }
   const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
   // Union → mesh: area-proportional samples not strictly inside another SSV.
@@ -406,7 +410,11 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
       hint = hit.triangle;
       const double dist = std::sqrt(hit.distanceSquared);
       sampleSum += dist;
-      out.hausdorff = std::max(out.hausdorff, dist);
+      if (dist > out.hausdorff) {
+        out.hausdorff = dist;
+        out.farthestPoint = s;
+        out.farthestSSV = int(j);
+      }
       ++sampleCount;
     }
   }
@@ -510,6 +518,101 @@ std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ss
     } else {
       ++j;
     }
+  }
+  if (moves) *moves = made;
+  return ssvs;
+}
+
+SSV trimmedSSV(const SSV& s, int axis, const Vec3& p, double factor) {
+  if (const auto* l = std::get_if<LineSSV>(&s)) {
+    if (axis != 0) return s;
+    const Vec3 d = l->b - l->a;
+    const double t = d.squaredNorm() > 0.0 ? (p - l->a).dot(d) / d.squaredNorm() : 1.0;
+    return t >= 0.5 ? SSV(LineSSV{l->a, l->a + factor * d, l->radius})
+                    : SSV(LineSSV{l->b - factor * d, l->b, l->radius});
+  }
+  const auto* r = std::get_if<RectSSV>(&s);
+  if (!r) return s;
+  RectSSV out = *r;
+  Vec3& e = axis == 0 ? out.edge0 : out.edge1;
+  const double t = e.squaredNorm() > 0.0 ? (p - r->origin).dot(e) / e.squaredNorm() : 1.0;
+  if (t < 0.5) out.origin += (1.0 - factor) * e;  // the end at the origin moves
+  e *= factor;
+  return out;
+}
+
+namespace {
+
+/// repairFarthest's trials for the farthest point of `score`.
+std::vector<std::vector<SSV>> repairTrials(const std::vector<SSV>& ssvs,
+                                           const std::vector<SSV>& pool, int budget,
+                                           const UnionScore& score) {
+  const Vec3& p = score.farthestPoint;
+  int k = score.farthestSSV;
+  double sd = -1.0;  // an SSV's own sample: shrink it
+  if (k < 0) {       // a mesh vertex: the SSV nearest it (the deepest when inside)
+    sd = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+      const double d = signedDistance(ssvs[j], p);
+      if (d < sd) {
+        sd = d;
+        k = int(j);
+      }
+    }
+  }
+  std::vector<std::vector<SSV>> trials;
+  auto with = [&](const SSV& s) {
+    trials.push_back(ssvs);
+    trials.back()[std::size_t(k)] = s;
+  };
+  const SSV& target = ssvs[std::size_t(k)];
+  const bool shrink = sd < 0.0;
+  const std::vector<double> factors =
+      shrink ? std::vector<double>{0.9, 0.75, 0.6} : std::vector<double>{1.1, 1.25};
+  for (double f : factors) {
+    with(scaledSSV(target, f, 1.0));
+    for (int axis = 0; axis < 2; ++axis)
+      if (int(kindOf(target)) > axis) with(trimmedSSV(target, axis, p, f));
+  }
+  if (shrink && ssvs.size() > 1) {
+    trials.push_back(ssvs);
+    trials.back().erase(trials.back().begin() + k);
+  }
+  if (!shrink && int(ssvs.size()) < budget) {
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t i = 0; i < pool.size(); ++i)
+      near.push_back({std::abs(signedDistance(pool[i], p)), i});
+    const std::size_t n = std::min<std::size_t>(8, near.size());
+    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(n), near.end());
+    for (std::size_t i = 0; i < n; ++i) {
+      trials.push_back(ssvs);
+      trials.back().push_back(pool[near[i].second]);
+    }
+  }
+  return trials;
+}
+
+}  // namespace
+
+std::vector<SSV> repairFarthest(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                const std::vector<SSV>& pool, int budget, UnionScore* score,
+                                double diagonal, double extraWeight, int rounds, int threads,
+                                int* moves) {
+  const double w = extraWeight / std::max(diagonal, 1e-300);
+  int made = 0;
+  for (int round = 0; round < rounds && !ssvs.empty(); ++round) {
+    const std::vector<std::vector<SSV>> trials = repairTrials(ssvs, pool, budget, *score);
+    std::vector<UnionScore> scores(trials.size());
+    parallelRows(int(trials.size()), threads,
+                 [&](int i) { scores[std::size_t(i)] = scorer.score(trials[std::size_t(i)]); });
+    auto value = [&](const UnionScore& s) { return s.score + w * s.hausdorff; };
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < trials.size(); ++i)
+      if (value(scores[i]) < value(scores[best])) best = i;
+    if (trials.empty() || !(value(scores[best]) < value(*score))) break;
+    made += trials[best].size() != ssvs.size();
+    ssvs = trials[best];
+    *score = scores[best];
   }
   if (moves) *moves = made;
   return ssvs;

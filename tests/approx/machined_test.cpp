@@ -197,6 +197,93 @@ TEST(UnionScorer, HausdorffIsTheFarthestPoint) {
   EXPECT_NEAR(w.score - s.score, 0.5 * s.hausdorff / box.bounds().diagonal(), 1e-12);
 }
 
+TEST(UnionScorer, FarthestPointNamesItsSide) {
+  // The box ±(1, 1, 0.5): a unit ball misses the corners by 0.5 (a mesh vertex is farthest); a
+  // thin capsule up the z axis to z = 1.3 sticks out of the top face by 0.8 (its own sample is
+  // farthest; the ball's part above the face, 0.5, is nearer).
+  const TriangleMesh box = subdivide(makeBox(Vec3::Zero(), Vec3(1, 1, 0.5)), 2);
+  const UnionScorer scorer(box);
+  const UnionScore inside = scorer.score({PointSSV{Vec3::Zero(), 1.0}});
+  EXPECT_EQ(inside.farthestSSV, -1);
+  EXPECT_NEAR(inside.farthestPoint.cwiseAbs().x(), 1.0, 1e-12);
+  EXPECT_NEAR(inside.farthestPoint.cwiseAbs().y(), 1.0, 1e-12);
+  EXPECT_NEAR(inside.farthestPoint.cwiseAbs().z(), 0.5, 1e-12);
+  const UnionScore out =
+      scorer.score({PointSSV{Vec3::Zero(), 1.0}, LineSSV{Vec3::Zero(), Vec3(0, 0, 1.2), 0.1}});
+  EXPECT_EQ(out.farthestSSV, 1);
+  EXPECT_NEAR(out.hausdorff, 0.8, 0.02);
+  EXPECT_GT(out.farthestPoint.z(), 1.28);
+}
+
+TEST(TrimmedSSV, MovesTheEndNearerThePoint) {
+  const LineSSV l{Vec3::Zero(), Vec3(2, 0, 0), 0.3};
+  const LineSSV b = std::get<LineSSV>(trimmedSSV(l, 0, Vec3(1.8, 1, 0), 0.5));
+  EXPECT_TRUE(b.a.isApprox(l.a) && b.b.isApprox(Vec3(1, 0, 0)))
+      << b.a.transpose() << " " << b.b.transpose();
+  const LineSSV a = std::get<LineSSV>(trimmedSSV(l, 0, Vec3(-1, 0, 0), 0.5));
+  EXPECT_TRUE(a.a.isApprox(Vec3(1, 0, 0)) && a.b.isApprox(l.b));
+  EXPECT_DOUBLE_EQ(a.radius, 0.3);
+  const RectSSV r{Vec3::Zero(), Vec3(2, 0, 0), Vec3(0, 1, 0), 0.2};
+  const RectSSV r0 = std::get<RectSSV>(trimmedSSV(r, 0, Vec3(0, 0.5, 0), 0.75));
+  EXPECT_TRUE(r0.origin.isApprox(Vec3(0.5, 0, 0)) && r0.edge0.isApprox(Vec3(1.5, 0, 0)) &&
+              r0.edge1.isApprox(r.edge1));
+  const RectSSV r1 = std::get<RectSSV>(trimmedSSV(r, 1, Vec3(1, 1, 0), 1.5));
+  EXPECT_TRUE(r1.origin.isZero() && r1.edge0.isApprox(r.edge0) &&
+              r1.edge1.isApprox(Vec3(0, 1.5, 0)));
+  // A PSS, and a line's missing second axis: unchanged.
+  EXPECT_EQ(
+      std::get<PointSSV>(trimmedSSV(PointSSV{Vec3::Ones(), 1.0}, 0, Vec3::Zero(), 0.5)).center,
+      Vec3::Ones());
+  EXPECT_TRUE(std::get<LineSSV>(trimmedSSV(l, 1, Vec3(1.8, 1, 0), 0.5)).b.isApprox(l.b));
+}
+
+TEST(RepairFarthest, TrimsWhatSticksOutAndFillsWhatIsMissing) {
+  // The box ±(1, 0.5, 0.5) and a capsule of radius 0.5 along x whose +x cap reaches x = 1.8,
+  // 0.8 beyond the face: the repair trims that end (the far point moves to the box's corners).
+  const TriangleMesh box = subdivide(makeBox(Vec3::Zero(), Vec3(1, 0.5, 0.5)), 2);
+  const UnionScorer scorer(box);
+  const double diag = box.bounds().diagonal();
+  const std::vector<SSV> start = {LineSSV{Vec3(-0.5, 0, 0), Vec3(1.3, 0, 0), 0.5}};
+  std::vector<SSV> first;
+  for (int threads : {1, 2}) {
+    UnionScore score = scorer.score(start);
+    ASSERT_EQ(score.farthestSSV, 0);
+    const double before = score.score + 0.2 * score.hausdorff / diag;
+    int moves = -1;
+    const std::vector<SSV> out =
+        repairFarthest(scorer, start, {}, 1, &score, diag, 0.2, 12, threads, &moves);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(moves, 0);  // changed in place
+    EXPECT_LT(score.hausdorff, 0.45);
+    EXPECT_LT(score.score + 0.2 * score.hausdorff / diag, before);
+    EXPECT_EQ(score.score, scorer.score(out).score);
+    const LineSSV& l = std::get<LineSSV>(out[0]);
+    EXPECT_LT(std::max(l.a.x(), l.b.x()) + l.radius, 1.3);
+    if (first.empty()) {
+      first = out;
+    } else {
+      EXPECT_EQ(std::get<LineSSV>(first[0]).b, l.b);  // the same for any thread count
+    }
+  }
+  // Two cubes, the right one uncovered: the pool's ball nearest its farthest vertex is added
+  // (within the budget).
+  const TriangleMesh two = joined(subdivide(makeBox(Vec3(-2, 0, 0), Vec3(0.5, 0.5, 0.5)), 2),
+                                  subdivide(makeBox(Vec3(2, 0, 0), Vec3(0.5, 0.5, 0.5)), 2));
+  const UnionScorer pair(two);
+  const std::vector<SSV> pool = {PointSSV{Vec3(10, 0, 0), 0.5}, PointSSV{Vec3(2, 0, 0), 0.5}};
+  const std::vector<SSV> left = {PointSSV{Vec3(-2, 0, 0), 0.5}};
+  UnionScore score = pair.score(left);
+  int moves = 0;
+  const std::vector<SSV> out =
+      repairFarthest(pair, left, pool, 2, &score, two.bounds().diagonal(), 0.2, 1, 0, &moves);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(moves, 1);
+  EXPECT_NEAR(std::get<PointSSV>(out[1]).center.x(), 2.0, 1e-12);
+  score = pair.score(left);
+  EXPECT_EQ(repairFarthest(pair, left, pool, 1, &score, two.bounds().diagonal(), 0.2, 1).size(),
+            1u);
+}
+
 TEST(EditAgainstUnion, AddsTheMissingPartDropsTheStray) {
   // Two unit cubes centred at x = ∓2; the start covers the left one with its inscribed ball. Of
   // the pool (a ball far off, the right cube's ball) only the right cube's lowers the score;

@@ -42,10 +42,12 @@ struct Expected {
   const char* ssvJsonHash;
 };
 // Moved on purpose by issue 21's section slabs, edit and Hausdorff term (approximation
-// version 12; cactus's planar patches cover 58 % of its area, so it is scored as well).
+// version 12; cactus's planar patches cover 58 % of its area, so it is scored as well) and by
+// the repair of the farthest point (version 13: anchor and couplingdown; cactus's repair finds
+// no better move).
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "38f33afcda37ed91"},
-                                         {"anchor", "2a15d2120075cd59"},
-                                         {"couplingdown", "cfd45663470bced0"}};
+                                         {"anchor", "179c544b2e866e8f"},
+                                         {"couplingdown", "65a0fd4a72196359"}};
 // Moved on purpose by issue 20: sleeping on by default (the stack is asleep at 2,000 steps) and
 // the margin for coming hits off by default.
 constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";

@@ -35,7 +35,7 @@ const char* methodName(RegionMethod m);
 /// Version of the pipeline's output: bump whenever a change to segmentation, fitting or their
 /// defaults changes the SSVs approximate() returns for the same input. Caches of results (e.g.
 /// ssv::scenes' .cache/ssv) include it in their key, so a bump invalidates them.
-inline constexpr int kApproximationVersion = 12;
+inline constexpr int kApproximationVersion = 13;
 
 struct ApproximateOptions {
   RegionMethod method = RegionMethod::kAuto;  ///< default: the paper's method, or on machined
@@ -62,7 +62,8 @@ struct ApproximateResult {
   /// kMedial: the medial points with their region labels (for the file's "medial_axis").
   std::optional<io::MedialAxisData> medialAxis;
   /// The decomposition kept: "medial", "components", "kmeans", "slabs", "sections" (kAuto,
-  /// kSlabs; with "+edit" when editAgainstUnion changed it), or the method's name.
+  /// kSlabs; with "+edit" when editAgainstUnion or repairFarthest added or removed SSVs), or
+  /// the method's name.
   std::string decomposition;
   double planarFraction = -1.0;  ///< kAuto: planarPatchFraction of the mesh (−1: not computed)
   double seconds = 0.0;  ///< wall time of the whole call (not deterministic; not for files)

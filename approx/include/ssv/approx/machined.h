@@ -7,8 +7,8 @@
 /// eq. (1)'s mean). Section slabs (SectionVolume) split each slab's cross-section into
 /// rectangles of the part's interior, so holes and gaps stay empty. approximate()'s automatic
 /// method scores these, the medial result, one SSV per component and the k-means baseline with
-/// UnionScorer, keeps the best, edits it with the other candidates' SSVs (editAgainstUnion) and
-/// refines it (refineAgainstUnion).
+/// UnionScorer, keeps the best, edits it with the other candidates' SSVs (editAgainstUnion),
+/// refines it (refineAgainstUnion) and repairs its farthest point (repairFarthest).
 
 #include <memory>
 #include <string>
@@ -79,8 +79,9 @@ struct UnionScoreOptions {
   int grid = 48;               ///< cells along the longest bbox axis of the coarse IoU grid
   double volumeWeight = 0.05;  ///< score = ε_union / diagonal + volumeWeight · (1 − IoU)
   /// … + hausdorffWeight · hausdorff / diagonal. On the 13 CAD meshes of issue 21 (grid 48)
-  /// 0.1 gives medians ε 0.92 %, IoU 0.754, Hausdorff 8.9 %; 0.15 lowers the Hausdorff median
-  /// to 8.2 % but picks k-means on fandisk (IoU 0.60 → 0.51); 0 keeps it at 10.2 % (grid 32).
+  /// 0.1 gives medians ε 0.92 %, IoU 0.754, Hausdorff 8.9 % (version 12, without repairFarthest);
+  /// 0.15 lowers the Hausdorff median to 8.2 % but picks k-means on fandisk (IoU 0.60 → 0.51); 0
+  /// keeps it at 10.2 % (grid 32).
   double hausdorffWeight = 0.1;
   std::uint64_t seed = 1;  ///< sampling seed
 };
@@ -90,6 +91,10 @@ struct UnionScore {
   double iou = 0.0;      ///< volume IoU on the coarse grid (the mesh's box padded by grid/8 cells)
   double score = 0.0;    ///< see UnionScoreOptions::volumeWeight
   double hausdorff = 0.0;  ///< max over the same points of both halves, mesh units
+  /// Where `hausdorff` is attained: a sample of SSV `farthestSSV`'s surface (it sticks out of
+  /// the mesh), or with farthestSSV = −1 a mesh vertex (far from the union).
+  Vec3 farthestPoint = Vec3::Zero();
+  int farthestSSV = -1;
 };
 
 /// Cheap, deterministic union error of candidate SSV sets against one mesh (the BVH, vertex
@@ -127,6 +132,25 @@ std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ss
                                   const std::vector<SSV>& pool, int budget, UnionScore* score,
                                   int maxMoves = 8, int threads = 0, int* moves = nullptr);
 
+/// `s`'s core shortened (`factor` < 1) or lengthened (> 1) along its core axis `axis` (0: a
+/// line's segment or a rectangle's edge0, 1: edge1) at the end nearer `p`, the other end fixed;
+/// a PSS (or an axis it does not have) is returned unchanged.
+SSV trimmedSSV(const SSV& s, int axis, const Vec3& p, double factor);
+
+/// Greedy repair of the union's farthest point (the Hausdorff distance of `score`), at most
+/// `rounds` times: when it is on SSV j's surface, trials are j's radius × 0.9, 0.75, 0.6, its
+/// core trimmed at that end (trimmedSSV × 0.9, 0.75, 0.6 per axis) and j removed; when it is a
+/// mesh vertex, the SSV nearest it grown (radius × 1.1, 1.25, trimmedSSV × 1.1, 1.25) and, below
+/// `budget`, the 8 SSVs of `pool` nearest it added. The trial with the lowest score +
+/// extraWeight · hausdorff / diagonal is kept when that is lower than the current set's; stops
+/// otherwise. Trials are scored on `threads` (0 = all) and picked in order (deterministic).
+/// `score` holds the score of `ssvs` on entry and of the result on return; `moves` (optional)
+/// receives the number of SSVs added plus removed.
+std::vector<SSV> repairFarthest(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                const std::vector<SSV>& pool, int budget, UnionScore* score,
+                                double diagonal, double extraWeight, int rounds = 12,
+                                int threads = 0, int* moves = nullptr);
+
 struct MachinedOptions {
   /// The automatic method tries the candidates when planarPatchFraction ≥ this (0: always).
   double minPlanarFraction = 0.2;
@@ -139,6 +163,12 @@ struct MachinedOptions {
   /// editAgainstUnion's additions to the winner from the medial, component and k-means SSVs
   /// (0 = no edit), before the refinement.
   int editMoves = 8;
+  /// repairFarthest's rounds on the refined winner (0 = none) and its extra Hausdorff weight.
+  /// On the 13 CAD meshes of issue 21 0.2 lowers the Hausdorff median from 8.9 % to 7.0 %
+  /// (rotor 20.6 → 15.9 %, rotor_small 9.3 → 6.2 %, turbine 5.6 → 4.4 %) at the same ε and
+  /// IoU medians; 0.3 also trades helmet's IoU 0.81 for 0.74 (Hausdorff 11.5 → 8.7 %).
+  int repairRounds = 24;
+  double repairWeight = 0.2;
   UnionScoreOptions score;
 };
 
