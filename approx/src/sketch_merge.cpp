@@ -99,7 +99,10 @@ Result<MergeResult> mergeRegions(const TriangleMesh& mesh, const Segmentation& s
       r[o] = off == 0.0 ? a[o] : std::clamp(a[o] + off * (d[o] / d[axis]), -1.0, 1.0);
       return r;
     };
-    const Vec2 u = onEdge(axis0, edge0, a), v = onEdge(axis1, edge1, stroke[i]);
+    // Clamped to the square: an end that rounding put "inside" (q/p == 1 for a huge far end)
+    // is still far outside, and would ask for billions of samples.
+    const Vec2 u = onEdge(axis0, edge0, a).cwiseMax(-1.0).cwiseMin(1.0);
+    const Vec2 v = onEdge(axis1, edge1, stroke[i]).cwiseMax(-1.0).cwiseMin(1.0);
     const int steps = std::max(1, static_cast<int>(std::ceil((v - u).norm() / spacing)));
     samples.push_back(u);
     for (int k = 1; k <= steps; ++k) samples.push_back(u + (v - u) * (double(k) / steps));

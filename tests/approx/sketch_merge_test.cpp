@@ -85,6 +85,13 @@ TEST(SketchMerge, CurveIsClippedToTheView) {
   const auto corner = mergeRegions(m, s, sideCamera(), {Vec2(3.0, 0.0), Vec2(0.0, 3.0)});
   ASSERT_TRUE(corner.ok());
   EXPECT_TRUE(corner->hitRegions.empty());
+  // Far above the view and nearly vertical (found by fuzz_edit_script): clipping rounds the far
+  // end onto the view's edge while the near end stays 1.1e7 above it; unclamped, the segment
+  // asked for 2.2e9 samples, an int overflow (a UBSan report in the sanitizer build).
+  const auto rounded =
+      mergeRegions(m, s, sideCamera(), {Vec2(-5.1, 1.13e63), Vec2(0.1, 1.1e7), Vec2(0.1, 1.5)});
+  ASSERT_TRUE(rounded.ok()) << rounded.error();
+  EXPECT_TRUE(rounded->hitRegions.empty());
 }
 
 TEST(SketchMerge, CurveOverOneRegionOrNothingIsANoOp) {
