@@ -96,11 +96,12 @@ Result<MergeResult> mergeRegions(const TriangleMesh& mesh, const Segmentation& s
       Vec2 r;
       r[axis] = edge;
       const double off = edge - a[axis];  // 0: the segment starts on this edge
-      r[o] = off == 0.0 ? a[o] : std::clamp(a[o] + off * (d[o] / d[axis]), -1.0, 1.0);
+      r[o] = off == 0.0 ? a[o] : a[o] + off * (d[o] / d[axis]);
       return r;
     };
-    // Clamped to the square: an end that rounding put "inside" (q/p == 1 for a huge far end)
-    // is still far outside, and would ask for billions of samples.
+    // Both ends clamped to the square: rounding moves a clipped end off its edge, and an end
+    // that rounding put "inside" (q/p == 1 for a huge far end) is still far outside, and would
+    // ask for billions of samples.
     const Vec2 u = onEdge(axis0, edge0, a).cwiseMax(-1.0).cwiseMin(1.0);
     const Vec2 v = onEdge(axis1, edge1, stroke[i]).cwiseMax(-1.0).cwiseMin(1.0);
     const int steps = std::max(1, static_cast<int>(std::ceil((v - u).norm() / spacing)));

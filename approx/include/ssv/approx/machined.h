@@ -78,10 +78,10 @@ struct UnionScoreOptions {
   int maxVertices = 3000;      ///< mesh vertices for the mesh → union mean (strided subset)
   int grid = 48;               ///< cells along the longest bbox axis of the coarse IoU grid
   double volumeWeight = 0.05;  ///< score = ε_union / diagonal + volumeWeight · (1 − IoU)
-  /// … + hausdorffWeight · hausdorff / diagonal. On the 13 CAD meshes of issue 21 (grid 48)
-  /// 0.1 gives medians ε 0.92 %, IoU 0.754, Hausdorff 8.9 % (version 12, without repairFarthest);
-  /// 0.15 lowers the Hausdorff median to 8.2 % but picks k-means on fandisk (IoU 0.60 → 0.51); 0
-  /// keeps it at 10.2 % (grid 32).
+  /// … + hausdorffWeight · hausdorff / diagonal: the worst distance in the choice between
+  /// candidates. Larger weights trade IoU for Hausdorff (on the CAD set of docs/results.md 0.15
+  /// picks k-means on fandisk, IoU 0.60 → 0.51); the winner's worst point is then repaired by
+  /// repairFarthest (MachinedOptions::repairWeight).
   double hausdorffWeight = 0.1;
   std::uint64_t seed = 1;  ///< sampling seed
 };
@@ -163,10 +163,8 @@ struct MachinedOptions {
   /// editAgainstUnion's additions to the winner from the medial, component and k-means SSVs
   /// (0 = no edit), before the refinement.
   int editMoves = 8;
-  /// repairFarthest's rounds on the refined winner (0 = none) and its extra Hausdorff weight.
-  /// On the 13 CAD meshes of issue 21 0.2 lowers the Hausdorff median from 8.9 % to 7.0 %
-  /// (rotor 20.6 → 15.9 %, rotor_small 9.3 → 6.2 %, turbine 5.6 → 4.4 %) at the same ε and
-  /// IoU medians; 0.3 also trades helmet's IoU 0.81 for 0.74 (Hausdorff 11.5 → 8.7 %).
+  /// repairFarthest's rounds on the refined winner (0 = none) and its extra Hausdorff weight
+  /// (on the CAD set of docs/results.md 0.3 would trade helmet's IoU 0.81 for 0.74).
   int repairRounds = 24;
   double repairWeight = 0.2;
   UnionScoreOptions score;
