@@ -1,14 +1,11 @@
-# approx/: the geometry core (Eigen only), file I/O, and the approximation pipeline.
+# approx/: the geometry core (Eigen only), the approximation pipeline, and file I/O (which converts
+# the pipeline's types to and from files).
 add_subdirectory(geometry)
-add_subdirectory(io)
 
 file(GLOB SSV_APPROX_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-if(SSV_APPROX_SOURCES)
-  add_library(ssv_approx ${SSV_APPROX_SOURCES})
-  target_link_libraries(ssv_approx PUBLIC ssv::geometry ssv::io PRIVATE Threads::Threads nanoflann::nanoflann)
-  target_include_directories(ssv_approx PUBLIC include)
-else()
-  add_library(ssv_approx INTERFACE)
-  target_link_libraries(ssv_approx INTERFACE ssv::geometry ssv::io)
-endif()
+add_library(ssv_approx ${SSV_APPROX_SOURCES})
+target_link_libraries(ssv_approx PUBLIC ssv::geometry PRIVATE Threads::Threads nanoflann::nanoflann)
+target_include_directories(ssv_approx PUBLIC include)
 add_library(ssv::approx ALIAS ssv_approx)
+
+add_subdirectory(io)

@@ -336,7 +336,7 @@ int runApproximate(int argc, char** argv) {
     file.sourceTriangles = input->numTriangles();
     file.sourceVertices = input->numVertices();
     file.error.bboxDiagonal = prepared->mesh.bounds().diagonal();
-    io::MedialAxisData axis;
+    approx::MedialAxisData axis;
     axis.points = seg->medialAxis.points;
     axis.radius = seg->medialAxis.radius;
     axis.region.assign(axis.points.size(), -1);

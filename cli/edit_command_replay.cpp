@@ -1,6 +1,6 @@
 // `ssv approximate MESH --edits EDITS.json -o OUT.ssv.json [--gltf OUT.glb]`: the save path of
 // `ssv edit` run headless (approx::makeEditBase → approx::approximateWithEdits →
-// approx::editedApproximationFile), so the output is byte-identical to what the interactive
+// io::editedApproximationFile), so the output is byte-identical to what the interactive
 // session saved with the same edit script.
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/edit_script.h"
+#include "ssv/io/edit_script_json.h"
 #include "ssv/io/gltf_export.h"
 #include "ssv/io/mesh_validate.h"
 #include "ssv/io/ssv_json.h"
@@ -35,7 +36,7 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
                  baseMethod.c_str());
     return kExitUsage;
   }
-  auto script = approx::readEditScript(editsPath);
+  auto script = io::readEditScript(editsPath);
   if (!script) {
     std::fprintf(stderr, "%s\n", script.error().c_str());
     return kExitFailure;
@@ -56,7 +57,7 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
   }
   for (std::size_t i = 0; i < edited->outcomes.size(); ++i)
     progress("edit " + std::to_string(i) + ": " + edited->outcomes[i].message);
-  approx::EditSource src;
+  io::EditSource src;
   src.meshPath = meshPath;
   src.inputTriangles = input.numTriangles();
   src.inputVertices = input.numVertices();
@@ -64,7 +65,7 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
   src.baseName = base.name;
   src.level = level;
   src.maxSSVs = bo.medial ? opt.medial.maxSSVs : 0;
-  const io::ApproximationFile file = approx::editedApproximationFile(*edited, src);
+  const io::ApproximationFile file = io::editedApproximationFile(*edited, src);
   if (!cli::writeApproximationOutputs(outPath, file, extra, meshPath, prepared.mesh, edited->ssvs, progress))
     return kExitFailure;
   const double diag = edited->error.bboxDiagonal > 0.0 ? edited->error.bboxDiagonal : 1.0;

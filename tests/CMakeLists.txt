@@ -14,7 +14,7 @@ ssv_add_tests_in(io ssv::io)
 # The MJCF export test loads the models with MuJoCo's own parser (benchmarks/mujoco_peer.h).
 target_link_libraries(mjcf_export_test PRIVATE mujoco::mujoco)
 target_include_directories(mjcf_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
-ssv_add_tests_in(approx ssv::approx)
+ssv_add_tests_in(approx ssv::approx ssv::io)
 if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim ssv::io)
   # The .bullet export test loads the file back with Bullet's own importer (Bullet extras).

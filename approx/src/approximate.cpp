@@ -158,7 +158,7 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
 
   std::vector<int> labels;
   int regionCount = 0;
-  std::optional<io::MedialAxisData> medialAxis;
+  std::optional<MedialAxisData> medialAxis;
   // Medial points with region labels (kMedial, or kGiven with givenMedial): the fits' prior.
   std::vector<MedialPoint> medialPoints;
   switch (options.method) {
@@ -224,7 +224,7 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
         return Result<ApproximateResult>::failure("medial segmentation returned no regions");
       }
       medialPoints = seg->segmentation.medial;
-      io::MedialAxisData ma;
+      MedialAxisData ma;
       for (const MedialPoint& p : seg->segmentation.medial) {
         ma.points.push_back(p.position);
         ma.radius.push_back(p.radius);

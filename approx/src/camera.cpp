@@ -9,16 +9,6 @@ namespace ssv::approx {
 namespace {
 double degToRad(double d) { return d * std::numbers::pi / 180.0; }
 
-Result<Vec3> vec3FromJson(const nlohmann::json& j, const std::string& where, const char* key) {
-  if (!j.contains(key)) return Result<Vec3>::failure(where + ": camera field '" + key + "' missing");
-  const nlohmann::json& a = j.at(key);
-  if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() ||
-      !a[2].is_number())
-    return Result<Vec3>::failure(where + ": camera field '" + key + "' is not [x,y,z]");
-  Vec3 v(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
-  if (!v.allFinite()) return Result<Vec3>::failure(where + ": camera field '" + key + "' not finite");
-  return v;
-}
 }  // namespace
 
 Vec3 Camera::forward() const {
@@ -94,49 +84,5 @@ Camera Camera::fitting(const Aabb& box, const Vec3& fromDirection, const Vec3& u
 
 Vec2 ndcFromViewport(const Vec2& v) { return Vec2(2.0 * v.x() - 1.0, 1.0 - 2.0 * v.y()); }
 Vec2 viewportFromNdc(const Vec2& n) { return Vec2(0.5 * (n.x() + 1.0), 0.5 * (1.0 - n.y())); }
-
-nlohmann::json cameraToJson(const Camera& c) {
-  nlohmann::json j = nlohmann::json::object();
-  j["eye"] = {c.eye.x(), c.eye.y(), c.eye.z()};
-  j["target"] = {c.target.x(), c.target.y(), c.target.z()};
-  j["up"] = {c.up.x(), c.up.y(), c.up.z()};
-  j["fovy_deg"] = c.fovyDegrees;
-  j["aspect"] = c.aspect;
-  j["near"] = c.nearPlane;
-  j["far"] = c.farPlane;
-  return j;
-}
-
-Result<Camera> cameraFromJson(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) return Result<Camera>::failure(where + ": camera is not an object");
-  Camera c;
-  auto eye = vec3FromJson(j, where, "eye");
-  if (!eye) return Result<Camera>::failure(eye.error());
-  auto target = vec3FromJson(j, where, "target");
-  if (!target) return Result<Camera>::failure(target.error());
-  c.eye = *eye;
-  c.target = *target;
-  if (j.contains("up")) {
-    auto up = vec3FromJson(j, where, "up");
-    if (!up) return Result<Camera>::failure(up.error());
-    c.up = *up;
-  }
-  auto num = [&](const char* key, double* out) -> bool {
-    if (!j.contains(key)) return true;
-    if (!j.at(key).is_number()) return false;
-    *out = j.at(key).get<double>();
-    return std::isfinite(*out);
-  };
-  if (!num("fovy_deg", &c.fovyDegrees) || !(c.fovyDegrees > 0.0 && c.fovyDegrees < 180.0))
-    return Result<Camera>::failure(where + ": camera field 'fovy_deg' must be in (0,180)");
-  if (!num("aspect", &c.aspect) || !(c.aspect > 0.0))
-    return Result<Camera>::failure(where + ": camera field 'aspect' must be > 0");
-  if (!num("near", &c.nearPlane) || !num("far", &c.farPlane) || !(c.nearPlane > 0.0) ||
-      !(c.farPlane > c.nearPlane))
-    return Result<Camera>::failure(where + ": camera fields 'near'/'far' need 0 < near < far");
-  if ((c.target - c.eye).norm() <= 0.0)
-    return Result<Camera>::failure(where + ": camera eye equals target");
-  return c;
-}
 
 }  // namespace ssv::approx

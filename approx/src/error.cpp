@@ -42,11 +42,11 @@ bool onUnionSurface(const std::vector<SSV>& ssvs, const std::vector<Aabb>& boxes
 
 bool iouAvailable() { return true; }
 
-io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                                    const std::vector<int>& triangleRegion,
-                                    const ErrorOptions& options) {
+ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
+                                const std::vector<int>& triangleRegion,
+                                const ErrorOptions& options) {
   SSV_ASSERT(triangleRegion.size() == mesh.triangles.size());
-  io::ApproximationError err;
+  ApproximationError err;
   err.bboxDiagonal = mesh.bounds().diagonal();
   const std::size_t m = ssvs.size();
   if (m == 0 || mesh.triangles.empty()) return err;
@@ -198,7 +198,7 @@ io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<
     const double hausdorff = std::max(hMeshToSsv, hSsvToMesh);
     if (options.computeHausdorff) err.hausdorff = hausdorff;
     if (options.computeUnion) {
-      io::UnionError u;
+      UnionError u;
       u.meshToSsv = V > 0 ? meshSum / static_cast<double>(V) : 0.0;
       u.ssvToMesh = unionCount > 0 ? unionSum / static_cast<double>(unionCount) : 0.0;
       u.epsilon = 0.5 * (u.meshToSsv + u.ssvToMesh);

@@ -7,13 +7,21 @@
 #include <map>
 #include <set>
 
+#include "side_camera.h"
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
-#include "side_camera.h"
+#include "ssv/io/edit_script_json.h"
 
 namespace ssv::approx {
 namespace {
 
+using io::cameraFromJson;
+using io::cameraToJson;
+using io::editedApproximationFile;
+using io::editScriptToText;
+using io::EditSource;
+using io::parseEditScript;
+using io::segmentationToJsonText;
 using test::sideCamera;
 
 EditScript sampleScript() {

@@ -15,7 +15,7 @@ TEST(ComputeError, ExactSphereHasOnlyTessellationError) {
   const double R = 1.5;
   const TriangleMesh mesh = makeIcosphere(Vec3(0.5, 0, -1), R, 4);
   const std::vector<int> regions(mesh.triangles.size(), 0);
-  const io::ApproximationError e = computeError(mesh, {PointSSV{Vec3(0.5, 0, -1), R}}, regions);
+  const approx::ApproximationError e = computeError(mesh, {PointSSV{Vec3(0.5, 0, -1), R}}, regions);
   // Every vertex lies on the sphere: ε₁ is zero up to rounding.
   EXPECT_LT(e.epsilon1, 1e-12);
   // A surface point is at most the circumradius ρ = e/√3 of its triangle (e = longest edge)
@@ -43,7 +43,8 @@ TEST(ComputeError, LargerRadiusShiftsEpsilonOneExactly) {
   const double R = 1.0, delta = 0.05;
   const TriangleMesh mesh = makeIcosphere(Vec3::Zero(), R, 3);
   const std::vector<int> regions(mesh.triangles.size(), 0);
-  const io::ApproximationError e = computeError(mesh, {PointSSV{Vec3::Zero(), R + delta}}, regions);
+  const approx::ApproximationError e =
+      computeError(mesh, {PointSSV{Vec3::Zero(), R + delta}}, regions);
   EXPECT_NEAR(e.epsilon1, delta, 1e-12);
   // Every sample is ≥ δ from every vertex, and the vertices are δ inside the SSV.
   EXPECT_GE(e.epsilon2, delta - 1e-12);
@@ -57,7 +58,7 @@ TEST(ComputeError, ShiftedCentreGivesHalfTheShift) {
   const double delta = 0.02;
   const TriangleMesh mesh = makeIcosphere(Vec3::Zero(), 1.0, 4);
   const std::vector<int> regions(mesh.triangles.size(), 0);
-  const io::ApproximationError e =
+  const approx::ApproximationError e =
       computeError(mesh, {PointSSV{Vec3(delta, 0, 0), 1.0}}, regions);
   EXPECT_NEAR(e.epsilon1, 0.5 * delta, 0.03 * delta);
   EXPECT_NEAR(e.hausdorff, delta, 0.2 * delta);
@@ -68,7 +69,7 @@ TEST(ComputeError, PointCoreInBoxIsHandComputed) {
   // sample sits at the centre (√3 from the nearest vertex, 1 from the surface).
   const TriangleMesh box = makeBox(Vec3::Zero(), Vec3::Ones());
   const std::vector<int> regions(box.triangles.size(), 0);
-  const io::ApproximationError e = computeError(box, {PointSSV{Vec3::Zero(), 0.0}}, regions);
+  const approx::ApproximationError e = computeError(box, {PointSSV{Vec3::Zero(), 0.0}}, regions);
   EXPECT_NEAR(e.epsilon1, std::sqrt(3.0), 1e-12);
   EXPECT_NEAR(e.epsilon2, std::sqrt(3.0), 1e-12);
   EXPECT_NEAR(e.epsilon, std::sqrt(3.0), 1e-12);
@@ -82,13 +83,13 @@ TEST(ComputeError, EpsilonTwoUsesTheRegionsOwnVertices) {
   const std::vector<SSV> ssvs = {PointSSV{Vec3(0, 0, 0), 0.0}, PointSSV{Vec3(10, 0, 0), 0.0}};
   std::vector<int> regions(both.triangles.size(), 0);
   for (int t = a.numTriangles(); t < both.numTriangles(); ++t) regions[static_cast<std::size_t>(t)] = 1;
-  const io::ApproximationError good = computeError(both, ssvs, regions);
+  const approx::ApproximationError good = computeError(both, ssvs, regions);
   EXPECT_NEAR(good.epsilon2, std::sqrt(3.0), 1e-12);
   EXPECT_NEAR(good.epsilon1, std::sqrt(3.0), 1e-12);
   // Swapping the assignment: each SSV is now measured against the far box.
   std::vector<int> swapped = regions;
   for (int& r : swapped) r = 1 - r;
-  const io::ApproximationError bad = computeError(both, ssvs, swapped);
+  const approx::ApproximationError bad = computeError(both, ssvs, swapped);
   const double far = std::sqrt(81.0 + 2.0);  // centre (0,0,0) to nearest vertex (9,±1,±1)
   EXPECT_NEAR(bad.epsilon2, far, 1e-12);
   // Hausdorff compares with the union of all SSVs, so it does not depend on the assignment.
@@ -99,13 +100,13 @@ TEST(ComputeError, DeterministicAndSampleCountsScale) {
   const TriangleMesh mesh = makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 2), 0.5, 24, 6);
   const std::vector<int> regions(mesh.triangles.size(), 0);
   const SSV s = LineSSV{Vec3(0, 0, 0.1), Vec3(0, 0, 1.9), 0.5};
-  const io::ApproximationError e1 = computeError(mesh, {s}, regions);
-  const io::ApproximationError e2 = computeError(mesh, {s}, regions);
+  const approx::ApproximationError e1 = computeError(mesh, {s}, regions);
+  const approx::ApproximationError e2 = computeError(mesh, {s}, regions);
   EXPECT_EQ(e1.epsilon2, e2.epsilon2);
   EXPECT_EQ(e1.hausdorff, e2.hausdorff);
   ErrorOptions other;
   other.seed = 7;
-  const io::ApproximationError e3 = computeError(mesh, {s}, regions, other);
+  const approx::ApproximationError e3 = computeError(mesh, {s}, regions, other);
   EXPECT_NE(e1.epsilon2, e3.epsilon2);  // different samples ...
   EXPECT_NEAR(e1.epsilon2, e3.epsilon2, 0.1 * e1.epsilon2);  // ... same estimate
   EXPECT_EQ(e1.epsilon1, e3.epsilon1);
@@ -117,10 +118,11 @@ TEST(ComputeError, IoUOfExactSphereIsNearOne) {
   ErrorOptions opt;
   opt.computeIoU = true;
   opt.iouGrid = 48;
-  const io::ApproximationError e = computeError(mesh, {PointSSV{Vec3::Zero(), 1.0}}, regions, opt);
+  const approx::ApproximationError e =
+      computeError(mesh, {PointSSV{Vec3::Zero(), 1.0}}, regions, opt);
   ASSERT_TRUE(e.iou.has_value());
   EXPECT_GT(*e.iou, 0.97);
-  const io::ApproximationError half =
+  const approx::ApproximationError half =
       computeError(mesh, {PointSSV{Vec3::Zero(), std::cbrt(0.5)}}, regions, opt);
   EXPECT_NEAR(*half.iou, 0.5, 0.03);  // half the volume, nested
 }
@@ -131,7 +133,8 @@ TEST(UnionError, SphereSsvOnSphereMeshIsTessellationOnly) {
   const std::vector<int> regions(mesh.triangles.size(), 0);
   ErrorOptions opt;
   opt.samplesPerSSV = opt.unionSamplesPerSSV = 20000;
-  const io::ApproximationError e = computeError(mesh, {PointSSV{Vec3::Zero(), R}}, regions, opt);
+  const approx::ApproximationError e =
+      computeError(mesh, {PointSSV{Vec3::Zero(), R}}, regions, opt);
   ASSERT_TRUE(e.unionError.has_value());
   // The vertices lie on the sphere; a sphere point is at most the sagitta of the largest
   // triangle outside the mesh (circumradius ρ < the longest edge / √3 ≈ 0.04 at level 4).
@@ -141,7 +144,7 @@ TEST(UnionError, SphereSsvOnSphereMeshIsTessellationOnly) {
   EXPECT_NEAR(e.unionError->epsilon, 0.5 * e.unionError->ssvToMesh, 1e-12);
   EXPECT_EQ(e.unionError->hausdorff, e.hausdorff);
   // A radius δ larger: every vertex is exactly δ inside, every sample δ (plus the bulge) out.
-  const io::ApproximationError big =
+  const approx::ApproximationError big =
       computeError(mesh, {PointSSV{Vec3::Zero(), R + delta}}, regions, opt);
   EXPECT_NEAR(big.unionError->meshToSsv, delta, 1e-12);
   EXPECT_GE(big.unionError->ssvToMesh, delta - 1e-12);
@@ -157,7 +160,7 @@ TEST(UnionError, BuriedPartsOfOverlappingCapsulesDoNotCount) {
   const std::vector<int> regions(mesh.triangles.size(), 0);
   const std::vector<SSV> two = {LineSSV{Vec3(0, 0, 0), Vec3(0, 0, 1.2), r},
                                 LineSSV{Vec3(0, 0, 0.8), Vec3(0, 0, 2), r}};
-  const io::ApproximationError e = computeError(mesh, two, regions);
+  const approx::ApproximationError e = computeError(mesh, two, regions);
   ASSERT_TRUE(e.unionError.has_value());
   const double sagitta = r * (1.0 - std::cos(kPi / 48));  // 0.0011: bulge between vertices
   EXPECT_LT(e.unionError->ssvToMesh, 2.0 * sagitta);
@@ -176,7 +179,7 @@ TEST(UnionError, RssInsideABoxIsHandComputed) {
   const SSV rss = RectSSV{Vec3(-c, -c, 0), Vec3(2 * c, 0, 0), Vec3(0, 2 * c, 0), r};
   ErrorOptions opt;
   opt.samplesPerSSV = opt.unionSamplesPerSSV = 400000;
-  const io::ApproximationError e = computeError(box, {rss}, regions, opt);
+  const approx::ApproximationError e = computeError(box, {rss}, regions, opt);
   ASSERT_TRUE(e.unionError.has_value());
   // The 8 box corners: distance √(0.2²·3) − r to the RSS.
   const double corner = std::sqrt(3 * r * r) - r;

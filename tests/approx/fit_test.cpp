@@ -15,7 +15,7 @@ namespace {
 
 double relativeError(const TriangleMesh& mesh, const SSV& s) {
   const std::vector<int> regions(mesh.triangles.size(), 0);
-  const io::ApproximationError e = computeError(mesh, {s}, regions);
+  const approx::ApproximationError e = computeError(mesh, {s}, regions);
   return e.epsilon / e.bboxDiagonal;
 }
 

@@ -8,6 +8,7 @@
 #include "fuzz_check.h"
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/edit_script_json.h"
 
 namespace {
 
@@ -23,6 +24,8 @@ const ssv::TriangleMesh& fuzzMesh() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ssv;
   using namespace ssv::approx;
+  using ssv::io::editScriptToText;
+  using ssv::io::parseEditScript;
   const std::string text(reinterpret_cast<const char*>(data), size);
   const Result<EditScript> script = parseEditScript(text, "fuzz.edits.json");
   if (!script.ok()) {

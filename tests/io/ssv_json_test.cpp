@@ -57,7 +57,7 @@ ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
   if (seed % 4 < 2) f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125};
   f.stats = {{"seconds", 1.25}, {"ssvs", {{"point", 10}, {"line", 10}, {"rectangle", 10}}}, {"note", "ok"}};
   if (withMedialAxis) {
-    MedialAxisData m;
+    approx::MedialAxisData m;
     for (int i = 0; i < 40; ++i) {
       m.points.push_back(randomVec(rng));
       m.radius.push_back(std::abs(randomDouble(rng)));

@@ -7,12 +7,13 @@
 #include <fstream>
 #include <string>
 
+#include "../approx/side_camera.h"
 #include "ssv/approx/camera.h"
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/edit_script_json.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/ssv_json.h"
-#include "../approx/side_camera.h"
 #include "ssv_run.h"
 
 namespace ssv::viewer {
@@ -42,7 +43,7 @@ TEST(EditReplay, HeadlessReplayIsByteIdenticalToTheEditorSave) {
   const std::string off = dir() + "dumbbell.off";
   ASSERT_TRUE(io::writeMesh(off, makeDumbbell(1.0, 0.4, 2.0, 32)).ok());
   const std::string edits = dir() + "in.edits.json";
-  ASSERT_TRUE(approx::writeEditScript(edits, script()).ok());
+  ASSERT_TRUE(io::writeEditScript(edits, script()).ok());
   // The editor's save (headless: --save without --screenshot opens no window).
   const std::string saved = dir() + "session.ssv.json";
   ASSERT_EQ(run("edit " + off + " --components --edits " + edits + " --save -o " + saved), 0);
@@ -70,7 +71,7 @@ TEST(EditReplay, MedialBaseReplaysIdenticallyToo) {
   const std::string off = dir() + "dumbbell_m.off";
   ASSERT_TRUE(io::writeMesh(off, makeDumbbell(1.0, 0.4, 2.0, 24)).ok());
   const std::string edits = dir() + "m.edits.json";
-  ASSERT_TRUE(approx::writeEditScript(edits, {script()[0]}).ok());
+  ASSERT_TRUE(io::writeEditScript(edits, {script()[0]}).ok());
   const std::string saved = dir() + "m.ssv.json", replayed = dir() + "m_replayed.ssv.json";
   ASSERT_EQ(run("edit " + off + " --level coarse --edits " + edits + " --save -o " + saved), 0);
   ASSERT_EQ(run("approximate " + off + " --level coarse --edits " + dir() + "m.edits.json -o " + replayed + " -q"), 0);

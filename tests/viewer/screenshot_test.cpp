@@ -12,11 +12,12 @@
 
 #include "../approx/side_camera.h"
 #include "replay_fixture.h"
-#include "ssv_run.h"
 #include "ssv/approx/camera.h"
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/edit_script_json.h"
 #include "ssv/io/mesh_io.h"
+#include "ssv_run.h"
 
 namespace ssv::viewer {
 namespace {
@@ -119,8 +120,8 @@ TEST(Screenshot, EditorShowsProxiesLeftAndCutRegionsRight) {
   const approx::Camera cam = approx::test::sideCamera();
   const approx::EditScript script{{approx::EditOp::kCut, cam, {Vec2(0, -0.8), Vec2(0, 0.8)}}};
   const std::string edits = dir() + "cut.edits.json";
-  ASSERT_TRUE(approx::writeEditScript(edits, script).ok());
-  const std::string camArg = "'" + approx::cameraToJson(cam).dump() + "'";
+  ASSERT_TRUE(io::writeEditScript(edits, script).ok());
+  const std::string camArg = "'" + io::cameraToJson(cam).dump() + "'";
   const std::string png = dir() + "edit.png", out = dir() + "edited.ssv.json";
   ASSERT_EQ(run("edit " + off + " --components --edits " + edits + " --screenshot " + png +
                 " --size 800x400 --no-ui --save -o " + out + " --camera " + camArg),

@@ -10,6 +10,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "ssv/io/atomic_file.h"
+#include "ssv/io/edit_script_json.h"
 #include "ssv/viewer/app.h"
 
 namespace ssv::viewer {
@@ -251,7 +252,7 @@ Result<approx::Camera> parseCameraArgument(const std::string& text) {
   } catch (const std::exception& e) {
     return Result<approx::Camera>::failure("--camera: not a JSON camera object (" + std::string(e.what()) + ")");
   }
-  return approx::cameraFromJson(j, "--camera");
+  return io::cameraFromJson(j, "--camera");
 }
 
 }  // namespace ssv::viewer

@@ -15,6 +15,7 @@
 #include "ssv/approx/error.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/sketch.h"
+#include "ssv/io/edit_script_json.h"
 #include "ssv/io/gltf_export.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
@@ -32,7 +33,7 @@ using approx::Segmentation;
 struct State {
   Segmentation seg;
   std::vector<SSV> ssvs;
-  io::ApproximationError error;
+  approx::ApproximationError error;
   std::string message;
 };
 
@@ -136,7 +137,7 @@ class EditApp {
       resegmentBase();
     }
     if (!opt_.edits.empty()) {
-      auto script = approx::readEditScript(opt_.edits);
+      auto script = io::readEditScript(opt_.edits);
       if (!script) {
         *error = script.error();
         return false;
@@ -229,7 +230,7 @@ class EditApp {
       *error = edited.error();
       return false;
     }
-    approx::EditSource src;
+    io::EditSource src;
     src.meshPath = opt_.mesh;
     src.inputTriangles = inputTriangles_;
     src.inputVertices = inputVertices_;
@@ -237,7 +238,7 @@ class EditApp {
     src.baseName = baseName_;
     src.level = approx::segmentationLevelName(baseLevel_);
     src.maxSSVs = baseMaxSSVs_;
-    const io::ApproximationFile f = approx::editedApproximationFile(*edited, src);
+    const io::ApproximationFile f = io::editedApproximationFile(*edited, src);
     Status st = io::writeApproximation(output_, f);
     if (!st) {
       *error = st.error();
@@ -252,7 +253,7 @@ class EditApp {
       *error = st.error();
       return false;
     }
-    st = approx::writeEditScript(replaceSuffix(output_, ".edits.json"), history_.active());
+    st = io::writeEditScript(replaceSuffix(output_, ".edits.json"), history_.active());
     if (!st) {
       *error = st.error();
       return false;

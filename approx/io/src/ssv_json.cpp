@@ -361,7 +361,7 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
     f.error.iou = iou;
   }
   if (err->contains("union_epsilon")) {  // then all four union keys
-    UnionError u;
+    approx::UnionError u;
     if (std::string e = ck.number(*err, "union_epsilon", "error.union_epsilon", u.epsilon); failIf(e)) return R::failure(e);
     if (std::string e = ck.number(*err, "union_mesh_to_ssv", "error.union_mesh_to_ssv", u.meshToSsv); failIf(e)) return R::failure(e);
     if (std::string e = ck.number(*err, "union_ssv_to_mesh", "error.union_ssv_to_mesh", u.ssvToMesh); failIf(e)) return R::failure(e);
@@ -374,7 +374,7 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   }
   if (auto ma = j.find("medial_axis"); ma != j.end()) {
     if (!ma->is_object()) return R::failure(ck.err("medial_axis", "must be an object"));
-    MedialAxisData m;
+    approx::MedialAxisData m;
     const json *pts = nullptr, *rad = nullptr, *reg = nullptr;
     if (std::string e = ck.array(*ma, "points", "medial_axis.points", pts); failIf(e)) return R::failure(e);
     if (std::string e = ck.array(*ma, "radius", "medial_axis.radius", rad); failIf(e)) return R::failure(e);

@@ -11,9 +11,9 @@
 #include "ssv/approx/fit.h"
 #include "ssv/approx/machined.h"
 #include "ssv/approx/medial_segmentation.h"
+#include "ssv/approx/segmentation.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
-#include "ssv/io/ssv_json.h"
 
 namespace ssv::approx {
 
@@ -58,9 +58,9 @@ struct ApproximateResult {
   std::vector<SSV> ssvs;
   std::vector<int> triangleRegion;  ///< index into ssvs per triangle
   std::vector<FitResult> fits;      ///< per SSV: PCA data and fit diagnostics
-  io::ApproximationError error;
+  ApproximationError error;
   /// kMedial: the medial points with their region labels (for the file's "medial_axis").
-  std::optional<io::MedialAxisData> medialAxis;
+  std::optional<MedialAxisData> medialAxis;
   /// The decomposition kept: "medial", "components", "kmeans", "slabs", "sections" (kAuto,
   /// kSlabs; with "+edit" when editAgainstUnion or repairFarthest added or removed SSVs), or
   /// the method's name.

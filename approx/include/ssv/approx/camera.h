@@ -6,8 +6,6 @@
 /// viewport centre — the OpenGL convention. `ndcFromViewport` converts from [0, 1]² viewport
 /// coordinates whose origin is the TOP-left corner (window/mouse convention, y down).
 
-#include <nlohmann/json.hpp>
-
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/types.h"
 
@@ -54,11 +52,5 @@ struct Camera {
 Vec2 ndcFromViewport(const Vec2& viewport01);
 /// NDC → [0,1]² viewport coordinates (origin top-left).
 Vec2 viewportFromNdc(const Vec2& ndc);
-
-/// {"eye":[x,y,z],"target":[..],"up":[..],"fovy_deg":f,"aspect":a,"near":n,"far":f}.
-nlohmann::json cameraToJson(const Camera& camera);
-/// Parses the object written by cameraToJson (missing optional keys keep defaults; eye and
-/// target are required). Errors name `where` and the field.
-Result<Camera> cameraFromJson(const nlohmann::json& j, const std::string& where);
 
 }  // namespace ssv::approx

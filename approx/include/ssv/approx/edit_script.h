@@ -1,18 +1,16 @@
 #pragma once
 /// \file
-/// Sketch edits as data (Kim et al. §5): {"op":"cut"|"merge","camera":{...},"stroke":[[x,y],...]}
-/// with the stroke in the camera's NDC (see camera.h). Extension for hybrid segmentation
-/// (§5.3): {"op":"grow","level":"tight"|"balanced"|"coarse","max_ssvs":N,"grid":G} runs the
+/// Sketch edits as data (Kim et al. §5): a cut or a merge is a camera and a stroke in the
+/// camera's NDC (see camera.h). Extension for hybrid segmentation (§5.3): a grow edit runs the
 /// automatic medial-axis segmentation at that point of the script, respecting earlier cuts
-/// (growRespectingCuts), so "cut, then grow" is replayable data as well. An edit script is a JSON list of edits;
+/// (growRespectingCuts), so "cut, then grow" is replayable data as well. An edit script is a
+/// list of edits (its file format: ssv/io/edit_script_json.h);
 /// applying a script to a segmentation is deterministic, so `ssv approximate MESH --edits F` and
 /// the interactive editor give the same result. Undo/redo is a cursor into the list
 /// (EditHistory).
 
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ssv/approx/camera.h"
 #include "ssv/approx/error.h"
@@ -22,7 +20,6 @@
 #include "ssv/approx/sketch.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
-#include "ssv/io/ssv_json.h"
 
 namespace ssv::approx {
 
@@ -40,18 +37,6 @@ struct Edit {
 };
 
 using EditScript = std::vector<Edit>;
-
-nlohmann::json editToJson(const Edit& edit);
-nlohmann::json editScriptToJson(const EditScript& script);
-/// Deterministic text (2-space indent, shortest round-trip numbers, trailing newline).
-std::string editScriptToText(const EditScript& script);
-/// Parses one edit; errors name `where` (e.g. "edits.json: edit 3") and the field.
-Result<Edit> editFromJson(const nlohmann::json& j, const std::string& where);
-/// Parses a JSON list of edits; errors name `path`.
-Result<EditScript> parseEditScript(const std::string& text, const std::string& path);
-Result<EditScript> readEditScript(const std::string& path);
-/// Writes atomically.
-Status writeEditScript(const std::string& path, const EditScript& script);
 
 struct EditOptions {
   CutOptions cut;
@@ -127,7 +112,7 @@ EditBase makeEditBase(const TriangleMesh& mesh, const EditBaseOptions& options);
 struct EditedApproximation {
   Segmentation segmentation;
   std::vector<SSV> ssvs;             ///< fitSSV per region, label order
-  io::ApproximationError error;      ///< computeError with the given ErrorOptions
+  ApproximationError error;          ///< computeError with the given ErrorOptions
   std::vector<EditOutcome> outcomes; ///< one per edit
   int edits = 0;                     ///< edits replayed
 };
@@ -141,26 +126,6 @@ Result<EditedApproximation> approximateWithEdits(const TriangleMesh& mesh, const
                                                  const EditOptions& options = {},
                                                  const FitOptions& fit = {},
                                                  const ErrorOptions& error = {});
-
-/// Where the edited (prepared) mesh came from, for the .ssv.json.
-struct EditSource {
-  std::string meshPath;           ///< recorded as the file's source
-  int inputTriangles = 0;         ///< triangles / vertices of the mesh as read
-  int inputVertices = 0;
-  std::vector<int> originalTriangle;  ///< prepared triangle → input triangle (empty = identity)
-  std::string baseName;           ///< EditBase::name
-  std::string level = "balanced";  ///< stats only
-  int maxSSVs = 0;                 ///< stats only
-};
-
-/// The .ssv.json content of an edited approximation: SSVs, error, medial points, one region
-/// per INPUT triangle (input triangles dropped by prepareMesh take the region of the closest
-/// lower-numbered kept one, else 0), stats {"method":"edit","base","level","max_ssvs","edits"}.
-io::ApproximationFile editedApproximationFile(const EditedApproximation& edited, const EditSource& source);
-
-/// Deterministic JSON text of a segmentation (labels, medial points, neighbours) for
-/// comparisons and debugging.
-std::string segmentationToJsonText(const Segmentation& segmentation);
 
 /// Undo/redo as a cursor into an edit list: edits [0, cursor) are active.
 class EditHistory {

@@ -4,13 +4,33 @@
 /// Hausdorff distance and (optionally) volume IoU.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "ssv/geometry/ssv.h"
 #include "ssv/geometry/triangle_mesh.h"
-#include "ssv/io/ssv_json.h"
 
 namespace ssv::approx {
+
+/// The union error: the mesh surface M against the surface ∂U of the union U of the SSVs, in
+/// mesh units. See computeError for how each term is sampled.
+struct UnionError {
+  double epsilon = 0.0;    ///< ½(meshToSsv + ssvToMesh)
+  double meshToSsv = 0.0;  ///< mean distance of the mesh vertices to ∂U
+  double ssvToMesh = 0.0;  ///< mean distance of samples on ∂U to M
+  double hausdorff = 0.0;  ///< max of both directions (two-sided Hausdorff, sampled)
+};
+
+/// The error of an approximation (computeError), mesh units.
+struct ApproximationError {
+  double epsilon = 0.0;    ///< ½(ε₁+ε₂), eq. (2)
+  double epsilon1 = 0.0;   ///< eq. (3): mean |d_i − r| of vertices to their SSV
+  double epsilon2 = 0.0;   ///< eq. (4): mean distance of SSV samples to nearest region vertex
+  double hausdorff = 0.0;  ///< two-sided Hausdorff between mesh vertices/samples and SSVs
+  double bboxDiagonal = 0.0;
+  std::optional<double> iou;             ///< volume IoU of the SSV union vs the mesh interior
+  std::optional<UnionError> unionError;  ///< when ErrorOptions::computeUnion is set
+};
 
 struct ErrorOptions {
   /// Surface samples per SSV for ε₂ and Hausdorff, scaled by area; at least minSamples each.
@@ -20,7 +40,7 @@ struct ErrorOptions {
   bool computeIoU = false;
   int iouGrid = 128;  ///< voxels along the longest bbox axis for the IoU
   bool computeHausdorff = true;
-  bool computeUnion = true;  ///< the union error (issue 21), `unionError`
+  bool computeUnion = true;  ///< fill ApproximationError::unionError
   /// Samples per SSV in the union mean (every k-th of the ε₂ samples, k the smallest stride
   /// that leaves at most this many); the Hausdorff maximum still sees all of them.
   int unionSamplesPerSSV = 1000;
@@ -65,8 +85,8 @@ bool iouAvailable();
 ///     `hausdorff`). The score the pipeline's candidate decompositions are ranked by.
 /// - iou: only when computeIoU is set: volumeIoU (voxelize.h) on an iouGrid grid.
 /// - bboxDiagonal: of the mesh; divide by it for the relative numbers.
-io::ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                                    const std::vector<int>& triangleRegion,
-                                    const ErrorOptions& options = {});
+ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
+                                const std::vector<int>& triangleRegion,
+                                const ErrorOptions& options = {});
 
 }  // namespace ssv::approx

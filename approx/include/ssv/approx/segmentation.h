@@ -16,6 +16,13 @@ struct MedialPoint {
   int region = -1;               ///< region label, −1 = unassigned
 };
 
+/// Labelled medial points as parallel arrays (the `.ssv.json` "medial_axis" object).
+struct MedialAxisData {
+  std::vector<Vec3> points;    ///< mesh units
+  std::vector<double> radius;  ///< medial-ball radius per point
+  std::vector<int> region;     ///< SSV index per point, −1 = unassigned
+};
+
 struct Segmentation {
   std::vector<int> triangleRegion;  ///< region label per triangle, 0..regionCount−1
   int regionCount = 0;

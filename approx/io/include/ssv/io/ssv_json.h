@@ -17,46 +17,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ssv/approx/error.h"
+#include "ssv/approx/segmentation.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/ssv.h"
 
 namespace ssv::io {
 
-/// The union-based error (issue 21): the mesh surface M against the surface ∂U of the union U
-/// of the SSVs, in mesh units. See ssv::approx::computeError for how each term is sampled.
-struct UnionError {
-  double epsilon = 0.0;    ///< ½(meshToSsv + ssvToMesh)
-  double meshToSsv = 0.0;  ///< mean distance of the mesh vertices to ∂U
-  double ssvToMesh = 0.0;  ///< mean distance of samples on ∂U to M
-  double hausdorff = 0.0;  ///< max of both directions (two-sided Hausdorff, sampled)
-};
-
-struct ApproximationError {
-  double epsilon = 0.0;    ///< ½(ε₁+ε₂), eq. (2)
-  double epsilon1 = 0.0;   ///< eq. (3): mean |d_i − r| of vertices to their SSV
-  double epsilon2 = 0.0;   ///< eq. (4): mean distance of SSV samples to nearest region vertex
-  double hausdorff = 0.0;  ///< two-sided Hausdorff between mesh vertices/samples and SSVs
-  double bboxDiagonal = 0.0;
-  std::optional<double> iou;  ///< volume IoU of the SSV union vs the mesh interior
-  /// "union_*" keys; absent in files written before issue 21.
-  std::optional<UnionError> unionError;
-};
-
-struct MedialAxisData {
-  std::vector<Vec3> points;
-  std::vector<double> radius;
-  std::vector<int> region;
-};
-
+/// The contents of one `.ssv.json` file.
 struct ApproximationFile {
   std::string sourcePath;
   int sourceTriangles = 0;
   int sourceVertices = 0;
   std::vector<SSV> ssvs;
   std::vector<int> triangleRegion;  ///< one per input triangle, index into ssvs
-  ApproximationError error;
+  approx::ApproximationError error;
   nlohmann::json stats = nlohmann::json::object();
-  std::optional<MedialAxisData> medialAxis;
+  std::optional<approx::MedialAxisData> medialAxis;
 };
 
 /// Serialises to the version-1 JSON text (deterministic: fixed key order, shortest round-trip
