@@ -1,7 +1,6 @@
 // The approximation pipeline: regions (components / given / k-means / medial) → one SSV per
-// region (fitSSV) → error (computeError).
+// region (fitSSV) → (kAuto, kSlabs) the automatic stage (auto_method.h) → error (computeError).
 #include "ssv/approx/approximate.h"
-#include "ssv/approx/parallel.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +8,8 @@
 #include <ctime>
 #include <limits>
 #include <string>
+
+#include "ssv/approx/parallel.h"
 
 namespace ssv::approx {
 
@@ -26,108 +27,203 @@ const char* methodName(RegionMethod m) {
 
 namespace {
 
-/// One SSV per region (plain fits, no medial prior), regions given as labels 0..count−1.
-std::vector<FitResult> fitRegions(const TriangleMesh& mesh, const std::vector<int>& labels,
-                                  int count, const FitOptions& fit, int threads) {
-  std::vector<std::vector<int>> regions(static_cast<std::size_t>(count));
-  for (std::size_t t = 0; t < labels.size(); ++t)
-    regions[static_cast<std::size_t>(labels[t])].push_back(static_cast<int>(t));
-  std::vector<FitResult> fits(static_cast<std::size_t>(count));
-  parallelRows(count, threads,
-               [&](int j) { fits[std::size_t(j)] = fitSSV(mesh, regions[std::size_t(j)], fit); });
+/// Stage progress on stderr (when enabled), prefixed by the wall and process CPU time (all
+/// threads) since construction. Never part of any output file.
+class StageLog {
+ public:
+  explicit StageLog(bool enabled) : enabled_(enabled) {}
+  template <typename... Args>
+  void operator()(const char* fmt, Args... args) const {
+    if (!enabled_) return;
+    std::fprintf(stderr, "[ssv approximate %6.2fs wall %6.2fs cpu] ",
+                 std::chrono::duration<double>(Clock::now() - start_).count(),
+                 double(std::clock() - cpuStart_) / CLOCKS_PER_SEC);
+    if constexpr (sizeof...(args) == 0) {
+      std::fputs(fmt, stderr);  // no arguments: not a format (clang's -Wformat-security)
+    } else {
+      std::fprintf(stderr, fmt, args...);
+    }
+    std::fprintf(stderr, "\n");
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_;
+  Clock::time_point start_ = Clock::now();
+  std::clock_t cpuStart_ = std::clock();
+};
+
+/// The regions of the first stage: one label per triangle in 0..count−1, and the medial points
+/// that are the fits' prior (kMedial / kAuto, or kGiven with givenMedial).
+struct Regions {
+  std::vector<int> labels;
+  int count = 0;
+  std::vector<MedialPoint> medialPoints;     ///< region labels in 0..count−1
+  std::optional<MedialAxisData> medialAxis;  ///< kMedial / kAuto: for the file's "medial_axis"
+};
+
+/// kGiven: the caller's labels compacted in order of first appearance, with the given medial
+/// points relabelled to match (points of absent labels dropped).
+Result<Regions> givenRegions(const TriangleMesh& mesh, const ApproximateOptions& options) {
+  if (options.givenRegions.size() != mesh.triangles.size()) {
+    return Result<Regions>::failure("regions: " + std::to_string(options.givenRegions.size()) +
+                                    " labels for " + std::to_string(mesh.triangles.size()) +
+                                    " triangles");
+  }
+  Regions r;
+  r.labels = options.givenRegions;
+  int maxLabel = -1;
+  for (std::size_t t = 0; t < r.labels.size(); ++t) {
+    if (r.labels[t] < 0) {
+      return Result<Regions>::failure("regions: negative label " + std::to_string(r.labels[t]) +
+                                      " at triangle " + std::to_string(t));
+    }
+    maxLabel = std::max(maxLabel, r.labels[t]);
+  }
+  std::vector<int> relabel(static_cast<std::size_t>(maxLabel) + 1, -1);
+  for (int& l : r.labels) {
+    int& m = relabel[static_cast<std::size_t>(l)];
+    if (m < 0) m = r.count++;
+    l = m;
+  }
+  for (MedialPoint p : options.givenMedial) {
+    if (p.region < 0 || p.region > maxLabel || relabel[std::size_t(p.region)] < 0) continue;
+    p.region = relabel[std::size_t(p.region)];
+    r.medialPoints.push_back(p);
+  }
+  return r;
+}
+
+/// kMedial / kAuto: the medial-axis segmentation (§4) and its labelled medial points.
+Result<Regions> medialRegions(const TriangleMesh& mesh, const ApproximateOptions& options) {
+  MedialSegmentationOptions mo = options.medial;
+  mo.progress = mo.progress || options.progress;
+  mo.stage = MedialStage::kFull;
+  Result<MedialSegmentationResult> seg = segmentMedial(mesh, mo);
+  if (!seg.ok()) return Result<Regions>::failure(seg.error());
+  Regions r;
+  r.labels = seg->segmentation.triangleRegion;
+  r.count = seg->segmentation.regionCount;
+  if (r.labels.size() != mesh.triangles.size() || r.count < 1)
+    return Result<Regions>::failure("medial segmentation returned no regions");
+  r.medialPoints = seg->segmentation.medial;
+  MedialAxisData ma;
+  for (const MedialPoint& p : seg->segmentation.medial) {
+    ma.points.push_back(p.position);
+    ma.radius.push_back(p.radius);
+    ma.region.push_back(p.region);
+  }
+  r.medialAxis = std::move(ma);
+  return r;
+}
+
+/// Stage 1: the regions of `options.method` (kSlabs: one region, replaced by the auto stage).
+Result<Regions> segmentRegions(const TriangleMesh& mesh, const ApproximateOptions& options,
+                               const StageLog& log) {
+  Regions r;
+  switch (options.method) {
+    case RegionMethod::kComponents:
+      r.labels = connectedComponents(mesh, &r.count);
+      return r;
+    case RegionMethod::kGiven:
+      return givenRegions(mesh, options);
+    case RegionMethod::kKMeans:
+      if (options.clusters < 1) {
+        return Result<Regions>::failure("kmeans: clusters must be at least 1, got " +
+                                        std::to_string(options.clusters));
+      }
+      log("k-means: %d clusters", options.clusters);
+      r.labels = kMeansRegions(mesh, options.clusters, options.seed);
+      for (int l : r.labels) r.count = std::max(r.count, l + 1);
+      return r;
+    case RegionMethod::kSlabs:
+      r.labels.assign(mesh.triangles.size(), 0);
+      r.count = 1;
+      return r;
+    case RegionMethod::kAuto:
+    case RegionMethod::kMedial:
+      return medialRegions(mesh, options);
+  }
+  return r;
+}
+
+/// Stage 2: one SSV per region (fitSSV), region j's medial points its prior. Regions are fitted
+/// in parallel, one task per fit: a region with a medial prior is two independent fits (with
+/// and without the prior, fitComparesMedial), combined afterwards; larger regions first, so the
+/// biggest fits do not start last. Every fit is a pure function of its inputs: the result does
+/// not depend on `threads`.
+std::vector<FitResult> fitAllRegions(const TriangleMesh& mesh, const Regions& r,
+                                     const FitOptions& fit, int threads) {
+  const int n = r.count;
+  std::vector<std::vector<int>> regions(static_cast<std::size_t>(n));
+  for (std::size_t t = 0; t < r.labels.size(); ++t)
+    regions[static_cast<std::size_t>(r.labels[t])].push_back(static_cast<int>(t));
+  std::vector<MedialBalls> balls(static_cast<std::size_t>(n));
+  for (const MedialPoint& p : r.medialPoints) {
+    if (p.region < 0 || p.region >= n) continue;
+    balls[std::size_t(p.region)].centers.push_back(p.position);
+    balls[std::size_t(p.region)].radii.push_back(p.radius);
+  }
+  struct Task {
+    int region;
+    bool prior;  // the fit with the medial prior (or the only fit)
+  };
+  std::vector<Task> tasks;
+  std::vector<char> split(static_cast<std::size_t>(n), 0);
+  for (int j = 0; j < n; ++j) {
+    split[std::size_t(j)] = fitComparesMedial(balls[std::size_t(j)], fit) ? 1 : 0;
+    tasks.push_back({j, true});
+    if (split[std::size_t(j)]) tasks.push_back({j, false});
+  }
+  std::stable_sort(tasks.begin(), tasks.end(), [&](const Task& a, const Task& b) {
+    return regions[std::size_t(a.region)].size() > regions[std::size_t(b.region)].size();
+  });
+  FitOptions inner = fit;
+  inner.medialTolerance = std::numeric_limits<double>::infinity();
+  std::vector<FitResult> fits(static_cast<std::size_t>(n)), without(static_cast<std::size_t>(n));
+  parallelRows(int(tasks.size()), threads, [&](int i) {
+    const Task& t = tasks[std::size_t(i)];
+    const std::size_t j = std::size_t(t.region);
+    if (!split[j])
+      fits[j] = fitSSV(mesh, regions[j], balls[j], fit);
+    else if (t.prior)
+      fits[j] = fitSSV(mesh, regions[j], balls[j], inner);
+    else
+      without[j] = fitSSV(mesh, regions[j], MedialBalls{}, inner);
+  });
+  for (int j = 0; j < n; ++j)
+    if (split[std::size_t(j)])
+      fits[std::size_t(j)] =
+          chooseMedialFit(std::move(fits[std::size_t(j)]), std::move(without[std::size_t(j)]), fit);
   return fits;
 }
 
-Decomposition candidateOf(const char* name, const std::vector<FitResult>& fits,
-                          std::vector<int> labels) {
-  Decomposition c;
-  c.name = name;
-  for (const FitResult& f : fits) c.ssvs.push_back(f.ssv);
-  c.triangleRegion = std::move(labels);
-  return c;
-}
-
-/// kAuto / kSlabs: the candidate decompositions of machined parts (machined.h), scored by the
-/// union error; replaces res's SSVs, regions and fits by the winner's. `res` holds the medial
-/// result for kAuto and nothing for kSlabs.
-void chooseMachined(const TriangleMesh& mesh, const ApproximateOptions& options,
-                    ApproximateResult* res) {
-  const int threads = options.medial.threads;
-  const MachinedOptions& mo = options.machined;
-  std::vector<Decomposition> cands;
-  const bool autoMethod = options.method == RegionMethod::kAuto;
-  if (autoMethod) cands.push_back(candidateOf("medial", res->fits, res->triangleRegion));
-  int componentCount = 0;
-  const std::vector<int> components = connectedComponents(mesh, &componentCount);
-  const std::vector<FitResult> componentFits =
-      fitRegions(mesh, components, componentCount, options.fit, threads);
-  const int budget = options.medial.maxSSVs > 0 ? options.medial.maxSSVs : mo.maxSSVs;
-  if (autoMethod) {
-    cands.push_back(candidateOf("components", componentFits, components));
-    std::vector<int> km = kMeansRegions(mesh, int(res->ssvs.size()), options.seed);
-    const int kmCount = compactLabels(km);
-    FitOptions line = options.fit;
-    line.forceKind = static_cast<int>(SSVKind::kLine);
-    cands.push_back(candidateOf("kmeans", fitRegions(mesh, km, kmCount, line, threads), km));
+/// Stage 3 (kAuto on a machined part, kSlabs): the automatic stage on the fitted regions;
+/// replaces res's SSVs, regions and fits by the kept decomposition's (the medial axis goes
+/// unless the medial regions are kept).
+void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options,
+                  ApproximateResult* res) {
+  AutoMethodInput in;
+  in.diagonal = mesh.bounds().diagonal();
+  in.components = connectedComponents(mesh, &in.componentCount);
+  if (options.method == RegionMethod::kAuto) {
+    in.medialFits = res->fits;
+    in.medialRegions = res->triangleRegion;
   }
-  std::vector<Mat3> pcaFrames;
-  for (const FitResult& f : componentFits) pcaFrames.push_back(f.axes);
-  for (Decomposition& c : slabDecompositions(mesh, components, componentCount, pcaFrames,
-                                             std::max(budget, componentCount)))
-    cands.push_back(std::move(c));
-  const UnionScorer scorer(mesh, mo.score);
-  parallelRows(int(cands.size()), threads, [&](int i) {
-    cands[std::size_t(i)].score = scorer.score(cands[std::size_t(i)].ssvs);
-  });
-  // kSlabs keeps only slab stacks (components' fits were only for their frames).
-  int winner = pickDecomposition(cands, mesh.bounds().diagonal(), mo);
-  // The k-means baseline at the winner's count too, when that differs from the medial count.
-  if (autoMethod && cands[std::size_t(winner)].ssvs.size() != res->ssvs.size() &&
-      cands[std::size_t(winner)].name != "components") {
-    std::vector<int> km =
-        kMeansRegions(mesh, int(cands[std::size_t(winner)].ssvs.size()), options.seed);
-    const int kmCount = compactLabels(km);
-    FitOptions line = options.fit;
-    line.forceKind = static_cast<int>(SSVKind::kLine);
-    Decomposition c = candidateOf("kmeans", fitRegions(mesh, km, kmCount, line, threads), km);
-    c.score = scorer.score(c.ssvs);
-    if (c.score.score < cands[std::size_t(winner)].score.score) {
-      cands.push_back(std::move(c));
-      winner = int(cands.size()) - 1;
-    }
-  }
-  Decomposition& win = cands[std::size_t(winner)];
-  int edits = 0;
-  // The pool: the SSVs of the other kinds of candidate (medial, components, k-means).
-  std::vector<SSV> pool;
-  for (const Decomposition& c : cands)
-    if (c.name != "slabs" && c.name != "sections" && &c != &win)
-      pool.insert(pool.end(), c.ssvs.begin(), c.ssvs.end());
-  if (mo.editMoves > 0)
-    win.ssvs = editAgainstUnion(scorer, std::move(win.ssvs), pool, std::max(budget, componentCount),
-                                &win.score, mo.editMoves, threads, &edits);
-  win.ssvs = refineAgainstUnion(scorer, std::move(win.ssvs), &win.score, mo.refinePasses);
-  int repairs = 0;  // SSVs the repair added or removed: an edit too
-  if (mo.repairRounds > 0)
-    win.ssvs = repairFarthest(scorer, std::move(win.ssvs), pool, std::max(budget, componentCount),
-                              &win.score, mesh.bounds().diagonal(), mo.repairWeight,
-                              mo.repairRounds, threads, &repairs);
-  edits += repairs;
-  if (edits > 0) {  // edited: regions from the nearest SSV
-    win.triangleRegion.clear();
-    win.name += "+edit";
-  }
-  res->decomposition = win.name;
-  if (autoMethod && win.name == "medial") {
-    res->ssvs = win.ssvs;  // the medial regions, fits and axis stay
-    for (std::size_t j = 0; j < res->fits.size(); ++j) res->fits[j].ssv = win.ssvs[j];
+  in.budget = options.medial.maxSSVs > 0 ? options.medial.maxSSVs : options.autoMethod.maxSSVs;
+  in.fit = options.fit;
+  in.seed = options.seed;
+  in.threads = options.medial.threads;
+  AutoMethodResult kept = chooseDecomposition(mesh, in, options.autoMethod);
+  res->decomposition = kept.name;
+  res->ssvs = kept.ssvs;
+  if (kept.medialRegionsKept) {
+    for (std::size_t j = 0; j < res->fits.size(); ++j) res->fits[j].ssv = kept.ssvs[j];
     return;
   }
-  if (win.triangleRegion.empty()) win.triangleRegion = nearestSSVRegions(mesh, win.ssvs);
-  res->ssvs = win.ssvs;
-  res->triangleRegion = win.triangleRegion;
+  res->triangleRegion = std::move(kept.triangleRegion);
   res->fits.clear();
-  for (const SSV& s : win.ssvs) {
+  for (const SSV& s : kept.ssvs) {
     FitResult f;
     f.ssv = s;
     res->fits.push_back(f);
@@ -138,188 +234,42 @@ void chooseMachined(const TriangleMesh& mesh, const ApproximateOptions& options,
 }  // namespace
 
 Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const std::clock_t cpuStart = std::clock();
-  auto progress = [&](const char* fmt, auto... args) {
-    if (!options.progress) return;
-    // Elapsed wall time and process CPU time (all threads) since the call started.
-    std::fprintf(stderr, "[ssv approximate %6.2fs wall %6.2fs cpu] ",
-                 std::chrono::duration<double>(Clock::now() - start).count(),
-                 double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
-    if constexpr (sizeof...(args) == 0) {
-      std::fputs(fmt, stderr);  // no arguments: not a format (clang's -Wformat-security)
-    } else {
-      std::fprintf(stderr, fmt, args...);
-    }
-    std::fprintf(stderr, "\n");
-  };
+  const auto start = std::chrono::steady_clock::now();
+  const StageLog log(options.progress);
   if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
-
-  std::vector<int> labels;
-  int regionCount = 0;
-  std::optional<MedialAxisData> medialAxis;
-  // Medial points with region labels (kMedial, or kGiven with givenMedial): the fits' prior.
-  std::vector<MedialPoint> medialPoints;
-  switch (options.method) {
-    case RegionMethod::kComponents:
-      labels = connectedComponents(mesh, &regionCount);
-      break;
-    case RegionMethod::kGiven: {
-      if (options.givenRegions.size() != mesh.triangles.size()) {
-        return Result<ApproximateResult>::failure(
-            "regions: " + std::to_string(options.givenRegions.size()) + " labels for " +
-            std::to_string(mesh.triangles.size()) + " triangles");
-      }
-      labels = options.givenRegions;
-      int maxLabel = -1;
-      for (std::size_t t = 0; t < labels.size(); ++t) {
-        if (labels[t] < 0) {
-          return Result<ApproximateResult>::failure("regions: negative label " +
-                                                    std::to_string(labels[t]) + " at triangle " +
-                                                    std::to_string(t));
-        }
-        maxLabel = std::max(maxLabel, labels[t]);
-      }
-      // Map of the given labels to compacted ones, for the medial points.
-      std::vector<int> relabel(static_cast<std::size_t>(maxLabel) + 1, -1);
-      regionCount = 0;
-      for (int& l : labels) {
-        int& m = relabel[static_cast<std::size_t>(l)];
-        if (m < 0) m = regionCount++;
-        l = m;
-      }
-      for (MedialPoint p : options.givenMedial) {
-        if (p.region < 0 || p.region > maxLabel || relabel[std::size_t(p.region)] < 0) continue;
-        p.region = relabel[std::size_t(p.region)];
-        medialPoints.push_back(p);
-      }
-      break;
-    }
-    case RegionMethod::kKMeans: {
-      if (options.clusters < 1) {
-        return Result<ApproximateResult>::failure("kmeans: clusters must be at least 1, got " +
-                                                  std::to_string(options.clusters));
-      }
-      progress("k-means: %d clusters", options.clusters);
-      labels = kMeansRegions(mesh, options.clusters, options.seed);
-      regionCount = 0;
-      for (int l : labels) regionCount = std::max(regionCount, l + 1);
-      break;
-    }
-    case RegionMethod::kSlabs:  // no regions of its own: chooseMachined below
-      labels.assign(mesh.triangles.size(), 0);
-      regionCount = 1;
-      break;
-    case RegionMethod::kAuto:
-    case RegionMethod::kMedial: {
-      MedialSegmentationOptions mo = options.medial;
-      mo.progress = mo.progress || options.progress;
-      mo.stage = MedialStage::kFull;
-      Result<MedialSegmentationResult> seg = segmentMedial(mesh, mo);
-      if (!seg.ok()) return Result<ApproximateResult>::failure(seg.error());
-      labels = seg->segmentation.triangleRegion;
-      regionCount = seg->segmentation.regionCount;
-      if (labels.size() != mesh.triangles.size() || regionCount < 1) {
-        return Result<ApproximateResult>::failure("medial segmentation returned no regions");
-      }
-      medialPoints = seg->segmentation.medial;
-      MedialAxisData ma;
-      for (const MedialPoint& p : seg->segmentation.medial) {
-        ma.points.push_back(p.position);
-        ma.radius.push_back(p.radius);
-        ma.region.push_back(p.region);
-      }
-      medialAxis = std::move(ma);
-      break;
-    }
-  }
-
-  // Triangles per region, in triangle order.
-  std::vector<std::vector<int>> regions(static_cast<std::size_t>(regionCount));
-  for (std::size_t t = 0; t < labels.size(); ++t) {
-    regions[static_cast<std::size_t>(labels[t])].push_back(static_cast<int>(t));
-  }
-
+  Result<Regions> regions = segmentRegions(mesh, options, log);
+  if (!regions) return Result<ApproximateResult>::failure(regions.error());
   ApproximateResult res;
-  res.triangleRegion = labels;
-  res.medialAxis = std::move(medialAxis);
+  res.triangleRegion = regions->labels;
+  res.medialAxis = std::move(regions->medialAxis);
   FitOptions fit = options.fit;
   // The baseline is "one PCA capsule per cluster" with the same fitting.
-  if (options.method == RegionMethod::kKMeans && fit.forceKind < 0) {
+  if (options.method == RegionMethod::kKMeans && fit.forceKind < 0)
     fit.forceKind = static_cast<int>(SSVKind::kLine);
-  }
-  // Each region's medial balls (its prior; empty for the other methods).
-  std::vector<MedialBalls> balls(static_cast<std::size_t>(regionCount));
-  for (const MedialPoint& p : medialPoints) {
-    if (p.region < 0 || p.region >= regionCount) continue;
-    balls[std::size_t(p.region)].centers.push_back(p.position);
-    balls[std::size_t(p.region)].radii.push_back(p.radius);
-  }
-  progress("fitting %d region(s)", regionCount);
-  // Regions are fitted in parallel; every fit is a pure function of its inputs, so the output
-  // does not depend on the thread count.
-  res.fits.resize(static_cast<std::size_t>(regionCount));
+  log("fitting %d region(s)", regions->count);
   const bool medialThreads =
       options.method == RegionMethod::kMedial || options.method == RegionMethod::kAuto;
-  const int threads = medialThreads ? options.medial.threads : 0;
-  {
-    // One task per fit: a region with a medial prior is two independent fits (with and
-    // without the prior, fitComparesMedial), combined afterwards. Larger regions first, so
-    // that the biggest fits do not start last.
-    struct Task {
-      int region;
-      bool prior;  // the fit with the medial prior (or the only fit)
-    };
-    std::vector<Task> tasks;
-    std::vector<char> split(static_cast<std::size_t>(regionCount), 0);
-    for (int j = 0; j < regionCount; ++j) {
-      split[std::size_t(j)] = fitComparesMedial(balls[std::size_t(j)], fit) ? 1 : 0;
-      tasks.push_back({j, true});
-      if (split[std::size_t(j)]) tasks.push_back({j, false});
-    }
-    std::stable_sort(tasks.begin(), tasks.end(), [&](const Task& a, const Task& b) {
-      return regions[std::size_t(a.region)].size() > regions[std::size_t(b.region)].size();
-    });
-    FitOptions inner = fit;
-    inner.medialTolerance = std::numeric_limits<double>::infinity();
-    std::vector<FitResult> without(static_cast<std::size_t>(regionCount));
-    parallelRows(int(tasks.size()), threads, [&](int i) {
-      const Task& t = tasks[std::size_t(i)];
-      const std::size_t j = std::size_t(t.region);
-      if (!split[j]) {
-        res.fits[j] = fitSSV(mesh, regions[j], balls[j], fit);
-      } else if (t.prior) {
-        res.fits[j] = fitSSV(mesh, regions[j], balls[j], inner);
-      } else {
-        without[j] = fitSSV(mesh, regions[j], MedialBalls{}, inner);
-      }
-    });
-    for (int j = 0; j < regionCount; ++j)
-      if (split[std::size_t(j)])
-        res.fits[std::size_t(j)] = chooseMedialFit(std::move(res.fits[std::size_t(j)]),
-                                                   std::move(without[std::size_t(j)]), fit);
-  }
+  res.fits = fitAllRegions(mesh, *regions, fit, medialThreads ? options.medial.threads : 0);
   for (const FitResult& f : res.fits) res.ssvs.push_back(f.ssv);
   res.decomposition = methodName(options.method);
   if (options.method == RegionMethod::kAuto) {
     res.planarFraction = planarPatchFraction(mesh);
-    if (res.planarFraction >= options.machined.minPlanarFraction) {
-      progress("machined part (planar fraction %.2f): scoring candidate decompositions",
-               res.planarFraction);
-      chooseMachined(mesh, options, &res);
-      progress("kept %s: %d SSVs", res.decomposition.c_str(), int(res.ssvs.size()));
+    if (res.planarFraction >= options.autoMethod.minPlanarFraction) {
+      log("machined part (planar fraction %.2f): scoring candidate decompositions",
+          res.planarFraction);
+      runAutoStage(mesh, options, &res);
+      log("kept %s: %d SSVs", res.decomposition.c_str(), int(res.ssvs.size()));
     } else {
       res.decomposition = "medial";
     }
   } else if (options.method == RegionMethod::kSlabs) {
-    progress("scoring slab stacks");
-    chooseMachined(mesh, options, &res);
+    log("scoring slab stacks");
+    runAutoStage(mesh, options, &res);
   }
-  progress("error (%d samples per SSV)", options.error.samplesPerSSV);
+  log("error (%d samples per SSV)", options.error.samplesPerSSV);
   res.error = computeError(mesh, res.ssvs, res.triangleRegion, options.error);
-  progress("done");
-  res.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  log("done");
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
 

@@ -3,21 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
-#include "characteristic_cpt.h"
+#include "closest_point_transform.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
 
-DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceFieldOptions& options) {
-  DistanceField f;
-  const Aabb box = mesh.bounds();
-  SSV_ASSERT(!box.empty());
-  f.grid = makeGridSpec(box, std::max(2, options.grid), std::max(0, options.padCells));
+namespace {
+
+/// The grid's interior cells (voxelizeInterior) in increasing cell order, with f's per-cell
+/// arrays sized for them.
+void interiorCells(const TriangleMesh& mesh, DistanceField& f) {
   const GridSpec& g = f.grid;
   const VoxelGrid vox = voxelizeInterior(mesh, g);
-
   f.interiorIndex.assign(std::size_t(g.cellCount()), -1);
   f.cell.reserve(std::size_t(vox.insideCount));
   for (std::int64_t c = 0; c < g.cellCount(); ++c) {
@@ -30,105 +29,113 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
   f.distance.assign(n, 0.0);
   f.closestPoint.assign(n, Vec3::Zero());
   f.closestTriangle.assign(n, -1);
-  if (n == 0) return f;
+}
 
-  // Faces buried inside the union of overlapping (or self-intersecting) components are not
-  // part of the boundary: leave them out of the closest-point search. A face is buried when
-  // the interior lies on both of its sides: the winding number just outside it (10⁻³ cells
-  // along its outward normal) is neither 0 (outside) nor −1 (the face's inner side at 0).
-  // Only faces whose 27 surrounding cells are all interior are tested (the others have an
-  // exterior cell within a cell and are kept); up to approximation version 9 all of those
-  // were dropped, which also dropped the walls of tunnels and gaps narrower than a cell
-  // (femur: 76 faces, camel: 37 of 41).
-  TriangleMesh boundary;
+/// The faces of the closest-point search and their mesh triangle indices.
+struct BoundaryFaces {
+  TriangleMesh mesh;
+  std::vector<int> toMesh;
+};
+
+/// Faces buried inside the union of overlapping (or self-intersecting) components are not part
+/// of the boundary: they are left out of the closest-point search. A face is buried when the
+/// interior lies on both of its sides: the winding number just outside it (10⁻³ cells along its
+/// outward normal) is neither 0 (outside) nor −1 (the face's inner side at 0). Only faces whose
+/// 27 surrounding cells are all interior are tested (the others have an exterior cell within a
+/// cell and are kept), so the walls of tunnels and gaps narrower than a cell stay in the
+/// search. Every face when none would remain.
+BoundaryFaces boundaryFaces(const TriangleMesh& mesh, const DistanceField& f, int threads) {
+  const GridSpec& g = f.grid;
+  BoundaryFaces out;
+  TriangleMesh& boundary = out.mesh;
+  std::vector<int>& boundaryToMesh = out.toMesh;
   boundary.vertices = mesh.vertices;
-  std::vector<int> boundaryToMesh;
-  {
-    const int T = mesh.numTriangles();
-    std::vector<char> buried(std::size_t(T), 0);
-    parallelRanges(T, 4096, options.threads, [&](int, int begin, int end) {
-      for (int t = begin; t < end; ++t) {
-        const Vec3 u = (mesh.triangleCentroid(t) - g.origin) / g.cellSize;
-        const int ci = int(std::floor(u.x())), cj = int(std::floor(u.y())),
-                  ck = int(std::floor(u.z()));
-        bool b = true;
-        for (int dk = -1; dk <= 1 && b; ++dk)
-          for (int dj = -1; dj <= 1 && b; ++dj)
-            for (int di = -1; di <= 1 && b; ++di) b = f.at(ci + di, cj + dj, ck + dk) >= 0;
-        buried[std::size_t(t)] = b ? 1 : 0;
-      }
-    });
-    std::vector<int> candidates;
-    std::vector<Vec3> outside;
-    for (int t = 0; t < T; ++t) {
-      if (!buried[std::size_t(t)]) continue;
-      const Vec3 n = mesh.triangleNormal(t);
-      const double len = n.norm();
-      if (!(len > 0.0)) continue;  // degenerate: no side to test, stays out
-      candidates.push_back(t);
-      outside.push_back(mesh.triangleCentroid(t) + (1e-3 * g.cellSize / len) * n);
+  const int T = mesh.numTriangles();
+  std::vector<char> buried(std::size_t(T), 0);
+  parallelRanges(T, 4096, threads, [&](int, int begin, int end) {
+    for (int t = begin; t < end; ++t) {
+      const Vec3 u = (mesh.triangleCentroid(t) - g.origin) / g.cellSize;
+      const int ci = int(std::floor(u.x())), cj = int(std::floor(u.y())),
+                ck = int(std::floor(u.z()));
+      bool b = true;
+      for (int dk = -1; dk <= 1 && b; ++dk)
+        for (int dj = -1; dj <= 1 && b; ++dj)
+          for (int di = -1; di <= 1 && b; ++di) b = f.at(ci + di, cj + dj, ck + dk) >= 0;
+      buried[std::size_t(t)] = b ? 1 : 0;
     }
-    const std::vector<int> w = windingNumbers(mesh, g, outside);
-    for (std::size_t c = 0; c < candidates.size(); ++c)
-      if (w[c] == 0 || w[c] == -1) buried[std::size_t(candidates[c])] = 0;
-    for (int t = 0; t < T; ++t) {
-      if (buried[std::size_t(t)]) continue;
-      boundary.triangles.push_back(mesh.triangles[std::size_t(t)]);
-      boundaryToMesh.push_back(t);
-    }
+  });
+  std::vector<int> candidates;
+  std::vector<Vec3> outside;
+  for (int t = 0; t < T; ++t) {
+    if (!buried[std::size_t(t)]) continue;
+    const Vec3 n = mesh.triangleNormal(t);
+    const double len = n.norm();
+    if (!(len > 0.0)) continue;  // degenerate: no side to test, stays out
+    candidates.push_back(t);
+    outside.push_back(mesh.triangleCentroid(t) + (1e-3 * g.cellSize / len) * n);
+  }
+  const std::vector<int> w = windingNumbers(mesh, g, outside);
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    if (w[c] == 0 || w[c] == -1) buried[std::size_t(candidates[c])] = 0;
+  for (int t = 0; t < T; ++t) {
+    if (buried[std::size_t(t)]) continue;
+    boundary.triangles.push_back(mesh.triangles[std::size_t(t)]);
+    boundaryToMesh.push_back(t);
   }
   if (boundary.triangles.empty()) {
     boundary.triangles = mesh.triangles;
     boundaryToMesh.resize(mesh.triangles.size());
     for (std::size_t t = 0; t < boundaryToMesh.size(); ++t) boundaryToMesh[t] = int(t);
   }
-  // Characteristic polyhedra (characteristic_cpt.h) where the mesh allows them (every face is
-  // boundary, so triangle indices are the mesh's; closed, edge-manifold, consistently oriented,
-  // no slivers) and the cost model below expects them to pay; the BVH search otherwise. Both
-  // give TriangleBvh::closest's answer.
-  // Cost model (measured on the CGAL demo meshes at grid 128): the polyhedra cost per feature
-  // (≈ 3 per triangle) and per cell they sweep, the BVH per cell and log(triangles); the
-  // polyhedra win (0.4–0.9× the time: bunny00, hand, fandisk, couplingdown, knot1, ...) when
-  // there are few features per interior cell and enough triangles that a tree search per
-  // cell is costly, and lose (1.2–4×) on meshes of a few hundred large triangles (spheres,
-  // boxes: the prisms of big triangles overlap deeply) or of about one triangle per cell
-  // (armadillo, diplodocus, refined_elephant).
-  const std::size_t T = boundary.triangles.size();
-  const bool cptPays = T >= 500 && 3.0 * double(T) < 0.8 * double(n);
-  const detail::CptOutput out{f.distance.data(), f.closestPoint.data(), f.closestTriangle.data()};
-  if (options.characteristicCpt && cptPays && T == mesh.triangles.size() &&
-      detail::characteristicCpt(boundary, g, f.interiorIndex, int(n), options.threads, out)) {
-    f.byPolyhedra = true;
-    std::vector<std::int64_t> missed;         // cells no polyhedron reached (none are expected)
-    for (std::size_t id = 0; id < n; ++id) {  // squared distances → distances
-      if (f.closestTriangle[id] < 0)
-        missed.push_back(std::int64_t(id));
-      else
-        f.distance[id] = std::sqrt(f.distance[id]);
-    }
-    if (!missed.empty()) {
-      const TriangleBvh bvh(boundary, options.threads);
-      parallelRanges(int(missed.size()), 256, options.threads, [&](int, int begin, int end) {
-        for (int q = begin; q < end; ++q) {
-          const std::size_t id = std::size_t(missed[std::size_t(q)]);
-          int i, j, k;
-          g.coords(f.cell[id], &i, &j, &k);
-          const ClosestHit hit = bvh.closest(g.center(i, j, k));
-          f.distance[id] = std::sqrt(hit.distanceSquared);
-          f.closestPoint[id] = hit.point;
-          f.closestTriangle[id] = hit.triangle;
-        }
-      });
-    }
-    return f;
+  return out;
+}
+
+/// The closest points by the scan-converted characteristic polyhedra (closest_point_transform.h)
+/// when every face is boundary (triangle indices are then the mesh's) and the mesh meets their
+/// preconditions; cells no polyhedron reached (none are expected) by the BVH. False, writing
+/// nothing, when the polyhedra refuse the mesh.
+bool closestByScanConversion(const TriangleMesh& boundary, DistanceField& f, int threads) {
+  const GridSpec& g = f.grid;
+  const std::size_t n = f.cell.size();
+  const detail::ClosestPointOutput out{f.distance.data(), f.closestPoint.data(),
+                                       f.closestTriangle.data()};
+  if (!detail::scanConvertClosestPoints(boundary, g, f.interiorIndex, int(n), threads, out))
+    return false;
+  f.byPolyhedra = true;
+  std::vector<std::int64_t> missed;         // cells no polyhedron reached (none are expected)
+  for (std::size_t id = 0; id < n; ++id) {  // squared distances → distances
+    if (f.closestTriangle[id] < 0)
+      missed.push_back(std::int64_t(id));
+    else
+      f.distance[id] = std::sqrt(f.distance[id]);
   }
-  const TriangleBvh bvh(boundary, options.threads);
+  if (!missed.empty()) {
+    const TriangleBvh bvh(boundary, threads);
+    parallelRanges(int(missed.size()), 256, threads, [&](int, int begin, int end) {
+      for (int q = begin; q < end; ++q) {
+        const std::size_t id = std::size_t(missed[std::size_t(q)]);
+        int i, j, k;
+        g.coords(f.cell[id], &i, &j, &k);
+        const ClosestHit hit = bvh.closest(g.center(i, j, k));
+        f.distance[id] = std::sqrt(hit.distanceSquared);
+        f.closestPoint[id] = hit.point;
+        f.closestTriangle[id] = hit.triangle;
+      }
+    });
+  }
+  return true;
+}
+
+/// The closest points by TriangleBvh queries, mapped back to mesh triangle indices.
+void closestByBvh(const BoundaryFaces& boundary, DistanceField& f, int threads) {
+  const GridSpec& g = f.grid;
+  const TriangleBvh bvh(boundary.mesh, threads);
   // One z-slice per task, rows in increasing j, a row's interior cells in packets of up to
   // TriangleBvh::kPacket consecutive ones (one traversal for the packet). A cell's hints are
   // the closest triangles of the cells (i−1,j), (i−1,j−1), (i,j−1), (i+1,j−1) of its slice where
   // already computed (−1 otherwise); they depend only on the slice, and the answer does not
   // depend on them anyway, so the result is the same for any thread count.
-  parallelRows(g.nz, options.threads, [&](int k) {
+  parallelRows(g.nz, threads, [&](int k) {
     constexpr int P = TriangleBvh::kPacket;
     std::vector<int> row;
     row.reserve(std::size_t(g.nx));
@@ -161,7 +168,30 @@ DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceField
       }
     }
   });
-  for (auto& t : f.closestTriangle) t = boundaryToMesh[std::size_t(t)];
+  for (auto& t : f.closestTriangle) t = boundary.toMesh[std::size_t(t)];
+}
+
+}  // namespace
+
+DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceFieldOptions& options) {
+  DistanceField f;
+  const Aabb box = mesh.bounds();
+  SSV_ASSERT(!box.empty());
+  f.grid = makeGridSpec(box, std::max(2, options.grid), std::max(0, options.padCells));
+  interiorCells(mesh, f);
+  const std::size_t n = f.cell.size();
+  if (n == 0) return f;
+  const BoundaryFaces boundary = boundaryFaces(mesh, f, options.threads);
+  // Cost model of the two searches (both give TriangleBvh::closest's answer): the polyhedra
+  // cost per feature (≈ 3 per triangle) and per cell they sweep, the BVH per cell and
+  // log(triangles); the polyhedra pay with few features per interior cell and enough triangles
+  // that a tree search per cell is costly (docs/results.md, "Implementation measurements").
+  const std::size_t T = boundary.mesh.triangles.size();
+  const bool cptPays = T >= 500 && 3.0 * double(T) < 0.8 * double(n);
+  if (options.scanConversion && cptPays && T == mesh.triangles.size() &&
+      closestByScanConversion(boundary.mesh, f, options.threads))
+    return f;
+  closestByBvh(boundary, f, options.threads);
   return f;
 }
 

@@ -499,6 +499,216 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
   return fitSSV(mesh, regionIn, MedialBalls{}, options);
 }
 
+namespace {
+
+/// The region's distinct vertices in index order; an empty region means every triangle.
+std::vector<Vec3> regionPoints(const TriangleMesh& mesh, const std::vector<int>& regionIn,
+                               std::vector<int>* region) {
+  *region = regionIn;
+  if (region->empty()) {
+    region->resize(mesh.triangles.size());
+    for (std::size_t t = 0; t < region->size(); ++t) (*region)[t] = static_cast<int>(t);
+  }
+  std::vector<int> vids;
+  vids.reserve(region->size() * 3);
+  for (int t : *region) {
+    SSV_ASSERT(t >= 0 && t < mesh.numTriangles());
+    for (int v : mesh.triangles[static_cast<std::size_t>(t)]) vids.push_back(v);
+  }
+  std::sort(vids.begin(), vids.end());
+  vids.erase(std::unique(vids.begin(), vids.end()), vids.end());
+  std::vector<Vec3> points;
+  points.reserve(vids.size());
+  for (int v : vids) points.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
+  return points;
+}
+
+/// The box of the medial centres in the PCA frame and their mean radius (zero without balls).
+struct MedialBox {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  double meanRadius = 0.0;
+};
+
+MedialBox medialBox(const MedialBalls& medial, const Pca& pca) {
+  MedialBox m;
+  m.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  m.hi = -m.lo;
+  for (std::size_t i = 0; i < medial.centers.size(); ++i) {
+    const Vec3 q = pca.axes.transpose() * (medial.centers[i] - pca.mean);
+    m.lo = m.lo.cwiseMin(q);
+    m.hi = m.hi.cwiseMax(q);
+    m.meanRadius += medial.radii[i];
+  }
+  m.meanRadius /= static_cast<double>(medial.centers.size());
+  return m;
+}
+
+/// The region's vertices in the PCA frame: bounds, mean distance from the u1 axis (rPerp),
+/// mean |offset| along u3 (halfThick) and the largest extent (scale).
+struct FrameBounds {
+  Vec3 lo, hi;
+  double rPerp = 0.0, halfThick = 0.0, scale = 0.0;
+};
+
+FrameBounds frameBounds(const std::vector<Vec3>& points, const Pca& pca) {
+  FrameBounds b;
+  b.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  b.hi = -b.lo;
+  for (const Vec3& v : points) {
+    const Vec3 q = pca.axes.transpose() * (v - pca.mean);
+    b.lo = b.lo.cwiseMin(q);
+    b.hi = b.hi.cwiseMax(q);
+    b.rPerp += std::hypot(q[1], q[2]);
+    b.halfThick += std::abs(q[2]);
+  }
+  b.rPerp /= static_cast<double>(points.size());
+  b.halfThick /= static_cast<double>(points.size());
+  b.scale = std::max({b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]});
+  return b;
+}
+
+/// Every maxCount-th point (floor(i·size/maxCount)), or all of them when there are few.
+std::vector<Vec3> strided(const std::vector<Vec3>& all, int maxCount) {
+  std::vector<Vec3> out;
+  if (static_cast<int>(all.size()) <= maxCount) return all;
+  const double stride = static_cast<double>(all.size()) / maxCount;
+  out.reserve(static_cast<std::size_t>(maxCount));
+  for (int i = 0; i < maxCount; ++i) {
+    out.push_back(all[static_cast<std::size_t>(std::floor(i * stride))]);
+  }
+  return out;
+}
+
+/// The Nelder–Mead start of one kind: start point, initial steps and box constraints.
+struct Start {
+  Params x0 = Params::Zero();
+  Params step = Params::Zero();
+  Params lower = Params::Constant(-std::numeric_limits<double>::infinity());
+  Params upper = Params::Constant(std::numeric_limits<double>::infinity());
+};
+
+/// Medial prior (Kim et al. §4: the region is a piece of the medial axis, i.e. of the SSV's
+/// core): the core starts on the medial points' extent and is kept inside their box. The
+/// core's offsets across the region (PSS centre, LSS axis offsets, RSS normal offset) stay
+/// within medialCoreBand weighted standard deviations of the medial centres: the medial sheets
+/// of a block reach its convex edges, and a core slid there hugs one face.
+Start medialStart(SSVKind kind, const MedialBox& box, const Pca& pca, double band, double minStep) {
+  Start st;
+  Params& x0 = st.x0;
+  Params& step = st.step;
+  Params& lower = st.lower;
+  Params& upper = st.upper;
+  const Vec3& mlo = box.lo;
+  const Vec3& mhi = box.hi;
+  const Vec3 mid = 0.5 * (mlo + mhi);
+  Vec3 blo = mlo, bhi = mhi;
+  if (band > 0.0) {
+    for (int k = 0; k < 3; ++k) {
+      const double sd = std::sqrt(pca.variance[k]);
+      blo[k] = std::max(mlo[k], -band * sd);
+      bhi[k] = std::min(mhi[k], band * sd);
+    }
+  }
+  const Vec3 bmid = mid.cwiseMax(blo).cwiseMin(bhi);
+  switch (kind) {
+    case SSVKind::kPoint:
+      x0.head<3>() = bmid;
+      lower.head<3>() = blo;
+      upper.head<3>() = bhi;
+      step.head<3>() = ((bhi - blo) * 0.25).cwiseMax(minStep);
+      break;
+    case SSVKind::kLine:
+      // Not banded: the LSS of a ring (the tori50 torus) settle where the medial box lets
+      // them, and a 50-high stack of rings is sensitive to millimetres of that fit (banded,
+      // every tested seed of tori50 fell over).
+      x0 << mlo[0], mhi[0], mid[1], mid[2], 0.0;
+      lower << mlo[0], mlo[0], mlo[1], mlo[2], 0.0;
+      upper << mhi[0], mhi[0], mhi[1], mhi[2], 0.0;
+      step[0] = step[1] = std::max(0.1 * (mhi[0] - mlo[0]), minStep);
+      step[2] = std::max(0.25 * (mhi[1] - mlo[1]), minStep);
+      step[3] = std::max(0.25 * (mhi[2] - mlo[2]), minStep);
+      break;
+    case SSVKind::kRect:
+      x0 << mlo[0], mhi[0], mlo[1], mhi[1], bmid[2];
+      lower << mlo[0], mlo[0], mlo[1], mlo[1], blo[2];
+      upper << mhi[0], mhi[0], mhi[1], mhi[1], bhi[2];
+      step[0] = step[1] = std::max(0.1 * (mhi[0] - mlo[0]), minStep);
+      step[2] = step[3] = std::max(0.1 * (mhi[1] - mlo[1]), minStep);
+      step[4] = std::max(0.25 * (bhi[2] - blo[2]), minStep);
+      break;
+  }
+  return st;
+}
+
+/// Without a prior: the core inset from the vertices' bounds by the expected radius.
+Start surfaceStart(SSVKind kind, const FrameBounds& b, const Vec3& sigma, double minStep) {
+  auto shrink = [](double l, double h, double by, double* a, double* c) {
+    *a = l + by;
+    *c = h - by;
+    if (*a > *c) *a = *c = 0.5 * (l + h);
+  };
+  Start st;
+  Params& x0 = st.x0;
+  Params& step = st.step;
+  const Vec3& lo = b.lo;
+  const Vec3& hi = b.hi;
+  const double rPerp = b.rPerp, halfThick = b.halfThick;
+  switch (kind) {
+    case SSVKind::kPoint:
+      step.head<3>().setConstant(std::max(0.1 * sigma[0], minStep));
+      break;
+    case SSVKind::kLine:
+      shrink(lo[0], hi[0], rPerp, &x0[0], &x0[1]);
+      step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
+      step[2] = step[3] = std::max(0.1 * rPerp, minStep);
+      break;
+    case SSVKind::kRect:
+      shrink(lo[0], hi[0], halfThick, &x0[0], &x0[1]);
+      shrink(lo[1], hi[1], halfThick, &x0[2], &x0[3]);
+      step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
+      step[2] = step[3] = std::max(0.1 * (hi[1] - lo[1]), minStep);
+      step[4] = std::max(0.1 * halfThick, minStep);
+      break;
+  }
+  return st;
+}
+
+/// The kinds to fit: forced, all three when the PCA is ambiguous (tryAllWhenAmbiguous), else
+/// the PCA's. Sets result's pcaKind and ambiguous.
+std::vector<SSVKind> candidateKinds(const Vec3& sigma, const FitOptions& options,
+                                    FitResult* result) {
+  bool ambiguous = false;
+  result->pcaKind =
+      chooseKindByPCA(sigma, options.similarityRatio, options.ambiguityBand, &ambiguous);
+  if (options.forceKind >= 0 && options.forceKind < kSSVKindCount)
+    return {static_cast<SSVKind>(options.forceKind)};
+  if (ambiguous && options.tryAllWhenAmbiguous) {
+    result->ambiguous = true;
+    return {SSVKind::kPoint, SSVKind::kLine, SSVKind::kRect};
+  }
+  return {result->pcaKind};
+}
+
+/// Selection: simpler first; a more complex type must improve J by the margin (a narrow
+/// rectangle, short edge below the radius, against a capsule — a bent tube — by
+/// rectOverLineMargin).
+std::size_t selectCandidate(const std::vector<Candidate>& candidates, const FitOptions& options) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < candidates.size(); ++i) {
+    bool rectOverLine = false;
+    if (kindOf(candidates[i].ssv) == SSVKind::kRect &&
+        kindOf(candidates[best].ssv) == SSVKind::kLine) {
+      const auto& q = std::get<RectSSV>(candidates[i].ssv);
+      rectOverLine = std::min(q.edge0.norm(), q.edge1.norm()) < q.radius;
+    }
+    const double margin = rectOverLine ? options.rectOverLineMargin : options.complexityMargin;
+    if (candidates[i].objective < (1.0 - margin) * candidates[best].objective) best = i;
+  }
+  return best;
+}
+
+}  // namespace
+
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
                  const MedialBalls& medial, const FitOptions& options) {
   SSV_ASSERT(medial.centers.size() == medial.radii.size());
@@ -510,24 +720,8 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
     return chooseMedialFit(fitSSV(mesh, regionIn, medial, inner),
                            fitSSV(mesh, regionIn, MedialBalls{}, inner), options);
   }
-  std::vector<int> region = regionIn;
-  if (region.empty()) {
-    region.resize(mesh.triangles.size());
-    for (std::size_t t = 0; t < region.size(); ++t) region[t] = static_cast<int>(t);
-  }
-  // Distinct vertices of the region, in index order.
-  std::vector<int> vids;
-  vids.reserve(region.size() * 3);
-  for (int t : region) {
-    SSV_ASSERT(t >= 0 && t < mesh.numTriangles());
-    for (int v : mesh.triangles[static_cast<std::size_t>(t)]) vids.push_back(v);
-  }
-  std::sort(vids.begin(), vids.end());
-  vids.erase(std::unique(vids.begin(), vids.end()), vids.end());
-  std::vector<Vec3> points;
-  points.reserve(vids.size());
-  for (int v : vids) points.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
-
+  std::vector<int> region;
+  const std::vector<Vec3> points = regionPoints(mesh, regionIn, &region);
   FitResult result;
   if (points.empty()) {
     result.ssv = PointSSV{};
@@ -540,179 +734,44 @@ FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
   result.axes = pca.axes;
   result.mean = surfacePca.mean;
   result.medialPrior = useMedial;
-
-  // Box of the medial centres in the medial frame, and their mean radius.
-  Vec3 mlo = Vec3::Zero(), mhi = Vec3::Zero();
-  double meanR = 0.0;
-  if (useMedial) {
-    mlo = Vec3::Constant(std::numeric_limits<double>::infinity());
-    mhi = -mlo;
-    for (std::size_t i = 0; i < medial.centers.size(); ++i) {
-      const Vec3 q = pca.axes.transpose() * (medial.centers[i] - pca.mean);
-      mlo = mlo.cwiseMin(q);
-      mhi = mhi.cwiseMax(q);
-      meanR += medial.radii[i];
-    }
-    meanR /= static_cast<double>(medial.centers.size());
-  }
+  const MedialBox mbox = useMedial ? medialBox(medial, pca) : MedialBox{};
   // Lengths that decide the type: the surface PCA's standard deviations, or with the medial
   // prior the extents of the shape the balls sweep (medial extent + ball diameter, expressed
   // as the standard deviation of a uniform segment of that length so the same ratio applies).
-  const Vec3 sigma = useMedial ? Vec3(((mhi - mlo).array() + 2.0 * meanR).matrix() / std::sqrt(12.0))
-                               : Vec3(surfacePca.variance.cwiseSqrt());
-
-  bool ambiguous = false;
-  result.pcaKind = chooseKindByPCA(sigma, options.similarityRatio, options.ambiguityBand,
-                                   &ambiguous);
-  std::vector<SSVKind> kinds;
-  if (options.forceKind >= 0 && options.forceKind < kSSVKindCount) {
-    kinds.push_back(static_cast<SSVKind>(options.forceKind));
-  } else if (ambiguous && options.tryAllWhenAmbiguous) {
-    kinds = {SSVKind::kPoint, SSVKind::kLine, SSVKind::kRect};
-    result.ambiguous = true;
-  } else {
-    kinds.push_back(result.pcaKind);
-  }
-
-  // Points in the PCA frame, and bounds.
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = -lo;
-  double rPerp = 0.0;
-  double halfThick = 0.0;
-  for (const Vec3& v : points) {
-    const Vec3 q = pca.axes.transpose() * (v - pca.mean);
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-    rPerp += std::hypot(q[1], q[2]);
-    halfThick += std::abs(q[2]);
-  }
-  rPerp /= static_cast<double>(points.size());
-  halfThick /= static_cast<double>(points.size());
-  const double scale = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-
+  const Vec3 sigma =
+      useMedial
+          ? Vec3(((mbox.hi - mbox.lo).array() + 2.0 * mbox.meanRadius).matrix() / std::sqrt(12.0))
+          : Vec3(surfacePca.variance.cwiseSqrt());
+  const std::vector<SSVKind> kinds = candidateKinds(sigma, options, &result);
+  const FrameBounds bounds = frameBounds(points, pca);
   // Loop subset (strided) and the tree over the region vertices (strided too for huge regions).
-  auto strided = [](const std::vector<Vec3>& all, int maxCount) {
-    std::vector<Vec3> out;
-    if (static_cast<int>(all.size()) <= maxCount) return all;
-    const double stride = static_cast<double>(all.size()) / maxCount;
-    out.reserve(static_cast<std::size_t>(maxCount));
-    for (int i = 0; i < maxCount; ++i) {
-      out.push_back(all[static_cast<std::size_t>(std::floor(i * stride))]);
-    }
-    return out;
-  };
   const std::vector<Vec3> loopPts = strided(points, std::max(16, options.maxObjectiveVertices));
   const detail::NearestTree tree(strided(points, std::max(16, options.maxTreeVertices)));
-
-  auto shrink = [](double l, double h, double by, double* a, double* b) {
-    *a = l + by;
-    *b = h - by;
-    if (*a > *b) *a = *b = 0.5 * (l + h);
-  };
-
   std::vector<Candidate> candidates;
   for (SSVKind kind : kinds) {
-    Params x0 = Params::Zero();
-    Params step = Params::Zero();
-    Params lower = Params::Constant(-std::numeric_limits<double>::infinity());
-    Params upper = Params::Constant(std::numeric_limits<double>::infinity());
-    const double minStep = std::max(1e-3 * scale, 1e-12);
-    if (useMedial) {
-      // Medial prior (Kim et al. §4: the region is a piece of the medial axis, i.e. of the
-      // SSV's core): the core starts on the medial points' extent and is kept inside their box.
-      const Vec3 mid = 0.5 * (mlo + mhi);
-      // The core's offsets across the region (PSS centre, LSS axis offsets, RSS normal
-      // offset) stay within medialCoreBand weighted standard deviations of the medial centres:
-      // the medial sheets of a block reach its convex edges, and a core slid there hugs one face.
-      const double band = options.medialCoreBand;
-      Vec3 blo = mlo, bhi = mhi;
-      if (band > 0.0) {
-        for (int k = 0; k < 3; ++k) {
-          const double sd = std::sqrt(pca.variance[k]);
-          blo[k] = std::max(mlo[k], -band * sd);
-          bhi[k] = std::min(mhi[k], band * sd);
-        }
-      }
-      const Vec3 bmid = mid.cwiseMax(blo).cwiseMin(bhi);
-
-      switch (kind) {
-        case SSVKind::kPoint:
-          x0.head<3>() = bmid;
-          lower.head<3>() = blo;
-          upper.head<3>() = bhi;
-          step.head<3>() = ((bhi - blo) * 0.25).cwiseMax(minStep);
-          break;
-        case SSVKind::kLine:
-          // Not banded: the LSS of a ring (the tori50 torus) settle where the medial box lets
-          // them, and a 50-high stack of rings is sensitive to millimetres of that fit (banded,
-          // every tested seed of tori50 fell over).
-          x0 << mlo[0], mhi[0], mid[1], mid[2], 0.0;
-          lower << mlo[0], mlo[0], mlo[1], mlo[2], 0.0;
-          upper << mhi[0], mhi[0], mhi[1], mhi[2], 0.0;
-          step[0] = step[1] = std::max(0.1 * (mhi[0] - mlo[0]), minStep);
-          step[2] = std::max(0.25 * (mhi[1] - mlo[1]), minStep);
-          step[3] = std::max(0.25 * (mhi[2] - mlo[2]), minStep);
-          break;
-        case SSVKind::kRect:
-          x0 << mlo[0], mhi[0], mlo[1], mhi[1], bmid[2];
-          lower << mlo[0], mlo[0], mlo[1], mlo[1], blo[2];
-          upper << mhi[0], mhi[0], mhi[1], mhi[1], bhi[2];
-          step[0] = step[1] = std::max(0.1 * (mhi[0] - mlo[0]), minStep);
-          step[2] = step[3] = std::max(0.1 * (mhi[1] - mlo[1]), minStep);
-          step[4] = std::max(0.25 * (bhi[2] - blo[2]), minStep);
-          break;
-      }
-    } else {
-      switch (kind) {
-        case SSVKind::kPoint:
-          step.head<3>().setConstant(std::max(0.1 * sigma[0], minStep));
-          break;
-        case SSVKind::kLine:
-          shrink(lo[0], hi[0], rPerp, &x0[0], &x0[1]);
-          step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
-          step[2] = step[3] = std::max(0.1 * rPerp, minStep);
-          break;
-        case SSVKind::kRect:
-          shrink(lo[0], hi[0], halfThick, &x0[0], &x0[1]);
-          shrink(lo[1], hi[1], halfThick, &x0[2], &x0[3]);
-          step[0] = step[1] = std::max(0.1 * (hi[0] - lo[0]), minStep);
-          step[2] = step[3] = std::max(0.1 * (hi[1] - lo[1]), minStep);
-          step[4] = std::max(0.1 * halfThick, minStep);
-          break;
-      }
-    }
+    const double minStep = std::max(1e-3 * bounds.scale, 1e-12);
+    const Start st = useMedial ? medialStart(kind, mbox, pca, options.medialCoreBand, minStep)
+                               : surfaceStart(kind, bounds, sigma, minStep);
     Objective f;
     f.points = &loopPts;
     f.tree = &tree;
     f.mean = pca.mean;
     f.axes = pca.axes;
     f.kind = kind;
-    f.lower = lower;
-    f.upper = upper;
-    Params x = x0;
-    if (options.optimizeExtent && scale > 0.0) {
-      const double ftol = 1e-7 * scale;
-      x = nelderMead(f, x0, step, parameterCount(kind), std::max(1, options.maxEvaluations), ftol);
+    f.lower = st.lower;
+    f.upper = st.upper;
+    Params x = st.x0;
+    if (options.optimizeExtent && bounds.scale > 0.0) {
+      const double ftol = 1e-7 * bounds.scale;
+      x = nelderMead(f, st.x0, st.step, parameterCount(kind), std::max(1, options.maxEvaluations),
+                     ftol);
     }
     Candidate c;
     c.objective = f(x, &c.ssv);
     result.evaluations += f.evaluations;
     candidates.push_back(std::move(c));
   }
-
-  // Selection: simpler first; a more complex type must improve J by the margin.
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < candidates.size(); ++i) {
-    // A narrow rectangle (short edge below the radius) against a capsule: a bent tube.
-    bool rectOverLine = false;
-    if (kindOf(candidates[i].ssv) == SSVKind::kRect &&
-        kindOf(candidates[best].ssv) == SSVKind::kLine) {
-      const auto& q = std::get<RectSSV>(candidates[i].ssv);
-      rectOverLine = std::min(q.edge0.norm(), q.edge1.norm()) < q.radius;
-    }
-    const double margin = rectOverLine ? options.rectOverLineMargin : options.complexityMargin;
-    if (candidates[i].objective < (1.0 - margin) * candidates[best].objective) best = i;
-  }
+  const std::size_t best = selectCandidate(candidates, options);
   SSV s = candidates[best].ssv;
   // Final radius by eq. (1) over all region vertices, and ε₁ over all of them.
   const double r = fitRadius(s, points);

@@ -1,6 +1,6 @@
 #pragma once
 // Internal (not installed): a mesh's half-edges in a canonical order, for edge pairing
-// (triangleNeighbors in triangle_mapping.cpp, the edges of characteristic_cpt.cpp).
+// (triangleNeighbors in triangle_mapping.cpp, the edges of closest_point_transform.cpp).
 #include <algorithm>
 #include <vector>
 

@@ -1,4 +1,4 @@
-// The k-means baseline segmentation (issue 3 "Why IoU"): Lloyd's k-means of the mesh vertices
+// The k-means baseline segmentation: Lloyd's k-means of the mesh vertices
 // with k-means++ seeding (Arthur & Vassilvitskii 2007), triangles to the cluster nearest their
 // centroid. Deterministic: ssv::Rng (xoshiro256** seeded by splitmix64), fixed iteration order.
 #include <algorithm>

@@ -373,9 +373,8 @@ class NearestTree {
   int count_ = 0;
   bool avx2_ = false;  ///< scan leaves with AVX2
   // Points per leaf, 96 with AVX2 and 48 without: the traversal, not the leaf scan, is the cost, so
-  // leaves are large (16 before; the distances are the same for any size). bunny00's merge and
-  // final fits: 0.36 and 0.22 s with 16, 0.30 and 0.20 s with 48 (SSE2; 32–64 within noise, 160
-  // slower again), 0.25 and 0.17 s with 96 and the AVX2 scan (96–128 within noise).
+  // leaves are large (the distances are the same for any size; docs/results.md, "Implementation
+  // measurements").
   int leaf_ = 48;
   std::vector<Node> nodes_;        ///< nodes_[0] is the root
   std::vector<Cell> cells_;        ///< per node

@@ -175,33 +175,29 @@ int remapTrianglesByCuts(const std::vector<int>& cutLabels, const MedialAxis& ma
   return changed;
 }
 
-Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, const Camera& camera,
-                            const Vec2& a, const Vec2& b, const CutOptions& options) {
-  using R = Result<CutResult>;
+namespace {
+
+/// The cutting plane through the eye and the stroke's rays: unit normal n, offset n·eye.
+struct CutPlane {
+  Vec3 normal;
+  double offset;
+  double side(const Vec3& x) const { return normal.dot(x) - offset; }
+};
+
+/// Step 1: the triangles the plane crosses within the stroke extent a–b (seen from the camera,
+/// in front of the near plane, `strokeMargin` NDC of slack at the ends), and per crossed
+/// triangle the mean depth of its crossing points.
+std::vector<char> crossedTriangles(const TriangleMesh& mesh, const Camera& camera, const Vec2& a,
+                                   const Vec2& b, const CutPlane& plane, const CutOptions& options,
+                                   std::vector<double>* crossDepth) {
   const int nt = mesh.numTriangles();
-  if (static_cast<int>(seg.triangleRegion.size()) != nt)
-    return R::failure("cut: segmentation has " + std::to_string(seg.triangleRegion.size()) +
-                      " triangle labels for a mesh of " + std::to_string(nt) + " triangles");
-  if (!a.allFinite() || !b.allFinite()) return R::failure("cut: stroke point is not finite");
   const double len2d = (b - a).norm();
-  if (!(len2d > 1e-9)) return R::failure("cut: stroke has zero length");
-
-  CutResult out;
-  out.segmentation = seg;
-  const Ray ra = camera.unproject(a), rb = camera.unproject(b);
-  const Vec3 n = ra.direction.cross(rb.direction).normalized();
-  const double offset = n.dot(camera.eye);
-  out.planeNormal = n;
-  out.planeOffset = offset;
-
   std::vector<double> sd(static_cast<std::size_t>(mesh.numVertices()));
-  for (int v = 0; v < mesh.numVertices(); ++v) sd[v] = n.dot(mesh.vertices[v]) - offset;
-
-  // 1. Triangles crossed by the plane within the stroke extent (seen from the camera).
+  for (int v = 0; v < mesh.numVertices(); ++v) sd[v] = plane.side(mesh.vertices[v]);
   const double margin = options.strokeMargin / len2d;
   const Vec2 dir2 = (b - a) / (len2d * len2d);
   std::vector<char> crossed(static_cast<std::size_t>(nt), 0);
-  std::vector<double> crossDepth(static_cast<std::size_t>(nt), 0.0);
+  crossDepth->assign(static_cast<std::size_t>(nt), 0.0);
   for (int t = 0; t < nt; ++t) {
     const auto& tri = mesh.triangles[t];
     std::array<bool, 3> pos{};
@@ -224,17 +220,17 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
     }
     if (!inFront || tmax < -margin || tmin > 1.0 + margin) continue;
     crossed[t] = 1;
-    crossDepth[t] = depthSum;
+    (*crossDepth)[t] = depthSum;
   }
-  for (int t = 0; t < nt; ++t)
-    if (crossed[t]) out.crossedTriangles.push_back(t);
-  if (out.crossedTriangles.empty()) {
-    out.message = "cut: the line crosses no triangle of the mesh";
-    return out;
-  }
+  return crossed;
+}
 
-  // 2. Boundary curves = edge-connected chains of crossed triangles; the nearest one wins.
-  const std::vector<std::vector<int>> adj = triangleAdjacency(mesh);
+/// Steps 2 and 3: the boundary curves are the edge-connected chains of crossed triangles; the
+/// nearest one wins, and the region it lies in is the label of most of its triangles (ties →
+/// lowest label). Fills out.curveCount, out.curveTriangles (the curve's triangles in that
+/// region) and out.region.
+void chooseCurve(const std::vector<std::vector<int>>& adj, const std::vector<char>& crossed,
+                 const std::vector<double>& crossDepth, const Segmentation& seg, CutResult& out) {
   const std::vector<int> curveOf = componentsOf(adj, crossed, &out.curveCount);
   std::vector<double> curveDepth(static_cast<std::size_t>(out.curveCount),
                                  std::numeric_limits<double>::infinity());
@@ -255,12 +251,20 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
   for (int t : out.crossedTriangles)
     if (curveOf[t] == best && seg.triangleRegion[t] == L) out.curveTriangles.push_back(t);
   out.region = L;
+}
 
-  // 4. Flood fill region L with the curve as a barrier; each part takes the plane side of its
-  // triangles that touch the curve.
+/// Step 4: flood fills region L with the curve as a barrier; each part takes the plane side of
+/// its triangles that touch the curve (positive: the new label N = seg.regionCount). False
+/// (labels untouched) when the curve does not separate the region. `regionTris` receives L's
+/// triangles.
+bool splitRegion(const TriangleMesh& mesh, const std::vector<std::vector<int>>& adj,
+                 const Segmentation& seg, const CutPlane& plane, CutResult& out,
+                 std::vector<int>* regionTrisOut) {
+  const int nt = mesh.numTriangles();
+  const int L = out.region;
+  std::vector<int>& regionTris = *regionTrisOut;
   std::vector<char> barrier(static_cast<std::size_t>(nt), 0), member(static_cast<std::size_t>(nt), 0);
   for (int t : out.curveTriangles) barrier[t] = 1;
-  std::vector<int> regionTris;
   for (int t = 0; t < nt; ++t)
     if (seg.triangleRegion[t] == L) {
       regionTris.push_back(t);
@@ -270,7 +274,7 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
   const std::vector<int> part = componentsOf(adj, member, &partCount);
   std::vector<int> posVotes(static_cast<std::size_t>(partCount), 0),
       negVotes(static_cast<std::size_t>(partCount), 0);
-  auto centroidSide = [&](int t) { return n.dot(mesh.triangleCentroid(t)) - offset > 0.0; };
+  auto centroidSide = [&](int t) { return plane.side(mesh.triangleCentroid(t)) > 0.0; };
   for (int t : regionTris) {
     if (!member[t]) continue;
     bool touches = false;
@@ -293,20 +297,22 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
   if (!(hasPos && hasNeg)) {
     out.message = "cut: the boundary curve does not separate region " + std::to_string(L) +
                   " (draw the line across the whole part)";
-    out.region = L;
-    return out;
+    return false;
   }
   std::vector<int>& labels = out.segmentation.triangleRegion;
   for (int t : regionTris) labels[t] = barrier[t] ? (centroidSide(t) ? N : L) : partLabel[part[t]];
   out.segmentation.regionCount = N + 1;
   out.newRegion = N;
   out.applied = true;
+  return true;
+}
 
-  // 5. Split the region's medial points (§5.3): label by the side(s) its ball touches; a point
-  // touching both sides is duplicated; no neighbour edge may cross the cut.
-  std::vector<MedialPoint>& med = out.segmentation.medial;
-  std::vector<std::vector<int>>& nbr = out.segmentation.medialNeighbors;
-  nbr.resize(med.size());
+/// Step 5a: per medial point of region L the side(s) its ball touches (bit 0 = L, bit 1 = N;
+/// 0 for points of other regions); a ball touching nothing takes the side of the nearest
+/// triangle.
+std::vector<int> medialSides(const TriangleMesh& mesh, const std::vector<int>& regionTris,
+                             const std::vector<MedialPoint>& med, const std::vector<int>& labels,
+                             int L, int N, const CutOptions& options) {
   const std::size_t oldCount = med.size();
   std::vector<Vec3> cents;
   cents.reserve(regionTris.size());
@@ -314,7 +320,6 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
   const CentroidTree tree(std::move(cents));
   const double triRadius = maxCentroidRadius(mesh, regionTris);
   const double absTol = options.touchAbsolute * mesh.bounds().diagonal();
-  // sides[i]: bit 0 = L, bit 1 = N.
   std::vector<int> sides(oldCount, 0);
   for (std::size_t i = 0; i < oldCount; ++i) {
     if (med[i].region != L) continue;
@@ -333,6 +338,16 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
     if (mask == 0) mask = 1;
     sides[i] = mask;
   }
+  return sides;
+}
+
+/// Step 5b: duplicates the points touching both sides (the copy labelled N), relabels those
+/// on N's side only, and rewires the neighbour edges so that none crosses the cut.
+void splitMedialPoints(const Segmentation& seg, const std::vector<int>& sides, int N,
+                       CutResult& out) {
+  std::vector<MedialPoint>& med = out.segmentation.medial;
+  std::vector<std::vector<int>>& nbr = out.segmentation.medialNeighbors;
+  const std::size_t oldCount = sides.size();
   // Copy index of point i for side bit s.
   std::vector<int> copyN(oldCount, -1);
   for (std::size_t i = 0; i < oldCount; ++i) {
@@ -383,6 +398,48 @@ Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, c
     v.erase(std::unique(v.begin(), v.end()), v.end());
   }
   nbr = std::move(newNbr);
+}
+
+}  // namespace
+
+Result<CutResult> cutRegion(const TriangleMesh& mesh, const Segmentation& seg, const Camera& camera,
+                            const Vec2& a, const Vec2& b, const CutOptions& options) {
+  using R = Result<CutResult>;
+  const int nt = mesh.numTriangles();
+  if (static_cast<int>(seg.triangleRegion.size()) != nt)
+    return R::failure("cut: segmentation has " + std::to_string(seg.triangleRegion.size()) +
+                      " triangle labels for a mesh of " + std::to_string(nt) + " triangles");
+  if (!a.allFinite() || !b.allFinite()) return R::failure("cut: stroke point is not finite");
+  const double len2d = (b - a).norm();
+  if (!(len2d > 1e-9)) return R::failure("cut: stroke has zero length");
+
+  CutResult out;
+  out.segmentation = seg;
+  const Ray ra = camera.unproject(a), rb = camera.unproject(b);
+  const Vec3 n = ra.direction.cross(rb.direction).normalized();
+  const CutPlane plane{n, n.dot(camera.eye)};
+  out.planeNormal = plane.normal;
+  out.planeOffset = plane.offset;
+  std::vector<double> crossDepth;
+  const std::vector<char> crossed =
+      crossedTriangles(mesh, camera, a, b, plane, options, &crossDepth);
+  for (int t = 0; t < nt; ++t)
+    if (crossed[t]) out.crossedTriangles.push_back(t);
+  if (out.crossedTriangles.empty()) {
+    out.message = "cut: the line crosses no triangle of the mesh";
+    return out;
+  }
+  const std::vector<std::vector<int>> adj = triangleAdjacency(mesh);
+  chooseCurve(adj, crossed, crossDepth, seg, out);
+  std::vector<int> regionTris;
+  if (!splitRegion(mesh, adj, seg, plane, out, &regionTris)) return out;
+  // Step 5 (§5.3): the region's medial points labelled by the side(s) their balls touch; a
+  // point touching both sides is duplicated; no neighbour edge may cross the cut.
+  const int L = out.region, N = out.newRegion;
+  out.segmentation.medialNeighbors.resize(out.segmentation.medial.size());
+  const std::vector<int> sides = medialSides(mesh, regionTris, out.segmentation.medial,
+                                             out.segmentation.triangleRegion, L, N, options);
+  splitMedialPoints(seg, sides, N, out);
   out.message = "cut region " + std::to_string(L) + " into " + std::to_string(L) + " and " +
                 std::to_string(N);
   return out;

@@ -105,21 +105,14 @@ int compact(std::vector<int>& labels) {
 
 }  // namespace
 
-int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels, double minAreaFraction,
-                        int smoothingPasses) {
-  const int T = mesh.numTriangles();
-  SSV_ASSERT(int(labels.size()) == T);
-  if (T == 0) return 0;
-  const auto nb = triangleNeighbors(mesh);
-  std::vector<double> area(static_cast<std::size_t>(T));
-  double total = 0.0;
-  for (int t = 0; t < T; ++t) total += (area[std::size_t(t)] = mesh.triangleArea(t));
-  std::vector<double> edgeLen(static_cast<std::size_t>(3 * T));
-  for (int t = 0; t < T; ++t)
-    for (int e = 0; e < 3; ++e) edgeLen[std::size_t(3 * t + e)] = edgeLength(mesh, t, e);
+namespace {
 
-  // 1. Majority filter.
-  for (int pass = 0; pass < smoothingPasses; ++pass) {
+/// Step 1, the majority filter: `passes` times, a triangle takes the label two of its three
+/// neighbours share (when it differs from its own).
+void majorityFilter(const std::vector<std::array<int, 3>>& nb, std::vector<int>& labels,
+                    int passes) {
+  const int T = int(labels.size());
+  for (int pass = 0; pass < passes; ++pass) {
     std::vector<int> next = labels;
     for (int t = 0; t < T; ++t) {
       const auto& n = nb[std::size_t(t)];
@@ -136,68 +129,137 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels, doub
     }
     labels.swap(next);
   }
-  int nextLabel = compact(labels);
+}
 
-  // 2. Connectivity and small-region clean-up in one pass over the pieces (maximal connected
-  // sets of equal labels). A union-find over pieces holds the current groups; two adjacent
-  // groups never share a label (absorbing a group into label l unites it with every adjacent
-  // group of l), so a label's groups are its connected pieces. Phase A: every group that is
-  // not its label's largest (an island) goes, smallest first, to the neighbouring label with
-  // the longest shared boundary (none: a label of its own). Phase B: labels below the area
-  // threshold go, smallest first, to their neighbouring label with the longest shared
-  // boundary. Ties: lower area first, then lower piece index; lower label on equal lengths.
-  std::vector<int> piece(static_cast<std::size_t>(T), -1);
-  std::vector<double> gArea;
-  std::vector<int> gLabel;
-  {
-    std::vector<int> stack;
-    for (int t = 0; t < T; ++t) {
-      if (piece[std::size_t(t)] >= 0) continue;
-      const int id = int(gArea.size());
-      gArea.push_back(0.0);
-      gLabel.push_back(labels[std::size_t(t)]);
-      piece[std::size_t(t)] = id;
-      stack.assign(1, t);
-      while (!stack.empty()) {
-        const int u = stack.back();
-        stack.pop_back();
-        gArea[std::size_t(id)] += area[std::size_t(u)];
-        for (int v : nb[std::size_t(u)])
-          if (v >= 0 && piece[std::size_t(v)] < 0 &&
-              labels[std::size_t(v)] == labels[std::size_t(u)]) {
-            piece[std::size_t(v)] = id;
-            stack.push_back(v);
-          }
-      }
+/// The pieces: maximal edge-connected sets of equal labels, numbered in order of first
+/// triangle, with their area and label.
+struct Pieces {
+  std::vector<int> ofTriangle;
+  std::vector<double> area;
+  std::vector<int> label;
+};
+
+Pieces findPieces(const std::vector<std::array<int, 3>>& nb, const std::vector<int>& labels,
+                  const std::vector<double>& area) {
+  const int T = int(labels.size());
+  Pieces p;
+  p.ofTriangle.assign(static_cast<std::size_t>(T), -1);
+  std::vector<int> stack;
+  for (int t = 0; t < T; ++t) {
+    if (p.ofTriangle[std::size_t(t)] >= 0) continue;
+    const int id = int(p.area.size());
+    p.area.push_back(0.0);
+    p.label.push_back(labels[std::size_t(t)]);
+    p.ofTriangle[std::size_t(t)] = id;
+    stack.assign(1, t);
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      p.area[std::size_t(id)] += area[std::size_t(u)];
+      for (int v : nb[std::size_t(u)])
+        if (v >= 0 && p.ofTriangle[std::size_t(v)] < 0 &&
+            labels[std::size_t(v)] == labels[std::size_t(u)]) {
+          p.ofTriangle[std::size_t(v)] = id;
+          stack.push_back(v);
+        }
     }
   }
-  const int P = int(gArea.size());
-  // Shared boundary length between adjacent groups (keys are group roots), summed over the
-  // boundary edges in (t, e) order.
-  std::vector<std::map<int, double>> gAdj(static_cast<std::size_t>(P));
-  for (int t = 0; t < T; ++t)
-    for (int e = 0; e < 3; ++e) {
-      const int u = nb[std::size_t(t)][std::size_t(e)];
-      if (u >= 0 && piece[std::size_t(u)] != piece[std::size_t(t)])
-        gAdj[std::size_t(piece[std::size_t(t)])][piece[std::size_t(u)]] +=
-            edgeLen[std::size_t(3 * t + e)];
+  return p;
+}
+
+/// Step 2, connectivity and small-region clean-up over the pieces. A union-find over pieces
+/// holds the current groups; two adjacent groups never share a label (absorbing a group into
+/// label l unites it with every adjacent group of l), so a label's groups are its connected
+/// pieces. Ties: lower area first, then lower piece index; lower label on equal lengths.
+class GroupMerger {
+ public:
+  /// Shared boundary lengths between adjacent pieces, summed over the boundary edges in (t, e)
+  /// order. `labelCount`: labels are 0..labelCount−1.
+  GroupMerger(Pieces pieces, const std::vector<std::array<int, 3>>& nb,
+              const std::vector<double>& edgeLen, int labelCount)
+      : p_(std::move(pieces)), nextLabel_(labelCount) {
+    const int P = int(p_.area.size());
+    const int T = int(p_.ofTriangle.size());
+    gAdj_.resize(static_cast<std::size_t>(P));
+    for (int t = 0; t < T; ++t)
+      for (int e = 0; e < 3; ++e) {
+        const int u = nb[std::size_t(t)][std::size_t(e)];
+        const int pt = p_.ofTriangle[std::size_t(t)];
+        if (u >= 0 && p_.ofTriangle[std::size_t(u)] != pt)
+          gAdj_[std::size_t(pt)][p_.ofTriangle[std::size_t(u)]] += edgeLen[std::size_t(3 * t + e)];
+      }
+    parent_.resize(static_cast<std::size_t>(P));
+    std::iota(parent_.begin(), parent_.end(), 0);
+    version_.assign(static_cast<std::size_t>(P), 0);
+    labelGroups_.resize(static_cast<std::size_t>(nextLabel_));
+    for (int q = 0; q < P; ++q) labelGroups_[std::size_t(p_.label[std::size_t(q)])].insert(q);
+  }
+
+  /// Phase A: every group that is not its label's largest (an island) goes, smallest first,
+  /// to the neighbouring label with the longest shared boundary (none: a label of its own).
+  void mergeIslands() {
+    for (int l = 0; l < nextLabel_; ++l) pushIslands(l);
+    while (!heap_.empty()) {
+      const auto [a, g, v] = heap_.top();
+      heap_.pop();
+      (void)a;
+      if (find(g) != g || version_[std::size_t(g)] != v) continue;
+      if (mainGroup(p_.label[std::size_t(g)]) == g) continue;
+      const int l = bestNeighbor(g);
+      if (l < 0) {  // a component of its own: its own label
+        labelGroups_[std::size_t(p_.label[std::size_t(g)])].erase(g);
+        p_.label[std::size_t(g)] = nextLabel_++;
+        labelGroups_.push_back({g});
+        continue;
+      }
+      absorb(g, l);
+      pushIslands(l);  // the main group of l may have changed
     }
-  std::vector<int> parent(static_cast<std::size_t>(P));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[std::size_t(x)] != x) {
-      parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
-      x = parent[std::size_t(x)];
+  }
+
+  /// Phase B: labels (each now one group) below `minArea` go, smallest first, to their
+  /// neighbouring label with the longest shared boundary.
+  void mergeSmallLabels(double minArea) {
+    std::vector<double> labelArea(static_cast<std::size_t>(nextLabel_), 0.0);
+    std::vector<int> labelVersion(static_cast<std::size_t>(nextLabel_), 0);
+    for (int l = 0; l < nextLabel_; ++l) {
+      SSV_ASSERT(labelGroups_[std::size_t(l)].size() <= 1);
+      for (int g : labelGroups_[std::size_t(l)])
+        labelArea[std::size_t(l)] = p_.area[std::size_t(g)];
+      if (!labelGroups_[std::size_t(l)].empty() && labelArea[std::size_t(l)] < minArea)
+        heap_.emplace(labelArea[std::size_t(l)], l, 0);
+    }
+    while (!heap_.empty()) {
+      const auto [a, l, v] = heap_.top();
+      heap_.pop();
+      (void)a;
+      if (labelGroups_[std::size_t(l)].empty() || labelVersion[std::size_t(l)] != v) continue;
+      const int g = *labelGroups_[std::size_t(l)].begin();
+      const int to = bestNeighbor(g);
+      if (to < 0) continue;
+      absorb(g, to);
+      SSV_ASSERT(labelGroups_[std::size_t(l)].empty() && labelGroups_[std::size_t(to)].size() == 1);
+      labelArea[std::size_t(to)] += labelArea[std::size_t(l)];
+      const int vt = ++labelVersion[std::size_t(to)];
+      if (labelArea[std::size_t(to)] < minArea) heap_.emplace(labelArea[std::size_t(to)], to, vt);
+    }
+  }
+
+  /// The label of triangle t's group.
+  int labelOfTriangle(int t) { return p_.label[std::size_t(find(p_.ofTriangle[std::size_t(t)]))]; }
+
+ private:
+  int find(int x) {
+    while (parent_[std::size_t(x)] != x) {
+      parent_[std::size_t(x)] = parent_[std::size_t(parent_[std::size_t(x)])];
+      x = parent_[std::size_t(x)];
     }
     return x;
-  };
-  std::vector<int> gVersion(static_cast<std::size_t>(P), 0);
-  std::vector<std::set<int>> labelGroups(static_cast<std::size_t>(nextLabel));
-  for (int q = 0; q < P; ++q) labelGroups[std::size_t(gLabel[std::size_t(q)])].insert(q);
-  // The neighbouring label sharing the longest boundary with group g (−1: none).
-  auto bestNeighbor = [&](int g) {
+  }
+  /// The neighbouring label sharing the longest boundary with group g (−1: none).
+  int bestNeighbor(int g) const {
     std::map<int, double> byLabel;
-    for (const auto& [h, len] : gAdj[std::size_t(g)]) byLabel[gLabel[std::size_t(h)]] += len;
+    for (const auto& [h, len] : gAdj_[std::size_t(g)]) byLabel[p_.label[std::size_t(h)]] += len;
     int best = -1;
     double bl = -1.0;
     for (const auto& [l, len] : byLabel)
@@ -206,97 +268,82 @@ int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels, doub
         best = l;
       }
     return best;
-  };
-  // Unites groups a and b (roots, adjacent); the root is the lower index. Returns it.
-  auto unite = [&](int a, int b) {
+  }
+  /// Unites groups a and b (roots, adjacent); the root is the lower index. Returns it.
+  int unite(int a, int b) {
     if (a > b) std::swap(a, b);
-    auto& ra = gAdj[std::size_t(a)];
-    auto& rb = gAdj[std::size_t(b)];
+    auto& ra = gAdj_[std::size_t(a)];
+    auto& rb = gAdj_[std::size_t(b)];
     ra.erase(b);
     rb.erase(a);
     for (const auto& [x, len] : rb) {
       ra[x] += len;
-      auto& ax = gAdj[std::size_t(x)];
+      auto& ax = gAdj_[std::size_t(x)];
       ax.erase(b);
       ax[a] += len;
     }
     rb.clear();
-    parent[std::size_t(b)] = a;
-    gArea[std::size_t(a)] += gArea[std::size_t(b)];
-    ++gVersion[std::size_t(a)];
+    parent_[std::size_t(b)] = a;
+    p_.area[std::size_t(a)] += p_.area[std::size_t(b)];
+    ++version_[std::size_t(a)];
     return a;
-  };
-  // Moves group g into label l: united with every adjacent group of l. Returns the new root.
-  auto absorb = [&](int g, int l) {
-    labelGroups[std::size_t(gLabel[std::size_t(g)])].erase(g);
+  }
+  /// Moves group g into label l: united with every adjacent group of l. Returns the new root.
+  int absorb(int g, int l) {
+    labelGroups_[std::size_t(p_.label[std::size_t(g)])].erase(g);
     std::vector<int> same;
-    for (const auto& kv : gAdj[std::size_t(g)])
-      if (gLabel[std::size_t(kv.first)] == l) same.push_back(kv.first);
+    for (const auto& kv : gAdj_[std::size_t(g)])
+      if (p_.label[std::size_t(kv.first)] == l) same.push_back(kv.first);
     int r = g;
     for (int h : same) {
-      labelGroups[std::size_t(l)].erase(h);
+      labelGroups_[std::size_t(l)].erase(h);
       r = unite(r, h);
     }
-    gLabel[std::size_t(r)] = l;
-    labelGroups[std::size_t(l)].insert(r);
+    p_.label[std::size_t(r)] = l;
+    labelGroups_[std::size_t(l)].insert(r);
     return r;
-  };
-  auto mainGroup = [&](int l) {
+  }
+  int mainGroup(int l) const {
     int best = -1;
-    for (int g : labelGroups[std::size_t(l)])  // ascending roots: lower root wins ties
-      if (best < 0 || gArea[std::size_t(g)] > gArea[std::size_t(best)]) best = g;
+    for (int g : labelGroups_[std::size_t(l)])  // ascending roots: lower root wins ties
+      if (best < 0 || p_.area[std::size_t(g)] > p_.area[std::size_t(best)]) best = g;
     return best;
-  };
-  using Entry = std::tuple<double, int, int>;  // area, group root or label, version
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  auto pushIslands = [&](int l) {
+  }
+  void pushIslands(int l) {
     const int m = mainGroup(l);
-    for (int g : labelGroups[std::size_t(l)])
-      if (g != m) heap.emplace(gArea[std::size_t(g)], g, gVersion[std::size_t(g)]);
-  };
-  for (int l = 0; l < nextLabel; ++l) pushIslands(l);
-  while (!heap.empty()) {  // phase A: islands
-    const auto [a, g, v] = heap.top();
-    heap.pop();
-    (void)a;
-    if (find(g) != g || gVersion[std::size_t(g)] != v) continue;
-    if (mainGroup(gLabel[std::size_t(g)]) == g) continue;
-    const int l = bestNeighbor(g);
-    if (l < 0) {  // a component of its own: its own label
-      labelGroups[std::size_t(gLabel[std::size_t(g)])].erase(g);
-      gLabel[std::size_t(g)] = nextLabel++;
-      labelGroups.push_back({g});
-      continue;
-    }
-    absorb(g, l);
-    pushIslands(l);  // the main group of l may have changed
+    for (int g : labelGroups_[std::size_t(l)])
+      if (g != m) heap_.emplace(p_.area[std::size_t(g)], g, version_[std::size_t(g)]);
   }
-  // Phase B: small labels (each now one group).
-  std::vector<double> labelArea(static_cast<std::size_t>(nextLabel), 0.0);
-  std::vector<int> labelVersion(static_cast<std::size_t>(nextLabel), 0);
-  const double minArea = minAreaFraction * total;
-  for (int l = 0; l < nextLabel; ++l) {
-    SSV_ASSERT(labelGroups[std::size_t(l)].size() <= 1);
-    for (int g : labelGroups[std::size_t(l)]) labelArea[std::size_t(l)] = gArea[std::size_t(g)];
-    if (!labelGroups[std::size_t(l)].empty() && labelArea[std::size_t(l)] < minArea)
-      heap.emplace(labelArea[std::size_t(l)], l, 0);
-  }
-  while (!heap.empty()) {
-    const auto [a, l, v] = heap.top();
-    heap.pop();
-    (void)a;
-    if (labelGroups[std::size_t(l)].empty() || labelVersion[std::size_t(l)] != v) continue;
-    const int g = *labelGroups[std::size_t(l)].begin();
-    const int to = bestNeighbor(g);
-    if (to < 0) continue;
-    absorb(g, to);
-    SSV_ASSERT(labelGroups[std::size_t(l)].empty() && labelGroups[std::size_t(to)].size() == 1);
-    labelArea[std::size_t(to)] += labelArea[std::size_t(l)];
-    const int vt = ++labelVersion[std::size_t(to)];
-    if (labelArea[std::size_t(to)] < minArea) heap.emplace(labelArea[std::size_t(to)], to, vt);
-  }
+
+  using Entry = std::tuple<double, int, int>;  // area, group root or label, version
+  Pieces p_;                                   // area and label per group root
+  int nextLabel_;
+  std::vector<std::map<int, double>> gAdj_;  // keys are group roots
+  std::vector<int> parent_, version_;
+  std::vector<std::set<int>> labelGroups_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+};
+
+}  // namespace
+
+int cleanSurfaceRegions(const TriangleMesh& mesh, std::vector<int>& labels, double minAreaFraction,
+                        int smoothingPasses) {
+  const int T = mesh.numTriangles();
+  SSV_ASSERT(int(labels.size()) == T);
+  if (T == 0) return 0;
+  const auto nb = triangleNeighbors(mesh);
+  std::vector<double> area(static_cast<std::size_t>(T));
+  double total = 0.0;
+  for (int t = 0; t < T; ++t) total += (area[std::size_t(t)] = mesh.triangleArea(t));
+  std::vector<double> edgeLen(static_cast<std::size_t>(3 * T));
   for (int t = 0; t < T; ++t)
-    labels[std::size_t(t)] = gLabel[std::size_t(find(piece[std::size_t(t)]))];
+    for (int e = 0; e < 3; ++e) edgeLen[std::size_t(3 * t + e)] = edgeLength(mesh, t, e);
+  majorityFilter(nb, labels, smoothingPasses);
+  const int labelCount = compact(labels);
+  GroupMerger groups(findPieces(nb, labels, area), nb, edgeLen, labelCount);
+  groups.mergeIslands();
+  groups.mergeSmallLabels(minAreaFraction * total);
+  for (int t = 0; t < T; ++t) labels[std::size_t(t)] = groups.labelOfTriangle(t);
   return compact(labels);
 }
 

@@ -109,7 +109,7 @@ TEST(MedialSegmentation, DumbbellIsTwoSpheresAndARod) {
   }
 }
 
-// Issue 3's case exactly: the scenes' torus (R = 1, r = 0.25, makeTorus(1, 0.25, 50, 20) =
+// The scenes' torus exactly (R = 1, r = 0.25, makeTorus(1, 0.25, 50, 20) =
 // 2,000 triangles), default grid 128, balanced, max-ssvs 8 → 8 LSS forming a ring (each arc
 // typed LSS by fit.h's rectOverLineMargin, the arcs evened out by reduceRegions' balancing).
 TEST(MedialSegmentation, TorusAtEightIsARingOfEightCapsules) {

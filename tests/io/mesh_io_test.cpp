@@ -453,7 +453,7 @@ TEST(ReadGltf, Errors) {
   EXPECT_FALSE(readMesh(p).ok());
 }
 
-// Issue 24: external buffers are read only when they are regular files inside the .gltf's
+// External buffers are read only when they are regular files inside the .gltf's
 // folder of exactly the declared byteLength; every other reference is a one-line refusal that
 // names the file and the reference.
 TEST(ReadGltf, ExternalBufferInsideTheFolderIsRead) {

@@ -53,7 +53,7 @@ ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
   f.sourceTriangles = 500;
   for (int t = 0; t < f.sourceTriangles; ++t) f.triangleRegion.push_back(rng.below(30));
   f.error = {randomDouble(rng), randomDouble(rng), randomDouble(rng), randomDouble(rng), 1.60244, 0.93, {}};
-  // Half the files carry the union error (issue 21), half are like older files without it.
+  // Half the files carry the union error, half leave the optional union keys out.
   if (seed % 4 < 2) f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125};
   f.stats = {{"seconds", 1.25}, {"ssvs", {{"point", 10}, {"line", 10}, {"rectangle", 10}}}, {"note", "ok"}};
   if (withMedialAxis) {
@@ -169,6 +169,17 @@ std::string parseError(const json& j) {
   return r.ok() ? std::string("(parsed fine)") : r.error();
 }
 
+TEST(SsvJson, ReadsEveryVersionUpToTheCurrentOne) {
+  for (int v = 1; v <= kSsvJsonFormatVersion; ++v) {
+    json j = minimal();
+    j["version"] = v;
+    const auto f = parseApproximation(j.dump(), "v.ssv.json");
+    EXPECT_TRUE(f.ok()) << "version " << v << ": " << f.error();
+  }
+  EXPECT_EQ(json::parse(toJsonText(*parseApproximation(minimal().dump(), "m.ssv.json")))["version"],
+            kSsvJsonFormatVersion);
+}
+
 TEST(SsvJson, SchemaViolationsNameTheField) {
   ASSERT_TRUE(parseApproximation(minimal().dump(), "out.ssv.json").ok());
   json j = minimal();
@@ -187,8 +198,12 @@ TEST(SsvJson, SchemaViolationsNameTheField) {
   j["triangle_region"][1] = 1.5;
   EXPECT_EQ(parseError(j), "out.ssv.json: triangle_region[1] must be an integer");
   j = minimal();
-  j["version"] = 2;
-  EXPECT_EQ(parseError(j), "out.ssv.json: unsupported version 2 (this build reads version 1)");
+  j["version"] = kSsvJsonFormatVersion + 1;
+  EXPECT_EQ(parseError(j), "out.ssv.json: version " + std::to_string(kSsvJsonFormatVersion + 1) +
+                               " is newer than this build reads (versions 1 to " +
+                               std::to_string(kSsvJsonFormatVersion) + ")");
+  j["version"] = 0;
+  EXPECT_EQ(parseError(j), "out.ssv.json: invalid version 0 (versions start at 1)");
   j = minimal();
   j["format"] = "something-else";
   EXPECT_NE(parseError(j).find("not an SSV approximation"), std::string::npos);

@@ -287,6 +287,200 @@ Value colliderWithShape(int shape) {
   return obj({{"collider", obj({{"geometry", obj({{"shape", integer(shape)}})}})}});
 }
 
+/// The file's frame: p ↦ up · (scale · p).
+struct OutputFrame {
+  Mat3 up = Mat3::Identity();
+  double scale = 1.0;
+  Vec3 map(const Vec3& p) const { return up * (scale * p); }
+};
+
+/// How one SSV becomes a glTF collider: a sphere, a capsule along the node's Y, or a rounded
+/// slab (sizeX × sizeZ in the node's XZ plane) given as the convex hull of rssHullMesh.
+struct ColliderPlacement {
+  enum Shape { kSphere, kCapsule, kSlab } shape = kSphere;
+  Vec3 center = Vec3::Zero();  ///< output frame
+  Mat3 R = Mat3::Identity();   ///< the node's rotation
+  double height = 0, sizeX = 0, sizeZ = 0;
+};
+
+ColliderPlacement placeCollider(const SSV& ssv, const OutputFrame& frame) {
+  const Mat3& up = frame.up;
+  const double s = frame.scale;
+  auto map = [&](const Vec3& p) { return frame.map(p); };
+  ColliderPlacement pl;
+  Vec3& center = pl.center;
+  Mat3& R = pl.R;
+  double& height = pl.height;
+  double& sizeX = pl.sizeX;
+  double& sizeZ = pl.sizeZ;
+  auto& shape = pl.shape;
+  using enum ColliderPlacement::Shape;
+  switch (kindOf(ssv)) {
+    case SSVKind::kPoint:
+      center = map(std::get<PointSSV>(ssv).center);
+      break;
+    case SSVKind::kLine: {
+      const auto& l = std::get<LineSSV>(ssv);
+      const Vec3 a = map(l.a), bb = map(l.b);
+      center = 0.5 * (a + bb);
+      height = (bb - a).norm();
+      if (height > kMinLength) {
+        shape = kCapsule;
+        R = frameWithY((bb - a) / height);
+      }
+      break;
+    }
+    case SSVKind::kRect: {
+      const auto& rc = std::get<RectSSV>(ssv);
+      const Vec3 o = map(rc.origin), e0 = up * (s * rc.edge0), e1 = up * (s * rc.edge1);
+      center = o + 0.5 * (e0 + e1);
+      sizeX = e0.norm(), sizeZ = e1.norm();
+      if (sizeX > kMinLength && sizeZ > kMinLength) {
+        shape = kSlab;
+        const Vec3 X = e0 / sizeX;
+        Vec3 Z = e1 - e1.dot(X) * X;  // exact perpendicularity for a proper rotation
+        Z.normalize();
+        R.col(0) = X;
+        R.col(1) = Z.cross(X);
+        R.col(2) = Z;
+      } else if (std::max(sizeX, sizeZ) > kMinLength) {
+        shape = kCapsule;  // a rectangle with one vanishing edge is a capsule
+        const Vec3 d = sizeX > sizeZ ? Vec3(e0 / sizeX) : Vec3(e1 / sizeZ);
+        height = std::max(sizeX, sizeZ);
+        R = frameWithY(d);
+      }
+      break;
+    }
+  }
+  return pl;
+}
+
+/// Adds collider node `cn` (translation and rotation set) of SSV radius `r` (output units)
+/// under body node `bodyIndex`.
+void addCollider(GlbBuilder& glb, int bodyIndex, tinygltf::Node cn, const std::string& cname,
+                 const ColliderPlacement& pl, double r) {
+  const double height = pl.height, sizeX = pl.sizeX, sizeZ = pl.sizeZ;
+  using enum ColliderPlacement::Shape;
+  const auto shape = pl.shape;
+  if (shape == kSphere) {
+    const int sh = glb.addShape(
+        obj({{"type", Value(std::string("sphere"))}, {"sphere", obj({{"radius", num(r)}})}}));
+    cn.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);
+    const int colliderIndex = glb.addNode(cn);  // (adding a node invalidates references)
+    glb.node(bodyIndex).children.push_back(colliderIndex);
+  } else if (shape == kCapsule) {
+    const int sh = glb.addShape(
+        obj({{"type", Value(std::string("capsule"))},
+             {"capsule",
+              obj({{"height", num(height)}, {"radiusTop", num(r)}, {"radiusBottom", num(r)}})}}));
+    cn.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);
+    const int colliderIndex = glb.addNode(cn);  // (adding a node invalidates references)
+    glb.node(bodyIndex).children.push_back(colliderIndex);
+  } else {
+    glb.use("SSV_rect_swept_sphere");
+    glb.use("KHR_node_visibility");
+    const TriangleMesh hull = rssHullMesh(sizeX, sizeZ, r, 6, 3);
+    tinygltf::Node hn;
+    hn.name = cname + ".hull";
+    hn.mesh = glb.addMesh(cname + ".hull", hull.vertices, hull.triangles, false);
+    hn.extensions["KHR_node_visibility"] = obj({{"visible", Value(false)}});
+    const int colliderIndex = glb.addNode(cn);
+    glb.node(bodyIndex).children.push_back(colliderIndex);
+    const int hullIndex = glb.addNode(hn);
+    glb.node(colliderIndex).children.push_back(hullIndex);
+    Value geometry =
+        obj({{"node", integer(hullIndex)},
+             {"convexHull", Value(true)},
+             {"extensions",
+              obj({{"SSV_rect_swept_sphere",
+                    obj({{"sizeX", num(sizeX)}, {"sizeZ", num(sizeZ)}, {"radius", num(r)}})}})}});
+    glb.node(colliderIndex).extensions["KHR_physics_rigid_bodies"] =
+        obj({{"collider", obj({{"geometry", geometry}})}});
+  }
+}
+
+/// Adds body `b` (its render mesh, motion and one collider per SSV) as a root node.
+Status addBody(GlbBuilder& glb, const GltfBody& body, std::size_t b, const OutputFrame& frame,
+               double mass) {
+  auto fail = [](const std::string& msg) { return Status::failure(msg); };
+  const double s = frame.scale;
+  const std::string name = body.name.empty() ? "body" + std::to_string(b) : body.name;
+  tinygltf::Node bodyNode;
+  bodyNode.name = name;
+  if (body.mesh && body.mesh->numTriangles() > 0) {
+    const TriangleMesh& m = *body.mesh;
+    std::vector<Vec3> pos;
+    pos.reserve(m.vertices.size());
+    for (size_t i = 0; i < m.vertices.size(); ++i) {
+      pos.push_back(frame.map(m.vertices[i]));
+      if (!pos.back().allFinite())
+        return fail("body '" + name + "' vertex " + std::to_string(i) + " is not finite");
+    }
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+      for (int c : m.triangles[t]) {
+        if (c < 0 || c >= m.numVertices()) {
+          return fail("body '" + name + "' triangle " + std::to_string(t) +
+                      " has an out-of-range vertex index");
+        }
+      }
+    }
+    bodyNode.mesh = glb.addMesh(name, pos, m.triangles, true);
+  }
+  if (!std::isfinite(body.density) || body.density < 0)
+    return fail("body '" + name + "': density must be >= 0");
+  Result<Value> motion = motionOf(body, mass, frame.up, s);
+  if (!motion.ok()) return fail(motion.error());
+  bodyNode.extensions["KHR_physics_rigid_bodies"] = obj({{"motion", *motion}});
+  const int bodyIndex = glb.addNode(bodyNode);
+  glb.addRoot(bodyIndex);
+  for (size_t i = 0; i < body.ssvs.size(); ++i) {
+    const SSV& ssv = body.ssvs[i];
+    const std::string cname = name + ".ssv" + std::to_string(i);
+    const double r = std::max(kMinRadius, s * radiusOf(ssv));
+    if (!std::isfinite(r))
+      return fail("body '" + name + "' ssv " + std::to_string(i) + " has a non-finite radius");
+    tinygltf::Node cn;
+    cn.name = cname;
+    const ColliderPlacement pl = placeCollider(ssv, frame);
+    if (!pl.center.allFinite() || !pl.R.allFinite())
+      return fail("body '" + name + "' ssv " + std::to_string(i) + " has non-finite coordinates");
+    cn.translation = {pl.center.x(), pl.center.y(), pl.center.z()};
+    if (!pl.R.isIdentity(0.0)) cn.rotation = quatXYZW(pl.R);
+    addCollider(glb, bodyIndex, std::move(cn), cname, pl, r);
+  }
+  return {};
+}
+
+/// Adds static box `k` (render mesh and box collider, no motion) as a root node.
+Status addStaticBox(GlbBuilder& glb, const GltfStaticBox& st, std::size_t k,
+                    const OutputFrame& frame) {
+  const Mat3& up = frame.up;
+  const double s = frame.scale;
+  const std::string name =
+      st.name.empty() ? std::string("static").append(std::to_string(k)) : st.name;
+  if (!st.halfExtents.allFinite() || !(st.halfExtents.minCoeff() > 0) || !st.pose.p.allFinite() ||
+      !st.pose.R.allFinite()) {
+    return Status::failure("static box '" + name +
+                           "' needs finite positive half extents and a finite pose");
+  }
+  const TriangleMesh box = makeBox(Vec3::Zero(), st.halfExtents);
+  std::vector<Vec3> pos;
+  for (const Vec3& v : box.vertices) pos.push_back(frame.map(v));
+  tinygltf::Node node;
+  node.name = name;
+  node.mesh = glb.addMesh(name, pos, box.triangles, true);
+  const Vec3 t = frame.map(st.pose.p);
+  node.translation = {t.x(), t.y(), t.z()};
+  const Mat3 R = up * st.pose.R * up.transpose();
+  if (!R.isIdentity(0.0)) node.rotation = quatXYZW(R);
+  const Vec3 size = (up * (2.0 * s * st.halfExtents)).cwiseAbs();
+  const int sh = glb.addShape(
+      obj({{"type", Value(std::string("box"))}, {"box", obj({{"size", numbers(size)}})}}));
+  node.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);  // no motion: static
+  glb.addRoot(glb.addNode(node));
+  return {};
+}
+
 }  // namespace
 
 Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,
@@ -296,153 +490,16 @@ Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,
     return fail("unit scale must be a positive number");
   }
   if (!std::isfinite(options.mass) || options.mass < 0) return fail("mass must be >= 0");
-  Mat3 up = Mat3::Identity();
-  if (options.zUp) up << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // (x, y, z) -> (x, z, -y)
-  const double s = options.unitScale;
-  auto map = [&](const Vec3& p) -> Vec3 { return up * (s * p); };
-
+  OutputFrame frame;
+  if (options.zUp) frame.up << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // (x, y, z) -> (x, z, -y)
+  frame.scale = options.unitScale;
   GlbBuilder glb;
   glb.use("KHR_implicit_shapes");
   glb.use("KHR_physics_rigid_bodies");
-  for (size_t b = 0; b < bodies.size(); ++b) {
-    const GltfBody& body = bodies[b];
-    const std::string name = body.name.empty() ? "body" + std::to_string(b) : body.name;
-    tinygltf::Node bodyNode;
-    bodyNode.name = name;
-    if (body.mesh && body.mesh->numTriangles() > 0) {
-      const TriangleMesh& m = *body.mesh;
-      std::vector<Vec3> pos;
-      pos.reserve(m.vertices.size());
-      for (size_t i = 0; i < m.vertices.size(); ++i) {
-        pos.push_back(map(m.vertices[i]));
-        if (!pos.back().allFinite()) return fail("body '" + name + "' vertex " + std::to_string(i) + " is not finite");
-      }
-      for (size_t t = 0; t < m.triangles.size(); ++t) {
-        for (int c : m.triangles[t]) {
-          if (c < 0 || c >= m.numVertices()) {
-            return fail("body '" + name + "' triangle " + std::to_string(t) + " has an out-of-range vertex index");
-          }
-        }
-      }
-      bodyNode.mesh = glb.addMesh(name, pos, m.triangles, true);
-    }
-    if (!std::isfinite(body.density) || body.density < 0) return fail("body '" + name + "': density must be >= 0");
-    Result<Value> motion = motionOf(body, options.mass, up, s);
-    if (!motion.ok()) return fail(motion.error());
-    bodyNode.extensions["KHR_physics_rigid_bodies"] = obj({{"motion", *motion}});
-    const int bodyIndex = glb.addNode(bodyNode);
-    glb.addRoot(bodyIndex);
-
-    for (size_t i = 0; i < body.ssvs.size(); ++i) {
-      const SSV& ssv = body.ssvs[i];
-      const std::string cname = name + ".ssv" + std::to_string(i);
-      const double r = std::max(kMinRadius, s * radiusOf(ssv));
-      if (!std::isfinite(r)) return fail("body '" + name + "' ssv " + std::to_string(i) + " has a non-finite radius");
-      tinygltf::Node cn;
-      cn.name = cname;
-      Vec3 center = Vec3::Zero();
-      Mat3 R = Mat3::Identity();
-      enum { kSphere, kCapsule, kSlab } shape = kSphere;
-      double height = 0, sizeX = 0, sizeZ = 0;
-      switch (kindOf(ssv)) {
-        case SSVKind::kPoint: center = map(std::get<PointSSV>(ssv).center); break;
-        case SSVKind::kLine: {
-          const auto& l = std::get<LineSSV>(ssv);
-          const Vec3 a = map(l.a), bb = map(l.b);
-          center = 0.5 * (a + bb);
-          height = (bb - a).norm();
-          if (height > kMinLength) {
-            shape = kCapsule;
-            R = frameWithY((bb - a) / height);
-          }
-          break;
-        }
-        case SSVKind::kRect: {
-          const auto& rc = std::get<RectSSV>(ssv);
-          const Vec3 o = map(rc.origin), e0 = up * (s * rc.edge0), e1 = up * (s * rc.edge1);
-          center = o + 0.5 * (e0 + e1);
-          sizeX = e0.norm(), sizeZ = e1.norm();
-          if (sizeX > kMinLength && sizeZ > kMinLength) {
-            shape = kSlab;
-            const Vec3 X = e0 / sizeX;
-            Vec3 Z = e1 - e1.dot(X) * X;  // exact perpendicularity for a proper rotation
-            Z.normalize();
-            R.col(0) = X;
-            R.col(1) = Z.cross(X);
-            R.col(2) = Z;
-          } else if (std::max(sizeX, sizeZ) > kMinLength) {
-            shape = kCapsule;  // a rectangle with one vanishing edge is a capsule
-            const Vec3 d = sizeX > sizeZ ? Vec3(e0 / sizeX) : Vec3(e1 / sizeZ);
-            height = std::max(sizeX, sizeZ);
-            R = frameWithY(d);
-          }
-          break;
-        }
-      }
-      if (!center.allFinite() || !R.allFinite()) {
-        return fail("body '" + name + "' ssv " + std::to_string(i) + " has non-finite coordinates");
-      }
-      cn.translation = {center.x(), center.y(), center.z()};
-      if (!R.isIdentity(0.0)) cn.rotation = quatXYZW(R);
-      if (shape == kSphere) {
-        const int sh = glb.addShape(obj({{"type", Value(std::string("sphere"))},
-                                         {"sphere", obj({{"radius", num(r)}})}}));
-        cn.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);
-        const int colliderIndex = glb.addNode(cn);  // (adding a node invalidates references)
-        glb.node(bodyIndex).children.push_back(colliderIndex);
-      } else if (shape == kCapsule) {
-        const int sh = glb.addShape(obj({{"type", Value(std::string("capsule"))},
-                                         {"capsule", obj({{"height", num(height)},
-                                                          {"radiusTop", num(r)},
-                                                          {"radiusBottom", num(r)}})}}));
-        cn.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);
-        const int colliderIndex = glb.addNode(cn);  // (adding a node invalidates references)
-        glb.node(bodyIndex).children.push_back(colliderIndex);
-      } else {
-        glb.use("SSV_rect_swept_sphere");
-        glb.use("KHR_node_visibility");
-        const TriangleMesh hull = rssHullMesh(sizeX, sizeZ, r, 6, 3);
-        tinygltf::Node hn;
-        hn.name = cname + ".hull";
-        hn.mesh = glb.addMesh(cname + ".hull", hull.vertices, hull.triangles, false);
-        hn.extensions["KHR_node_visibility"] = obj({{"visible", Value(false)}});
-        const int colliderIndex = glb.addNode(cn);
-        glb.node(bodyIndex).children.push_back(colliderIndex);
-        const int hullIndex = glb.addNode(hn);
-        glb.node(colliderIndex).children.push_back(hullIndex);
-        Value geometry = obj({{"node", integer(hullIndex)},
-                              {"convexHull", Value(true)},
-                              {"extensions", obj({{"SSV_rect_swept_sphere",
-                                                   obj({{"sizeX", num(sizeX)},
-                                                        {"sizeZ", num(sizeZ)},
-                                                        {"radius", num(r)}})}})}});
-        glb.node(colliderIndex).extensions["KHR_physics_rigid_bodies"] =
-            obj({{"collider", obj({{"geometry", geometry}})}});
-      }
-    }
-  }
-  for (size_t k = 0; k < options.statics.size(); ++k) {
-    const GltfStaticBox& st = options.statics[k];
-    const std::string name = st.name.empty() ? std::string("static").append(std::to_string(k)) : st.name;
-    if (!st.halfExtents.allFinite() || !(st.halfExtents.minCoeff() > 0) || !st.pose.p.allFinite() ||
-        !st.pose.R.allFinite()) {
-      return fail("static box '" + name + "' needs finite positive half extents and a finite pose");
-    }
-    const TriangleMesh box = makeBox(Vec3::Zero(), st.halfExtents);
-    std::vector<Vec3> pos;
-    for (const Vec3& v : box.vertices) pos.push_back(map(v));
-    tinygltf::Node node;
-    node.name = name;
-    node.mesh = glb.addMesh(name, pos, box.triangles, true);
-    const Vec3 t = map(st.pose.p);
-    node.translation = {t.x(), t.y(), t.z()};
-    const Mat3 R = up * st.pose.R * up.transpose();
-    if (!R.isIdentity(0.0)) node.rotation = quatXYZW(R);
-    const Vec3 size = (up * (2.0 * s * st.halfExtents)).cwiseAbs();
-    const int sh = glb.addShape(obj({{"type", Value(std::string("box"))}, {"box", obj({{"size", numbers(size)}})}}));
-    node.extensions["KHR_physics_rigid_bodies"] = colliderWithShape(sh);  // no motion: static
-    glb.addRoot(glb.addNode(node));
-  }
+  for (size_t b = 0; b < bodies.size(); ++b)
+    if (Status st = addBody(glb, bodies[b], b, frame, options.mass); !st) return fail(st.error());
+  for (size_t k = 0; k < options.statics.size(); ++k)
+    if (Status st = addStaticBox(glb, options.statics[k], k, frame); !st) return fail(st.error());
   Result<std::string> bytes = glb.serialize();
   if (!bytes) return fail(bytes.error());
   return writeFileAtomic(path, *bytes);

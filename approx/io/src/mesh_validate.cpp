@@ -404,18 +404,19 @@ TopologyDefects countTopologyDefects(const TriangleMesh& mesh) {
   return {topo.boundaryEdges, topo.nonManifoldEdges, countNonManifoldVertices(mesh, topo)};
 }
 
-Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& path,
-                                 const PrepareMeshOptions& options) {
-  using R = Result<PreparedMesh>;
-  PreparedMesh out;
-  out.report = analyzeMesh(mesh);
-  const MeshReport& in = out.report;
-  if (in.triangles == 0) return R::failure(path + ": mesh has no triangles");
+namespace {
+
+using R = Result<PreparedMesh>;
+
+/// Every triangle's indices in range and every referenced vertex finite.
+Status checkIndicesAndCoordinates(const TriangleMesh& mesh, const MeshReport& in,
+                                  const std::string& path) {
   for (int t = 0; t < in.triangles; ++t) {
     for (int c : mesh.triangles[static_cast<size_t>(t)]) {
       if (c < 0 || c >= in.vertices) {
-        return R::failure(path + ": triangle " + std::to_string(t) + " references vertex " +
-                          std::to_string(c) + " but the mesh has " + std::to_string(in.vertices));
+        return Status::failure(path + ": triangle " + std::to_string(t) + " references vertex " +
+                               std::to_string(c) + " but the mesh has " +
+                               std::to_string(in.vertices));
       }
     }
   }
@@ -423,13 +424,20 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
   for (int t = 0; t < in.triangles; ++t) {
     for (int c : mesh.triangles[static_cast<size_t>(t)]) {
       if (!mesh.vertices[static_cast<size_t>(c)].allFinite()) {
-        return R::failure(path + ": " + plural(in.nonFiniteVertices, "vertex has", "vertices have") +
-                          " a non-finite coordinate (first used by triangle " + std::to_string(t) +
-                          "); fix the mesh");
+        return Status::failure(path + ": " +
+                               plural(in.nonFiniteVertices, "vertex has", "vertices have") +
+                               " a non-finite coordinate (first used by triangle " +
+                               std::to_string(t) + "); fix the mesh");
       }
     }
   }
 
+  return {};
+}
+
+/// Steps 1 and 2: which input triangles to keep (warnings into out.warnings).
+std::vector<char> keptTriangles(const TriangleMesh& mesh, const MeshReport& in,
+                                const std::string& path, PreparedMesh& out) {
   // 1. Drop triangles with repeated indices and exact duplicates.
   const int nt = in.triangles;
   std::vector<char> keep(static_cast<size_t>(nt), 1);
@@ -471,7 +479,14 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
       }
     }
   }
-  // 3. Compact: kept triangles, referenced vertices (in input order).
+  return keep;
+}
+
+/// Step 3, compact: the kept triangles and their vertices (in input order) into out.mesh, with
+/// originalVertex / originalTriangle.
+Status compactKept(const TriangleMesh& mesh, const MeshReport& in, const std::vector<char>& keep,
+                   const std::string& path, PreparedMesh& out) {
+  const int nt = in.triangles;
   std::vector<int> newIndex(static_cast<size_t>(in.vertices), -1);
   size_t keptTriangles = 0;
   for (int t = 0; t < nt; ++t) {
@@ -503,11 +518,15 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
     out.originalTriangle.push_back(t);
   }
   if (out.mesh.triangles.empty()) {
-    return R::failure(path + ": mesh has no triangles left after dropping degenerate ones");
+    return Status::failure(path + ": mesh has no triangles left after dropping degenerate ones");
   }
 
-  // 4. Refuse what cannot be fixed.
-  const Topology topo = buildTopology(out.mesh);
+  return {};
+}
+
+/// Step 4: refuse what cannot be fixed (open unless allowed, non-manifold edges or vertices).
+Status refuseDefects(const TriangleMesh& mesh, const Topology& topo,
+                     const PrepareMeshOptions& options, const std::string& path) {
   std::vector<std::string> defects;
   if (topo.boundaryEdges > 0 && !options.allowOpen) {
     defects.push_back("open (" + plural(topo.boundaryEdges, "boundary edge", "boundary edges") + ")");
@@ -516,7 +535,7 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
     defects.push_back("non-manifold (" + plural(topo.nonManifoldEdges, "edge", "edges") +
                       " shared by more than two triangles)");
   }
-  const int nmv = countNonManifoldVertices(out.mesh, topo);
+  const int nmv = countNonManifoldVertices(mesh, topo);
   if (nmv > 0) {
     defects.push_back("non-manifold at " + plural(nmv, "vertex", "vertices") +
                       " (surface sheets touching at a single vertex)");
@@ -526,25 +545,29 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
     for (size_t i = 1; i < defects.size(); ++i) msg += " and " + defects[i];
     msg += "; the method needs a closed manifold mesh";
     if (topo.boundaryEdges > 0 && !options.allowOpen) msg += " (or pass --allow-open)";
-    return R::failure(msg);
+    return Status::failure(msg);
   }
 
-  // 5. Orientation: BFS per component over manifold edges.
+  return {};
+}
+
+/// Step 5, orientation: BFS per component over manifold edges, each component keeping the
+/// orientation most of its triangles already have.
+Status orientComponents(const Topology& topo, int components, const ComponentTriangles& compTris,
+                        const PrepareMeshOptions& options, const std::string& path,
+                        PreparedMesh& out) {
   const int ft = out.mesh.numTriangles();
-  int components = 0;
-  const std::vector<int> comp = triangleComponents(out.mesh, topo, components);
   const Adjacency adj = manifoldAdjacency(ft, topo);
   std::vector<int> flip(static_cast<size_t>(ft), -1);
-  const ComponentTriangles compTris = groupByComponent(comp, components);
   std::vector<int> queue;
   queue.reserve(static_cast<size_t>(ft));
   int reoriented = 0;
   for (int c = 0; c < components; ++c) {
     const std::span<const int> tris = compTris.of(c);
     if (!orientFrom(tris.front(), adj, flip, queue)) {
-      return R::failure(path + ": mesh is not orientable (component " + std::to_string(c) +
-                        " is a Moebius- or Klein-like surface); the method needs a closed "
-                        "orientable mesh");
+      return Status::failure(path + ": mesh is not orientable (component " + std::to_string(c) +
+                             " is a Moebius- or Klein-like surface); the method needs a closed "
+                             "orientable mesh");
     }
     // Keep the orientation most of the input's triangles already have.
     int flips = 0;
@@ -557,9 +580,9 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
   }
   if (reoriented > 0) {
     if (!options.fixOrientation) {
-      return R::failure(path + ": mesh is inconsistently oriented (" +
-                        plural(topo.inconsistentEdges, "edge", "edges") +
-                        " traversed twice in the same direction); re-orient it");
+      return Status::failure(path + ": mesh is inconsistently oriented (" +
+                             plural(topo.inconsistentEdges, "edge", "edges") +
+                             " traversed twice in the same direction); re-orient it");
     }
     for (int t = 0; t < ft; ++t) {
       if (flip[static_cast<size_t>(t)]) std::swap(out.mesh.triangles[static_cast<size_t>(t)][1], out.mesh.triangles[static_cast<size_t>(t)][2]);
@@ -567,50 +590,84 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
     out.warnings.push_back(path + ": re-oriented " + plural(reoriented, "triangle", "triangles") +
                            " for a consistent orientation");
   }
-  // 6. Closed components face outward: positive volume, except shells nested inside an odd
-  //    number of other shells (cavities), which face the other way.
+  return {};
+}
+
+/// Step 6: closed components face outward: positive volume, except shells nested inside an odd
+/// number of other shells (cavities), which face the other way.
+Status faceOutward(int components, const ComponentTriangles& compTris,
+                   const PrepareMeshOptions& options, const std::string& path, PreparedMesh& out) {
+  const Vec3 origin = out.mesh.bounds().center();
+  std::vector<Aabb> boxes(static_cast<size_t>(components));
+  for (int c = 0; c < components; ++c) {
+    for (int t : compTris.of(c)) {
+      for (int v : out.mesh.triangles[static_cast<size_t>(t)])
+        boxes[static_cast<size_t>(c)].extend(out.mesh.vertices[static_cast<size_t>(v)]);
+    }
+  }
+  int inward = 0;
+  for (int c = 0; c < components; ++c) {
+    const std::span<const int> tris = compTris.of(c);
+    const double vol = signedVolumeOf(out.mesh, tris, origin);
+    if (vol == 0.0) continue;
+    // Nested in shell j: c's box inside j's box and up to 9 spread-out vertices of c inside j
+    // (all of them, so interpenetrating neighbours do not count as containers).
+    const Aabb& bc = boxes[static_cast<size_t>(c)];
+    int depth = 0;
+    for (int j = 0; j < components; ++j) {
+      const Aabb& bj = boxes[static_cast<size_t>(j)];
+      if (j == c ||
+          !((bj.min.array() <= bc.min.array()).all() && (bc.max.array() <= bj.max.array()).all()))
+        continue;
+      bool inside = true;
+      const size_t nS = std::min<size_t>(9, tris.size());
+      for (size_t k = 0; k < nS && inside; ++k) {
+        const int t = tris[k * tris.size() / nS];
+        const Vec3& p =
+            out.mesh.vertices[static_cast<size_t>(out.mesh.triangles[static_cast<size_t>(t)][0])];
+        inside = std::abs(windingNumber(out.mesh, compTris.of(j), p)) > 0.5;
+      }
+      if (inside) ++depth;
+    }
+    const bool wantPositive = depth % 2 == 0;
+    if ((vol > 0) == wantPositive) continue;
+    if (!options.fixOrientation) {
+      return Status::failure(path + ": mesh faces inward (negative volume); flip its triangles");
+    }
+    ++inward;
+    for (int t : tris)
+      std::swap(out.mesh.triangles[static_cast<size_t>(t)][1],
+                out.mesh.triangles[static_cast<size_t>(t)][2]);
+  }
+  if (inward > 0) {
+    out.warnings.push_back(path + ": flipped " +
+                           plural(inward, "inward-facing component", "inward-facing components") +
+                           " (negative volume)");
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& path,
+                                 const PrepareMeshOptions& options) {
+  PreparedMesh out;
+  out.report = analyzeMesh(mesh);
+  const MeshReport& in = out.report;
+  if (in.triangles == 0) return R::failure(path + ": mesh has no triangles");
+  if (Status st = checkIndicesAndCoordinates(mesh, in, path); !st) return R::failure(st.error());
+  const std::vector<char> keep = keptTriangles(mesh, in, path, out);
+  if (Status st = compactKept(mesh, in, keep, path, out); !st) return R::failure(st.error());
+  const Topology topo = buildTopology(out.mesh);
+  if (Status st = refuseDefects(out.mesh, topo, options, path); !st) return R::failure(st.error());
+  int components = 0;
+  const std::vector<int> comp = triangleComponents(out.mesh, topo, components);
+  const ComponentTriangles compTris = groupByComponent(comp, components);
+  if (Status st = orientComponents(topo, components, compTris, options, path, out); !st)
+    return R::failure(st.error());
   if (topo.boundaryEdges == 0) {
-    const Vec3 origin = out.mesh.bounds().center();
-    std::vector<Aabb> boxes(static_cast<size_t>(components));
-    for (int c = 0; c < components; ++c) {
-      for (int t : compTris.of(c)) {
-        for (int v : out.mesh.triangles[static_cast<size_t>(t)]) boxes[static_cast<size_t>(c)].extend(out.mesh.vertices[static_cast<size_t>(v)]);
-      }
-    }
-    int inward = 0;
-    for (int c = 0; c < components; ++c) {
-      const std::span<const int> tris = compTris.of(c);
-      const double vol = signedVolumeOf(out.mesh, tris, origin);
-      if (vol == 0.0) continue;
-      // Nested in shell j: c's box inside j's box and up to 9 spread-out vertices of c inside j
-      // (all of them, so interpenetrating neighbours do not count as containers).
-      const Aabb& bc = boxes[static_cast<size_t>(c)];
-      int depth = 0;
-      for (int j = 0; j < components; ++j) {
-        const Aabb& bj = boxes[static_cast<size_t>(j)];
-        if (j == c || !((bj.min.array() <= bc.min.array()).all() && (bc.max.array() <= bj.max.array()).all())) continue;
-        bool inside = true;
-        const size_t nS = std::min<size_t>(9, tris.size());
-        for (size_t k = 0; k < nS && inside; ++k) {
-          const int t = tris[k * tris.size() / nS];
-          const Vec3& p = out.mesh.vertices[static_cast<size_t>(out.mesh.triangles[static_cast<size_t>(t)][0])];
-          inside = std::abs(windingNumber(out.mesh, compTris.of(j), p)) > 0.5;
-        }
-        if (inside) ++depth;
-      }
-      const bool wantPositive = depth % 2 == 0;
-      if ((vol > 0) == wantPositive) continue;
-      if (!options.fixOrientation) {
-        return R::failure(path + ": mesh faces inward (negative volume); flip its triangles");
-      }
-      ++inward;
-      for (int t : tris) std::swap(out.mesh.triangles[static_cast<size_t>(t)][1], out.mesh.triangles[static_cast<size_t>(t)][2]);
-    }
-    if (inward > 0) {
-      out.warnings.push_back(path + ": flipped " +
-                             plural(inward, "inward-facing component", "inward-facing components") +
-                             " (negative volume)");
-    }
+    if (Status st = faceOutward(components, compTris, options, path, out); !st)
+      return R::failure(st.error());
   }
   return out;
 }

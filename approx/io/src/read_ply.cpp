@@ -129,21 +129,20 @@ class AsciiCursor {
   size_t pos_;
 };
 
-}  // namespace
+enum class Format { kAscii, kLittle, kBig, kUnknown };
 
-Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
-  using R = Result<TriangleMesh>;
-  auto fail = [&](const std::string& msg) { return R::failure(name + ": " + msg); };
+/// The header after the 'ply' line, up to 'end_header' (`lr` is left on the first body byte).
+struct PlyHeader {
+  Format format = Format::kUnknown;
+  std::vector<PlyElement> elements;
+};
 
-  // ---- header ----
-  LineReader lr(data);
+Result<PlyHeader> parsePlyHeader(LineReader& lr) {
   std::string_view line;
   std::vector<std::string_view> tokens;
-  if (!lr.next(line) || line != "ply") {
-    return fail("not a PLY file (the first line must be 'ply')");
-  }
-  enum class Format { kAscii, kLittle, kBig, kUnknown } format = Format::kUnknown;
-  std::vector<PlyElement> elements;
+  PlyHeader h;
+  Format& format = h.format;
+  std::vector<PlyElement>& elements = h.elements;
   bool ended = false;
   while (lr.next(line)) {
     tokenize(line, tokens);
@@ -151,37 +150,43 @@ Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
     const std::string_view k = tokens[0];
     const std::string at = "header line " + std::to_string(lr.lineNumber()) + ": ";
     if (k == "format") {
-      if (tokens.size() < 2) return fail(at + "'format' without a value");
+      if (tokens.size() < 2) return Result<PlyHeader>::failure(at + "'format' without a value");
       if (tokens[1] == "ascii") format = Format::kAscii;
       else if (tokens[1] == "binary_little_endian") format = Format::kLittle;
       else if (tokens[1] == "binary_big_endian") format = Format::kBig;
-      else return fail(at + "unknown format '" + printable(tokens[1]) + "'");
+      else
+        return Result<PlyHeader>::failure(at + "unknown format '" + printable(tokens[1]) + "'");
     } else if (k == "comment" || k == "obj_info") {
     } else if (k == "element") {
       std::int64_t count = 0;
       if (tokens.size() < 3 || !parseInt(tokens[2], count) || count < 0) {
-        return fail(at + "expected 'element NAME COUNT'");
+        return Result<PlyHeader>::failure(at + "expected 'element NAME COUNT'");
       }
       elements.push_back({std::string(tokens[1]), count, {}});
     } else if (k == "property") {
-      if (elements.empty()) return fail(at + "'property' before any 'element'");
+      if (elements.empty())
+        return Result<PlyHeader>::failure(at + "'property' before any 'element'");
       PlyProperty p;
       if (tokens.size() >= 2 && tokens[1] == "list") {
-        if (tokens.size() < 5) return fail(at + "expected 'property list COUNTTYPE TYPE NAME'");
+        if (tokens.size() < 5)
+          return Result<PlyHeader>::failure(at + "expected 'property list COUNTTYPE TYPE NAME'");
         p.countType = plyType(tokens[2]);
         p.type = plyType(tokens[3]);
         p.name = std::string(tokens[4]);
         if (p.countType == PlyType::kInvalid || p.type == PlyType::kInvalid ||
             !isIntegral(p.countType)) {
-          return fail(at + "bad list property types '" + printable(tokens[2]) + " " +
-                      printable(tokens[3]) + "'");
+          return Result<PlyHeader>::failure(at + "bad list property types '" +
+                                            printable(tokens[2]) + " " + printable(tokens[3]) +
+                                            "'");
         }
       } else {
-        if (tokens.size() < 3) return fail(at + "expected 'property TYPE NAME'");
+        if (tokens.size() < 3)
+          return Result<PlyHeader>::failure(at + "expected 'property TYPE NAME'");
         p.type = plyType(tokens[1]);
         p.name = std::string(tokens[2]);
         if (p.type == PlyType::kInvalid) {
-          return fail(at + "unknown property type '" + printable(tokens[1]) + "'");
+          return Result<PlyHeader>::failure(at + "unknown property type '" + printable(tokens[1]) +
+                                            "'");
         }
       }
       elements.back().properties.push_back(std::move(p));
@@ -189,16 +194,32 @@ Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
       ended = true;
       break;
     } else {
-      return fail(at + "unexpected '" + printable(k) + "' in the PLY header");
+      return Result<PlyHeader>::failure(at + "unexpected '" + printable(k) + "' in the PLY header");
     }
   }
-  if (!ended) return fail("truncated PLY header (no 'end_header')");
-  if (format == Format::kUnknown) return fail("PLY header has no 'format' line");
+  if (!ended) return Result<PlyHeader>::failure("truncated PLY header (no 'end_header')");
+  if (format == Format::kUnknown)
+    return Result<PlyHeader>::failure("PLY header has no 'format' line");
 
-  // ---- locate the properties we need ----
+  return h;
+}
+
+/// Where the data we read lives: the vertex element's x, y, z and the face element's index
+/// list (preferring "vertex_indices" / "vertex_index", else the first integer list).
+struct PlyLayout {
   int vx = -1, vy = -1, vz = -1, faceList = -1;
   const PlyElement* vertexEl = nullptr;
   const PlyElement* faceEl = nullptr;
+};
+
+Result<PlyLayout> locateProperties(const std::vector<PlyElement>& elements) {
+  PlyLayout l;
+  int& vx = l.vx;
+  int& vy = l.vy;
+  int& vz = l.vz;
+  int& faceList = l.faceList;
+  const PlyElement*& vertexEl = l.vertexEl;
+  const PlyElement*& faceEl = l.faceEl;
   for (const PlyElement& e : elements) {
     if (e.name == "vertex" && !vertexEl) {
       vertexEl = &e;
@@ -222,14 +243,22 @@ Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
       }
     }
   }
-  if (!vertexEl) return fail("PLY file has no 'vertex' element");
-  if (vx < 0 || vy < 0 || vz < 0) return fail("the vertex element lacks an x, y or z property");
-  if (!faceEl || faceEl->count == 0) return fail("PLY file has no faces (a point cloud?)");
-  if (faceList < 0) return fail("the face element has no integer list of vertex indices");
-  // Every element instance takes at least one byte and at least its properties' bytes (binary:
-  // the scalars and list counts; ASCII: a digit and a separator each): refuse counts that the
-  // data after the header cannot hold before allocating anything for them.
-  const std::uint64_t dataBytes = data.size() - std::min(data.size(), lr.position());
+  if (!vertexEl) return Result<PlyLayout>::failure("PLY file has no 'vertex' element");
+  if (vx < 0 || vy < 0 || vz < 0)
+    return Result<PlyLayout>::failure("the vertex element lacks an x, y or z property");
+  if (!faceEl || faceEl->count == 0)
+    return Result<PlyLayout>::failure("PLY file has no faces (a point cloud?)");
+  if (faceList < 0)
+    return Result<PlyLayout>::failure("the face element has no integer list of vertex indices");
+  return l;
+}
+
+/// Every element instance takes at least one byte and at least its properties' bytes (binary:
+/// the scalars and list counts; ASCII: a digit and a separator each): refuses counts that the
+/// `dataBytes` after the header cannot hold, before anything is allocated for them.
+Status checkElementCounts(const std::vector<PlyElement>& elements, Format format,
+                          const PlyElement* vertexEl, std::uint64_t dataBytes,
+                          std::size_t fileSize) {
   for (const PlyElement& e : elements) {
     std::uint64_t minBytes = 0;
     bool scalars = true;  // binary scalar vertices get the exact message further down
@@ -239,45 +268,30 @@ Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
     }
     minBytes = std::max<std::uint64_t>(minBytes, 1);
     const bool exactLater = format != Format::kAscii && scalars && &e == vertexEl;
-    if (e.count > static_cast<std::int64_t>(data.size()) ||
+    if (e.count > static_cast<std::int64_t>(fileSize) ||
         (!exactLater && static_cast<std::uint64_t>(e.count) > (dataBytes + 1) / minBytes)) {
-      return fail("header declares " + std::to_string(e.count) + " " + e.name +
-                  " elements but the file has only " + std::to_string(dataBytes) +
-                  " bytes of data (truncated?)");
+      return Status::failure("header declares " + std::to_string(e.count) + " " + e.name +
+                             " elements but the file has only " + std::to_string(dataBytes) +
+                             " bytes of data (truncated?)");
     }
   }
 
-  TriangleMesh mesh;
-  const std::int64_t nv = vertexEl->count;
-  std::vector<int> poly;
-  const bool binary = format != Format::kAscii;
-  BinaryCursor bin(data, lr.position(), format == Format::kBig);
-  AsciiCursor asc(data, lr.position());
+  return {};
+}
 
-  // Reads one value of type t; false at end of data or on a malformed ASCII token.
-  std::string badToken;
-  auto readValue = [&](PlyType t, double& v) -> bool {
-    if (binary) return bin.read(t, v);
-    std::string_view tok;
-    if (!asc.next(tok)) return false;
-    if (!parseDouble(tok, v)) {
-      badToken = printable(tok);
-      return false;
-    }
-    return true;
-  };
-  auto truncated = [&](const PlyElement& e, std::int64_t i) {
-    if (!badToken.empty()) {
-      return fail("'" + badToken + "' is not a number (in " + e.name + " " + std::to_string(i) +
-                  ")");
-    }
-    return fail(std::string("truncated ") + (binary ? "binary" : "ASCII") + " PLY (data ends in " +
-                e.name + " " + std::to_string(i) + " of " + std::to_string(e.count) + ")");
-  };
+/// Reads the body element by element into `mesh`.
+class PlyBodyReader {
+ public:
+  PlyBodyReader(std::string_view data, size_t pos, Format format, const PlyLayout& layout)
+      : binary_(format != Format::kAscii),
+        bin_(data, pos, format == Format::kBig),
+        asc_(data, pos),
+        l_(layout),
+        nv_(layout.vertexEl->count) {}
 
-  for (const PlyElement& e : elements) {
-    const bool isVertex = &e == vertexEl;
-    const bool isFace = &e == faceEl;
+  Status readElement(const PlyElement& e) {
+    const bool isVertex = &e == l_.vertexEl;
+    const bool isFace = &e == l_.faceEl;
     // Fast path: a binary element of scalar properties that we do not need.
     bool allScalar = true;
     size_t recordSize = 0;
@@ -285,82 +299,150 @@ Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
       allScalar = allScalar && !p.isList();
       recordSize += typeSize(p.type);
     }
-    if (binary && allScalar && !isVertex && !isFace) {
+    if (binary_ && allScalar && !isVertex && !isFace) {
       const std::uint64_t bytes = static_cast<std::uint64_t>(e.count) * recordSize;
-      if (bytes > bin.remaining()) {
-        return fail("truncated binary PLY (element '" + e.name + "' needs " +
-                    std::to_string(bytes) + " bytes, " + std::to_string(bin.remaining()) +
-                    " left)");
+      if (bytes > bin_.remaining()) {
+        return Status::failure("truncated binary PLY (element '" + e.name + "' needs " +
+                               std::to_string(bytes) + " bytes, " +
+                               std::to_string(bin_.remaining()) + " left)");
       }
-      (void)bin.skip(static_cast<size_t>(bytes));
-      continue;
+      (void)bin_.skip(static_cast<size_t>(bytes));
+      return {};
     }
-    if (binary && allScalar && isVertex &&
-        static_cast<std::uint64_t>(e.count) * recordSize > bin.remaining()) {
-      return fail("truncated binary PLY (expected " + std::to_string(e.count) + " vertices of " +
-                  std::to_string(recordSize) + " bytes, only " + std::to_string(bin.remaining()) +
-                  " bytes of data)");
+    if (binary_ && allScalar && isVertex &&
+        static_cast<std::uint64_t>(e.count) * recordSize > bin_.remaining()) {
+      return Status::failure("truncated binary PLY (expected " + std::to_string(e.count) +
+                             " vertices of " + std::to_string(recordSize) + " bytes, only " +
+                             std::to_string(bin_.remaining()) + " bytes of data)");
     }
     if (isVertex) mesh.vertices.reserve(static_cast<size_t>(e.count));
-    for (std::int64_t i = 0; i < e.count; ++i) {
-      Vec3 p = Vec3::Zero();
-      for (size_t pi = 0; pi < e.properties.size(); ++pi) {
-        const PlyProperty& prop = e.properties[pi];
-        double v = 0.0;
-        if (!prop.isList()) {
-          if (!readValue(prop.type, v)) return truncated(e, i);
-          if (isVertex) {
-            if (static_cast<int>(pi) == vx) p.x() = v;
-            if (static_cast<int>(pi) == vy) p.y() = v;
-            if (static_cast<int>(pi) == vz) p.z() = v;
-          }
-          continue;
-        }
-        double countD = 0.0;
-        if (!readValue(prop.countType, countD)) return truncated(e, i);
-        if (countD < 0 || countD != std::floor(countD) || countD > 1e6) {
-          return fail(e.name + " " + std::to_string(i) + ": bad list length " +
-                      std::to_string(countD));
-        }
-        const auto count = static_cast<std::int64_t>(countD);
-        const bool wanted = isFace && static_cast<int>(pi) == faceList;
-        if (wanted) {
-          if (count < 3) {
-            return fail("face " + std::to_string(i) + " has " + std::to_string(count) +
-                        " vertices (at least 3 needed)");
-          }
-          poly.clear();
-        }
-        if (binary && !wanted) {
-          const std::uint64_t bytes = static_cast<std::uint64_t>(count) * typeSize(prop.type);
-          if (!bin.skip(static_cast<size_t>(std::min<std::uint64_t>(bytes, SIZE_MAX)))) {
-            return truncated(e, i);
-          }
-          continue;
-        }
-        for (std::int64_t k = 0; k < count; ++k) {
-          if (!readValue(prop.type, v)) return truncated(e, i);
-          if (wanted) {
-            if (v < 0 || v >= static_cast<double>(nv) || v != std::floor(v)) {
-              return fail("face " + std::to_string(i) + " references vertex " +
-                          formatIndex(v) + " but the file has " +
-                          std::to_string(nv));
-            }
-            poly.push_back(static_cast<int>(v));
-          }
-        }
-        if (wanted) appendFan(poly, mesh.triangles);
+    for (std::int64_t i = 0; i < e.count; ++i)
+      if (Status st = readRecord(e, i, isVertex, isFace); !st) return st;
+    return {};
+  }
+
+  TriangleMesh mesh;
+
+ private:
+  /// Reads one value of type t; false at end of data or on a malformed ASCII token.
+  bool readValue(PlyType t, double& v) {
+    if (binary_) return bin_.read(t, v);
+    std::string_view tok;
+    if (!asc_.next(tok)) return false;
+    if (!parseDouble(tok, v)) {
+      badToken_ = printable(tok);
+      return false;
+    }
+    return true;
+  }
+
+  Status truncated(const PlyElement& e, std::int64_t i) const {
+    if (!badToken_.empty()) {
+      return Status::failure("'" + badToken_ + "' is not a number (in " + e.name + " " +
+                             std::to_string(i) + ")");
+    }
+    return Status::failure(std::string("truncated ") + (binary_ ? "binary" : "ASCII") +
+                           " PLY (data ends in " + e.name + " " + std::to_string(i) + " of " +
+                           std::to_string(e.count) + ")");
+  }
+
+  /// List property `prop` of record i of `e`: its length, then the items (the face indices
+  /// when `wanted`, appended as a fan).
+  Status readList(const PlyElement& e, std::int64_t i, const PlyProperty& prop, bool wanted) {
+    double countD = 0.0;
+    if (!readValue(prop.countType, countD)) return truncated(e, i);
+    if (countD < 0 || countD != std::floor(countD) || countD > 1e6) {
+      return Status::failure(e.name + " " + std::to_string(i) + ": bad list length " +
+                             std::to_string(countD));
+    }
+    const auto count = static_cast<std::int64_t>(countD);
+    if (wanted) {
+      if (count < 3) {
+        return Status::failure("face " + std::to_string(i) + " has " + std::to_string(count) +
+                               " vertices (at least 3 needed)");
       }
-      if (isVertex) {
-        if (!finite3(p)) {
-          return fail("vertex " + std::to_string(i) + " has a non-finite coordinate");
+      poly_.clear();
+    }
+    if (binary_ && !wanted) {
+      const std::uint64_t bytes = static_cast<std::uint64_t>(count) * typeSize(prop.type);
+      if (!bin_.skip(static_cast<size_t>(std::min<std::uint64_t>(bytes, SIZE_MAX))))
+        return truncated(e, i);
+      return {};
+    }
+    for (std::int64_t k = 0; k < count; ++k) {
+      double v = 0.0;
+      if (!readValue(prop.type, v)) return truncated(e, i);
+      if (wanted) {
+        if (v < 0 || v >= static_cast<double>(nv_) || v != std::floor(v)) {
+          return Status::failure("face " + std::to_string(i) + " references vertex " +
+                                 formatIndex(v) + " but the file has " + std::to_string(nv_));
         }
-        mesh.vertices.push_back(p);
+        poly_.push_back(static_cast<int>(v));
       }
     }
+    if (wanted) appendFan(poly_, mesh.triangles);
+    return {};
   }
-  if (mesh.triangles.empty()) return fail("PLY file has no faces");
-  return mesh;
+
+  Status readRecord(const PlyElement& e, std::int64_t i, bool isVertex, bool isFace) {
+    Vec3 p = Vec3::Zero();
+    for (size_t pi = 0; pi < e.properties.size(); ++pi) {
+      const PlyProperty& prop = e.properties[pi];
+      if (prop.isList()) {
+        const bool wanted = isFace && static_cast<int>(pi) == l_.faceList;
+        if (Status st = readList(e, i, prop, wanted); !st) return st;
+        continue;
+      }
+      double v = 0.0;
+      if (!readValue(prop.type, v)) return truncated(e, i);
+      if (isVertex) {
+        if (static_cast<int>(pi) == l_.vx) p.x() = v;
+        if (static_cast<int>(pi) == l_.vy) p.y() = v;
+        if (static_cast<int>(pi) == l_.vz) p.z() = v;
+      }
+    }
+    if (isVertex) {
+      if (!finite3(p))
+        return Status::failure("vertex " + std::to_string(i) + " has a non-finite coordinate");
+      mesh.vertices.push_back(p);
+    }
+    return {};
+  }
+
+  bool binary_;
+  BinaryCursor bin_;
+  AsciiCursor asc_;
+  const PlyLayout& l_;
+  std::int64_t nv_;
+  std::vector<int> poly_;
+  std::string badToken_;
+};
+
+}  // namespace
+
+Result<TriangleMesh> parsePly(std::string_view data, const std::string& name) {
+  using R = Result<TriangleMesh>;
+  auto fail = [&](const std::string& msg) { return R::failure(name + ": " + msg); };
+  LineReader lr(data);
+  std::string_view line;
+  if (!lr.next(line) || line != "ply") {
+    return fail("not a PLY file (the first line must be 'ply')");
+  }
+  Result<PlyHeader> header = parsePlyHeader(lr);
+  if (!header) return fail(header.error());
+  const std::vector<PlyElement>& elements = header->elements;
+  Result<PlyLayout> layout = locateProperties(elements);
+  if (!layout) return fail(layout.error());
+  const std::uint64_t dataBytes = data.size() - std::min(data.size(), lr.position());
+  if (Status st =
+          checkElementCounts(elements, header->format, layout->vertexEl, dataBytes, data.size());
+      !st)
+    return fail(st.error());
+  PlyBodyReader body(data, lr.position(), header->format, *layout);
+  for (const PlyElement& e : elements)
+    if (Status st = body.readElement(e); !st) return fail(st.error());
+  if (body.mesh.triangles.empty()) return fail("PLY file has no faces");
+  return std::move(body.mesh);
 }
 
 }  // namespace ssv::io::detail

@@ -1,4 +1,4 @@
-// The .ssv.json file (format "ssv-approximation", version 1): writer and validating parser.
+// The .ssv.json file (format "ssv-approximation"): writer and validating parser.
 //
 // Output is deterministic: nlohmann::json keeps object keys sorted, numbers are printed by
 // nlohmann's shortest round-trip formatting (Grisu2; parsing the text gives back the same
@@ -244,7 +244,7 @@ Result<SSV> ssvFromJson(const json& j, const std::string& where) {
 json toJson(const ApproximationFile& file) {
   json j = json::object();
   j["format"] = "ssv-approximation";
-  j["version"] = 1;
+  j["version"] = kSsvJsonFormatVersion;
   j["source"] = {{"path", file.sourcePath},
                  {"triangles", file.sourceTriangles},
                  {"vertices", file.sourceVertices}};
@@ -305,9 +305,14 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   }
   std::int64_t version = 0;
   if (std::string e = ck.integer(j, "version", "version", version); failIf(e)) return R::failure(e);
-  if (version != 1) {
-    return R::failure(path + ": unsupported version " + std::to_string(version) +
-                      " (this build reads version 1)");
+  if (version < 1) {
+    return R::failure(path + ": invalid version " + std::to_string(version) +
+                      " (versions start at 1)");
+  }
+  if (version > kSsvJsonFormatVersion) {
+    return R::failure(path + ": version " + std::to_string(version) +
+                      " is newer than this build reads (versions 1 to " +
+                      std::to_string(kSsvJsonFormatVersion) + ")");
   }
   ApproximationFile f;
   const json* source = nullptr;

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "ssv/approx/auto_method.h"
 #include "ssv/approx/error.h"
 #include "ssv/approx/fit.h"
-#include "ssv/approx/machined.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/segmentation.h"
 #include "ssv/geometry/result.h"
@@ -23,10 +23,10 @@ enum class RegionMethod {
   kMedial,      ///< medial-axis region growing (Kim et al. §4), the default
   kKMeans,      ///< baseline: k-means of vertices
   /// The default: kMedial, and on machined parts (planarPatchFraction ≥
-  /// MachinedOptions::minPlanarFraction) the best by the union error (machined.h) of the
+  /// AutoMethodOptions::minPlanarFraction) the best by the union error (auto_method.h) of the
   /// medial result, one SSV per component, k-means at the medial count and slab stacks.
   kAuto,
-  kSlabs,  ///< the best slab stack only (machined.h), same scoring as kAuto
+  kSlabs,  ///< the best slab stack only (auto_method.h), same scoring as kAuto
 };
 
 /// "components", "given", "medial", "kmeans", "auto", "slabs".
@@ -50,7 +50,7 @@ struct ApproximateOptions {
   MedialSegmentationOptions medial = medialPreset(SegmentationLevel::kBalanced);  ///< kMedial
   FitOptions fit;
   ErrorOptions error;
-  MachinedOptions machined;  ///< kAuto and kSlabs
+  AutoMethodOptions autoMethod;  ///< kAuto and kSlabs
   bool progress = false;  ///< print stage progress on stderr
 };
 

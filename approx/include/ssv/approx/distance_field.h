@@ -25,10 +25,9 @@ struct DistanceFieldOptions {
   /// 500 triangles and fewer than 0.27 per interior cell). Elsewhere, and with false, a BVH
   /// search per cell (TriangleBvh). Both give the same answers (the exact minimum over all
   /// triangles, ties to the smaller index; cells exactly on the surface may name another of the
-  /// triangles meeting there). Where chosen, the polyhedra take 0.4–0.9× the BVH's time on the
-  /// CGAL demo meshes (bunny00 at grid 128 on 2 cores: 0.49 s instead of 0.64 s, 0.74 instead of
-  /// 1.07 CPU-s). Default true.
-  bool characteristicCpt = true;
+  /// triangles meeting there). Where chosen, the polyhedra are the faster
+  /// (docs/results.md, "Implementation measurements"). Default true.
+  bool scanConversion = true;
 };
 
 /// For every grid cell whose centre lies inside the closed mesh: the exact Euclidean distance
@@ -41,7 +40,7 @@ struct DistanceField {
   std::vector<double> distance;               ///< interior → distance to the surface (mesh units)
   std::vector<Vec3> closestPoint;             ///< interior → closest point on the surface
   std::vector<std::int32_t> closestTriangle;  ///< interior → triangle containing it
-  /// Whether the characteristic polyhedra computed it (DistanceFieldOptions::characteristicCpt),
+  /// Whether the characteristic polyhedra computed it (DistanceFieldOptions::scanConversion),
   /// else the BVH search. The values are the same either way.
   bool byPolyhedra = false;
 
@@ -55,7 +54,7 @@ struct DistanceField {
 
 /// Computes the interior (by exact winding numbers, voxelizeInterior) and, for each interior
 /// cell centre, the exact closest point on the mesh: by characteristic polyhedra where the
-/// mesh allows (DistanceFieldOptions::characteristicCpt), else using a triangle BVH
+/// mesh allows (DistanceFieldOptions::scanConversion), else using a triangle BVH
 /// (TriangleBvh: ties go to the smaller triangle index, so the answer does not depend on the
 /// search order). Each BVH query is seeded with the closest triangles of its already computed
 /// neighbours in the same z-slice (the nearest of them bounds the search, usually exactly), and

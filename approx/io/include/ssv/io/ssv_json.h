@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The `.ssv.json` file (format "ssv-approximation", version 1):
+/// The `.ssv.json` file (format "ssv-approximation", version kSsvJsonFormatVersion):
 /// {"format":"ssv-approximation","version":1,
 ///  "source":{"path","triangles","vertices"},
 ///  "ssvs":[{"type":"point"|"line"|"rectangle","radius":r,"points":[[x,y,z],...]}],
@@ -9,6 +9,10 @@
 ///  "stats":{...}, optional "medial_axis":{"points","radius","region"}}
 /// A point has 1 point, a line its 2 endpoints, a rectangle 3 corners p0, p1, p2 with core
 /// {p0 + s(p1−p0) + t(p2−p0)} and (p1−p0) ⟂ (p2−p0). Coordinates in the mesh's units.
+///
+/// Versioning (docs/formats.md): the version moves whenever keys are added; the reader accepts
+/// every version from 1 to kSsvJsonFormatVersion (a key added after a file's version is
+/// optional for that file) and refuses newer ones with a one-line error.
 
 #include <map>
 #include <optional>
@@ -24,6 +28,9 @@
 
 namespace ssv::io {
 
+/// The `.ssv.json` format version this build writes (and the newest it reads).
+inline constexpr int kSsvJsonFormatVersion = 1;
+
 /// The contents of one `.ssv.json` file.
 struct ApproximationFile {
   std::string sourcePath;
@@ -36,8 +43,8 @@ struct ApproximationFile {
   std::optional<approx::MedialAxisData> medialAxis;
 };
 
-/// Serialises to the version-1 JSON text (deterministic: fixed key order, shortest round-trip
-/// number formatting).
+/// Serialises to the current version's JSON text (deterministic: fixed key order, shortest
+/// round-trip number formatting).
 std::string toJsonText(const ApproximationFile& file);
 nlohmann::json toJson(const ApproximationFile& file);
 

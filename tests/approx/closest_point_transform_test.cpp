@@ -1,8 +1,8 @@
-// Closest-point transform by characteristic polyhedra (approx/src/characteristic_cpt.h)
+// Closest-point transform by characteristic polyhedra (approx/src/closest_point_transform.h)
 // against TriangleBvh::closest, bit for bit, on meshes with reflex edges and vertices,
 // self-intersections and large triangles; its preconditions; and its use by
 // computeDistanceField (the same field as the BVH search, for any thread count).
-#include "../../approx/src/characteristic_cpt.h"
+#include "../../approx/src/closest_point_transform.h"
 
 #include <gtest/gtest.h>
 
@@ -37,11 +37,13 @@ TriangleMesh crossingCapsules() {
   return a;
 }
 
-// Output arrays of characteristicCpt.
+// Output arrays of scanConvertClosestPoints.
 struct Output {
   explicit Output(int n)
       : distanceSquared(std::size_t(n)), point(std::size_t(n)), triangle(std::size_t(n)) {}
-  detail::CptOutput out() { return {distanceSquared.data(), point.data(), triangle.data()}; }
+  detail::ClosestPointOutput out() {
+    return {distanceSquared.data(), point.data(), triangle.data()};
+  }
   std::vector<double> distanceSquared;
   std::vector<Vec3> point;
   std::vector<std::int32_t> triangle;
@@ -75,7 +77,7 @@ void expectMatchesBvh(const TriangleMesh& mesh, int cells, int threads = 2) {
   const std::vector<std::int64_t>& cell = in.cell;
   ASSERT_GT(cell.size(), 100u);
   Output r(in.count());
-  ASSERT_TRUE(detail::characteristicCpt(mesh, g, in.index, in.count(), threads, r.out()));
+  ASSERT_TRUE(detail::scanConvertClosestPoints(mesh, g, in.index, in.count(), threads, r.out()));
   const TriangleBvh bvh(mesh);
   int wrong = 0;
   for (std::size_t id = 0; id < cell.size(); ++id) {
@@ -95,67 +97,69 @@ void expectMatchesBvh(const TriangleMesh& mesh, int cells, int threads = 2) {
   EXPECT_EQ(wrong, 0) << "of " << cell.size() << " interior cells";
 }
 
-TEST(CharacteristicCpt, MatchesBvhOnTorus) { expectMatchesBvh(makeTorus(1.0, 0.3, 40, 16), 64); }
+TEST(ClosestPointTransform, MatchesBvhOnTorus) {
+  expectMatchesBvh(makeTorus(1.0, 0.3, 40, 16), 64);
+}
 
-TEST(CharacteristicCpt, MatchesBvhWithReflexEdgesAndVertices) {
+TEST(ClosestPointTransform, MatchesBvhWithReflexEdgesAndVertices) {
   for (std::uint64_t seed : {1u, 2u, 3u}) expectMatchesBvh(bumpySphere(0.08, seed), 48);
 }
 
-TEST(CharacteristicCpt, MatchesBvhOnLargeTriangles) {
+TEST(ClosestPointTransform, MatchesBvhOnLargeTriangles) {
   // An icosahedron's 20 triangles span the whole grid: deep, overlapping prisms.
   expectMatchesBvh(makeIcosphere(Vec3(0.3, 0.1, -0.2), 1.0, 0), 40);
 }
 
-TEST(CharacteristicCpt, MatchesBvhOnSelfIntersectingMesh) {
+TEST(ClosestPointTransform, MatchesBvhOnSelfIntersectingMesh) {
   // Inside the other capsule, points face a triangle's outer side: the two-sided polyhedra.
   expectMatchesBvh(crossingCapsules(), 64);
 }
 
-TEST(CharacteristicCpt, SameForOneAndTwoThreads) {
+TEST(ClosestPointTransform, SameForOneAndTwoThreads) {
   const TriangleMesh m = bumpySphere(0.1, 7);
   const Interior in = interiorOf(m, 40);
   const GridSpec& g = in.grid;
   const std::vector<std::int32_t>& index = in.index;
   const int n = in.count();
   Output a(n), b(n);
-  ASSERT_TRUE(detail::characteristicCpt(m, g, index, n, 1, a.out()));
-  ASSERT_TRUE(detail::characteristicCpt(m, g, index, n, 2, b.out()));
+  ASSERT_TRUE(detail::scanConvertClosestPoints(m, g, index, n, 1, a.out()));
+  ASSERT_TRUE(detail::scanConvertClosestPoints(m, g, index, n, 2, b.out()));
   EXPECT_EQ(a.triangle, b.triangle);
   EXPECT_EQ(a.distanceSquared, b.distanceSquared);
   EXPECT_EQ(a.point, b.point);
 }
 
-TEST(CharacteristicCpt, RefusesMeshesOutsideItsPreconditions) {
+TEST(ClosestPointTransform, RefusesMeshesOutsideItsPreconditions) {
   const TriangleMesh good = makeTorus(1.0, 0.3, 20, 8);
   const Interior in = interiorOf(good, 24);
   const GridSpec& g = in.grid;
   const std::vector<std::int32_t>& index = in.index;
   const int n = in.count();
   Output r(n);
-  EXPECT_TRUE(detail::characteristicCpt(good, g, index, n, 2, r.out()));
+  EXPECT_TRUE(detail::scanConvertClosestPoints(good, g, index, n, 2, r.out()));
 
   TriangleMesh open = good;  // a boundary edge
   open.triangles.pop_back();
-  EXPECT_FALSE(detail::characteristicCpt(open, g, index, n, 2, r.out()));
+  EXPECT_FALSE(detail::scanConvertClosestPoints(open, g, index, n, 2, r.out()));
 
   TriangleMesh flipped = good;  // one triangle against its neighbours
   std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
-  EXPECT_FALSE(detail::characteristicCpt(flipped, g, index, n, 2, r.out()));
+  EXPECT_FALSE(detail::scanConvertClosestPoints(flipped, g, index, n, 2, r.out()));
 
   TriangleMesh degenerate = good;  // a zero-area triangle: a vertex moved onto its neighbour
   const auto t0 = degenerate.triangles[0];
   degenerate.vertices[std::size_t(t0[2])] =
       0.5 * (degenerate.vertices[std::size_t(t0[0])] + degenerate.vertices[std::size_t(t0[1])]);
-  EXPECT_FALSE(detail::characteristicCpt(degenerate, g, index, n, 2, r.out()));
+  EXPECT_FALSE(detail::scanConvertClosestPoints(degenerate, g, index, n, 2, r.out()));
 }
 
-TEST(CharacteristicCpt, DistanceFieldIsTheBvhField) {
+TEST(ClosestPointTransform, DistanceFieldIsTheBvhField) {
   // 1,280 triangles and many cells per triangle: computeDistanceField takes the polyhedra.
   const TriangleMesh m = bumpySphere(0.05, 11);
   ASSERT_EQ(m.numTriangles(), 1280);
   DistanceFieldOptions withCpt, withBvh;
   withCpt.grid = withBvh.grid = 64;
-  withBvh.characteristicCpt = false;
+  withBvh.scanConversion = false;
   for (int threads : {1, 2}) {
     withCpt.threads = withBvh.threads = threads;
     const DistanceField a = computeDistanceField(m, withCpt);

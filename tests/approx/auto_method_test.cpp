@@ -1,6 +1,6 @@
 // Tests for the machined-part candidates: inscribed SSVs, slab stacks, planar patches, the
 // union scorer and the automatic choice.
-#include "ssv/approx/machined.h"
+#include "ssv/approx/auto_method.h"
 
 #include <gtest/gtest.h>
 
@@ -312,7 +312,7 @@ TEST(EditAgainstUnion, AddsTheMissingPartDropsTheStray) {
 }
 
 TEST(ChooseCandidate, FewestGoodElseLowestScore) {
-  MachinedOptions o;
+  AutoMethodOptions o;
   std::vector<Decomposition> c(3);
   c[0].ssvs.assign(10, PointSSV{});
   c[0].score = {0.001, 0.95, 0.0025};
@@ -334,7 +334,7 @@ TEST(ApproximateAuto, BoxGetsSlabsSphereStaysMedial) {
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r->decomposition, "slabs");
   EXPECT_NEAR(r->planarFraction, 1.0, 1e-12);
-  EXPECT_LE(r->ssvs.size(), 20u);  // the budget (MachinedOptions::maxSSVs)
+  EXPECT_LE(r->ssvs.size(), 20u);  // the budget (AutoMethodOptions::maxSSVs)
   ASSERT_TRUE(r->error.unionError.has_value());
   EXPECT_LT(r->error.unionError->epsilon / r->error.bboxDiagonal, 0.01);
   EXPECT_GT(*r->error.iou, 0.85);

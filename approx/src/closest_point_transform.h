@@ -37,8 +37,8 @@
 
 namespace ssv::approx::detail {
 
-/// Where characteristicCpt writes, per interior cell (arrays of interiorCount entries).
-struct CptOutput {
+/// Where scanConvertClosestPoints writes, per interior cell (arrays of interiorCount entries).
+struct ClosestPointOutput {
   double* distanceSquared;  ///< +∞ where no polyhedron reached
   Vec3* point;              ///< closest point (unset where no polyhedron reached)
   std::int32_t* triangle;   ///< triangle index, −1 where no polyhedron reached
@@ -52,8 +52,8 @@ struct CptOutput {
 /// Otherwise cells no polyhedron reached (none are expected) are left with triangle −1 for the
 /// caller to query otherwise. Threads: z-bands of the grid; the result does not depend on their
 /// number.
-bool characteristicCpt(const TriangleMesh& mesh, const GridSpec& grid,
-                       const std::vector<std::int32_t>& interiorIndex, int interiorCount,
-                       int threads, const CptOutput& out);
+bool scanConvertClosestPoints(const TriangleMesh& mesh, const GridSpec& grid,
+                              const std::vector<std::int32_t>& interiorIndex, int interiorCount,
+                              int threads, const ClosestPointOutput& out);
 
 }  // namespace ssv::approx::detail

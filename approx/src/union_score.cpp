@@ -1,0 +1,300 @@
+// The union score and the greedy moves against it. See union_score.h.
+#include "ssv/approx/union_score.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "ssv/approx/error.h"
+#include "ssv/approx/medial_segmentation.h"
+#include "ssv/approx/parallel.h"
+#include "ssv/approx/triangle_bvh.h"
+#include "ssv/approx/voxelize.h"
+#include "ssv/geometry/assert.h"
+#include "ssv/geometry/closest_point.h"
+#include "ssv/geometry/mass_properties.h"
+#include "ssv/geometry/random.h"
+#include "ssv/geometry/sampling.h"
+
+namespace ssv::approx {
+
+struct UnionScorer::Data {
+  UnionScoreOptions options;
+  double diagonal = 1.0;
+  std::unique_ptr<TriangleBvh> bvh;
+  std::vector<Vec3> vertices;  // strided subset
+  VoxelGrid interior;          // coarse inside flags of the mesh
+};
+
+UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options)
+    : d_(std::make_unique<Data>()) {
+  d_->options = options;
+  const Aabb box = mesh.bounds();
+  d_->diagonal = std::max(box.diagonal(), 1e-300);
+  d_->bvh = std::make_unique<TriangleBvh>(mesh);
+  const int V = mesh.numVertices();
+  const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
+  for (int v = 0; v < V; v += stride) d_->vertices.push_back(mesh.vertices[std::size_t(v)]);
+  // Padded by an eighth of the grid on every side, so that SSV volume beyond the mesh's box
+  // counts against the IoU too.
+  const int cells = std::max(2, options.grid);
+  d_->interior = voxelizeInterior(mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
+}
+
+UnionScorer::~UnionScorer() = default;
+
+UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
+  const Data& d = *d_;
+  UnionScore out;
+  const std::size_t m = ssvs.size();
+  if (m == 0) {
+    out.epsilon = d.diagonal;
+    out.score = 1.0 + d.options.volumeWeight;
+    return out;
+  }
+  std::vector<Aabb> boxes(m);
+  for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
+  // Mesh → union: |min_j sd_j| over the vertex subset.
+  double meshSum = 0.0;
+  for (const Vec3& x : d.vertices) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
+    meshSum += std::abs(best);
+    if (std::abs(best) > out.hausdorff) {
+      out.hausdorff = std::abs(best);
+      out.farthestPoint = x;
+      out.farthestSSV = -1;
+    }
+  }
+  const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
+  // Union → mesh: area-proportional samples not strictly inside another SSV.
+  double totalArea = 0.0;
+  std::vector<double> area(m);
+  for (std::size_t j = 0; j < m; ++j) totalArea += area[j] = ssvSurfaceArea(ssvs[j]);
+  std::uint64_t seedState = d.options.seed;
+  const double tol = 1e-9 * d.diagonal;
+  double sampleSum = 0.0;
+  std::size_t sampleCount = 0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const int count = std::max(
+        16, totalArea > 0.0 ? int(std::lround(d.options.samples * area[j] / totalArea)) : 16);
+    int hint = -1;
+    for (const SurfaceSample& sample :
+         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState))) {
+      const Vec3& s = sample.point;
+      if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
+      const ClosestHit hit = d.bvh->closest(s, hint);
+      hint = hit.triangle;
+      const double dist = std::sqrt(hit.distanceSquared);
+      sampleSum += dist;
+      if (dist > out.hausdorff) {
+        out.hausdorff = dist;
+        out.farthestPoint = s;
+        out.farthestSSV = int(j);
+      }
+      ++sampleCount;
+    }
+  }
+  const double ssvToMesh = sampleCount > 0 ? sampleSum / double(sampleCount) : 0.0;
+  out.epsilon = 0.5 * (meshToSsv + ssvToMesh);
+  // Coarse IoU: cells of the mesh's grid inside any SSV (each SSV visits its bbox's cells).
+  const GridSpec& g = d.interior.grid;
+  std::vector<std::uint8_t> covered(d.interior.inside.size(), 0);
+  for (std::size_t j = 0; j < m; ++j) {
+    auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
+    const int i0 = std::max(0, cell(boxes[j].min.x(), g.origin.x()));
+    const int i1 = std::min(g.nx - 1, cell(boxes[j].max.x(), g.origin.x()));
+    const int j0 = std::max(0, cell(boxes[j].min.y(), g.origin.y()));
+    const int j1 = std::min(g.ny - 1, cell(boxes[j].max.y(), g.origin.y()));
+    const int k0 = std::max(0, cell(boxes[j].min.z(), g.origin.z()));
+    const int k1 = std::min(g.nz - 1, cell(boxes[j].max.z(), g.origin.z()));
+    for (int k = k0; k <= k1; ++k)
+      for (int jj = j0; jj <= j1; ++jj)
+        for (int i = i0; i <= i1; ++i) {
+          std::uint8_t& c = covered[std::size_t(g.index(i, jj, k))];
+          if (!c && signedDistance(ssvs[j], g.center(i, jj, k)) <= 0.0) c = 1;
+        }
+  }
+  std::int64_t both = 0, either = 0;
+  for (std::size_t c = 0; c < covered.size(); ++c) {
+    both += covered[c] && d.interior.inside[c];
+    either += covered[c] || d.interior.inside[c];
+  }
+  // SSV volume beyond the padded grid is not counted (ε_union sees it).
+  out.iou = either > 0 ? double(both) / double(either) : 0.0;
+  out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou) +
+              d.options.hausdorffWeight * out.hausdorff / d.diagonal;
+  return out;
+}
+
+SSV scaledSSV(const SSV& s, double radiusFactor, double coreFactor) {
+  if (const auto* p = std::get_if<PointSSV>(&s))
+    return PointSSV{p->center, p->radius * radiusFactor};
+  if (const auto* l = std::get_if<LineSSV>(&s)) {
+    const Vec3 c = 0.5 * (l->a + l->b), h = 0.5 * coreFactor * (l->b - l->a);
+    return LineSSV{c - h, c + h, l->radius * radiusFactor};
+  }
+  const RectSSV& r = std::get<RectSSV>(s);
+  const Vec3 c = r.origin + 0.5 * (r.edge0 + r.edge1);
+  return RectSSV{c - 0.5 * coreFactor * (r.edge0 + r.edge1), coreFactor * r.edge0,
+                 coreFactor * r.edge1, r.radius * radiusFactor};
+}
+
+std::vector<SSV> refineAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                    UnionScore* score, int passes, double step) {
+  for (int pass = 0; pass < passes; ++pass, step *= 0.5) {
+    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+      const SSV original = ssvs[j];
+      const std::array<std::array<double, 2>, 4> moves = {
+          {{1.0 - step, 1.0}, {1.0 + step, 1.0}, {1.0, 1.0 - step}, {1.0, 1.0 + step}}};
+      for (const auto& mv : moves) {
+        if (mv[1] != 1.0 && kindOf(original) == SSVKind::kPoint) continue;
+        const SSV before = ssvs[j];
+        ssvs[j] = scaledSSV(before, mv[0], mv[1]);
+        const UnionScore s = scorer.score(ssvs);
+        if (s.score < score->score) {
+          *score = s;
+        } else {
+          ssvs[j] = before;
+        }
+      }
+    }
+  }
+  return ssvs;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                  const std::vector<SSV>& pool, int budget, UnionScore* score,
+                                  int maxMoves, int threads, int* moves) {
+  int made = 0;
+  std::vector<UnionScore> with(pool.size());
+  for (int move = 0; move < maxMoves && int(ssvs.size()) < budget && !pool.empty(); ++move) {
+    parallelRows(int(pool.size()), threads, [&](int i) {
+      std::vector<SSV> trial = ssvs;
+      trial.push_back(pool[std::size_t(i)]);
+      with[std::size_t(i)] = scorer.score(trial);
+    });
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < pool.size(); ++i)
+      if (with[i].score < with[best].score) best = i;
+    if (!(with[best].score < score->score)) break;
+    ssvs.push_back(pool[best]);
+    *score = with[best];
+    ++made;
+  }
+  for (std::size_t j = 0; j < ssvs.size() && ssvs.size() > 1;) {
+    std::vector<SSV> trial = ssvs;
+    trial.erase(trial.begin() + std::ptrdiff_t(j));
+    const UnionScore s = scorer.score(trial);
+    if (s.score < score->score) {
+      ssvs = std::move(trial);
+      *score = s;
+      ++made;
+    } else {
+      ++j;
+    }
+  }
+  if (moves) *moves = made;
+  return ssvs;
+}
+
+SSV trimmedSSV(const SSV& s, int axis, const Vec3& p, double factor) {
+  if (const auto* l = std::get_if<LineSSV>(&s)) {
+    if (axis != 0) return s;
+    const Vec3 d = l->b - l->a;
+    const double t = d.squaredNorm() > 0.0 ? (p - l->a).dot(d) / d.squaredNorm() : 1.0;
+    return t >= 0.5 ? SSV(LineSSV{l->a, l->a + factor * d, l->radius})
+                    : SSV(LineSSV{l->b - factor * d, l->b, l->radius});
+  }
+  const auto* r = std::get_if<RectSSV>(&s);
+  if (!r) return s;
+  RectSSV out = *r;
+  Vec3& e = axis == 0 ? out.edge0 : out.edge1;
+  const double t = e.squaredNorm() > 0.0 ? (p - r->origin).dot(e) / e.squaredNorm() : 1.0;
+  if (t < 0.5) out.origin += (1.0 - factor) * e;  // the end at the origin moves
+  e *= factor;
+  return out;
+}
+
+namespace {
+
+/// repairFarthest's trials for the farthest point of `score`.
+std::vector<std::vector<SSV>> repairTrials(const std::vector<SSV>& ssvs,
+                                           const std::vector<SSV>& pool, int budget,
+                                           const UnionScore& score) {
+  const Vec3& p = score.farthestPoint;
+  int k = score.farthestSSV;
+  double sd = -1.0;  // an SSV's own sample: shrink it
+  if (k < 0) {       // a mesh vertex: the SSV nearest it (the deepest when inside)
+    sd = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+      const double d = signedDistance(ssvs[j], p);
+      if (d < sd) {
+        sd = d;
+        k = int(j);
+      }
+    }
+  }
+  std::vector<std::vector<SSV>> trials;
+  auto with = [&](const SSV& s) {
+    trials.push_back(ssvs);
+    trials.back()[std::size_t(k)] = s;
+  };
+  const SSV& target = ssvs[std::size_t(k)];
+  const bool shrink = sd < 0.0;
+  const std::vector<double> factors =
+      shrink ? std::vector<double>{0.9, 0.75, 0.6} : std::vector<double>{1.1, 1.25};
+  for (double f : factors) {
+    with(scaledSSV(target, f, 1.0));
+    for (int axis = 0; axis < 2; ++axis)
+      if (int(kindOf(target)) > axis) with(trimmedSSV(target, axis, p, f));
+  }
+  if (shrink && ssvs.size() > 1) {
+    trials.push_back(ssvs);
+    trials.back().erase(trials.back().begin() + k);
+  }
+  if (!shrink && int(ssvs.size()) < budget) {
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t i = 0; i < pool.size(); ++i)
+      near.push_back({std::abs(signedDistance(pool[i], p)), i});
+    const std::size_t n = std::min<std::size_t>(8, near.size());
+    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(n), near.end());
+    for (std::size_t i = 0; i < n; ++i) {
+      trials.push_back(ssvs);
+      trials.back().push_back(pool[near[i].second]);
+    }
+  }
+  return trials;
+}
+
+}  // namespace
+
+std::vector<SSV> repairFarthest(const UnionScorer& scorer, std::vector<SSV> ssvs,
+                                const std::vector<SSV>& pool, int budget, UnionScore* score,
+                                double diagonal, double extraWeight, int rounds, int threads,
+                                int* moves) {
+  const double w = extraWeight / std::max(diagonal, 1e-300);
+  int made = 0;
+  for (int round = 0; round < rounds && !ssvs.empty(); ++round) {
+    const std::vector<std::vector<SSV>> trials = repairTrials(ssvs, pool, budget, *score);
+    std::vector<UnionScore> scores(trials.size());
+    parallelRows(int(trials.size()), threads,
+                 [&](int i) { scores[std::size_t(i)] = scorer.score(trials[std::size_t(i)]); });
+    auto value = [&](const UnionScore& s) { return s.score + w * s.hausdorff; };
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < trials.size(); ++i)
+      if (value(scores[i]) < value(scores[best])) best = i;
+    if (trials.empty() || !(value(scores[best]) < value(*score))) break;
+    made += trials[best].size() != ssvs.size();
+    ssvs = trials[best];
+    *score = scores[best];
+  }
+  if (moves) *moves = made;
+  return ssvs;
+}
+
+}  // namespace ssv::approx
