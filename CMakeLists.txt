@@ -34,13 +34,14 @@ if(SSV_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the libraries under test
 endif()
 
-# ---- Dependencies (Debian 12 packages only; see cli/scripts/setup.sh) ---------------------------
+# ---- Dependencies (Debian 12 packages only; see examples/scripts/setup.sh) ---------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nanoflann 1.4 REQUIRED)  # k-d trees for nearest-vertex queries
 find_package(CLI11 2.1 REQUIRED)      # command-line parsing of the ssv command
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)          # the one way to run work in parallel (approx, batch, sim)
 find_package(PkgConfig REQUIRED)
 # Bullet in double precision. pkg-config with IMPORTED_TARGET resolves absolute library paths
 # (Bullet's own CONFIG file gives paths relative to its prefix; CMake's FindBullet is single

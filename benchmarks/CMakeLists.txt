@@ -5,12 +5,13 @@ if(SSV_BENCH_SOURCES)
   add_executable(ssv_bench ${SSV_BENCH_SOURCES})
   target_link_libraries(ssv_bench PRIVATE ssv::approx ssv::io benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(ssv_bench PRIVATE SSV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # collide_bench.cpp compares against Bullet directly (benchmarks may see Bullet).
+  # collide_bench.cpp and bullet_bench.cpp compare against Bullet directly (benchmarks may see
+  # Bullet); bullet_bench.cpp also uses sim's Bullet adapters (ssv::sim_bullet).
   target_link_libraries(ssv_bench PRIVATE PkgConfig::BULLET)
   # scene_bench.cpp steps the exported scenes in MuJoCo (the peer; mujoco_peer.h).
   target_link_libraries(ssv_bench PRIVATE mujoco::mujoco)
   if(TARGET ssv_sim)
-    target_link_libraries(ssv_bench PRIVATE ssv::sim)
+    target_link_libraries(ssv_bench PRIVATE ssv::sim_bullet)
     target_compile_definitions(ssv_bench PRIVATE SSV_HAVE_SIM=1)
   endif()
   if(TARGET ssv_scenes)
@@ -31,7 +32,7 @@ if(SSV_BUILD_TESTS)
 endif()
 
 # ssv_mujoco_run: steps an exported MJCF in MuJoCo and prints ssv simulate's metrics (the
-# MuJoCo rows of cli/scripts/bench_report.py).
+# MuJoCo rows of benchmarks/scripts/bench_report.py).
 add_executable(ssv_mujoco_run tools/mujoco_run.cpp)
 target_include_directories(ssv_mujoco_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssv_mujoco_run PRIVATE mujoco::mujoco CLI11::CLI11 nlohmann_json::nlohmann_json)

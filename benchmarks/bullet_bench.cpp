@@ -37,10 +37,10 @@
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/io/mesh_validate.h"
-#include "ssv/sim/bullet_convert.h"
-#include "ssv/sim/bullet_shapes.h"
-#include "ssv/sim/ssv_body_shape.h"
-#include "ssv/sim/ssv_collision_algorithm.h"
+#include "ssv/sim/bullet/baseline_shapes.h"
+#include "ssv/sim/bullet/convert.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
+#include "ssv/sim/bullet/ssv_collision_algorithm.h"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
 #include "ssv/io/ssv_json.h"
-#include "ssv/sim/bullet_export.h"
+#include "ssv/sim/bullet/file_export.h"
 
 namespace ssv::cli {
 namespace {

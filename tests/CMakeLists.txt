@@ -1,6 +1,7 @@
 # One GoogleTest executable per *_test.cpp; tests mirror sources (tests/geometry/... etc.).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(header_check.cmake)
 
 macro(ssv_add_tests_in dir)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
@@ -16,7 +17,7 @@ target_link_libraries(mjcf_export_test PRIVATE mujoco::mujoco)
 target_include_directories(mjcf_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 ssv_add_tests_in(approx ssv::approx)
 if(TARGET ssv_sim)
-  ssv_add_tests_in(sim ssv::sim ssv::io)
+  ssv_add_tests_in(sim ssv::sim_bullet ssv::io)
   # The .bullet export test loads the file back with Bullet's own importer (Bullet extras).
   if(TARGET bullet_export_test)
     find_library(SSV_BULLET_IMPORTER_LIBRARY NAMES BulletWorldImporter-float64 REQUIRED)

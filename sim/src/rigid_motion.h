@@ -5,7 +5,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include "ssv/geometry/types.h"
-#include "ssv/sim/bullet_convert.h"
+#include "ssv/sim/bullet/convert.h"
 
 namespace ssv::sim::detail {
 

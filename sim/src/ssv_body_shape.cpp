@@ -1,11 +1,11 @@
-#include "ssv/sim/ssv_body_shape.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "ssv/geometry/assert.h"
-#include "ssv/sim/bullet_convert.h"
+#include "ssv/sim/bullet/convert.h"
 
 namespace ssv::sim {
 namespace {

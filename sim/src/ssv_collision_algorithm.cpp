@@ -1,4 +1,4 @@
-#include "ssv/sim/ssv_collision_algorithm.h"
+#include "ssv/sim/bullet/ssv_collision_algorithm.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
@@ -18,9 +18,9 @@
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/contact_reduction.h"
-#include "ssv/sim/bullet_convert.h"
-#include "ssv/sim/ssv_body_shape.h"
-#include "ssv/sim/ssv_collision_dispatcher.h"
+#include "ssv/sim/bullet/convert.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
+#include "ssv/sim/bullet/ssv_collision_dispatcher.h"
 #include "rigid_motion.h"
 
 namespace ssv::sim {

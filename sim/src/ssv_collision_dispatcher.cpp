@@ -1,4 +1,4 @@
-#include "ssv/sim/ssv_collision_dispatcher.h"
+#include "ssv/sim/bullet/ssv_collision_dispatcher.h"
 
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
@@ -13,8 +13,8 @@
 
 #include "rigid_motion.h"
 #include "ssv/geometry/assert.h"
-#include "ssv/sim/ssv_body_shape.h"
-#include "ssv/sim/ssv_collision_algorithm.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
+#include "ssv/sim/bullet/ssv_collision_algorithm.h"
 
 namespace ssv::sim {
 namespace {

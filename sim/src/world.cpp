@@ -17,11 +17,12 @@
 #include <cstring>
 #include <string>
 
-#include "ssv/sim/bullet_convert.h"
-#include "ssv/sim/rigid_body_info.h"
-#include "ssv/sim/ssv_body_shape.h"
-#include "ssv/sim/ssv_collision_algorithm.h"
-#include "ssv/sim/ssv_collision_dispatcher.h"
+#include "ssv/sim/bullet/baseline_shapes.h"
+#include "ssv/sim/bullet/convert.h"
+#include "ssv/sim/bullet/ssv_body.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
+#include "ssv/sim/bullet/ssv_collision_algorithm.h"
+#include "ssv/sim/bullet/ssv_collision_dispatcher.h"
 
 namespace ssv::sim {
 

@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "mujoco_peer.h"
+#include "scene_test_util.h"
 #include "ssv/io/atomic_file.h"
 #include "ssv/io/replay_gltf.h"
 #include "ssv/scenes/scene_run.h"
-#include "scene_test_util.h"
-#include "ssv/sim/rigid_body_info.h"
+#include "ssv/sim/body_mass.h"
 
 namespace ssv::scenes {
 namespace {
@@ -140,7 +140,8 @@ TEST(SceneExport, Drop15LoadsAndFallsIntoItsBox) {
   Result<SceneSpec> spec = builtinScene("drop15");
   ASSERT_TRUE(spec.ok());
   for (const BodySpec& b : spec->bodies) {
-    if (!std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing (cli/scripts/setup.sh)";
+    if (!std::filesystem::exists(b.mesh))
+      GTEST_SKIP() << b.mesh << " missing (examples/scripts/setup.sh)";
   }
   Result<Scene> s = realizeScene(*spec, SceneOptions{});  // the .cache/ssv of ssv simulate
   ASSERT_TRUE(s.ok()) << s.error();

@@ -2,7 +2,7 @@
 // btBulletWorldImporter (libBulletWorldImporter-float64) as one named btCompoundShape whose
 // children are the expected btSphereShape / btCapsuleShape / btMultiSphereShape with the
 // SSVs' radii, positions and axes; the bytes are deterministic; bad SSVs are refused.
-#include "ssv/sim/bullet_export.h"
+#include "ssv/sim/bullet/file_export.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "ssv/io/atomic_file.h"
-#include "ssv/sim/bullet_convert.h"
+#include "ssv/sim/bullet/convert.h"
 
 namespace ssv::sim {
 namespace {

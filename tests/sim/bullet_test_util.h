@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ssv/geometry/ssv.h"
-#include "ssv/sim/bullet_convert.h"
+#include "ssv/sim/bullet/convert.h"
 
 namespace ssv::sim::test {
 

@@ -20,7 +20,7 @@
 #include "sim_test_util.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/distance.h"
-#include "ssv/sim/bullet_convert.h"
+#include "ssv/sim/bullet/convert.h"
 
 namespace ssv::sim {
 namespace {

@@ -6,8 +6,8 @@
 #include <algorithm>
 
 #include "sim_test_util.h"
-#include "ssv/sim/bullet_convert.h"
-#include "ssv/sim/ssv_body_shape.h"
+#include "ssv/sim/bullet/convert.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
 
 namespace ssv::sim {
 namespace {

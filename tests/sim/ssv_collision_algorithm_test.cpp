@@ -25,9 +25,9 @@
 #include "sim_test_util.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/distance.h"
-#include "ssv/sim/bullet_convert.h"
-#include "ssv/sim/ssv_body_shape.h"
-#include "ssv/sim/ssv_collision_algorithm.h"
+#include "ssv/sim/bullet/convert.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
+#include "ssv/sim/bullet/ssv_collision_algorithm.h"
 
 namespace ssv::sim {
 namespace {

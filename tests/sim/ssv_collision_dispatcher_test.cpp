@@ -13,12 +13,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ssv/geometry/mesh_primitives.h"
-#include "ssv/sim/ssv_body_shape.h"
-#include "ssv/sim/ssv_collision_algorithm.h"
-#include "ssv/sim/ssv_collision_dispatcher.h"
-#include "ssv/sim/world.h"
 #include "sim_test_util.h"
+#include "ssv/geometry/mesh_primitives.h"
+#include "ssv/sim/bullet/ssv_body_shape.h"
+#include "ssv/sim/bullet/ssv_collision_algorithm.h"
+#include "ssv/sim/bullet/ssv_collision_dispatcher.h"
+#include "ssv/sim/world.h"
 
 namespace ssv::sim {
 namespace {

@@ -2,14 +2,14 @@
 /// \file
 /// The `hull` baseline's convex decompositions (sim::decomposeConvexHulls: vertex-clustering
 /// simplification + HACD), cached on disk next to the SSV approximations so that only the first
-/// use of a mesh pays for the decomposition (seconds per mesh; drop15: see docs/design.md).
+/// use of a mesh pays for the decomposition.
 
 #include <memory>
 #include <string>
 
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
-#include "ssv/sim/bullet_shapes.h"
+#include "ssv/sim/hull_decomposition.h"
 
 namespace ssv::scenes {
 

@@ -33,14 +33,10 @@ struct SSVContactOptions {
   /// ssv::sim::World's is): a pair's speculative margin grows by both bodies' struck sweeps (how
   /// far a moving neighbour can throw them within the step), its points within that reach are
   /// required by the reduction, and the cache counts the reach as motion. A body lying on the
-  /// ground and hit from above then keeps its ground points where the hit drives it (drop15:
-  /// 2.4 → 2.3 mm deepest contact with approximation version 10's SSVs, 2.4 → 1.7 mm with
-  /// version 9's, 1.7 → 1.5 mm with version 8's and 12.7 → 9.0 mm with its 120-evaluation
-  /// variant). Off by default (issue 20): in piles every body near a moving one gets the wide
-  /// margin, so the cache and the reduction stop working where most bodies are (pile250, 5 s:
-  /// 10.0 ms CPU per step with it, 2.8 ms without, deepest contact 1.01 / 0.82 cm; README).
-  /// false: margins from
-  /// the bodies' own velocities only, and the dispatcher computes no struck sweeps.
+  /// ground and hit from above then keeps its ground points where the hit drives it. Off by
+  /// default: in piles every body near a moving one gets the wide margin, so the cache and the
+  /// reduction stop working where most bodies are (docs/results.md has the figures). false:
+  /// margins from the bodies' own velocities only, and the dispatcher computes no struck sweeps.
   bool marginForHits = false;
 };
 

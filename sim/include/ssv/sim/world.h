@@ -5,7 +5,7 @@
 /// from a closed render mesh (mass, inertia, body frame) and its SSVs; the collision geometry
 /// depends on the world's CollisionMode. Frames: Z up; a body pose maps the body's MESH
 /// coordinates into the world (worldFromMesh); internally Bullet simulates the body frame at
-/// the centre of mass with principal axes (rigid_body_info.h).
+/// the centre of mass with principal axes (body_mass.h).
 
 #include <cstdint>
 #include <memory>
@@ -16,7 +16,7 @@
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/ssv.h"
 #include "ssv/geometry/triangle_mesh.h"
-#include "ssv/sim/bullet_shapes.h"
+#include "ssv/sim/hull_decomposition.h"
 #include "ssv/sim/ssv_contact_options.h"
 
 class btDiscreteDynamicsWorld;
@@ -40,15 +40,14 @@ struct WorldOptions {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);  ///< m/s², world frame (Z up)
   double hz = 240.0;                     ///< fixed steps per second (one Bullet step each)
   /// btContactSolverInfo::m_numIterations: the MOST sequential-impulse iterations per step (the
-  /// solver stops earlier once converged, see solverResidual). Bullet's default 10 leaves
-  /// face-on-face stacks creeping at ~1e-5 m/s; a fixed 20 leaves drop15's pile-up impacts
-  /// (bodies landing at up to 10 m/s on bodies resting on the ground) unconverged, 1.4 cm deep.
+  /// solver stops earlier once converged, see solverResidual). A cap, not a cost: with the
+  /// residual threshold below, resting stacks converge in a few iterations and impacts take as
+  /// many as they need (docs/results.md has the iteration counts and depths).
   int solverIterations = 100;
   /// btContactSolverInfo::m_leastSquaresResidualThreshold, (m/s)²: the solver stops when the
   /// largest squared velocity change of any constraint row in an iteration is below this
   /// (Bullet's residual is Δimpulse · effective inverse mass). 1e-3 (≈ 3 cm/s): settled stacks
-  /// stop after a few warm-started iterations, impacts get as many as they need (measured:
-  /// drop15 deepest contact 1.4 cm → 2.5 mm, tori50 mean iterations below a fixed 20's cost).
+  /// stop after a few warm-started iterations, impacts get as many as they need.
   double solverResidual = 1e-3;
   CollisionMode mode = CollisionMode::kSsv;
   double speculative = kSpeculativeDistance;  ///< ssv mode: contact margin (m)

@@ -2,7 +2,7 @@
 /// \file
 /// SSVBodyShape: the collision shape of one rigid body made of swept sphere volumes (the SSVs of
 /// one approximated mesh), expressed in the body frame (centre of mass, principal axes; see
-/// rigid_body_info.h). Midphase: one bounding sphere per SSV plus the body's local AABB, and a
+/// body_mass.h). Midphase: one bounding sphere per SSV plus the body's local AABB, and a
 /// small bounding-sphere tree when a pair of bodies has many SSV pairs.
 ///
 /// Shape type: CUSTOM_CONCAVE_SHAPE_TYPE, and the class derives from btConcaveShape. Why:
@@ -65,7 +65,10 @@ class SSVBodyShape : public btConcaveShape {
 
   /// Inertia per unit mass (diagonal, body frame) returned by calculateLocalInertia. Set by
   /// makeRigidBodyInfo from the closed render mesh; until set, the AABB box approximation.
-  void setInertiaPerUnitMass(const Vec3& diag) { inertiaPerMass_ = diag; hasInertia_ = true; }
+  void setInertiaPerUnitMass(const Vec3& diag) {
+    inertiaPerMass_ = diag;
+    hasInertia_ = true;
+  }
 
   /// Appends to `out` every pair (i, j) of SSV i of `a` and SSV j of `b` whose bounding spheres
   /// are closer than `margin` (m), `bInA` mapping b's body frame into a's. Output sorted by
@@ -96,9 +99,9 @@ class SSVBodyShape : public btConcaveShape {
  private:
   struct Node {
     BoundingSphere bound;
-    int left = -1;   ///< child node index, −1 for a leaf
+    int left = -1;  ///< child node index, −1 for a leaf
     int right = -1;
-    int ssv = -1;    ///< SSV index of a leaf
+    int ssv = -1;  ///< SSV index of a leaf
   };
   int buildTree(std::vector<int>& items, int begin, int end);
   static void traverse(const SSVBodyShape& a, int na, const SSVBodyShape& b, int nb,

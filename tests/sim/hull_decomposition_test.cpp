@@ -1,7 +1,7 @@
-// Tests of bullet_shapes.cpp's hull baseline: simplifyByVertexClustering (budget, output vertices
-// are input vertices, no degenerate or duplicate triangles) and decomposeConvexHulls (HACD on a
-// simplified mesh: deterministic, hull points are simplified-mesh vertices, the hulls cover the
-// simplified mesh), and makeHullCompound.
+// Tests of the hull baseline (hull_decomposition.cpp, baseline_shapes.cpp):
+// simplifyByVertexClustering (budget, output vertices are input vertices, no degenerate or
+// duplicate triangles) and decomposeConvexHulls (HACD on a simplified mesh: deterministic, hull
+// points are simplified-mesh vertices, the hulls cover the simplified mesh), and makeHullCompound.
 #include <gtest/gtest.h>
 
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
@@ -13,7 +13,8 @@
 #include <set>
 
 #include "ssv/geometry/mesh_primitives.h"
-#include "ssv/sim/bullet_shapes.h"
+#include "ssv/sim/bullet/baseline_shapes.h"
+#include "ssv/sim/hull_decomposition.h"
 
 namespace ssv::sim {
 namespace {

@@ -1,5 +1,5 @@
-// `.bullet` export of a body's SSVs (see bullet_export.h).
-#include "ssv/sim/bullet_export.h"
+// `.bullet` export of a body's SSVs (see bullet/file_export.h).
+#include "ssv/sim/bullet/file_export.h"
 
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <LinearMath/btSerializer.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "ssv/sim/bullet_shapes.h"
+#include "ssv/sim/bullet/baseline_shapes.h"
 
 namespace ssv::sim {
 namespace {

@@ -10,13 +10,15 @@
 
 namespace ssv::sim {
 
-static_assert(sizeof(btScalar) == sizeof(double), "ssv::sim needs Bullet built with double precision");
+static_assert(sizeof(btScalar) == sizeof(double),
+              "ssv::sim needs Bullet built with double precision");
 
 inline btVector3 toBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
 inline Vec3 toEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
 
 inline btMatrix3x3 toBtBasis(const Mat3& m) {
-  return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+  return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1),
+                     m(2, 2));
 }
 inline Mat3 toEigen(const btMatrix3x3& m) {
   Mat3 r;
@@ -26,6 +28,8 @@ inline Mat3 toEigen(const btMatrix3x3& m) {
 }
 
 inline btTransform toBt(const Transform& t) { return btTransform(toBtBasis(t.R), toBt(t.p)); }
-inline Transform toEigen(const btTransform& t) { return {toEigen(t.getBasis()), toEigen(t.getOrigin())}; }
+inline Transform toEigen(const btTransform& t) {
+  return {toEigen(t.getBasis()), toEigen(t.getOrigin())};
+}
 
 }  // namespace ssv::sim

@@ -8,8 +8,9 @@
 #include "sim_test_util.h"
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/mesh_primitives.h"
-#include "ssv/sim/bullet_convert.h"
-#include "ssv/sim/rigid_body_info.h"
+#include "ssv/sim/body_mass.h"
+#include "ssv/sim/bullet/convert.h"
+#include "ssv/sim/bullet/ssv_body.h"
 #include "ssv/sim/world.h"
 
 namespace ssv::sim {
@@ -52,7 +53,8 @@ TEST(RigidBodyInfo, RotatedMeshGivesPrincipalFrame) {
 
 TEST(RigidBodyInfo, ShapeInertiaIsMeshInertiaNotBoxGuess) {
   const TriangleMesh mesh = makeCapsule(Vec3(-0.5, 0, 0), Vec3(0.5, 0, 0), 0.25, 32, 8);
-  Result<SSVBodyParts> parts = makeSSVBody(mesh, {LineSSV{Vec3(-0.5, 0, 0), Vec3(0.5, 0, 0), 0.25}}, 500.0);
+  Result<SSVBodyParts> parts =
+      makeSSVBody(mesh, {LineSSV{Vec3(-0.5, 0, 0), Vec3(0.5, 0, 0), 0.25}}, 500.0);
   ASSERT_TRUE(parts) << parts.error();
   btVector3 inertia;
   parts->shape->calculateLocalInertia(parts->mass.mass, inertia);
@@ -72,8 +74,9 @@ TEST(RigidBodyInfo, WorldBodiesUseMeshMassInEveryMode) {
   TriangleMesh mesh = makeBox(Vec3(0, 0, 0), Vec3(0.5, 0.2, 0.1));
   const Mat3 R = rng.rotation();
   for (Vec3& v : mesh.vertices) v = R * v;
-  const std::vector<SSV> ssvs = {transformed(RectSSV{Vec3(-0.4, -0.1, 0), Vec3(0.8, 0, 0), Vec3(0, 0.2, 0), 0.1},
-                                             Transform{R, Vec3::Zero()})};
+  const std::vector<SSV> ssvs = {
+      transformed(RectSSV{Vec3(-0.4, -0.1, 0), Vec3(0.8, 0, 0), Vec3(0, 0.2, 0), 0.1},
+                  Transform{R, Vec3::Zero()})};
   const MassProperties mp = meshMassProperties(mesh);
   for (CollisionMode mode : {CollisionMode::kSsv, CollisionMode::kBullet, CollisionMode::kMesh}) {
     WorldOptions opt;

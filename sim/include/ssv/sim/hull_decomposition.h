@@ -1,58 +1,17 @@
 #pragma once
 /// \file
-/// Baseline collision shapes built from Bullet's own primitives, for the collision modes other
-/// than `ssv` (see world.h): the same SSVs as btSphere/btCapsule/btMultiSphere children of a
-/// btCompoundShape, the render mesh as btGImpactMeshShape, and a HACD convex decomposition (of
-/// a simplified mesh) as a btCompoundShape of btConvexHullShape. All inputs are in the body
-/// frame.
+/// Convex decomposition of a render mesh for the `hull` baseline (world.h's CollisionMode::kHull):
+/// vertex-clustering simplification, then HACD. Plain data in and out; no Bullet type appears
+/// here (bullet/baseline_shapes.h turns the hulls into Bullet shapes).
 
-#include <BulletCollision/CollisionShapes/btCollisionShape.h>
-
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "ssv/geometry/result.h"
-#include "ssv/geometry/ssv.h"
 #include "ssv/geometry/triangle_mesh.h"
-
-class btCompoundShape;
-class btGImpactMeshShape;
-class btCollisionDispatcher;
+#include "ssv/geometry/types.h"
 
 namespace ssv::sim {
-
-/// Owns Bullet shapes and the arrays they reference (Bullet shapes own neither their children
-/// nor their vertex data). Destroys in reverse creation order.
-class ShapeStore {
- public:
-  ShapeStore() = default;
-  ShapeStore(const ShapeStore&) = delete;
-  ShapeStore& operator=(const ShapeStore&) = delete;
-  ~ShapeStore() {
-    while (!items_.empty()) items_.pop_back();
-  }
-  template <class T, class... Args>
-  T* make(Args&&... args) {
-    auto p = std::make_shared<T>(std::forward<Args>(args)...);
-    items_.push_back(p);
-    return p.get();
-  }
-
- private:
-  std::vector<std::shared_ptr<void>> items_;
-};
-
-/// The SSVs as Bullet's own convex shapes in one btCompoundShape: PointSSV → btSphereShape,
-/// LineSSV → btCapsuleShape (Bullet's capsule axis is local Y; the child transform rotates Y onto
-/// the segment; a zero-length segment becomes a sphere), RectSSV → btMultiSphereShape with four
-/// spheres at the core corners (their convex hull is exactly the RSS).
-btCompoundShape* makeBulletCompound(const std::vector<SSV>& ssvs, ShapeStore* store);
-
-/// The triangle mesh as a btGImpactMeshShape (bound updated). `margin` (m) is GImpact's
-/// collision margin.
-btGImpactMeshShape* makeGImpactShape(const TriangleMesh& mesh, ShapeStore* store,
-                                     double margin = 0.004);
 
 /// Vertex-clustering simplification (Rossignac & Borrel 1993, "Multi-resolution 3D
 /// approximations for rendering complex scenes") to at most `targetTriangles` triangles: the
@@ -74,8 +33,7 @@ TriangleMesh simplifyByVertexClustering(const TriangleMesh& mesh, int targetTria
 /// application, plus the simplification HACD 2 does before decomposing.
 struct HullOptions {
   /// Triangle budget of simplifyByVertexClustering before HACD (≤ 0: none). HACD's cost grows
-  /// faster than quadratically with the triangle count: ~500k triangles of drop15 do not finish
-  /// in hours, 3,000 take seconds per mesh.
+  /// faster than quadratically with the triangle count, so the budget bounds its time.
   int targetTriangles = 3000;
   int minClusters = 2;            ///< HACD's lower bound on the number of hulls
   double concavity = 100.0;       ///< HACD's maximum concavity (normalised units, see above)
@@ -112,15 +70,5 @@ struct HullDecompositionResult {
 /// produces no hull. Deterministic.
 Result<HullDecompositionResult> decomposeConvexHulls(const TriangleMesh& mesh,
                                                      const HullOptions& options = {});
-
-/// The hulls as a btCompoundShape of btConvexHullShape (identity child transforms), each with
-/// collision margin `margin` (m). Hulls with fewer than 4 points are skipped; fails when none
-/// is left.
-Result<btCompoundShape*> makeHullCompound(const ConvexHullSet& hulls, ShapeStore* store,
-                                          double margin = 0.004);
-
-/// Registers btGImpactCollisionAlgorithm for contacts (its registerAlgorithm) AND for closest
-/// points (registerAlgorithm registers none) in both orders for every shape type.
-void registerGImpactCollision(btCollisionDispatcher* dispatcher);
 
 }  // namespace ssv::sim

@@ -57,7 +57,8 @@ class SSVCollisionDispatcher : public btCollisionDispatcher {
   /// `struckSweeps` false: dispatchAllCollisionPairs computes none (struckSweep is 0 for every
   /// object; SSVContactOptions::marginForHits off, the default).
   /// `threads`: workers of the narrow phase (≥ 1; 1 = all on the calling thread).
-  explicit SSVCollisionDispatcher(btCollisionConfiguration* config, bool struckSweeps = true, int threads = 1);
+  explicit SSVCollisionDispatcher(btCollisionConfiguration* config, bool struckSweeps = true,
+                                  int threads = 1);
   ~SSVCollisionDispatcher() override;
 
   /// Computes the struck sweeps from the broadphase pairs (the pairs whose boxes, which Bullet
