@@ -1,7 +1,7 @@
 // `ssv approximate DIR -o OUTDIR [--jobs N]`: every mesh of a folder as an independent job.
 // Each job is this executable run as `ssv approximate MESH -o OUTDIR/<stem>.ssv.json --json -q
 // ...` in a child process (posix_spawn), its stdout/stderr captured in a private temporary
-// folder; `jobs` worker threads each run one child at a time. The jobs are pure functions of
+// folder; a TBB task arena of `jobs` workers runs one child per task. The jobs are pure functions of
 // (mesh, options), which is also how a render-farm / workflow engine distributes them
 // (docs/commands.md "Batch runs").
 #include "approximate_batch.h"
@@ -11,9 +11,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -27,7 +32,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -255,40 +259,45 @@ int runApproximateBatch(const BatchRequest& req) {
                 "; rename one of them";
     }
   }
-  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int hw = std::max(1, tbb::info::default_concurrency());
   const int workers = std::clamp(req.jobs > 0 ? req.jobs : hw, 1, n);
   const int threadsPerJob = std::max(1, hw / workers);
   const auto start = std::chrono::steady_clock::now();
-  std::atomic<int> next{0};
   std::mutex mutex;
   int done = 0, failed = 0;
   if (!req.quiet) drawProgress(0, n, 0, 0.0);
-  auto worker = [&]() {
-    for (;;) {
-      const int i = next.fetch_add(1);
-      if (i >= n) return;
-      JobResult& j = jobs[static_cast<std::size_t>(i)];
-      if (j.error.empty()) {
-        try {  // e.g. std::bad_alloc: this mesh fails, the others go on
-          runJob(exe, req, threadsPerJob, tmpDir, i, &j);
-        } catch (const std::exception& e) {
-          j.ok = false;
-          j.error = j.mesh + ": " + e.what();
-        }
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      failed += j.ok ? 0 : 1;
-      if (!req.quiet) {
-        drawProgress(done, n, failed,
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                         .count());
+  auto runOne = [&](int i) {
+    JobResult& j = jobs[static_cast<std::size_t>(i)];
+    if (j.error.empty()) {
+      try {  // e.g. std::bad_alloc: this mesh fails, the others go on
+        runJob(exe, req, threadsPerJob, tmpDir, i, &j);
+      } catch (const std::exception& e) {
+        j.ok = false;
+        j.error = j.mesh + ": " + e.what();
       }
     }
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    failed += j.ok ? 0 : 1;
+    if (!req.quiet) {
+      drawProgress(done, n, failed,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
   };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  // `workers` jobs at a time, one TBB task per mesh (each mostly waits for its child process):
+  // the global limit is raised to `workers` so that --jobs above the core count still runs that
+  // many children at once.
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(workers));
+  tbb::task_arena arena(workers);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, n, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int i = r.begin(); i < r.end(); ++i) runOne(i);
+        },
+        tbb::simple_partitioner());
+  });
   fs::remove_all(tmpDir, ec);
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

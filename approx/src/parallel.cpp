@@ -1,18 +1,18 @@
 #include "ssv/approx/parallel.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
-#include <vector>
 
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
 
 int workerCount(int threads) {
-  return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  return threads > 0 ? threads : std::max(1, tbb::info::default_concurrency());
 }
 
 void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
@@ -21,33 +21,15 @@ void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
     for (int r = 0; r < rows; ++r) body(r);
     return;
   }
-  // Dynamic chunks: every row's output is independent of which worker computes it. The first
-  // exception of any worker (e.g. std::bad_alloc) stops the others and is rethrown here, so it
-  // reaches the command's handler instead of std::terminate.
-  std::atomic<int> next{0};
-  const int chunk = std::max(1, rows / (threads * 16));
-  std::mutex mutex;
-  std::exception_ptr failure;
-  auto worker = [&]() {
-    try {
-      for (;;) {
-        const int begin = next.fetch_add(chunk);
-        if (begin >= rows) return;
-        const int end = std::min(rows, begin + chunk);
-        for (int r = begin; r < end; ++r) body(r);
-      }
-    } catch (...) {
-      next = rows;
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(std::size_t(threads - 1));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+  // Dynamic chunks: every row's output is independent of which worker computes it. TBB cancels
+  // the other chunks on the first exception (e.g. std::bad_alloc) and rethrows it here, so it
+  // reaches the command's handler.
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& range) {
+      for (int r = range.begin(); r < range.end(); ++r) body(r);
+    });
+  });
 }
 
 void parallelRanges(int count, int chunk, int threads,

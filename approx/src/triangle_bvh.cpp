@@ -1,10 +1,11 @@
 #include "ssv/approx/triangle_bvh.h"
 
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <thread>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -166,7 +167,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
   margin_ = 1e-6 * scale;
 
   // The binary tree in pre-order. For large meshes with two or more threads the root is split
-  // here and its two subtrees are built on two threads (on disjoint ranges of `order`), then
+  // here and its two subtrees are built as two TBB tasks (on disjoint ranges of `order`), then
   // concatenated: the same nodes, in the same order, as one recursive build.
   Builder b{boxes, centroids, order, {}};
   b.nodes.reserve(std::size_t(n));
@@ -174,22 +175,10 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
     b.nodes.push_back({});
     const int mid = b.splitRange(0, n, &b.nodes[0]);
     Builder left{boxes, centroids, order, {}}, right{boxes, centroids, order, {}};
-    std::exception_ptr leftFailure;  // rethrown here, not std::terminate in the thread
-    std::thread lt([&] {
-      try {
-        left.build(0, mid);
-      } catch (...) {
-        leftFailure = std::current_exception();
-      }
-    });
-    try {
-      right.build(mid, n);
-    } catch (...) {
-      lt.join();
-      throw;
-    }
-    lt.join();
-    if (leftFailure) std::rethrow_exception(leftFailure);
+    // Two tasks in an arena of two workers; TBB rethrows a task's exception here.
+    tbb::task_arena arena(2);
+    arena.execute(
+        [&] { tbb::parallel_invoke([&] { left.build(0, mid); }, [&] { right.build(mid, n); }); });
     auto append = [&](const std::vector<BuildNode>& sub) {
       const int base = int(b.nodes.size());
       for (BuildNode bn : sub) {

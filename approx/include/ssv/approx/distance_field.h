@@ -16,7 +16,7 @@ struct DistanceFieldOptions {
   int grid = 128;
   /// Empty cells added around the bounding box on every side. Default 1.
   int padCells = 1;
-  /// Worker threads (0 = std::thread::hardware_concurrency()). The result does not depend on it.
+  /// Worker threads (0 = all cores, workerCount in parallel.h). The result does not depend on it.
   int threads = 0;
   /// Closest points by scan conversion of characteristic polyhedra (Mauch 2003: per face a
   /// prism, per edge a wedge, per vertex a cone, each cell evaluating only the triangles of the
