@@ -88,11 +88,11 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(docs_links PROPERTIES LABELS cli TIMEOUT 60)
 endif()
 
-# cli/scripts/stack_check.py (the tori50 guard for fit changes): one re-jittered copy, ssv only,
+# tests/scripts/stack_check.py (the tori50 guard for fit changes): one re-jittered copy, ssv only,
 # a short run; it exits 0 only when every stack stands and the fitted ring was found.
 if(Python3_Interpreter_FOUND)
   add_test(NAME stack_check_script
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cli/scripts/stack_check.py
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scripts/stack_check.py
                    --ssv $<TARGET_FILE:ssv> --seeds 1 --collision ssv --seconds 0.5)
   set_tests_properties(stack_check_script PROPERTIES LABELS cli TIMEOUT 300)
 endif()

@@ -137,7 +137,7 @@ namespace ssv::approx {
 namespace {
 
 // Real CGAL demo meshes at the default (balanced, grid 128) with the IoU on a coarser 48-cell
-// grid to stay fast; skipped when data/meshes is missing (cli/scripts/setup.sh unpacks it).
+// grid to stay fast; skipped when data/meshes is missing (examples/scripts/setup.sh unpacks it).
 // The bounds are regression bounds a little looser than the values measured at the time of
 // writing (IoU on this test's 48-cell grid); issue 3's targets (ε/diag ≤ 1.5 %, IoU ≥ 0.7 on
 // all eight) are met by six of the eight (not hand: ε; not fandisk: ε and IoU), so they are

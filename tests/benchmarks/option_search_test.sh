@@ -5,7 +5,7 @@
 set -euo pipefail
 tool=$1
 mesh=$2/data/meshes/hand.off
-[ -f "$mesh" ] || { echo "skip: $mesh missing (run cli/scripts/setup.sh)"; exit 77; }
+[ -f "$mesh" ] || { echo "skip: $mesh missing (run examples/scripts/setup.sh)"; exit 77; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$tool" "$mesh" --configs 2 --seed 3 --threads 1 >"$tmp/a.tsv" 2>"$tmp/a.err"

@@ -99,7 +99,7 @@ TEST_F(CliTest, ApproximateWritesSchemaValidFile) {
   EXPECT_GT(f->error.epsilon, 0.0);
   EXPECT_LT(f->error.epsilon / f->error.bboxDiagonal, 0.005);
   EXPECT_EQ(f->stats.at("method"), "auto");      // the default
-  ASSERT_TRUE(f->error.unionError.has_value());  // issue 21's union error is always written
+  ASSERT_TRUE(f->error.unionError.has_value());  // the union error is always written
   EXPECT_LT(f->error.unionError->epsilon / f->error.bboxDiagonal, 0.005);
   // No temporary files left behind by the atomic write.
   int files = 0;
@@ -137,7 +137,8 @@ TEST_F(CliTest, GltfOutputIsValidGlb) {
   const std::string glb = slurp(path("c.glb"));
   ASSERT_GT(glb.size(), 20u);
   EXPECT_EQ(glb.substr(0, 4), "glTF");
-  // The Khronos validator (npm gltf-validator, installed by cli/scripts/setup.sh under tests/tools/).
+  // The Khronos validator (npm gltf-validator, installed by examples/scripts/setup.sh under
+  // tests/tools/).
   const fs::path validator = fs::path(SSV_SOURCE_DIR) / "tests" / "tools" / "validate_gltf.js";
   if (!fs::exists(fs::path(SSV_SOURCE_DIR) / "tests" / "tools" / "node_modules" / "gltf-validator")) {
     GTEST_SKIP() << "gltf-validator not installed";

@@ -1,4 +1,4 @@
-// Determinism (issue 7): the `.ssv.json` of three real CGAL meshes (medial method) is byte-
+// Determinism: the `.ssv.json` of three real CGAL meshes (medial method) is byte-
 // identical across runs and for 1 vs 2 worker threads, and the state of tori50 after 2,000
 // fixed steps (FNV-1a state hash printed by `ssv simulate --json`) is identical across runs
 // and for 1 vs 2 narrow-phase threads.
@@ -41,15 +41,13 @@ struct Expected {
   const char* mesh;
   const char* ssvJsonHash;
 };
-// Moved on purpose by issue 21's section slabs, edit and Hausdorff term (approximation
-// version 12; cactus's planar patches cover 58 % of its area, so it is scored as well) and by
-// the repair of the farthest point (version 13: anchor and couplingdown; cactus's repair finds
-// no better move).
+// The `.ssv.json` hashes of the current pipeline (kApproximationVersion); a change that moves
+// one updates it here and says why in its commit message.
 constexpr Expected kExpectedSsvJson[] = {{"cactus", "38f33afcda37ed91"},
                                          {"anchor", "179c544b2e866e8f"},
                                          {"couplingdown", "65a0fd4a72196359"}};
-// Moved on purpose by issue 20: sleeping on by default (the stack is asleep at 2,000 steps) and
-// the margin for coming hits off by default.
+// tori50's state hash after 2,000 steps with the default world options (sleeping on: the stack
+// is asleep by then; the margin for coming hits off).
 constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";
 
 class Determinism : public CliFixture {};
@@ -62,7 +60,7 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
     // and the held hash must not depend on where the checkout lives.
     const std::string mesh = std::string("data/meshes/") + name + ".off";
     if (!fs::exists(std::string(SSV_SOURCE_DIR) + "/" + mesh)) {
-      GTEST_SKIP() << mesh << " missing (run cli/scripts/setup.sh)";
+      GTEST_SKIP() << mesh << " missing (run examples/scripts/setup.sh)";
     }
     std::string first;
     // Threads per run: 1, 2, and 2 again (the repeat only in the Release run).

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Checks README.md and docs/*.md (issue 23), without the build:
+"""Checks README.md and docs/*.md, without the build:
 
 - every relative link and image resolves to a file or folder of the repository, and a `#anchor`
   to a heading of the linked file (GitHub's heading ids);
 - README.md stays within 15,000 characters;
 - every docs/*.md page is linked from README.md;
-- the Quick start holds exactly the two commands `bash cli/scripts/demo.sh` and
-  `bash cli/scripts/test.sh`, and .ci/run calls the test command verbatim (the demo itself is run
+- the Quick start holds exactly the two commands `bash examples/scripts/demo.sh` and
+  `bash tests/scripts/test.sh`, and .ci/run calls the test command verbatim (the demo itself is run
   by the readme_quickstart test, tests/cli/readme_test.sh).
 
 First it checks itself on a small made-up tree (each kind of defect must be reported), then the
@@ -19,7 +19,7 @@ import sys
 import tempfile
 
 README_LIMIT = 15000
-QUICK_START = ["bash cli/scripts/demo.sh", "bash cli/scripts/test.sh"]
+QUICK_START = ["bash examples/scripts/demo.sh", "bash tests/scripts/test.sh"]
 LINK = re.compile(r"!?\[[^\]]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
 SCHEME = re.compile(r"^[a-zA-Z][a-zA-Z0-9+.-]*:")
 FENCE = re.compile(r"^\s*(```|~~~)")
@@ -156,8 +156,8 @@ GOOD_README = """# T
 ## Quick start (Debian 12)
 
 ```sh
-bash cli/scripts/demo.sh    # main job
-bash cli/scripts/test.sh    # tests
+bash examples/scripts/demo.sh    # main job
+bash tests/scripts/test.sh    # tests
 ```
 
 See [the guide](docs/guide.md#the-ssvjson-format-v1) and [x](https://example.org/none).
@@ -188,17 +188,17 @@ def self_test():
         "too long": ({"README.md": GOOD_README + "x" * README_LIMIT}, "characters, more than"),
         "page not linked": ({"docs/other.md": "# Other\n"}, "does not link docs/other.md"),
         "third command": ({"README.md": GOOD_README.replace(
-            "bash cli/scripts/test.sh    # tests", "bash cli/scripts/test.sh\nmake")},
+            "bash tests/scripts/test.sh    # tests", "bash tests/scripts/test.sh\nmake")},
             "must hold exactly the commands"),
         "changed command": ({"README.md": GOOD_README.replace(
             "scripts/demo.sh", "scripts/demo2.sh")}, "must hold exactly the commands"),
-        ".ci/run": ({".ci/run": "bash cli/scripts/test.sh --quick\n"}, "does not call"),
+        ".ci/run": ({".ci/run": "bash tests/scripts/test.sh --quick\n"}, "does not call"),
     }
     failures = []
     for name, (changes, expected) in cases.items():
         with tempfile.TemporaryDirectory() as root:
             files = {"README.md": GOOD_README, "docs/guide.md": GOOD_GUIDE, "img/a.png": "png",
-                     ".ci/run": "#!/bin/sh\nbash cli/scripts/test.sh\n"}
+                     ".ci/run": "#!/bin/sh\nbash tests/scripts/test.sh\n"}
             files.update(changes)
             for rel, text in files.items():
                 write(root, rel, text)

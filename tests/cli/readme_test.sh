@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's Quick start commands themselves: the two commands are the ones in the README,
-# .ci/run calls the test command verbatim, and the main job (cli/scripts/demo.sh) runs to the end
+# .ci/run calls the test command verbatim, and the main job (examples/scripts/demo.sh) runs to the end
 # against this build and writes its outputs. (The test command is what runs this test.)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -9,8 +9,8 @@ block=$(awk '/^## Quick start/{f=1} f&&/^```sh/{g=1;next} g&&/^```/{exit} g{prin
 demo=$(printf '%s\n' "$block" | sed -n 1p | sed 's/ *#.*//')
 test=$(printf '%s\n' "$block" | sed -n 2p | sed 's/ *#.*//')
 [ "$(printf '%s\n' "$block" | grep -c .)" = 2 ] || { echo "Quick start must hold exactly two commands"; exit 1; }
-[ "$demo" = "bash cli/scripts/demo.sh" ] || { echo "unexpected demo command: $demo"; exit 1; }
-[ "$test" = "bash cli/scripts/test.sh" ] || { echo "unexpected test command: $test"; exit 1; }
+[ "$demo" = "bash examples/scripts/demo.sh" ] || { echo "unexpected demo command: $demo"; exit 1; }
+[ "$test" = "bash tests/scripts/test.sh" ] || { echo "unexpected test command: $test"; exit 1; }
 grep -qxF "$test" .ci/run || { echo ".ci/run does not call '$test' verbatim"; exit 1; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

@@ -1,7 +1,7 @@
 # libFuzzer targets (SSV_BUILD_FUZZERS=ON, clang only; the top level adds
 # -fsanitize=fuzzer-no-link to everything so the libraries are coverage-instrumented).
 # One executable per reader plus the pair collide functions; seed corpora in corpus/<target>/.
-# Run: cli/scripts/fuzz.sh [SECONDS_PER_TARGET] [BUILD_DIR].
+# Run: tests/scripts/fuzz.sh [SECONDS_PER_TARGET] [BUILD_DIR].
 set(SSV_FUZZERS)
 foreach(_fmt off obj stl ply gltf)
   string(TOUPPER ${_fmt} _up)

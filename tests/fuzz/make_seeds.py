@@ -173,7 +173,7 @@ def seeds_ssv_json():
          "stats": {"method": "medial", "ssvs": 3},
          "medial_axis": {"points": [[0, 0, 0], [0.5, 0, 0]], "radius": [0.1, 0.2], "region": [0, 1]}}
     put("ssv_json", "three_kinds.ssv.json", json.dumps(f))
-    u = json.loads(json.dumps(f))  # with issue 21's union error keys
+    u = json.loads(json.dumps(f))  # with the union error keys
     u["error"].update({"union_epsilon": 0.006, "union_mesh_to_ssv": 0.005,
                        "union_ssv_to_mesh": 0.007, "union_hausdorff": 0.03})
     u["stats"] = {"method": "auto", "decomposition": "slabs", "ssvs": 3}

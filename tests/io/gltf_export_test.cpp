@@ -314,7 +314,8 @@ TEST(WriteGltf, StaticBoxesAreDrawnCollidersWithoutMotion) {
 TEST(WriteGltf, PassesKhronosValidator) {
   const std::string root = SSV_SOURCE_DIR;
   if (!std::filesystem::exists(root + "/tests/tools/node_modules/gltf-validator")) {
-    GTEST_SKIP() << "gltf-validator not installed (cli/scripts/setup.sh installs it into tests/tools/node_modules)";
+    GTEST_SKIP() << "gltf-validator not installed (examples/scripts/setup.sh installs it into "
+                    "tests/tools/node_modules)";
   }
   if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "node not found";
   test::TempDir d;

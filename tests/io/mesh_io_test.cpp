@@ -615,7 +615,7 @@ TEST(ReadMesh, WeldingKeepsDeliberatePinches) {
 // ---- the CGAL demo meshes against the reference table ----
 
 TEST(ReadMesh, CgalMeshesMatchReferenceTable) {
-  if (!test::haveCgalData()) GTEST_SKIP() << "data/meshes missing (run cli/scripts/setup.sh)";
+  if (!test::haveCgalData()) GTEST_SKIP() << "data/meshes missing (run examples/scripts/setup.sh)";
   // shared/ stands beside the checkout (developers and CI).
   std::ifstream tsv(std::string(SSV_SOURCE_DIR) + "/../shared/data/cgal-meshes.tsv");
   if (!tsv) GTEST_SKIP() << "cgal-meshes.tsv missing";
@@ -660,7 +660,7 @@ TEST(ReadMesh, CgalMeshesMatchReferenceTable) {
 }
 
 TEST(ReadMesh, CgalHandfulByName) {
-  if (!test::haveCgalData()) GTEST_SKIP() << "data/meshes missing (run cli/scripts/setup.sh)";
+  if (!test::haveCgalData()) GTEST_SKIP() << "data/meshes missing (run examples/scripts/setup.sh)";
   const std::string dir = std::string(SSV_SOURCE_DIR) + "/data/meshes/";
   struct Expect { const char* file; int v, t; };
   for (const Expect& e : {Expect{"armadillo.off", 26002, 52000}, Expect{"bunny00.off", 37706, 75408},

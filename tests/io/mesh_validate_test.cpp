@@ -331,7 +331,7 @@ TEST(PrepareMesh, KeepsZeroAreaTrianglesTheSurfaceNeeds) {
 std::string cgal(const char* name) { return std::string(SSV_SOURCE_DIR) + "/data/meshes/" + name; }
 
 TEST(PrepareMesh, CgalMeshes) {
-  if (!test::haveCgalData()) GTEST_SKIP() << "data/meshes missing (run cli/scripts/setup.sh)";
+  if (!test::haveCgalData()) GTEST_SKIP() << "data/meshes missing (run examples/scripts/setup.sh)";
   {
     const auto m = readMesh(cgal("blobby-shuffled.off"));
     ASSERT_TRUE(m.ok());

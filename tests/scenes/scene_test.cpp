@@ -391,7 +391,7 @@ TEST(Scenes, SceneFileRoundTrip) {
   }
 }
 
-// pile250 / pile1000 as issue 20 describes them: side × side × 10 bodies on a 1 m grid from
+// pile250 / pile1000 as scene.h specifies them: side × side × 10 bodies on a 1 m grid from
 // z = 0.6 m, the five meshes in turn, 0.8 m, max 8 SSVs, inside four walls around a side × side m
 // floor; the same spec (orientations included) every time.
 TEST(Scenes, PileLayout) {
@@ -480,7 +480,8 @@ TEST(Scenes, Drop15LayoutAndTriangleCount) {
   }
   long total = 0;
   for (const BodySpec& b : s->bodies) {
-    if (!std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing (cli/scripts/setup.sh)";
+    if (!std::filesystem::exists(b.mesh))
+      GTEST_SKIP() << b.mesh << " missing (examples/scripts/setup.sh)";
     Result<TriangleMesh> m = io::readMesh(b.mesh);
     ASSERT_TRUE(m.ok()) << m.error();
     total += m->numTriangles();

@@ -5,7 +5,7 @@
 #      targets) + ctest of the whole suite again (except the README end-to-end script, which
 #      the Release run covers). The preset raises the inliner's threshold: UBSan's null /
 #      alignment / object-size checks make Eigen's and nanoflann's one-line accessors too
-#      "big" to inline, and the approximation then runs ~2.3x slower (measured on the torus);
+#      "big" to inline, and the approximation then runs a few times slower;
 #      tests compiled with SSV_SANITIZED=1 also skip repeats the Release run already makes;
 #   3. a short fuzz run of every target (SSV_FUZZ_SECONDS per target, default 10).
 # SSV_SKIP_SANITIZERS=1 stops after step 1; SSV_UNITY_BUILD=OFF builds file by file. Prints the
@@ -21,7 +21,7 @@ phase() {  # name
   echo "test.sh: $1 took $((now - t_last)) s (total $((now - t_start)) s)" >&2
   t_last=$now
 }
-bash cli/scripts/setup.sh
+bash examples/scripts/setup.sh
 phase "set-up"
 BUILD=${SSV_BUILD_DIR:-build}
 # Unity builds (CMake batches of 8 sources per library) halve the compile time on 2 cores; the
@@ -39,5 +39,5 @@ phase "ASan+UBSan build"
 ctest --preset asan -j"$JOBS" --timeout 900 -E '^readme_quickstart$'
 phase "ASan+UBSan tests"
 # SSV_FUZZ_SKIP (a regex of target names, empty by default) leaves targets out.
-SSV_FUZZ_SKIP=${SSV_FUZZ_SKIP-} bash cli/scripts/fuzz.sh "${SSV_FUZZ_SECONDS:-10}" build-asan
+SSV_FUZZ_SKIP=${SSV_FUZZ_SKIP-} bash tests/scripts/fuzz.sh "${SSV_FUZZ_SECONDS:-10}" build-asan
 phase "fuzzing"

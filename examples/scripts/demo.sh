@@ -5,7 +5,7 @@
 # Environment: SSV_BUILD_DIR (build), SSV_DEMO_OUT (out/demo), SSV_DEMO_QUICK=1 (short run).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bash cli/scripts/setup.sh
+bash examples/scripts/setup.sh
 BUILD=${SSV_BUILD_DIR:-build}
 OUT=${SSV_DEMO_OUT:-out/demo}
 SECONDS_SIM=4
@@ -16,7 +16,7 @@ SSV="$BUILD/cli/ssv"
 mkdir -p "$OUT"
 
 echo "demo: approximating real meshes (medial-axis method, --iou)" >&2
-python3 cli/scripts/approx_table.py --ssv "$SSV" --method medial --out-dir "$OUT" --with-gltf \
+python3 docs/scripts/approx_table.py --ssv "$SSV" --method medial --out-dir "$OUT" --with-gltf \
   armadillo.off bunny00.off elephant.off dino.off homer.off knot1.off --iou \
   > "$OUT/approximations.md.tmp"
 mv "$OUT/approximations.md.tmp" "$OUT/approximations.md"

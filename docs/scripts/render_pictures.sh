@@ -4,12 +4,12 @@
 #   viewer/doc/armadillo_edit_before.png  the editor on armadillo, automatic medial segmentation
 #   viewer/doc/armadillo_edit_after.png   the same after the cut in viewer/doc/armadillo_cut.edits.json
 #   benchmarks/results/vm_ms_per_step.png, vm_over_time.png (and vm.md, vm.json)
-#                                         the scene benchmarks and runs (cli/scripts/bench_report.py)
-# Usage: cli/scripts/render_pictures.sh [path/to/build]   (default build)
+#                                         the scene benchmarks and runs (benchmarks/scripts/bench_report.py)
+# Usage: docs/scripts/render_pictures.sh [path/to/build]   (default build)
 # Environment: SSV_PICTURES_SKIP_BENCH=1 renders the viewer screenshots only (seconds, not the
 # minutes of the benchmarks); SSV_PICTURES_MACHINE names the results files (default vm, the
 # name README.md and docs/ link to).
-# Needs xvfb-run (Mesa llvmpipe renders off-screen), data/meshes from cli/scripts/setup.sh and,
+# Needs xvfb-run (Mesa llvmpipe renders off-screen), data/meshes from examples/scripts/setup.sh and,
 # for the plots, a Release build with benchmarks and python3-matplotlib. The tables in README.md
 # and docs/results.md that copy benchmarks/results/vm.md are not rewritten: copy them by hand.
 set -euo pipefail
@@ -19,8 +19,8 @@ ssv="$build/cli/ssv"
 machine="${SSV_PICTURES_MACHINE:-vm}"
 fail() { echo "render_pictures: $*" >&2; exit 1; }
 [ -x "$ssv" ] || fail "$ssv: not found or not executable; build first (cmake --build $build --target ssv)"
-command -v xvfb-run >/dev/null || fail "xvfb-run not found; run cli/scripts/setup.sh"
-[ -f "$root/data/meshes/armadillo.off" ] || fail "data/meshes/armadillo.off missing; run cli/scripts/setup.sh"
+command -v xvfb-run >/dev/null || fail "xvfb-run not found; run examples/scripts/setup.sh"
+[ -f "$root/data/meshes/armadillo.off" ] || fail "data/meshes/armadillo.off missing; run examples/scripts/setup.sh"
 if [ "${SSV_PICTURES_SKIP_BENCH:-0}" != 1 ]; then
   [ -x "$build/benchmarks/ssv_bench" ] || fail "$build/benchmarks/ssv_bench not found; build the benchmarks (or SSV_PICTURES_SKIP_BENCH=1)"
 fi
@@ -47,7 +47,7 @@ ls -l "$out"/*.png >&2
 
 if [ "${SSV_PICTURES_SKIP_BENCH:-0}" != 1 ]; then
   echo "[render_pictures] scene benchmarks and plots (minutes; drop15/hull decomposes once, ~90 s)" >&2
-  /usr/bin/python3 cli/scripts/bench_report.py --build "$build" --machine "$machine"
+  /usr/bin/python3 benchmarks/scripts/bench_report.py --build "$build" --machine "$machine"
   ls -l benchmarks/results/"$machine"* >&2
 fi
 echo "[render_pictures] done; check the captions in README.md and docs/ against the new pictures" >&2

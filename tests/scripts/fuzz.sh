@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of a fuzzer build for SECONDS each, SSV_FUZZ_JOBS (nproc) at a time:
-#   bash cli/scripts/fuzz.sh [SECONDS_PER_TARGET=60] [BUILD_DIR=build-asan]
+#   bash tests/scripts/fuzz.sh [SECONDS_PER_TARGET=60] [BUILD_DIR=build-asan]
 # and folds a campaign's corpus into the committed seeds:
-#   bash cli/scripts/fuzz.sh merge [BUILD_DIR=build-asan]
-# CI (cli/scripts/test.sh) runs it for a few seconds per target; for a real campaign run e.g.
-#   SSV_FUZZ_JOBS=1 bash cli/scripts/fuzz.sh 600 2>&1 | tee out/fuzz/campaign.log
+#   bash tests/scripts/fuzz.sh merge [BUILD_DIR=build-asan]
+# CI (tests/scripts/test.sh) runs it for a few seconds per target; for a real campaign run e.g.
+#   SSV_FUZZ_JOBS=1 bash tests/scripts/fuzz.sh 600 2>&1 | tee out/fuzz/campaign.log
 # The build comes from `cmake --preset asan && cmake --build --preset asan --target fuzzers`
 # (clang, ASan + UBSan, SSV_BUILD_FUZZERS=ON). Seeds: tests/fuzz/corpus/<target>/ (read only);
 # the corpus grows in out/fuzz/corpus/<target>/ (kept between runs and minimised with

@@ -2,7 +2,7 @@
 """Runs `ssv approximate --json` on every closed, manifold CGAL demo mesh with >= 1000 triangles
 and prints a Markdown table: mesh | triangles | SSVs | eps/diag | Hausdorff/diag | seconds.
 
-usage: cli/scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
+usage: docs/scripts/approx_table.py [--ssv BUILD/cli/ssv] [--meshes data/meshes]
                                [--list ../shared/data/cgal-meshes.tsv] [--min-triangles 1000]
                                [--method medial] [--out-dir DIR] [--compare-kmeans]
                                [files...] [extra ssv options...]

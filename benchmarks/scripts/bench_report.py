@@ -5,7 +5,7 @@ penetration / stack height over time (from `ssv simulate --json --samples`). MuJ
 peer: BM_SceneStep/<scene>/mujoco in the benchmarks, and a `--sim` item SCENE:mujoco exports the
 scene (`ssv simulate SCENE --mjcf ... --seconds 0`) and steps it with ssv_mujoco_run.
 
-Usage (Debian python3 with python3-matplotlib): cli/scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
+Usage (Debian python3 with python3-matplotlib): benchmarks/scripts/bench_report.py [--build BUILD_DIR] [--machine NAME] [--filter REGEX]
                                [--seconds S] [--skip-bench] [--skip-sim]
 Default filter: every BM_SceneStep (drop15/hull decomposes once, ~90 s, then uses the cache;
 pile250/pile1000 run in the ssv and bullet modes only). Plots: time per step by mode and scene,

@@ -6,7 +6,7 @@ the stacking gaps on the SSVs, the ring set how far the top fell and so the bull
 see docs/results.md). Any change to the fitting or the region merging changes the ring, so
 run this before committing one:
 
-    python3 cli/scripts/stack_check.py [--ssv build/cli/ssv] [--seeds 6] [--collision ssv,bullet]
+    python3 tests/scripts/stack_check.py [--ssv build/cli/ssv] [--seeds 6] [--collision ssv,bullet]
 
 It prints the ring (capsule mid-angles, gaps between consecutive capsules, lengths, radii) and,
 for the built-in tori50 plus SEEDS re-jittered copies of it (same layout: layer i turned by
@@ -24,7 +24,8 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                                "docs", "scripts"))
 from approx_table import find_ssv  # noqa: E402  (the same build lookup as the quality table)
 
 

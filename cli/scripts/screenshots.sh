@@ -1,7 +1,0 @@
-#!/usr/bin/env bash
-# Kept for existing callers: the viewer screenshots of cli/scripts/render_pictures.sh only.
-# Usage: cli/scripts/screenshots.sh [path/to/ssv]   (default build/cli/ssv)
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-ssv="$(realpath "${1:-$root/build/cli/ssv}")"
-SSV_PICTURES_SKIP_BENCH=1 exec bash "$root/cli/scripts/render_pictures.sh" "$(dirname "$(dirname "$ssv")")"
