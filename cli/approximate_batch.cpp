@@ -1,8 +1,8 @@
 // `ssv approximate DIR -o OUTDIR [--jobs N]`: every mesh of a folder as an independent job.
 // Each job is this executable run as `ssv approximate MESH -o OUTDIR/<stem>.ssv.json --json -q
 // ...` in a child process (posix_spawn), its stdout/stderr captured in a private temporary
-// folder; a TBB task arena of `jobs` workers runs one child per task. The jobs are pure functions of
-// (mesh, options), which is also how a render-farm / workflow engine distributes them
+// folder; a TBB task arena of `jobs` workers runs one child per task. The jobs are pure functions
+// of (mesh, options), which is also how a render-farm / workflow engine distributes them
 // (docs/commands.md "Batch runs").
 #include "approximate_batch.h"
 
@@ -30,6 +30,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -203,8 +204,11 @@ std::vector<std::string> batchForwardedOptions(const CLI::App& app, std::string*
   return out;
 }
 
-int runApproximateBatch(const BatchRequest& req) {
-  // The meshes: regular files with a known mesh extension, sorted by name (deterministic).
+namespace {
+
+/// The meshes of req.folder: regular files with a known mesh extension, sorted by name
+/// (deterministic). nullopt after printing the one-line error (unlistable or no mesh).
+std::optional<std::vector<std::string>> listMeshes(const BatchRequest& req) {
   std::vector<std::string> meshes;
   std::error_code ec;
   for (fs::directory_iterator it(req.folder, ec), end; !ec && it != end; it.increment(ec)) {
@@ -215,42 +219,41 @@ int runApproximateBatch(const BatchRequest& req) {
   if (ec) {
     std::fprintf(stderr, "%s: cannot list the folder (%s)\n", req.folder.c_str(),
                  ec.message().c_str());
-    return kExitFailure;
+    return std::nullopt;
   }
   std::sort(meshes.begin(), meshes.end());
   if (meshes.empty()) {
     std::fprintf(stderr,
                  "%s: folder has no mesh files (.off .obj .stl .ply .gltf .glb); nothing to do\n",
                  req.folder.c_str());
-    return kExitFailure;
+    return std::nullopt;
   }
+  return meshes;
+}
+
+/// Creates the output folders (req.outFolder, req.mjcfFolder). false after the error line.
+bool createOutputFolders(const BatchRequest& req) {
+  std::error_code ec;
   for (const std::string& folder : {req.outFolder, req.mjcfFolder}) {
     if (folder.empty()) continue;
     fs::create_directories(folder, ec);
     if (ec || !fs::is_directory(folder)) {
       std::fprintf(stderr, "%s: cannot create the output folder (%s)\n", folder.c_str(),
                    ec ? ec.message().c_str() : "exists and is not a folder");
-      return kExitFailure;
+      return false;
     }
   }
-  const std::string exe = executablePath();
-  if (exe.empty()) {
-    std::fprintf(stderr, "ssv approximate: cannot find its own executable (/proc/self/exe)\n");
-    return kExitFailure;
-  }
-  char tmpl[] = "/tmp/ssv_batch_XXXXXX";
-  if (::mkdtemp(tmpl) == nullptr) {
-    std::fprintf(stderr, "/tmp: cannot create a temporary folder for the job logs\n");
-    return kExitFailure;
-  }
-  const fs::path tmpDir = tmpl;
+  return true;
+}
 
-  const int n = static_cast<int>(meshes.size());
-  std::vector<JobResult> jobs(static_cast<std::size_t>(n));
+/// One job per mesh with its output path; a job whose output name repeats an earlier mesh's
+/// starts failed (error set), so no output is written twice.
+std::vector<JobResult> planJobs(const BatchRequest& req, const std::vector<std::string>& meshes) {
+  std::vector<JobResult> jobs(meshes.size());
   std::map<std::string, std::string> byOutput;  // output name → first mesh with it
-  for (int i = 0; i < n; ++i) {
-    JobResult& j = jobs[static_cast<std::size_t>(i)];
-    j.mesh = meshes[static_cast<std::size_t>(i)];
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    JobResult& j = jobs[i];
+    j.mesh = meshes[i];
     const std::string stem = fs::path(j.mesh).stem().string();
     j.output = (fs::path(req.outFolder) / (stem + ".ssv.json")).string();
     auto [pos, inserted] = byOutput.emplace(j.output, j.mesh);
@@ -259,9 +262,15 @@ int runApproximateBatch(const BatchRequest& req) {
                 "; rename one of them";
     }
   }
-  const int hw = std::max(1, tbb::info::default_concurrency());
-  const int workers = std::clamp(req.jobs > 0 ? req.jobs : hw, 1, n);
-  const int threadsPerJob = std::max(1, hw / workers);
+  return jobs;
+}
+
+/// Runs every job (children of `exe`, logs in tmpDir) on `workers` at a time, each child with
+/// `threadsPerJob` threads unless --threads was given; progress on stderr unless quiet. Returns
+/// the number of failed jobs.
+int runJobs(const BatchRequest& req, const std::string& exe, const fs::path& tmpDir, int workers,
+            int threadsPerJob, std::vector<JobResult>& jobs) {
+  const int n = static_cast<int>(jobs.size());
   const auto start = std::chrono::steady_clock::now();
   std::mutex mutex;
   int done = 0, failed = 0;
@@ -298,60 +307,101 @@ int runApproximateBatch(const BatchRequest& req) {
         },
         tbb::simple_partitioner());
   });
+  return failed;
+}
+
+/// --json: every job's result and the totals as one JSON object on stdout.
+void printJobsJson(const BatchRequest& req, const std::vector<JobResult>& jobs, int failed,
+                   double total) {
+  nlohmann::json out = nlohmann::json::object();
+  nlohmann::json list = nlohmann::json::array();
+  for (const JobResult& j : jobs) {
+    nlohmann::json m = {
+        {"mesh", (fs::path(req.folder) / j.mesh).string()}, {"ok", j.ok}, {"seconds", j.seconds}};
+    if (j.ok) {
+      m["output"] = j.output;
+      m["triangles"] = j.triangles;
+      m["ssvs"] = j.ssvs;
+      m["epsilon_over_diag"] = j.epsOverDiag;
+      if (j.iou >= 0.0) m["iou"] = j.iou;
+    } else {
+      m["error"] = j.error;
+    }
+    list.push_back(m);
+  }
+  const int n = static_cast<int>(jobs.size());
+  out["meshes"] = list;
+  out["approximated"] = n - failed;
+  out["failed"] = failed;
+  out["seconds"] = total;
+  std::cout << out.dump() << "\n";
+}
+
+/// The table of jobs (mesh, triangles, SSVs, ε/diag, IoU when measured, seconds, result) and
+/// the totals line.
+void printJobsTable(const std::vector<JobResult>& jobs, int failed, double total, int workers) {
+  std::size_t w = 4;
+  bool withIou = false;  // an IoU column when the jobs measured it (--iou)
+  for (const JobResult& j : jobs) {
+    w = std::max(w, j.mesh.size());
+    withIou = withIou || j.iou >= 0.0;
+  }
+  std::printf("%-*s %10s %5s %9s", static_cast<int>(w), "mesh", "triangles", "SSVs", "eps/diag");
+  if (withIou) std::printf(" %6s", "IoU");
+  std::printf(" %8s  %s\n", "seconds", "result");
+  for (const JobResult& j : jobs) {
+    if (j.ok) {
+      std::printf("%-*s %10lld %5lld %8.3f%%", static_cast<int>(w), j.mesh.c_str(), j.triangles,
+                  j.ssvs, 100.0 * j.epsOverDiag);
+      if (withIou) {
+        if (j.iou >= 0.0)
+          std::printf(" %6.3f", j.iou);
+        else
+          std::printf(" %6s", "-");
+      }
+      std::printf(" %8.2f  ok\n", j.seconds);
+    } else {
+      std::printf("%-*s %10s %5s %9s", static_cast<int>(w), j.mesh.c_str(), "-", "-", "-");
+      if (withIou) std::printf(" %6s", "-");
+      std::printf(" %8.2f  %s\n", j.seconds, j.error.c_str());
+    }
+  }
+  const int n = static_cast<int>(jobs.size());
+  std::printf("%d of %d meshes approximated, %d failed, %.1f s, %d jobs\n", n - failed, n, failed,
+              total, workers);
+}
+
+}  // namespace
+
+int runApproximateBatch(const BatchRequest& req) {
+  const std::optional<std::vector<std::string>> meshes = listMeshes(req);
+  if (!meshes || !createOutputFolders(req)) return kExitFailure;
+  const std::string exe = executablePath();
+  if (exe.empty()) {
+    std::fprintf(stderr, "ssv approximate: cannot find its own executable (/proc/self/exe)\n");
+    return kExitFailure;
+  }
+  char tmpl[] = "/tmp/ssv_batch_XXXXXX";
+  if (::mkdtemp(tmpl) == nullptr) {
+    std::fprintf(stderr, "/tmp: cannot create a temporary folder for the job logs\n");
+    return kExitFailure;
+  }
+  const fs::path tmpDir = tmpl;
+  std::vector<JobResult> jobs = planJobs(req, *meshes);
+  const int n = static_cast<int>(jobs.size());
+  const int hw = std::max(1, tbb::info::default_concurrency());
+  const int workers = std::clamp(req.jobs > 0 ? req.jobs : hw, 1, n);
+  const int threadsPerJob = std::max(1, hw / workers);
+  const auto start = std::chrono::steady_clock::now();
+  const int failed = runJobs(req, exe, tmpDir, workers, threadsPerJob, jobs);
+  std::error_code ec;
   fs::remove_all(tmpDir, ec);
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
   if (req.json) {
-    nlohmann::json out = nlohmann::json::object();
-    nlohmann::json list = nlohmann::json::array();
-    for (const JobResult& j : jobs) {
-      nlohmann::json m = {{"mesh", (fs::path(req.folder) / j.mesh).string()},
-                          {"ok", j.ok},
-                          {"seconds", j.seconds}};
-      if (j.ok) {
-        m["output"] = j.output;
-        m["triangles"] = j.triangles;
-        m["ssvs"] = j.ssvs;
-        m["epsilon_over_diag"] = j.epsOverDiag;
-        if (j.iou >= 0.0) m["iou"] = j.iou;
-      } else {
-        m["error"] = j.error;
-      }
-      list.push_back(m);
-    }
-    out["meshes"] = list;
-    out["approximated"] = n - failed;
-    out["failed"] = failed;
-    out["seconds"] = total;
-    std::cout << out.dump() << "\n";
+    printJobsJson(req, jobs, failed, total);
   } else {
-    std::size_t w = 4;
-    bool withIou = false;  // an IoU column when the jobs measured it (--iou)
-    for (const JobResult& j : jobs) {
-      w = std::max(w, j.mesh.size());
-      withIou = withIou || j.iou >= 0.0;
-    }
-    std::printf("%-*s %10s %5s %9s", static_cast<int>(w), "mesh", "triangles", "SSVs", "eps/diag");
-    if (withIou) std::printf(" %6s", "IoU");
-    std::printf(" %8s  %s\n", "seconds", "result");
-    for (const JobResult& j : jobs) {
-      if (j.ok) {
-        std::printf("%-*s %10lld %5lld %8.3f%%", static_cast<int>(w), j.mesh.c_str(), j.triangles,
-                    j.ssvs, 100.0 * j.epsOverDiag);
-        if (withIou) {
-          if (j.iou >= 0.0) std::printf(" %6.3f", j.iou);
-          else std::printf(" %6s", "-");
-        }
-        std::printf(" %8.2f  ok\n", j.seconds);
-      } else {
-        std::printf("%-*s %10s %5s %9s", static_cast<int>(w), j.mesh.c_str(), "-", "-", "-");
-        if (withIou) std::printf(" %6s", "-");
-        std::printf(" %8.2f  %s\n", j.seconds, j.error.c_str());
-      }
-    }
-    std::printf("%d of %d meshes approximated, %d failed, %.1f s, %d jobs\n", n - failed, n,
-                failed, total, workers);
+    printJobsTable(jobs, failed, total, workers);
   }
   std::fflush(stdout);
   return failed > 0 ? kExitFailure : kExitOk;

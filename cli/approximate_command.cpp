@@ -5,11 +5,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -142,100 +145,99 @@ std::string checkCoordinateRange(const TriangleMesh& mesh, const std::string& pa
 
 }  // namespace
 
-// edit_command_replay.cpp: `--edits`, the editor's save path run headless.
+// approximate_edits.cpp: `--edits`, the editor's save path run headless.
 int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
                         const io::PreparedMesh& prepared, const std::string& editsPath,
                         const std::string& outPath, const ExtraOutputs& extra,
                         const std::string& baseMethod, const std::string& level,
                         const approx::ApproximateOptions& opt, bool json, bool quiet);
 
-int runApproximate(int argc, char** argv) {
-  CLI::App app{"Fit swept sphere volumes (Kim et al.) to a closed triangle mesh.", "approximate"};
+namespace {
+
+/// Everything `ssv approximate` reads from its command line.
+struct ApproximateRequest {
   std::string meshPath, outPath, gltfPath, regionsPath, method = "auto";
   bool json = false, quiet = false, allowOpen = false, iou = false;
   approx::ApproximateOptions opt;
-  app.add_option("mesh", meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
-  app.add_option("-o,--output", outPath, "output .ssv.json")->required();
-  app.add_option("--gltf", gltfPath, "also write a .glb with the render mesh and colliders");
   std::string mjcfPath;
   double density = 1000.0;
-  app.add_option("--mjcf", mjcfPath,
-                 "also write a MuJoCo model OUT.xml (SSVs as sphere/capsule/box geoms, mass of the "
-                 "mesh, render mesh OUT.stl beside it); a folder when MESH is a folder");
-  app.add_option("--density", density, "kg/m^3 for the mass in --mjcf and --gltf (default 1000)")
-      ->check(CLI::Range(1e-12, 1e12));
   std::string editsPath;
-  app.add_option("--edits", editsPath,
-                 "replay an ssv edit script (cut/merge/grow) on the editor's base segmentation "
-                 "(medial with --level/--max-ssvs/--grid, or --method components): the same "
-                 "bytes as 'ssv edit' saves");
-  app.add_option("--regions", regionsPath,
-                 "one integer label per input triangle, one per line (implies --method given)");
-  app.add_option("--method", method,
-                 "region method (default auto: medial, Kim et al. §4, or on machined parts the "
-                 "best by the union error of medial, components, kmeans and slab stacks)")
-      ->check(CLI::IsMember({"auto", "components", "medial", "kmeans", "given", "slabs"}));
-  app.add_option("--clusters", opt.clusters, "clusters for --method kmeans (default 12)")
-      ->check(CLI::Range(1, 100000));
-  app.add_option("--seed", opt.seed, "seed of k-means++ (default 1)");
   std::string level = "balanced";
   int grid = 0, maxSsvs = 0;
   double separationAngle = 0.0;
-  app.add_option("--level", level, "medial presets: tight|balanced|coarse (default balanced)")
-      ->check(CLI::IsMember({"tight", "balanced", "coarse"}));
-  app.add_option("--grid", grid, "medial: distance-field cells along the longest axis (128)")
-      ->check(CLI::Range(8, 1024));
-  app.add_option("--separation-angle", separationAngle,
-                 "medial: separation angle theta in degrees (60)")
-      ->check(CLI::Range(1.0, 180.0));
-  app.add_option("--max-ssvs", maxSsvs, "medial: merge regions until at most N SSVs")
-      ->check(CLI::Range(1, 100000));
   std::string stage = "full";
-  app.add_option("--stage", stage,
-                 "medial: 'medial' stops after the medial axis and writes only it (default full)")
-      ->check(CLI::IsMember({"full", "medial"}));
-  app.add_option("--similarity", opt.fit.similarityRatio,
-                 "PCA similarity ratio for the SSV type, in (0,1] (default 0.5)")
-      ->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--samples", opt.error.samplesPerSSV,
-                 "surface samples per SSV for eps2 / Hausdorff (default 2000)")
-      ->check(CLI::Range(1, 10000000));
-  app.add_flag("--iou", iou, "also measure the volume IoU of the SSV union vs the mesh");
-  app.add_option("--iou-grid", opt.error.iouGrid, "IoU grid cells along the longest axis (128)")
-      ->check(CLI::Range(4, 2048));
-  app.add_flag("--allow-open", allowOpen, "accept meshes with boundary edges");
-  app.add_flag("--json", json, "print the stats as one JSON object on stdout");
-  app.add_flag("-q,--quiet", quiet, "no progress on stderr");
-  // Batch mode, Bullet export, strict input, threads (approximate_batch.cpp, docs/commands.md).
   std::string bulletPath;
   bool strict = false;
   int jobs = 0, threads = 0;
-  app.add_option("--bullet", bulletPath,
+  bool methodGiven = false;  ///< --method on the command line (set after parsing)
+};
+
+/// Inputs, outputs and the region method's options, in the order --help lists them.
+void addInputAndMethodOptions(CLI::App& app, ApproximateRequest& r) {
+  app.add_option("mesh", r.meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
+  app.add_option("-o,--output", r.outPath, "output .ssv.json")->required();
+  app.add_option("--gltf", r.gltfPath, "also write a .glb with the render mesh and colliders");
+  app.add_option("--mjcf", r.mjcfPath,
+                 "also write a MuJoCo model OUT.xml (SSVs as sphere/capsule/box geoms, mass of the "
+                 "mesh, render mesh OUT.stl beside it); a folder when MESH is a folder");
+  app.add_option("--density", r.density, "kg/m^3 for the mass in --mjcf and --gltf (default 1000)")
+      ->check(CLI::Range(1e-12, 1e12));
+  app.add_option("--edits", r.editsPath,
+                 "replay an ssv edit script (cut/merge/grow) on the editor's base segmentation "
+                 "(medial with --level/--max-ssvs/--grid, or --method components): the same "
+                 "bytes as 'ssv edit' saves");
+  app.add_option("--regions", r.regionsPath,
+                 "one integer label per input triangle, one per line (implies --method given)");
+  app.add_option("--method", r.method,
+                 "region method (default auto: medial, Kim et al. §4, or on machined parts the "
+                 "best by the union error of medial, components, kmeans and slab stacks)")
+      ->check(CLI::IsMember({"auto", "components", "medial", "kmeans", "given", "slabs"}));
+  app.add_option("--clusters", r.opt.clusters, "clusters for --method kmeans (default 12)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--seed", r.opt.seed, "seed of k-means++ (default 1)");
+  app.add_option("--level", r.level, "medial presets: tight|balanced|coarse (default balanced)")
+      ->check(CLI::IsMember({"tight", "balanced", "coarse"}));
+  app.add_option("--grid", r.grid, "medial: distance-field cells along the longest axis (128)")
+      ->check(CLI::Range(8, 1024));
+  app.add_option("--separation-angle", r.separationAngle,
+                 "medial: separation angle theta in degrees (60)")
+      ->check(CLI::Range(1.0, 180.0));
+  app.add_option("--max-ssvs", r.maxSsvs, "medial: merge regions until at most N SSVs")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--stage", r.stage,
+                 "medial: 'medial' stops after the medial axis and writes only it (default full)")
+      ->check(CLI::IsMember({"full", "medial"}));
+}
+
+/// Fitting, error, input checks, output and batch options (after addInputAndMethodOptions).
+void addFitErrorAndRunOptions(CLI::App& app, ApproximateRequest& r) {
+  app.add_option("--similarity", r.opt.fit.similarityRatio,
+                 "PCA similarity ratio for the SSV type, in (0,1] (default 0.5)")
+      ->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--samples", r.opt.error.samplesPerSSV,
+                 "surface samples per SSV for eps2 / Hausdorff (default 2000)")
+      ->check(CLI::Range(1, 10000000));
+  app.add_flag("--iou", r.iou, "also measure the volume IoU of the SSV union vs the mesh");
+  app.add_option("--iou-grid", r.opt.error.iouGrid, "IoU grid cells along the longest axis (128)")
+      ->check(CLI::Range(4, 2048));
+  app.add_flag("--allow-open", r.allowOpen, "accept meshes with boundary edges");
+  app.add_flag("--json", r.json, "print the stats as one JSON object on stdout");
+  app.add_flag("-q,--quiet", r.quiet, "no progress on stderr");
+  // Batch mode, Bullet export, strict input, threads (approximate_batch.cpp, docs/commands.md).
+  app.add_option("--bullet", r.bulletPath,
                  "also write the SSVs as a btCompoundShape (.bullet, btBulletWorldImporter)");
-  app.add_flag("--strict", strict,
+  app.add_flag("--strict", r.strict,
                "refuse inconsistently oriented or inward-facing meshes instead of fixing them");
-  app.add_option("--jobs", jobs, "MESH is a folder: meshes approximated in parallel (cores)")
+  app.add_option("--jobs", r.jobs, "MESH is a folder: meshes approximated in parallel (cores)")
       ->check(CLI::Range(1, 1024));
-  app.add_option("--threads", threads, "worker threads per mesh (0 = all cores; same output)")
+  app.add_option("--threads", r.threads, "worker threads per mesh (0 = all cores; same output)")
       ->check(CLI::Range(0, 1024));
-  if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
-  if (std::filesystem::is_directory(meshPath)) {
-    BatchRequest batch{meshPath, outPath, jobs, json, quiet, {}, app.count("--threads") > 0, mjcfPath};
-    std::string error;
-    batch.forwarded = batchForwardedOptions(app, &error);
-    if (!error.empty()) {
-      std::fprintf(stderr, "%s\n", error.c_str());
-      return kExitUsage;
-    }
-    return runApproximateBatch(batch);
-  }
-  if (jobs > 0) {
-    std::fprintf(stderr, "ssv approximate: --jobs needs a folder of meshes, not '%s'\n",
-                 meshPath.c_str());
-    return kExitUsage;
-  }
-  // Refuse unwritable outputs before any work (and so never write one file of several).
-  for (const std::string* out : {&outPath, &gltfPath, &bulletPath, &mjcfPath}) {
+}
+
+/// Refuses unwritable outputs before any work (and so never writes one file of several):
+/// kExitFailure with a one-line message, or −1 when every output can be written.
+int checkOutputsWritable(const ApproximateRequest& r) {
+  for (const std::string* out : {&r.outPath, &r.gltfPath, &r.bulletPath, &r.mjcfPath}) {
     if (out->empty()) continue;
     const std::filesystem::path folder = std::filesystem::path(*out).parent_path();
     const std::string f = folder.empty() ? "." : folder.string();
@@ -251,174 +253,182 @@ int runApproximate(int argc, char** argv) {
       return kExitFailure;
     }
   }
+  return -1;
+}
 
-  const bool methodGiven = app.count("--method") > 0;
-  if (!regionsPath.empty()) {
-    if (methodGiven && method != "given") {
+/// Resolves --method / --regions into r.opt.method and fills r.opt from the medial preset and
+/// the options: kExitUsage with a one-line message for a contradiction, else −1.
+int resolveMethodOptions(ApproximateRequest& r) {
+  if (!r.regionsPath.empty()) {
+    if (r.methodGiven && r.method != "given") {
       std::fprintf(stderr, "ssv approximate: --regions needs --method given, not '%s'\n",
-                   method.c_str());
+                   r.method.c_str());
       return kExitUsage;
     }
-    method = "given";
-  } else if (method == "given") {
+    r.method = "given";
+  } else if (r.method == "given") {
     std::fprintf(stderr, "ssv approximate: --method given needs --regions LABELS.txt\n");
     return kExitUsage;
   }
-  opt.method = method == "auto"     ? approx::RegionMethod::kAuto
-               : method == "medial" ? approx::RegionMethod::kMedial
-               : method == "kmeans" ? approx::RegionMethod::kKMeans
-               : method == "given"  ? approx::RegionMethod::kGiven
-               : method == "slabs"  ? approx::RegionMethod::kSlabs
-                                    : approx::RegionMethod::kComponents;
-  opt.error.computeIoU = iou;
-  {
-    approx::SegmentationLevel lv = approx::SegmentationLevel::kBalanced;
-    approx::parseSegmentationLevel(level, &lv);  // validated by IsMember above
-    opt.medial = approx::medialPreset(lv);
-    if (grid > 0) opt.medial.grid = grid;
-    if (separationAngle > 0.0) opt.medial.separationAngleDeg = separationAngle;
-    if (maxSsvs > 0) opt.medial.maxSSVs = maxSsvs;
-    opt.medial.fit = opt.fit;
-  }
-  opt.medial.threads = threads;
-  opt.progress = !quiet;
-  auto progress = [&](const std::string& msg) {
-    if (!quiet) std::fprintf(stderr, "[ssv approximate] %s\n", msg.c_str());
-  };
-  const auto start = std::chrono::steady_clock::now();
-  const ExtraOutputs extra{gltfPath, mjcfPath, density};
+  approx::ApproximateOptions& opt = r.opt;
+  opt.method = r.method == "auto"     ? approx::RegionMethod::kAuto
+               : r.method == "medial" ? approx::RegionMethod::kMedial
+               : r.method == "kmeans" ? approx::RegionMethod::kKMeans
+               : r.method == "given"  ? approx::RegionMethod::kGiven
+               : r.method == "slabs"  ? approx::RegionMethod::kSlabs
+                                      : approx::RegionMethod::kComponents;
+  opt.error.computeIoU = r.iou;
+  approx::SegmentationLevel lv = approx::SegmentationLevel::kBalanced;
+  approx::parseSegmentationLevel(r.level, &lv);  // validated by IsMember above
+  opt.medial = approx::medialPreset(lv);
+  if (r.grid > 0) opt.medial.grid = r.grid;
+  if (r.separationAngle > 0.0) opt.medial.separationAngleDeg = r.separationAngle;
+  if (r.maxSsvs > 0) opt.medial.maxSSVs = r.maxSsvs;
+  opt.medial.fit = opt.fit;
+  opt.medial.threads = r.threads;
+  opt.progress = !r.quiet;
+  return -1;
+}
 
-  progress("reading " + meshPath);
-  Result<TriangleMesh> input = io::readMesh(meshPath);
+using Progress = std::function<void(const std::string&)>;
+
+/// The input mesh as read and as prepared for the pipeline.
+struct LoadedMesh {
+  TriangleMesh input;
+  io::PreparedMesh prepared;
+};
+
+/// Reads, range-checks and prepares r.meshPath (prints the one-line error on failure).
+std::optional<LoadedMesh> loadMesh(const ApproximateRequest& r, const Progress& progress) {
+  progress("reading " + r.meshPath);
+  Result<TriangleMesh> input = io::readMesh(r.meshPath);
   if (!input.ok()) {
     std::fprintf(stderr, "%s\n", input.error().c_str());
-    return kExitFailure;
+    return std::nullopt;
   }
   // Coordinates whose squares overflow / underflow double make every distance meaningless.
-  if (const std::string e = checkCoordinateRange(*input, meshPath); !e.empty()) {
+  if (const std::string e = checkCoordinateRange(*input, r.meshPath); !e.empty()) {
     std::fprintf(stderr, "%s\n", e.c_str());
-    return kExitFailure;
+    return std::nullopt;
   }
   progress("validating " + std::to_string(input->numTriangles()) + " triangles");
   io::PrepareMeshOptions prep;
-  prep.allowOpen = allowOpen;
-  prep.fixOrientation = !strict;  // --strict: refuse instead of re-orienting
-  Result<io::PreparedMesh> prepared = io::prepareMesh(*input, meshPath, prep);
+  prep.allowOpen = r.allowOpen;
+  prep.fixOrientation = !r.strict;  // --strict: refuse instead of re-orienting
+  Result<io::PreparedMesh> prepared = io::prepareMesh(*input, r.meshPath, prep);
   if (!prepared.ok()) {
     std::fprintf(stderr, "%s\n", prepared.error().c_str());
-    return kExitFailure;
+    return std::nullopt;
   }
   for (const std::string& w : prepared->warnings) progress("warning: " + w);
-  if (!editsPath.empty())
-    return runApproximateEdits(
-        meshPath, *input, *prepared, editsPath, outPath, extra,
-        (methodGiven && method != "auto") || !regionsPath.empty() ? method : "medial", level, opt,
-        json, quiet);
+  return LoadedMesh{std::move(*input), std::move(*prepared)};
+}
 
-  if (stage == "medial") {  // --stage medial: the simplified medial axis only (issue 3)
-    if (methodGiven && method != "medial" && method != "auto") {
-      std::fprintf(stderr, "ssv approximate: --stage medial needs --method medial, not '%s'\n",
-                   method.c_str());
-      return kExitUsage;
-    }
-    approx::MedialSegmentationOptions mo = opt.medial;
-    mo.stage = approx::MedialStage::kMedialAxis;
-    mo.progress = !quiet;
-    Result<approx::MedialSegmentationResult> seg = approx::segmentMedial(prepared->mesh, mo);
-    if (!seg.ok()) {
-      std::fprintf(stderr, "%s: %s\n", meshPath.c_str(), seg.error().c_str());
-      return kExitFailure;
-    }
-    // The .ssv.json layout without SSVs (empty "ssvs" and "triangle_region", so it is not a
-    // complete approximation for readApproximation) and "stage":"medial".
-    io::ApproximationFile file;
-    file.sourcePath = meshPath;
-    file.sourceTriangles = input->numTriangles();
-    file.sourceVertices = input->numVertices();
-    file.error.bboxDiagonal = prepared->mesh.bounds().diagonal();
-    io::MedialAxisData axis;
-    axis.points = seg->medialAxis.points;
-    axis.radius = seg->medialAxis.radius;
-    axis.region.assign(axis.points.size(), -1);
-    file.medialAxis = std::move(axis);
-    file.stats = {{"method", "medial"},
-                  {"stage", "medial"},
-                  {"level", level},
-                  {"grid", mo.grid},
-                  {"separation_angle", mo.separationAngleDeg},
-                  {"interior_cells", seg->interiorCells},
-                  {"medial_points", seg->medialAxis.size()}};
-    nlohmann::json doc = io::toJson(file);
-    doc["stage"] = "medial";
-    progress("writing " + outPath);
-    if (Status s = io::writeFileAtomic(outPath, doc.dump() + "\n"); !s.ok()) {
-      std::fprintf(stderr, "%s\n", s.error().c_str());
-      return kExitFailure;
-    }
-    if (json) {
-      std::cout << file.stats.dump() << "\n";
-    } else {
-      std::printf("%s: %d triangles -> medial axis of %d points (%d interior cells)\n",
-                  meshPath.c_str(), input->numTriangles(), seg->medialAxis.size(),
-                  seg->interiorCells);
-    }
-    return kExitOk;
+/// `--stage medial`: the simplified medial axis only, written in the .ssv.json layout without
+/// SSVs (empty "ssvs" and "triangle_region", so it is not a complete approximation for
+/// readApproximation) with "stage":"medial". Returns the exit code.
+int runMedialStage(const ApproximateRequest& r, const LoadedMesh& mesh, const Progress& progress) {
+  if (r.methodGiven && r.method != "medial" && r.method != "auto") {
+    std::fprintf(stderr, "ssv approximate: --stage medial needs --method medial, not '%s'\n",
+                 r.method.c_str());
+    return kExitUsage;
   }
-
-  if (opt.method == approx::RegionMethod::kGiven) {
-    Result<std::vector<int>> labels = readLabels(regionsPath);
-    if (!labels.ok()) {
-      std::fprintf(stderr, "%s\n", labels.error().c_str());
-      return kExitFailure;
-    }
-    if (labels->size() != input->triangles.size()) {
-      std::fprintf(stderr, "%s: %zu labels for %d triangles of %s\n", regionsPath.c_str(),
-                   labels->size(), input->numTriangles(), meshPath.c_str());
-      return kExitFailure;
-    }
-    opt.givenRegions.clear();
-    for (int t : prepared->originalTriangle) {
-      opt.givenRegions.push_back((*labels)[static_cast<std::size_t>(t)]);
-    }
-  }
-
-  Result<approx::ApproximateResult> res = approximate(prepared->mesh, opt);
-  if (!res.ok()) {
-    std::fprintf(stderr, "%s: %s\n", meshPath.c_str(), res.error().c_str());
+  approx::MedialSegmentationOptions mo = r.opt.medial;
+  mo.stage = approx::MedialStage::kMedialAxis;
+  mo.progress = !r.quiet;
+  Result<approx::MedialSegmentationResult> seg = approx::segmentMedial(mesh.prepared.mesh, mo);
+  if (!seg.ok()) {
+    std::fprintf(stderr, "%s: %s\n", r.meshPath.c_str(), seg.error().c_str());
     return kExitFailure;
   }
-
   io::ApproximationFile file;
-  file.sourcePath = meshPath;
-  file.sourceTriangles = input->numTriangles();
-  file.sourceVertices = input->numVertices();
-  file.ssvs = res->ssvs;
-  file.triangleRegion = mapToInput(*input, prepared->originalTriangle, res->triangleRegion);
-  file.error = res->error;
-  file.medialAxis = res->medialAxis;
-  int counts[kSSVKindCount] = {0, 0, 0};
-  for (const SSV& s : res->ssvs) ++counts[static_cast<int>(kindOf(s))];
-  const double diag = res->error.bboxDiagonal > 0.0 ? res->error.bboxDiagonal : 1.0;
-  nlohmann::json& st = file.stats;
+  file.sourcePath = r.meshPath;
+  file.sourceTriangles = mesh.input.numTriangles();
+  file.sourceVertices = mesh.input.numVertices();
+  file.error.bboxDiagonal = mesh.prepared.mesh.bounds().diagonal();
+  io::MedialAxisData axis;
+  axis.points = seg->medialAxis.points;
+  axis.radius = seg->medialAxis.radius;
+  axis.region.assign(axis.points.size(), -1);
+  file.medialAxis = std::move(axis);
+  file.stats = {{"method", "medial"},
+                {"stage", "medial"},
+                {"level", r.level},
+                {"grid", mo.grid},
+                {"separation_angle", mo.separationAngleDeg},
+                {"interior_cells", seg->interiorCells},
+                {"medial_points", seg->medialAxis.size()}};
+  nlohmann::json doc = io::toJson(file);
+  doc["stage"] = "medial";
+  progress("writing " + r.outPath);
+  if (Status s = io::writeFileAtomic(r.outPath, doc.dump() + "\n"); !s.ok()) {
+    std::fprintf(stderr, "%s\n", s.error().c_str());
+    return kExitFailure;
+  }
+  if (r.json) {
+    std::cout << file.stats.dump() << "\n";
+  } else {
+    std::printf("%s: %d triangles -> medial axis of %d points (%d interior cells)\n",
+                r.meshPath.c_str(), mesh.input.numTriangles(), seg->medialAxis.size(),
+                seg->interiorCells);
+  }
+  return kExitOk;
+}
+
+/// `--regions`: the labels of the input triangles, as r.opt.givenRegions of the prepared
+/// mesh's triangles. false after printing the one-line error.
+bool readGivenRegions(ApproximateRequest& r, const LoadedMesh& mesh) {
+  Result<std::vector<int>> labels = readLabels(r.regionsPath);
+  if (!labels.ok()) {
+    std::fprintf(stderr, "%s\n", labels.error().c_str());
+    return false;
+  }
+  if (labels->size() != mesh.input.triangles.size()) {
+    std::fprintf(stderr, "%s: %zu labels for %d triangles of %s\n", r.regionsPath.c_str(),
+                 labels->size(), mesh.input.numTriangles(), r.meshPath.c_str());
+    return false;
+  }
+  r.opt.givenRegions.clear();
+  for (int t : mesh.prepared.originalTriangle) {
+    r.opt.givenRegions.push_back((*labels)[static_cast<std::size_t>(t)]);
+  }
+  return true;
+}
+
+/// SSVs by kind: point, line, rectangle.
+std::array<int, kSSVKindCount> kindCounts(const std::vector<SSV>& ssvs) {
+  std::array<int, kSSVKindCount> counts{};
+  for (const SSV& s : ssvs) ++counts[static_cast<std::size_t>(kindOf(s))];
+  return counts;
+}
+
+/// The "stats" object of the .ssv.json (and of --json): method, mesh sizes, SSV counts, the
+/// errors absolute and over the bounding-box diagonal, the options that shaped the result.
+nlohmann::json approximationStats(const ApproximateRequest& r, const LoadedMesh& mesh,
+                                  const approx::ApproximateResult& res) {
+  const approx::ApproximateOptions& opt = r.opt;
+  const std::array<int, kSSVKindCount> counts = kindCounts(res.ssvs);
+  const double diag = res.error.bboxDiagonal > 0.0 ? res.error.bboxDiagonal : 1.0;
+  nlohmann::json st;
   st["method"] = approx::methodName(opt.method);
-  st["decomposition"] = res->decomposition;
-  if (res->planarFraction >= 0.0) st["planar_fraction"] = res->planarFraction;
-  st["triangles"] = input->numTriangles();
-  st["triangles_used"] = prepared->mesh.numTriangles();
-  st["vertices"] = input->numVertices();
-  st["ssvs"] = res->ssvs.size();
+  st["decomposition"] = res.decomposition;
+  if (res.planarFraction >= 0.0) st["planar_fraction"] = res.planarFraction;
+  st["triangles"] = mesh.input.numTriangles();
+  st["triangles_used"] = mesh.prepared.mesh.numTriangles();
+  st["vertices"] = mesh.input.numVertices();
+  st["ssvs"] = res.ssvs.size();
   st["ssv_types"] = {{"point", counts[0]}, {"line", counts[1]}, {"rectangle", counts[2]}};
-  st["epsilon"] = res->error.epsilon;
-  st["epsilon1"] = res->error.epsilon1;
-  st["epsilon2"] = res->error.epsilon2;
-  st["hausdorff"] = res->error.hausdorff;
-  st["bbox_diagonal"] = res->error.bboxDiagonal;
-  st["epsilon_over_diag"] = res->error.epsilon / diag;
-  st["epsilon1_over_diag"] = res->error.epsilon1 / diag;
-  st["epsilon2_over_diag"] = res->error.epsilon2 / diag;
-  st["hausdorff_over_diag"] = res->error.hausdorff / diag;
-  if (res->error.iou) st["iou"] = *res->error.iou;
-  if (const auto& u = res->error.unionError) {
+  st["epsilon"] = res.error.epsilon;
+  st["epsilon1"] = res.error.epsilon1;
+  st["epsilon2"] = res.error.epsilon2;
+  st["hausdorff"] = res.error.hausdorff;
+  st["bbox_diagonal"] = res.error.bboxDiagonal;
+  st["epsilon_over_diag"] = res.error.epsilon / diag;
+  st["epsilon1_over_diag"] = res.error.epsilon1 / diag;
+  st["epsilon2_over_diag"] = res.error.epsilon2 / diag;
+  st["hausdorff_over_diag"] = res.error.hausdorff / diag;
+  if (res.error.iou) st["iou"] = *res.error.iou;
+  if (const auto& u = res.error.unionError) {
     st["union_epsilon"] = u->epsilon;
     st["union_epsilon_over_diag"] = u->epsilon / diag;
     st["union_mesh_to_ssv_over_diag"] = u->meshToSsv / diag;
@@ -429,54 +439,144 @@ int runApproximate(int argc, char** argv) {
   st["similarity_ratio"] = opt.fit.similarityRatio;
   if (opt.method == approx::RegionMethod::kKMeans) st["clusters"] = opt.clusters;
   if (opt.method == approx::RegionMethod::kMedial || opt.method == approx::RegionMethod::kAuto) {
-    st["level"] = level;
+    st["level"] = r.level;
     st["grid"] = opt.medial.grid;
     st["separation_angle"] = opt.medial.separationAngleDeg;
     if (opt.medial.maxSSVs > 0) st["max_ssvs"] = opt.medial.maxSSVs;
   }
-  st["warnings"] = prepared->warnings;
+  st["warnings"] = mesh.prepared.warnings;
+  return st;
+}
 
-  std::string bulletBytes;  // built before any file is written: no partial output
-  if (!bulletPath.empty()) {
+/// Writes the .ssv.json, the optional --gltf / --mjcf (writeApproximationOutputs) and --bullet
+/// files; the .bullet bytes are built before any file is written, so a failure leaves no partial
+/// output. false after printing the one-line error.
+bool writeOutputs(const ApproximateRequest& r, const LoadedMesh& mesh,
+                  const io::ApproximationFile& file, const std::vector<SSV>& ssvs,
+                  const Progress& progress) {
+  std::string bulletBytes;
+  if (!r.bulletPath.empty()) {
     Result<std::string> bytes =
-        sim::bulletFileBytes(res->ssvs, std::filesystem::path(meshPath).stem().string());
+        sim::bulletFileBytes(ssvs, std::filesystem::path(r.meshPath).stem().string());
     if (!bytes.ok()) {
-      std::fprintf(stderr, "%s: %s\n", bulletPath.c_str(), bytes.error().c_str());
-      return kExitFailure;
+      std::fprintf(stderr, "%s: %s\n", r.bulletPath.c_str(), bytes.error().c_str());
+      return false;
     }
     bulletBytes = std::move(*bytes);
   }
-  if (!cli::writeApproximationOutputs(outPath, file, extra, meshPath, prepared->mesh, res->ssvs, progress))
-    return kExitFailure;
-  if (!bulletPath.empty()) {
-    progress("writing " + bulletPath);
-    if (Status s = io::writeFileAtomic(bulletPath, bulletBytes); !s.ok()) {
+  const ExtraOutputs extra{r.gltfPath, r.mjcfPath, r.density};
+  if (!cli::writeApproximationOutputs(r.outPath, file, extra, r.meshPath, mesh.prepared.mesh, ssvs,
+                                      progress))
+    return false;
+  if (!r.bulletPath.empty()) {
+    progress("writing " + r.bulletPath);
+    if (Status s = io::writeFileAtomic(r.bulletPath, bulletBytes); !s.ok()) {
       std::fprintf(stderr, "%s\n", s.error().c_str());
-      return kExitFailure;
+      return false;
     }
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
 
-  if (json) {
-    nlohmann::json j = st;
-    j["mesh"] = meshPath;
-    j["output"] = outPath;
-    if (!gltfPath.empty()) j["gltf"] = gltfPath;
-    if (!mjcfPath.empty()) j["mjcf"] = mjcfPath;
+/// The result on stdout: the stats as one JSON object (--json) or the one-line summary.
+void printSummary(const ApproximateRequest& r, const LoadedMesh& mesh,
+                  const approx::ApproximateResult& res, const nlohmann::json& stats,
+                  double seconds) {
+  if (r.json) {
+    nlohmann::json j = stats;
+    j["mesh"] = r.meshPath;
+    j["output"] = r.outPath;
+    if (!r.gltfPath.empty()) j["gltf"] = r.gltfPath;
+    if (!r.mjcfPath.empty()) j["mjcf"] = r.mjcfPath;
     j["seconds"] = seconds;
     std::cout << j.dump() << "\n";
-  } else {
-    std::printf(
-        "%s: %d triangles -> %zu SSVs (%d point, %d line, %d rectangle), eps %.6g (%.3f%% of "
-        "diag), union eps %.3f%% of diag, hausdorff %.3f%% of diag%s, %.2f s\n",
-        meshPath.c_str(), input->numTriangles(), res->ssvs.size(), counts[0], counts[1], counts[2],
-        res->error.epsilon, 100.0 * res->error.epsilon / diag,
-        res->error.unionError ? 100.0 * res->error.unionError->epsilon / diag : 0.0,
-        100.0 * res->error.hausdorff / diag,
-        res->error.iou ? (", iou " + std::to_string(*res->error.iou)).c_str() : "", seconds);
+    return;
   }
+  const std::array<int, kSSVKindCount> counts = kindCounts(res.ssvs);
+  const double diag = res.error.bboxDiagonal > 0.0 ? res.error.bboxDiagonal : 1.0;
+  std::printf(
+      "%s: %d triangles -> %zu SSVs (%d point, %d line, %d rectangle), eps %.6g (%.3f%% of "
+      "diag), union eps %.3f%% of diag, hausdorff %.3f%% of diag%s, %.2f s\n",
+      r.meshPath.c_str(), mesh.input.numTriangles(), res.ssvs.size(), counts[0], counts[1],
+      counts[2], res.error.epsilon, 100.0 * res.error.epsilon / diag,
+      res.error.unionError ? 100.0 * res.error.unionError->epsilon / diag : 0.0,
+      100.0 * res.error.hausdorff / diag,
+      res.error.iou ? (", iou " + std::to_string(*res.error.iou)).c_str() : "", seconds);
+}
+
+/// A folder MESH: every mesh of it as a batch job (approximate_batch.cpp).
+int runBatch(const CLI::App& app, const ApproximateRequest& r) {
+  BatchRequest batch{r.meshPath, r.outPath, r.jobs, r.json, r.quiet, {}, app.count("--threads") > 0,
+                     r.mjcfPath};
+  std::string error;
+  batch.forwarded = batchForwardedOptions(app, &error);
+  if (!error.empty()) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return kExitUsage;
+  }
+  return runApproximateBatch(batch);
+}
+
+/// One mesh after its command line is resolved: load, then --edits, --stage medial or the
+/// pipeline, the outputs and the summary. Returns the exit code.
+int approximateOneMesh(ApproximateRequest& r) {
+  const Progress progress = [&](const std::string& msg) {
+    if (!r.quiet) std::fprintf(stderr, "[ssv approximate] %s\n", msg.c_str());
+  };
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<LoadedMesh> mesh = loadMesh(r, progress);
+  if (!mesh) return kExitFailure;
+  if (!r.editsPath.empty()) {
+    const ExtraOutputs extra{r.gltfPath, r.mjcfPath, r.density};
+    const bool baseGiven = (r.methodGiven && r.method != "auto") || !r.regionsPath.empty();
+    return runApproximateEdits(r.meshPath, mesh->input, mesh->prepared, r.editsPath, r.outPath,
+                               extra, baseGiven ? r.method : "medial", r.level, r.opt, r.json,
+                               r.quiet);
+  }
+  if (r.stage == "medial") return runMedialStage(r, *mesh, progress);
+  if (r.opt.method == approx::RegionMethod::kGiven && !readGivenRegions(r, *mesh))
+    return kExitFailure;
+
+  Result<approx::ApproximateResult> res = approximate(mesh->prepared.mesh, r.opt);
+  if (!res.ok()) {
+    std::fprintf(stderr, "%s: %s\n", r.meshPath.c_str(), res.error().c_str());
+    return kExitFailure;
+  }
+  io::ApproximationFile file;
+  file.sourcePath = r.meshPath;
+  file.sourceTriangles = mesh->input.numTriangles();
+  file.sourceVertices = mesh->input.numVertices();
+  file.ssvs = res->ssvs;
+  file.triangleRegion =
+      mapToInput(mesh->input, mesh->prepared.originalTriangle, res->triangleRegion);
+  file.error = res->error;
+  file.medialAxis = res->medialAxis;
+  file.stats = approximationStats(r, *mesh, *res);
+  if (!writeOutputs(r, *mesh, file, res->ssvs, progress)) return kExitFailure;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  printSummary(r, *mesh, *res, file.stats, seconds);
   return kExitOk;
+}
+
+}  // namespace
+
+int runApproximate(int argc, char** argv) {
+  CLI::App app{"Fit swept sphere volumes (Kim et al.) to a closed triangle mesh.", "approximate"};
+  ApproximateRequest r;
+  addInputAndMethodOptions(app, r);
+  addFitErrorAndRunOptions(app, r);
+  if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
+  if (std::filesystem::is_directory(r.meshPath)) return runBatch(app, r);
+  if (r.jobs > 0) {
+    std::fprintf(stderr, "ssv approximate: --jobs needs a folder of meshes, not '%s'\n",
+                 r.meshPath.c_str());
+    return kExitUsage;
+  }
+  if (const int rc = checkOutputsWritable(r); rc >= 0) return rc;
+  r.methodGiven = app.count("--method") > 0;
+  if (const int rc = resolveMethodOptions(r); rc >= 0) return rc;
+  return approximateOneMesh(r);
 }
 
 }  // namespace ssv::cli

@@ -7,7 +7,9 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <utility>
 
 #ifdef SSV_HAVE_SCENES
 #include <nlohmann/json.hpp>
@@ -19,160 +21,235 @@
 #endif
 
 namespace ssv::cli {
+namespace {
 
-int runSimulate(int argc, char** argv) {
-  CLI::App app{"Simulate a scene with one of the collision modes.", "simulate"};
+/// Everything `ssv simulate` reads from its command line.
+struct SimulateRequest {
   std::string sceneName, collision = "ssv", replay, mjcf, cacheDir = ".cache/ssv";
   double seconds = 10.0, hz = 240.0;
   int iterations = 0;
   int threads = 0;
   bool json = false, quiet = false, samples = false, allContacts = false, noCache = false,
        noHitMargin = false, hitMargin = false;
-  app.add_option("scene", sceneName, "built-in scene (one_body, tori10, tori50, drop15, pile250, pile1000) or scene .json")
+};
+
+/// The options, in the order --help lists them.
+void addSimulateOptions(CLI::App& app, SimulateRequest& q) {
+  app.add_option(
+         "scene", q.sceneName,
+         "built-in scene (one_body, tori10, tori50, drop15, pile250, pile1000) or scene .json")
       ->required();
-  app.add_option("--collision", collision, "ssv | bullet | mesh | hull (default ssv)");
-  app.add_option("--seconds", seconds, "simulated time in s (default 10)");
-  app.add_option("--hz", hz, "fixed steps per second (default 240)");
-  app.add_option("--solver-iterations", iterations, "most sequential-impulse iterations per step (default 100; stops when converged)");
-  app.add_flag("--all-contacts", allContacts, "ssv mode: no contact reduction (every narrow-phase point goes to the solver)");
-  app.add_flag("--no-contact-cache", noCache, "ssv mode: run the narrow phase for every body pair every step (no body-pair cache)");
-  app.add_flag("--hit-margin", hitMargin,
-               "ssv mode: widen the speculative margins for coming hits (struck sweeps; default off)");
-  app.add_flag("--no-hit-margin", noHitMargin,
+  app.add_option("--collision", q.collision, "ssv | bullet | mesh | hull (default ssv)");
+  app.add_option("--seconds", q.seconds, "simulated time in s (default 10)");
+  app.add_option("--hz", q.hz, "fixed steps per second (default 240)");
+  app.add_option("--solver-iterations", q.iterations,
+                 "most sequential-impulse iterations per step (default 100; stops when converged)");
+  app.add_flag("--all-contacts", q.allContacts,
+               "ssv mode: no contact reduction (every narrow-phase point goes to the solver)");
+  app.add_flag(
+      "--no-contact-cache", q.noCache,
+      "ssv mode: run the narrow phase for every body pair every step (no body-pair cache)");
+  app.add_flag(
+      "--hit-margin", q.hitMargin,
+      "ssv mode: widen the speculative margins for coming hits (struck sweeps; default off)");
+  app.add_flag("--no-hit-margin", q.noHitMargin,
                "ssv mode: speculative margins from the bodies' own velocities only (the default)")
       ->excludes("--hit-margin");
-  app.add_option("--threads", threads,
-                 "ssv mode: threads of the narrow phase (0 = all cores; the same results for every count)")
+  app.add_option(
+         "--threads", q.threads,
+         "ssv mode: threads of the narrow phase (0 = all cores; the same results for every count)")
       ->check(CLI::Range(0, 1024));
-  app.add_option("--replay", replay, "write a glTF binary replay (60 Hz animation)");
-  app.add_option("--mjcf", mjcf,
-                 "write the scene as a MuJoCo model (ground, walls, bodies with freejoints, "
-                 "timestep 1/hz; render meshes beside it) before simulating (--seconds 0: only that)");
-  app.add_option("--cache", cacheDir, "approximation cache folder (default .cache/ssv; '' = off)");
-  app.add_flag("--json", json, "print the metrics as one JSON object on stdout");
-  app.add_flag("--quiet", quiet, "no progress on stderr");
-  app.add_flag("--samples", samples, "with --json: add 60 Hz samples (t, top_height, penetration)");
-  if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
-#ifndef SSV_HAVE_SCENES
-  std::fprintf(stderr, "ssv simulate: built without ssv::scenes (needs ssv::sim / Bullet)\n");
-  return kExitFailure;
-#else
-  Result<sim::CollisionMode> mode = sim::parseCollisionMode(collision.c_str());
+  app.add_option("--replay", q.replay, "write a glTF binary replay (60 Hz animation)");
+  app.add_option(
+      "--mjcf", q.mjcf,
+      "write the scene as a MuJoCo model (ground, walls, bodies with freejoints, "
+      "timestep 1/hz; render meshes beside it) before simulating (--seconds 0: only that)");
+  app.add_option("--cache", q.cacheDir,
+                 "approximation cache folder (default .cache/ssv; '' = off)");
+  app.add_flag("--json", q.json, "print the metrics as one JSON object on stdout");
+  app.add_flag("--quiet", q.quiet, "no progress on stderr");
+  app.add_flag("--samples", q.samples,
+               "with --json: add 60 Hz samples (t, top_height, penetration)");
+}
+
+#ifdef SSV_HAVE_SCENES
+/// Finds and realizes the scene (approximations from the cache or computed); prints the
+/// one-line error and returns nullopt when it is unknown or cannot be realized.
+std::optional<scenes::Scene> loadScene(const SimulateRequest& q) {
+  Result<scenes::SceneSpec> spec = scenes::findScene(q.sceneName);
+  if (!spec.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", spec.error().c_str());
+    return std::nullopt;
+  }
+  scenes::SceneOptions so;
+  so.cacheDir = q.cacheDir;
+  so.progress = !q.quiet;
+  Result<scenes::Scene> scene = scenes::realizeScene(*spec, so);
+  if (!scene.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", scene.error().c_str());
+    return std::nullopt;
+  }
+  if (!q.quiet) {
+    std::fprintf(stderr,
+                 "simulate: %s: %zu bodies, %d triangles, %d SSVs (%s), %s, %.3g s at %g Hz\n",
+                 scene->name.c_str(), scene->bodies.size(), scene->totalTriangles(),
+                 scene->totalSSVs(), scene->method.c_str(), q.collision.c_str(), q.seconds, q.hz);
+  }
+  return std::move(*scene);
+}
+
+/// --mjcf: the scene as a MuJoCo model. false after printing the one-line error.
+bool writeMjcf(const SimulateRequest& q, const scenes::Scene& scene) {
+  Result<io::MjcfResult> written = scenes::writeSceneMjcf(q.mjcf, scene, q.hz);
+  if (!written.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", written.error().c_str());
+    return false;
+  }
+  if (!q.quiet) {
+    for (const std::string& w : written->warnings)
+      std::fprintf(stderr, "simulate: warning: %s: %s\n", q.mjcf.c_str(), w.c_str());
+    std::fprintf(stderr, "simulate: wrote %s (%zu bodies, %zu meshes)\n", q.mjcf.c_str(),
+                 scene.bodies.size(), written->meshPaths.size());
+  }
+  return true;
+}
+
+/// The run's options from the command line.
+scenes::RunOptions runOptions(const SimulateRequest& q, sim::CollisionMode mode) {
+  scenes::RunOptions ro;
+  ro.mode = mode;
+  ro.seconds = q.seconds;
+  ro.hz = q.hz;
+  ro.progress = !q.quiet;
+  ro.solverIterations = q.iterations;
+  ro.reduceContacts = !q.allContacts;
+  ro.contactCache = !q.noCache;
+  ro.marginForHits = q.hitMargin && !q.noHitMargin;
+  ro.threads = q.threads;
+  return ro;
+}
+
+/// --replay: the run's 60 Hz poses as a glTF animation. false after printing the error.
+bool writeReplay(const SimulateRequest& q, const scenes::Scene& scene, const scenes::RunResult& r) {
+  io::ReplayOptions rep;
+  rep.statics = scenes::sceneStaticBoxes(scene);
+  Status st = io::writeReplayGltf(q.replay, scenes::sceneGltfBodies(scene), r.sampleTimes,
+                                  r.samplePoses, rep);
+  if (!st.ok()) {
+    std::fprintf(stderr, "ssv simulate: %s\n", st.error().c_str());
+    return false;
+  }
+  if (!q.quiet)
+    std::fprintf(stderr, "simulate: wrote %s (%zu frames)\n", q.replay.c_str(),
+                 r.sampleTimes.size());
+  return true;
+}
+
+/// --json: the run's metrics as one JSON object (docs/commands.md lists the keys).
+nlohmann::json metricsJson(const SimulateRequest& q, const scenes::Scene& scene,
+                           const scenes::RunOptions& ro, const scenes::RunResult& r) {
+  nlohmann::json j;
+  j["scene"] = scene.name;
+  j["collision"] = sim::collisionModeName(ro.mode);
+  j["hz"] = q.hz;
+  j["seconds"] = q.seconds;
+  j["bodies"] = scene.bodies.size();
+  j["triangles"] = scene.totalTriangles();
+  j["ssvs"] = scene.totalSSVs();
+  j["steps"] = r.steps;
+  j["solver_iterations"] = q.iterations > 0 ? q.iterations : sim::WorldOptions().solverIterations;
+  if (ro.mode == sim::CollisionMode::kSsv) {
+    j["contact_reduction"] = !q.allContacts;
+    j["contact_cache"] = !q.noCache;
+    j["hit_margin"] = ro.marginForHits;
+  }
+  j["ms_per_step"] = {{"mean", r.msMean},
+                      {"median", r.msMedian},
+                      {"p95", r.msP95},
+                      {"p99", r.msP99},
+                      {"max", r.msMax}};
+  j["cpu_ms_per_step"] = r.cpuMsMean;
+  j["sleeping_bodies"] = r.sleepingBodiesEnd;
+  j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
+  j["max_penetration"] = r.maxPenetration;
+  j["penetration_at_end"] = r.penetrationAtEnd;
+  j["kinetic_energy_end"] = r.kineticEnergyEnd;
+  j["nan_detected"] = r.nanDetected;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.stateHash));
+  j["state_hash"] = hash;
+  if (scene.stack) {
+    j["top_height_start"] = r.topHeightStart;
+    j["top_height_end"] = r.topHeightEnd;
+    j["max_tilt_deg"] = r.maxTiltDeg;
+    j["standing"] = r.standing;
+  }
+  if (!scene.walls.empty()) j["all_inside"] = r.allInside;
+  if (q.samples) {
+    j["samples"] = {{"t", r.sampleTimes},
+                    {"top_height", r.sampleTopHeight},
+                    {"penetration", r.samplePenetration}};
+  }
+  return j;
+}
+
+/// The run's result on stdout: --json's object, or one line (and the stack's line).
+void printMetrics(const SimulateRequest& q, const scenes::Scene& scene,
+                  const scenes::RunOptions& ro, const scenes::RunResult& r) {
+  if (q.json) {
+    std::printf("%s\n", metricsJson(q, scene, ro, r).dump(2).c_str());
+    return;
+  }
+  std::printf(
+      "%s/%s: %lld steps, %.3f ms/step (median %.3f), max penetration %.3g m, KE %.3g J%s\n",
+      scene.name.c_str(), sim::collisionModeName(ro.mode), static_cast<long long>(r.steps),
+      r.msMean, r.msMedian, r.maxPenetration, r.kineticEnergyEnd,
+      r.nanDetected ? ", NaN detected" : "");
+  if (scene.stack) {
+    std::printf("stack: top %.4f -> %.4f m, max tilt %.2f deg, %s\n", r.topHeightStart,
+                r.topHeightEnd, r.maxTiltDeg, r.standing ? "standing" : "NOT standing");
+  }
+}
+
+/// Validates the command line, realizes the scene, writes --mjcf, runs, writes --replay and
+/// prints the metrics. Returns the exit code.
+int simulate(const SimulateRequest& q) {
+  Result<sim::CollisionMode> mode = sim::parseCollisionMode(q.collision.c_str());
   if (!mode.ok()) {
     std::fprintf(stderr, "ssv simulate: %s\n", mode.error().c_str());
     return kExitUsage;
   }
-  if (!(hz > 0) || !(seconds >= 0) || seconds > 1e6) {
+  if (!(q.hz > 0) || !(q.seconds >= 0) || q.seconds > 1e6) {
     std::fprintf(stderr, "ssv simulate: --hz must be > 0 and --seconds in [0, 1e6]\n");
     return kExitUsage;
   }
-  Result<scenes::SceneSpec> spec = scenes::findScene(sceneName);
-  if (!spec.ok()) {
-    std::fprintf(stderr, "ssv simulate: %s\n", spec.error().c_str());
-    return kExitUsage;
-  }
-  scenes::SceneOptions so;
-  so.cacheDir = cacheDir;
-  so.progress = !quiet;
-  Result<scenes::Scene> scene = scenes::realizeScene(*spec, so);
-  if (!scene.ok()) {
-    std::fprintf(stderr, "ssv simulate: %s\n", scene.error().c_str());
-    return kExitUsage;
-  }
-  if (!quiet) {
-    std::fprintf(stderr, "simulate: %s: %zu bodies, %d triangles, %d SSVs (%s), %s, %.3g s at %g Hz\n",
-                 scene->name.c_str(), scene->bodies.size(), scene->totalTriangles(),
-                 scene->totalSSVs(), scene->method.c_str(), collision.c_str(), seconds, hz);
-  }
-  if (!mjcf.empty()) {
-    Result<io::MjcfResult> written = scenes::writeSceneMjcf(mjcf, *scene, hz);
-    if (!written.ok()) {
-      std::fprintf(stderr, "ssv simulate: %s\n", written.error().c_str());
-      return kExitFailure;
-    }
-    if (!quiet) {
-      for (const std::string& w : written->warnings) std::fprintf(stderr, "simulate: warning: %s: %s\n", mjcf.c_str(), w.c_str());
-      std::fprintf(stderr, "simulate: wrote %s (%zu bodies, %zu meshes)\n", mjcf.c_str(),
-                   scene->bodies.size(), written->meshPaths.size());
-    }
-  }
-  scenes::RunOptions ro;
-  ro.mode = *mode;
-  ro.seconds = seconds;
-  ro.hz = hz;
-  ro.progress = !quiet;
-  ro.solverIterations = iterations;
-  ro.reduceContacts = !allContacts;
-  ro.contactCache = !noCache;
-  ro.marginForHits = hitMargin && !noHitMargin;
-  ro.threads = threads;
+  std::optional<scenes::Scene> scene = loadScene(q);
+  if (!scene) return kExitUsage;
+  if (!q.mjcf.empty() && !writeMjcf(q, *scene)) return kExitFailure;
+  const scenes::RunOptions ro = runOptions(q, *mode);
   Result<scenes::RunResult> run = scenes::runScene(*scene, ro);
   if (!run.ok()) {
     std::fprintf(stderr, "ssv simulate: %s\n", run.error().c_str());
     return kExitFailure;
   }
-  const scenes::RunResult& r = *run;
-  if (!replay.empty()) {
-    io::ReplayOptions rep;
-    rep.statics = scenes::sceneStaticBoxes(*scene);
-    Status st = io::writeReplayGltf(replay, scenes::sceneGltfBodies(*scene), r.sampleTimes, r.samplePoses, rep);
-    if (!st.ok()) {
-      std::fprintf(stderr, "ssv simulate: %s\n", st.error().c_str());
-      return kExitFailure;
-    }
-    if (!quiet) std::fprintf(stderr, "simulate: wrote %s (%zu frames)\n", replay.c_str(), r.sampleTimes.size());
-  }
-  if (json) {
-    nlohmann::json j;
-    j["scene"] = scene->name;
-    j["collision"] = sim::collisionModeName(*mode);
-    j["hz"] = hz;
-    j["seconds"] = seconds;
-    j["bodies"] = scene->bodies.size();
-    j["triangles"] = scene->totalTriangles();
-    j["ssvs"] = scene->totalSSVs();
-    j["steps"] = r.steps;
-    j["solver_iterations"] = iterations > 0 ? iterations : sim::WorldOptions().solverIterations;
-    if (ro.mode == sim::CollisionMode::kSsv) {
-      j["contact_reduction"] = !allContacts;
-      j["contact_cache"] = !noCache;
-      j["hit_margin"] = ro.marginForHits;
-    }
-    j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95},
-                        {"p99", r.msP99}, {"max", r.msMax}};
-    j["cpu_ms_per_step"] = r.cpuMsMean;
-    j["sleeping_bodies"] = r.sleepingBodiesEnd;
-    j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
-    j["max_penetration"] = r.maxPenetration;
-    j["penetration_at_end"] = r.penetrationAtEnd;
-    j["kinetic_energy_end"] = r.kineticEnergyEnd;
-    j["nan_detected"] = r.nanDetected;
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.stateHash));
-    j["state_hash"] = hash;
-    if (scene->stack) {
-      j["top_height_start"] = r.topHeightStart;
-      j["top_height_end"] = r.topHeightEnd;
-      j["max_tilt_deg"] = r.maxTiltDeg;
-      j["standing"] = r.standing;
-    }
-    if (!scene->walls.empty()) j["all_inside"] = r.allInside;
-    if (samples) {
-      j["samples"] = {{"t", r.sampleTimes}, {"top_height", r.sampleTopHeight},
-                      {"penetration", r.samplePenetration}};
-    }
-    std::printf("%s\n", j.dump(2).c_str());
-  } else {
-    std::printf("%s/%s: %lld steps, %.3f ms/step (median %.3f), max penetration %.3g m, KE %.3g J%s\n",
-                scene->name.c_str(), sim::collisionModeName(*mode), static_cast<long long>(r.steps),
-                r.msMean, r.msMedian, r.maxPenetration, r.kineticEnergyEnd,
-                r.nanDetected ? ", NaN detected" : "");
-    if (scene->stack) {
-      std::printf("stack: top %.4f -> %.4f m, max tilt %.2f deg, %s\n", r.topHeightStart,
-                  r.topHeightEnd, r.maxTiltDeg, r.standing ? "standing" : "NOT standing");
-    }
-  }
+  if (!q.replay.empty() && !writeReplay(q, *scene, *run)) return kExitFailure;
+  printMetrics(q, *scene, ro, *run);
   return kExitOk;
+}
+#endif
+
+}  // namespace
+
+int runSimulate(int argc, char** argv) {
+  CLI::App app{"Simulate a scene with one of the collision modes.", "simulate"};
+  SimulateRequest q;
+  addSimulateOptions(app, q);
+  if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
+#ifndef SSV_HAVE_SCENES
+  std::fprintf(stderr, "ssv simulate: built without ssv::scenes (needs ssv::sim / Bullet)\n");
+  return kExitFailure;
+#else
+  return simulate(q);
 #endif
 }
 

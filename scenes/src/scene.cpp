@@ -77,7 +77,7 @@ SceneSpec toriStack(const std::string& name, int count) {
     const double yaw = rng.uniform(-1.0, 1.0) * M_PI / 180.0;
     // Layer i is turned by i·(180° + 22.5°): the SSV rings of consecutive tori cross (22.5° is
     // half the pitch of 8 even capsules), and the pair (i, i+1) is the pair (0, 1) turned by
-    // i·202.5°, so the small lean an uneven ring gives the torus above it (measured ≈ 2° for a
+    // i·202.5°, so the small lean an uneven ring gives the torus above it (a few degrees for a
     // ring with one wide gap between capsules) points the other way in the next pair instead of
     // accumulating (the same yaw for every torus, or alternating 0° / 22.5°, topples tori50 with
     // such a ring; this layout keeps every torus within 0.3° of flat).
@@ -149,7 +149,7 @@ SceneSpec drop15() {
 /// pileN: the five meshes torus, bunny00, armadillo, elephant, knot1 in turn (longest edge
 /// 0.8 m, medial method, at most 8 SSVs), seeded uniform random orientations (seed = side), on a
 /// side × side × 10 grid 1 m apart whose lowest layer is at z = 0.6 m, inside four walls around
-/// a side × side m floor (as issue 20 tried it with a scene file). Body i is at column i % side,
+/// a side × side m floor. Body i is at column i % side,
 /// row (i / side) % side, layer i / side²: the mesh changes from one body to the next.
 SceneSpec pile(const std::string& name, int side) {
   static const char* kMeshes[5] = {kTorus, "bunny00", "armadillo", "elephant", "knot1"};
@@ -399,6 +399,74 @@ Result<SceneSpec> findScene(const std::string& nameOrPath) {
   return builtinScene(nameOrPath);
 }
 
+namespace {
+
+/// Re-stacks the bodies in body order, every body as low as it goes with kStackGap gaps: its
+/// SSVs kStackGap from the SSVs of every body below (exact SSV distances, restHeightOn), its
+/// lowest point kStackGap above the ground and its mesh's z-range kStackGap above the meshes'
+/// below (so the mesh and hull modes start without overlap too). Every collision mode starts
+/// from the same poses. The gaps are measured on the SSVs themselves, not on their z-ranges:
+/// a fitted ring's highest point is not where the next ring touches it, and z-range gaps
+/// (different for every fitted ring) add up over the layers to a free fall of the top bodies.
+void restack(std::vector<SceneBody>& bodies) {
+  double meshTop = -INFINITY;
+  std::vector<double> ssvTop;  // per body placed so far: its SSVs' highest point
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    SceneBody& b = bodies[i];
+    Transform at = b.pose;
+    at.p.z() = 0.0;
+    const auto [mlo, mhi] = zRange(*b.mesh, {}, at);
+    const auto [slo, shi] = zRange(TriangleMesh{}, *b.ssvs, at);
+    double z = std::max(kStackGap - std::min(mlo, slo), meshTop + kStackGap - mlo);
+    for (std::size_t j = 0; j < i; ++j) {
+      const double zTop = ssvTop[j] + kStackGap - slo;  // z-ranges kStackGap apart: it holds
+      if (zTop <= z) continue;
+      z = std::max(z,
+                   restHeightOn(*b.ssvs, at, *bodies[j].ssvs, bodies[j].pose, z, zTop, kStackGap));
+    }
+    b.pose.p.z() = z;
+    meshTop = std::max(meshTop, z + mhi);
+    ssvTop.push_back(z + shi);
+  }
+}
+
+/// A body's mesh and SSVs, shared by every body with the same (mesh source, size, maxSSVs,
+/// method).
+using SharedShape =
+    std::pair<std::shared_ptr<const TriangleMesh>, std::shared_ptr<const std::vector<SSV>>>;
+
+/// The shape of body `i` of `spec`: from `shared` when an earlier body has the same key, else
+/// loaded, approximated (cached on disk) and added to `shared`.
+Result<SharedShape> bodyShape(const SceneSpec& spec, std::size_t i, const SceneOptions& options,
+                              std::map<std::string, SharedShape>& shared) {
+  const BodySpec& b = spec.bodies[i];
+  char sizeKey[64];
+  std::snprintf(sizeKey, sizeof sizeKey, "|%.17g|%d", b.size, b.maxSSVs);
+  const std::string key = b.mesh + sizeKey + "|" + b.method;
+  if (b.method != "medial" && b.method != "medial_capsules" && b.method != "kmeans") {
+    return Result<SharedShape>::failure(spec.name + ": body '" + b.name + "': unknown method '" +
+                                        b.method + "' (medial, medial_capsules, kmeans)");
+  }
+  if (auto it = shared.find(key); it != shared.end()) return it->second;
+  if (options.progress) {
+    std::fprintf(stderr, "scenes: loading %s (%zu/%zu)\n", b.mesh.c_str(), i + 1,
+                 spec.bodies.size());
+  }
+  Result<TriangleMesh> mesh = loadMesh(b, spec.folder, spec.name);
+  if (!mesh.ok()) return Result<SharedShape>::failure(mesh.error());
+  if (b.maxSSVs < 1) {
+    return Result<SharedShape>::failure(spec.name + ": body '" + b.name + "' max_ssvs must be ≥ 1");
+  }
+  Result<std::vector<SSV>> ssvs = approximateCached(*mesh, b.method, b.maxSSVs, b.mesh, options);
+  if (!ssvs.ok()) return Result<SharedShape>::failure(ssvs.error());
+  SharedShape shape(std::make_shared<const TriangleMesh>(std::move(*mesh)),
+                    std::make_shared<const std::vector<SSV>>(std::move(*ssvs)));
+  shared.emplace(key, shape);
+  return shape;
+}
+
+}  // namespace
+
 Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
   Scene scene;
   scene.name = spec.name;
@@ -412,74 +480,20 @@ Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
     }
   }
   if (spec.bodies.empty()) return Result<Scene>::failure(spec.name + ": scene has no bodies");
-  // One mesh / SSV set per distinct (mesh source, size, maxSSVs).
-  std::map<std::string, std::pair<std::shared_ptr<const TriangleMesh>,
-                                  std::shared_ptr<const std::vector<SSV>>>> shared;
+  std::map<std::string, SharedShape> shared;
   for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
     const BodySpec& b = spec.bodies[i];
-    char sizeKey[64];
-    std::snprintf(sizeKey, sizeof sizeKey, "|%.17g|%d", b.size, b.maxSSVs);
-    const std::string key = b.mesh + sizeKey + "|" + b.method;
-    if (b.method != "medial" && b.method != "medial_capsules" && b.method != "kmeans") {
-      return Result<Scene>::failure(spec.name + ": body '" + b.name + "': unknown method '" +
-                                    b.method + "' (medial, medial_capsules, kmeans)");
-    }
-    auto it = shared.find(key);
-    if (it == shared.end()) {
-      if (options.progress) {
-        std::fprintf(stderr, "scenes: loading %s (%zu/%zu)\n", b.mesh.c_str(), i + 1,
-                     spec.bodies.size());
-      }
-      Result<TriangleMesh> mesh = loadMesh(b, spec.folder, spec.name);
-      if (!mesh.ok()) return Result<Scene>::failure(mesh.error());
-      if (b.maxSSVs < 1) {
-        return Result<Scene>::failure(spec.name + ": body '" + b.name + "' max_ssvs must be ≥ 1");
-      }
-      Result<std::vector<SSV>> ssvs = approximateCached(*mesh, b.method, b.maxSSVs, b.mesh, options);
-      if (!ssvs.ok()) return Result<Scene>::failure(ssvs.error());
-      it = shared
-               .emplace(key, std::make_pair(
-                                 std::make_shared<const TriangleMesh>(std::move(*mesh)),
-                                 std::make_shared<const std::vector<SSV>>(std::move(*ssvs))))
-               .first;
-    }
+    Result<SharedShape> shape = bodyShape(spec, i, options, shared);
+    if (!shape.ok()) return Result<Scene>::failure(shape.error());
     SceneBody body;
     body.name = b.name.empty() ? "body" + std::to_string(i) : b.name;
-    body.mesh = it->second.first;
-    body.ssvs = it->second.second;
+    body.mesh = shape->first;
+    body.ssvs = shape->second;
     body.pose = b.pose;
     body.density = b.density;
     scene.bodies.push_back(std::move(body));
   }
-  if (spec.stack) {
-    // Re-stack in body order, every body as low as it goes with kStackGap gaps: its SSVs
-    // kStackGap from the SSVs of every body below (exact SSV distances, restHeightOn), its
-    // lowest point kStackGap above the ground and its mesh's z-range kStackGap above the meshes'
-    // below (so the mesh and hull modes start without overlap too). Every collision mode starts
-    // from the same poses. The gaps are measured on the SSVs themselves, not on their z-ranges:
-    // a fitted ring's highest point is not where the next ring touches it, and z-range gaps
-    // (2–3 mm per layer, different for every fitted ring) added up to a 19 cm free fall of the
-    // top of tori50, whose impact threw the top tori up in the bullet mode.
-    double meshTop = -INFINITY;
-    std::vector<double> ssvTop;  // per body placed so far: its SSVs' highest point
-    for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
-      SceneBody& b = scene.bodies[i];
-      Transform at = b.pose;
-      at.p.z() = 0.0;
-      const auto [mlo, mhi] = zRange(*b.mesh, {}, at);
-      const auto [slo, shi] = zRange(TriangleMesh{}, *b.ssvs, at);
-      double z = std::max(kStackGap - std::min(mlo, slo), meshTop + kStackGap - mlo);
-      for (std::size_t j = 0; j < i; ++j) {
-        const double zTop = ssvTop[j] + kStackGap - slo;  // z-ranges kStackGap apart: it holds
-        if (zTop <= z) continue;
-        z = std::max(z, restHeightOn(*b.ssvs, at, *scene.bodies[j].ssvs, scene.bodies[j].pose,
-                                     z, zTop, kStackGap));
-      }
-      b.pose.p.z() = z;
-      meshTop = std::max(meshTop, z + mhi);
-      ssvTop.push_back(z + shi);
-    }
-  }
+  if (spec.stack) restack(scene.bodies);
   return scene;
 }
 

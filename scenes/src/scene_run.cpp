@@ -25,12 +25,8 @@ double processCpuMs() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
-}  // namespace
-
-Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
-  if (!(options.hz > 0) || !(options.seconds >= 0) || !(options.sampleHz > 0)) {
-    return Result<RunResult>::failure("simulate: --hz must be > 0 and --seconds ≥ 0");
-  }
+/// The world's options for a run: the scene's defaults with the run's overrides.
+sim::WorldOptions worldOptions(const RunOptions& options) {
   sim::WorldOptions wo;
   wo.hz = options.hz;
   wo.mode = options.mode;
@@ -39,35 +35,38 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   if (!options.contactCache) wo.contacts.cacheTolerance = 0.0;
   wo.contacts.marginForHits = options.marginForHits;
   wo.threads = options.threads;
-  Result<std::unique_ptr<sim::World>> built = buildWorld(scene, wo, options.progress);
-  if (!built.ok()) return Result<RunResult>::failure(built.error());
-  sim::World& world = **built;
+  return wo;
+}
 
-  RunResult r;
-  r.threads = world.threads();
-  const std::int64_t steps = static_cast<std::int64_t>(std::ceil(options.seconds * options.hz - 1e-9));
-  r.steps = steps;
-  r.topHeightStart = topHeight(world);
+/// Half extents (x, y) of the interior the scene's axis-aligned walls bound (∞ without walls
+/// on that axis): the nearest wall faces to the origin.
+Vec2 wallInterior(const Scene& scene) {
   double insideHalfX = INFINITY, insideHalfY = INFINITY;
   for (const WallSpec& w : scene.walls) {
-    // Axis-aligned walls: the interior is bounded by the nearest wall faces to the origin.
     if (std::abs(w.pose.p.x()) > 1e-9) insideHalfX = std::min(insideHalfX, std::abs(w.pose.p.x()) - w.halfExtents.x());
     if (std::abs(w.pose.p.y()) > 1e-9) insideHalfY = std::min(insideHalfY, std::abs(w.pose.p.y()) - w.halfExtents.y());
   }
-  auto sample = [&](double t, double pen) {
-    r.sampleTimes.push_back(t);
-    std::vector<Transform> poses;
-    poses.reserve(static_cast<std::size_t>(world.bodyCount()));
-    for (int i = 0; i < world.bodyCount(); ++i) poses.push_back(world.bodyPose(i));
-    r.samplePoses.push_back(std::move(poses));
-    r.sampleTopHeight.push_back(topHeight(world));
-    r.samplePenetration.push_back(pen);
-    if (scene.stack) r.maxTiltDeg = std::max(r.maxTiltDeg, maxTiltDeg(world));
-  };
-  sample(0.0, world.maxPenetration());
-  std::vector<double> ms;
+  return Vec2(insideHalfX, insideHalfY);
+}
+
+/// Appends one 60 Hz sample (time t in s, deepest penetration since the last sample in m) of
+/// the world's poses, top height and, for stacks, the largest tilt so far.
+void addSample(const Scene& scene, const sim::World& world, double t, double pen, RunResult* r) {
+  r->sampleTimes.push_back(t);
+  std::vector<Transform> poses;
+  poses.reserve(static_cast<std::size_t>(world.bodyCount()));
+  for (int i = 0; i < world.bodyCount(); ++i) poses.push_back(world.bodyPose(i));
+  r->samplePoses.push_back(std::move(poses));
+  r->sampleTopHeight.push_back(topHeight(world));
+  r->samplePenetration.push_back(pen);
+  if (scene.stack) r->maxTiltDeg = std::max(r->maxTiltDeg, maxTiltDeg(world));
+}
+
+/// Steps the world `steps` times, recording each step's wall time (ms, into `ms`) and CPU time
+/// (returned, ms), the deepest penetration, NaNs and the samples at options.sampleHz.
+double stepAndSample(const Scene& scene, const RunOptions& options, std::int64_t steps,
+                     sim::World& world, RunResult* r, std::vector<double>* ms) {
   double cpuMs = 0.0;
-  ms.reserve(static_cast<std::size_t>(steps));
   std::int64_t nextSample = 1;
   double penSinceSample = 0.0;
   int lastPercent = -1;
@@ -77,18 +76,19 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
     world.step(1);
     cpuMs += processCpuMs() - c0;
     const auto t1 = std::chrono::steady_clock::now();
-    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    ms->push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     const double pen = world.maxPenetration();
     if (std::isfinite(pen)) {
-      r.maxPenetration = std::max(r.maxPenetration, pen);
+      r->maxPenetration = std::max(r->maxPenetration, pen);
       penSinceSample = std::max(penSinceSample, pen);
     } else {
-      r.nanDetected = true;
+      r->nanDetected = true;
     }
     // Sample k is at the step nearest to k / sampleHz.
     if (s == std::llround(nextSample * options.hz / options.sampleHz)) {
-      if (!finitePose(world)) r.nanDetected = true;
-      sample(static_cast<double>(nextSample) / options.sampleHz, penSinceSample);
+      if (!finitePose(world)) r->nanDetected = true;
+      addSample(scene, world, static_cast<double>(nextSample) / options.sampleHz, penSinceSample,
+                r);
       penSinceSample = 0.0;
       ++nextSample;
     }
@@ -97,43 +97,79 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
       if (percent / 10 != lastPercent / 10) {
         std::fprintf(stderr, "simulate: %s/%s t = %.2f s (%d%%), %.3f ms/step\n",
                      scene.name.c_str(), sim::collisionModeName(options.mode), world.time(),
-                     percent, ms.back());
+                     percent, ms->back());
         lastPercent = percent;
       }
     }
   }
-  if (!finitePose(world)) r.nanDetected = true;
-  r.penetrationAtEnd = world.maxPenetration();
-  r.kineticEnergyEnd = world.kineticEnergy();
-  r.sleepingBodiesEnd = world.sleepingBodyCount();
-  if (!std::isfinite(r.kineticEnergyEnd)) r.nanDetected = true;
-  r.topHeightEnd = topHeight(world);
-  if (scene.stack) r.maxTiltDeg = std::max(r.maxTiltDeg, maxTiltDeg(world));
-  r.standing = scene.stack && !r.nanDetected && r.topHeightEnd >= 0.98 * r.topHeightStart &&
-               r.maxTiltDeg <= 5.0;
+  return cpuMs;
+}
+
+/// The end-of-run metrics: penetration, energy, sleeping bodies, NaNs, the stack's height and
+/// standing, whether every body stayed inside the walls, the state hash.
+void finalMetrics(const Scene& scene, const sim::World& world, const Vec2& inside, RunResult* r) {
+  if (!finitePose(world)) r->nanDetected = true;
+  r->penetrationAtEnd = world.maxPenetration();
+  r->kineticEnergyEnd = world.kineticEnergy();
+  r->sleepingBodiesEnd = world.sleepingBodyCount();
+  if (!std::isfinite(r->kineticEnergyEnd)) r->nanDetected = true;
+  r->topHeightEnd = topHeight(world);
+  if (scene.stack) r->maxTiltDeg = std::max(r->maxTiltDeg, maxTiltDeg(world));
+  r->standing = scene.stack && !r->nanDetected && r->topHeightEnd >= 0.98 * r->topHeightStart &&
+                r->maxTiltDeg <= 5.0;
   for (int i = 0; i < world.bodyCount(); ++i) {
     const Vec3 c = world.centerOfMass(i);
-    if (!c.allFinite() || std::abs(c.x()) > insideHalfX || std::abs(c.y()) > insideHalfY ||
+    if (!c.allFinite() || std::abs(c.x()) > inside.x() || std::abs(c.y()) > inside.y() ||
         c.z() < -0.5) {
-      r.allInside = false;
+      r->allInside = false;
     }
   }
-  r.stateHash = world.stateHash();
-  if (!ms.empty()) {
-    double sum = 0;
-    for (double v : ms) sum += v;
-    r.msMean = sum / static_cast<double>(ms.size());
-    r.cpuMsMean = cpuMs / static_cast<double>(ms.size());
-    std::vector<double> sorted = ms;
-    std::sort(sorted.begin(), sorted.end());
-    r.msMedian = sorted[sorted.size() / 2];
-    auto percentile = [&](double q) {
-      return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * static_cast<double>(sorted.size())))];
-    };
-    r.msP95 = percentile(0.95);
-    r.msP99 = percentile(0.99);
-    r.msMax = sorted.back();
+  r->stateHash = world.stateHash();
+}
+
+/// Mean, median, p95, p99 and max of the per-step wall times, and the mean CPU time.
+void stepTimeStats(const std::vector<double>& ms, double cpuMs, RunResult* r) {
+  if (ms.empty()) return;
+  double sum = 0;
+  for (double v : ms) sum += v;
+  r->msMean = sum / static_cast<double>(ms.size());
+  r->cpuMsMean = cpuMs / static_cast<double>(ms.size());
+  std::vector<double> sorted = ms;
+  std::sort(sorted.begin(), sorted.end());
+  r->msMedian = sorted[sorted.size() / 2];
+  auto percentile = [&](double q) {
+    return sorted[std::min(sorted.size() - 1,
+                           static_cast<std::size_t>(q * static_cast<double>(sorted.size())))];
+  };
+  r->msP95 = percentile(0.95);
+  r->msP99 = percentile(0.99);
+  r->msMax = sorted.back();
+}
+
+}  // namespace
+
+Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
+  if (!(options.hz > 0) || !(options.seconds >= 0) || !(options.sampleHz > 0)) {
+    return Result<RunResult>::failure("simulate: --hz must be > 0 and --seconds ≥ 0");
   }
+  Result<std::unique_ptr<sim::World>> built =
+      buildWorld(scene, worldOptions(options), options.progress);
+  if (!built.ok()) return Result<RunResult>::failure(built.error());
+  sim::World& world = **built;
+
+  RunResult r;
+  r.threads = world.threads();
+  const std::int64_t steps =
+      static_cast<std::int64_t>(std::ceil(options.seconds * options.hz - 1e-9));
+  r.steps = steps;
+  r.topHeightStart = topHeight(world);
+  const Vec2 inside = wallInterior(scene);
+  addSample(scene, world, 0.0, world.maxPenetration(), &r);
+  std::vector<double> ms;
+  ms.reserve(static_cast<std::size_t>(steps));
+  const double cpuMs = stepAndSample(scene, options, steps, world, &r, &ms);
+  finalMetrics(scene, world, inside, &r);
+  stepTimeStats(ms, cpuMs, &r);
   return r;
 }
 

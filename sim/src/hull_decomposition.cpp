@@ -16,9 +16,9 @@ namespace ssv::sim {
 
 namespace {
 
-/// Vertex clustering with n cells along the longest bounding-box edge (see
-/// simplifyByVertexClustering).
-TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
+/// The cell key of every vertex: n cubic cells of side longest-edge / n along each axis from
+/// box.min, 21 bits per axis.
+std::vector<std::uint64_t> vertexCells(const TriangleMesh& mesh, const Aabb& box, int n) {
   const double longest = box.extent().maxCoeff();
   const double h = longest / n;
   const int nv = mesh.numVertices();
@@ -33,6 +33,19 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
     }
     cell[static_cast<size_t>(i)] = key;
   }
+  return cell;
+}
+
+/// The vertices grouped by cell: `group` of every vertex (groups in increasing cell order) and
+/// each group's representative, the group's vertex nearest to the group mean (ties: lowest
+/// index).
+struct VertexGroups {
+  std::vector<int> group;
+  std::vector<int> representative;
+};
+
+VertexGroups groupByCell(const TriangleMesh& mesh, const std::vector<std::uint64_t>& cell) {
+  const int nv = mesh.numVertices();
   std::vector<int> order(static_cast<size_t>(nv));
   for (int i = 0; i < nv; ++i) order[static_cast<size_t>(i)] = i;
   std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -40,9 +53,8 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
                ? cell[static_cast<size_t>(a)] < cell[static_cast<size_t>(b)]
                : a < b;
   });
-  // Groups of equal cells: representative = the group's vertex nearest to the group mean.
-  std::vector<int> group(static_cast<size_t>(nv));
-  std::vector<int> representative;
+  VertexGroups out;
+  out.group.resize(static_cast<size_t>(nv));
   for (size_t g0 = 0; g0 < order.size();) {
     size_t g1 = g0;
     Vec3 mean = Vec3::Zero();
@@ -60,12 +72,17 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
         bestD = d;
         best = order[k];
       }
-      group[static_cast<size_t>(order[k])] = static_cast<int>(representative.size());
+      out.group[static_cast<size_t>(order[k])] = static_cast<int>(out.representative.size());
     }
-    representative.push_back(best);
+    out.representative.push_back(best);
     g0 = g1;
   }
-  // Triangles over groups: drop degenerate ones, keep the first of duplicates.
+  return out;
+}
+
+/// The input triangles kept over the groups, in increasing index: degenerate ones (two corners
+/// in one group) dropped, of duplicates (same three groups, either orientation) the first.
+std::vector<int> keptTriangles(const TriangleMesh& mesh, const std::vector<int>& group) {
   struct Tri {
     std::array<int, 3> sorted;
     int index;
@@ -90,17 +107,26 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
     if (k == 0 || tris[k].sorted != tris[k - 1].sorted) kept.push_back(tris[k].index);
   }
   std::sort(kept.begin(), kept.end());
-  // Compact: output vertices are the used groups in group order.
-  std::vector<int> newIndex(representative.size(), -1);
+  return kept;
+}
+
+/// Vertex clustering with n cells along the longest bounding-box edge (see
+/// simplifyByVertexClustering): output vertices are the representatives of the groups the kept
+/// triangles use, in group order.
+TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
+  const VertexGroups groups = groupByCell(mesh, vertexCells(mesh, box, n));
+  const std::vector<int>& group = groups.group;
+  const std::vector<int> kept = keptTriangles(mesh, group);
+  std::vector<int> newIndex(groups.representative.size(), -1);
   for (int t : kept)
     for (int k = 0; k < 3; ++k)
       newIndex[static_cast<size_t>(group[static_cast<size_t>(
           mesh.triangles[static_cast<size_t>(t)][static_cast<size_t>(k)])])] = 0;
   TriangleMesh out;
-  for (size_t g = 0; g < representative.size(); ++g) {
+  for (size_t g = 0; g < groups.representative.size(); ++g) {
     if (newIndex[g] < 0) continue;
     newIndex[g] = out.numVertices();
-    out.vertices.push_back(mesh.vertices[static_cast<size_t>(representative[g])]);
+    out.vertices.push_back(mesh.vertices[static_cast<size_t>(groups.representative[g])]);
   }
   out.triangles.reserve(kept.size());
   for (int t : kept) {

@@ -15,13 +15,13 @@
 #include <cstdio>
 #include <new>
 
+#include "rigid_motion.h"
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/contact_reduction.h"
 #include "ssv/sim/bullet/convert.h"
 #include "ssv/sim/bullet/ssv_body_shape.h"
 #include "ssv/sim/bullet/ssv_collision_dispatcher.h"
-#include "rigid_motion.h"
 
 namespace ssv::sim {
 namespace {
@@ -209,6 +209,85 @@ void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   writeContacts();
 }
 
+double SSVCollisionAlgorithm::speculativeMargin(const btCollisionObjectWrapper* wA,
+                                                const btCollisionObjectWrapper* wB, int typeA,
+                                                double dt, const btManifoldResult* resultOut,
+                                                double* struck) {
+  const auto* shapeB = static_cast<const SSVBodyShape*>(wB->getCollisionShape());
+  double margin = shapeB->speculative();
+  if (typeA == kSSVBodyShapeType)
+    margin = std::max(margin, static_cast<const SSVBodyShape*>(wA->getCollisionShape())->speculative());
+  // Speculative contacts (Catto 2013): within one step the pair can close by at most the sum
+  // of both bodies' sweep bounds, so points up to that much further apart are emitted too; the
+  // solver lets a speculative point (distance > 0) close only by its distance, so fast bodies
+  // stop at contact instead of a step deep. Resting bodies have no sweep, so stacks keep the
+  // fixed margin. A body about to be hit by a moving neighbour in this step can be thrown by
+  // that hit before the next detection: the dispatcher's struck sweep (SSVCollisionDispatcher)
+  // widens its margin for that.
+  *struck = 0.0;  // how far a hit within this step can throw A or B (m)
+  if (!closestPoints_ && dt > 0.0) {
+    double sweep = sweepBound(wB->getCollisionObject(), shapeB->boundingRadius(), dt);
+    if (typeA == kSSVBodyShapeType) {
+      sweep += sweepBound(wA->getCollisionObject(),
+                          static_cast<const SSVBodyShape*>(wA->getCollisionShape())->boundingRadius(), dt);
+    }
+    if (hitDispatcher_ != nullptr)
+      *struck = hitDispatcher_->struckSweep(wA->getCollisionObject()) +
+                hitDispatcher_->struckSweep(wB->getCollisionObject());
+    margin += sweep + *struck;
+  }
+  threshold_ = margin;
+  if (closestPoints_) margin = std::max(margin, static_cast<double>(resultOut->m_closestPointDistanceThreshold));
+  return margin;
+}
+
+void SSVCollisionAlgorithm::startEmit(const btCollisionObjectWrapper* wA,
+                                      const btCollisionObjectWrapper* wB, const Transform& worldA,
+                                      const Transform& bInA, btManifoldResult* resultOut) {
+  const btCollisionObject* objA = wA->getCollisionObject();
+  const btCollisionObject* objB = wB->getCollisionObject();
+  Emit& emit = emit_;
+  emit = Emit{};
+  emit.objA = objA;
+  emit.objB = objB;
+  emit.worldA = worldA;
+  emit.aInB = bInA.inverse();
+  emit.friction = btManifoldResult::calculateCombinedFriction(objA, objB);
+  emit.restitution = btManifoldResult::calculateCombinedRestitution(objA, objB);
+  emit.rollingFriction = btManifoldResult::calculateCombinedRollingFriction(objA, objB);
+  emit.spinningFriction = btManifoldResult::calculateCombinedSpinningFriction(objA, objB);
+  emit.result = resultOut;
+  emit.closestPoints = closestPoints_;
+}
+
+template <class CollidePair>
+void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
+                                              const SSVBodyShape& shapeB, int typeA,
+                                              const Plane& plane, const Box& box,
+                                              const Transform& bInA, double margin,
+                                              const CollidePair& collidePair) {
+  pending_.clear();
+  pendingBInA_ = bInA;
+  if (shapeA != nullptr) {
+    std::vector<std::pair<int, int>>& pairs = scratch().pairs;
+    pairs.clear();
+    SSVBodyShape::overlappingPairs(*shapeA, shapeB, bInA, margin, &pairs);
+    pendingMinGap_ = pairs.empty() ? SSVBodyShape::minSphereGap(*shapeA, shapeB, bInA) : -INFINITY;
+    for (const auto& [i, j] : pairs) pending_.push_back({i, j, collidePair(i, j)});
+    return;
+  }
+  double minGap = INFINITY;
+  for (int j = 0; j < shapeB.size(); ++j) {
+    const BoundingSphere& sj = shapeB.sphere(j);
+    const Vec3 c = bInA.apply(sj.center);
+    const double gap = typeA == STATIC_PLANE_PROXYTYPE ? plane.normal.dot(c) - plane.offset : pointBoxDistance(c, box.halfExtents);
+    minGap = std::min(minGap, gap - sj.radius);
+    if (gap - sj.radius >= margin) continue;
+    pending_.push_back({0, j, collidePair(0, j)});
+  }
+  pendingMinGap_ = pending_.empty() ? minGap : -INFINITY;
+}
+
 void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
                                             const btCollisionObjectWrapper* body1Wrap,
                                             const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut) {
@@ -226,37 +305,11 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
     return;
   }
   const auto* shapeB = static_cast<const SSVBodyShape*>(wB->getCollisionShape());
-
-  double margin = shapeB->speculative();
-  if (typeA == kSSVBodyShapeType)
-    margin = std::max(margin, static_cast<const SSVBodyShape*>(wA->getCollisionShape())->speculative());
-  // Speculative contacts (Catto 2013): within one step the pair can close by at most the sum
-  // of both bodies' sweep bounds, so points up to that much further apart are emitted too; the
-  // solver lets a speculative point (distance > 0) close only by its distance, so fast bodies
-  // (drop15 hits at up to 14 m/s, 6 cm per 240 Hz step) stop at contact instead of a step deep.
-  // Resting bodies have no sweep, so stacks keep the fixed margin. A body about to be hit by
-  // a moving neighbour in this step can be thrown by that hit before the next detection: the
-  // dispatcher's struck sweep (SSVCollisionDispatcher) widens its margin for that.
   const double dt = static_cast<double>(dispatchInfo.m_timeStep);
-  double struck = 0.0;  // how far a hit within this step can throw A or B (m)
-  if (!closestPoints_ && dt > 0.0) {
-    double sweep = sweepBound(wB->getCollisionObject(), shapeB->boundingRadius(), dt);
-    if (typeA == kSSVBodyShapeType) {
-      sweep += sweepBound(wA->getCollisionObject(),
-                          static_cast<const SSVBodyShape*>(wA->getCollisionShape())->boundingRadius(), dt);
-    }
-    if (hitDispatcher_ != nullptr)
-      struck = hitDispatcher_->struckSweep(wA->getCollisionObject()) +
-               hitDispatcher_->struckSweep(wB->getCollisionObject());
-    margin += sweep + struck;
-  }
-  threshold_ = margin;
-  if (closestPoints_) margin = std::max(margin, static_cast<double>(resultOut->m_closestPointDistanceThreshold));
-
+  double struck = 0.0;
+  const double margin = speculativeMargin(wA, wB, typeA, dt, resultOut, &struck);
   const Transform worldA = toEigen(wA->getWorldTransform());
   const Transform bInA = worldA.inverse() * toEigen(wB->getWorldTransform());
-  const btCollisionObject* objA = wA->getCollisionObject();
-  const btCollisionObject* objB = wB->getCollisionObject();
 
   // Separated pair (the broadphase boxes overlap, no SSV pair is near): at the last full narrow
   // phase every bounding-sphere pair was pendingMinGap_ apart; no sphere of B has moved by more
@@ -272,19 +325,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
     refreshed_.clear();
     return;
   }
-
-  Emit& emit = emit_;
-  emit = Emit{};
-  emit.objA = objA;
-  emit.objB = objB;
-  emit.worldA = worldA;
-  emit.aInB = bInA.inverse();
-  emit.friction = btManifoldResult::calculateCombinedFriction(objA, objB);
-  emit.restitution = btManifoldResult::calculateCombinedRestitution(objA, objB);
-  emit.rollingFriction = btManifoldResult::calculateCombinedRollingFriction(objA, objB);
-  emit.spinningFriction = btManifoldResult::calculateCombinedSpinningFriction(objA, objB);
-  emit.result = resultOut;
-  emit.closestPoints = closestPoints_;
+  startEmit(wA, wB, worldA, bInA, resultOut);
   toWrite_ = true;
 
   // The narrow phase of one SSV pair (A's part i, B's part j; i = 0 for a static plane or box).
@@ -310,8 +351,8 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   // not depend on depth or velocity (no required points); a coming hit (struck) counts as motion.
   reused_ = cacheable &&
             moved + struck +
-                    dt * relativeSpeedBound(motionIn(emit.objA, emit.worldA),
-                                            motionIn(emit.objB, emit.worldA),
+                    dt * relativeSpeedBound(motionIn(emit_.objA, emit_.worldA),
+                                            motionIn(emit_.objB, emit_.worldA),
                                             shapeB->boundingRadius()) <=
                 options_.cacheTolerance &&
             refreshKeptPoints(collidePair);
@@ -319,27 +360,8 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
 
   // Narrow phase for every candidate SSV pair (A's part, B's part), then the reduction, then
   // the writes into the persistent manifolds.
-  pending_.clear();
-  pendingBInA_ = bInA;
-  if (shapeA != nullptr) {
-    std::vector<std::pair<int, int>>& pairs = scratch().pairs;
-    pairs.clear();
-    SSVBodyShape::overlappingPairs(*shapeA, *shapeB, bInA, margin, &pairs);
-    pendingMinGap_ = pairs.empty() ? SSVBodyShape::minSphereGap(*shapeA, *shapeB, bInA) : -INFINITY;
-    for (const auto& [i, j] : pairs) pending_.push_back({i, j, collidePair(i, j)});
-  } else {
-    double minGap = INFINITY;
-    for (int j = 0; j < shapeB->size(); ++j) {
-      const BoundingSphere& sj = shapeB->sphere(j);
-      const Vec3 c = bInA.apply(sj.center);
-      const double gap = typeA == STATIC_PLANE_PROXYTYPE ? plane.normal.dot(c) - plane.offset : pointBoxDistance(c, box.halfExtents);
-      minGap = std::min(minGap, gap - sj.radius);
-      if (gap - sj.radius >= margin) continue;
-      pending_.push_back({0, j, collidePair(0, j)});
-    }
-    pendingMinGap_ = pending_.empty() ? minGap : -INFINITY;
-  }
-  reduce(emit, dt, struck);
+  collideCandidates(shapeA, *shapeB, typeA, plane, box, bInA, margin, collidePair);
+  selectKeptPoints(emit_, dt, struck);
 }
 
 void SSVCollisionAlgorithm::writeContacts() {
@@ -363,7 +385,7 @@ void SSVCollisionAlgorithm::writeContacts() {
   if (pending_.capacity() > 2 * pending_.size() + 4) pending_.shrink_to_fit();
 }
 
-void SSVCollisionAlgorithm::reduce(const Emit& emit, double dt, double struck) {
+void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double struck) {
   for (Pending& q : pending_) q.keepMask = (1u << q.manifold.pointCount) - 1u;
   pendingReusable_ = !closestPoints_;
   if (closestPoints_ || !options_.reduce) return;

@@ -1,7 +1,7 @@
 #pragma once
-// A small replay .glb in the layout of issue 5 (written with tinygltf): body "box" (12
-// triangles, sphere collider r = 0.35, mass 2) translated from x = −1 to x = +1 over 1 s at
-// 60 Hz (y = 0.5); body "rod" at (0, 0.5, −1.5) (12 triangles) rotating a quarter turn about Y,
+// A small replay .glb in the layout `ssv simulate --replay` writes (written with tinygltf): body
+// "box" (12 triangles, sphere collider r = 0.35, mass 2) translated from x = −1 to x = +1 over 1 s
+// at 60 Hz (y = 0.5); body "rod" at (0, 0.5, −1.5) (12 triangles) rotating a quarter turn about Y,
 // with a capsule collider (height 0.8, r 0.2) on a child node whose Y axis is world X, and an
 // RSS collider (vendor extension, 0.6 × 0.3, r 0.05) at (0, 0.3, 0) with a hidden hull node.
 #include <cmath>
@@ -76,20 +76,26 @@ inline int addMesh(tinygltf::Model& m, const TriangleMesh& mesh) {
 
 inline tinygltf::Value obj(std::map<std::string, tinygltf::Value> kv) { return tinygltf::Value(std::move(kv)); }
 
-inline bool writeReplayFixture(const std::string& path) {
+/// The KHR_implicit_shapes of the fixture: shape 0 a sphere r = 0.35, shape 1 a capsule
+/// (height 0.8, radius 0.2).
+inline void addFixtureShapes(tinygltf::Model& m) {
   using tinygltf::Value;
-  tinygltf::Model m;
-  m.asset.version = "2.0";
-  m.buffers.resize(1);
-  m.extensionsUsed = {"KHR_implicit_shapes", "KHR_physics_rigid_bodies", "KHR_node_visibility", "SSV_rect_swept_sphere"};
   Value::Array shapes;
   shapes.push_back(obj({{"type", Value(std::string("sphere"))}, {"sphere", obj({{"radius", Value(0.35)}})}}));
   shapes.push_back(obj({{"type", Value(std::string("capsule"))},
                         {"capsule", obj({{"height", Value(0.8)}, {"radiusTop", Value(0.2)}, {"radiusBottom", Value(0.2)}})}}));
   m.extensions["KHR_implicit_shapes"] = obj({{"shapes", Value(shapes)}});
-  auto collider = [](int shape) {
-    return obj({{"collider", obj({{"geometry", obj({{"shape", Value(shape)}})}})}});
-  };
+}
+
+/// A KHR_physics_rigid_bodies collider of implicit shape `shape`.
+inline tinygltf::Value shapeCollider(int shape) {
+  using tinygltf::Value;
+  return obj({{"collider", obj({{"geometry", obj({{"shape", Value(shape)}})}})}});
+}
+
+/// Nodes 0 (body "box", mass 2) and 1 (its sphere collider).
+inline void addFixtureBox(tinygltf::Model& m) {
+  using tinygltf::Value;
   // Body 0: box.
   tinygltf::Node box;
   box.name = "box";
@@ -98,10 +104,16 @@ inline bool writeReplayFixture(const std::string& path) {
   box.extensions["KHR_physics_rigid_bodies"] = obj({{"motion", obj({{"mass", Value(2.0)}})}});
   tinygltf::Node boxSsv;
   boxSsv.name = "box.ssv0";
-  boxSsv.extensions["KHR_physics_rigid_bodies"] = collider(0);
+  boxSsv.extensions["KHR_physics_rigid_bodies"] = shapeCollider(0);
   m.nodes.push_back(box);     // 0
   m.nodes.push_back(boxSsv);  // 1
   m.nodes[0].children = {1};
+}
+
+/// Nodes 2 (body "rod"), 3 (its capsule collider along X), 4 (its RSS collider, vendor
+/// extension, with the hidden convex-hull node 5).
+inline void addFixtureRod(tinygltf::Model& m) {
+  using tinygltf::Value;
   // Body 1: rod.
   tinygltf::Node rod;
   rod.name = "rod";
@@ -111,7 +123,7 @@ inline bool writeReplayFixture(const std::string& path) {
   cap.name = "rod.ssv0";
   const double h = std::sqrt(0.5);
   cap.rotation = {0.0, 0.0, -h, h};  // −90° about Z: local Y → world +X
-  cap.extensions["KHR_physics_rigid_bodies"] = collider(1);
+  cap.extensions["KHR_physics_rigid_bodies"] = shapeCollider(1);
   tinygltf::Node slab;
   slab.name = "rod.ssv1";
   slab.translation = {0.0, 0.3, 0.0};
@@ -131,10 +143,10 @@ inline bool writeReplayFixture(const std::string& path) {
                                {"convexHull", Value(true)},
                                {"extensions", obj({{"SSV_rect_swept_sphere",
                                                     obj({{"sizeX", Value(0.6)}, {"sizeZ", Value(0.3)}, {"radius", Value(0.05)}})}})}})}})}});
-  tinygltf::Scene scene;
-  scene.nodes = {0, 2};
-  m.scenes.push_back(scene);
-  m.defaultScene = 0;
+}
+
+/// The animation: 61 samples at 60 Hz, box translated, rod rotated.
+inline void addFixtureAnimation(tinygltf::Model& m) {
   // Animation: 61 samples at 60 Hz.
   std::vector<float> times, trans, rot;
   for (int i = 0; i <= 60; ++i) {
@@ -166,6 +178,21 @@ inline bool writeReplayFixture(const std::string& path) {
   c1.target_path = "rotation";
   anim.channels = {c0, c1};
   m.animations.push_back(anim);
+}
+
+inline bool writeReplayFixture(const std::string& path) {
+  tinygltf::Model m;
+  m.asset.version = "2.0";
+  m.buffers.resize(1);
+  m.extensionsUsed = {"KHR_implicit_shapes", "KHR_physics_rigid_bodies", "KHR_node_visibility", "SSV_rect_swept_sphere"};
+  addFixtureShapes(m);
+  addFixtureBox(m);
+  addFixtureRod(m);
+  tinygltf::Scene scene;
+  scene.nodes = {0, 2};
+  m.scenes.push_back(scene);
+  m.defaultScene = 0;
+  addFixtureAnimation(m);
   tinygltf::TinyGLTF writer;
   return writer.WriteGltfSceneToFile(&m, path, true, true, false, true);
 }

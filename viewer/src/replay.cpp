@@ -191,12 +191,8 @@ bool rectFromExtension(const Value& e, const Transform& xf, double scale, RectSS
   return true;
 }
 
-}  // namespace
-
-int Replay::frameCount() const { return static_cast<int>(std::lround(duration * frameRate)) + 1; }
-
-Result<Replay> loadReplay(const std::string& path) {
-  using R = Result<Replay>;
+/// Loads a .glb (binary) or .gltf (ASCII) file; the one-line error names `path`.
+Result<Model> loadGltfModel(const std::string& path) {
   tinygltf::TinyGLTF loader;
   Model model;
   std::string err, warn;
@@ -206,136 +202,209 @@ Result<Replay> loadReplay(const std::string& path) {
   if (!ok) {
     std::string e = err.empty() ? warn : err;
     std::replace(e.begin(), e.end(), '\n', ' ');
-    return R::failure(path + ": cannot load glTF (" + e + ")");
+    return Result<Model>::failure(path + ": cannot load glTF (" + e + ")");
   }
-  // Shapes of KHR_implicit_shapes.
+  return model;
+}
+
+/// The shapes of the model's KHR_implicit_shapes extension (empty without it).
+std::vector<Value> implicitShapes(const Model& model) {
   std::vector<Value> shapes;
   if (auto it = model.extensions.find("KHR_implicit_shapes"); it != model.extensions.end()) {
     const Value& s = it->second.Get("shapes");
     if (s.IsArray())
       for (int i = 0; i < static_cast<int>(s.ArrayLen()); ++i) shapes.push_back(s.Get(i));
   }
-  Replay out;
+  return shapes;
+}
+
+/// The root nodes of the default scene (scene 0 without one; every node without scenes).
+std::vector<int> sceneRoots(const Model& model) {
   const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
   std::vector<int> roots;
   if (sceneIndex < static_cast<int>(model.scenes.size()))
     roots = model.scenes[static_cast<std::size_t>(sceneIndex)].nodes;
   else
     for (int i = 0; i < static_cast<int>(model.nodes.size()); ++i) roots.push_back(i);
-  std::vector<int> bodyOfNode(model.nodes.size(), -1);
+  return roots;
+}
 
-  for (int root : roots) {
-    if (root < 0 || root >= static_cast<int>(model.nodes.size())) continue;
-    ReplayBody body;
-    const tinygltf::Node& rn = model.nodes[static_cast<std::size_t>(root)];
-    body.name = rn.name.empty() ? "node" + std::to_string(root) : rn.name;
-    const NodeXf rootXf = nodeTransform(rn);
-    body.rest = rootXf.xf;
-    bodyOfNode[static_cast<std::size_t>(root)] = static_cast<int>(out.bodies.size());
-    std::string failure;
-    bool hasMotion = false, hasCollider = false;
-    std::vector<int> hiddenNodes;  // collider geometry nodes: not part of the render mesh
-    // Walk the subtree; `xf`/`scale` map the node's local frame into the body frame.
-    std::function<void(int, const Transform&, double, bool)> walk = [&](int ni, const Transform& xf,
-                                                                       double scale, bool isRoot) {
-      const tinygltf::Node& n = model.nodes[static_cast<std::size_t>(ni)];
-      Transform here = xf;
-      double s = scale;
-      if (!isRoot) {
-        const NodeXf local = nodeTransform(n);
-        here = Transform{xf.R * local.xf.R, xf.apply(scale * local.xf.p)};
-        s = scale * local.scale;
+/// Reads one body from its root node's subtree: the render mesh of the nodes that are neither
+/// colliders nor hidden, the SSV proxies and convex-hull proxies of the collider nodes, the
+/// mass. Coordinates are in the body frame (the root node's frame).
+struct BodyReader {
+  const Model& model;
+  const std::vector<Value>& shapes;
+  ReplayBody body;
+  std::string failure;  ///< first unreadable mesh, "" when none
+  bool hasMotion = false, hasCollider = false;
+  std::vector<int> hiddenNodes;  ///< collider geometry nodes: not part of the render mesh
+
+  /// Node `ni` and its children; `xf`/`scale` map the parent's frame into the body frame.
+  void walk(int ni, const Transform& xf, double scale, bool isRoot) {
+    const tinygltf::Node& n = model.nodes[static_cast<std::size_t>(ni)];
+    Transform here = xf;
+    double s = scale;
+    if (!isRoot) {
+      const NodeXf local = nodeTransform(n);
+      here = Transform{xf.R * local.xf.R, xf.apply(scale * local.xf.p)};
+      s = scale * local.scale;
+    }
+    bool collider = false;
+    if (auto it = n.extensions.find("KHR_physics_rigid_bodies"); it != n.extensions.end()) {
+      const Value& ext = it->second;
+      if (ext.Has("motion")) {
+        hasMotion = true;
+        body.mass = std::max(body.mass, number(ext.Get("motion"), "mass", 0.0));
       }
-      bool collider = false;
-      if (auto it = n.extensions.find("KHR_physics_rigid_bodies"); it != n.extensions.end()) {
-        const Value& ext = it->second;
-        if (ext.Has("motion")) {
-          hasMotion = true;
-          body.mass = std::max(body.mass, number(ext.Get("motion"), "mass", 0.0));
-        }
-        if (ext.Has("collider")) {
-          collider = true;
-          hasCollider = true;
-          const Value& col = ext.Get("collider");
-          const Value& geom = col.Has("geometry") ? col.Get("geometry") : col;
-          const int shapeIndex = integer(geom, "shape");
-          const int meshIndex = integer(geom, "mesh");
-          bool done = false;
-          if (n.extensions.count("SSV_rect_swept_sphere")) {
-            RectSSV r;
-            if (rectFromExtension(n.extensions.at("SSV_rect_swept_sphere"), here, s, &r)) {
-              body.ssvs.push_back(r);
-              done = true;
-            }
-          }
-          if (!done && geom.Has("extensions") && geom.Get("extensions").Has("SSV_rect_swept_sphere")) {
-            RectSSV r;
-            if (rectFromExtension(geom.Get("extensions").Get("SSV_rect_swept_sphere"), here, s, &r)) {
-              body.ssvs.push_back(r);
-              done = true;
-            }
-          }
-          if (!done && shapeIndex >= 0 && shapeIndex < static_cast<int>(shapes.size())) {
-            const Value& sh = shapes[static_cast<std::size_t>(shapeIndex)];
-            const std::string type = sh.Has("type") ? sh.Get("type").Get<std::string>() : "";
-            if (sh.Has("extensions") && sh.Get("extensions").Has("SSV_rect_swept_sphere")) {
-              RectSSV r;
-              if (rectFromExtension(sh.Get("extensions").Get("SSV_rect_swept_sphere"), here, s, &r)) {
-                body.ssvs.push_back(r);
-                done = true;
-              }
-            }
-            if (!done && type == "sphere") {
-              body.ssvs.push_back(PointSSV{here.p, s * number(sh.Get("sphere"), "radius", 0.0)});
-              done = true;
-            } else if (!done && type == "box") {
-              collider = false;  // a static box: its node's mesh is the drawn box itself
-              done = true;
-            } else if (!done && type == "capsule") {
-              const Value& c = sh.Get("capsule");
-              const double h = s * number(c, "height", 0.0);
-              const double r = s * 0.5 * (number(c, "radiusTop", 0.0) + number(c, "radiusBottom", 0.0));
-              body.ssvs.push_back(LineSSV{here.apply(Vec3(0, -0.5 * h, 0)), here.apply(Vec3(0, 0.5 * h, 0)), r});
-              done = true;
-            }
-          }
-          const int geomNode = integer(geom, "node");
-          if (geomNode >= 0 && geomNode < static_cast<int>(model.nodes.size())) {
-            hiddenNodes.push_back(geomNode);
-            if (!done && model.nodes[static_cast<std::size_t>(geomNode)].mesh >= 0) {
-              const NodeXf gl = nodeTransform(model.nodes[static_cast<std::size_t>(geomNode)]);
-              const Transform gx{here.R * gl.xf.R, here.apply(s * gl.xf.p)};
-              TriangleMesh hull;
-              if (!meshTriangles(model, model.nodes[static_cast<std::size_t>(geomNode)].mesh, gx, s * gl.scale, &hull))
-                failure = "bad collider mesh";
-              body.hullProxies.push_back(std::move(hull));
-              done = true;
-            }
-          }
-          const int hullMesh = meshIndex >= 0 ? meshIndex : (done ? -1 : n.mesh);
-          if (!done && hullMesh >= 0) {
-            TriangleMesh hull;
-            if (!meshTriangles(model, hullMesh, here, s, &hull)) failure = "bad collider mesh";
-            body.hullProxies.push_back(std::move(hull));
-          }
-        }
-      }
-      bool hidden = std::find(hiddenNodes.begin(), hiddenNodes.end(), ni) != hiddenNodes.end();
-      if (auto vis = n.extensions.find("KHR_node_visibility"); vis != n.extensions.end())
-        if (vis->second.Has("visible") && vis->second.Get("visible").IsBool() && !vis->second.Get("visible").Get<bool>())
-          hidden = true;
-      if (!collider && !hidden && n.mesh >= 0 && !meshTriangles(model, n.mesh, here, s, &body.mesh))
-        failure = "mesh " + std::to_string(n.mesh) + " has unreadable triangle data";
-      for (int c : n.children)
-        if (c >= 0 && c < static_cast<int>(model.nodes.size())) walk(c, here, s, false);
-    };
-    walk(root, Transform::identity(), rootXf.scale, true);
-    body.isStatic = hasCollider && !hasMotion;
-    if (!failure.empty()) return R::failure(path + ": body '" + body.name + "': " + failure);
-    out.bodies.push_back(std::move(body));
+      if (ext.Has("collider")) collider = readCollider(n, ext.Get("collider"), here, s);
+    }
+    bool hidden = std::find(hiddenNodes.begin(), hiddenNodes.end(), ni) != hiddenNodes.end();
+    if (auto vis = n.extensions.find("KHR_node_visibility"); vis != n.extensions.end())
+      if (vis->second.Has("visible") && vis->second.Get("visible").IsBool() &&
+          !vis->second.Get("visible").Get<bool>())
+        hidden = true;
+    if (!collider && !hidden && n.mesh >= 0 && !meshTriangles(model, n.mesh, here, s, &body.mesh))
+      failure = "mesh " + std::to_string(n.mesh) + " has unreadable triangle data";
+    for (int c : n.children)
+      if (c >= 0 && c < static_cast<int>(model.nodes.size())) walk(c, here, s, false);
   }
 
-  // Animation channels on the body nodes.
+  /// A collider of node `n` (in the frame `here`, scale `s`): an SSV proxy, else a convex-hull
+  /// mesh proxy. Returns whether the node counts as a collider (false for a static box, whose
+  /// node's mesh is the drawn box itself).
+  bool readCollider(const tinygltf::Node& n, const Value& col, const Transform& here, double s) {
+    hasCollider = true;
+    const Value& geom = col.Has("geometry") ? col.Get("geometry") : col;
+    bool staticBox = false;
+    const bool done = readShapeProxy(n, geom, here, s, &staticBox);
+    readMeshProxy(n, geom, here, s, done);
+    return !staticBox;
+  }
+
+  /// The RSS of an SSV_rect_swept_sphere extension, appended to the body's SSVs.
+  bool pushRect(const Value& ext, const Transform& here, double s) {
+    RectSSV r;
+    if (!rectFromExtension(ext, here, s, &r)) return false;
+    body.ssvs.push_back(r);
+    return true;
+  }
+
+  /// The SSV proxy of a collider: the vendor RSS extension (on the node, the geometry or the
+  /// shape), or a KHR_implicit_shapes sphere / capsule; a box shape sets *staticBox. Returns
+  /// whether the collider was read.
+  bool readShapeProxy(const tinygltf::Node& n, const Value& geom, const Transform& here, double s,
+                      bool* staticBox) {
+    if (n.extensions.count("SSV_rect_swept_sphere") &&
+        pushRect(n.extensions.at("SSV_rect_swept_sphere"), here, s))
+      return true;
+    if (geom.Has("extensions") && geom.Get("extensions").Has("SSV_rect_swept_sphere") &&
+        pushRect(geom.Get("extensions").Get("SSV_rect_swept_sphere"), here, s))
+      return true;
+    const int shapeIndex = integer(geom, "shape");
+    if (shapeIndex < 0 || shapeIndex >= static_cast<int>(shapes.size())) return false;
+    const Value& sh = shapes[static_cast<std::size_t>(shapeIndex)];
+    const std::string type = sh.Has("type") ? sh.Get("type").Get<std::string>() : "";
+    if (sh.Has("extensions") && sh.Get("extensions").Has("SSV_rect_swept_sphere") &&
+        pushRect(sh.Get("extensions").Get("SSV_rect_swept_sphere"), here, s))
+      return true;
+    if (type == "sphere") {
+      body.ssvs.push_back(PointSSV{here.p, s * number(sh.Get("sphere"), "radius", 0.0)});
+      return true;
+    }
+    if (type == "box") {
+      *staticBox = true;
+      return true;
+    }
+    if (type == "capsule") {
+      const Value& c = sh.Get("capsule");
+      const double h = s * number(c, "height", 0.0);
+      const double r = s * 0.5 * (number(c, "radiusTop", 0.0) + number(c, "radiusBottom", 0.0));
+      body.ssvs.push_back(
+          LineSSV{here.apply(Vec3(0, -0.5 * h, 0)), here.apply(Vec3(0, 0.5 * h, 0)), r});
+      return true;
+    }
+    return false;
+  }
+
+  /// The mesh proxy of a collider: its geometry node (hidden from the render mesh either way)
+  /// or its mesh (the geometry's, else the node's own) as a convex-hull proxy, unless `done`.
+  void readMeshProxy(const tinygltf::Node& n, const Value& geom, const Transform& here, double s,
+                     bool done) {
+    const int meshIndex = integer(geom, "mesh");
+    const int geomNode = integer(geom, "node");
+    if (geomNode >= 0 && geomNode < static_cast<int>(model.nodes.size())) {
+      hiddenNodes.push_back(geomNode);
+      if (!done && model.nodes[static_cast<std::size_t>(geomNode)].mesh >= 0) {
+        const NodeXf gl = nodeTransform(model.nodes[static_cast<std::size_t>(geomNode)]);
+        const Transform gx{here.R * gl.xf.R, here.apply(s * gl.xf.p)};
+        TriangleMesh hull;
+        if (!meshTriangles(model, model.nodes[static_cast<std::size_t>(geomNode)].mesh, gx,
+                           s * gl.scale, &hull))
+          failure = "bad collider mesh";
+        body.hullProxies.push_back(std::move(hull));
+        done = true;
+      }
+    }
+    const int hullMesh = meshIndex >= 0 ? meshIndex : (done ? -1 : n.mesh);
+    if (!done && hullMesh >= 0) {
+      TriangleMesh hull;
+      if (!meshTriangles(model, hullMesh, here, s, &hull)) failure = "bad collider mesh";
+      body.hullProxies.push_back(std::move(hull));
+    }
+  }
+};
+
+/// The body of root node `root`; the one-line error names `path` and the body.
+Result<ReplayBody> readBody(const Model& model, const std::vector<Value>& shapes, int root,
+                            const std::string& path) {
+  BodyReader reader{model, shapes, {}, {}, false, false, {}};
+  const tinygltf::Node& rn = model.nodes[static_cast<std::size_t>(root)];
+  reader.body.name = rn.name.empty() ? "node" + std::to_string(root) : rn.name;
+  const NodeXf rootXf = nodeTransform(rn);
+  reader.body.rest = rootXf.xf;
+  reader.walk(root, Transform::identity(), rootXf.scale, true);
+  reader.body.isStatic = reader.hasCollider && !reader.hasMotion;
+  if (!reader.failure.empty())
+    return Result<ReplayBody>::failure(path + ": body '" + reader.body.name +
+                                       "': " + reader.failure);
+  return std::move(reader.body);
+}
+
+/// One animation channel's translation or rotation track into `body` (other paths are
+/// skipped: returns true with `times` empty). false for unreadable or mismatched data.
+bool readChannel(const Model& model, const tinygltf::AnimationChannel& ch,
+                 const tinygltf::AnimationSampler& sm, ReplayBody* body,
+                 std::vector<double>* times) {
+  std::vector<double> values;
+  if (ch.target_path == "translation") {
+    if (!readAccessor(model, sm.input, 1, times) || !readAccessor(model, sm.output, 3, &values) ||
+        values.size() != 3 * times->size())
+      return false;
+    body->translationTimes = *times;
+    body->translations.clear();
+    for (std::size_t i = 0; i < times->size(); ++i)
+      body->translations.emplace_back(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
+  } else if (ch.target_path == "rotation") {
+    if (!readAccessor(model, sm.input, 1, times) || !readAccessor(model, sm.output, 4, &values) ||
+        values.size() != 4 * times->size())
+      return false;
+    body->rotationTimes = *times;
+    body->rotations.clear();
+    for (std::size_t i = 0; i < times->size(); ++i)
+      body->rotations.push_back(
+          Quat(values[4 * i + 3], values[4 * i], values[4 * i + 1], values[4 * i + 2])
+              .normalized());
+  } else {
+    times->clear();
+  }
+  return true;
+}
+
+/// The animation channels that target body nodes (`bodyOfNode`): the bodies' tracks, the
+/// replay's duration and its frame rate (from the first track's first interval).
+Status readAnimations(const Model& model, const std::vector<int>& bodyOfNode,
+                      const std::string& path, Replay* out) {
   double firstDt = 0.0;
   for (const tinygltf::Animation& anim : model.animations)
     for (const tinygltf::AnimationChannel& ch : anim.channels) {
@@ -343,31 +412,38 @@ Result<Replay> loadReplay(const std::string& path) {
       const int b = bodyOfNode[static_cast<std::size_t>(ch.target_node)];
       if (b < 0 || ch.sampler < 0 || ch.sampler >= static_cast<int>(anim.samplers.size())) continue;
       const tinygltf::AnimationSampler& sm = anim.samplers[static_cast<std::size_t>(ch.sampler)];
-      std::vector<double> times, values;
-      ReplayBody& body = out.bodies[static_cast<std::size_t>(b)];
-      if (ch.target_path == "translation") {
-        if (!readAccessor(model, sm.input, 1, &times) || !readAccessor(model, sm.output, 3, &values) ||
-            values.size() != 3 * times.size())
-          return R::failure(path + ": animation channel for '" + body.name + "' has bad data");
-        body.translationTimes = times;
-        body.translations.clear();
-        for (std::size_t i = 0; i < times.size(); ++i)
-          body.translations.emplace_back(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
-      } else if (ch.target_path == "rotation") {
-        if (!readAccessor(model, sm.input, 1, &times) || !readAccessor(model, sm.output, 4, &values) ||
-            values.size() != 4 * times.size())
-          return R::failure(path + ": animation channel for '" + body.name + "' has bad data");
-        body.rotationTimes = times;
-        body.rotations.clear();
-        for (std::size_t i = 0; i < times.size(); ++i)
-          body.rotations.push_back(Quat(values[4 * i + 3], values[4 * i], values[4 * i + 1], values[4 * i + 2]).normalized());
-      } else {
-        continue;
-      }
-      if (!times.empty()) out.duration = std::max(out.duration, times.back());
+      ReplayBody& body = out->bodies[static_cast<std::size_t>(b)];
+      std::vector<double> times;
+      if (!readChannel(model, ch, sm, &body, &times))
+        return Status::failure(path + ": animation channel for '" + body.name + "' has bad data");
+      if (ch.target_path != "translation" && ch.target_path != "rotation") continue;
+      if (!times.empty()) out->duration = std::max(out->duration, times.back());
       if (firstDt == 0.0 && times.size() >= 2) firstDt = times[1] - times[0];
     }
-  if (firstDt > 0.0) out.frameRate = 1.0 / firstDt;
+  if (firstDt > 0.0) out->frameRate = 1.0 / firstDt;
+  return {};
+}
+
+}  // namespace
+
+int Replay::frameCount() const { return static_cast<int>(std::lround(duration * frameRate)) + 1; }
+
+Result<Replay> loadReplay(const std::string& path) {
+  using R = Result<Replay>;
+  Result<Model> model = loadGltfModel(path);
+  if (!model.ok()) return R::failure(model.error());
+  const std::vector<Value> shapes = implicitShapes(*model);
+  Replay out;
+  std::vector<int> bodyOfNode(model->nodes.size(), -1);
+  for (int root : sceneRoots(*model)) {
+    if (root < 0 || root >= static_cast<int>(model->nodes.size())) continue;
+    bodyOfNode[static_cast<std::size_t>(root)] = static_cast<int>(out.bodies.size());
+    Result<ReplayBody> body = readBody(*model, shapes, root, path);
+    if (!body.ok()) return R::failure(body.error());
+    out.bodies.push_back(std::move(*body));
+  }
+  if (Status s = readAnimations(*model, bodyOfNode, path, &out); !s.ok())
+    return R::failure(s.error());
   if (out.bodies.empty()) return R::failure(path + ": no nodes in the default scene");
   return out;
 }

@@ -55,7 +55,8 @@ class ViewApp {
         *error = a.error();
         return false;
       }
-      // Only a regular file in the JSON's folder or the current directory (issue 24).
+      // Only a regular file in the JSON's folder or the current directory
+      // (io::resolveReferencedMesh: a hostile file names no path outside them).
       const Result<std::filesystem::path> meshPath =
           io::resolveReferencedMesh(std::filesystem::path(f).parent_path(), a->sourcePath);
       if (!meshPath) {
@@ -144,10 +145,37 @@ class ViewApp {
     return orbit_.camera(aspect);
   }
 
+  /// The panel: file and counts, display toggles, the replay controls, the picked body.
   void drawUi(int w, int h) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.75f);
     ImGui::Begin("ssv view", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+    drawSummaryAndToggles();
+    if (isReplay_) drawReplayControls();
+    if (picked_ >= 0 && picked_ < static_cast<int>(replay_.bodies.size())) drawPickedBody();
+    ImGui::TextDisabled("press ? for help");
+    ImGui::End();
+    if (help_)
+      drawHelpOverlay({{"left drag", "orbit"},
+                       {"right / middle drag", "pan"},
+                       {"wheel", "zoom"},
+                       {"click", "pick a body (shows its stats)"},
+                       {"F", "fit to view"},
+                       {"1 / 2 / 3", "render mesh / SSV proxies / both"},
+                       {"G", "toggle ground grid"},
+                       {"R", "toggle region colours (.ssv.json)"},
+                       {"W", "toggle the static world (replay ground and walls)"},
+                       {"space", "play / pause"},
+                       {"left / right", "step one frame"},
+                       {"home", "rewind"},
+                       {"?", "this help"},
+                       {"Q / Esc", "quit"}});
+    (void)w;
+    (void)h;
+  }
+
+  /// The file, body / triangle / proxy counts, ε, the display toggles and "fit view".
+  void drawSummaryAndToggles() {
     ImGui::Text("%s", std::filesystem::path(opt_.file).filename().string().c_str());
     int tris = 0, ssvs = 0;
     for (const ReplayBody& b : replay_.bodies) {
@@ -176,58 +204,43 @@ class ViewApp {
       fitView();
       userMoved_ = true;
     }
-    if (isReplay_) {
-      ImGui::Separator();
-      if (ImGui::Button(playing_ ? "pause" : "play")) playing_ = !playing_;
-      ImGui::SameLine();
-      if (ImGui::Button("<")) step(-1);
-      ImGui::SameLine();
-      if (ImGui::Button(">")) step(1);
-      ImGui::SameLine();
-      ImGui::Text("frame %d / %d", frame(), replay_.frameCount() - 1);
-      float t = static_cast<float>(time_);
-      ImGui::SetNextItemWidth(320);
-      if (ImGui::SliderFloat("time (s)", &t, 0.0f, static_cast<float>(replay_.duration), "%.3f")) time_ = t;
-      float sp = static_cast<float>(speed_);
-      ImGui::SetNextItemWidth(320);
-      if (ImGui::SliderFloat("speed", &sp, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) speed_ = sp;
-      ImGui::Checkbox("loop", &loop_);
-    }
-    if (picked_ >= 0 && picked_ < static_cast<int>(replay_.bodies.size())) {
-      const ReplayBody& b = replay_.bodies[static_cast<std::size_t>(picked_)];
-      ImGui::Separator();
-      ImGui::Text("picked: %s", b.name.c_str());
-      int kinds[3] = {0, 0, 0};
-      for (const SSV& s : b.ssvs) kinds[static_cast<int>(kindOf(s))]++;
-      ImGui::Text("triangles %d   SSVs %d (PSS %d, LSS %d, RSS %d)   hulls %d", b.mesh.numTriangles(),
-                  int(b.ssvs.size()), kinds[0], kinds[1], kinds[2], int(b.hullProxies.size()));
-      if (b.mass > 0) ImGui::Text("mass %.4g kg", b.mass);
-      const Transform x = bodyPose(b, time_);
-      const Transform x2 = bodyPose(b, time_ + 1.0 / replay_.frameRate);
-      const Vec3 v = (x2.p - x.p) * replay_.frameRate;
-      ImGui::Text("position (%.3f, %.3f, %.3f) m", x.p.x(), x.p.y(), x.p.z());
-      ImGui::Text("speed %.3f m/s   rotation %.1f deg", v.norm(),
-                  Eigen::AngleAxisd(x.R).angle() * 180.0 / 3.14159265358979);
-    }
-    ImGui::TextDisabled("press ? for help");
-    ImGui::End();
-    if (help_)
-      drawHelpOverlay({{"left drag", "orbit"},
-                       {"right / middle drag", "pan"},
-                       {"wheel", "zoom"},
-                       {"click", "pick a body (shows its stats)"},
-                       {"F", "fit to view"},
-                       {"1 / 2 / 3", "render mesh / SSV proxies / both"},
-                       {"G", "toggle ground grid"},
-                       {"R", "toggle region colours (.ssv.json)"},
-                       {"W", "toggle the static world (replay ground and walls)"},
-                       {"space", "play / pause"},
-                       {"left / right", "step one frame"},
-                       {"home", "rewind"},
-                       {"?", "this help"},
-                       {"Q / Esc", "quit"}});
-    (void)w;
-    (void)h;
+  }
+
+  /// Play / pause, frame steps, the time and speed sliders, loop.
+  void drawReplayControls() {
+    ImGui::Separator();
+    if (ImGui::Button(playing_ ? "pause" : "play")) playing_ = !playing_;
+    ImGui::SameLine();
+    if (ImGui::Button("<")) step(-1);
+    ImGui::SameLine();
+    if (ImGui::Button(">")) step(1);
+    ImGui::SameLine();
+    ImGui::Text("frame %d / %d", frame(), replay_.frameCount() - 1);
+    float t = static_cast<float>(time_);
+    ImGui::SetNextItemWidth(320);
+    if (ImGui::SliderFloat("time (s)", &t, 0.0f, static_cast<float>(replay_.duration), "%.3f")) time_ = t;
+    float sp = static_cast<float>(speed_);
+    ImGui::SetNextItemWidth(320);
+    if (ImGui::SliderFloat("speed", &sp, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) speed_ = sp;
+    ImGui::Checkbox("loop", &loop_);
+  }
+
+  /// The picked body's name, SSVs by kind, mass, position, speed and rotation at time_.
+  void drawPickedBody() {
+    const ReplayBody& b = replay_.bodies[static_cast<std::size_t>(picked_)];
+    ImGui::Separator();
+    ImGui::Text("picked: %s", b.name.c_str());
+    int kinds[3] = {0, 0, 0};
+    for (const SSV& s : b.ssvs) kinds[static_cast<int>(kindOf(s))]++;
+    ImGui::Text("triangles %d   SSVs %d (PSS %d, LSS %d, RSS %d)   hulls %d", b.mesh.numTriangles(),
+                int(b.ssvs.size()), kinds[0], kinds[1], kinds[2], int(b.hullProxies.size()));
+    if (b.mass > 0) ImGui::Text("mass %.4g kg", b.mass);
+    const Transform x = bodyPose(b, time_);
+    const Transform x2 = bodyPose(b, time_ + 1.0 / replay_.frameRate);
+    const Vec3 v = (x2.p - x.p) * replay_.frameRate;
+    ImGui::Text("position (%.3f, %.3f, %.3f) m", x.p.x(), x.p.y(), x.p.z());
+    ImGui::Text("speed %.3f m/s   rotation %.1f deg", v.norm(),
+                Eigen::AngleAxisd(x.R).angle() * 180.0 / 3.14159265358979);
   }
 
   int frame() const { return static_cast<int>(std::lround(time_ * replay_.frameRate)); }

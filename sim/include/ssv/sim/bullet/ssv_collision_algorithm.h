@@ -47,6 +47,7 @@
 #include <utility>
 #include <vector>
 
+#include "ssv/geometry/collide.h"
 #include "ssv/geometry/contact_reduction.h"
 #include "ssv/geometry/manifold.h"
 #include "ssv/geometry/types.h"
@@ -57,6 +58,7 @@ class btManifoldPoint;
 
 namespace ssv::sim {
 
+class SSVBodyShape;
 class SSVCollisionDispatcher;
 
 class SSVCollisionAlgorithm : public btCollisionAlgorithm {
@@ -71,14 +73,15 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
 
   /// computeContacts, then writeContacts.
   void processCollision(const btCollisionObjectWrapper* body0Wrap,
-                        const btCollisionObjectWrapper* body1Wrap, const btDispatcherInfo& dispatchInfo,
-                        btManifoldResult* resultOut) override;
+                        const btCollisionObjectWrapper* body1Wrap,
+                        const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut) override;
   /// First half of processCollision: the narrow phase of the candidate SSV pairs, the body-pair
   /// cache and the contact reduction, into this algorithm's own buffers. Reads the two bodies and
   /// this pair's own manifolds only and writes nothing another pair reads, so the algorithms of
   /// different body pairs may run it concurrently (SSVCollisionDispatcher's parallel narrow
   /// phase). `resultOut` is used in closest-points mode only (may be null otherwise).
-  void computeContacts(const btCollisionObjectWrapper* body0Wrap, const btCollisionObjectWrapper* body1Wrap,
+  void computeContacts(const btCollisionObjectWrapper* body0Wrap,
+                       const btCollisionObjectWrapper* body1Wrap,
                        const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut);
   /// Second half: moves the points chosen by the last computeContacts into the persistent
   /// manifolds (getting and releasing them from the dispatcher, which is not thread-safe: call
@@ -102,9 +105,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   struct CreateFunc : public btCollisionAlgorithmCreateFunc {
     explicit CreateFunc(bool closestPoints, const SSVContactOptions& options = {})
         : closestPoints_(closestPoints), options_(options) {}
-    btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
-                                                   const btCollisionObjectWrapper* body0Wrap,
-                                                   const btCollisionObjectWrapper* body1Wrap) override;
+    btCollisionAlgorithm* CreateCollisionAlgorithm(
+        btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0Wrap,
+        const btCollisionObjectWrapper* body1Wrap) override;
     bool closestPoints_;
     SSVContactOptions options_;
   };
@@ -125,10 +128,11 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
     btScalar friction = 0, restitution = 0, rollingFriction = 0, spinningFriction = 0;
     btManifoldResult* result = nullptr;  ///< closest-points mode only
     bool closestPoints = false;
-    void fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA, const btVector3& wB,
-              const btVector3& normalOnB, int partA, int partB) const;
+    void fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA,
+              const btVector3& wB, const btVector3& normalOnB, int partA, int partB) const;
     /// Writes the points of `m` whose bit is set in `keepMask` (bit k = point k) into `pm`.
-    void operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask, int partA, int partB) const;
+    void operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask, int partA,
+                    int partB) const;
     void emitClosest(btPersistentManifold* pm, const Manifold& m, int partA, int partB) const;
   };
   /// The narrow-phase manifold of one SSV pair (A's part, B's part) in this call.
@@ -137,10 +141,25 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
     Manifold manifold;
     unsigned keepMask = 0;  ///< bit k: point k survives the contact reduction
   };
+  /// The speculative margin of this call (m): both shapes' fixed margin plus, in contact mode
+  /// with a step dt > 0, both bodies' sweeps and struck sweeps (*struck: the latter alone);
+  /// sets threshold_. wA is the static shape or the first SSV body, wB an SSV body.
+  double speculativeMargin(const btCollisionObjectWrapper* wA, const btCollisionObjectWrapper* wB,
+                           int typeA, double dt, const btManifoldResult* resultOut,
+                           double* struck);
+  /// Sets emit_ for this call's bodies (roles, A's pose, B's pose in A, materials).
+  void startEmit(const btCollisionObjectWrapper* wA, const btCollisionObjectWrapper* wB,
+                 const Transform& worldA, const Transform& bInA, btManifoldResult* resultOut);
+  /// The full narrow phase: pending_ = collidePair(i, j) of every candidate SSV pair within
+  /// `margin` (bounding spheres, A's frame), pendingMinGap_ when there is none.
+  template <class CollidePair>
+  void collideCandidates(const SSVBodyShape* shapeA, const SSVBodyShape& shapeB, int typeA,
+                         const Plane& plane, const Box& box, const Transform& bInA, double margin,
+                         const CollidePair& collidePair);
   /// Sets every Pending's keepMask (all points in closest-points mode or with reduction off);
   /// dt = the step (s), 0 when unknown; struck = how far a hit within the step can move the
   /// bodies' points towards each other beyond their current motion (m, SSVCollisionDispatcher).
-  void reduce(const Emit& emit, double dt, double struck);
+  void selectKeptPoints(const Emit& emit, double dt, double struck);
   /// The body-pair cache: runs the narrow phase again (collidePair(i, j) → Manifold) for the SSV
   /// pairs of pending_ that kept points, into refreshed_ with the same kept features; false when
   /// a kept feature is gone (then the whole narrow phase must run).
@@ -156,20 +175,20 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// SSV pairs that kept points stay (the cache re-collides those alone), so a body pair keeps
   /// a few hundred bytes, not every candidate SSV pair's manifold.
   std::vector<Pending> pending_;
-  Transform pendingBInA_;         ///< B's pose in A's frame when pending_ was computed
+  Transform pendingBInA_;  ///< B's pose in A's frame when pending_ was computed
   /// When that narrow phase had no candidate SSV pair: the smallest gap between a bounding
   /// sphere of A (or the plane / box) and one of B then (m; the separated-pair cache); else −∞.
   double pendingMinGap_ = -1e300;
   /// pending_'s choice of points may be reused: contact mode, and no point was required by
   /// depth or velocity (those must be re-judged every step).
   bool pendingReusable_ = false;
-  bool reused_ = false;            ///< the last call reused pending_'s choice
+  bool reused_ = false;             ///< the last call reused pending_'s choice
   std::vector<Pending> refreshed_;  ///< scratch: the kept SSV pairs' manifolds now
   SSVContactOptions options_;
   Emit emit_;               ///< the current call's bodies (computeContacts → writeContacts)
   double threshold_ = 0.0;  ///< contact breaking threshold of new manifolds (m), this call
   bool toWrite_ = false;    ///< computeContacts left points (or releases) for writeContacts
-  size_t cursor_ = 0;           ///< merge position in entries_ during processCollision
+  size_t cursor_ = 0;       ///< merge position in entries_ during processCollision
   bool closestPoints_;
   /// The world's dispatcher when it bounds coming hits and options_.marginForHits, else null.
   const SSVCollisionDispatcher* hitDispatcher_;
@@ -182,7 +201,8 @@ void registerSSVCollision(btCollisionDispatcher* dispatcher);
 /// The same with caller-owned create functions (e.g. with non-default SSVContactOptions):
 /// `contactFunc` made with closestPoints = false, `closestFunc` with true; both must outlive
 /// the dispatcher.
-void registerSSVCollision(btCollisionDispatcher* dispatcher, SSVCollisionAlgorithm::CreateFunc* contactFunc,
+void registerSSVCollision(btCollisionDispatcher* dispatcher,
+                          SSVCollisionAlgorithm::CreateFunc* contactFunc,
                           SSVCollisionAlgorithm::CreateFunc* closestFunc);
 
 }  // namespace ssv::sim

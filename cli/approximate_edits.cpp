@@ -49,7 +49,8 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
   approx::EditBase base = approx::makeEditBase(prepared.mesh, bo);
   if (!base.warning.empty()) progress("warning: " + base.warning);
   progress("replaying " + std::to_string(script->size()) + " edits from " + editsPath);
-  auto edited = approx::approximateWithEdits(prepared.mesh, base.segmentation, *script, {}, opt.fit, opt.error);
+  auto edited = approx::approximateWithEdits(prepared.mesh, base.segmentation, *script, {}, opt.fit,
+                                             opt.error);
   if (!edited) {
     std::fprintf(stderr, "%s: %s\n", editsPath.c_str(), edited.error().c_str());
     return kExitFailure;
@@ -65,7 +66,8 @@ int runApproximateEdits(const std::string& meshPath, const TriangleMesh& input,
   src.level = level;
   src.maxSSVs = bo.medial ? opt.medial.maxSSVs : 0;
   const io::ApproximationFile file = approx::editedApproximationFile(*edited, src);
-  if (!cli::writeApproximationOutputs(outPath, file, extra, meshPath, prepared.mesh, edited->ssvs, progress))
+  if (!cli::writeApproximationOutputs(outPath, file, extra, meshPath, prepared.mesh, edited->ssvs,
+                                      progress))
     return kExitFailure;
   const double diag = edited->error.bboxDiagonal > 0.0 ? edited->error.bboxDiagonal : 1.0;
   if (json) {
