@@ -111,7 +111,8 @@ const int kRegistered = [] {
   for (const char* scene : {"tori50", "drop15", "pile250", "pile1000"}) {
     for (auto mode : {ssv::sim::CollisionMode::kSsv, ssv::sim::CollisionMode::kBullet,
                       ssv::sim::CollisionMode::kMesh, ssv::sim::CollisionMode::kHull}) {
-      // The piles are compared in the ssv and bullet modes only (issue 20).
+      // The piles are compared in the ssv and bullet modes only (the mesh and hull modes take
+      // minutes per step there).
       const bool pile = std::string(scene).rfind("pile", 0) == 0;
       if (pile && mode != ssv::sim::CollisionMode::kSsv && mode != ssv::sim::CollisionMode::kBullet) continue;
       const std::string name =

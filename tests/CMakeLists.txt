@@ -73,7 +73,7 @@ if(TARGET ssv_viewer)
   endforeach()
 endif()
 
-# The README's Quick start commands (runs cli/scripts/demo.sh against this build).
+# The README's Quick start commands (runs examples/scripts/demo.sh against this build).
 add_test(NAME readme_quickstart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_quickstart PROPERTIES LABELS cli TIMEOUT 1200 RUN_SERIAL TRUE)

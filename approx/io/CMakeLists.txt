@@ -1,5 +1,5 @@
 # ssv::io — mesh readers (OFF/OBJ/STL/PLY/glTF), mesh validation, .ssv.json and glTF writers.
-# Depends on ssv::geometry, tinygltf and nlohmann-json; shared by approx, sim and viewer.
+# Depends on ssv::geometry, tinygltf and nlohmann-json; sim never uses it (docs/design.md, layers).
 file(GLOB SSV_IO_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(ssv_io ${SSV_IO_SOURCES})
 add_library(ssv::io ALIAS ssv_io)

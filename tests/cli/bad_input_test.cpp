@@ -149,7 +149,7 @@ TEST_F(BadInput, MalformedGltfAndGlb) {
   expectMeshRefused("m.glb", {"m.glb: malformed glTF"});
 }
 
-// ---- hostile assets (issue 24) --------------------------------------------------------------
+// ---- hostile assets ---------------------------------------------------------------------------
 
 // A .gltf with one external buffer.
 std::string gltfWithBuffer(const std::string& uri, std::uint64_t byteLength) {
@@ -241,7 +241,7 @@ TEST_F(BadInput, SceneFileMeshOutOfItsFolder) {
 #ifndef SSV_SANITIZED  // the sanitizers reserve terabytes of address space; no ulimit -v there
 TEST_F(BadInput, OutOfMemoryIsAOneLineError) {
   // A distance field of 1024^3 cells does not fit in 1 GB of address space: std::bad_alloc
-  // reaches main, which prints one line and exits 1 (it used to be std::terminate, exit 134).
+  // reaches main, which prints one line and exits 1 (not std::terminate, exit 134).
   writeOff("cube.off", cube());
   const std::vector<std::string> before = files();
   const std::string err = (dir_ / "logs" / "oom.txt").string();

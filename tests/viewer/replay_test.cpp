@@ -1,4 +1,5 @@
-// Replay .glb loader (issue 5 contract) and SSV tessellation, without a window.
+// Replay .glb loader (the contract of replay.h and docs/formats.md) and SSV tessellation, without a
+// window.
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Scenes for `ssv simulate`, the viewer, tests and benchmarks, defined once: the built-in
+/// Scenes for `ssv simulate`, tests and benchmarks, defined once: the built-in
 /// scenes `one_body`, `tori10`, `tori50`, `drop15` (Kim et al. §6, Figure 12), `pile250` and
 /// `pile1000` (dropped piles) and scene files (JSON, format in scene_file.h /
 /// docs/formats.md). A scene is first described by a

@@ -24,10 +24,10 @@ constexpr int kMjcfMaxContacts = 2000;
 /// (WorldOptions::friction, 0.5 → 0.25 per contact), MuJoCo takes the larger: every geom gets
 /// the product. Buffers: nconmax = 24 contacts per body + 200, at most kMjcfMaxContacts, and
 /// njmax = 4 rows per contact (MuJoCo's default pyramidal cone at condim 3), what a user raises
-/// them to after MuJoCo's "contact buffer full" (measured peaks: tori50 440 contacts / 1,760
-/// rows). MuJoCo 2.2 allocates njmax² doubles for the constraint matrix (efc_AR) when it makes
-/// its data, so more rows cannot even be allocated on a usual machine: a larger scene (pile250
-/// and up) gets the cap, and MuJoCo drops the contacts beyond it with its own warning.
+/// them to after MuJoCo's "contact buffer full". MuJoCo 2.2 allocates njmax² doubles for the
+/// constraint matrix (efc_AR) when it makes its data, so more rows cannot even be allocated on a
+/// usual machine: a larger scene (pile250 and up) gets the cap, and MuJoCo drops the contacts
+/// beyond it with its own warning.
 io::MjcfModel sceneMjcfModel(const Scene& scene, double hz, const sim::WorldOptions& world = {});
 
 /// Writes sceneMjcfModel to `path` (and the render meshes beside it).

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// Replay .glb loader (the contract of `ssv simulate --replay`, issue 5): every root node of the
-/// default scene is a body with its render mesh; the SSV proxies are (descendant) nodes carrying
-/// KHR_physics_rigid_bodies colliders whose geometry is a KHR_implicit_shapes shape (sphere →
-/// PSS, capsule → LSS along the node's Y axis, the vendor extension SSV_rect_swept_sphere →
-/// RSS) or a convex-hull mesh fallback; an animation moves the body nodes with translation /
+/// Replay .glb loader (the contract of `ssv simulate --replay`, docs/formats.md): every root node
+/// of the default scene is a body with its render mesh; the SSV proxies are (descendant) nodes
+/// carrying KHR_physics_rigid_bodies colliders whose geometry is a KHR_implicit_shapes shape
+/// (sphere → PSS, capsule → LSS along the node's Y axis, the vendor extension SSV_rect_swept_sphere
+/// → RSS) or a convex-hull mesh fallback; an animation moves the body nodes with translation /
 /// rotation channels (sampled at 60 Hz, linear interpolation). Any glTF with meshes loads:
 /// nodes without channels stay at their rest pose. glTF is Y-up, metres.
 
