@@ -4,7 +4,7 @@ add_subdirectory(geometry)
 
 file(GLOB SSV_APPROX_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(ssv_approx ${SSV_APPROX_SOURCES})
-target_link_libraries(ssv_approx PUBLIC ssv::geometry PRIVATE Threads::Threads nanoflann::nanoflann)
+target_link_libraries(ssv_approx PUBLIC ssv::geometry PRIVATE TBB::tbb nanoflann::nanoflann)
 target_include_directories(ssv_approx PUBLIC include)
 add_library(ssv::approx ALIAS ssv_approx)
 

@@ -1,6 +1,7 @@
 # One GoogleTest executable per *_test.cpp; tests mirror sources (tests/geometry/... etc.).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(header_check.cmake)
 
 macro(ssv_add_tests_in dir)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
@@ -16,7 +17,7 @@ target_link_libraries(mjcf_export_test PRIVATE mujoco::mujoco)
 target_include_directories(mjcf_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 ssv_add_tests_in(approx ssv::approx ssv::io)
 if(TARGET ssv_sim)
-  ssv_add_tests_in(sim ssv::sim ssv::io)
+  ssv_add_tests_in(sim ssv::sim_bullet ssv::io)
   # The .bullet export test loads the file back with Bullet's own importer (Bullet extras).
   if(TARGET bullet_export_test)
     find_library(SSV_BULLET_IMPORTER_LIBRARY NAMES BulletWorldImporter-float64 REQUIRED)
@@ -72,7 +73,7 @@ if(TARGET ssv_viewer)
   endforeach()
 endif()
 
-# The README's Quick start commands (runs cli/scripts/demo.sh against this build).
+# The README's Quick start commands (runs examples/scripts/demo.sh against this build).
 add_test(NAME readme_quickstart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_quickstart PROPERTIES LABELS cli TIMEOUT 1200 RUN_SERIAL TRUE)
@@ -87,11 +88,11 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(docs_links PROPERTIES LABELS cli TIMEOUT 60)
 endif()
 
-# cli/scripts/stack_check.py (the tori50 guard for fit changes): one re-jittered copy, ssv only,
+# tests/scripts/stack_check.py (the tori50 guard for fit changes): one re-jittered copy, ssv only,
 # a short run; it exits 0 only when every stack stands and the fitted ring was found.
 if(Python3_Interpreter_FOUND)
   add_test(NAME stack_check_script
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cli/scripts/stack_check.py
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scripts/stack_check.py
                    --ssv $<TARGET_FILE:ssv> --seeds 1 --collision ssv --seconds 0.5)
   set_tests_properties(stack_check_script PROPERTIES LABELS cli TIMEOUT 300)
 endif()

@@ -1,14 +1,5 @@
-#include "ssv/sim/bullet_shapes.h"
+#include "ssv/sim/hull_decomposition.h"
 
-#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
-#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
-#include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-#include <BulletCollision/CollisionShapes/btMultiSphereShape.h>
-#include <BulletCollision/CollisionShapes/btSphereShape.h>
-#include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
-#include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
-#include <BulletCollision/Gimpact/btGImpactShape.h>
 #include <HACD/hacdHACD.h>
 
 #include <algorithm>
@@ -20,75 +11,14 @@
 #include <string>
 
 #include "ssv/geometry/assert.h"
-#include "ssv/sim/bullet_convert.h"
 
 namespace ssv::sim {
-namespace {
-
-// Rotation taking local +Y onto unit vector d (shortest arc; d ≈ −Y handled).
-Mat3 rotationYTo(const Vec3& d) {
-  return Quat::FromTwoVectors(Vec3::UnitY(), d).toRotationMatrix();
-}
-
-}  // namespace
-
-btCompoundShape* makeBulletCompound(const std::vector<SSV>& ssvs, ShapeStore* store) {
-  auto* compound =
-      store->make<btCompoundShape>(/*enableDynamicAabbTree=*/true, static_cast<int>(ssvs.size()));
-  for (const SSV& s : ssvs) {
-    if (const auto* p = std::get_if<PointSSV>(&s)) {
-      compound->addChildShape(btTransform(btMatrix3x3::getIdentity(), toBt(p->center)),
-                              store->make<btSphereShape>(p->radius));
-    } else if (const auto* l = std::get_if<LineSSV>(&s)) {
-      const double len = l->length();
-      const Vec3 mid = 0.5 * (l->a + l->b);
-      if (len <= 1e-12 * std::max(1.0, l->radius)) {
-        compound->addChildShape(btTransform(btMatrix3x3::getIdentity(), toBt(mid)),
-                                store->make<btSphereShape>(l->radius));
-      } else {
-        compound->addChildShape(
-            btTransform(toBtBasis(rotationYTo(l->direction() / len)), toBt(mid)),
-            store->make<btCapsuleShape>(l->radius, len));
-      }
-    } else {
-      const RectSSV& r = std::get<RectSSV>(s);
-      const auto c = r.corners();
-      btVector3 pos[4];
-      btScalar rad[4];
-      for (int i = 0; i < 4; ++i) {
-        pos[i] = toBt(c[static_cast<size_t>(i)]);
-        rad[i] = r.radius;
-      }
-      auto* ms = store->make<btMultiSphereShape>(pos, rad, 4);
-      // The support function subtracts the margin from the sphere radii; keep it below r.
-      ms->setMargin(std::min<double>(ms->getMargin(), 0.5 * r.radius));
-      compound->addChildShape(btTransform::getIdentity(), ms);
-    }
-  }
-  return compound;
-}
-
-btGImpactMeshShape* makeGImpactShape(const TriangleMesh& mesh, ShapeStore* store, double margin) {
-  auto* vertices = store->make<std::vector<btScalar>>();
-  auto* indices = store->make<std::vector<int>>();
-  vertices->reserve(3 * mesh.vertices.size());
-  for (const Vec3& v : mesh.vertices) vertices->insert(vertices->end(), {v.x(), v.y(), v.z()});
-  indices->reserve(3 * mesh.triangles.size());
-  for (const auto& t : mesh.triangles) indices->insert(indices->end(), {t[0], t[1], t[2]});
-  auto* array = store->make<btTriangleIndexVertexArray>(
-      mesh.numTriangles(), indices->data(), static_cast<int>(3 * sizeof(int)), mesh.numVertices(),
-      vertices->data(), static_cast<int>(3 * sizeof(btScalar)));
-  auto* shape = store->make<btGImpactMeshShape>(array);
-  shape->setMargin(margin);
-  shape->updateBound();
-  return shape;
-}
 
 namespace {
 
-/// Vertex clustering with n cells along the longest bounding-box edge (see
-/// simplifyByVertexClustering).
-TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
+/// The cell key of every vertex: n cubic cells of side longest-edge / n along each axis from
+/// box.min, 21 bits per axis.
+std::vector<std::uint64_t> vertexCells(const TriangleMesh& mesh, const Aabb& box, int n) {
   const double longest = box.extent().maxCoeff();
   const double h = longest / n;
   const int nv = mesh.numVertices();
@@ -103,6 +33,19 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
     }
     cell[static_cast<size_t>(i)] = key;
   }
+  return cell;
+}
+
+/// The vertices grouped by cell: `group` of every vertex (groups in increasing cell order) and
+/// each group's representative, the group's vertex nearest to the group mean (ties: lowest
+/// index).
+struct VertexGroups {
+  std::vector<int> group;
+  std::vector<int> representative;
+};
+
+VertexGroups groupByCell(const TriangleMesh& mesh, const std::vector<std::uint64_t>& cell) {
+  const int nv = mesh.numVertices();
   std::vector<int> order(static_cast<size_t>(nv));
   for (int i = 0; i < nv; ++i) order[static_cast<size_t>(i)] = i;
   std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -110,9 +53,8 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
                ? cell[static_cast<size_t>(a)] < cell[static_cast<size_t>(b)]
                : a < b;
   });
-  // Groups of equal cells: representative = the group's vertex nearest to the group mean.
-  std::vector<int> group(static_cast<size_t>(nv));
-  std::vector<int> representative;
+  VertexGroups out;
+  out.group.resize(static_cast<size_t>(nv));
   for (size_t g0 = 0; g0 < order.size();) {
     size_t g1 = g0;
     Vec3 mean = Vec3::Zero();
@@ -130,12 +72,17 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
         bestD = d;
         best = order[k];
       }
-      group[static_cast<size_t>(order[k])] = static_cast<int>(representative.size());
+      out.group[static_cast<size_t>(order[k])] = static_cast<int>(out.representative.size());
     }
-    representative.push_back(best);
+    out.representative.push_back(best);
     g0 = g1;
   }
-  // Triangles over groups: drop degenerate ones, keep the first of duplicates.
+  return out;
+}
+
+/// The input triangles kept over the groups, in increasing index: degenerate ones (two corners
+/// in one group) dropped, of duplicates (same three groups, either orientation) the first.
+std::vector<int> keptTriangles(const TriangleMesh& mesh, const std::vector<int>& group) {
   struct Tri {
     std::array<int, 3> sorted;
     int index;
@@ -160,17 +107,26 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
     if (k == 0 || tris[k].sorted != tris[k - 1].sorted) kept.push_back(tris[k].index);
   }
   std::sort(kept.begin(), kept.end());
-  // Compact: output vertices are the used groups in group order.
-  std::vector<int> newIndex(representative.size(), -1);
+  return kept;
+}
+
+/// Vertex clustering with n cells along the longest bounding-box edge (see
+/// simplifyByVertexClustering): output vertices are the representatives of the groups the kept
+/// triangles use, in group order.
+TriangleMesh clusterVertices(const TriangleMesh& mesh, const Aabb& box, int n) {
+  const VertexGroups groups = groupByCell(mesh, vertexCells(mesh, box, n));
+  const std::vector<int>& group = groups.group;
+  const std::vector<int> kept = keptTriangles(mesh, group);
+  std::vector<int> newIndex(groups.representative.size(), -1);
   for (int t : kept)
     for (int k = 0; k < 3; ++k)
       newIndex[static_cast<size_t>(group[static_cast<size_t>(
           mesh.triangles[static_cast<size_t>(t)][static_cast<size_t>(k)])])] = 0;
   TriangleMesh out;
-  for (size_t g = 0; g < representative.size(); ++g) {
+  for (size_t g = 0; g < groups.representative.size(); ++g) {
     if (newIndex[g] < 0) continue;
     newIndex[g] = out.numVertices();
-    out.vertices.push_back(mesh.vertices[static_cast<size_t>(representative[g])]);
+    out.vertices.push_back(mesh.vertices[static_cast<size_t>(groups.representative[g])]);
   }
   out.triangles.reserve(kept.size());
   for (int t : kept) {
@@ -267,31 +223,6 @@ Result<HullDecompositionResult> decomposeConvexHulls(const TriangleMesh& mesh,
   if (r.hulls.empty()) return R::failure("HACD returned no convex hulls");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
-}
-
-Result<btCompoundShape*> makeHullCompound(const ConvexHullSet& hulls, ShapeStore* store,
-                                          double margin) {
-  auto* compound = store->make<btCompoundShape>(true, static_cast<int>(hulls.size()));
-  for (const std::vector<Vec3>& h : hulls) {
-    if (h.size() < 4) continue;
-    auto* hull = store->make<btConvexHullShape>();
-    for (const Vec3& p : h) hull->addPoint(toBt(p), false);
-    hull->recalcLocalAabb();
-    hull->setMargin(margin);
-    compound->addChildShape(btTransform::getIdentity(), hull);
-  }
-  if (compound->getNumChildShapes() == 0)
-    return Result<btCompoundShape*>::failure("no convex hull with 4 or more points");
-  return compound;
-}
-
-void registerGImpactCollision(btCollisionDispatcher* dispatcher) {
-  btGImpactCollisionAlgorithm::registerAlgorithm(dispatcher);
-  static btGImpactCollisionAlgorithm::CreateFunc closestFunc;
-  for (int t = 0; t < MAX_BROADPHASE_COLLISION_TYPES; ++t) {
-    dispatcher->registerClosestPointsCreateFunc(GIMPACT_SHAPE_PROXYTYPE, t, &closestFunc);
-    dispatcher->registerClosestPointsCreateFunc(t, GIMPACT_SHAPE_PROXYTYPE, &closestFunc);
-  }
 }
 
 }  // namespace ssv::sim
