@@ -88,6 +88,19 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(docs_links PROPERTIES LABELS cli TIMEOUT 60)
 endif()
 
+# The layering (tests/layering/layering_test.py, no build needed): every ssv/, Bullet, OpenGL,
+# GLFW, ImGui and MuJoCo include is an arrow the layers block of docs/design.md allows; the
+# self-test proves on synthetic trees that forbidden arrows are found.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME layering
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_test.py
+                   ${PROJECT_SOURCE_DIR})
+  add_test(NAME layering_self_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_test.py
+                   --self-test)
+  set_tests_properties(layering layering_self_test PROPERTIES LABELS layering TIMEOUT 60)
+endif()
+
 # tests/scripts/stack_check.py (the tori50 guard for fit changes): one re-jittered copy, ssv only,
 # a short run; it exits 0 only when every stack stands and the fitted ring was found.
 if(Python3_Interpreter_FOUND)

@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
 """Checks that the tori50 stack stands with the current fit (the guard for fit / merge changes).
 
-The stack of 50 tori can depend on the fitted 8-capsule torus ring (before the scenes measured
-the stacking gaps on the SSVs, the ring set how far the top fell and so the bullet mode's tilt;
-see docs/results.md). Any change to the fitting or the region merging changes the ring, so
+The stack of 50 tori can depend on the fitted 8-capsule torus ring (an uneven ring leans the
+torus above it; see docs/results.md). Any change to the fitting or the region merging changes the ring, so
 run this before committing one:
 
     python3 tests/scripts/stack_check.py [--ssv build/cli/ssv] [--seeds 6] [--collision ssv,bullet]

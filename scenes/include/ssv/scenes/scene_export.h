@@ -17,7 +17,7 @@
 namespace ssv::scenes {
 
 /// Most contacts a scene's MJCF reserves: 4 × 2,000 = 8,000 constraint rows, whose njmax²
-/// matrix in MuJoCo 2.2's mjData takes 512 MB (16,000 rows can no longer be allocated).
+/// matrix in MuJoCo 2.2's mjData takes 512 MB (16,000 rows would take 2 GB).
 constexpr int kMjcfMaxContacts = 2000;
 
 /// The model of `scene` stepped at `hz`. Friction: Bullet multiplies the two bodies' friction
