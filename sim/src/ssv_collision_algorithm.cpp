@@ -280,7 +280,8 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
   for (int j = 0; j < shapeB.size(); ++j) {
     const BoundingSphere& sj = shapeB.sphere(j);
     const Vec3 c = bInA.apply(sj.center);
-    const double gap = typeA == STATIC_PLANE_PROXYTYPE ? plane.normal.dot(c) - plane.offset : pointBoxDistance(c, box.halfExtents);
+    const double gap = typeA == STATIC_PLANE_PROXYTYPE ? plane.normal.dot(c) - plane.offset
+                                                       : pointBoxDistance(c, box.halfExtents);
     minGap = std::min(minGap, gap - sj.radius);
     if (gap - sj.radius >= margin) continue;
     pending_.push_back({0, j, collidePair(0, j)});
@@ -290,7 +291,8 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
 
 void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
                                             const btCollisionObjectWrapper* body1Wrap,
-                                            const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut) {
+                                            const btDispatcherInfo& dispatchInfo,
+                                            btManifoldResult* resultOut) {
   toWrite_ = false;
   const int t0 = body0Wrap->getCollisionShape()->getShapeType();
   const int t1 = body1Wrap->getCollisionShape()->getShapeType();
@@ -300,7 +302,8 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   const btCollisionObjectWrapper* wB = body1Wrap;
   if (t0 == kSSVBodyShapeType && t1 != kSSVBodyShapeType) std::swap(wA, wB);
   const int typeA = wA->getCollisionShape()->getShapeType();
-  if (typeA != kSSVBodyShapeType && typeA != STATIC_PLANE_PROXYTYPE && typeA != BOX_SHAPE_PROXYTYPE) {
+  if (typeA != kSSVBodyShapeType && typeA != STATIC_PLANE_PROXYTYPE &&
+      typeA != BOX_SHAPE_PROXYTYPE) {
     warnUnsupportedOnce(typeA);
     return;
   }

@@ -184,7 +184,8 @@ inline bool writeReplayFixture(const std::string& path) {
   tinygltf::Model m;
   m.asset.version = "2.0";
   m.buffers.resize(1);
-  m.extensionsUsed = {"KHR_implicit_shapes", "KHR_physics_rigid_bodies", "KHR_node_visibility", "SSV_rect_swept_sphere"};
+  m.extensionsUsed = {"KHR_implicit_shapes", "KHR_physics_rigid_bodies", "KHR_node_visibility",
+                      "SSV_rect_swept_sphere"};
   addFixtureShapes(m);
   addFixtureBox(m);
   addFixtureRod(m);

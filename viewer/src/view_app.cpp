@@ -218,10 +218,12 @@ class ViewApp {
     ImGui::Text("frame %d / %d", frame(), replay_.frameCount() - 1);
     float t = static_cast<float>(time_);
     ImGui::SetNextItemWidth(320);
-    if (ImGui::SliderFloat("time (s)", &t, 0.0f, static_cast<float>(replay_.duration), "%.3f")) time_ = t;
+    if (ImGui::SliderFloat("time (s)", &t, 0.0f, static_cast<float>(replay_.duration), "%.3f"))
+      time_ = t;
     float sp = static_cast<float>(speed_);
     ImGui::SetNextItemWidth(320);
-    if (ImGui::SliderFloat("speed", &sp, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) speed_ = sp;
+    if (ImGui::SliderFloat("speed", &sp, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic))
+      speed_ = sp;
     ImGui::Checkbox("loop", &loop_);
   }
 

@@ -145,8 +145,7 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// with a step dt > 0, both bodies' sweeps and struck sweeps (*struck: the latter alone);
   /// sets threshold_. wA is the static shape or the first SSV body, wB an SSV body.
   double speculativeMargin(const btCollisionObjectWrapper* wA, const btCollisionObjectWrapper* wB,
-                           int typeA, double dt, const btManifoldResult* resultOut,
-                           double* struck);
+                           int typeA, double dt, const btManifoldResult* resultOut, double* struck);
   /// Sets emit_ for this call's bodies (roles, A's pose, B's pose in A, materials).
   void startEmit(const btCollisionObjectWrapper* wA, const btCollisionObjectWrapper* wB,
                  const Transform& worldA, const Transform& bInA, btManifoldResult* resultOut);
