@@ -43,7 +43,7 @@ MODULE_OF_FOLDER = [
 # Arrows the tree still has while the approximation API moves its own types out of io (the
 # house issue's part B): reported, not failed. An entry that no longer occurs fails the test, so
 # the list is emptied as soon as the arrow is gone.
-PENDING_ARROWS = {("approx", "io")}
+PENDING_ARROWS = set()
 EXTERNALS = ["Bullet", "OpenGL", "GLFW", "ImGui", "MuJoCo"]
 # System include path (as written between <>) → external library.
 EXTERNAL_INCLUDES = [
