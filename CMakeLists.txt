@@ -42,10 +42,10 @@ find_package(nanoflann 1.4 REQUIRED)  # k-d trees for nearest-vertex queries
 find_package(CLI11 2.1 REQUIRED)      # command-line parsing of the ssv command
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-# Bullet in double precision. pkg-config with IMPORTED_TARGET resolves absolute library paths
-# (Bullet's own CONFIG file gives paths relative to its prefix; CMake's FindBullet is single
-# precision only).
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64>=3.24)
+# Bullet in double precision (PkgConfig::BULLET) and HACD (SSVBullet::HACD): one module, installed
+# with the CMake package so that its users find the same Bullet build.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(SSVBullet MODULE REQUIRED)
 # MuJoCo (Debian's libmujoco-dev): the peer of the benchmarks and the loader of the MJCF tests;
 # never linked by the toolkit's libraries (the MJCF writer is plain text, approx/io).
 if(SSV_BUILD_TESTS OR SSV_BUILD_BENCHMARKS)
@@ -73,6 +73,7 @@ if(SSV_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
 add_subdirectory(cli)
+include(cmake/SSVInstall.cmake)  # install rules, CMake package, pkg-config files, .deb
 if(SSV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

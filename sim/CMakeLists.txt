@@ -12,8 +12,7 @@ if(SSV_SIM_SOURCES)
 endif()
 if(TARGET ssv_sim)
   # HACD convex decomposition (Bullet extras, libbullet-extras-dev) for the `hull` baseline.
-  find_library(SSV_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
-  target_link_libraries(ssv_sim PRIVATE ${SSV_HACD_LIBRARY})
+  target_link_libraries(ssv_sim PRIVATE SSVBullet::HACD)
 endif()
 if(TARGET ssv_sim AND SSV_SANITIZE)
   # btDefaultSerializer::allocate (LinearMath/btSerializer.h, inlined here) hands out chunk
