@@ -6,6 +6,8 @@
 #include <string>
 
 #include "commands.h"
+#include "ssv/geometry/version.h"
+#include "ssv/io/ssv_json.h"
 
 namespace {
 void usage(FILE* out) {
@@ -15,6 +17,7 @@ void usage(FILE* out) {
                "  approximate MESH -o OUT.ssv.json [...]   fit swept sphere volumes to a mesh\n"
                "  info MESH [--json]                        validate a mesh and print its report\n"
                "  view, edit, simulate                      see 'ssv <command> --help'\n"
+               "  --version                                 toolkit, format and Bullet build\n"
                "run 'ssv <command> --help' for the options of a command\n");
 }
 // "ssv approximate x.gltf" for an error line: the command and its first argument (the file).
@@ -41,6 +44,12 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
     usage(stdout);
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::printf("ssv %s\n.ssv.json format %d\nBullet %s %s %s\n", ssv::kToolkitVersion,
+                ssv::io::kSsvJsonFormatVersion, ssv::kBulletVersion, ssv::kBulletBuild,
+                ssv::kBulletPrecision);
     return 0;
   }
   // No exception leaves main: out of memory (a hostile input that slipped past the readers'

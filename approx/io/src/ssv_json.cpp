@@ -244,7 +244,7 @@ Result<SSV> ssvFromJson(const json& j, const std::string& where) {
 json toJson(const ApproximationFile& file) {
   json j = json::object();
   j["format"] = "ssv-approximation";
-  j["version"] = 1;
+  j["version"] = kSsvJsonFormatVersion;
   j["source"] = {{"path", file.sourcePath},
                  {"triangles", file.sourceTriangles},
                  {"vertices", file.sourceVertices}};
@@ -305,9 +305,9 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   }
   std::int64_t version = 0;
   if (std::string e = ck.integer(j, "version", "version", version); failIf(e)) return R::failure(e);
-  if (version != 1) {
+  if (version != kSsvJsonFormatVersion) {
     return R::failure(path + ": unsupported version " + std::to_string(version) +
-                      " (this build reads version 1)");
+                      " (this build reads version " + std::to_string(kSsvJsonFormatVersion) + ")");
   }
   ApproximationFile f;
   const json* source = nullptr;

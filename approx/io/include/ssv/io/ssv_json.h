@@ -22,6 +22,9 @@
 
 namespace ssv::io {
 
+/// The `.ssv.json` format version this build reads and writes ("version" key).
+inline constexpr int kSsvJsonFormatVersion = 1;
+
 /// The union-based error (issue 21): the mesh surface M against the surface ∂U of the union U
 /// of the SSVs, in mesh units. See ssv::approx::computeError for how each term is sampled.
 struct UnionError {
