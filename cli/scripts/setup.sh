@@ -15,6 +15,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
   libcgal-demo python3 python3-matplotlib
   clang libclang-rt-14-dev libmujoco-dev
+  dpkg-dev debootstrap
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

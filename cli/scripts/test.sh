@@ -7,6 +7,7 @@
 #      alignment / object-size checks make Eigen's and nanoflann's one-line accessors too
 #      "big" to inline, and the approximation then runs ~2.3x slower (measured on the torus);
 #      tests compiled with SSV_SANITIZED=1 also skip repeats the Release run already makes;
+#   1b. the package checks (tests/install/package_check.sh): install, example, .deb;
 #   3. a short fuzz run of every target (SSV_FUZZ_SECONDS per target, default 10).
 # SSV_SKIP_SANITIZERS=1 stops after step 1; SSV_UNITY_BUILD=OFF builds file by file. Prints the
 # time of every phase.
@@ -32,6 +33,10 @@ cmake --build "$BUILD" -j"$JOBS"
 phase "Release build"
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" --timeout 600)
 phase "Release tests"
+# Install into a temporary prefix, the example built out of tree against it, the .deb
+# (SSV_DEB_CHROOT=1 also installs it in a clean Debian 12 root).
+bash tests/install/package_check.sh "$BUILD"
+phase "package checks"
 if [ "${SSV_SKIP_SANITIZERS:-0}" = 1 ]; then exit 0; fi
 cmake --preset asan -DCMAKE_UNITY_BUILD="$UNITY" >/dev/null
 cmake --build --preset asan -j"$JOBS"
