@@ -147,7 +147,10 @@ void SSVCollisionAlgorithm::Emit::operator()(btPersistentManifold* pm, const Man
     fill(pt, mp, wA, wB, normalOnB, partA, partB);
     pt.m_index0 = static_cast<int>(mp.id);
     pt.m_index1 = occurrence[static_cast<size_t>(k)];
+    // As btManifoldResult::addContactPoint: the manifold's first point starts its contact.
+    const bool started = pm->getNumContacts() == 0;
     pm->addManifoldPoint(pt);
+    if (started && gContactStartedCallback) gContactStartedCallback(pm);
   }
 }
 

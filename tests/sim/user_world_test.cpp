@@ -84,7 +84,7 @@ TEST(UserWorld, ManifoldsCallbacksAndCombinedMaterials) {
     w.capsule->setCollisionFlags(w.capsule->getCollisionFlags() |
                                  btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
     w.step(1.0);
-    EXPECT_GE(gStarted, 1);
+    EXPECT_GE(gStarted, 1);  // the adapter starts its manifolds as btManifoldResult does
     int points = 0;
     for (int m = 0; m < w.dispatcher.getNumManifolds(); ++m) {
       const btPersistentManifold* pm = w.dispatcher.getManifoldByIndexInternal(m);
@@ -121,7 +121,7 @@ TEST(UserWorld, SlidingCapsuleStopsWhereCoulombFrictionPredicts) {
   w.step(1.0);
   const double mu = 0.8 * 0.5;
   const double predicted = v0 * v0 / (2 * mu * 9.81);  // 0.127 m
-  EXPECT_NEAR(w.capsule->getWorldTransform().getOrigin().x() - x0, predicted, 0.1 * predicted);
+  EXPECT_NEAR(w.capsule->getWorldTransform().getOrigin().x() - x0, predicted, 0.05 * predicted);
   EXPECT_LT(w.capsule->getLinearVelocity().length(), 1e-2);
 }
 
