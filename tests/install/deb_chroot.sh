@@ -35,7 +35,7 @@ in_root() { chroot "$root" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HO
 in_root apt-get update -q >/dev/null
 in_root apt-get install -y -q "/tmp/$(basename "$deb")" >"$root/tmp/apt.log" 2>&1 ||
   { tail -30 "$root/tmp/apt.log"; exit 1; }
-echo "deb_chroot: $(grep -c '^Setting up' "$root/tmp/apt.log") packages set up, root now $(du -sm "$root" | cut -f1) MiB"
+echo "deb_chroot: $(grep -c '^Setting up' "$root/tmp/apt.log") packages set up, root now $(du -smx "$root" | cut -f1) MiB"
 step "apt-get install ./$(basename "$deb")"
 in_root ssv --version
 in_root cmake -S /tmp/example -B /tmp/example/build -DCMAKE_BUILD_TYPE=Release >/dev/null
