@@ -72,6 +72,59 @@ Result<EditScriptResult> applyEditScript(const TriangleMesh& mesh, const Segment
   return out;
 }
 
+namespace {
+
+/// §5.3: medial points whose ball touches a triangle of another cut region are shared across
+/// the cut and get a label for that triangle's region (out.triangleRegion) in `labelsOf`. Only
+/// triangles on a cut boundary can be touched first (the ball is empty of surface), so only
+/// those are searched.
+void labelsAcrossCuts(const TriangleMesh& mesh, const Segmentation& cuts, const MedialAxis& ma,
+                      const Segmentation& out, std::vector<std::set<int>>& labelsOf) {
+  const int nt = mesh.numTriangles();
+  const std::vector<std::vector<int>> adj = triangleAdjacency(mesh);
+  std::vector<int> boundary;
+  std::vector<Vec3> cents;
+  for (int t = 0; t < nt; ++t) {
+    bool onCut = false;
+    for (int u : adj[static_cast<std::size_t>(t)])
+      onCut = onCut || cuts.triangleRegion[static_cast<std::size_t>(u)] !=
+                           cuts.triangleRegion[static_cast<std::size_t>(t)];
+    if (!onCut) continue;
+    boundary.push_back(t);
+    cents.push_back(mesh.triangleCentroid(t));
+  }
+  double triRadius = 0.0;
+  for (int t : boundary)
+    for (int k = 0; k < 3; ++k)
+      triRadius = std::max(triRadius,
+                           (mesh.vertices[mesh.triangles[t][k]] - mesh.triangleCentroid(t)).norm());
+  const detail::PointTree tree(std::move(cents));
+  const CutOptions co;
+  const double absTol = co.touchAbsolute * mesh.bounds().diagonal();
+  for (int i = 0; i < ma.size() && !tree.empty(); ++i) {
+    const int own = i < static_cast<int>(ma.closestTriangle.size())
+                        ? ma.closestTriangle[static_cast<std::size_t>(i)]
+                        : -1;
+    if (own < 0) continue;
+    const int ownCut = cuts.triangleRegion[static_cast<std::size_t>(own)];
+    const Vec3& x = ma.points[static_cast<std::size_t>(i)];
+    const double reach =
+        ma.radius[static_cast<std::size_t>(i)] * (1.0 + co.touchTolerance) + absTol;
+    for (int k : tree.within(x, reach + triRadius)) {
+      const int t = boundary[static_cast<std::size_t>(k)];
+      if (cuts.triangleRegion[static_cast<std::size_t>(t)] == ownCut) continue;
+      const auto& tri = mesh.triangles[t];
+      const Vec3 c = closestPointOnTriangle(x, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                                            mesh.vertices[tri[2]]);
+      if ((c - x).norm() <= reach)
+        labelsOf[static_cast<std::size_t>(i)].insert(
+            out.triangleRegion[static_cast<std::size_t>(t)]);
+    }
+  }
+}
+
+}  // namespace
+
 Result<Segmentation> growRespectingCuts(const TriangleMesh& mesh, const Segmentation& cuts,
                                         const MedialSegmentationOptions& options) {
   const int nt = mesh.numTriangles();
@@ -102,43 +155,7 @@ Result<Segmentation> growRespectingCuts(const TriangleMesh& mesh, const Segmenta
       const int m = g.triangleMedial[static_cast<std::size_t>(t)];
       if (m >= 0 && m < ma.size()) labelsOf[static_cast<std::size_t>(m)].insert(out.triangleRegion[static_cast<std::size_t>(t)]);
     }
-  // §5.3: points whose ball touches a triangle of another cut region are shared across the cut
-  // and get a copy for that triangle's region. Only triangles on a cut boundary can be touched
-  // first (the ball is empty of surface), so only those are searched.
-  {
-    const std::vector<std::vector<int>> adj = triangleAdjacency(mesh);
-    std::vector<int> boundary;
-    std::vector<Vec3> cents;
-    for (int t = 0; t < nt; ++t) {
-      bool onCut = false;
-      for (int u : adj[static_cast<std::size_t>(t)])
-        onCut = onCut || cuts.triangleRegion[static_cast<std::size_t>(u)] != cuts.triangleRegion[static_cast<std::size_t>(t)];
-      if (!onCut) continue;
-      boundary.push_back(t);
-      cents.push_back(mesh.triangleCentroid(t));
-    }
-    double triRadius = 0.0;
-    for (int t : boundary)
-      for (int k = 0; k < 3; ++k)
-        triRadius = std::max(triRadius, (mesh.vertices[mesh.triangles[t][k]] - mesh.triangleCentroid(t)).norm());
-    const detail::PointTree tree(std::move(cents));
-    const CutOptions co;
-    const double absTol = co.touchAbsolute * mesh.bounds().diagonal();
-    for (int i = 0; i < ma.size() && !tree.empty(); ++i) {
-      const int own = i < static_cast<int>(ma.closestTriangle.size()) ? ma.closestTriangle[static_cast<std::size_t>(i)] : -1;
-      if (own < 0) continue;
-      const int ownCut = cuts.triangleRegion[static_cast<std::size_t>(own)];
-      const Vec3& x = ma.points[static_cast<std::size_t>(i)];
-      const double reach = ma.radius[static_cast<std::size_t>(i)] * (1.0 + co.touchTolerance) + absTol;
-      for (int k : tree.within(x, reach + triRadius)) {
-        const int t = boundary[static_cast<std::size_t>(k)];
-        if (cuts.triangleRegion[static_cast<std::size_t>(t)] == ownCut) continue;
-        const auto& tri = mesh.triangles[t];
-        const Vec3 c = closestPointOnTriangle(x, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
-        if ((c - x).norm() <= reach) labelsOf[static_cast<std::size_t>(i)].insert(out.triangleRegion[static_cast<std::size_t>(t)]);
-      }
-    }
-  }
+  labelsAcrossCuts(mesh, cuts, ma, out, labelsOf);
   std::vector<std::map<int, int>> copyOf(static_cast<std::size_t>(ma.size()));
   for (int i = 0; i < ma.size(); ++i) {
     std::set<int> labels = labelsOf[static_cast<std::size_t>(i)];

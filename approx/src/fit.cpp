@@ -103,6 +103,101 @@ const std::vector<Vec3>& fibonacciDirections() {
   return dirs;
 }
 
+/// The line part of stratifiedSamples: kRings × kAround on the cylinder, the end caps' halves
+/// of the sphere directions.
+void lineSamples(const LineSSV& l, double r, double sphereW, const Mat3& U, std::vector<Vec3>& pts,
+                 std::vector<double>& w) {
+  const auto& dirs = fibonacciDirections();
+  const Vec3 ax = l.b - l.a;
+  const double L = ax.norm();
+  const Vec3 u = L > 0.0 ? Vec3(ax / L) : Vec3(U.col(0));
+  const Vec3 e1 = U.col(1);
+  const Vec3 e2 = U.col(2);
+  constexpr int kRings = 8;
+  constexpr int kAround = 12;
+  // cos/sin of φ_j = 2π(j + ½)/kAround, computed once (the same values every call).
+  static const std::array<std::array<double, 2>, kAround> around = [] {
+    std::array<std::array<double, 2>, kAround> t{};
+    for (int j = 0; j < kAround; ++j) {
+      const double phi = 2.0 * kPi * (j + 0.5) / kAround;
+      t[std::size_t(j)] = {std::cos(phi), std::sin(phi)};
+    }
+    return t;
+  }();
+  const double cw = 2.0 * kPi * r * L / (kRings * kAround);
+  for (int i = 0; i < kRings; ++i) {
+    const Vec3 c = l.a + ((i + 0.5) / kRings) * ax;
+    for (int j = 0; j < kAround; ++j) {
+      const auto& cs = around[std::size_t(j)];
+      pts.push_back(c + r * (cs[0] * e1 + cs[1] * e2));
+      w.push_back(cw);
+    }
+  }
+  for (const Vec3& d : dirs) {
+    pts.push_back((d.dot(u) < 0.0 ? l.a : l.b) + r * d);
+    w.push_back(sphereW);
+  }
+}
+
+/// The rectangle part of stratifiedSamples: kGrid² on each face, kAlong × kAngles on each of
+/// the four half cylinders, the corner sphere directions.
+void rectSamples(const RectSSV& q, double r, double sphereW, const Mat3& U, std::vector<Vec3>& pts,
+                 std::vector<double>& w) {
+  const auto& dirs = fibonacciDirections();
+  const Vec3 a0 = U.col(0);
+  const Vec3 a1 = U.col(1);
+  const Vec3 n = U.col(2);
+  const double w0 = q.edge0.norm();
+  const double w1 = q.edge1.norm();
+  constexpr int kGrid = 6;
+  const double fw = w0 * w1 / (kGrid * kGrid);
+  for (int i = 0; i < kGrid; ++i) {
+    for (int j = 0; j < kGrid; ++j) {
+      const Vec3 c = q.origin + ((i + 0.5) / kGrid) * q.edge0 + ((j + 0.5) / kGrid) * q.edge1;
+      pts.push_back(c + r * n);
+      w.push_back(fw);
+      pts.push_back(c - r * n);
+      w.push_back(fw);
+    }
+  }
+  // Four half cylinders: (start, edge vector, outward direction).
+  const std::array<std::array<Vec3, 3>, 4> edges = {{
+      {q.origin, q.edge0, Vec3(-a1)},
+      {Vec3(q.origin + q.edge1), q.edge0, a1},
+      {q.origin, q.edge1, Vec3(-a0)},
+      {Vec3(q.origin + q.edge0), q.edge1, a0},
+  }};
+  constexpr int kAlong = 6;
+  constexpr int kAngles = 5;
+  // cos/sin of θ_j = −π/2 + π(j + ½)/kAngles, computed once.
+  static const std::array<std::array<double, 2>, kAngles> angles = [] {
+    std::array<std::array<double, 2>, kAngles> t{};
+    for (int j = 0; j < kAngles; ++j) {
+      const double th = -0.5 * kPi + kPi * (j + 0.5) / kAngles;
+      t[std::size_t(j)] = {std::cos(th), std::sin(th)};
+    }
+    return t;
+  }();
+  for (const auto& e : edges) {
+    const double len = e[1].norm();
+    const double ew = len * kPi * r / (kAlong * kAngles);
+    for (int i = 0; i < kAlong; ++i) {
+      const Vec3 c = e[0] + ((i + 0.5) / kAlong) * e[1];
+      for (int j = 0; j < kAngles; ++j) {
+        const auto& cs = angles[std::size_t(j)];
+        pts.push_back(c + r * (cs[0] * e[2] + cs[1] * n));
+        w.push_back(ew);
+      }
+    }
+  }
+  for (const Vec3& d : dirs) {
+    const Vec3 corner = q.origin + (d.dot(a0) >= 0.0 ? q.edge0 : Vec3::Zero().eval()) +
+                        (d.dot(a1) >= 0.0 ? q.edge1 : Vec3::Zero().eval());
+    pts.push_back(corner + r * d);
+    w.push_back(sphereW);
+  }
+}
+
 // A deterministic stratified sample of the SSV surface with area weights (Σw = area), a
 // continuous function of the core for fixed axes. `U` gives the frame: LSS axis ∥ u1 (cross
 // section spanned by u2, u3), RSS edges ∥ u1, u2 and normal u3.
@@ -122,95 +217,12 @@ void stratifiedSamples(const SSV& s, const Mat3& U, std::vector<Vec3>& pts,
       }
       break;
     }
-    case SSVKind::kLine: {
-      const auto& l = std::get<LineSSV>(s);
-      const Vec3 ax = l.b - l.a;
-      const double L = ax.norm();
-      const Vec3 u = L > 0.0 ? Vec3(ax / L) : Vec3(U.col(0));
-      const Vec3 e1 = U.col(1);
-      const Vec3 e2 = U.col(2);
-      constexpr int kRings = 8;
-      constexpr int kAround = 12;
-      // cos/sin of φ_j = 2π(j + ½)/kAround, computed once (the same values every call).
-      static const std::array<std::array<double, 2>, kAround> around = [] {
-        std::array<std::array<double, 2>, kAround> t{};
-        for (int j = 0; j < kAround; ++j) {
-          const double phi = 2.0 * kPi * (j + 0.5) / kAround;
-          t[std::size_t(j)] = {std::cos(phi), std::sin(phi)};
-        }
-        return t;
-      }();
-      const double cw = 2.0 * kPi * r * L / (kRings * kAround);
-      for (int i = 0; i < kRings; ++i) {
-        const Vec3 c = l.a + ((i + 0.5) / kRings) * ax;
-        for (int j = 0; j < kAround; ++j) {
-          const auto& cs = around[std::size_t(j)];
-          pts.push_back(c + r * (cs[0] * e1 + cs[1] * e2));
-          w.push_back(cw);
-        }
-      }
-      for (const Vec3& d : dirs) {
-        pts.push_back((d.dot(u) < 0.0 ? l.a : l.b) + r * d);
-        w.push_back(sphereW);
-      }
+    case SSVKind::kLine:
+      lineSamples(std::get<LineSSV>(s), r, sphereW, U, pts, w);
       break;
-    }
-    case SSVKind::kRect: {
-      const auto& q = std::get<RectSSV>(s);
-      const Vec3 a0 = U.col(0);
-      const Vec3 a1 = U.col(1);
-      const Vec3 n = U.col(2);
-      const double w0 = q.edge0.norm();
-      const double w1 = q.edge1.norm();
-      constexpr int kGrid = 6;
-      const double fw = w0 * w1 / (kGrid * kGrid);
-      for (int i = 0; i < kGrid; ++i) {
-        for (int j = 0; j < kGrid; ++j) {
-          const Vec3 c = q.origin + ((i + 0.5) / kGrid) * q.edge0 + ((j + 0.5) / kGrid) * q.edge1;
-          pts.push_back(c + r * n);
-          w.push_back(fw);
-          pts.push_back(c - r * n);
-          w.push_back(fw);
-        }
-      }
-      // Four half cylinders: (start, edge vector, outward direction).
-      const std::array<std::array<Vec3, 3>, 4> edges = {{
-          {q.origin, q.edge0, Vec3(-a1)},
-          {Vec3(q.origin + q.edge1), q.edge0, a1},
-          {q.origin, q.edge1, Vec3(-a0)},
-          {Vec3(q.origin + q.edge0), q.edge1, a0},
-      }};
-      constexpr int kAlong = 6;
-      constexpr int kAngles = 5;
-      // cos/sin of θ_j = −π/2 + π(j + ½)/kAngles, computed once.
-      static const std::array<std::array<double, 2>, kAngles> angles = [] {
-        std::array<std::array<double, 2>, kAngles> t{};
-        for (int j = 0; j < kAngles; ++j) {
-          const double th = -0.5 * kPi + kPi * (j + 0.5) / kAngles;
-          t[std::size_t(j)] = {std::cos(th), std::sin(th)};
-        }
-        return t;
-      }();
-      for (const auto& e : edges) {
-        const double len = e[1].norm();
-        const double ew = len * kPi * r / (kAlong * kAngles);
-        for (int i = 0; i < kAlong; ++i) {
-          const Vec3 c = e[0] + ((i + 0.5) / kAlong) * e[1];
-          for (int j = 0; j < kAngles; ++j) {
-            const auto& cs = angles[std::size_t(j)];
-            pts.push_back(c + r * (cs[0] * e[2] + cs[1] * n));
-            w.push_back(ew);
-          }
-        }
-      }
-      for (const Vec3& d : dirs) {
-        const Vec3 corner = q.origin + (d.dot(a0) >= 0.0 ? q.edge0 : Vec3::Zero().eval()) +
-                            (d.dot(a1) >= 0.0 ? q.edge1 : Vec3::Zero().eval());
-        pts.push_back(corner + r * d);
-        w.push_back(sphereW);
-      }
+    case SSVKind::kRect:
+      rectSamples(std::get<RectSSV>(s), r, sphereW, U, pts, w);
       break;
-    }
   }
 }
 

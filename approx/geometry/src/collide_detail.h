@@ -424,10 +424,12 @@ inline void nearestInSupport(const CoreBox& c, const int* sp, const Vec3& x, dou
 /// no point is deeper than the true depth, and the deepest is that depth.
 /// Not inlined: the rare intersecting-cores path would otherwise put its ~1 KB of candidates
 /// into the stack frame (and prologue) of every pair function's common path.
-[[gnu::noinline]] inline Manifold penetrationManifold(const CoreBox& A, double ra, const CoreBox& B,
-                                                      double rb, double speculative) {
-  Manifold m;
-  const Vec3 towardB = B.center() - A.center();
+/// penetrationManifold's normal: among the cross products of the cores' edge generators, the
+/// axis of least overlap D (support of A along u minus support of B), ties (within 1e-12 ·
+/// scale) to the one most aligned with the centre offset `towardB`; all generators parallel
+/// (or none): the offset's part perpendicular to them. `scale` = 1 + Σ|generators|.
+inline Vec3 leastOverlapAxis(const CoreBox& A, const CoreBox& B, const Vec3& towardB,
+                             double* scaleOut) {
   Vec3 gen[6];
   int ng = 0;
   for (int i = 0; i < A.k; ++i)
@@ -467,16 +469,25 @@ inline void nearestInSupport(const CoreBox& c, const int* sp, const Vec3& x, dou
       best = ng > 0 ? Vec3(gen[0].unitOrthogonal()) : Vec3(Vec3::UnitZ());
     best = orient(best, towardB);
   }
-  m.normal = best;
-  const Vec3& n = m.normal;
-  int spA[3], spB[3];
-  supportParams(A, n, spA);
-  supportParams(B, -n, spB);
-  // Candidate core pairs on the two support sets; lateral = offset perpendicular to n.
+  *scaleOut = scale;
+  return best;
+}
+
+/// The candidate core pairs on the two support sets of a penetration (normal n), with their
+/// lateral offsets (perpendicular to n); duplicates (same feature pair) once, at most 17.
+struct PenetrationCandidates {
+  PenetrationCandidates(const CoreBox& a, const CoreBox& b, double rA, double rB,
+                        const Vec3& normal)
+      : A(a), B(b), ra(rA), rb(rB), n(normal) {}
+  const CoreBox& A;
+  const CoreBox& B;
+  double ra, rb;
+  Vec3 n;
   Candidate c[17];
   double lateral[17];
   int count = 0;
-  auto add = [&](const double* pa, const double* pb) {
+
+  void add(const double* pa, const double* pb) {
     const std::uint32_t id = makeId(coreFeature(A, pa), coreFeature(B, pb));
     for (int q = 0; q < count; ++q)
       if (c[q].id == id) return;
@@ -484,11 +495,13 @@ inline void nearestInSupport(const CoreBox& c, const int* sp, const Vec3& x, dou
     const Vec3 cA = A.at(pa), cB = B.at(pb);
     const Vec3 g = cB - cA;
     lateral[count] = (g - g.dot(n) * n).norm();
-    c[count++] = makeCandidate(cA, coreSurfaceDir(A, n, pa), ra, cB, coreSurfaceDir(B, -n, pb),
-                               rb, n, id);
-  };
-  auto addCorners = [&](const CoreBox& X, const int* spX, const CoreBox& Y, const int* spY,
-                        bool xIsA) {
+    c[count++] =
+        makeCandidate(cA, coreSurfaceDir(A, n, pa), ra, cB, coreSurfaceDir(B, -n, pb), rb, n, id);
+  }
+
+  /// Every corner of X's support set (spX: fixed parameter per generator, −1 free) with its
+  /// nearest point in Y's.
+  void addCorners(const CoreBox& X, const int* spX, const CoreBox& Y, const int* spY, bool xIsA) {
     int freeIdx[3], nf = 0;
     for (int i = 0; i < X.k; ++i)
       if (spX[i] < 0) freeIdx[nf++] = i;
@@ -502,26 +515,46 @@ inline void nearestInSupport(const CoreBox& c, const int* sp, const Vec3& x, dou
       else
         add(py, px);
     }
-  };
-  addCorners(A, spA, B, spB, true);
-  addCorners(B, spB, A, spA, false);
-  // Two support segments (e.g. crossing capsules): their closest pair (the crossing).
-  int fa = -1, fb = -1, nfa = 0, nfb = 0;
-  for (int i = 0; i < A.k; ++i)
-    if (spA[i] < 0) fa = i, ++nfa;
-  for (int i = 0; i < B.k; ++i)
-    if (spB[i] < 0) fb = i, ++nfb;
-  if (nfa == 1 && nfb == 1) {
-    double pa[3], pb[3];
-    for (int i = 0; i < A.k; ++i) pa[i] = spA[i] < 0 ? 0.0 : spA[i];
-    for (int i = 0; i < B.k; ++i) pb[i] = spB[i] < 0 ? 0.0 : spB[i];
-    const Vec3 a0 = A.at(pa), b0 = B.at(pb);
-    double u = 0.0, v = 0.0;
-    closestSegmentSegment(a0, a0 + A.e[fa], b0, b0 + B.e[fb], &u, &v);
-    pa[fa] = u;
-    pb[fb] = v;
-    add(pa, pb);
   }
+
+  /// Two support segments (e.g. crossing capsules): their closest pair (the crossing).
+  void addSegmentCrossing(const int* spA, const int* spB) {
+    int fa = -1, fb = -1, nfa = 0, nfb = 0;
+    for (int i = 0; i < A.k; ++i)
+      if (spA[i] < 0) fa = i, ++nfa;
+    for (int i = 0; i < B.k; ++i)
+      if (spB[i] < 0) fb = i, ++nfb;
+    if (nfa == 1 && nfb == 1) {
+      double pa[3], pb[3];
+      for (int i = 0; i < A.k; ++i) pa[i] = spA[i] < 0 ? 0.0 : spA[i];
+      for (int i = 0; i < B.k; ++i) pb[i] = spB[i] < 0 ? 0.0 : spB[i];
+      const Vec3 a0 = A.at(pa), b0 = B.at(pb);
+      double u = 0.0, v = 0.0;
+      closestSegmentSegment(a0, a0 + A.e[fa], b0, b0 + B.e[fb], &u, &v);
+      pa[fa] = u;
+      pb[fb] = v;
+      add(pa, pb);
+    }
+  }
+};
+
+[[gnu::noinline]] inline Manifold penetrationManifold(const CoreBox& A, double ra, const CoreBox& B,
+                                                      double rb, double speculative) {
+  Manifold m;
+  const Vec3 towardB = B.center() - A.center();
+  double scale = 1.0;
+  m.normal = leastOverlapAxis(A, B, towardB, &scale);
+  const Vec3& n = m.normal;
+  int spA[3], spB[3];
+  supportParams(A, n, spA);
+  supportParams(B, -n, spB);
+  PenetrationCandidates pc(A, B, ra, rb, n);
+  pc.addCorners(A, spA, B, spB, true);
+  pc.addCorners(B, spB, A, spA, false);
+  pc.addSegmentCrossing(spA, spB);
+  Candidate* c = pc.c;
+  const double* lateral = pc.lateral;
+  const int count = pc.count;
   // Keep the pairs that face each other along n (lateral offset within rounding); if none
   // does, the one with the least offset.
   int kept = 0, bestLat = 0;
@@ -530,8 +563,7 @@ inline void nearestInSupport(const CoreBox& c, const int* sp, const Vec3& x, dou
     if (lateral[i] <= 1e-9 * scale) c[kept++] = c[i];
   }
   if (kept == 0 && count > 0) c[kept++] = c[bestLat];
-  count = kept;
-  addReduced(m, c, count, speculative, -std::numeric_limits<double>::infinity());
+  addReduced(m, c, kept, speculative, -std::numeric_limits<double>::infinity());
   return m;
 }
 

@@ -112,6 +112,130 @@ inline SupportEdge supportEdge(const SupportFeature& f, const Vec3& o, const Vec
 ///   edge clipped to the face (clipSegmentToRect) → 2 points (an RSS resting on another's
 ///   edge, or tipped onto its own edge); parallel edge–edge: their overlap (segmentOverlap)
 ///   → 2 points; anything else (or an empty clip): the closest pair, 1 point.
+namespace {
+
+/// Both rectangles in A's frame, with their radii.
+struct RectPair {
+  Vec3 oA, e0A, e1A, oB, e0B, e1B;
+  double ra, rb;
+};
+
+/// Face on face: B's corners in A's parameter square, clipped. Returns the candidates' count.
+int faceOnFace(const RectPair& r, const Vec3& n, double l0A, double l1A, Candidate* cl) {
+  const Vec3& oA = r.oA;
+  const Vec3& e0A = r.e0A;
+  const Vec3& e1A = r.e1A;
+  const Vec3& oB = r.oB;
+  const Vec3& e0B = r.e0B;
+  const Vec3& e1B = r.e1B;
+  const double ra = r.ra, rb = r.rb;
+  int cnt = 0;
+  ClipVertex buf0[8], buf1[8];
+  static constexpr double kCs[4] = {0.0, 1.0, 1.0, 0.0};
+  static constexpr double kCt[4] = {0.0, 0.0, 1.0, 1.0};
+  const double il0 = 1.0 / l0A, il1 = 1.0 / l1A;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 r = oB + kCs[k] * e0B + kCt[k] * e1B - oA;
+    buf0[k] = {r.dot(e0A) * il0, r.dot(e1A) * il1, kCs[k], kCt[k]};
+  }
+  cnt = 4;
+  cnt = clipSide(buf0, cnt, buf1, 0);
+  if (cnt) cnt = clipSide(buf1, cnt, buf0, 1);
+  if (cnt) cnt = clipSide(buf0, cnt, buf1, 2);
+  if (cnt) cnt = clipSide(buf1, cnt, buf0, 3);
+  for (int i = 0; i < cnt; ++i) {
+    const ClipVertex& v = buf0[i];
+    const double s = clamp01(v.s), t = clamp01(v.t);
+    const double bs = clamp01(v.bs), bt = clamp01(v.bt);
+    cl[i] = makeCandidate(oA + s * e0A + t * e1A, surfaceDirRect(n, e0A, e1A, s, t), ra,
+                          oB + bs * e0B + bt * e1B, surfaceDirRect(-n, e0B, e1B, bs, bt), rb, n,
+                          makeId(rectFeature(s, t), rectFeature(bs, bt)));
+  }
+  return cnt;
+}
+
+/// B's support edge `fB` on A's face. Returns the candidates' count (0 or 2).
+int edgeOnFace(const RectPair& r, const Vec3& n, const SupportFeature& fB, Candidate* cl) {
+  const Vec3& oA = r.oA;
+  const Vec3& e0A = r.e0A;
+  const Vec3& e1A = r.e1A;
+  const Vec3& oB = r.oB;
+  const Vec3& e0B = r.e0B;
+  const Vec3& e1B = r.e1B;
+  const double ra = r.ra, rb = r.rb;
+  int cnt = 0;
+  const SupportEdge eB = supportEdge(fB, oB, e0B, e1B);
+  double tau[2], ap[2][2];
+  if (clipSegmentToRect(eB.start, eB.dir, oA, e0A, e1A, tau, ap)) {
+    for (int i = 0; i < 2; ++i) {
+      double bs, bt;
+      eB.params(tau[i], &bs, &bt);
+      cl[cnt++] = makeCandidate(
+          oA + ap[i][0] * e0A + ap[i][1] * e1A, surfaceDirRect(n, e0A, e1A, ap[i][0], ap[i][1]), ra,
+          eB.start + tau[i] * eB.dir, surfaceDirRect(-n, e0B, e1B, bs, bt), rb, n,
+          makeId(rectFeature(ap[i][0], ap[i][1]), rectFeature(bs, bt)));
+    }
+  }
+  return cnt;
+}
+
+/// A's support edge `fA` on B's face. Returns the candidates' count (0 or 2).
+int faceUnderEdge(const RectPair& r, const Vec3& n, const SupportFeature& fA, Candidate* cl) {
+  const Vec3& oA = r.oA;
+  const Vec3& e0A = r.e0A;
+  const Vec3& e1A = r.e1A;
+  const Vec3& oB = r.oB;
+  const Vec3& e0B = r.e0B;
+  const Vec3& e1B = r.e1B;
+  const double ra = r.ra, rb = r.rb;
+  int cnt = 0;
+  const SupportEdge eA = supportEdge(fA, oA, e0A, e1A);
+  double tau[2], bp[2][2];
+  if (clipSegmentToRect(eA.start, eA.dir, oB, e0B, e1B, tau, bp)) {
+    for (int i = 0; i < 2; ++i) {
+      double as, at;
+      eA.params(tau[i], &as, &at);
+      cl[cnt++] = makeCandidate(eA.start + tau[i] * eA.dir, surfaceDirRect(n, e0A, e1A, as, at), ra,
+                                oB + bp[i][0] * e0B + bp[i][1] * e1B,
+                                surfaceDirRect(-n, e0B, e1B, bp[i][0], bp[i][1]), rb, n,
+                                makeId(rectFeature(as, at), rectFeature(bp[i][0], bp[i][1])));
+    }
+  }
+  return cnt;
+}
+
+/// Edge along edge: only when the two support edges are parallel. Returns the candidates'
+/// count (0 or 2).
+int edgeAlongEdge(const RectPair& r, const Vec3& n, const SupportFeature& fA,
+                  const SupportFeature& fB, Candidate* cl) {
+  const Vec3& oA = r.oA;
+  const Vec3& e0A = r.e0A;
+  const Vec3& e1A = r.e1A;
+  const Vec3& oB = r.oB;
+  const Vec3& e0B = r.e0B;
+  const Vec3& e1B = r.e1B;
+  const double ra = r.ra, rb = r.rb;
+  int cnt = 0;
+  const SupportEdge eA = supportEdge(fA, oA, e0A, e1A);
+  const SupportEdge eB = supportEdge(fB, oB, e0B, e1B);
+  double ss[2], ts[2];
+  if (eA.dir.cross(eB.dir).squaredNorm() <=
+          kParallelSin * kParallelSin * eA.dir.squaredNorm() * eB.dir.squaredNorm() &&
+      segmentOverlap(eA.start, eA.dir, eB.start, eB.dir, ss, ts)) {
+    for (int i = 0; i < 2; ++i) {
+      double as, at, bs, bt;
+      eA.params(ss[i], &as, &at);
+      eB.params(ts[i], &bs, &bt);
+      cl[cnt++] = makeCandidate(eA.start + ss[i] * eA.dir, surfaceDirRect(n, e0A, e1A, as, at), ra,
+                                eB.start + ts[i] * eB.dir, surfaceDirRect(-n, e0B, e1B, bs, bt), rb,
+                                n, makeId(rectFeature(as, at), rectFeature(bs, bt)));
+    }
+  }
+  return cnt;
+}
+
+}  // namespace
+
 Manifold collideRectRect(const RectSSV& a, const RectSSV& b, const Transform& bInA,
                          double speculative) {
   Manifold m;
@@ -157,79 +281,16 @@ Manifold collideRectRect(const RectSSV& a, const RectSSV& b, const Transform& bI
   const SupportFeature fB = supportFeature(-n, e0B, e1B, l0B, l1B);
   if (fA.freeCount + fB.freeCount >= 2 && l0A > 0.0 && l1A > 0.0 && l0B > 0.0 && l1B > 0.0) {
     Candidate cl[9];
+    const RectPair r{oA, e0A, e1A, oB, e0B, e1B, ra, rb};
     int cnt = 0;
-    if (fA.freeCount == 2 && fB.freeCount == 2) {
-      // Face on face: B's corners in A's parameter square, clipped.
-      ClipVertex buf0[8], buf1[8];
-      static constexpr double kCs[4] = {0.0, 1.0, 1.0, 0.0};
-      static constexpr double kCt[4] = {0.0, 0.0, 1.0, 1.0};
-      const double il0 = 1.0 / l0A, il1 = 1.0 / l1A;
-      for (int k = 0; k < 4; ++k) {
-        const Vec3 r = oB + kCs[k] * e0B + kCt[k] * e1B - oA;
-        buf0[k] = {r.dot(e0A) * il0, r.dot(e1A) * il1, kCs[k], kCt[k]};
-      }
-      cnt = 4;
-      cnt = clipSide(buf0, cnt, buf1, 0);
-      if (cnt) cnt = clipSide(buf1, cnt, buf0, 1);
-      if (cnt) cnt = clipSide(buf0, cnt, buf1, 2);
-      if (cnt) cnt = clipSide(buf1, cnt, buf0, 3);
-      for (int i = 0; i < cnt; ++i) {
-        const ClipVertex& v = buf0[i];
-        const double s = clamp01(v.s), t = clamp01(v.t);
-        const double bs = clamp01(v.bs), bt = clamp01(v.bt);
-        cl[i] = makeCandidate(oA + s * e0A + t * e1A, surfaceDirRect(n, e0A, e1A, s, t), ra,
-                             oB + bs * e0B + bt * e1B, surfaceDirRect(-n, e0B, e1B, bs, bt), rb,
-                             n, makeId(rectFeature(s, t), rectFeature(bs, bt)));
-      }
-    } else if (fA.freeCount == 2 && fB.freeCount == 1) {
-      // B's edge on A's face.
-      const SupportEdge eB = supportEdge(fB, oB, e0B, e1B);
-      double tau[2], ap[2][2];
-      if (clipSegmentToRect(eB.start, eB.dir, oA, e0A, e1A, tau, ap)) {
-        for (int i = 0; i < 2; ++i) {
-          double bs, bt;
-          eB.params(tau[i], &bs, &bt);
-          cl[cnt++] = makeCandidate(oA + ap[i][0] * e0A + ap[i][1] * e1A,
-                                   surfaceDirRect(n, e0A, e1A, ap[i][0], ap[i][1]), ra,
-                                   eB.start + tau[i] * eB.dir,
-                                   surfaceDirRect(-n, e0B, e1B, bs, bt), rb, n,
-                                   makeId(rectFeature(ap[i][0], ap[i][1]), rectFeature(bs, bt)));
-        }
-      }
-    } else if (fA.freeCount == 1 && fB.freeCount == 2) {
-      // A's edge on B's face.
-      const SupportEdge eA = supportEdge(fA, oA, e0A, e1A);
-      double tau[2], bp[2][2];
-      if (clipSegmentToRect(eA.start, eA.dir, oB, e0B, e1B, tau, bp)) {
-        for (int i = 0; i < 2; ++i) {
-          double as, at;
-          eA.params(tau[i], &as, &at);
-          cl[cnt++] = makeCandidate(eA.start + tau[i] * eA.dir,
-                                   surfaceDirRect(n, e0A, e1A, as, at), ra,
-                                   oB + bp[i][0] * e0B + bp[i][1] * e1B,
-                                   surfaceDirRect(-n, e0B, e1B, bp[i][0], bp[i][1]), rb, n,
-                                   makeId(rectFeature(as, at), rectFeature(bp[i][0], bp[i][1])));
-        }
-      }
-    } else if (fA.freeCount == 1 && fB.freeCount == 1) {
-      // Edge along edge: only when the two edges are parallel.
-      const SupportEdge eA = supportEdge(fA, oA, e0A, e1A);
-      const SupportEdge eB = supportEdge(fB, oB, e0B, e1B);
-      double ss[2], ts[2];
-      if (eA.dir.cross(eB.dir).squaredNorm() <=
-              kParallelSin * kParallelSin * eA.dir.squaredNorm() * eB.dir.squaredNorm() &&
-          segmentOverlap(eA.start, eA.dir, eB.start, eB.dir, ss, ts)) {
-        for (int i = 0; i < 2; ++i) {
-          double as, at, bs, bt;
-          eA.params(ss[i], &as, &at);
-          eB.params(ts[i], &bs, &bt);
-          cl[cnt++] = makeCandidate(eA.start + ss[i] * eA.dir, surfaceDirRect(n, e0A, e1A, as, at),
-                                   ra, eB.start + ts[i] * eB.dir,
-                                   surfaceDirRect(-n, e0B, e1B, bs, bt), rb, n,
-                                   makeId(rectFeature(as, at), rectFeature(bs, bt)));
-        }
-      }
-    }
+    if (fA.freeCount == 2 && fB.freeCount == 2)
+      cnt = faceOnFace(r, n, l0A, l1A, cl);
+    else if (fA.freeCount == 2 && fB.freeCount == 1)
+      cnt = edgeOnFace(r, n, fB, cl);
+    else if (fA.freeCount == 1 && fB.freeCount == 2)
+      cnt = faceUnderEdge(r, n, fA, cl);
+    else if (fA.freeCount == 1 && fB.freeCount == 1)
+      cnt = edgeAlongEdge(r, n, fA, fB, cl);
     if (cnt > 0 && addReducedWithClosest(m, cl, cnt, c, speculative) > 0) return m;
   }
   if (c.separation < speculative) addPoint(m, c);

@@ -154,22 +154,32 @@ double closestSegmentRect(const Vec3& p0, const Vec3& p1, const Vec3& o, const V
   return best;
 }
 
-double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const Vec3& oB,
-                       const Vec3& e0B, const Vec3& e1B, double* sA, double* tA, double* sB,
-                       double* tB) {
-  // Written to keep the data-dependent branches few (in random contact poses they are
-  // unpredictable and their mispredictions cost more than the arithmetic): every candidate of
-  // a step is evaluated and the best is selected with conditional moves.
-  const double l0A = e0A.squaredNorm(), l1A = e1A.squaredNorm();
-  const double l0B = e0B.squaredNorm(), l1B = e1B.squaredNorm();
-  const std::array<Vec3, 4> cA = {oA, oA + e0A, oA + e0A + e1A, oA + e1A};
-  const std::array<Vec3, 4> cB = {oB, oB + e0B, oB + e0B + e1B, oB + e1B};
-  const Vec3 nA = e0A.cross(e1A);
-  const Vec3 nB = e0B.cross(e1B);
+namespace {
 
-  // 1. Intersection: if the cores intersect and are not coplanar, an edge of one crosses the
-  //    other's face (coplanar overlaps are found as distance 0 by steps 2 and 3). The inside
-  //    test is done without dividing by the crossing denominator (scaled by |za − za1|).
+/// closestRectRect's two cores: origins, edges, squared edge lengths, corners (counter-
+/// clockwise from the origin) and unnormalised normals.
+struct RectCores {
+  Vec3 oA, e0A, e1A, oB, e0B, e1B;
+  double l0A, l1A, l0B, l1B;
+  std::array<Vec3, 4> cA, cB;
+  Vec3 nA, nB;
+};
+
+/// Step 1, intersection: if the cores intersect and are not coplanar, an edge of one crosses the
+///    other's face (coplanar overlaps are found as distance 0 by steps 2 and 3). The inside
+///    test is done without dividing by the crossing denominator (scaled by |za − za1|).
+bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* tB) {
+  const Vec3& oA = r.oA;
+  const Vec3& e0A = r.e0A;
+  const Vec3& e1A = r.e1A;
+  const Vec3& oB = r.oB;
+  const Vec3& e0B = r.e0B;
+  const Vec3& e1B = r.e1B;
+  const double l0A = r.l0A, l1A = r.l1A, l0B = r.l0B, l1B = r.l1B;
+  const std::array<Vec3, 4>& cA = r.cA;
+  const std::array<Vec3, 4>& cB = r.cB;
+  const Vec3& nA = r.nA;
+  const Vec3& nB = r.nB;
   std::array<double, 4> zA, zB;
   for (int k = 0; k < 4; ++k) {
     zA[k] = (cA[k] - oB).dot(nB);
@@ -206,7 +216,7 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
         edgeParams(k, u, sA, tA);
         *sB = clampUnit(r.dot(e0B) / l0B);
         *tB = clampUnit(r.dot(e1B) / l1B);
-        return 0.0;
+        return true;
       }
       if ((hitB >> k) & 1u) {
         const double u = zB[k] / (zB[k] - zB[k1]);
@@ -214,13 +224,27 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
         edgeParams(k, u, sB, tB);
         *sA = clampUnit(r.dot(e0A) / l0A);
         *tA = clampUnit(r.dot(e1A) / l1A);
-        return 0.0;
+        return true;
       }
     }
   }
 
-  // 2. Corners against the other face (vertex–face and vertex–edge/vertex pairs). Candidate
-  //    2k: A's corner k on B; 2k + 1: B's corner k on A.
+  return false;
+}
+
+/// Step 2, corners against the other face (vertex–face and vertex–edge/vertex pairs). Candidate
+///    2k: A's corner k on B; 2k + 1: B's corner k on A.
+/// Returns the best squared distance, its parameters in *sA.. *tB.
+double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, double* tB) {
+  const Vec3& oA = r.oA;
+  const Vec3& e0A = r.e0A;
+  const Vec3& e1A = r.e1A;
+  const Vec3& oB = r.oB;
+  const Vec3& e0B = r.e0B;
+  const Vec3& e1B = r.e1B;
+  const double l0A = r.l0A, l1A = r.l1A, l0B = r.l0B, l1B = r.l1B;
+  const std::array<Vec3, 4>& cA = r.cA;
+  const std::array<Vec3, 4>& cB = r.cB;
   const double il0A = l0A > 0.0 ? 1.0 / l0A : 0.0, il1A = l1A > 0.0 ? 1.0 / l1A : 0.0;
   const double il0B = l0B > 0.0 ? 1.0 / l0B : 0.0, il1B = l1B > 0.0 ? 1.0 / l1B : 0.0;
   double cs[8], ct[8];
@@ -243,13 +267,24 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
   } else {
     *sB = kCornerS[ck], *tB = kCornerT[ck], *sA = cs[bi], *tA = ct[bi];
   }
-  if (best <= 0.0) return 0.0;
+  return best;
+}
 
-  // 3. Edge pairs. A clamped edge–edge minimum has an edge end (a corner) as one closest
-  //    point, and corner–edge ≥ corner–face was covered in step 2; so only the interior
-  //    critical points of the line pairs matter (a 2×2 solve, no clamping; parallel pairs
-  //    attain their minimum at an edge end too). This is the Voronoi argument of PQP's
-  //    RectDist in its simplest form. All 16 are evaluated; invalid ones count as +∞.
+/// Step 3, edge pairs. A clamped edge–edge minimum has an edge end (a corner) as one closest
+///    point, and corner–edge ≥ corner–face was covered in step 2; so only the interior
+///    critical points of the line pairs matter (a 2×2 solve, no clamping; parallel pairs
+///    attain their minimum at an edge end too). This is the Voronoi argument of PQP's
+///    RectDist in its simplest form. All 16 are evaluated; invalid ones count as +∞.
+/// `best` is step 2's squared distance; returns the overall one (parameters updated when an edge
+/// pair is nearer).
+double edgePairs(const RectCores& r, double best, double* sA, double* tA, double* sB, double* tB) {
+  const Vec3& e0A = r.e0A;
+  const Vec3& e1A = r.e1A;
+  const Vec3& e0B = r.e0B;
+  const Vec3& e1B = r.e1B;
+  const double l0A = r.l0A, l1A = r.l1A, l0B = r.l0B, l1B = r.l1B;
+  const std::array<Vec3, 4>& cA = r.cA;
+  const std::array<Vec3, 4>& cB = r.cB;
   const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
   const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
   // The cross product of the directions and the denominator depend only on (i & 1, j & 1)
@@ -301,6 +336,28 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
     edgeParams(j, bv, sB, tB);
   }
   return best;
+}
+
+}  // namespace
+
+double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const Vec3& oB,
+                       const Vec3& e0B, const Vec3& e1B, double* sA, double* tA, double* sB,
+                       double* tB) {
+  // Written to keep the data-dependent branches few (in random contact poses they are
+  // unpredictable and their mispredictions cost more than the arithmetic): every candidate of
+  // a step is evaluated and the best is selected with conditional moves.
+  RectCores r;
+  r.oA = oA, r.e0A = e0A, r.e1A = e1A, r.oB = oB, r.e0B = e0B, r.e1B = e1B;
+  r.l0A = e0A.squaredNorm(), r.l1A = e1A.squaredNorm();
+  r.l0B = e0B.squaredNorm(), r.l1B = e1B.squaredNorm();
+  r.cA = {oA, oA + e0A, oA + e0A + e1A, oA + e1A};
+  r.cB = {oB, oB + e0B, oB + e0B + e1B, oB + e1B};
+  r.nA = e0A.cross(e1A);
+  r.nB = e0B.cross(e1B);
+  if (coresCross(r, sA, tA, sB, tB)) return 0.0;
+  const double best = cornerPairs(r, sA, tA, sB, tB);
+  if (best <= 0.0) return 0.0;
+  return edgePairs(r, best, sA, tA, sB, tB);
 }
 
 CoreDistance coreDistance(const SSV& a, const SSV& b, const Transform& bInA) {

@@ -177,16 +177,30 @@ TriangleMesh makeBox(const Vec3& center, const Vec3& halfExtents) {
   return m;
 }
 
-TriangleMesh makeRoundedSlab(double sx, double sy, double radius, int segments) {
-  SSV_ASSERT(sx > 0.0 && sy > 0.0 && radius > 0.0 && segments >= 4);
-  const int q = std::max(1, segments / 4);     // steps per quarter arc
-  const double step = radius * 0.5 * kPi / q;  // arc length of one step
-  const int nx = piecesFor(sx, step), ny = piecesFor(sy, step);
-  const double hx = 0.5 * sx, hy = 0.5 * sy;
-  TriangleMesh m;
+namespace {
 
-  // Flat-face grids g(i, j) at z = ±r, i = 0..nx, j = 0..ny.
-  auto makeGrid = [&](double z) {
+/// makeRoundedSlab's mesh under construction: the flat-face grids g(i, j) at z = ±r
+/// (i = 0..nx, j = 0..ny) and the rings of the rounded sides. The ring layout, counter-clockwise
+/// seen from +z, starting at corner (+,−): arc (+,−) θ∈[−π/2,0], edge x=+ (y up), arc (+,+)
+/// θ∈[0,π/2], edge y=+ (x down), arc (−,+) θ∈[π/2,π], edge x=− (y down), arc (−,−) θ∈[π,3π/2],
+/// edge y=− (x up). A ring of offset ρ has for each slot its position; the face boundary
+/// collapses each arc to its corner. `boundary(g)` is the collapsed ring on grid g.
+class RoundedSlabMesher {
+ public:
+  RoundedSlabMesher(double sx, double sy, double radius, int segments)
+      : sx_(sx), sy_(sy), q_(std::max(1, segments / 4)), hx_(0.5 * sx), hy_(0.5 * sy) {
+    const double step = radius * 0.5 * kPi / q_;  // arc length of one step
+    nx_ = piecesFor(sx, step);
+    ny_ = piecesFor(sy, step);
+  }
+
+  int quarterSteps() const { return q_; }
+  TriangleMesh& mesh() { return m; }
+
+  /// A flat-face grid at height z (new vertices, row by row).
+  std::vector<int> grid(double z) {
+    const int nx = nx_, ny = ny_;
+    const double sx = sx_, sy = sy_, hx = hx_, hy = hy_;
     std::vector<int> g((nx + 1) * (ny + 1));
     for (int j = 0; j <= ny; ++j) {
       for (int i = 0; i <= nx; ++i) {
@@ -196,19 +210,11 @@ TriangleMesh makeRoundedSlab(double sx, double sy, double radius, int segments) 
       }
     }
     return g;
-  };
-  const std::vector<int> bottom = makeGrid(-radius);
-  const std::vector<int> top = makeGrid(radius);
-  auto at = [&](const std::vector<int>& g, int i, int j) { return g[j * (nx + 1) + i]; };
+  }
 
-  // The ring layout, counter-clockwise seen from +z, starting at corner (+,−):
-  // arc (+,−) θ∈[−π/2,0], edge x=+ (y up), arc (+,+) θ∈[0,π/2], edge y=+ (x down),
-  // arc (−,+) θ∈[π/2,π], edge x=− (y down), arc (−,−) θ∈[π,3π/2], edge y=− (x up).
-  // A ring of offset ρ has for each slot its position; the face boundary collapses each arc
-  // to its corner. `boundary(g)` is the collapsed ring on grid g.
-  const double cx[4] = {hx, hx, -hx, -hx}, cy[4] = {-hy, hy, hy, -hy};
-  const double theta0[4] = {-0.5 * kPi, 0.0, 0.5 * kPi, kPi};
-  auto boundary = [&](const std::vector<int>& g) {
+  /// The collapsed ring on grid g: each arc collapsed to its corner.
+  std::vector<int> boundary(const std::vector<int>& g) const {
+    const int nx = nx_, ny = ny_, q = q_;
     std::vector<int> ring;
     const int ci[4] = {nx, nx, 0, 0}, cj[4] = {0, ny, ny, 0};
     for (int c = 0; c < 4; ++c) {
@@ -229,8 +235,14 @@ TriangleMesh makeRoundedSlab(double sx, double sy, double radius, int segments) 
       }
     }
     return ring;
-  };
-  auto offsetRing = [&](double rho, double z) {
+  }
+
+  /// A ring of offset ρ at height z (new vertices).
+  std::vector<int> offsetRing(double rho, double z) {
+    const int nx = nx_, ny = ny_, q = q_;
+    const double sx = sx_, sy = sy_, hx = hx_, hy = hy_;
+    const double cx[4] = {hx, hx, -hx, -hx}, cy[4] = {-hy, hy, hy, -hy};
+    const double theta0[4] = {-0.5 * kPi, 0.0, 0.5 * kPi, kPi};
     std::vector<int> ring;
     for (int c = 0; c < 4; ++c) {
       for (int k = 0; k <= q; ++k) {
@@ -263,39 +275,64 @@ TriangleMesh makeRoundedSlab(double sx, double sy, double radius, int segments) 
       }
     }
     return ring;
-  };
+  }
 
-  // Bottom face (normal −z): grid quads wound clockwise seen from +z.
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const int a = at(bottom, i, j), b = at(bottom, i + 1, j), c = at(bottom, i + 1, j + 1),
-                d = at(bottom, i, j + 1);
-      m.triangles.push_back({a, c, b});
-      m.triangles.push_back({a, d, c});
+  /// The two flat faces' triangles: bottom (normal −z) and top (normal +z).
+  void flatFaces(const std::vector<int>& bottom, const std::vector<int>& top) {
+    const int nx = nx_, ny = ny_;
+    // Bottom face (normal −z): grid quads wound clockwise seen from +z.
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const int a = at(bottom, i, j), b = at(bottom, i + 1, j), c = at(bottom, i + 1, j + 1),
+                  d = at(bottom, i, j + 1);
+        m.triangles.push_back({a, c, b});
+        m.triangles.push_back({a, d, c});
+      }
+    }
+    // Top face (normal +z).
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const int a = at(top, i, j), b = at(top, i + 1, j), c = at(top, i + 1, j + 1),
+                  d = at(top, i, j + 1);
+        m.triangles.push_back({a, b, c});
+        m.triangles.push_back({a, c, d});
+      }
     }
   }
-  // Top face (normal +z).
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const int a = at(top, i, j), b = at(top, i + 1, j), c = at(top, i + 1, j + 1),
-                d = at(top, i, j + 1);
-      m.triangles.push_back({a, b, c});
-      m.triangles.push_back({a, c, d});
-    }
-  }
+
+ private:
+  int at(const std::vector<int>& g, int i, int j) const { return g[j * (nx_ + 1) + i]; }
+
+  double sx_, sy_;
+  int q_;  // steps per quarter arc
+  double hx_, hy_;
+  int nx_ = 0, ny_ = 0;
+  TriangleMesh m;
+};
+
+}  // namespace
+
+TriangleMesh makeRoundedSlab(double sx, double sy, double radius, int segments) {
+  SSV_ASSERT(sx > 0.0 && sy > 0.0 && radius > 0.0 && segments >= 4);
+  RoundedSlabMesher slab(sx, sy, radius, segments);
+  const std::vector<int> bottom = slab.grid(-radius);
+  const std::vector<int> top = slab.grid(radius);
+  slab.flatFaces(bottom, top);
+  TriangleMesh& m = slab.mesh();
+  const int q = slab.quarterSteps();
   // Rounded sides: latitude α_k = −π/2 + kπ/(2q), k = 1..2q−1, between the two face boundaries.
-  std::vector<int> prev = boundary(bottom);
+  std::vector<int> prev = slab.boundary(bottom);
   for (int k = 1; k < 2 * q; ++k) {
     const double alpha = -0.5 * kPi + kPi * k / (2 * q);
     const bool equator = k == q;
     const double rho = equator ? radius : radius * std::cos(alpha);
     const double z = equator ? 0.0 : radius * std::sin(alpha);
-    std::vector<int> ring = offsetRing(rho, z);
+    std::vector<int> ring = slab.offsetRing(rho, z);
     stitchRings(prev, ring, m);
     prev = std::move(ring);
   }
-  stitchRings(prev, boundary(top), m);
-  return m;
+  stitchRings(prev, slab.boundary(top), m);
+  return std::move(m);
 }
 
 TriangleMesh makeDumbbell(double sphereRadius, double rodRadius, double rodLength, int segments) {

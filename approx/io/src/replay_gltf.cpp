@@ -53,55 +53,122 @@ int addAccessor(tinygltf::Model& model, const std::vector<float>& data, int type
 
 }  // namespace
 
-Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bodies,
-                       const std::vector<double>& times,
-                       const std::vector<std::vector<Transform>>& poses,
-                       const ReplayOptions& options) {
-  auto fail = [&](const std::string& what) { return Status::failure(path + ": " + what); };
-  if (times.empty()) return fail("replay has no samples");
-  if (poses.size() != times.size()) return fail("pose sample count differs from time count");
+namespace {
+
+/// Samples: as many pose lists as times, finite and strictly increasing times, one finite pose
+/// per body in each.
+Status checkSamples(std::size_t bodyCount, const std::vector<double>& times,
+                    const std::vector<std::vector<Transform>>& poses) {
+  if (times.empty()) return Status::failure("replay has no samples");
+  if (poses.size() != times.size())
+    return Status::failure("pose sample count differs from time count");
   for (std::size_t k = 0; k < times.size(); ++k) {
     if (!std::isfinite(times[k]) || (k > 0 && !(times[k] > times[k - 1]))) {
-      return fail("sample times must be finite and strictly increasing (sample " +
-                  std::to_string(k) + ")");
+      return Status::failure("sample times must be finite and strictly increasing (sample " +
+                             std::to_string(k) + ")");
     }
-    if (poses[k].size() != bodies.size()) {
-      return fail("sample " + std::to_string(k) + " has " + std::to_string(poses[k].size()) +
-                  " poses for " + std::to_string(bodies.size()) + " bodies");
+    if (poses[k].size() != bodyCount) {
+      return Status::failure("sample " + std::to_string(k) + " has " +
+                             std::to_string(poses[k].size()) + " poses for " +
+                             std::to_string(bodyCount) + " bodies");
     }
     for (const Transform& t : poses[k]) {
       if (!t.p.allFinite() || !t.R.allFinite()) {
-        return fail("sample " + std::to_string(k) + " has a non-finite pose");
+        return Status::failure("sample " + std::to_string(k) + " has a non-finite pose");
       }
     }
   }
-  // 1. The static bodies through writeGltf, to a temporary file next to the output.
+  return {};
+}
+
+/// Step 1: the bodies (and static boxes) through writeGltf, to a temporary file next to the
+/// output, read back as a model.
+Status bodyModel(const std::string& path, const std::vector<GltfBody>& bodies,
+                 const ReplayOptions& options, tinygltf::TinyGLTF& loader, tinygltf::Model& model) {
   static int counter = 0;
-  const std::string tmp = path + ".bodies.tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter++);
+  const std::string tmp =
+      path + ".bodies.tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   GltfExportOptions go;
   go.zUp = options.zUp;
   go.statics = options.statics;
   Status st = writeGltf(tmp, bodies, go);
   if (!st.ok()) {
     std::remove(tmp.c_str());
-    return fail(st.error());
+    return Status::failure(st.error());
   }
   Result<std::string> bytes = readFile(tmp);
   std::remove(tmp.c_str());
-  if (!bytes.ok()) return fail(bytes.error());
-  tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
+  if (!bytes.ok()) return Status::failure(bytes.error());
   std::string err, warn;
   if (!loader.LoadBinaryFromMemory(&model, &err, &warn,
                                    reinterpret_cast<const unsigned char*>(bytes->data()),
                                    static_cast<unsigned int>(bytes->size()))) {
-    return fail("could not re-read the body glTF (" + err + ")");
+    return Status::failure("could not re-read the body glTF (" + err + ")");
   }
-  if (model.scenes.empty() || model.scenes[0].nodes.size() != bodies.size() + options.statics.size() ||
+  if (model.scenes.empty() ||
+      model.scenes[0].nodes.size() != bodies.size() + options.statics.size() ||
       model.buffers.size() != 1) {
-    return fail("unexpected body glTF layout");
+    return Status::failure("unexpected body glTF layout");
   }
+  return {};
+}
+
+/// One body's keyframes in the output frame (`C` maps the simulation frame to it): positions
+/// and unit quaternions with a continuous, deterministic sign; the body's node takes the first.
+void bodyTrack(tinygltf::Model& model, std::size_t b, const Mat3& C,
+               const std::vector<std::vector<Transform>>& poses, std::vector<float>& tr,
+               std::vector<float>& rot) {
+  Quat prev(1, 0, 0, 0);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const Transform& pose = poses[k][b];
+    const Vec3 p = C * pose.p;
+    Quat q(Mat3(C * pose.R * C.transpose()));
+    q.normalize();
+    if (k == 0 ? q.w() < 0 : q.dot(prev) < 0) q.coeffs() *= -1.0;  // continuous, deterministic
+    prev = q;
+    for (int c = 0; c < 3; ++c) tr.push_back(static_cast<float>(p[c]));
+    const float qf[4] = {static_cast<float>(q.x()), static_cast<float>(q.y()),
+                         static_cast<float>(q.z()), static_cast<float>(q.w())};
+    for (float f : qf) rot.push_back(f);
+    if (k == 0) {
+      tinygltf::Node& node = model.nodes[static_cast<std::size_t>(model.scenes[0].nodes[b])];
+      node.translation = {p.x(), p.y(), p.z()};
+      node.rotation = {q.x(), q.y(), q.z(), q.w()};
+    }
+  }
+}
+
+/// Adds the LINEAR translation and rotation channels of node `node` to `anim`.
+void addChannels(tinygltf::Model& model, tinygltf::Animation& anim, int node, int input,
+                 const std::vector<float>& tr, const std::vector<float>& rot) {
+  const char* paths[2] = {"translation", "rotation"};
+  const int outputs[2] = {addAccessor(model, tr, TINYGLTF_TYPE_VEC3, 3, false),
+                          addAccessor(model, rot, TINYGLTF_TYPE_VEC4, 4, false)};
+  for (int c = 0; c < 2; ++c) {
+    tinygltf::AnimationSampler s;
+    s.input = input;
+    s.output = outputs[c];
+    s.interpolation = "LINEAR";
+    anim.samplers.push_back(s);
+    tinygltf::AnimationChannel ch;
+    ch.sampler = static_cast<int>(anim.samplers.size()) - 1;
+    ch.target_node = node;
+    ch.target_path = paths[c];
+    anim.channels.push_back(ch);
+  }
+}
+
+}  // namespace
+
+Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bodies,
+                       const std::vector<double>& times,
+                       const std::vector<std::vector<Transform>>& poses,
+                       const ReplayOptions& options) {
+  auto fail = [&](const std::string& what) { return Status::failure(path + ": " + what); };
+  if (Status st = checkSamples(bodies.size(), times, poses); !st) return fail(st.error());
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  if (Status st = bodyModel(path, bodies, options, loader, model); !st) return fail(st.error());
   // 2. Animation.
   Mat3 C = Mat3::Identity();
   if (options.zUp) C << 1, 0, 0, 0, 0, 1, 0, -1, 0;
@@ -115,45 +182,14 @@ Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bod
   anim.name = "simulation";
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     std::vector<float> tr, rot;
-    Quat prev(1, 0, 0, 0);
-    for (std::size_t k = 0; k < times.size(); ++k) {
-      const Transform& pose = poses[k][b];
-      const Vec3 p = C * pose.p;
-      Quat q(Mat3(C * pose.R * C.transpose()));
-      q.normalize();
-      if (k == 0 ? q.w() < 0 : q.dot(prev) < 0) q.coeffs() *= -1.0;  // continuous, deterministic
-      prev = q;
-      for (int c = 0; c < 3; ++c) tr.push_back(static_cast<float>(p[c]));
-      const float qf[4] = {static_cast<float>(q.x()), static_cast<float>(q.y()),
-                           static_cast<float>(q.z()), static_cast<float>(q.w())};
-      for (float f : qf) rot.push_back(f);
-      if (k == 0) {
-        tinygltf::Node& node = model.nodes[static_cast<std::size_t>(model.scenes[0].nodes[b])];
-        node.translation = {p.x(), p.y(), p.z()};
-        node.rotation = {q.x(), q.y(), q.z(), q.w()};
-      }
-    }
-    const int node = model.scenes[0].nodes[b];
-    const char* paths[2] = {"translation", "rotation"};
-    const int outputs[2] = {addAccessor(model, tr, TINYGLTF_TYPE_VEC3, 3, false),
-                            addAccessor(model, rot, TINYGLTF_TYPE_VEC4, 4, false)};
-    for (int c = 0; c < 2; ++c) {
-      tinygltf::AnimationSampler s;
-      s.input = input;
-      s.output = outputs[c];
-      s.interpolation = "LINEAR";
-      anim.samplers.push_back(s);
-      tinygltf::AnimationChannel ch;
-      ch.sampler = static_cast<int>(anim.samplers.size()) - 1;
-      ch.target_node = node;
-      ch.target_path = paths[c];
-      anim.channels.push_back(ch);
-    }
+    bodyTrack(model, b, C, poses, tr, rot);
+    addChannels(model, anim, model.scenes[0].nodes[b], input, tr, rot);
   }
   model.animations.push_back(std::move(anim));
   while (model.buffers[0].data.size() % 4 != 0) model.buffers[0].data.push_back(0);
   std::ostringstream out;
-  if (!loader.WriteGltfSceneToStream(&model, out, false, true)) return fail("glTF serialisation failed");
+  if (!loader.WriteGltfSceneToStream(&model, out, false, true))
+    return fail("glTF serialisation failed");
   Status w = writeFileAtomic(path, out.str());
   if (!w.ok()) return w;
   return Status();

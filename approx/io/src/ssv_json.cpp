@@ -283,130 +283,206 @@ std::string toJsonText(const ApproximationFile& file) {
   return out;
 }
 
+namespace {
+
+/// The "format" and "version" keys: an SSV approximation of a version this build reads.
+Status checkFormatAndVersion(const json& j, const Checker& ck, const std::string& path) {
+  auto failIf = [&](const std::string& e) { return !e.empty(); };
+  if (!j.is_object()) return Status::failure(path + ": top level must be a JSON object");
+  auto fmt = j.find("format");
+  if (fmt == j.end() || !fmt->is_string() || fmt->get<std::string>() != "ssv-approximation") {
+    return Status::failure(path +
+                           ": not an SSV approximation (\"format\" must be \"ssv-approximation\")");
+  }
+  std::int64_t version = 0;
+  if (std::string e = ck.integer(j, "version", "version", version); failIf(e))
+    return Status::failure(e);
+  if (version < 1) {
+    return Status::failure(path + ": invalid version " + std::to_string(version) +
+                           " (versions start at 1)");
+  }
+  if (version > kSsvJsonFormatVersion) {
+    return Status::failure(path + ": version " + std::to_string(version) +
+                           " is newer than this build reads (versions 1 to " +
+                           std::to_string(kSsvJsonFormatVersion) + ")");
+  }
+  return {};
+}
+
+/// "source": path, triangle and vertex counts.
+Status readSource(const json& j, const Checker& ck, ApproximationFile& f) {
+  auto failIf = [&](const std::string& e) { return !e.empty(); };
+  const json* source = nullptr;
+  if (std::string e = ck.object(j, "source", "source", source); failIf(e))
+    return Status::failure(e);
+  auto sp = source->find("path");
+  if (sp == source->end()) return Status::failure(ck.err("source.path", "is missing"));
+  if (!sp->is_string()) return Status::failure(ck.err("source.path", "must be a string"));
+  f.sourcePath = sp->get<std::string>();
+  std::int64_t tris = 0, verts = 0;
+  if (std::string e = ck.integer(*source, "triangles", "source.triangles", tris); failIf(e))
+    return Status::failure(e);
+  if (std::string e = ck.integer(*source, "vertices", "source.vertices", verts); failIf(e))
+    return Status::failure(e);
+  if (tris < 0 || tris > INT32_MAX)
+    return Status::failure(ck.err("source.triangles", "must be between 0 and 2^31-1"));
+  if (verts < 0 || verts > INT32_MAX)
+    return Status::failure(ck.err("source.vertices", "must be between 0 and 2^31-1"));
+  f.sourceTriangles = static_cast<int>(tris);
+  f.sourceVertices = static_cast<int>(verts);
+
+  return {};
+}
+
+/// "ssvs" and "triangle_region" (one index into ssvs per source triangle).
+Status readSsvsAndRegions(const json& j, const Checker& ck, const std::string& path,
+                          ApproximationFile& f) {
+  auto failIf = [&](const std::string& e) { return !e.empty(); };
+  const std::int64_t tris = f.sourceTriangles;
+  const json* ssvs = nullptr;
+  if (std::string e = ck.array(j, "ssvs", "ssvs", ssvs); failIf(e)) return Status::failure(e);
+  for (size_t i = 0; i < ssvs->size(); ++i) {
+    Result<SSV> s = ssvFromJson((*ssvs)[i], path + ": ssvs[" + std::to_string(i) + "]");
+    if (!s) return Status::failure(s.error());
+    f.ssvs.push_back(*s);
+  }
+  const json* region = nullptr;
+  if (std::string e = ck.array(j, "triangle_region", "triangle_region", region); failIf(e))
+    return Status::failure(e);
+  if (static_cast<std::int64_t>(region->size()) != tris) {
+    return Status::failure(path + ": triangle_region has " + std::to_string(region->size()) +
+                           " entries but source.triangles is " + std::to_string(tris));
+  }
+  f.triangleRegion.reserve(region->size());
+  for (size_t i = 0; i < region->size(); ++i) {
+    std::int64_t r = 0;
+    const std::string field = "triangle_region[" + std::to_string(i) + "]";
+    if (std::string e = ck.integer((*region)[i], field, r); failIf(e)) return Status::failure(e);
+    if (r < 0 || r >= static_cast<std::int64_t>(f.ssvs.size())) {
+      return Status::failure(path + ": " + field + " = " + std::to_string(r) + " out of range (" +
+                             std::to_string(f.ssvs.size()) +
+                             (f.ssvs.size() == 1 ? " ssv)" : " ssvs)"));
+    }
+    f.triangleRegion.push_back(static_cast<int>(r));
+  }
+  return {};
+}
+
+/// "error": the paper's terms, the optional IoU and the optional union keys (all four or none).
+Status readError(const json& j, const Checker& ck, ApproximationFile& f) {
+  auto failIf = [&](const std::string& e) { return !e.empty(); };
+  const json* err = nullptr;
+  if (std::string e = ck.object(j, "error", "error", err); failIf(e)) return Status::failure(e);
+  if (std::string e = ck.number(*err, "epsilon", "error.epsilon", f.error.epsilon); failIf(e))
+    return Status::failure(e);
+  if (std::string e = ck.number(*err, "epsilon1", "error.epsilon1", f.error.epsilon1); failIf(e))
+    return Status::failure(e);
+  if (std::string e = ck.number(*err, "epsilon2", "error.epsilon2", f.error.epsilon2); failIf(e))
+    return Status::failure(e);
+  if (std::string e = ck.number(*err, "hausdorff", "error.hausdorff", f.error.hausdorff); failIf(e))
+    return Status::failure(e);
+  if (std::string e = ck.number(*err, "bbox_diagonal", "error.bbox_diagonal", f.error.bboxDiagonal);
+      failIf(e))
+    return Status::failure(e);
+  if (err->contains("iou")) {
+    double iou = 0;
+    if (std::string e = ck.number((*err)["iou"], "error.iou", iou); failIf(e))
+      return Status::failure(e);
+    f.error.iou = iou;
+  }
+  if (err->contains("union_epsilon")) {  // then all four union keys
+    approx::UnionError u;
+    if (std::string e = ck.number(*err, "union_epsilon", "error.union_epsilon", u.epsilon);
+        failIf(e))
+      return Status::failure(e);
+    if (std::string e =
+            ck.number(*err, "union_mesh_to_ssv", "error.union_mesh_to_ssv", u.meshToSsv);
+        failIf(e))
+      return Status::failure(e);
+    if (std::string e =
+            ck.number(*err, "union_ssv_to_mesh", "error.union_ssv_to_mesh", u.ssvToMesh);
+        failIf(e))
+      return Status::failure(e);
+    if (std::string e = ck.number(*err, "union_hausdorff", "error.union_hausdorff", u.hausdorff);
+        failIf(e))
+      return Status::failure(e);
+    f.error.unionError = u;
+  }
+  return {};
+}
+
+/// "medial_axis": parallel arrays of points, radii and region labels (−1 or an SSV index).
+Status readMedialAxis(const json& ma, const Checker& ck, const std::string& path,
+                      ApproximationFile& f) {
+  auto failIf = [&](const std::string& e) { return !e.empty(); };
+  if (!ma.is_object()) return Status::failure(ck.err("medial_axis", "must be an object"));
+  approx::MedialAxisData m;
+  const json *pts = nullptr, *rad = nullptr, *reg = nullptr;
+  if (std::string e = ck.array(ma, "points", "medial_axis.points", pts); failIf(e))
+    return Status::failure(e);
+  if (std::string e = ck.array(ma, "radius", "medial_axis.radius", rad); failIf(e))
+    return Status::failure(e);
+  if (std::string e = ck.array(ma, "region", "medial_axis.region", reg); failIf(e))
+    return Status::failure(e);
+  if (rad->size() != pts->size() || reg->size() != pts->size()) {
+    return Status::failure(path +
+                           ": medial_axis.points, .radius and .region must have the same length (" +
+                           std::to_string(pts->size()) + ", " + std::to_string(rad->size()) + ", " +
+                           std::to_string(reg->size()) + ")");
+  }
+  for (size_t i = 0; i < pts->size(); ++i) {
+    const std::string idx = "[" + std::to_string(i) + "]";
+    Vec3 p;
+    double r = 0;
+    std::int64_t g = 0;
+    if (std::string e = ck.point((*pts)[i], "medial_axis.points" + idx, p); failIf(e))
+      return Status::failure(e);
+    if (std::string e = ck.number((*rad)[i], "medial_axis.radius" + idx, r); failIf(e))
+      return Status::failure(e);
+    if (std::string e = ck.integer((*reg)[i], "medial_axis.region" + idx, g); failIf(e))
+      return Status::failure(e);
+    if (g < -1 || g >= static_cast<std::int64_t>(f.ssvs.size())) {
+      return Status::failure(path + ": medial_axis.region" + idx + " = " + std::to_string(g) +
+                             " out of range (-1 or an index into " + std::to_string(f.ssvs.size()) +
+                             " ssvs)");
+    }
+    m.points.push_back(p);
+    m.radius.push_back(r);
+    m.region.push_back(static_cast<int>(g));
+  }
+  f.medialAxis = std::move(m);
+  return {};
+}
+
+}  // namespace
+
 Result<ApproximationFile> parseApproximation(const std::string& text, const std::string& path) {
   using R = Result<ApproximationFile>;
   if (text.empty()) return R::failure(path + ": file is empty");
-  if (maxDepth(text) > 64) return R::failure(path + ": malformed JSON (nesting deeper than 64 levels)");
+  if (maxDepth(text) > 64)
+    return R::failure(path + ": malformed JSON (nesting deeper than 64 levels)");
   json j;
   try {
     j = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e7777
     std::string what = e.what();
     const size_t close = what.find("] ");
-    if (what.rfind("[json.exception", 0) == 0 && close != std::string::npos) what = what.substr(close + 2);
+    if (what.rfind("[json.exception", 0) == 0 && close != std::string::npos)
+      what = what.substr(close + 2);
     return R::failure(path + ": malformed JSON (" + what + ")");
   }
   const Checker ck(path);
-  auto failIf = [&](const std::string& e) { return !e.empty(); };
-  if (!j.is_object()) return R::failure(path + ": top level must be a JSON object");
-  auto fmt = j.find("format");
-  if (fmt == j.end() || !fmt->is_string() || fmt->get<std::string>() != "ssv-approximation") {
-    return R::failure(path + ": not an SSV approximation (\"format\" must be \"ssv-approximation\")");
-  }
-  std::int64_t version = 0;
-  if (std::string e = ck.integer(j, "version", "version", version); failIf(e)) return R::failure(e);
-  if (version < 1) {
-    return R::failure(path + ": invalid version " + std::to_string(version) +
-                      " (versions start at 1)");
-  }
-  if (version > kSsvJsonFormatVersion) {
-    return R::failure(path + ": version " + std::to_string(version) +
-                      " is newer than this build reads (versions 1 to " +
-                      std::to_string(kSsvJsonFormatVersion) + ")");
-  }
   ApproximationFile f;
-  const json* source = nullptr;
-  if (std::string e = ck.object(j, "source", "source", source); failIf(e)) return R::failure(e);
-  auto sp = source->find("path");
-  if (sp == source->end()) return R::failure(ck.err("source.path", "is missing"));
-  if (!sp->is_string()) return R::failure(ck.err("source.path", "must be a string"));
-  f.sourcePath = sp->get<std::string>();
-  std::int64_t tris = 0, verts = 0;
-  if (std::string e = ck.integer(*source, "triangles", "source.triangles", tris); failIf(e)) return R::failure(e);
-  if (std::string e = ck.integer(*source, "vertices", "source.vertices", verts); failIf(e)) return R::failure(e);
-  if (tris < 0 || tris > INT32_MAX) return R::failure(ck.err("source.triangles", "must be between 0 and 2^31-1"));
-  if (verts < 0 || verts > INT32_MAX) return R::failure(ck.err("source.vertices", "must be between 0 and 2^31-1"));
-  f.sourceTriangles = static_cast<int>(tris);
-  f.sourceVertices = static_cast<int>(verts);
-
-  const json* ssvs = nullptr;
-  if (std::string e = ck.array(j, "ssvs", "ssvs", ssvs); failIf(e)) return R::failure(e);
-  for (size_t i = 0; i < ssvs->size(); ++i) {
-    Result<SSV> s = ssvFromJson((*ssvs)[i], path + ": ssvs[" + std::to_string(i) + "]");
-    if (!s) return R::failure(s.error());
-    f.ssvs.push_back(*s);
-  }
-  const json* region = nullptr;
-  if (std::string e = ck.array(j, "triangle_region", "triangle_region", region); failIf(e)) return R::failure(e);
-  if (static_cast<std::int64_t>(region->size()) != tris) {
-    return R::failure(path + ": triangle_region has " + std::to_string(region->size()) +
-                      " entries but source.triangles is " + std::to_string(tris));
-  }
-  f.triangleRegion.reserve(region->size());
-  for (size_t i = 0; i < region->size(); ++i) {
-    std::int64_t r = 0;
-    const std::string field = "triangle_region[" + std::to_string(i) + "]";
-    if (std::string e = ck.integer((*region)[i], field, r); failIf(e)) return R::failure(e);
-    if (r < 0 || r >= static_cast<std::int64_t>(f.ssvs.size())) {
-      return R::failure(path + ": " + field + " = " + std::to_string(r) + " out of range (" +
-                        std::to_string(f.ssvs.size()) + (f.ssvs.size() == 1 ? " ssv)" : " ssvs)"));
-    }
-    f.triangleRegion.push_back(static_cast<int>(r));
-  }
-  const json* err = nullptr;
-  if (std::string e = ck.object(j, "error", "error", err); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "epsilon", "error.epsilon", f.error.epsilon); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "epsilon1", "error.epsilon1", f.error.epsilon1); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "epsilon2", "error.epsilon2", f.error.epsilon2); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "hausdorff", "error.hausdorff", f.error.hausdorff); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "bbox_diagonal", "error.bbox_diagonal", f.error.bboxDiagonal); failIf(e)) return R::failure(e);
-  if (err->contains("iou")) {
-    double iou = 0;
-    if (std::string e = ck.number((*err)["iou"], "error.iou", iou); failIf(e)) return R::failure(e);
-    f.error.iou = iou;
-  }
-  if (err->contains("union_epsilon")) {  // then all four union keys
-    approx::UnionError u;
-    if (std::string e = ck.number(*err, "union_epsilon", "error.union_epsilon", u.epsilon); failIf(e)) return R::failure(e);
-    if (std::string e = ck.number(*err, "union_mesh_to_ssv", "error.union_mesh_to_ssv", u.meshToSsv); failIf(e)) return R::failure(e);
-    if (std::string e = ck.number(*err, "union_ssv_to_mesh", "error.union_ssv_to_mesh", u.ssvToMesh); failIf(e)) return R::failure(e);
-    if (std::string e = ck.number(*err, "union_hausdorff", "error.union_hausdorff", u.hausdorff); failIf(e)) return R::failure(e);
-    f.error.unionError = u;
-  }
+  if (Status st = checkFormatAndVersion(j, ck, path); !st) return R::failure(st.error());
+  if (Status st = readSource(j, ck, f); !st) return R::failure(st.error());
+  if (Status st = readSsvsAndRegions(j, ck, path, f); !st) return R::failure(st.error());
+  if (Status st = readError(j, ck, f); !st) return R::failure(st.error());
   if (auto st = j.find("stats"); st != j.end()) {
     if (!st->is_object()) return R::failure(ck.err("stats", "must be an object"));
     f.stats = *st;
   }
-  if (auto ma = j.find("medial_axis"); ma != j.end()) {
-    if (!ma->is_object()) return R::failure(ck.err("medial_axis", "must be an object"));
-    approx::MedialAxisData m;
-    const json *pts = nullptr, *rad = nullptr, *reg = nullptr;
-    if (std::string e = ck.array(*ma, "points", "medial_axis.points", pts); failIf(e)) return R::failure(e);
-    if (std::string e = ck.array(*ma, "radius", "medial_axis.radius", rad); failIf(e)) return R::failure(e);
-    if (std::string e = ck.array(*ma, "region", "medial_axis.region", reg); failIf(e)) return R::failure(e);
-    if (rad->size() != pts->size() || reg->size() != pts->size()) {
-      return R::failure(path + ": medial_axis.points, .radius and .region must have the same length (" +
-                        std::to_string(pts->size()) + ", " + std::to_string(rad->size()) + ", " +
-                        std::to_string(reg->size()) + ")");
-    }
-    for (size_t i = 0; i < pts->size(); ++i) {
-      const std::string idx = "[" + std::to_string(i) + "]";
-      Vec3 p;
-      double r = 0;
-      std::int64_t g = 0;
-      if (std::string e = ck.point((*pts)[i], "medial_axis.points" + idx, p); failIf(e)) return R::failure(e);
-      if (std::string e = ck.number((*rad)[i], "medial_axis.radius" + idx, r); failIf(e)) return R::failure(e);
-      if (std::string e = ck.integer((*reg)[i], "medial_axis.region" + idx, g); failIf(e)) return R::failure(e);
-      if (g < -1 || g >= static_cast<std::int64_t>(f.ssvs.size())) {
-        return R::failure(path + ": medial_axis.region" + idx + " = " + std::to_string(g) +
-                          " out of range (-1 or an index into " + std::to_string(f.ssvs.size()) + " ssvs)");
-      }
-      m.points.push_back(p);
-      m.radius.push_back(r);
-      m.region.push_back(static_cast<int>(g));
-    }
-    f.medialAxis = std::move(m);
-  }
+  if (auto ma = j.find("medial_axis"); ma != j.end())
+    if (Status st = readMedialAxis(*ma, ck, path, f); !st) return R::failure(st.error());
   return f;
 }
 
