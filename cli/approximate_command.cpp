@@ -22,6 +22,7 @@
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
 #include "ssv/io/ssv_json.h"
+#include "ssv/scenes/approximate_file.h"
 #include "ssv/sim/bullet_export.h"
 
 namespace ssv::cli {
@@ -55,89 +56,6 @@ Result<std::vector<int>> readLabels(const std::string& path) {
     labels.push_back(static_cast<int>(v));
   }
   return labels;
-}
-
-// Region of every INPUT triangle: kept triangles get their region; triangles prepareMesh
-// dropped (degenerate) take the region of a neighbour through shared vertices (smallest
-// region among the neighbours, repeated until stable), and isolated ones that of the nearest
-// kept triangle by centroid.
-std::vector<int> mapToInput(const TriangleMesh& input, const std::vector<int>& originalTriangle,
-                            const std::vector<int>& region) {
-  std::vector<int> out(input.triangles.size(), -1);
-  for (std::size_t k = 0; k < originalTriangle.size(); ++k) {
-    out[static_cast<std::size_t>(originalTriangle[k])] = region[k];
-  }
-  bool missing = false;
-  for (int r : out) missing |= r < 0;
-  if (!missing) return out;
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::vector<int> vertexRegion(input.vertices.size(), -1);
-    for (std::size_t t = 0; t < out.size(); ++t) {
-      if (out[t] < 0) continue;
-      for (int v : input.triangles[t]) {
-        int& vr = vertexRegion[static_cast<std::size_t>(v)];
-        if (vr < 0 || out[t] < vr) vr = out[t];
-      }
-    }
-    for (std::size_t t = 0; t < out.size(); ++t) {
-      if (out[t] >= 0) continue;
-      int best = -1;
-      for (int v : input.triangles[t]) {
-        const int vr = vertexRegion[static_cast<std::size_t>(v)];
-        if (vr >= 0 && (best < 0 || vr < best)) best = vr;
-      }
-      if (best >= 0) {
-        out[t] = best;
-        changed = true;
-      }
-    }
-  }
-  for (std::size_t t = 0; t < out.size(); ++t) {
-    if (out[t] >= 0) continue;
-    const Vec3 c = input.triangleCentroid(static_cast<int>(t));
-    double bestD = std::numeric_limits<double>::infinity();
-    int best = 0;
-    for (std::size_t k = 0; k < originalTriangle.size(); ++k) {
-      const double d = (input.triangleCentroid(originalTriangle[k]) - c).squaredNorm();
-      if (d < bestD) {
-        bestD = d;
-        best = region[k];
-      }
-    }
-    out[t] = best;
-  }
-  return out;
-}
-
-// One line when the mesh's coordinates are outside what the pipeline can compute with: any
-// |coordinate| > 1e100 (squared distances overflow) or a largest bounding-box side < 1e-100
-// (squared distances underflow); "" otherwise.
-std::string checkCoordinateRange(const TriangleMesh& mesh, const std::string& path) {
-  double maxAbs = 0.0;
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vec3& v : mesh.vertices) {
-    maxAbs = std::max(maxAbs, v.cwiseAbs().maxCoeff());
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  char buf[256];
-  if (maxAbs > 1e100) {
-    std::snprintf(buf, sizeof buf,
-                  "%s: coordinates up to %.3g are too large to compute with (limit 1e100); "
-                  "rescale the mesh (e.g. to metres)",
-                  path.c_str(), maxAbs);
-    return buf;
-  }
-  const double extent = mesh.vertices.empty() ? 0.0 : (hi - lo).maxCoeff();
-  if (extent < 1e-100) {
-    std::snprintf(buf, sizeof buf,
-                  "%s: mesh is too small (largest bounding-box side %.3g, limit 1e-100) for the "
-                  "distance-field grid; rescale the mesh",
-                  path.c_str(), extent);
-    return buf;
-  }
-  return "";
 }
 
 }  // namespace
@@ -288,27 +206,16 @@ int runApproximate(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const ExtraOutputs extra{gltfPath, mjcfPath, density};
 
-  progress("reading " + meshPath);
-  Result<TriangleMesh> input = io::readMesh(meshPath);
-  if (!input.ok()) {
-    std::fprintf(stderr, "%s\n", input.error().c_str());
-    return kExitFailure;
-  }
-  // Coordinates whose squares overflow / underflow double make every distance meaningless.
-  if (const std::string e = checkCoordinateRange(*input, meshPath); !e.empty()) {
-    std::fprintf(stderr, "%s\n", e.c_str());
-    return kExitFailure;
-  }
-  progress("validating " + std::to_string(input->numTriangles()) + " triangles");
   io::PrepareMeshOptions prep;
   prep.allowOpen = allowOpen;
   prep.fixOrientation = !strict;  // --strict: refuse instead of re-orienting
-  Result<io::PreparedMesh> prepared = io::prepareMesh(*input, meshPath, prep);
-  if (!prepared.ok()) {
-    std::fprintf(stderr, "%s\n", prepared.error().c_str());
+  Result<scenes::MeshInput> mesh = scenes::readMeshInput(meshPath, prep, progress);
+  if (!mesh.ok()) {
+    std::fprintf(stderr, "%s\n", mesh.error().c_str());
     return kExitFailure;
   }
-  for (const std::string& w : prepared->warnings) progress("warning: " + w);
+  const TriangleMesh* input = &mesh->input;
+  const io::PreparedMesh* prepared = &mesh->prepared;
   if (!editsPath.empty())
     return runApproximateEdits(
         meshPath, *input, *prepared, editsPath, outPath, extra,
@@ -388,53 +295,11 @@ int runApproximate(int argc, char** argv) {
     return kExitFailure;
   }
 
-  io::ApproximationFile file;
-  file.sourcePath = meshPath;
-  file.sourceTriangles = input->numTriangles();
-  file.sourceVertices = input->numVertices();
-  file.ssvs = res->ssvs;
-  file.triangleRegion = mapToInput(*input, prepared->originalTriangle, res->triangleRegion);
-  file.error = res->error;
-  file.medialAxis = res->medialAxis;
+  const io::ApproximationFile file = scenes::approximationFile(*mesh, *res, opt, level);
+  const nlohmann::json& st = file.stats;
   int counts[kSSVKindCount] = {0, 0, 0};
   for (const SSV& s : res->ssvs) ++counts[static_cast<int>(kindOf(s))];
   const double diag = res->error.bboxDiagonal > 0.0 ? res->error.bboxDiagonal : 1.0;
-  nlohmann::json& st = file.stats;
-  st["method"] = approx::methodName(opt.method);
-  st["decomposition"] = res->decomposition;
-  if (res->planarFraction >= 0.0) st["planar_fraction"] = res->planarFraction;
-  st["triangles"] = input->numTriangles();
-  st["triangles_used"] = prepared->mesh.numTriangles();
-  st["vertices"] = input->numVertices();
-  st["ssvs"] = res->ssvs.size();
-  st["ssv_types"] = {{"point", counts[0]}, {"line", counts[1]}, {"rectangle", counts[2]}};
-  st["epsilon"] = res->error.epsilon;
-  st["epsilon1"] = res->error.epsilon1;
-  st["epsilon2"] = res->error.epsilon2;
-  st["hausdorff"] = res->error.hausdorff;
-  st["bbox_diagonal"] = res->error.bboxDiagonal;
-  st["epsilon_over_diag"] = res->error.epsilon / diag;
-  st["epsilon1_over_diag"] = res->error.epsilon1 / diag;
-  st["epsilon2_over_diag"] = res->error.epsilon2 / diag;
-  st["hausdorff_over_diag"] = res->error.hausdorff / diag;
-  if (res->error.iou) st["iou"] = *res->error.iou;
-  if (const auto& u = res->error.unionError) {
-    st["union_epsilon"] = u->epsilon;
-    st["union_epsilon_over_diag"] = u->epsilon / diag;
-    st["union_mesh_to_ssv_over_diag"] = u->meshToSsv / diag;
-    st["union_ssv_to_mesh_over_diag"] = u->ssvToMesh / diag;
-    st["union_hausdorff_over_diag"] = u->hausdorff / diag;
-  }
-  st["samples_per_ssv"] = opt.error.samplesPerSSV;
-  st["similarity_ratio"] = opt.fit.similarityRatio;
-  if (opt.method == approx::RegionMethod::kKMeans) st["clusters"] = opt.clusters;
-  if (opt.method == approx::RegionMethod::kMedial || opt.method == approx::RegionMethod::kAuto) {
-    st["level"] = level;
-    st["grid"] = opt.medial.grid;
-    st["separation_angle"] = opt.medial.separationAngleDeg;
-    if (opt.medial.maxSSVs > 0) st["max_ssvs"] = opt.medial.maxSSVs;
-  }
-  st["warnings"] = prepared->warnings;
 
   std::string bulletBytes;  // built before any file is written: no partial output
   if (!bulletPath.empty()) {

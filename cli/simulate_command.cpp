@@ -123,44 +123,7 @@ int runSimulate(int argc, char** argv) {
     if (!quiet) std::fprintf(stderr, "simulate: wrote %s (%zu frames)\n", replay.c_str(), r.sampleTimes.size());
   }
   if (json) {
-    nlohmann::json j;
-    j["scene"] = scene->name;
-    j["collision"] = sim::collisionModeName(*mode);
-    j["hz"] = hz;
-    j["seconds"] = seconds;
-    j["bodies"] = scene->bodies.size();
-    j["triangles"] = scene->totalTriangles();
-    j["ssvs"] = scene->totalSSVs();
-    j["steps"] = r.steps;
-    j["solver_iterations"] = iterations > 0 ? iterations : sim::WorldOptions().solverIterations;
-    if (ro.mode == sim::CollisionMode::kSsv) {
-      j["contact_reduction"] = !allContacts;
-      j["contact_cache"] = !noCache;
-      j["hit_margin"] = ro.marginForHits;
-    }
-    j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95},
-                        {"p99", r.msP99}, {"max", r.msMax}};
-    j["cpu_ms_per_step"] = r.cpuMsMean;
-    j["sleeping_bodies"] = r.sleepingBodiesEnd;
-    j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
-    j["max_penetration"] = r.maxPenetration;
-    j["penetration_at_end"] = r.penetrationAtEnd;
-    j["kinetic_energy_end"] = r.kineticEnergyEnd;
-    j["nan_detected"] = r.nanDetected;
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.stateHash));
-    j["state_hash"] = hash;
-    if (scene->stack) {
-      j["top_height_start"] = r.topHeightStart;
-      j["top_height_end"] = r.topHeightEnd;
-      j["max_tilt_deg"] = r.maxTiltDeg;
-      j["standing"] = r.standing;
-    }
-    if (!scene->walls.empty()) j["all_inside"] = r.allInside;
-    if (samples) {
-      j["samples"] = {{"t", r.sampleTimes}, {"top_height", r.sampleTopHeight},
-                      {"penetration", r.samplePenetration}};
-    }
+    const nlohmann::json j = scenes::runMetricsJson(*scene, ro, r, samples);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s/%s: %lld steps, %.3f ms/step (median %.3f), max penetration %.3g m, KE %.3g J%s\n",

@@ -155,6 +155,11 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     std::fprintf(stderr, "\n");
   };
   if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
+  auto keepGoing = [&](const char* stage, double fraction) {
+    return !options.onProgress || options.onProgress(stage, fraction);
+  };
+  const auto cancelled = [] { return Result<ApproximateResult>::failure(kCancelled); };
+  if (!keepGoing("regions", 0.0)) return cancelled();
 
   std::vector<int> labels;
   int regionCount = 0;
@@ -216,6 +221,10 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
       MedialSegmentationOptions mo = options.medial;
       mo.progress = mo.progress || options.progress;
       mo.stage = MedialStage::kFull;
+      if (options.onProgress)  // the medial segmentation is the first 60 % of the run
+        mo.onProgress = [&](const std::string& stage, double f) {
+          return options.onProgress(stage, 0.6 * f);
+        };
       Result<MedialSegmentationResult> seg = segmentMedial(mesh, mo);
       if (!seg.ok()) return Result<ApproximateResult>::failure(seg.error());
       labels = seg->segmentation.triangleRegion;
@@ -257,6 +266,7 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     balls[std::size_t(p.region)].radii.push_back(p.radius);
   }
   progress("fitting %d region(s)", regionCount);
+  if (!keepGoing("fitting", 0.6)) return cancelled();
   // Regions are fitted in parallel; every fit is a pure function of its inputs, so the output
   // does not depend on the thread count.
   res.fits.resize(static_cast<std::size_t>(regionCount));
@@ -307,6 +317,7 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     if (res.planarFraction >= options.machined.minPlanarFraction) {
       progress("machined part (planar fraction %.2f): scoring candidate decompositions",
                res.planarFraction);
+      if (!keepGoing("machined candidates", 0.7)) return cancelled();
       chooseMachined(mesh, options, &res);
       progress("kept %s: %d SSVs", res.decomposition.c_str(), int(res.ssvs.size()));
     } else {
@@ -314,11 +325,14 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     }
   } else if (options.method == RegionMethod::kSlabs) {
     progress("scoring slab stacks");
+    if (!keepGoing("machined candidates", 0.7)) return cancelled();
     chooseMachined(mesh, options, &res);
   }
   progress("error (%d samples per SSV)", options.error.samplesPerSSV);
+  if (!keepGoing("error", 0.85)) return cancelled();
   res.error = computeError(mesh, res.ssvs, res.triangleRegion, options.error);
   progress("done");
+  if (!keepGoing("done", 1.0)) return cancelled();
   res.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return res;
 }

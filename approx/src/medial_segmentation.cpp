@@ -78,6 +78,11 @@ MedialSegmentationOptions medialPreset(SegmentationLevel level) {
 
 namespace {
 
+// The options' progress callback: false when it cancels the call.
+bool keepGoing(const MedialSegmentationOptions& options, const char* stage, double fraction) {
+  return !options.onProgress || options.onProgress(stage, fraction);
+}
+
 // Progress on stderr only (with elapsed wall time; never written to any output file).
 void say(bool on, const char* fmt, ...) {
   if (!on) return;
@@ -471,12 +476,14 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
   DistanceFieldOptions fo;
   fo.grid = options.grid;
   fo.threads = options.threads;
+  if (!keepGoing(options, "distance field", 0.0)) return R::failure(kCancelled);
   say(talk, "distance field: grid %d", options.grid);
   const DistanceField field = computeDistanceField(mesh, fo);
   res.interiorCells = field.interiorCount();
   say(talk, "distance field: %dx%dx%d cells, %d interior", field.grid.nx, field.grid.ny,
       field.grid.nz, res.interiorCells);
 
+  if (!keepGoing(options, "medial axis", 0.4)) return R::failure(kCancelled);
   MedialAxisOptions mo;
   mo.separationAngleDeg = options.separationAngleDeg;
   mo.threads = options.threads;
@@ -496,6 +503,7 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
     return res;
   }
 
+  if (!keepGoing(options, "region growing", 0.6)) return R::failure(kCancelled);
   std::vector<int> labels;
   if (M == 0) {
     say(talk, "no medial points (mesh too thin for the grid): one region per component");
@@ -507,6 +515,7 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
     res.grownRegions = grown.grownCount;
     res.mergedRegions = grown.regionCount;
     say(talk, "region growing: %d regions, %d after merging", grown.grownCount, grown.regionCount);
+    if (!keepGoing(options, "triangle mapping", 0.7)) return R::failure(kCancelled);
     res.triangleMedial = mapTrianglesToMedial(mesh, field, ma);
     if (!cutClass.empty()) remapTrianglesByCuts(options.preGrowthCuts, ma, cutClass, &res.triangleMedial);
     say(talk, "mapped %d triangles to medial points", mesh.numTriangles());
@@ -518,6 +527,7 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
     res.mappedRegions =
         cleanSurfaceRegions(mesh, labels, options.minRegionArea, options.smoothingPasses);
     say(talk, "mapping: %d surface regions", res.mappedRegions);
+    if (!keepGoing(options, "merging", 0.8)) return R::failure(kCancelled);
     const int cap = options.maxSSVs > 0 ? options.maxSSVs : options.levelMaxSSVs;
     if ((cap > 0 && res.mappedRegions > cap) || options.mergeByError) {
       const double increase =

@@ -15,6 +15,8 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
   libcgal-demo python3 python3-matplotlib
   clang libclang-rt-14-dev libmujoco-dev
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
+  python3-setuptools python3-pip python3-venv
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

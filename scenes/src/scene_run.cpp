@@ -92,6 +92,9 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
       penSinceSample = 0.0;
       ++nextSample;
     }
+    if (options.onProgress &&
+        !options.onProgress("step", static_cast<double>(s) / static_cast<double>(steps)))
+      return Result<RunResult>::failure(approx::kCancelled);
     if (options.progress) {
       const int percent = static_cast<int>(100 * s / std::max<std::int64_t>(1, steps));
       if (percent / 10 != lastPercent / 10) {
@@ -135,6 +138,50 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
     r.msMax = sorted.back();
   }
   return r;
+}
+
+nlohmann::json runMetricsJson(const Scene& scene, const RunOptions& options, const RunResult& r,
+                              bool samples) {
+  nlohmann::json j;
+  j["scene"] = scene.name;
+  j["collision"] = sim::collisionModeName(options.mode);
+  j["hz"] = options.hz;
+  j["seconds"] = options.seconds;
+  j["bodies"] = scene.bodies.size();
+  j["triangles"] = scene.totalTriangles();
+  j["ssvs"] = scene.totalSSVs();
+  j["steps"] = r.steps;
+  j["solver_iterations"] =
+      options.solverIterations > 0 ? options.solverIterations : sim::WorldOptions().solverIterations;
+  if (options.mode == sim::CollisionMode::kSsv) {
+    j["contact_reduction"] = options.reduceContacts;
+    j["contact_cache"] = options.contactCache;
+    j["hit_margin"] = options.marginForHits;
+  }
+  j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95},
+                      {"p99", r.msP99}, {"max", r.msMax}};
+  j["cpu_ms_per_step"] = r.cpuMsMean;
+  j["sleeping_bodies"] = r.sleepingBodiesEnd;
+  j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
+  j["max_penetration"] = r.maxPenetration;
+  j["penetration_at_end"] = r.penetrationAtEnd;
+  j["kinetic_energy_end"] = r.kineticEnergyEnd;
+  j["nan_detected"] = r.nanDetected;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.stateHash));
+  j["state_hash"] = hash;
+  if (scene.stack) {
+    j["top_height_start"] = r.topHeightStart;
+    j["top_height_end"] = r.topHeightEnd;
+    j["max_tilt_deg"] = r.maxTiltDeg;
+    j["standing"] = r.standing;
+  }
+  if (!scene.walls.empty()) j["all_inside"] = r.allInside;
+  if (samples) {
+    j["samples"] = {{"t", r.sampleTimes}, {"top_height", r.sampleTopHeight},
+                    {"penetration", r.samplePenetration}};
+  }
+  return j;
 }
 
 }  // namespace ssv::scenes

@@ -52,6 +52,10 @@ struct ApproximateOptions {
   ErrorOptions error;
   MachinedOptions machined;  ///< kAuto and kSlabs
   bool progress = false;  ///< print stage progress on stderr
+  /// Called between stages (and between the medial segmentation's stages) with the stage's
+  /// name and the fraction of the run done, in [0, 1]; returning false cancels the run
+  /// (approximate fails with kCancelled). Empty: none.
+  ProgressCallback onProgress;
 };
 
 struct ApproximateResult {

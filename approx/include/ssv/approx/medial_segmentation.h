@@ -6,6 +6,7 @@
 /// medial points duplicated as §5.3 asks) → optional reduction to at most N regions.
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,13 @@
 #include "ssv/geometry/triangle_mesh.h"
 
 namespace ssv::approx {
+
+/// Progress of a long call: (stage, fraction of the call done in [0, 1]) → false to cancel it.
+using ProgressCallback = std::function<bool(const std::string& stage, double fraction)>;
+
+/// The one-line error of a call its ProgressCallback cancelled.
+inline constexpr const char* kCancelled = "cancelled";
+
 
 /// Parameter presets (Fig. 10 shows three levels of tightness).
 enum class SegmentationLevel { kTight, kBalanced, kCoarse };
@@ -67,6 +75,9 @@ struct MedialSegmentationOptions {
   int threads = 0;
   /// Print stage progress on stderr.
   bool progress = false;
+  /// Called between stages with the stage's name and the fraction of segmentMedial done, in
+  /// [0, 1]; returning false cancels (segmentMedial fails with kCancelled). Empty: none.
+  ProgressCallback onProgress;
   /// Hybrid segmentation (§5.3), cuts made BEFORE growing: empty, or one label per triangle
   /// (the regions of the cuts). Medial neighbours on different sides are not adjacent while
   /// growing and triangles map only to medial points of their side (separateMedialByCuts,

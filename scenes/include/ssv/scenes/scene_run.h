@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "ssv/approx/medial_segmentation.h"
 #include "ssv/geometry/result.h"
 #include "ssv/scenes/scene.h"
 
@@ -22,6 +25,9 @@ struct RunOptions {
   bool contactCache = true;    ///< ssv mode: false sets WorldOptions::contacts.cacheTolerance = 0
   bool marginForHits = false;  ///< ssv mode: WorldOptions::contacts.marginForHits
   int threads = 0;             ///< ssv mode: WorldOptions::threads (0 = all cores; same results)
+  /// Called after every step with ("step", fraction of the steps done); returning false
+  /// cancels the run (runScene fails with approx::kCancelled). Empty: none.
+  approx::ProgressCallback onProgress;
 };
 
 struct RunResult {
@@ -52,5 +58,10 @@ struct RunResult {
 /// Builds the world (buildWorld) and runs ⌈seconds · hz⌉ steps. Fails when the world cannot
 /// be built (e.g. a failed decomposition in hull mode).
 Result<RunResult> runScene(const Scene& scene, const RunOptions& options);
+
+/// The metrics object `ssv simulate --json` prints for a run of `scene` with `options`
+/// (`samples`: also the per-sample times, top heights and penetrations).
+nlohmann::json runMetricsJson(const Scene& scene, const RunOptions& options, const RunResult& run,
+                              bool samples);
 
 }  // namespace ssv::scenes
