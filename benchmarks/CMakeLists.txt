@@ -16,6 +16,12 @@ if(SSV_BENCH_SOURCES)
   if(TARGET ssv_scenes)
     target_link_libraries(ssv_bench PRIVATE ssv::scenes)
   endif()
+  # batch_distance_bench.cpp: the batched queries of the Python module (python/).
+  if(TARGET ssv_python_queries)
+    target_link_libraries(ssv_bench PRIVATE ssv::python_queries)
+  else()
+    set_source_files_properties(batch_distance_bench.cpp PROPERTIES HEADER_FILE_ONLY ON)
+  endif()
 endif()
 
 # ssv_option_search: seeded random search over the medial pipeline's options on one mesh

@@ -95,3 +95,21 @@ if(Python3_Interpreter_FOUND)
                    --ssv $<TARGET_FILE:ssv> --seeds 1 --collision ssv --seconds 0.5)
   set_tests_properties(stack_check_script PROPERTIES LABELS cli TIMEOUT 300)
 endif()
+
+# The Python package (python/, tests/python/*.py with Debian's pytest) and its examples
+# (examples/python/), against this build: PYTHONPATH=<build>/python, SSV_EXE = the CLI.
+if(TARGET ssv_python)
+  set(_ssv_py_env "PYTHONPATH=${SSV_PYTHON_DIR}" "SSV_EXE=$<TARGET_FILE:ssv>")
+  add_test(NAME python_tests
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT "${_ssv_py_env}")
+  foreach(_ex approximate_and_plot planner_distance)
+    add_test(NAME python_example_${_ex}
+             COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${_ex}.py
+                     --out ${PROJECT_BINARY_DIR}/examples_python
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_example_${_ex} PROPERTIES LABELS python TIMEOUT 300
+                         ENVIRONMENT "${_ssv_py_env}")
+  endforeach()
+endif()

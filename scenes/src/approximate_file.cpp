@@ -10,7 +10,7 @@
 namespace ssv::scenes {
 
 std::vector<int> regionsOfInput(const TriangleMesh& input, const std::vector<int>& originalTriangle,
-                            const std::vector<int>& region) {
+                                const std::vector<int>& region) {
   std::vector<int> out(input.triangles.size(), -1);
   for (std::size_t k = 0; k < originalTriangle.size(); ++k) {
     out[static_cast<std::size_t>(originalTriangle[k])] = region[k];
@@ -151,7 +151,8 @@ io::ApproximationFile approximationFile(const MeshInput& mesh,
   st["samples_per_ssv"] = options.error.samplesPerSSV;
   st["similarity_ratio"] = options.fit.similarityRatio;
   if (options.method == approx::RegionMethod::kKMeans) st["clusters"] = options.clusters;
-  if (options.method == approx::RegionMethod::kMedial || options.method == approx::RegionMethod::kAuto) {
+  if (options.method == approx::RegionMethod::kMedial ||
+      options.method == approx::RegionMethod::kAuto) {
     st["level"] = level;
     st["grid"] = options.medial.grid;
     st["separation_angle"] = options.medial.separationAngleDeg;

@@ -17,8 +17,8 @@ namespace ssv::scenes {
 
 /// A mesh as read from a file and as prepared for the approximation.
 struct MeshInput {
-  std::string path;        ///< as given (the document's "source"; used in messages)
-  TriangleMesh input;      ///< as read
+  std::string path;           ///< as given (the document's "source"; used in messages)
+  TriangleMesh input;         ///< as read
   io::PreparedMesh prepared;  ///< validated, oriented, degenerate triangles dropped
 };
 

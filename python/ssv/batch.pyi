@@ -1,0 +1,6 @@
+from typing import Any, Optional
+
+def approximate_one(mesh_path: str, out_path: str, options: dict[str, Any]) -> dict[str, Any]: ...
+def approximate_folder(
+    src: str, dst: str, client: Optional[Any] = None, jobs: Optional[int] = None, **options: Any
+) -> list[dict[str, Any]]: ...
