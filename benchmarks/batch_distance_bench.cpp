@@ -49,7 +49,8 @@ std::vector<ssv::Transform> randomPoses(int n, std::uint64_t seed) {
 constexpr int kSsvs = 12;  // per set: a typical approximation
 constexpr int kPoses = 4096;
 
-// One thread: the batched call; counters give SSV pairs per second on one core.
+// One thread: the batched call; the counter is SSV pairs per second of this thread's CPU time
+// (per core, also on a machine shared with other processes).
 void BM_BatchDistanceOneCore(benchmark::State& state) {
   const auto a = mixedSet(kSsvs, 1), b = mixedSet(kSsvs, 2);
   const auto poses = randomPoses(kPoses, 3);
@@ -61,7 +62,7 @@ void BM_BatchDistanceOneCore(benchmark::State& state) {
   state.counters["pairs_per_second_per_core"] = benchmark::Counter(
       double(state.iterations()) * kPoses * kSsvs * kSsvs, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_BatchDistanceOneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BatchDistanceOneCore)->Unit(benchmark::kMillisecond);
 
 // The scalar call per pair (transforming B's SSV every time), for comparison.
 void BM_BatchDistanceScalarCall(benchmark::State& state) {
@@ -77,6 +78,6 @@ void BM_BatchDistanceScalarCall(benchmark::State& state) {
   state.counters["pairs_per_second_per_core"] = benchmark::Counter(
       double(state.iterations()) * kPoses * kSsvs * kSsvs, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_BatchDistanceScalarCall)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BatchDistanceScalarCall)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -7,6 +7,12 @@ add_library(ssv::python_queries ALIAS ssv_python_queries)
 target_include_directories(ssv_python_queries PUBLIC include)
 target_link_libraries(ssv_python_queries PUBLIC ssv::geometry PRIVATE TBB::tbb)
 
+# Not in the sanitizer / fuzzer builds: Debian's python3 cannot load an ASan-instrumented module
+# (the Release build's ctest runs the Python tests).
+if(SSV_SANITIZE OR SSV_BUILD_FUZZERS)
+  message(STATUS "ssv Python module: not built with SSV_SANITIZE / SSV_BUILD_FUZZERS")
+  return()
+endif()
 # Debian's python3 (never a pyenv build on PATH), its pybind11 and NumPy.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)

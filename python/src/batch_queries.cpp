@@ -53,7 +53,7 @@ SetDistance setDistance(const std::vector<SSV>& a, const std::vector<SSV>& b,
     const SSV bj = transformed(b[j], bInA);
     const double rb = radiusOf(bj);
     for (std::size_t i = 0; i < a.size(); ++i) {
-      const CoreDistance c = coreDistance(a[i], bj, Transform::identity());
+      const CoreDistance c = coreDistance(a[i], bj);
       const double d = c.distance - radiusOf(a[i]) - rb;
       if (d < best.distance) {
         best.distance = d;

@@ -151,15 +151,18 @@ nlohmann::json runMetricsJson(const Scene& scene, const RunOptions& options, con
   j["triangles"] = scene.totalTriangles();
   j["ssvs"] = scene.totalSSVs();
   j["steps"] = r.steps;
-  j["solver_iterations"] =
-      options.solverIterations > 0 ? options.solverIterations : sim::WorldOptions().solverIterations;
+  j["solver_iterations"] = options.solverIterations > 0 ? options.solverIterations
+                                                        : sim::WorldOptions().solverIterations;
   if (options.mode == sim::CollisionMode::kSsv) {
     j["contact_reduction"] = options.reduceContacts;
     j["contact_cache"] = options.contactCache;
     j["hit_margin"] = options.marginForHits;
   }
-  j["ms_per_step"] = {{"mean", r.msMean}, {"median", r.msMedian}, {"p95", r.msP95},
-                      {"p99", r.msP99}, {"max", r.msMax}};
+  j["ms_per_step"] = {{"mean", r.msMean},
+                      {"median", r.msMedian},
+                      {"p95", r.msP95},
+                      {"p99", r.msP99},
+                      {"max", r.msMax}};
   j["cpu_ms_per_step"] = r.cpuMsMean;
   j["sleeping_bodies"] = r.sleepingBodiesEnd;
   j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
@@ -178,7 +181,8 @@ nlohmann::json runMetricsJson(const Scene& scene, const RunOptions& options, con
   }
   if (!scene.walls.empty()) j["all_inside"] = r.allInside;
   if (samples) {
-    j["samples"] = {{"t", r.sampleTimes}, {"top_height", r.sampleTopHeight},
+    j["samples"] = {{"t", r.sampleTimes},
+                    {"top_height", r.sampleTopHeight},
                     {"penetration", r.samplePenetration}};
   }
   return j;

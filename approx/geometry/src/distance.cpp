@@ -304,7 +304,10 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
 }
 
 CoreDistance coreDistance(const SSV& a, const SSV& b, const Transform& bInA) {
-  const SSV bb = transformed(b, bInA);
+  return coreDistance(a, transformed(b, bInA));
+}
+
+CoreDistance coreDistance(const SSV& a, const SSV& bb) {
   CoreDistance r;
   const SSVKind ka = kindOf(a), kb = kindOf(bb);
   auto pt = [](const SSV& s) { return std::get<PointSSV>(s).center; };

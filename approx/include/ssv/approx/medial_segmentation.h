@@ -26,7 +26,6 @@ using ProgressCallback = std::function<bool(const std::string& stage, double fra
 /// The one-line error of a call its ProgressCallback cancelled.
 inline constexpr const char* kCancelled = "cancelled";
 
-
 /// Parameter presets (Fig. 10 shows three levels of tightness).
 enum class SegmentationLevel { kTight, kBalanced, kCoarse };
 

@@ -21,8 +21,8 @@ struct SetDistance {
   int ssvA = -1, ssvB = -1;     ///< indices of the closest pair
 };
 
-/// The closest pair of `a` and `b` placed by `bInA` (B's frame into A's), every SSV pair
-/// evaluated with ssv::coreDistance. Both sets must be non-empty.
+/// The closest pair of `a` and `b` placed by `bInA` (B's frame into A's): B's SSVs moved once,
+/// then every SSV pair evaluated with ssv::coreDistance. Both sets must be non-empty.
 SetDistance setDistance(const std::vector<SSV>& a, const std::vector<SSV>& b,
                         const Transform& bInA);
 

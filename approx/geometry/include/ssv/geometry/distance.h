@@ -22,6 +22,9 @@ struct CoreDistance {
 /// Closest points of the two cores (`bInA` maps B's local frame into A's).
 CoreDistance coreDistance(const SSV& a, const SSV& b, const Transform& bInA);
 
+/// Closest points of the two cores, both given in the same frame.
+CoreDistance coreDistance(const SSV& a, const SSV& b);
+
 /// Signed SSV distance: core distance − r_a − r_b (negative = penetration depth).
 double ssvDistance(const SSV& a, const SSV& b, const Transform& bInA);
 
