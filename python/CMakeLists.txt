@@ -26,6 +26,7 @@ if(NOT pybind11_FOUND OR NOT Python_FOUND OR NOT TARGET ssv_scenes)
 endif()
 
 set(SSV_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "importable folder of the package")
+set(SSV_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the python3 the module is for")
 pybind11_add_module(ssv_python_module MODULE src/module.cpp src/glue.cpp
                     src/approximation_bindings.cpp src/approximation_class.cpp
                     src/query_bindings.cpp src/simulate_bindings.cpp)

@@ -101,12 +101,12 @@ endif()
 if(TARGET ssv_python)
   set(_ssv_py_env "PYTHONPATH=${SSV_PYTHON_DIR}" "SSV_EXE=$<TARGET_FILE:ssv>")
   add_test(NAME python_tests
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+           COMMAND ${SSV_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT "${_ssv_py_env}")
   foreach(_ex approximate_and_plot planner_distance)
     add_test(NAME python_example_${_ex}
-             COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${_ex}.py
+             COMMAND ${SSV_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${_ex}.py
                      --out ${PROJECT_BINARY_DIR}/examples_python
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python_example_${_ex} PROPERTIES LABELS python TIMEOUT 300
