@@ -25,6 +25,7 @@
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mesh_validate.h"
 #include "ssv/io/ssv_json.h"
+#include "ssv/scenes/approximate_file.h"
 #include "ssv/sim/bullet/file_export.h"
 
 namespace ssv::cli {
@@ -58,89 +59,6 @@ Result<std::vector<int>> readLabels(const std::string& path) {
     labels.push_back(static_cast<int>(v));
   }
   return labels;
-}
-
-// Region of every INPUT triangle: kept triangles get their region; triangles prepareMesh
-// dropped (degenerate) take the region of a neighbour through shared vertices (smallest
-// region among the neighbours, repeated until stable), and isolated ones that of the nearest
-// kept triangle by centroid.
-std::vector<int> mapToInput(const TriangleMesh& input, const std::vector<int>& originalTriangle,
-                            const std::vector<int>& region) {
-  std::vector<int> out(input.triangles.size(), -1);
-  for (std::size_t k = 0; k < originalTriangle.size(); ++k) {
-    out[static_cast<std::size_t>(originalTriangle[k])] = region[k];
-  }
-  bool missing = false;
-  for (int r : out) missing |= r < 0;
-  if (!missing) return out;
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::vector<int> vertexRegion(input.vertices.size(), -1);
-    for (std::size_t t = 0; t < out.size(); ++t) {
-      if (out[t] < 0) continue;
-      for (int v : input.triangles[t]) {
-        int& vr = vertexRegion[static_cast<std::size_t>(v)];
-        if (vr < 0 || out[t] < vr) vr = out[t];
-      }
-    }
-    for (std::size_t t = 0; t < out.size(); ++t) {
-      if (out[t] >= 0) continue;
-      int best = -1;
-      for (int v : input.triangles[t]) {
-        const int vr = vertexRegion[static_cast<std::size_t>(v)];
-        if (vr >= 0 && (best < 0 || vr < best)) best = vr;
-      }
-      if (best >= 0) {
-        out[t] = best;
-        changed = true;
-      }
-    }
-  }
-  for (std::size_t t = 0; t < out.size(); ++t) {
-    if (out[t] >= 0) continue;
-    const Vec3 c = input.triangleCentroid(static_cast<int>(t));
-    double bestD = std::numeric_limits<double>::infinity();
-    int best = 0;
-    for (std::size_t k = 0; k < originalTriangle.size(); ++k) {
-      const double d = (input.triangleCentroid(originalTriangle[k]) - c).squaredNorm();
-      if (d < bestD) {
-        bestD = d;
-        best = region[k];
-      }
-    }
-    out[t] = best;
-  }
-  return out;
-}
-
-// One line when the mesh's coordinates are outside what the pipeline can compute with: any
-// |coordinate| > 1e100 (squared distances overflow) or a largest bounding-box side < 1e-100
-// (squared distances underflow); "" otherwise.
-std::string checkCoordinateRange(const TriangleMesh& mesh, const std::string& path) {
-  double maxAbs = 0.0;
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vec3& v : mesh.vertices) {
-    maxAbs = std::max(maxAbs, v.cwiseAbs().maxCoeff());
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  char buf[256];
-  if (maxAbs > 1e100) {
-    std::snprintf(buf, sizeof buf,
-                  "%s: coordinates up to %.3g are too large to compute with (limit 1e100); "
-                  "rescale the mesh (e.g. to metres)",
-                  path.c_str(), maxAbs);
-    return buf;
-  }
-  const double extent = mesh.vertices.empty() ? 0.0 : (hi - lo).maxCoeff();
-  if (extent < 1e-100) {
-    std::snprintf(buf, sizeof buf,
-                  "%s: mesh is too small (largest bounding-box side %.3g, limit 1e-100) for the "
-                  "distance-field grid; rescale the mesh",
-                  path.c_str(), extent);
-    return buf;
-  }
-  return "";
 }
 
 }  // namespace
@@ -293,35 +211,19 @@ int resolveMethodOptions(ApproximateRequest& r) {
 using Progress = std::function<void(const std::string&)>;
 
 /// The input mesh as read and as prepared for the pipeline.
-struct LoadedMesh {
-  TriangleMesh input;
-  io::PreparedMesh prepared;
-};
+using LoadedMesh = scenes::MeshInput;
 
 /// Reads, range-checks and prepares r.meshPath (prints the one-line error on failure).
 std::optional<LoadedMesh> loadMesh(const ApproximateRequest& r, const Progress& progress) {
-  progress("reading " + r.meshPath);
-  Result<TriangleMesh> input = io::readMesh(r.meshPath);
-  if (!input.ok()) {
-    std::fprintf(stderr, "%s\n", input.error().c_str());
-    return std::nullopt;
-  }
-  // Coordinates whose squares overflow / underflow double make every distance meaningless.
-  if (const std::string e = checkCoordinateRange(*input, r.meshPath); !e.empty()) {
-    std::fprintf(stderr, "%s\n", e.c_str());
-    return std::nullopt;
-  }
-  progress("validating " + std::to_string(input->numTriangles()) + " triangles");
   io::PrepareMeshOptions prep;
   prep.allowOpen = r.allowOpen;
   prep.fixOrientation = !r.strict;  // --strict: refuse instead of re-orienting
-  Result<io::PreparedMesh> prepared = io::prepareMesh(*input, r.meshPath, prep);
-  if (!prepared.ok()) {
-    std::fprintf(stderr, "%s\n", prepared.error().c_str());
+  Result<LoadedMesh> mesh = scenes::readMeshInput(r.meshPath, prep, progress);
+  if (!mesh.ok()) {
+    std::fprintf(stderr, "%s\n", mesh.error().c_str());
     return std::nullopt;
   }
-  for (const std::string& w : prepared->warnings) progress("warning: " + w);
-  return LoadedMesh{std::move(*input), std::move(*prepared)};
+  return std::move(*mesh);
 }
 
 /// `--stage medial`: the simplified medial axis only, written in the .ssv.json layout without
@@ -400,52 +302,6 @@ std::array<int, kSSVKindCount> kindCounts(const std::vector<SSV>& ssvs) {
   std::array<int, kSSVKindCount> counts{};
   for (const SSV& s : ssvs) ++counts[static_cast<std::size_t>(kindOf(s))];
   return counts;
-}
-
-/// The "stats" object of the .ssv.json (and of --json): method, mesh sizes, SSV counts, the
-/// errors absolute and over the bounding-box diagonal, the options that shaped the result.
-nlohmann::json approximationStats(const ApproximateRequest& r, const LoadedMesh& mesh,
-                                  const approx::ApproximateResult& res) {
-  const approx::ApproximateOptions& opt = r.opt;
-  const std::array<int, kSSVKindCount> counts = kindCounts(res.ssvs);
-  const double diag = res.error.bboxDiagonal > 0.0 ? res.error.bboxDiagonal : 1.0;
-  nlohmann::json st;
-  st["method"] = approx::methodName(opt.method);
-  st["decomposition"] = res.decomposition;
-  if (res.planarFraction >= 0.0) st["planar_fraction"] = res.planarFraction;
-  st["triangles"] = mesh.input.numTriangles();
-  st["triangles_used"] = mesh.prepared.mesh.numTriangles();
-  st["vertices"] = mesh.input.numVertices();
-  st["ssvs"] = res.ssvs.size();
-  st["ssv_types"] = {{"point", counts[0]}, {"line", counts[1]}, {"rectangle", counts[2]}};
-  st["epsilon"] = res.error.epsilon;
-  st["epsilon1"] = res.error.epsilon1;
-  st["epsilon2"] = res.error.epsilon2;
-  st["hausdorff"] = res.error.hausdorff;
-  st["bbox_diagonal"] = res.error.bboxDiagonal;
-  st["epsilon_over_diag"] = res.error.epsilon / diag;
-  st["epsilon1_over_diag"] = res.error.epsilon1 / diag;
-  st["epsilon2_over_diag"] = res.error.epsilon2 / diag;
-  st["hausdorff_over_diag"] = res.error.hausdorff / diag;
-  if (res.error.iou) st["iou"] = *res.error.iou;
-  if (const auto& u = res.error.unionError) {
-    st["union_epsilon"] = u->epsilon;
-    st["union_epsilon_over_diag"] = u->epsilon / diag;
-    st["union_mesh_to_ssv_over_diag"] = u->meshToSsv / diag;
-    st["union_ssv_to_mesh_over_diag"] = u->ssvToMesh / diag;
-    st["union_hausdorff_over_diag"] = u->hausdorff / diag;
-  }
-  st["samples_per_ssv"] = opt.error.samplesPerSSV;
-  st["similarity_ratio"] = opt.fit.similarityRatio;
-  if (opt.method == approx::RegionMethod::kKMeans) st["clusters"] = opt.clusters;
-  if (opt.method == approx::RegionMethod::kMedial || opt.method == approx::RegionMethod::kAuto) {
-    st["level"] = r.level;
-    st["grid"] = opt.medial.grid;
-    st["separation_angle"] = opt.medial.separationAngleDeg;
-    if (opt.medial.maxSSVs > 0) st["max_ssvs"] = opt.medial.maxSSVs;
-  }
-  st["warnings"] = mesh.prepared.warnings;
-  return st;
 }
 
 /// Writes the .ssv.json, the optional --gltf / --mjcf (writeApproximationOutputs) and --bullet
@@ -542,16 +398,7 @@ int approximateOneMesh(ApproximateRequest& r) {
     std::fprintf(stderr, "%s: %s\n", r.meshPath.c_str(), res.error().c_str());
     return kExitFailure;
   }
-  io::ApproximationFile file;
-  file.sourcePath = r.meshPath;
-  file.sourceTriangles = mesh->input.numTriangles();
-  file.sourceVertices = mesh->input.numVertices();
-  file.ssvs = res->ssvs;
-  file.triangleRegion =
-      mapToInput(mesh->input, mesh->prepared.originalTriangle, res->triangleRegion);
-  file.error = res->error;
-  file.medialAxis = res->medialAxis;
-  file.stats = approximationStats(r, *mesh, *res);
+  const io::ApproximationFile file = scenes::approximationFile(*mesh, *res, r.opt, r.level);
   if (!writeOutputs(r, *mesh, file, res->ssvs, progress)) return kExitFailure;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -145,59 +145,11 @@ bool writeReplay(const SimulateRequest& q, const scenes::Scene& scene, const sce
   return true;
 }
 
-/// --json: the run's metrics as one JSON object (docs/commands.md lists the keys).
-nlohmann::json metricsJson(const SimulateRequest& q, const scenes::Scene& scene,
-                           const scenes::RunOptions& ro, const scenes::RunResult& r) {
-  nlohmann::json j;
-  j["scene"] = scene.name;
-  j["collision"] = sim::collisionModeName(ro.mode);
-  j["hz"] = q.hz;
-  j["seconds"] = q.seconds;
-  j["bodies"] = scene.bodies.size();
-  j["triangles"] = scene.totalTriangles();
-  j["ssvs"] = scene.totalSSVs();
-  j["steps"] = r.steps;
-  j["solver_iterations"] = q.iterations > 0 ? q.iterations : sim::WorldOptions().solverIterations;
-  if (ro.mode == sim::CollisionMode::kSsv) {
-    j["contact_reduction"] = !q.allContacts;
-    j["contact_cache"] = !q.noCache;
-    j["hit_margin"] = ro.marginForHits;
-  }
-  j["ms_per_step"] = {{"mean", r.msMean},
-                      {"median", r.msMedian},
-                      {"p95", r.msP95},
-                      {"p99", r.msP99},
-                      {"max", r.msMax}};
-  j["cpu_ms_per_step"] = r.cpuMsMean;
-  j["sleeping_bodies"] = r.sleepingBodiesEnd;
-  j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
-  j["max_penetration"] = r.maxPenetration;
-  j["penetration_at_end"] = r.penetrationAtEnd;
-  j["kinetic_energy_end"] = r.kineticEnergyEnd;
-  j["nan_detected"] = r.nanDetected;
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.stateHash));
-  j["state_hash"] = hash;
-  if (scene.stack) {
-    j["top_height_start"] = r.topHeightStart;
-    j["top_height_end"] = r.topHeightEnd;
-    j["max_tilt_deg"] = r.maxTiltDeg;
-    j["standing"] = r.standing;
-  }
-  if (!scene.walls.empty()) j["all_inside"] = r.allInside;
-  if (q.samples) {
-    j["samples"] = {{"t", r.sampleTimes},
-                    {"top_height", r.sampleTopHeight},
-                    {"penetration", r.samplePenetration}};
-  }
-  return j;
-}
-
 /// The run's result on stdout: --json's object, or one line (and the stack's line).
 void printMetrics(const SimulateRequest& q, const scenes::Scene& scene,
                   const scenes::RunOptions& ro, const scenes::RunResult& r) {
   if (q.json) {
-    std::printf("%s\n", metricsJson(q, scene, ro, r).dump(2).c_str());
+    std::printf("%s\n", scenes::runMetricsJson(scene, ro, r, q.samples).dump(2).c_str());
     return;
   }
   std::printf(

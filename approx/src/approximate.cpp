@@ -99,6 +99,10 @@ Result<Regions> medialRegions(const TriangleMesh& mesh, const ApproximateOptions
   MedialSegmentationOptions mo = options.medial;
   mo.progress = mo.progress || options.progress;
   mo.stage = MedialStage::kFull;
+  if (options.onProgress)  // the medial segmentation is the first 60 % of the run
+    mo.onProgress = [&](const std::string& stage, double f) {
+      return options.onProgress(stage, 0.6 * f);
+    };
   Result<MedialSegmentationResult> seg = segmentMedial(mesh, mo);
   if (!seg.ok()) return Result<Regions>::failure(seg.error());
   Regions r;
@@ -237,6 +241,11 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   const auto start = std::chrono::steady_clock::now();
   const StageLog log(options.progress);
   if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
+  const auto keepGoing = [&](const char* stage, double fraction) {
+    return !options.onProgress || options.onProgress(stage, fraction);
+  };
+  const auto cancelled = [] { return Result<ApproximateResult>::failure(kCancelled); };
+  if (!keepGoing("regions", 0.0)) return cancelled();
   Result<Regions> regions = segmentRegions(mesh, options, log);
   if (!regions) return Result<ApproximateResult>::failure(regions.error());
   ApproximateResult res;
@@ -247,6 +256,7 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   if (options.method == RegionMethod::kKMeans && fit.forceKind < 0)
     fit.forceKind = static_cast<int>(SSVKind::kLine);
   log("fitting %d region(s)", regions->count);
+  if (!keepGoing("fitting", 0.6)) return cancelled();
   const bool medialThreads =
       options.method == RegionMethod::kMedial || options.method == RegionMethod::kAuto;
   res.fits = fitAllRegions(mesh, *regions, fit, medialThreads ? options.medial.threads : 0);
@@ -257,6 +267,7 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     if (res.planarFraction >= options.autoMethod.minPlanarFraction) {
       log("machined part (planar fraction %.2f): scoring candidate decompositions",
           res.planarFraction);
+      if (!keepGoing("machined candidates", 0.7)) return cancelled();
       runAutoStage(mesh, options, &res);
       log("kept %s: %d SSVs", res.decomposition.c_str(), int(res.ssvs.size()));
     } else {
@@ -264,11 +275,14 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     }
   } else if (options.method == RegionMethod::kSlabs) {
     log("scoring slab stacks");
+    if (!keepGoing("machined candidates", 0.7)) return cancelled();
     runAutoStage(mesh, options, &res);
   }
   log("error (%d samples per SSV)", options.error.samplesPerSSV);
+  if (!keepGoing("error", 0.85)) return cancelled();
   res.error = computeError(mesh, res.ssvs, res.triangleRegion, options.error);
   log("done");
+  if (!keepGoing("done", 1.0)) return cancelled();
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <limits>
 #include <map>
+#include <optional>
 #include <numbers>
 #include <queue>
 #include <set>
@@ -78,6 +79,11 @@ MedialSegmentationOptions medialPreset(SegmentationLevel level) {
 
 namespace {
 
+// The options' progress callback: false when it cancels the call.
+bool keepGoing(const MedialSegmentationOptions& options, const char* stage, double fraction) {
+  return !options.onProgress || options.onProgress(stage, fraction);
+}
+
 // Progress on stderr only (with elapsed wall time; never written to any output file).
 void logStage(bool on, const char* fmt, ...) {
   if (!on) return;
@@ -101,8 +107,9 @@ namespace {
 /// The surface regions of a non-empty medial axis: region growing (§4.2), each triangle to its
 /// medial point (res.triangleMedial, remapped by `cutClass` when cuts come first), the surface
 /// clean-up and (with a cap or mergeByError) the merging by the fits; compacted labels, one per
-/// triangle. `medialGrown` receives the grown region of every medial point.
-std::vector<int> surfaceRegions(const TriangleMesh& mesh, const DistanceField& field,
+/// triangle (nullopt when the progress callback cancels). `medialGrown` receives the grown
+/// region of every medial point.
+std::optional<std::vector<int>> surfaceRegions(const TriangleMesh& mesh, const DistanceField& field,
                                 const std::vector<int>& cutClass,
                                 const MedialSegmentationOptions& options, double diag,
                                 MedialSegmentationResult& res, std::vector<int>& medialGrown) {
@@ -114,6 +121,7 @@ std::vector<int> surfaceRegions(const TriangleMesh& mesh, const DistanceField& f
   res.mergedRegions = grown.regionCount;
   logStage(talk, "region growing: %d regions, %d after merging", grown.grownCount,
            grown.regionCount);
+  if (!keepGoing(options, "triangle mapping", 0.7)) return std::nullopt;
   res.triangleMedial = mapTrianglesToMedial(mesh, field, ma);
   if (!cutClass.empty())
     remapTrianglesByCuts(options.preGrowthCuts, ma, cutClass, &res.triangleMedial);
@@ -125,6 +133,7 @@ std::vector<int> surfaceRegions(const TriangleMesh& mesh, const DistanceField& f
   res.mappedRegions =
       cleanSurfaceRegions(mesh, labels, options.minRegionArea, options.smoothingPasses);
   logStage(talk, "mapping: %d surface regions", res.mappedRegions);
+  if (!keepGoing(options, "merging", 0.8)) return std::nullopt;
   const int cap = options.maxSSVs > 0 ? options.maxSSVs : options.levelMaxSSVs;
   if ((cap > 0 && res.mappedRegions > cap) || options.mergeByError) {
     const double increase =
@@ -226,12 +235,14 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
   DistanceFieldOptions fo;
   fo.grid = options.grid;
   fo.threads = options.threads;
+  if (!keepGoing(options, "distance field", 0.0)) return R::failure(kCancelled);
   logStage(talk, "distance field: grid %d", options.grid);
   const DistanceField field = computeDistanceField(mesh, fo);
   res.interiorCells = field.interiorCount();
   logStage(talk, "distance field: %dx%dx%d cells, %d interior", field.grid.nx, field.grid.ny,
            field.grid.nz, res.interiorCells);
 
+  if (!keepGoing(options, "medial axis", 0.4)) return R::failure(kCancelled);
   MedialAxisOptions mo;
   mo.separationAngleDeg = options.separationAngleDeg;
   mo.threads = options.threads;
@@ -251,6 +262,7 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
     return res;
   }
 
+  if (!keepGoing(options, "region growing", 0.6)) return R::failure(kCancelled);
   std::vector<int> labels;
   if (M == 0) {
     logStage(talk, "no medial points (mesh too thin for the grid): one region per component");
@@ -259,7 +271,10 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
     res.triangleMedial.assign(mesh.triangles.size(), -1);
   } else {
     std::vector<int> medialGrown;
-    labels = surfaceRegions(mesh, field, cutClass, options, diag, res, medialGrown);
+    std::optional<std::vector<int>> surface =
+        surfaceRegions(mesh, field, cutClass, options, diag, res, medialGrown);
+    if (!surface) return R::failure(kCancelled);
+    labels = std::move(*surface);
     const std::vector<std::map<int, int>> owned = labelMedialPoints(labels, medialGrown, res);
     duplicateSharedMedialPoints(ma, owned, res.medialRegion, seg);
   }
