@@ -213,31 +213,6 @@ TEST(WriteGltf, Errors) {
   EXPECT_NE(s.error().find("cannot write"), std::string::npos);
 }
 
-TEST(RssHullMesh, ClosedOutwardOnTheSurfaceAndCloseInVolume) {
-  for (const auto& [sx, sz, r] : {std::tuple{2.0, 1.0, 0.2}, std::tuple{0.5, 3.0, 1.0}, std::tuple{1.0, 1.0, 0.01}}) {
-    for (int rings : {2, 4, 8}) {
-      for (int steps : {1, 2, 6}) {
-        const TriangleMesh h = rssHullMesh(sx, sz, r, rings, steps);
-        EXPECT_EQ(h.numVertices(), 8 + 4 * (rings - 1) * (steps + 1));
-        const MeshReport rep = analyzeMesh(h);
-        EXPECT_TRUE(rep.closed() && rep.manifold() && rep.oriented()) << rings << " " << steps;
-        EXPECT_EQ(rep.genus, 0);
-        EXPECT_EQ(rep.degenerateTriangles, 0);
-        // every vertex is at distance r from the rectangle
-        for (const Vec3& v : h.vertices) {
-          const Vec3 q(std::clamp(v.x(), -sx / 2, sx / 2), 0.0, std::clamp(v.z(), -sz / 2, sz / 2));
-          EXPECT_NEAR((v - q).norm(), r, 1e-12);
-        }
-        // inscribed: volume below the exact RSS volume, and close to it for fine meshes
-        const double exact = sx * sz * 2 * r + M_PI * r * r * (sx + sz) + 4.0 / 3.0 * M_PI * r * r * r;
-        EXPECT_LT(rep.volume, exact);
-        EXPECT_GT(rep.volume, (rings >= 8 && steps >= 6 ? 0.97 : rings >= 4 && steps >= 2 ? 0.85 : 0.5) * exact);
-      }
-    }
-  }
-}
-
-
 Vec3 vec3(const json& a) { return Vec3(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); }
 
 TEST(WriteGltf, MotionCarriesTheMassPropertiesOfTheMesh) {

@@ -6,30 +6,16 @@
 #include <numbers>
 #include <utility>
 
+#include "ring_stitching.h"
 #include "ssv/geometry/assert.h"
+#include "ssv/geometry/ssv_mesh.h"
 
 namespace ssv {
 namespace {
 
-/// Appends the band between two rings of equal length (closed loops, index lists) to `out`.
-/// Consecutive equal indices in a ring mark a collapsed ring (a pole or a corner); the
-/// triangles that would be degenerate are skipped. Orientation: `lo` below `hi` as seen with the
-/// ring running counter-clockwise about the outward normal's "up" gives outward triangles.
-void stitchRings(const std::vector<int>& lo, const std::vector<int>& hi, TriangleMesh& out) {
-  SSV_ASSERT(lo.size() == hi.size());
-  const std::size_t n = lo.size();
-  for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t j1 = (j + 1) % n;
-    const int a0 = lo[j], a1 = lo[j1], b0 = hi[j], b1 = hi[j1];
-    if (a0 != a1) out.triangles.push_back({a0, a1, b1});
-    if (b0 != b1) out.triangles.push_back({a0, b1, b0});
-  }
-}
-
-int addVertex(TriangleMesh& m, const Vec3& p) {
-  m.vertices.push_back(p);
-  return m.numVertices() - 1;
-}
+using mesh_detail::addVertex;
+using mesh_detail::piecesFor;
+using mesh_detail::stitchRings;
 
 /// Rigid transform taking the Z axis to the direction of b − a and the origin to a.
 Transform axisFrame(const Vec3& a, const Vec3& b) {
@@ -40,11 +26,6 @@ Transform axisFrame(const Vec3& a, const Vec3& b) {
   }
   xf.p = a;
   return xf;
-}
-
-/// Number of pieces for a length `length` at target spacing `step` (≥ 1).
-int piecesFor(double length, double step) {
-  return std::max(1, static_cast<int>(std::lround(length / step)));
 }
 
 }  // namespace
@@ -177,162 +158,11 @@ TriangleMesh makeBox(const Vec3& center, const Vec3& halfExtents) {
   return m;
 }
 
-namespace {
-
-/// makeRoundedSlab's mesh under construction: the flat-face grids g(i, j) at z = ±r
-/// (i = 0..nx, j = 0..ny) and the rings of the rounded sides. The ring layout, counter-clockwise
-/// seen from +z, starting at corner (+,−): arc (+,−) θ∈[−π/2,0], edge x=+ (y up), arc (+,+)
-/// θ∈[0,π/2], edge y=+ (x down), arc (−,+) θ∈[π/2,π], edge x=− (y down), arc (−,−) θ∈[π,3π/2],
-/// edge y=− (x up). A ring of offset ρ has for each slot its position; the face boundary
-/// collapses each arc to its corner. `boundary(g)` is the collapsed ring on grid g.
-class RoundedSlabMesher {
- public:
-  RoundedSlabMesher(double sx, double sy, double radius, int segments)
-      : sx_(sx), sy_(sy), q_(std::max(1, segments / 4)), hx_(0.5 * sx), hy_(0.5 * sy) {
-    const double step = radius * 0.5 * kPi / q_;  // arc length of one step
-    nx_ = piecesFor(sx, step);
-    ny_ = piecesFor(sy, step);
-  }
-
-  int quarterSteps() const { return q_; }
-  TriangleMesh& mesh() { return m; }
-
-  /// A flat-face grid at height z (new vertices, row by row).
-  std::vector<int> grid(double z) {
-    const int nx = nx_, ny = ny_;
-    const double sx = sx_, sy = sy_, hx = hx_, hy = hy_;
-    std::vector<int> g((nx + 1) * (ny + 1));
-    for (int j = 0; j <= ny; ++j) {
-      for (int i = 0; i <= nx; ++i) {
-        const double x = i == nx ? hx : -hx + sx * i / nx;
-        const double y = j == ny ? hy : -hy + sy * j / ny;
-        g[j * (nx + 1) + i] = addVertex(m, Vec3(x, y, z));
-      }
-    }
-    return g;
-  }
-
-  /// The collapsed ring on grid g: each arc collapsed to its corner.
-  std::vector<int> boundary(const std::vector<int>& g) const {
-    const int nx = nx_, ny = ny_, q = q_;
-    std::vector<int> ring;
-    const int ci[4] = {nx, nx, 0, 0}, cj[4] = {0, ny, ny, 0};
-    for (int c = 0; c < 4; ++c) {
-      for (int k = 0; k <= q; ++k) ring.push_back(at(g, ci[c], cj[c]));
-      switch (c) {
-        case 0:
-          for (int j = 1; j < ny; ++j) ring.push_back(at(g, nx, j));
-          break;
-        case 1:
-          for (int i = nx - 1; i >= 1; --i) ring.push_back(at(g, i, ny));
-          break;
-        case 2:
-          for (int j = ny - 1; j >= 1; --j) ring.push_back(at(g, 0, j));
-          break;
-        case 3:
-          for (int i = 1; i < nx; ++i) ring.push_back(at(g, i, 0));
-          break;
-      }
-    }
-    return ring;
-  }
-
-  /// A ring of offset ρ at height z (new vertices).
-  std::vector<int> offsetRing(double rho, double z) {
-    const int nx = nx_, ny = ny_, q = q_;
-    const double sx = sx_, sy = sy_, hx = hx_, hy = hy_;
-    const double cx[4] = {hx, hx, -hx, -hx}, cy[4] = {-hy, hy, hy, -hy};
-    const double theta0[4] = {-0.5 * kPi, 0.0, 0.5 * kPi, kPi};
-    std::vector<int> ring;
-    for (int c = 0; c < 4; ++c) {
-      for (int k = 0; k <= q; ++k) {
-        const double th = theta0[c] + 0.5 * kPi * k / q;
-        // Exact axis-aligned directions at the arc ends keep edge points on the planes.
-        double ct = std::cos(th), st = std::sin(th);
-        if (k == 0 || k == q) {
-          ct = std::round(ct);
-          st = std::round(st);
-        }
-        ring.push_back(addVertex(m, Vec3(cx[c] + rho * ct, cy[c] + rho * st, z)));
-      }
-      switch (c) {
-        case 0:
-          for (int j = 1; j < ny; ++j)
-            ring.push_back(addVertex(m, Vec3(hx + rho, -hy + sy * j / ny, z)));
-          break;
-        case 1:
-          for (int i = nx - 1; i >= 1; --i)
-            ring.push_back(addVertex(m, Vec3(-hx + sx * i / nx, hy + rho, z)));
-          break;
-        case 2:
-          for (int j = ny - 1; j >= 1; --j)
-            ring.push_back(addVertex(m, Vec3(-hx - rho, -hy + sy * j / ny, z)));
-          break;
-        case 3:
-          for (int i = 1; i < nx; ++i)
-            ring.push_back(addVertex(m, Vec3(-hx + sx * i / nx, -hy - rho, z)));
-          break;
-      }
-    }
-    return ring;
-  }
-
-  /// The two flat faces' triangles: bottom (normal −z) and top (normal +z).
-  void flatFaces(const std::vector<int>& bottom, const std::vector<int>& top) {
-    const int nx = nx_, ny = ny_;
-    // Bottom face (normal −z): grid quads wound clockwise seen from +z.
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const int a = at(bottom, i, j), b = at(bottom, i + 1, j), c = at(bottom, i + 1, j + 1),
-                  d = at(bottom, i, j + 1);
-        m.triangles.push_back({a, c, b});
-        m.triangles.push_back({a, d, c});
-      }
-    }
-    // Top face (normal +z).
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const int a = at(top, i, j), b = at(top, i + 1, j), c = at(top, i + 1, j + 1),
-                  d = at(top, i, j + 1);
-        m.triangles.push_back({a, b, c});
-        m.triangles.push_back({a, c, d});
-      }
-    }
-  }
-
- private:
-  int at(const std::vector<int>& g, int i, int j) const { return g[j * (nx_ + 1) + i]; }
-
-  double sx_, sy_;
-  int q_;  // steps per quarter arc
-  double hx_, hy_;
-  int nx_ = 0, ny_ = 0;
-  TriangleMesh m;
-};
-
-}  // namespace
-
 TriangleMesh makeRoundedSlab(double sx, double sy, double radius, int segments) {
   SSV_ASSERT(sx > 0.0 && sy > 0.0 && radius > 0.0 && segments >= 4);
-  RoundedSlabMesher slab(sx, sy, radius, segments);
-  const std::vector<int> bottom = slab.grid(-radius);
-  const std::vector<int> top = slab.grid(radius);
-  slab.flatFaces(bottom, top);
-  TriangleMesh& m = slab.mesh();
-  const int q = slab.quarterSteps();
-  // Rounded sides: latitude α_k = −π/2 + kπ/(2q), k = 1..2q−1, between the two face boundaries.
-  std::vector<int> prev = slab.boundary(bottom);
-  for (int k = 1; k < 2 * q; ++k) {
-    const double alpha = -0.5 * kPi + kPi * k / (2 * q);
-    const bool equator = k == q;
-    const double rho = equator ? radius : radius * std::cos(alpha);
-    const double z = equator ? 0.0 : radius * std::sin(alpha);
-    std::vector<int> ring = slab.offsetRing(rho, z);
-    stitchRings(prev, ring, m);
-    prev = std::move(ring);
-  }
-  stitchRings(prev, slab.boundary(top), m);
-  return std::move(m);
+  const RectSSV slab{Vec3(-0.5 * sx, -0.5 * sy, 0.0), sx * Vec3::UnitX(), sy * Vec3::UnitY(),
+                     radius};
+  return meshSSVSurface(slab, {SSVMeshLayout::kWatertight, segments}).mesh;
 }
 
 TriangleMesh makeDumbbell(double sphereRadius, double rodRadius, double rodLength, int segments) {

@@ -30,6 +30,7 @@
 
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/mesh_primitives.h"
+#include "ssv/geometry/ssv_mesh.h"
 #include "ssv/io/atomic_file.h"
 
 namespace ssv::io {
@@ -63,60 +64,16 @@ Mat3 frameWithY(const Vec3& dir) {
 
 }  // namespace
 
-/// Four quarter-sphere grids (one per corner) joined by strips (the half-cylinder sides) and the
-/// two flat rectangles; vertices lie on the RSS surface (the hull is inscribed).
-TriangleMesh rssHullMesh(double sizeX, double sizeZ, double radius, int rings, int steps) {
-  SSV_ASSERT(rings >= 2 && steps >= 1);
-  const double hx = 0.5 * sizeX, hz = 0.5 * sizeZ, r = radius;
-  TriangleMesh m;
-  // Built with the rectangle in the xy plane and normal +z, then mapped (x, y, z) -> (x, z, -y).
-  const double sx[4] = {hx, -hx, -hx, hx}, sy[4] = {hz, hz, -hz, -hz};
-  auto add = [&](const Vec3& p) {
-    m.vertices.push_back(Vec3(p.x(), p.z(), -p.y()));
-    return m.numVertices() - 1;
-  };
-  int top[4], bottom[4];
-  std::vector<int> grid[4];  // (rings - 1) x (steps + 1), row-major
-  for (int q = 0; q < 4; ++q) {
-    const Vec3 c(sx[q], sy[q], 0.0);
-    top[q] = add(c + Vec3(0, 0, r));
-    bottom[q] = add(c - Vec3(0, 0, r));
-    for (int i = 1; i < rings; ++i) {
-      const double th = M_PI * i / rings;
-      for (int j = 0; j <= steps; ++j) {
-        const double ph = 0.5 * M_PI * (q + static_cast<double>(j) / steps);
-        grid[q].push_back(add(c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th))));
-      }
-    }
-  }
-  auto V = [&](int q, int i, int j) {
-    if (i == 0) return top[q];
-    if (i == rings) return bottom[q];
-    return grid[q][static_cast<size_t>((i - 1) * (steps + 1) + j)];
-  };
-  auto quad = [&](int a, int b, int c, int d) {  // a (i,j) b (i+1,j) c (i+1,j+1) d (i,j+1)
-    if (b != c) m.triangles.push_back({a, b, c});
-    if (a != d) m.triangles.push_back({a, c, d});
-  };
-  for (int q = 0; q < 4; ++q) {
-    const int q2 = (q + 1) % 4;
-    for (int i = 0; i < rings; ++i) {
-      for (int j = 0; j < steps; ++j) quad(V(q, i, j), V(q, i + 1, j), V(q, i + 1, j + 1), V(q, i, j + 1));
-      // side strip to the next corner
-      const int a = V(q, i, steps), b = V(q, i + 1, steps), c = V(q2, i + 1, 0), d = V(q2, i, 0);
-      m.triangles.push_back({a, b, c});
-      m.triangles.push_back({a, c, d});
-    }
-  }
-  // The mapping (x, y, z) -> (x, z, -y) is a rotation, so orientation is preserved.
-  m.triangles.push_back({top[0], top[1], top[2]});
-  m.triangles.push_back({top[0], top[2], top[3]});
-  m.triangles.push_back({bottom[0], bottom[2], bottom[1]});
-  m.triangles.push_back({bottom[0], bottom[3], bottom[2]});
-  return m;
-}
-
 namespace {
+
+/// The convex-hull fallback mesh of an RSS in its collider node's frame: the rectangle
+/// sizeX × sizeZ centred at the origin in the XZ plane (normal +Y) swept by `radius`; closed,
+/// outward-oriented, vertices on the RSS surface, 8 + 4·5·4 vertices.
+TriangleMesh slabHullMesh(double sizeX, double sizeZ, double radius) {
+  const RectSSV inNodeFrame{Vec3(-0.5 * sizeX, 0.0, 0.5 * sizeZ), Vec3(sizeX, 0.0, 0.0),
+                            Vec3(0.0, 0.0, -sizeZ), radius};
+  return meshSSVSurface(inNodeFrame, {SSVMeshLayout::kConvexHull, 12, 3}).mesh;
+}
 
 class GlbBuilder {
  public:
@@ -295,7 +252,7 @@ struct OutputFrame {
 };
 
 /// How one SSV becomes a glTF collider: a sphere, a capsule along the node's Y, or a rounded
-/// slab (sizeX × sizeZ in the node's XZ plane) given as the convex hull of rssHullMesh.
+/// slab (sizeX × sizeZ in the node's XZ plane) given as the convex hull of slabHullMesh.
 struct ColliderPlacement {
   enum Shape { kSphere, kCapsule, kSlab } shape = kSphere;
   Vec3 center = Vec3::Zero();  ///< output frame
@@ -379,7 +336,7 @@ void addCollider(GlbBuilder& glb, int bodyIndex, tinygltf::Node cn, const std::s
   } else {
     glb.use("SSV_rect_swept_sphere");
     glb.use("KHR_node_visibility");
-    const TriangleMesh hull = rssHullMesh(sizeX, sizeZ, r, 6, 3);
+    const TriangleMesh hull = slabHullMesh(sizeX, sizeZ, r);
     tinygltf::Node hn;
     hn.name = cname + ".hull";
     hn.mesh = glb.addMesh(cname + ".hull", hull.vertices, hull.triangles, false);

@@ -17,8 +17,8 @@ struct ShadedMesh {
 };
 
 /// The surface of `s` (sphere, capsule or rounded rectangle slab) with about `segments` steps
-/// around a full circle (≥ 8). Exact: every vertex lies on the SSV surface, normals are the
-/// analytic outward normals.
+/// around a full circle (≥ 8): meshSSVSurface's kShaded layout (ssv/geometry/ssv_mesh.h).
+/// Exact: every vertex lies on the SSV surface, normals are the analytic outward normals.
 ShadedMesh tessellateSSV(const SSV& s, int segments = 24);
 
 /// Area-weighted vertex normals of a triangle mesh (zero-area fans get +Y).

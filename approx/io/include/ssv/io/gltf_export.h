@@ -49,10 +49,4 @@ struct GltfBody {
 Status writeGltf(const std::string& path, const std::vector<GltfBody>& bodies,
                  const GltfExportOptions& options = {});
 
-/// The convex-hull fallback mesh of an RSS in its collider node's frame: the rectangle
-/// sizeX × sizeZ centred at the origin in the XZ plane (normal +Y) swept by `radius`; closed,
-/// outward-oriented, vertices on the RSS surface. `rings` latitude steps (≥ 2) and `steps`
-/// longitude steps per quarter (≥ 1); 8 + 4·(rings−1)·(steps+1) vertices.
-TriangleMesh rssHullMesh(double sizeX, double sizeZ, double radius, int rings = 6, int steps = 3);
-
 }  // namespace ssv::io
