@@ -434,6 +434,7 @@ nlohmann::json approximationStats(const ApproximateRequest& r, const LoadedMesh&
     st["union_mesh_to_ssv_over_diag"] = u->meshToSsv / diag;
     st["union_ssv_to_mesh_over_diag"] = u->ssvToMesh / diag;
     st["union_hausdorff_over_diag"] = u->hausdorff / diag;
+    st["union_samples"] = u->samples;
   }
   st["samples_per_ssv"] = opt.error.samplesPerSSV;
   st["similarity_ratio"] = opt.fit.similarityRatio;

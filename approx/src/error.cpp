@@ -91,8 +91,9 @@ double epsilon1(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
 /// What the surface samples of the SSVs measure.
 struct SampleSide {
   double epsilon2 = 0.0;   ///< eq. (4)
-  double hausdorff = 0.0;  ///< max distance of samples on ∂U to the mesh (0 without `bvh`)
-  double unionSum = 0.0;   ///< sum of the strided samples' distances on ∂U to the mesh
+  double hausdorff = 0.0;  ///< max distance of ε₂ samples on ∂U to the mesh (0 without `bvh`)
+  double unionSum = 0.0;   ///< Σ weight · distance to the mesh over the union samples on ∂U
+  double unionWeight = 0.0;  ///< Σ weight over the same samples (the area of ∂U they stand for)
   std::size_t unionCount = 0;
 };
 
@@ -108,10 +109,10 @@ struct SampleContext {
   double tol;  ///< onUnionSurface tolerance, mesh units
 };
 
-/// SSV j's `count` samples (seed `seed`): their nearest-region-vertex distances into `dist`;
-/// the farthest sample on ∂U from the mesh and the strided union sum into `out`.
-void sampleOneSsv(const SampleContext& c, std::size_t j, int count, std::uint64_t seed,
-                  std::vector<double>& dist, SampleSide& out) {
+/// SSV j's `count` ε₂ samples (seed `seed`): their nearest-region-vertex distances into `dist`;
+/// the farthest of them on ∂U from the mesh into out.hausdorff (with a `bvh`).
+void sampleEpsilon2(const SampleContext& c, std::size_t j, int count, std::uint64_t seed,
+                    std::vector<double>& dist, SampleSide& out) {
   const std::vector<SurfaceSample> samples = sampleSurfaceWithNormals(c.ssvs[j], count, seed);
   std::vector<Vec3> pts;
   const std::vector<int>& ids = c.verts.ofRegion[j];
@@ -121,59 +122,76 @@ void sampleOneSsv(const SampleContext& c, std::size_t j, int count, std::uint64_
   const detail::PointTree& tree = ids.empty() ? c.allTree : regionTree;
   dist.reserve(samples.size());
   int hint = -1;
-  double h = 0.0, unionSum = 0.0;
-  std::size_t unionCount = 0;
-  // The union mean uses every stride-th sample (at most unionSamplesPerSSV per SSV).
-  const std::size_t perSsv = std::size_t(std::max(1, c.options.unionSamplesPerSSV));
-  const std::size_t stride = static_cast<std::size_t>((samples.size() + perSsv - 1) / perSsv);
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Vec3& s = samples[i].point;
-    dist.push_back(tree.nearest(s));
-    const bool forUnion = c.options.computeUnion && i % std::max<std::size_t>(1, stride) == 0;
-    // Otherwise only the maximum is wanted: the distance to a vertex bounds the distance to
-    // the mesh, so a sample whose nearest vertex is closer than the running maximum cannot
-    // raise it (with room for rounding).
-    if (!c.bvh || (!forUnion && dist.back() * (1.0 + 1e-9) < h)) continue;
-    if (!onUnionSurface(c.ssvs, c.boxes, j, s, samples[i].normal, c.tol)) continue;
-    const ClosestHit hit = c.bvh->closest(s, hint);
+  double h = 0.0;
+  for (const SurfaceSample& sample : samples) {
+    dist.push_back(tree.nearest(sample.point));
+    // The distance to a vertex bounds the distance to the mesh, so a sample whose nearest
+    // vertex is closer than the running maximum cannot raise it (with room for rounding).
+    if (!c.bvh || dist.back() * (1.0 + 1e-9) < h) continue;
+    if (!onUnionSurface(c.ssvs, c.boxes, j, sample.point, sample.normal, c.tol)) continue;
+    const ClosestHit hit = c.bvh->closest(sample.point, hint);
     hint = hit.triangle;
-    const double d = std::sqrt(hit.distanceSquared);
-    h = std::max(h, d);
-    if (!forUnion) continue;
-    unionSum += d;
-    ++unionCount;
+    h = std::max(h, std::sqrt(hit.distanceSquared));
   }
   out.hausdorff = h;
-  out.unionSum = unionSum;
-  out.unionCount = unionCount;
 }
 
-/// ε₂ and the SSV → mesh half: samples split over the SSVs by area (at least minSamples each),
-/// seeds drawn in SSV order, the SSVs in parallel, the per-sample distances summed in SSV order
-/// afterwards (the result does not depend on the thread count).
+/// SSV j's `count` union samples (seed `seed`), each standing for `weight` of its area: the
+/// weighted sum of the distances to the mesh of those on ∂U into `out`.
+void sampleUnion(const SampleContext& c, std::size_t j, int count, std::uint64_t seed,
+                 double weight, SampleSide& out) {
+  int hint = -1;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const SurfaceSample& sample : sampleSurfaceWithNormals(c.ssvs[j], count, seed)) {
+    if (!onUnionSurface(c.ssvs, c.boxes, j, sample.point, sample.normal, c.tol)) continue;
+    const ClosestHit hit = c.bvh->closest(sample.point, hint);
+    hint = hit.triangle;
+    sum += std::sqrt(hit.distanceSquared);
+    ++n;
+  }
+  out.unionSum = weight * sum;
+  out.unionWeight = weight * static_cast<double>(n);
+  out.unionCount = n;
+}
+
+/// `total` samples split over the SSVs by area, at least `floor` each.
+std::vector<int> sampleCounts(double total, int floor, const std::vector<double>& area) {
+  double totalArea = 0.0;
+  for (double a : area) totalArea += a;
+  std::vector<int> counts(area.size(), std::max(1, floor));
+  if (totalArea <= 0.0) return counts;
+  for (std::size_t j = 0; j < area.size(); ++j)
+    counts[j] = std::max({1, floor, static_cast<int>(std::lround(total * area[j] / totalArea))});
+  return counts;
+}
+
+/// ε₂, the Hausdorff maximum of the SSV side and the SSV → mesh union mean. ε₂: samplesPerSSV
+/// · m samples split over the SSVs by area (at least minSamples each). The union mean: its own
+/// unionSamples samples split by area (at least one each), each weighted by its SSV's area over
+/// its count, so it is an area-uniform mean over ∂U. Seeds drawn in SSV order (the ε₂ seeds
+/// first), the SSVs in parallel, the sums taken in SSV order afterwards (the result does not
+/// depend on the thread count).
 SampleSide sampleSide(const SampleContext& c) {
   const std::size_t m = c.ssvs.size();
   std::vector<double> area(m);
-  double totalArea = 0.0;
-  for (std::size_t j = 0; j < m; ++j) {
-    area[j] = ssvSurfaceArea(c.ssvs[j]);
-    totalArea += area[j];
-  }
-  const double totalSamples =
-      static_cast<double>(std::max(1, c.options.samplesPerSSV)) * static_cast<double>(m);
-  std::vector<std::uint64_t> seeds(m);
+  for (std::size_t j = 0; j < m; ++j) area[j] = ssvSurfaceArea(c.ssvs[j]);
+  const double perSsv = static_cast<double>(std::max(1, c.options.samplesPerSSV));
+  const std::vector<int> counts = sampleCounts(perSsv * double(m), c.options.minSamples, area);
+  const std::vector<int> unionCounts =
+      sampleCounts(static_cast<double>(std::max(1, c.options.unionSamples)), 1, area);
+  std::vector<std::uint64_t> seeds(m), unionSeeds(m);
   std::uint64_t seedState = c.options.seed;
   for (std::size_t j = 0; j < m; ++j) seeds[j] = splitmix64(seedState);
+  for (std::size_t j = 0; j < m; ++j) unionSeeds[j] = splitmix64(seedState);
   std::vector<std::vector<double>> sampleDist(m);
   std::vector<SampleSide> of(m);
+  const bool withUnion = c.options.computeUnion && c.bvh;
   parallelRows(int(m), 0, [&](int jj) {
     const std::size_t j = static_cast<std::size_t>(jj);
-    int count = c.options.minSamples;
-    if (totalArea > 0.0) {
-      count = std::max(c.options.minSamples,
-                       static_cast<int>(std::lround(totalSamples * area[j] / totalArea)));
-    }
-    sampleOneSsv(c, j, std::max(1, count), seeds[j], sampleDist[j], of[j]);
+    sampleEpsilon2(c, j, counts[j], seeds[j], sampleDist[j], of[j]);
+    if (withUnion)
+      sampleUnion(c, j, unionCounts[j], unionSeeds[j], area[j] / double(unionCounts[j]), of[j]);
   });
   SampleSide out;
   double sum2 = 0.0;
@@ -183,6 +201,7 @@ SampleSide sampleSide(const SampleContext& c) {
     n2 += sampleDist[j].size();
     out.hausdorff = std::max(out.hausdorff, of[j].hausdorff);
     out.unionSum += of[j].unionSum;
+    out.unionWeight += of[j].unionWeight;
     out.unionCount += of[j].unionCount;
   }
   out.epsilon2 = n2 > 0 ? sum2 / static_cast<double>(n2) : 0.0;
@@ -262,8 +281,9 @@ ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>
     if (options.computeUnion) {
       UnionError u;
       u.meshToSsv = V > 0 ? fromMesh.vertexSum / V : 0.0;
-      u.ssvToMesh =
-          samples.unionCount > 0 ? samples.unionSum / static_cast<double>(samples.unionCount) : 0.0;
+      u.ssvToMesh = samples.unionWeight > 0.0 ? samples.unionSum / samples.unionWeight : 0.0;
+      u.samples = static_cast<std::int64_t>(samples.unionCount);
+      u.exposedArea = samples.unionWeight;
       u.epsilon = 0.5 * (u.meshToSsv + u.ssvToMesh);
       u.hausdorff = hausdorff;
       err.unionError = u;

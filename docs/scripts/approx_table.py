@@ -15,6 +15,13 @@ without it every *.off in --meshes is tried. Python 3 standard library only.
 Hausdorff/diag and the paper's eps/diag of each, and a median row. --set cad is the 13 CGAL
 machined parts of issue 21, --set organic the eight organic meshes it must not regress.
 
+--compare-errors [--set ...] [--before OLD/cli/ssv]: per mesh the default method's SSVs, its
+union eps/diag (area-uniform over the union's surface), the samples that mean is over, the paper's
+eps/diag (eq. 2), IoU and Hausdorff/diag, side by side, and a median row; with --before, an older
+build's union eps/diag and IoU on the same mesh as well (that build's own reading). --set
+holdout-organic / holdout-cad are closed CGAL meshes no issue names (for checks outside the
+tuned sets).
+
 --compare-kmeans (like the paper's Fig. 11): runs the medial method, then the k-means baseline
 (`--method kmeans --clusters <medial SSV count>`) on each mesh, both with --iou, and prints one
 table with the columns of both methods and a median row.
@@ -114,6 +121,9 @@ SETS = {
     "cad": ["cube-meshed", "anchor", "couplingdown", "cheese", "fandisk", "fandisk_large", "handle",
             "helmet", "pinion", "rotor", "rotor_small", "spool", "turbine"],
     "organic": ["armadillo", "bunny00", "dino", "homer", "elephant", "hand", "femur", "knot1"],
+    "holdout-organic": ["bear", "blobby", "cactus", "retinal", "triceratops", "bull", "camel",
+                        "cow", "elk"],
+    "holdout-cad": ["anchor_dense", "pinion_small"],
 }
 UNION_METHODS = (("auto", []), ("medial", ["--method", "medial"]), ("kmeans", None),
                  ("components", ["--method", "components"]))
@@ -170,6 +180,56 @@ def compare_union(args, extra, out_dir):
     return 1 if failures else 0
 
 
+def error_cells(j):
+    return "%d | %.3f %% | %d | %.3f %% | %.3f | %.1f %%" % (
+        j["ssvs"], 100.0 * j["union_epsilon_over_diag"], j.get("union_samples", 0),
+        100.0 * j["epsilon_over_diag"], j["iou"], 100.0 * j["union_hausdorff_over_diag"])
+
+
+def compare_errors(args, extra, out_dir):
+    """The default method's union error (area-true), the paper's eps and IoU side by side."""
+    if "--iou" not in extra:
+        extra = extra + ["--iou"]
+    names = args.files or [n + ".off" for n in SETS[args.set]]
+    before = ["before union ε/diag", "before IoU"] if args.before else []
+    cols = ["SSVs", "union ε/diag", "union samples", "paper ε/diag", "IoU", "Hausdorff/diag"]
+    print("| mesh | " + " | ".join(cols + before) + " | kept |")
+    print("|---|" + "---:|" * (len(cols) + len(before)) + "---|")
+    failures, rows = 0, []
+    for name in names:
+        path = name if os.path.sep in name else os.path.join(args.meshes, name)
+        stem = os.path.splitext(os.path.basename(name))[0]
+        j, err = run(args, path, os.path.join(out_dir, stem + ".ssv.json"), [], extra)
+        old = None
+        if j is not None and args.before:
+            old_args = argparse.Namespace(**dict(vars(args), ssv=args.before))
+            old, err = run(old_args, path, os.path.join(out_dir, stem + ".before.ssv.json"), [],
+                           extra)
+        if j is None or (args.before and old is None):
+            print("| %s | FAILED: %s |" % (stem, err))
+            failures += 1
+            continue
+        rows.append((j, old))
+        old_cells = (" | %.3f %% | %.3f" % (100.0 * old["union_epsilon_over_diag"], old["iou"])
+                     if old else "")
+        print("| %s | %s%s | %s |" % (stem, error_cells(j), old_cells, j.get("decomposition", "?")))
+        sys.stdout.flush()
+    if rows:
+        js = [r[0] for r in rows]
+        cells = "%g | **%.3f %%** | %g | %.3f %% | **%.3f** | %.1f %%" % (
+            median([j["ssvs"] for j in js]), 100.0 * median([j["union_epsilon_over_diag"] for j in js]),
+            median([j.get("union_samples", 0) for j in js]),
+            100.0 * median([j["epsilon_over_diag"] for j in js]), median([j["iou"] for j in js]),
+            100.0 * median([j["union_hausdorff_over_diag"] for j in js]))
+        if args.before:
+            olds = [r[1] for r in rows]
+            cells += " | %.3f %% | %.3f" % (
+                100.0 * median([o["union_epsilon_over_diag"] for o in olds]),
+                median([o["iou"] for o in olds]))
+        print("| **median** | %s | |" % cells)
+    return 1 if failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--ssv", default=find_ssv())
@@ -182,8 +242,12 @@ def main():
                     help="medial vs k-means at the same SSV count, one table with a median row")
     ap.add_argument("--compare-union", action="store_true",
                     help="auto vs medial vs k-means vs components by the union error (issue 21)")
+    ap.add_argument("--compare-errors", action="store_true",
+                    help="the default method's union eps, the paper's eps and IoU side by side")
+    ap.add_argument("--before", default=None,
+                    help="with --compare-errors: an older ssv build to compare with")
     ap.add_argument("--set", choices=sorted(SETS), default="cad",
-                    help="meshes of --compare-union when none are given (default cad)")
+                    help="meshes of --compare-union / --compare-errors when none are given (default cad)")
     ap.add_argument("--out-dir", default=None, help="keep the .ssv.json files here")
     ap.add_argument("--with-gltf", action="store_true", help="also write <out-dir>/<mesh>.glb")
     args, extra = ap.parse_known_args()
@@ -194,6 +258,8 @@ def main():
         return compare(args, extra, out_dir)
     if args.compare_union:
         return compare_union(args, extra, out_dir)
+    if args.compare_errors:
+        return compare_errors(args, extra, out_dir)
     iou = "--iou" in extra
     print("| mesh | triangles | SSVs | ε/diag | Hausdorff/diag |%s seconds |" % (" IoU |" if iou else ""))
     print("|---|---:|---:|---:|---:|%s---:|" % ("---:|" if iou else ""))

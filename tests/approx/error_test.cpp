@@ -132,7 +132,7 @@ TEST(UnionError, SphereSsvOnSphereMeshIsTessellationOnly) {
   const TriangleMesh mesh = makeIcosphere(Vec3::Zero(), R, 4);
   const std::vector<int> regions(mesh.triangles.size(), 0);
   ErrorOptions opt;
-  opt.samplesPerSSV = opt.unionSamplesPerSSV = 20000;
+  opt.samplesPerSSV = opt.unionSamples = 20000;
   const approx::ApproximationError e =
       computeError(mesh, {PointSSV{Vec3::Zero(), R}}, regions, opt);
   ASSERT_TRUE(e.unionError.has_value());
@@ -178,7 +178,7 @@ TEST(UnionError, RssInsideABoxIsHandComputed) {
   const std::vector<int> regions(box.triangles.size(), 0);
   const SSV rss = RectSSV{Vec3(-c, -c, 0), Vec3(2 * c, 0, 0), Vec3(0, 2 * c, 0), r};
   ErrorOptions opt;
-  opt.samplesPerSSV = opt.unionSamplesPerSSV = 400000;
+  opt.samplesPerSSV = opt.unionSamples = 400000;
   const approx::ApproximationError e = computeError(box, {rss}, regions, opt);
   ASSERT_TRUE(e.unionError.has_value());
   // The 8 box corners: distance √(0.2²·3) − r to the RSS.
@@ -205,6 +205,40 @@ TEST(UnionError, RssInsideABoxIsHandComputed) {
   const double expected = (cyl * cylMean + sph * sphMean) / (flat + cyl + sph);
   EXPECT_NEAR(e.unionError->ssvToMesh, expected, 0.01 * expected);
   EXPECT_NEAR(e.unionError->epsilon, 0.5 * (corner + expected), 0.01 * expected);
+}
+
+TEST(UnionError, SsvToMeshIsAnAreaMeanWhateverTheSampleBudget) {
+  // Two spheres far apart, each meshed and each covered by a sphere SSV a little larger: the
+  // big one 0.1 out everywhere, the small one 0.02. The area mean over the union's surface is
+  // the areas' weighted mean; a small sample budget (a few samples on the small SSV, floored by
+  // at least one on the small SSV) must not give the small SSV more weight than its area.
+  const double R = 1.0, r = 0.1, dBig = 0.1, dSmall = 0.02;
+  TriangleMesh mesh = makeIcosphere(Vec3::Zero(), R, 5);
+  const TriangleMesh small = makeIcosphere(Vec3(5, 0, 0), r, 3);
+  const int offset = mesh.numVertices();
+  mesh.vertices.insert(mesh.vertices.end(), small.vertices.begin(), small.vertices.end());
+  for (auto f : small.triangles) {
+    for (int& v : f) v += offset;
+    mesh.triangles.push_back(f);
+  }
+  const std::vector<int> regions(mesh.triangles.size(), 0);
+  const std::vector<SSV> ssvs = {PointSSV{Vec3::Zero(), R + dBig},
+                                 PointSSV{Vec3(5, 0, 0), r + dSmall}};
+  const double aBig = (R + dBig) * (R + dBig), aSmall = (r + dSmall) * (r + dSmall);
+  const double areaMean = (aBig * dBig + aSmall * dSmall) / (aBig + aSmall);  // 0.0990
+  for (int budget : {40, 400, 40000}) {
+    ErrorOptions opt;
+    opt.unionSamples = budget;
+    const approx::ApproximationError e = computeError(mesh, ssvs, regions, opt);
+    ASSERT_TRUE(e.unionError.has_value());
+    // The tessellation adds at most the big icosphere's sagitta (< 0.001 at level 5).
+    EXPECT_GT(e.unionError->ssvToMesh, areaMean - 1e-4) << budget;
+    EXPECT_LT(e.unionError->ssvToMesh, areaMean + 1e-3) << budget;
+    EXPECT_GE(e.unionError->samples, budget - 1) << budget;  // all on ∂U (rounding per SSV)
+    EXPECT_LE(e.unionError->samples, budget + 1) << budget;
+    const double area = 4.0 * kPi * (aBig + aSmall);
+    EXPECT_NEAR(e.unionError->exposedArea, area, 1e-9 * area) << budget;  // nothing buried
+  }
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
   for (int t = 0; t < f.sourceTriangles; ++t) f.triangleRegion.push_back(rng.below(30));
   f.error = {randomDouble(rng), randomDouble(rng), randomDouble(rng), randomDouble(rng), 1.60244, 0.93, {}};
   // Half the files carry the union error, half leave the optional union keys out.
-  if (seed % 4 < 2) f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125};
+  if (seed % 4 < 2) f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125, 12345, 0.75};
   f.stats = {{"seconds", 1.25}, {"ssvs", {{"point", 10}, {"line", 10}, {"rectangle", 10}}}, {"note", "ok"}};
   if (withMedialAxis) {
     approx::MedialAxisData m;
@@ -115,6 +115,8 @@ TEST(SsvJson, RoundTripIsExactAndTextIsDeterministic) {
       EXPECT_EQ(g->error.unionError->meshToSsv, f.error.unionError->meshToSsv);
       EXPECT_EQ(g->error.unionError->ssvToMesh, f.error.unionError->ssvToMesh);
       EXPECT_EQ(g->error.unionError->hausdorff, f.error.unionError->hausdorff);
+      EXPECT_EQ(g->error.unionError->samples, f.error.unionError->samples);
+      EXPECT_EQ(g->error.unionError->exposedArea, f.error.unionError->exposedArea);
     }
     EXPECT_EQ(g->stats, f.stats);
     ASSERT_EQ(g->medialAxis.has_value(), f.medialAxis.has_value());
@@ -135,7 +137,7 @@ TEST(SsvJson, SchemaShape) {
   ApproximationFile f = randomFile(3, false);
   const json j = json::parse(toJsonText(f));
   EXPECT_EQ(j["format"], "ssv-approximation");
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
   EXPECT_TRUE(j["source"].contains("path") && j["source"].contains("triangles") && j["source"].contains("vertices"));
   EXPECT_EQ(j["ssvs"][0]["type"], "point");
   EXPECT_EQ(j["ssvs"][0]["points"].size(), 1u);
@@ -178,6 +180,28 @@ TEST(SsvJson, ReadsEveryVersionUpToTheCurrentOne) {
   }
   EXPECT_EQ(json::parse(toJsonText(*parseApproximation(minimal().dump(), "m.ssv.json")))["version"],
             kSsvJsonFormatVersion);
+}
+
+TEST(SsvJson, Version1UnionKeysReadWithoutTheSampleCount) {
+  json j = minimal();
+  j["error"]["union_epsilon"] = 0.01;
+  j["error"]["union_mesh_to_ssv"] = 0.02;
+  j["error"]["union_ssv_to_mesh"] = 0.03;
+  j["error"]["union_hausdorff"] = 0.3;
+  const auto v1 = parseApproximation(j.dump(), "v1.ssv.json");
+  ASSERT_TRUE(v1.ok()) << v1.error();
+  ASSERT_TRUE(v1->error.unionError.has_value());
+  EXPECT_EQ(v1->error.unionError->ssvToMesh, 0.03);
+  EXPECT_EQ(v1->error.unionError->samples, 0);  // not stated in a version-1 file
+  j["version"] = 2;
+  j["error"]["union_samples"] = 4096;
+  j["error"]["union_exposed_area"] = 2.5;
+  const auto v2 = parseApproximation(j.dump(), "v2.ssv.json");
+  ASSERT_TRUE(v2.ok()) << v2.error();
+  EXPECT_EQ(v2->error.unionError->samples, 4096);
+  EXPECT_EQ(v2->error.unionError->exposedArea, 2.5);
+  j["error"]["union_samples"] = 1.5;
+  EXPECT_EQ(parseError(j), "out.ssv.json: error.union_samples must be an integer");
 }
 
 TEST(SsvJson, SchemaViolationsNameTheField) {

@@ -263,6 +263,8 @@ json toJson(const ApproximationFile& file) {
     err["union_mesh_to_ssv"] = u->meshToSsv;
     err["union_ssv_to_mesh"] = u->ssvToMesh;
     err["union_hausdorff"] = u->hausdorff;
+    err["union_samples"] = u->samples;
+    err["union_exposed_area"] = u->exposedArea;
   }
   j["error"] = std::move(err);
   j["stats"] = file.stats.is_null() ? json::object() : file.stats;
@@ -371,6 +373,10 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
     if (std::string e = ck.number(*err, "union_mesh_to_ssv", "error.union_mesh_to_ssv", u.meshToSsv); failIf(e)) return R::failure(e);
     if (std::string e = ck.number(*err, "union_ssv_to_mesh", "error.union_ssv_to_mesh", u.ssvToMesh); failIf(e)) return R::failure(e);
     if (std::string e = ck.number(*err, "union_hausdorff", "error.union_hausdorff", u.hausdorff); failIf(e)) return R::failure(e);
+    if (err->contains("union_samples")) {  // version 2: the area-true mean's sample count and area
+      if (std::string e = ck.integer((*err)["union_samples"], "error.union_samples", u.samples); failIf(e)) return R::failure(e);
+      if (std::string e = ck.number(*err, "union_exposed_area", "error.union_exposed_area", u.exposedArea); failIf(e)) return R::failure(e);
+    }
     f.error.unionError = u;
   }
   if (auto st = j.find("stats"); st != j.end()) {

@@ -17,8 +17,10 @@ namespace ssv::approx {
 struct UnionError {
   double epsilon = 0.0;    ///< ½(meshToSsv + ssvToMesh)
   double meshToSsv = 0.0;  ///< mean distance of the mesh vertices to ∂U
-  double ssvToMesh = 0.0;  ///< mean distance of samples on ∂U to M
+  double ssvToMesh = 0.0;  ///< area-uniform mean distance of the points of ∂U to M
   double hausdorff = 0.0;  ///< max of both directions (two-sided Hausdorff, sampled)
+  std::int64_t samples = 0;  ///< samples on ∂U the ssvToMesh mean is over (0: not stated)
+  double exposedArea = 0.0;  ///< area of ∂U the samples stand for, mesh units² (0: not stated)
 };
 
 /// The error of an approximation (computeError), mesh units.
@@ -41,9 +43,9 @@ struct ErrorOptions {
   int iouGrid = 128;  ///< voxels along the longest bbox axis for the IoU
   bool computeHausdorff = true;
   bool computeUnion = true;  ///< fill ApproximationError::unionError
-  /// Samples per SSV in the union mean (every k-th of the ε₂ samples, k the smallest stride
-  /// that leaves at most this many); the Hausdorff maximum still sees all of them.
-  int unionSamplesPerSSV = 1000;
+  /// Samples of the SSVs' surfaces drawn for the union mean (split by area, at least one per
+  /// SSV; drawn apart from the ε₂ samples, and those not on ∂U dropped).
+  int unionSamples = 60000;
 };
 
 /// Whether sample `p` (outward normal `n`) of SSV `j` lies on the surface of the union of
@@ -78,9 +80,13 @@ bool iouAvailable();
 /// - unionError (when computeUnion is set): the mesh surface against ∂U, two-sided:
 ///     meshToSsv = mean over the mesh vertices x of |min_j sd_j(x)| (as in (a); exact outside U
 ///                 and where one SSV covers x, a lower bound inside overlaps),
-///     ssvToMesh = mean over (every stride-th of) the ε₂ samples on ∂U (onUnionSurface: the parts of an SSV
-///                 buried in another, or pressed against another's face, do not count) of the
-///                 exact distance to the mesh triangles (as in (b)),
+///     ssvToMesh = area-uniform mean over ∂U of the exact distance to the mesh triangles (as in
+///                 (b)): unionSamples area-uniform samples of the SSVs' surfaces of their own
+///                 (split by area, at least one per SSV, each weighted by its SSV's area over
+///                 that SSV's count), dropped where not on ∂U (onUnionSurface: the parts of an
+///                 SSV buried in another, or pressed against another's face, do not count);
+///     samples = the samples on ∂U that mean is over, exposedArea = the sum of their weights
+///                 (an estimate of the area of ∂U),
 ///     epsilon = ½(meshToSsv + ssvToMesh), hausdorff = the two-sided maximum (the same value as
 ///     `hausdorff`). The score the pipeline's candidate decompositions are ranked by.
 /// - iou: only when computeIoU is set: volumeIoU (voxelize.h) on an iouGrid grid.

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The `.ssv.json` file (format "ssv-approximation", version kSsvJsonFormatVersion):
-/// {"format":"ssv-approximation","version":1,
+/// {"format":"ssv-approximation","version":2,
 ///  "source":{"path","triangles","vertices"},
 ///  "ssvs":[{"type":"point"|"line"|"rectangle","radius":r,"points":[[x,y,z],...]}],
 ///  "triangle_region":[one int per input triangle, index into ssvs],
@@ -29,7 +29,7 @@
 namespace ssv::io {
 
 /// The `.ssv.json` format version this build writes (and the newest it reads).
-inline constexpr int kSsvJsonFormatVersion = 1;
+inline constexpr int kSsvJsonFormatVersion = 2;
 
 /// The contents of one `.ssv.json` file.
 struct ApproximationFile {
