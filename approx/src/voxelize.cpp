@@ -5,6 +5,8 @@
 #include <type_traits>
 #include <variant>
 
+#include "ssv/approx/parallel.h"
+#include "ssv/approx/winding_number.h"
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/closest_point.h"
 #include "ssv/geometry/mass_properties.h"
@@ -87,6 +89,81 @@ int rayCrossing(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const
   return os;
 }
 
+// Cells whose centre lies within one cell of a triangle's bounding box.
+std::vector<std::uint8_t> nearSurfaceCells(const TriangleMesh& mesh, const GridSpec& g) {
+  std::vector<std::uint8_t> near(std::size_t(g.cellCount()), 0);
+  const int n[3] = {g.nx, g.ny, g.nz};
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    Aabb box;
+    for (int v : mesh.triangles[std::size_t(t)]) box.extend(mesh.vertices[std::size_t(v)]);
+    if (!box.min.allFinite() || !box.max.allFinite()) continue;
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(0, int(std::floor((box.min[a] - g.origin[a]) / g.cellSize - 1.5)));
+      hi[a] = std::min(n[a] - 1, int(std::ceil((box.max[a] - g.origin[a]) / g.cellSize + 0.5)));
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i) near[std::size_t(g.index(i, j, k))] = 1;
+  }
+  return near;
+}
+
+// Occupancy by the generalized winding number (|w| ≥ ½) at the cell centres, for meshes that
+// are not closed and consistent. Cells near a triangle are evaluated each; elsewhere w is
+// harmonic and smooth, so it is sampled every kBlock cells and a block of cells away from the
+// surface whose eight corner samples agree takes their side, the others are evaluated each.
+VoxelGrid voxelizeBySoupWinding(const TriangleMesh& mesh, const GridSpec& g) {
+  constexpr int kBlock = 4;
+  VoxelGrid out;
+  out.grid = g;
+  out.inside.assign(std::size_t(g.cellCount()), 0);
+  const FastWindingNumber wn(mesh);
+  const std::vector<std::uint8_t> near = nearSurfaceCells(mesh, g);
+  auto solid = [&](int i, int j, int k) {
+    return std::uint8_t(std::abs(wn.at(g.center(i, j, k))) >= 0.5 ? 1 : 0);
+  };
+  const int n[3] = {g.nx, g.ny, g.nz};
+  int blocks[3];  // blocks per axis; block b spans cells [b·kBlock, min((b+1)·kBlock, n−1)]
+  for (int a = 0; a < 3; ++a) blocks[a] = std::max(1, (n[a] - 1 + kBlock - 1) / kBlock);
+  auto corner = [&](int b, int a) { return std::min(b * kBlock, n[a] - 1); };
+  const int sx = blocks[0] + 1, sy = blocks[1] + 1, sz = blocks[2] + 1;
+  std::vector<std::uint8_t> sample(std::size_t(sx) * sy * sz);
+  parallelRows(sy * sz, 0, [&](int row) {
+    const int b = row % sy, c = row / sy;
+    for (int a = 0; a < sx; ++a)
+      sample[std::size_t(a + sx * row)] = solid(corner(a, 0), corner(b, 1), corner(c, 2));
+  });
+  // Per block: 0 or 1 when it takes that side, 2 when its cells are evaluated each.
+  std::vector<std::uint8_t> side(std::size_t(blocks[0]) * blocks[1] * blocks[2], 2);
+  parallelRows(blocks[1] * blocks[2], 0, [&](int row) {
+    const int b = row % blocks[1], c = row / blocks[1];
+    for (int a = 0; a < blocks[0]; ++a) {
+      const std::uint8_t s0 = sample[std::size_t(a + sx * (b + sy * c))];
+      bool uniform = true;
+      for (int d = 1; d < 8 && uniform; ++d)
+        uniform = sample[std::size_t((a + (d & 1)) + sx * ((b + (d >> 1 & 1)) + sy * (c + (d >> 2))))] == s0;
+      for (int k = corner(c, 2); uniform && k <= corner(c + 1, 2); ++k)
+        for (int j = corner(b, 1); uniform && j <= corner(b + 1, 1); ++j)
+          for (int i = corner(a, 0); uniform && i <= corner(a + 1, 0); ++i)
+            uniform = !near[std::size_t(g.index(i, j, k))];
+      if (uniform) side[std::size_t(a + blocks[0] * row)] = s0;
+    }
+  });
+  parallelRows(g.ny * g.nz, 0, [&](int row) {
+    const int j = row % g.ny, k = row / g.ny;
+    const int b = std::min(j / kBlock, blocks[1] - 1), c = std::min(k / kBlock, blocks[2] - 1);
+    std::uint8_t* cells = &out.inside[std::size_t(g.index(0, j, k))];
+    for (int i = 0; i < g.nx; ++i) {
+      const int a = std::min(i / kBlock, blocks[0] - 1);
+      const std::uint8_t s = side[std::size_t(a + blocks[0] * (b + blocks[1] * c))];
+      cells[i] = s < 2 ? s : solid(i, j, k);
+    }
+  });
+  out.insideCount = std::count(out.inside.begin(), out.inside.end(), std::uint8_t(1));
+  return out;
+}
+
 }  // namespace
 
 GridSpec makeGridSpec(const Aabb& box, int cellsAlongLongest, int padCells) {
@@ -115,6 +192,7 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   const std::int64_t cells = grid.cellCount();
   out.inside.assign(std::size_t(cells), 0);
   if (cells == 0) return out;
+  if (!isClosedConsistent(mesh)) return voxelizeBySoupWinding(mesh, grid);
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const double h = grid.cellSize;
 
@@ -169,6 +247,14 @@ std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points) {
   std::vector<int> w(points.size(), 0);
   if (points.empty() || mesh.triangles.empty() || grid.ny <= 0 || grid.nz <= 0) return w;
+  if (!isClosedConsistent(mesh)) {
+    const FastWindingNumber wn(mesh);
+    parallelRanges(int(points.size()), 256, 0, [&](int, int begin, int end) {
+      for (int i = begin; i < end; ++i)
+        w[std::size_t(i)] = int(std::lround(wn.at(points[std::size_t(i)])));
+    });
+    return w;
+  }
   const std::vector<Q2> q = snapYZ(mesh, grid);
   const int ny = grid.ny, nz = grid.nz;
   // Triangles per (y,z) column cell of the grid, by their snapped YZ boxes (CSR).

@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// Regular voxel grids and robust inside/outside classification of closed triangle meshes by
-/// exact winding numbers along axis-parallel rays (one ray per (y,z) column through the cell
-/// centres). Used by the distance field (Kim et al. §4.1) and by the volume IoU of an
-/// approximation.
+/// Regular voxel grids and inside/outside classification of any triangle soup by its winding
+/// number: exact counts along axis-parallel rays (one ray per (y,z) column through the cell
+/// centres) where the mesh is closed and consistent (the generalized winding number is then that
+/// integer), the generalized winding number (winding_number.h) otherwise. Used by the distance
+/// field (Kim et al. §4.1), the union scorer and by the volume IoU of an approximation.
 
 #include <cstdint>
 #include <vector>
@@ -54,7 +55,9 @@ struct VoxelGrid {
 /// h/2^20 with a symbolic perturbation (Simulation of Simplicity) of the query point, so shared
 /// edges and vertices are counted exactly once and the result is exact for the snapped mesh.
 /// Inside = winding number ≠ 0 (a union for overlapping or nested components).
-/// The mesh should be closed; for open meshes the result is whatever the rays count.
+/// A mesh that is not closed and consistent (isClosedConsistent: open, non-manifold, internal
+/// faces, inconsistent orientation) is classified instead by its generalized winding number at
+/// the cell centres (FastWindingNumber): inside = |w| ≥ ½, on all cores, deterministic.
 VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 
 /// Winding numbers of `mesh` at `points` by the rule of voxelizeInterior (the +x ray from
@@ -63,7 +66,8 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 /// an outward-oriented closed mesh, 0 outside, the overlap count for overlapping components.
 /// The crossing abscissae are rounded, so points within rounding of the surface may go either
 /// way. `grid` should cover the mesh (points beyond its (y,z) range get 0); non-finite points
-/// get 0. Cost: one pass over the triangles, then per point the triangles of its column.
+/// get 0. A mesh that is not closed and consistent gets its generalized winding number rounded
+/// to the nearest integer instead. Cost: one pass over the triangles, then per point the triangles of its column.
 std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points);
 

@@ -1,0 +1,157 @@
+#include "ssv/approx/winding_number.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+#include "ssv/geometry/assert.h"
+
+namespace ssv::approx {
+
+namespace {
+
+constexpr double kInvFourPi = 0.25 / 3.14159265358979323846;
+constexpr int kLeafSize = 8;
+
+}  // namespace
+
+double triangleSolidAngle(const Vec3& a0, const Vec3& b0, const Vec3& c0, const Vec3& q) {
+  const Vec3 a = a0 - q, b = b0 - q, c = c0 - q;
+  const double la = a.norm(), lb = b.norm(), lc = c.norm();
+  const double det = a.dot(b.cross(c));
+  const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+  if (det == 0.0 && den == 0.0) return 0.0;  // q on the triangle's plane and edge: no angle
+  return 2.0 * std::atan2(det, den);
+}
+
+FastWindingNumber::FastWindingNumber(const TriangleMesh& mesh, double beta) : beta_(beta) {
+  SSV_ASSERT(beta > 0.0);
+  const int T = mesh.numTriangles();
+  tris_.reserve(std::size_t(T));
+  std::vector<Vec3> centroids;
+  centroids.reserve(std::size_t(T));
+  for (int t = 0; t < T; ++t) {
+    const auto& f = mesh.triangles[std::size_t(t)];
+    const Tri tri{mesh.vertices[std::size_t(f[0])], mesh.vertices[std::size_t(f[1])],
+                  mesh.vertices[std::size_t(f[2])]};
+    if (!(tri.a.allFinite() && tri.b.allFinite() && tri.c.allFinite())) continue;
+    if ((tri.b - tri.a).cross(tri.c - tri.a).squaredNorm() == 0.0) continue;  // no solid angle
+    tris_.push_back(tri);
+    centroids.push_back((tri.a + tri.b + tri.c) / 3.0);
+  }
+  if (tris_.empty()) return;
+  nodes_.reserve(2 * tris_.size() / kLeafSize + 2);
+  build(0, int(tris_.size()), centroids);
+}
+
+// Median split of [begin, end) along the longest axis of the centroids' box (ties by the
+// original order, so the tree is deterministic); fills the node's moments.
+int FastWindingNumber::build(int begin, int end, std::vector<Vec3>& centroids) {
+  const int id = int(nodes_.size());
+  nodes_.push_back(Node{Vec3::Zero(), Vec3::Zero(), Mat3::Zero(), 0.0, begin, end, -1, -1});
+  Vec3 sumAc = Vec3::Zero(), areaNormal = Vec3::Zero();
+  double area = 0.0;
+  Aabb box;
+  for (int t = begin; t < end; ++t) {
+    const Tri& tri = tris_[std::size_t(t)];
+    const Vec3 n2 = (tri.b - tri.a).cross(tri.c - tri.a);
+    const double a = 0.5 * n2.norm();
+    areaNormal += 0.5 * n2;
+    sumAc += a * centroids[std::size_t(t)];
+    area += a;
+    box.extend(centroids[std::size_t(t)]);
+  }
+  const Vec3 center = area > 0.0 ? Vec3(sumAc / area) : box.center();
+  double r2 = 0.0;
+  Mat3 second = Mat3::Zero();
+  for (int t = begin; t < end; ++t) {
+    const Tri& tri = tris_[std::size_t(t)];
+    second += (0.5 * (tri.b - tri.a).cross(tri.c - tri.a)) *
+              (centroids[std::size_t(t)] - center).transpose();
+    r2 = std::max({r2, (tri.a - center).squaredNorm(), (tri.b - center).squaredNorm(),
+                   (tri.c - center).squaredNorm()});
+  }
+  nodes_[std::size_t(id)].center = center;
+  nodes_[std::size_t(id)].areaNormal = areaNormal;
+  nodes_[std::size_t(id)].second = second;
+  nodes_[std::size_t(id)].radius = std::sqrt(r2);
+  if (end - begin <= kLeafSize) return id;
+  int axis = 0;
+  box.extent().maxCoeff(&axis);
+  const int mid = begin + (end - begin) / 2;
+  std::vector<int> order(std::size_t(end - begin));
+  std::iota(order.begin(), order.end(), begin);
+  std::nth_element(order.begin(), order.begin() + (mid - begin), order.end(), [&](int x, int y) {
+    const double cx = centroids[std::size_t(x)][axis], cy = centroids[std::size_t(y)][axis];
+    return cx < cy || (cx == cy && x < y);
+  });
+  std::vector<Tri> tris(order.size());
+  std::vector<Vec3> cents(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    tris[k] = tris_[std::size_t(order[k])];
+    cents[k] = centroids[std::size_t(order[k])];
+  }
+  std::copy(tris.begin(), tris.end(), tris_.begin() + begin);
+  std::copy(cents.begin(), cents.end(), centroids.begin() + begin);
+  const int left = build(begin, mid, centroids);
+  const int right = build(mid, end, centroids);
+  nodes_[std::size_t(id)].left = left;
+  nodes_[std::size_t(id)].right = right;
+  return id;
+}
+
+double FastWindingNumber::at(const Vec3& q) const {
+  if (nodes_.empty() || !q.allFinite()) return 0.0;
+  double sum = 0.0;  // in units of 4π
+  std::array<int, 128> stack;
+  int top = 0;
+  stack[std::size_t(top++)] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[std::size_t(stack[std::size_t(--top)])];
+    const Vec3 d = n.center - q;
+    const double dist2 = d.squaredNorm();
+    if (dist2 > beta_ * beta_ * n.radius * n.radius) {
+      // Σ a_t n_t · ∇G(c_t − q), ∇G(x) = x / 4π|x|³, Taylor-expanded about the node centre:
+      // N·∇G(d) + Σ_ij C_ij ∂_j∇_iG(d), the Hessian being (I − 3 d̂d̂ᵀ) / 4π|d|³.
+      const double inv3 = 1.0 / (dist2 * std::sqrt(dist2));
+      const double hess = n.second.trace() - 3.0 * d.dot(n.second * d) / dist2;
+      sum += kInvFourPi * inv3 * (n.areaNormal.dot(d) + hess);
+    } else if (n.left < 0) {
+      for (int t = n.begin; t < n.end; ++t) {
+        const Tri& tri = tris_[std::size_t(t)];
+        sum += kInvFourPi * triangleSolidAngle(tri.a, tri.b, tri.c, q);
+      }
+    } else {
+      SSV_ASSERT(top + 2 <= int(stack.size()));
+      stack[std::size_t(top++)] = n.right;
+      stack[std::size_t(top++)] = n.left;
+    }
+  }
+  return sum;
+}
+
+double FastWindingNumber::exact(const Vec3& q) const {
+  if (!q.allFinite()) return 0.0;
+  double sum = 0.0;
+  for (const Tri& tri : tris_) sum += triangleSolidAngle(tri.a, tri.b, tri.c, q);
+  return kInvFourPi * sum;
+}
+
+bool isClosedConsistent(const TriangleMesh& mesh) {
+  std::vector<std::pair<int, int>> half;
+  half.reserve(3 * mesh.triangles.size());
+  for (const auto& f : mesh.triangles) {
+    if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) return false;
+    for (int e = 0; e < 3; ++e) half.emplace_back(f[std::size_t(e)], f[std::size_t((e + 1) % 3)]);
+  }
+  std::sort(half.begin(), half.end());
+  if (std::adjacent_find(half.begin(), half.end()) != half.end()) return false;
+  for (const auto& [u, v] : half) {
+    if (!std::binary_search(half.begin(), half.end(), std::make_pair(v, u))) return false;
+  }
+  return true;
+}
+
+}  // namespace ssv::approx
