@@ -1,6 +1,7 @@
 // ssv approximate MESH -o OUT.ssv.json [--gltf OUT.glb] [--regions LABELS.txt] [--json] ...
-// readMesh → prepareMesh (refuses open / non-manifold meshes) → approximate → writeApproximation
-// (atomic) and optional writeGltf. Prints a one-line summary (or --json stats) on stdout.
+// readMesh → prepareMesh (counts open / non-manifold defects, one warning line) → approximate →
+// writeApproximation (atomic) and optional writeGltf. Prints a one-line summary (or --json stats)
+// on stdout.
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -220,7 +221,8 @@ void addFitErrorAndRunOptions(CLI::App& app, ApproximateRequest& r) {
   app.add_flag("--iou", r.iou, "also measure the volume IoU of the SSV union vs the mesh");
   app.add_option("--iou-grid", r.opt.error.iouGrid, "IoU grid cells along the longest axis (128)")
       ->check(CLI::Range(4, 2048));
-  app.add_flag("--allow-open", r.allowOpen, "accept meshes with boundary edges");
+  app.add_flag("--allow-open", r.allowOpen,
+               "accepted for compatibility (open meshes are always accepted)");
   app.add_flag("--json", r.json, "print the stats as one JSON object on stdout");
   app.add_flag("-q,--quiet", r.quiet, "no progress on stderr");
   // Batch mode, Bullet export, strict input, threads (approximate_batch.cpp, docs/commands.md).
@@ -321,6 +323,10 @@ std::optional<LoadedMesh> loadMesh(const ApproximateRequest& r, const Progress& 
     return std::nullopt;
   }
   for (const std::string& w : prepared->warnings) progress("warning: " + w);
+  if (prepared->defects.any()) {  // one line per asset, even with --quiet: the input is not clean
+    std::fprintf(stderr, "%s: warning: defects: %s\n", r.meshPath.c_str(),
+                 io::describeDefects(prepared->defects).c_str());
+  }
   return LoadedMesh{std::move(*input), std::move(*prepared)};
 }
 
@@ -345,6 +351,7 @@ int runMedialStage(const ApproximateRequest& r, const LoadedMesh& mesh, const Pr
   file.sourcePath = r.meshPath;
   file.sourceTriangles = mesh.input.numTriangles();
   file.sourceVertices = mesh.input.numVertices();
+  file.sourceDefects = mesh.prepared.defects;
   file.error.bboxDiagonal = mesh.prepared.mesh.bounds().diagonal();
   approx::MedialAxisData axis;
   axis.points = seg->medialAxis.points;
@@ -546,6 +553,7 @@ int approximateOneMesh(ApproximateRequest& r) {
   file.sourcePath = r.meshPath;
   file.sourceTriangles = mesh->input.numTriangles();
   file.sourceVertices = mesh->input.numVertices();
+  file.sourceDefects = mesh->prepared.defects;
   file.ssvs = res->ssvs;
   file.triangleRegion =
       mapToInput(mesh->input, mesh->prepared.originalTriangle, res->triangleRegion);

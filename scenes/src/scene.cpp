@@ -206,6 +206,11 @@ Result<TriangleMesh> loadMesh(const BodySpec& b, const std::string& folder,
   if (!raw.ok()) return Result<TriangleMesh>::failure(raw.error());
   Result<io::PreparedMesh> prep = io::prepareMesh(*raw, path);
   if (!prep.ok()) return Result<TriangleMesh>::failure(prep.error());
+  // The body's mass and inertia come from the mesh's enclosed volume: it must be closed.
+  if (prep->defects.boundaryEdges > 0 || prep->defects.nonManifoldEdges > 0) {
+    return Result<TriangleMesh>::failure(path + ": body mass needs a closed manifold mesh (" +
+                                         io::describeDefects(prep->defects) + ")");
+  }
   return normalised(std::move(prep->mesh), b.size);
 }
 

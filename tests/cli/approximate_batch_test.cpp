@@ -21,14 +21,13 @@ TriangleMesh twoCapsules() {
 
 class BatchTest : public CliFixture {
  protected:
-  // in/: caps.off, torus.stl (good), open.off, empty.ply (bad), notes.txt (ignored).
+  // in/: caps.off, torus.stl (good), flat.off (only degenerate triangles: nothing to
+  // approximate), empty.ply (bad), notes.txt (ignored).
   void writeFolder() {
     fs::create_directories(dir_ / "in");
     spit(dir_ / "in" / "caps.off", offText(twoCapsules()));
     ASSERT_TRUE(io::writeMesh(path("in/torus.stl"), makeTorus(1.0, 0.3, 24, 12)).ok());
-    TriangleMesh open = makeBox(Vec3::Zero(), Vec3(1, 1, 1));
-    open.triangles.pop_back();
-    spit(dir_ / "in" / "open.off", offText(open));
+    spit(dir_ / "in" / "flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n");
     spit(dir_ / "in" / "empty.ply", "");
     spit(dir_ / "in" / "notes.txt", "not a mesh\n");
   }
@@ -57,8 +56,8 @@ TEST_F(BatchTest, WritesGoodMeshesReportsBadOnesAndFails) {
   EXPECT_NE(rows[1].find(" ok"), std::string::npos) << rows[1];
   EXPECT_EQ(rows[2].rfind("empty.ply", 0), 0u) << rows[2];
   EXPECT_NE(rows[2].find("file is empty"), std::string::npos) << rows[2];
-  EXPECT_EQ(rows[3].rfind("open.off", 0), 0u) << rows[3];
-  EXPECT_NE(rows[3].find("mesh is open"), std::string::npos) << rows[3];
+  EXPECT_EQ(rows[3].rfind("flat.off", 0), 0u) << rows[3];
+  EXPECT_NE(rows[3].find("no triangles left"), std::string::npos) << rows[3];
   EXPECT_EQ(rows[4].rfind("torus.stl", 0), 0u) << rows[4];
   EXPECT_NE(rows[4].find(" ok"), std::string::npos) << rows[4];
   EXPECT_EQ(rows[5].rfind("2 of 4 meshes approximated, 2 failed", 0), 0u) << rows[5];
@@ -68,7 +67,7 @@ TEST_F(BatchTest, WritesGoodMeshesReportsBadOnesAndFails) {
 
 TEST_F(BatchTest, OutputsIndependentOfJobsAndEqualToSingleRuns) {
   writeFolder();
-  fs::remove(dir_ / "in" / "open.off");
+  fs::remove(dir_ / "in" / "flat.off");
   fs::remove(dir_ / "in" / "empty.ply");
   // --iou is a flag: forwarded without a value (it once reached the jobs as "--iou true").
   const std::string opts = " --method medial --grid 40 --iou --iou-grid 24 -q";
@@ -109,16 +108,17 @@ TEST_F(BatchTest, JsonSummary) {
   EXPECT_GT(caps.at("ssvs").get<int>(), 0);
   EXPECT_GT(caps.at("epsilon_over_diag").get<double>(), 0.0);
   EXPECT_EQ(caps.at("output"), path("out/caps.ssv.json"));
-  const nlohmann::json& open = j["meshes"][2];
-  EXPECT_FALSE(open.at("ok").get<bool>());
-  EXPECT_NE(open.at("error").get<std::string>().find("open.off: mesh is open"), std::string::npos);
+  const nlohmann::json& flat = j["meshes"][2];
+  EXPECT_FALSE(flat.at("ok").get<bool>());
+  EXPECT_NE(flat.at("error").get<std::string>().find("flat.off: mesh has no triangles left"),
+            std::string::npos);
 }
 
 // With --iou the jobs measure the volume IoU: the JSON summary has it per mesh and the table an
 // IoU column; without it neither.
 TEST_F(BatchTest, IouReportedWhenMeasured) {
   writeFolder();
-  fs::remove(dir_ / "in" / "open.off");
+  fs::remove(dir_ / "in" / "flat.off");
   fs::remove(dir_ / "in" / "empty.ply");
   const std::string opts = " --grid 40 -q";
   CmdResult r =

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
@@ -44,6 +45,22 @@ class BadInput : public CliFixture {
     return expectRefused("approximate " + path(file) + " -o " + path("out.ssv.json") + " --gltf " +
                              path("out.glb") + " --bullet " + path("out.bullet") + " -q " + extra,
                          1, what);
+  }
+  // Accepted with --quiet and one stderr line of defect counts, which the .ssv.json repeats.
+  io::MeshDefects expectDefectsReported(const std::string& file, const std::string& line,
+                                        const std::string& extra = "") {
+    const CmdResult r =
+        run("approximate " + file + " -o " + file + ".ssv.json -q --grid 32 " + extra);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find(file + ": warning: defects: " + line), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    const Result<io::ApproximationFile> f = io::readApproximation(file + ".ssv.json");
+    if (!f.ok() || !f->sourceDefects) {
+      ADD_FAILURE() << (f.ok() ? "no source.defects" : f.error());
+      return {};
+    }
+    EXPECT_FALSE(f->ssvs.empty());
+    return *f->sourceDefects;
   }
   // Accepted with a warning line naming the file (no -q: warnings are progress lines).
   void expectRepaired(const std::string& file, const char* warning) {
@@ -267,11 +284,16 @@ TEST_F(BadInput, MissingFileAndUnknownFormat) {
 
 // ---- topology and geometry ----------------------------------------------------------------
 
-TEST_F(BadInput, OpenMesh) {
+TEST_F(BadInput, OpenMeshIsApproximatedWithItsDefectsReported) {
   TriangleMesh m = cube();
   m.triangles.pop_back();
   writeOff("open.off", m);
-  expectMeshRefused("open.off", {"open.off: mesh is open", "--allow-open"});
+  const io::MeshDefects d = expectDefectsReported(path("open.off"), "3 boundary edges");
+  EXPECT_EQ(d.boundaryEdges, 3);
+  EXPECT_EQ(d.components, 1);
+  // --allow-open stays accepted.
+  EXPECT_EQ(
+      expectDefectsReported(path("open.off"), "3 boundary edges", "--allow-open").boundaryEdges, 3);
 }
 
 TEST_F(BadInput, NonManifoldEdge) {
@@ -281,8 +303,9 @@ TEST_F(BadInput, NonManifoldEdge) {
   m.vertices.push_back(Vec3(3, 3, 3));
   m.triangles.push_back({m.triangles[0][0], m.triangles[0][1], extra});
   writeOff("fin.off", m);
-  expectMeshRefused("fin.off",
-                    {"fin.off: mesh is", "non-manifold (1 edge shared by more than two triangles)"});
+  const io::MeshDefects d =
+      expectDefectsReported(path("fin.off"), "2 boundary edges, 1 non-manifold edge");
+  EXPECT_EQ(d.nonManifoldEdges, 1);
 }
 
 TEST_F(BadInput, ZeroAreaAndDuplicateTrianglesAreDropped) {

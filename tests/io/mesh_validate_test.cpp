@@ -176,27 +176,46 @@ TEST(AnalyzeMesh, NonManifoldVerticesMatchTheDefinitionOnRandomMeshes) {
   EXPECT_EQ(cube.boundaryEdges + cube.nonManifoldEdges + cube.nonManifoldVertices, 0);
 }
 
-TEST(PrepareMesh, RefusesEachDefectWithOneLine) {
+TEST(PrepareMesh, CountsOpenAndNonManifoldDefectsWithoutRefusing) {
   TriangleMesh open = test::cubeMesh();
   open.triangles.pop_back();
   auto r = prepareMesh(open, "open.off");
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "open.off: mesh is open (3 boundary edges); the method needs a closed manifold mesh (or pass --allow-open)");
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->defects.boundaryEdges, 3);
+  EXPECT_EQ(r->defects.components, 1);
+  EXPECT_TRUE(r->defects.any());
+  EXPECT_EQ(describeDefects(r->defects),
+            "3 boundary edges, 0 non-manifold edges, 0 non-manifold vertices, 1 component, "
+            "0 flipped patches");
   PrepareMeshOptions allow;
-  allow.allowOpen = true;
+  allow.allowOpen = true;  // accepted, no longer needed
   EXPECT_TRUE(prepareMesh(open, "open.off", allow).ok());
 
   TriangleMesh fin = test::cubeMesh();
   fin.vertices.push_back(Vec3(0, 0, 5));
   fin.triangles.push_back({0, 1, 8});
-  r = prepareMesh(fin, "fin.off", allow);
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().find("fin.off: mesh is non-manifold (1 edge shared by more than two triangles)"), std::string::npos) << r.error();
+  r = prepareMesh(fin, "fin.off");
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->defects.nonManifoldEdges, 1);
+  EXPECT_EQ(r->defects.boundaryEdges, 2);
 
   r = prepareMesh(twoTetrahedraSharingAVertex(), "pinch.off");
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().find("pinch.off: mesh is non-manifold at 1 vertex"), std::string::npos) << r.error();
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->defects.nonManifoldVertices, 1);
+  EXPECT_EQ(r->defects.components, 2);
 
+  // A patch of two adjacent triangles flipped against the rest: re-oriented, counted once.
+  TriangleMesh flipped = test::cubeMesh();
+  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
+  r = prepareMesh(flipped, "flip.off");
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r->defects.flippedPatches, 1);
+  EXPECT_FALSE(prepareMesh(test::cubeMesh(), "cube.off")->defects.any());
+}
+
+TEST(PrepareMesh, RefusesWhatHasNothingToApproximateWithOneLine) {
+  Result<PreparedMesh> r = prepareMesh(TriangleMesh{}, "none.off");
+  ASSERT_FALSE(r.ok());
   TriangleMesh nan = test::cubeMesh();
   nan.vertices[4].z() = std::numeric_limits<double>::infinity();
   r = prepareMesh(nan, "nan.off");
@@ -355,8 +374,8 @@ TEST(PrepareMesh, CgalMeshes) {
     const auto m = readMesh(cgal("cube-ouvert.off"));
     ASSERT_TRUE(m.ok());
     const auto p = prepareMesh(*m, "cube-ouvert.off");
-    ASSERT_FALSE(p.ok());
-    EXPECT_EQ(p.error(), "cube-ouvert.off: mesh is open (4 boundary edges); the method needs a closed manifold mesh (or pass --allow-open)");
+    ASSERT_TRUE(p.ok()) << p.error();
+    EXPECT_EQ(p->defects.boundaryEdges, 4);
   }
   {
     const auto m = readMesh(cgal("bones.off"));

@@ -180,6 +180,33 @@ TEST(SsvJson, ReadsEveryVersionUpToTheCurrentOne) {
             kSsvJsonFormatVersion);
 }
 
+TEST(SsvJson, SourceDefectsRoundTripAndAreOptional) {
+  ApproximationFile f = *parseApproximation(minimal().dump(), "m.ssv.json");
+  EXPECT_FALSE(f.sourceDefects.has_value());  // absent (as in every version 1 file)
+  MeshDefects d;
+  d.boundaryEdges = 72;
+  d.nonManifoldEdges = 16;
+  d.nonManifoldVertices = 6;
+  d.components = 3;
+  d.flippedPatches = 2;
+  d.nonOrientable = true;
+  f.sourceDefects = d;
+  const json j = json::parse(toJsonText(f));
+  EXPECT_EQ(j["source"]["defects"]["boundary_edges"], 72);
+  const Result<ApproximationFile> g = parseApproximation(j.dump(), "d.ssv.json");
+  ASSERT_TRUE(g.ok()) << g.error();
+  ASSERT_TRUE(g->sourceDefects.has_value());
+  EXPECT_EQ(g->sourceDefects->nonManifoldEdges, 16);
+  EXPECT_EQ(g->sourceDefects->nonManifoldVertices, 6);
+  EXPECT_EQ(g->sourceDefects->components, 3);
+  EXPECT_EQ(g->sourceDefects->flippedPatches, 2);
+  EXPECT_TRUE(g->sourceDefects->nonOrientable);
+  json bad = j;
+  bad["source"]["defects"]["components"] = -1;
+  EXPECT_EQ(parseError(bad),
+            "out.ssv.json: source.defects.components must be between 0 and 2^31-1");
+}
+
 TEST(SsvJson, SchemaViolationsNameTheField) {
   ASSERT_TRUE(parseApproximation(minimal().dump(), "out.ssv.json").ok());
   json j = minimal();

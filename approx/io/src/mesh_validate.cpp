@@ -12,7 +12,9 @@
 //    polygons with collinear vertices) are part of the surface's topology: they are dropped
 //    (with a warning) only when dropping all of them creates no boundary edge; otherwise all are
 //    kept (with a warning), since removing them would open the mesh;
-//  * open, non-manifold, non-finite and empty meshes are refused;
+//  * non-finite and empty meshes are refused; open, non-manifold and non-orientable ones are
+//    counted (PreparedMesh::defects) and accepted, the approximation's solid being the
+//    generalized winding number's;
 //  * each component is re-oriented by breadth-first search over its edges (keeping the majority
 //    orientation of the input), and closed components with negative volume are flipped.
 #include "ssv/io/mesh_validate.h"
@@ -309,6 +311,16 @@ std::string plural(int n, const char* one, const char* many) {
 
 }  // namespace
 
+std::string describeDefects(const MeshDefects& d) {
+  std::string s = plural(d.boundaryEdges, "boundary edge", "boundary edges") + ", " +
+                  plural(d.nonManifoldEdges, "non-manifold edge", "non-manifold edges") + ", " +
+                  plural(d.nonManifoldVertices, "non-manifold vertex", "non-manifold vertices") +
+                  ", " + plural(d.components, "component", "components") + ", " +
+                  plural(d.flippedPatches, "flipped patch", "flipped patches");
+  if (d.nonOrientable) s += ", non-orientable";
+  return s;
+}
+
 MeshReport analyzeMesh(const TriangleMesh& mesh) {
   MeshReport r;
   r.vertices = mesh.numVertices();
@@ -524,31 +536,35 @@ Status compactKept(const TriangleMesh& mesh, const MeshReport& in, const std::ve
   return {};
 }
 
-/// Step 4: refuse what cannot be fixed (open unless allowed, non-manifold edges or vertices).
-Status refuseDefects(const TriangleMesh& mesh, const Topology& topo,
-                     const PrepareMeshOptions& options, const std::string& path) {
-  std::vector<std::string> defects;
-  if (topo.boundaryEdges > 0 && !options.allowOpen) {
-    defects.push_back("open (" + plural(topo.boundaryEdges, "boundary edge", "boundary edges") + ")");
-  }
-  if (topo.nonManifoldEdges > 0) {
-    defects.push_back("non-manifold (" + plural(topo.nonManifoldEdges, "edge", "edges") +
-                      " shared by more than two triangles)");
-  }
-  const int nmv = countNonManifoldVertices(mesh, topo);
-  if (nmv > 0) {
-    defects.push_back("non-manifold at " + plural(nmv, "vertex", "vertices") +
-                      " (surface sheets touching at a single vertex)");
-  }
-  if (!defects.empty()) {
-    std::string msg = path + ": mesh is " + defects[0];
-    for (size_t i = 1; i < defects.size(); ++i) msg += " and " + defects[i];
-    msg += "; the method needs a closed manifold mesh";
-    if (topo.boundaryEdges > 0 && !options.allowOpen) msg += " (or pass --allow-open)";
-    return Status::failure(msg);
-  }
+/// Step 4: count what the winding-number solid tolerates (open, non-manifold edges/vertices).
+void recordDefects(const TriangleMesh& mesh, const Topology& topo, PreparedMesh& out) {
+  out.defects.boundaryEdges = topo.boundaryEdges;
+  out.defects.nonManifoldEdges = topo.nonManifoldEdges;
+  out.defects.nonManifoldVertices = countNonManifoldVertices(mesh, topo);
+}
 
-  return {};
+/// Edge-connected patches (through manifold edges) of the triangles with flip[t] == 1.
+int countFlippedPatches(const Adjacency& adj, const std::vector<int>& flip) {
+  std::vector<char> seen(flip.size(), 0);
+  std::vector<int> queue;
+  int patches = 0;
+  for (size_t seed = 0; seed < flip.size(); ++seed) {
+    if (flip[seed] != 1 || seen[seed]) continue;
+    ++patches;
+    queue.assign(1, static_cast<int>(seed));
+    seen[seed] = 1;
+    for (size_t head = 0; head < queue.size(); ++head) {
+      const auto t = static_cast<size_t>(queue[head]);
+      for (int k = 0; k < adj.count[t]; ++k) {
+        const auto u = static_cast<size_t>(adj.nb[t][static_cast<size_t>(k)].first);
+        if (flip[u] == 1 && !seen[u]) {
+          seen[u] = 1;
+          queue.push_back(static_cast<int>(u));
+        }
+      }
+    }
+  }
+  return patches;
 }
 
 /// Step 5, orientation: BFS per component over manifold edges, each component keeping the
@@ -565,9 +581,10 @@ Status orientComponents(const Topology& topo, int components, const ComponentTri
   for (int c = 0; c < components; ++c) {
     const std::span<const int> tris = compTris.of(c);
     if (!orientFrom(tris.front(), adj, flip, queue)) {
-      return Status::failure(path + ": mesh is not orientable (component " + std::to_string(c) +
-                             " is a Moebius- or Klein-like surface); the method needs a closed "
-                             "orientable mesh");
+      // No consistent orientation (Moebius-like): keep the input's, the winding number copes.
+      out.defects.nonOrientable = true;
+      for (int t : tris) flip[static_cast<size_t>(t)] = 0;
+      continue;
     }
     // Keep the orientation most of the input's triangles already have.
     int flips = 0;
@@ -577,6 +594,10 @@ Status orientComponents(const Topology& topo, int components, const ComponentTri
       flips = static_cast<int>(tris.size()) - flips;
     }
     reoriented += flips;
+  }
+  out.defects.flippedPatches = countFlippedPatches(adj, flip);
+  if (out.defects.nonOrientable) {
+    out.warnings.push_back(path + ": kept the input orientation of a non-orientable component");
   }
   if (reoriented > 0) {
     if (!options.fixOrientation) {
@@ -659,9 +680,10 @@ Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& pa
   const std::vector<char> keep = keptTriangles(mesh, in, path, out);
   if (Status st = compactKept(mesh, in, keep, path, out); !st) return R::failure(st.error());
   const Topology topo = buildTopology(out.mesh);
-  if (Status st = refuseDefects(out.mesh, topo, options, path); !st) return R::failure(st.error());
+  recordDefects(out.mesh, topo, out);
   int components = 0;
   const std::vector<int> comp = triangleComponents(out.mesh, topo, components);
+  out.defects.components = components;
   const ComponentTriangles compTris = groupByComponent(comp, components);
   if (Status st = orientComponents(topo, components, compTris, options, path, out); !st)
     return R::failure(st.error());

@@ -248,6 +248,15 @@ json toJson(const ApproximationFile& file) {
   j["source"] = {{"path", file.sourcePath},
                  {"triangles", file.sourceTriangles},
                  {"vertices", file.sourceVertices}};
+  if (file.sourceDefects) {
+    const MeshDefects& d = *file.sourceDefects;
+    j["source"]["defects"] = {{"boundary_edges", d.boundaryEdges},
+                              {"non_manifold_edges", d.nonManifoldEdges},
+                              {"non_manifold_vertices", d.nonManifoldVertices},
+                              {"components", d.components},
+                              {"flipped_patches", d.flippedPatches},
+                              {"non_orientable", d.nonOrientable}};
+  }
   json ssvs = json::array();
   for (const SSV& s : file.ssvs) ssvs.push_back(ssvToJson(s));
   j["ssvs"] = std::move(ssvs);
@@ -328,6 +337,28 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   if (verts < 0 || verts > INT32_MAX) return R::failure(ck.err("source.vertices", "must be between 0 and 2^31-1"));
   f.sourceTriangles = static_cast<int>(tris);
   f.sourceVertices = static_cast<int>(verts);
+  if (auto dj = source->find("defects"); dj != source->end()) {
+    if (!dj->is_object()) return R::failure(ck.err("source.defects", "must be an object"));
+    MeshDefects d;
+    const std::pair<const char*, int*> counts[] = {
+        {"boundary_edges", &d.boundaryEdges},
+        {"non_manifold_edges", &d.nonManifoldEdges},
+        {"non_manifold_vertices", &d.nonManifoldVertices},
+        {"components", &d.components},
+        {"flipped_patches", &d.flippedPatches}};
+    for (const auto& [key, out] : counts) {
+      std::int64_t v = 0;
+      const std::string field = std::string("source.defects.") + key;
+      if (std::string e = ck.integer(*dj, key, field, v); failIf(e)) return R::failure(e);
+      if (v < 0 || v > INT32_MAX) return R::failure(ck.err(field, "must be between 0 and 2^31-1"));
+      *out = static_cast<int>(v);
+    }
+    auto no = dj->find("non_orientable");
+    if (no == dj->end() || !no->is_boolean())
+      return R::failure(ck.err("source.defects.non_orientable", "must be true or false"));
+    d.nonOrientable = no->get<bool>();
+    f.sourceDefects = d;
+  }
 
   const json* ssvs = nullptr;
   if (std::string e = ck.array(j, "ssvs", "ssvs", ssvs); failIf(e)) return R::failure(e);

@@ -50,7 +50,7 @@ struct TopologyDefects {
 TopologyDefects countTopologyDefects(const TriangleMesh& mesh);
 
 struct PrepareMeshOptions {
-  bool allowOpen = false;      ///< accept boundary edges (the medial axis then is unreliable)
+  bool allowOpen = false;      ///< accepted for compatibility; open meshes are always accepted
   bool fixOrientation = true;  ///< re-orient inconsistent / inward-facing closed meshes
 };
 
@@ -65,16 +65,42 @@ struct PrepareMeshOptions {
 /// over its edges (keeping the orientation most of its triangles had); a closed component
 /// whose signed volume is negative is flipped, except shells nested inside an odd number of
 /// other shells (cavities, found by generalised winding number), which face inward.
+/// What prepareMesh found and let through (the approximation's solid is the generalized
+/// winding number's, so none of these is fatal). Counted on the kept triangles (after dropping
+/// degenerate and duplicate ones), before orientation fixes.
+struct MeshDefects {
+  int boundaryEdges = 0;        ///< edges used by one triangle (open mesh)
+  int nonManifoldEdges = 0;     ///< edges used by more than two triangles
+  int nonManifoldVertices = 0;  ///< vertices whose fan is not one disk or cycle
+  int components = 0;           ///< connected components through shared edges
+  int flippedPatches = 0;       ///< edge-connected patches facing against their component
+  bool nonOrientable = false;   ///< some component has no consistent orientation
+
+  /// Open, non-manifold, flipped or non-orientable (several components alone are no defect).
+  bool any() const {
+    return boundaryEdges > 0 || nonManifoldEdges > 0 || nonManifoldVertices > 0 ||
+           flippedPatches > 0 || nonOrientable;
+  }
+};
+
+/// One line with the counts of `d` ("3 boundary edges, 0 non-manifold edges, …").
+std::string describeDefects(const MeshDefects& d);
+
 struct PreparedMesh {
   TriangleMesh mesh;
   MeshReport report;  ///< of the input, before fixes
+  MeshDefects defects;  ///< of the kept triangles, before orientation fixes
   std::vector<std::string> warnings;
   std::vector<int> originalTriangle;  ///< index of each kept triangle in the input
   std::vector<int> originalVertex;    ///< index of each kept vertex in the input
 };
 
 /// Validates and fixes `mesh` read from `path` (used in messages). Refuses (one line naming
-/// `path` and the defect with counts): open, non-manifold, non-finite, no triangles.
+/// `path` and the problem): non-finite coordinates, indices out of range, no triangles (or none
+/// left after dropping degenerate ones). Open, non-manifold, multi-component, flipped and
+/// non-orientable meshes are accepted: `defects` counts them (a non-orientable component keeps
+/// its input orientation, closed ones are still made to face outward when the whole mesh is
+/// closed).
 Result<PreparedMesh> prepareMesh(const TriangleMesh& mesh, const std::string& path,
                                  const PrepareMeshOptions& options = {});
 

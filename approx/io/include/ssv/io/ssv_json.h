@@ -2,7 +2,9 @@
 /// \file
 /// The `.ssv.json` file (format "ssv-approximation", version kSsvJsonFormatVersion):
 /// {"format":"ssv-approximation","version":1,
-///  "source":{"path","triangles","vertices"},
+///  "source":{"path","triangles","vertices", since version 2 optional "defects":{"boundary_edges",
+///            "non_manifold_edges","non_manifold_vertices","components","flipped_patches",
+///            "non_orientable"}},
 ///  "ssvs":[{"type":"point"|"line"|"rectangle","radius":r,"points":[[x,y,z],...]}],
 ///  "triangle_region":[one int per input triangle, index into ssvs],
 ///  "error":{"epsilon","epsilon1","epsilon2","hausdorff","bbox_diagonal", ...},
@@ -25,17 +27,19 @@
 #include "ssv/approx/segmentation.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/ssv.h"
+#include "ssv/io/mesh_validate.h"
 
 namespace ssv::io {
 
 /// The `.ssv.json` format version this build writes (and the newest it reads).
-inline constexpr int kSsvJsonFormatVersion = 1;
+inline constexpr int kSsvJsonFormatVersion = 2;
 
 /// The contents of one `.ssv.json` file.
 struct ApproximationFile {
   std::string sourcePath;
   int sourceTriangles = 0;
   int sourceVertices = 0;
+  std::optional<MeshDefects> sourceDefects;  ///< the input's defects (prepareMesh), when known
   std::vector<SSV> ssvs;
   std::vector<int> triangleRegion;  ///< one per input triangle, index into ssvs
   approx::ApproximationError error;
