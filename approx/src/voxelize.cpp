@@ -142,7 +142,9 @@ VoxelGrid voxelizeBySoupWinding(const TriangleMesh& mesh, const GridSpec& g) {
       const std::uint8_t s0 = sample[std::size_t(a + sx * (b + sy * c))];
       bool uniform = true;
       for (int d = 1; d < 8 && uniform; ++d)
-        uniform = sample[std::size_t((a + (d & 1)) + sx * ((b + (d >> 1 & 1)) + sy * (c + (d >> 2))))] == s0;
+        uniform =
+            sample[std::size_t((a + (d & 1)) + sx * ((b + (d >> 1 & 1)) + sy * (c + (d >> 2))))] ==
+            s0;
       for (int k = corner(c, 2); uniform && k <= corner(c + 1, 2); ++k)
         for (int j = corner(b, 1); uniform && j <= corner(b + 1, 1); ++j)
           for (int i = corner(a, 0); uniform && i <= corner(a + 1, 0); ++i)

@@ -135,7 +135,7 @@ TEST(SsvJson, SchemaShape) {
   ApproximationFile f = randomFile(3, false);
   const json j = json::parse(toJsonText(f));
   EXPECT_EQ(j["format"], "ssv-approximation");
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
   EXPECT_TRUE(j["source"].contains("path") && j["source"].contains("triangles") && j["source"].contains("vertices"));
   EXPECT_EQ(j["ssvs"][0]["type"], "point");
   EXPECT_EQ(j["ssvs"][0]["points"].size(), 1u);
