@@ -114,6 +114,7 @@ io::ApproximationFile approximationFile(const MeshInput& mesh,
   file.sourcePath = mesh.path;
   file.sourceTriangles = mesh.input.numTriangles();
   file.sourceVertices = mesh.input.numVertices();
+  file.sourceDefects = mesh.prepared.defects;
   file.ssvs = result.ssvs;
   file.triangleRegion =
       regionsOfInput(mesh.input, mesh.prepared.originalTriangle, result.triangleRegion);

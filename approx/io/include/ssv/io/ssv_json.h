@@ -2,7 +2,9 @@
 /// \file
 /// The `.ssv.json` file (format "ssv-approximation", version kSsvJsonFormatVersion):
 /// {"format":"ssv-approximation","version":2,
-///  "source":{"path","triangles","vertices"},
+///  "source":{"path","triangles","vertices", since version 2 optional "defects":{"boundary_edges",
+///            "non_manifold_edges","non_manifold_vertices","components","flipped_patches",
+///            "non_orientable"}},
 ///  "ssvs":[{"type":"point"|"line"|"rectangle","radius":r,"points":[[x,y,z],...]}],
 ///  "triangle_region":[one int per input triangle, index into ssvs],
 ///  "error":{"epsilon","epsilon1","epsilon2","hausdorff","bbox_diagonal", ...},
@@ -25,6 +27,7 @@
 #include "ssv/approx/segmentation.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/ssv.h"
+#include "ssv/io/mesh_validate.h"
 
 namespace ssv::io {
 
@@ -36,6 +39,7 @@ struct ApproximationFile {
   std::string sourcePath;
   int sourceTriangles = 0;
   int sourceVertices = 0;
+  std::optional<MeshDefects> sourceDefects;  ///< the input's defects (prepareMesh), when known
   std::vector<SSV> ssvs;
   std::vector<int> triangleRegion;  ///< one per input triangle, index into ssvs
   approx::ApproximationError error;
