@@ -143,13 +143,14 @@ def test_input_errors_are_valueerror_with_the_cli_message(tmp_path, ssv_exe, mes
     bad.write_text("1 2 3\n")
     with pytest.raises(ValueError, match="unknown mesh format"):
         ssv.load_mesh(str(bad))
-    open_mesh = str(meshes / "open_cube.off")
-    r = run_cli(ssv_exe, "approximate", open_mesh, "-o", tmp_path / "x.ssv.json", "-q")
+    flat = tmp_path / "flat.off"  # every triangle degenerate: nothing to approximate
+    flat.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n")
+    r = run_cli(ssv_exe, "approximate", flat, "-o", tmp_path / "x.ssv.json", "-q")
     assert r.returncode == 1
     with pytest.raises(ValueError) as e:
-        ssv.approximate(open_mesh)
+        ssv.approximate(str(flat))
     assert str(e.value) == r.stderr.strip()
-    assert not ssv.load_mesh(open_mesh).defects["closed"]
+    assert not ssv.load_mesh(str(meshes / "open_cube.off")).defects["closed"]
     empty = tmp_path / "empty.off"
     empty.write_text("")
     with pytest.raises(ValueError, match="empty"):

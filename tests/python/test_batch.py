@@ -9,7 +9,7 @@ import pytest
 import ssv.batch
 from conftest import run_cli
 
-ASSETS = ["cube.off", "icosahedron.off", "octahedron.off", "open_cube.off"]
+ASSETS = ["cube.off", "flat.off", "icosahedron.off", "octahedron.off"]
 
 
 @pytest.fixture()
@@ -17,7 +17,10 @@ def folder(tmp_path, meshes):
     src = tmp_path / "assets"
     src.mkdir()
     for n in ASSETS:
-        shutil.copy(meshes / n, src / n)
+        if n == "flat.off":  # every triangle degenerate: fails with a one-line error
+            (src / n).write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n")
+        else:
+            shutil.copy(meshes / n, src / n)
     (src / "notes.txt").write_text("not a mesh\n")
     return src
 
@@ -30,7 +33,7 @@ def test_dask_batch_is_byte_identical_to_the_cli_and_resumable(tmp_path, ssv_exe
     distributed = pytest.importorskip("distributed")
     cli = tmp_path / "cli"
     r = run_cli(ssv_exe, "approximate", "assets", "-o", cli, "--max-ssvs", "3", "-q", cwd=tmp_path)
-    assert r.returncode == 1  # open_cube.off fails, the others are written
+    assert r.returncode == 1  # flat.off fails, the others are written
     os.chdir(tmp_path)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
@@ -39,9 +42,9 @@ def test_dask_batch_is_byte_identical_to_the_cli_and_resumable(tmp_path, ssv_exe
         assert [os.path.basename(x["mesh"]) for x in res] == sorted(ASSETS)
         status = {os.path.basename(x["mesh"]): x["status"] for x in res}
         assert status == {"cube.off": "written", "icosahedron.off": "written",
-                          "octahedron.off": "written", "open_cube.off": "failed"}
+                          "octahedron.off": "written", "flat.off": "failed"}
         failed = [x for x in res if x["status"] == "failed"][0]
-        assert "boundary" in failed["error"] or "open" in failed["error"]
+        assert "flat.off" in failed["error"]
         assert outputs(tmp_path / "dask") == outputs(cli) and len(outputs(cli)) == 3
         again = ssv.batch.approximate_folder("assets", "dask", client=client, max_ssvs=3)
         assert [x["status"] for x in again if x["status"] != "failed"] == ["skipped"] * 3
