@@ -42,6 +42,7 @@ find_package(nanoflann 1.4 REQUIRED)  # k-d trees for nearest-vertex queries
 find_package(CLI11 2.1 REQUIRED)      # command-line parsing of the ssv command
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)          # the one way to run work in parallel (approx, batch, sim)
+find_package(assimp 5 REQUIRED)      # the Open Asset Import Library: FBX, COLLADA, .blend, 3DS, ... (io)
 find_package(PkgConfig REQUIRED)
 # Bullet in double precision. pkg-config with IMPORTED_TARGET resolves absolute library paths
 # (Bullet's own CONFIG file gives paths relative to its prefix; CMake's FindBullet is single

@@ -15,6 +15,8 @@ ssv_add_tests_in(io ssv::io)
 # The MJCF export test loads the models with MuJoCo's own parser (benchmarks/mujoco_peer.h).
 target_link_libraries(mjcf_export_test PRIVATE mujoco::mujoco)
 target_include_directories(mjcf_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
+# The importer test checks the child-process wire format and the file rule (internal headers).
+target_include_directories(asset_import_test PRIVATE ${PROJECT_SOURCE_DIR}/approx/io/src)
 ssv_add_tests_in(approx ssv::approx ssv::io)
 if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim_bullet ssv::io)

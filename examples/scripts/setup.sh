@@ -14,7 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev libnanoflann-dev libcli11-dev
   libglfw3-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
   libcgal-demo python3 python3-matplotlib
-  clang libclang-rt-14-dev libmujoco-dev
+  clang libclang-rt-14-dev libmujoco-dev libassimp-dev assimp-testmodels
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

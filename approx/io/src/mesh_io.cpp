@@ -88,6 +88,7 @@ std::optional<MeshFormat> meshFormatFromPath(const std::string& path) {
   if (ext == ".stl") return MeshFormat::kStl;
   if (ext == ".ply") return MeshFormat::kPly;
   if (ext == ".gltf" || ext == ".glb") return MeshFormat::kGltf;
+  if (isImportedFormat(path)) return MeshFormat::kImported;
   return std::nullopt;
 }
 
@@ -100,14 +101,31 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
   }
   R r = R::failure(name + ": unknown format");
   switch (format) {
-    case MeshFormat::kOff: r = detail::parseOff(bytes, name); break;
-    case MeshFormat::kObj: r = detail::parseObj(bytes, name); break;
-    case MeshFormat::kStl: r = detail::parseStl(bytes, name); break;
-    case MeshFormat::kPly: r = detail::parsePly(bytes, name); break;
-    case MeshFormat::kGltf: r = detail::parseGltf(bytes, name, folderOf(name)); break;
+    case MeshFormat::kOff:
+      r = detail::parseOff(bytes, name);
+      break;
+    case MeshFormat::kObj:
+      r = detail::parseObj(bytes, name);
+      break;
+    case MeshFormat::kStl:
+      r = detail::parseStl(bytes, name);
+      break;
+    case MeshFormat::kPly:
+      r = detail::parsePly(bytes, name);
+      break;
+    case MeshFormat::kGltf:
+      r = detail::parseGltf(bytes, name, folderOf(name));
+      break;
+    case MeshFormat::kImported: {
+      Result<ImportedMesh> imported = importAssetFromMemory(bytes, name);
+      if (!imported) return R::failure(imported.error());
+      r = std::move(imported->mesh);
+      break;
+    }
   }
   if (!r) return r;
-  const bool alwaysWeld = format == MeshFormat::kStl || format == MeshFormat::kGltf;
+  const bool alwaysWeld =
+      format == MeshFormat::kStl || format == MeshFormat::kGltf || format == MeshFormat::kImported;
   if (alwaysWeld) {
     detail::weldCoincidentVertices(*r);
   } else if (options.weldCoincident) {
@@ -132,18 +150,56 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
   return r;
 }
 
-Result<TriangleMesh> readMesh(const std::string& path, const ReadMeshOptions& options) {
-  using R = Result<TriangleMesh>;
+namespace {
+
+const char* formatName(MeshFormat f) {
+  switch (f) {
+    case MeshFormat::kOff:
+      return "OFF";
+    case MeshFormat::kObj:
+      return "Wavefront OBJ";
+    case MeshFormat::kStl:
+      return "STL";
+    case MeshFormat::kPly:
+      return "PLY";
+    case MeshFormat::kGltf:
+      return "glTF";
+    case MeshFormat::kImported:
+      break;
+  }
+  return "imported";
+}
+
+}  // namespace
+
+Result<ImportedMesh> readMeshWithSource(const std::string& path, const ReadMeshOptions& options) {
+  using R = Result<ImportedMesh>;
   const std::optional<MeshFormat> format = meshFormatFromPath(path);
   if (!format) {
     const std::string ext = lowerExtension(path);
     return R::failure(path + ": unknown mesh format " +
                       (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
-                      "; supported: .off .obj .stl .ply .gltf .glb");
+                      "; supported: .off .obj .stl .ply .gltf .glb and " + importedFormatList());
+  }
+  if (*format == MeshFormat::kImported) {
+    Result<ImportedMesh> r = importAsset(path, options.import);
+    if (r) detail::weldCoincidentVertices(r->mesh);  // keeps the triangle order (trianglePart)
+    return r;
   }
   Result<std::string> bytes = readFile(path);
   if (!bytes) return R::failure(bytes.error());
-  return readMeshFromMemory(*bytes, *format, path, options);
+  Result<TriangleMesh> mesh = readMeshFromMemory(*bytes, *format, path, options);
+  if (!mesh) return R::failure(mesh.error());
+  ImportedMesh out;
+  out.mesh = std::move(*mesh);
+  out.source.format = formatName(*format);
+  return out;
+}
+
+Result<TriangleMesh> readMesh(const std::string& path, const ReadMeshOptions& options) {
+  Result<ImportedMesh> r = readMeshWithSource(path, options);
+  if (!r) return Result<TriangleMesh>::failure(r.error());
+  return std::move(r->mesh);
 }
 
 Status writeMesh(const std::string& path, const TriangleMesh& mesh) {
@@ -171,8 +227,8 @@ Status writeMesh(const std::string& path, const TriangleMesh& mesh) {
       appendNumber(out, p.z()), out += '\n';
     }
     for (const auto& t : mesh.triangles) {
-      out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
-             std::to_string(t[2]) + "\n";
+      out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+             "\n";
     }
   } else if (ext == ".obj") {
     out = "# written by ssv-toolkit\n";

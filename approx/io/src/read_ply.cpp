@@ -156,7 +156,8 @@ Result<PlyHeader> parsePlyHeader(LineReader& lr) {
       else if (tokens[1] == "binary_big_endian") format = Format::kBig;
       else
         return Result<PlyHeader>::failure(at + "unknown format '" + printable(tokens[1]) + "'");
-    } else if (k == "comment" || k == "obj_info") {
+    } else if (k == "comment" || k == "obj_info" || k == "Created") {
+      // "Created by Blender3D ...": Blender 2.4x writes its comment without the keyword.
     } else if (k == "element") {
       std::int64_t count = 0;
       if (tokens.size() < 3 || !parseInt(tokens[2], count) || count < 0) {
