@@ -43,6 +43,12 @@ find_package(CLI11 2.1 REQUIRED)      # command-line parsing of the ssv command
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)          # the one way to run work in parallel (approx, batch, sim)
 find_package(assimp 5 REQUIRED)      # the Open Asset Import Library: FBX, COLLADA, .blend, 3DS, ... (io)
+# Debian's libdraco (a dependency of libassimp) exports a tinygltf of its own: loaded before
+# libtinygltf it would interpose tinygltf's symbols with another layout (heap corruption in the
+# glTF reader). assimp is therefore linked only as a dependency of tinygltf, so libtinygltf is
+# needed (and searched) first in every binary; asset_import_test and mesh_io_test read glTF files
+# in a process that also imports through assimp.
+set_property(TARGET TinyGLTF::TinyGLTF APPEND PROPERTY INTERFACE_LINK_LIBRARIES assimp::assimp)
 find_package(PkgConfig REQUIRED)
 # Bullet in double precision. pkg-config with IMPORTED_TARGET resolves absolute library paths
 # (Bullet's own CONFIG file gives paths relative to its prefix; CMake's FindBullet is single

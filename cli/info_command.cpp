@@ -1,5 +1,5 @@
-// ssv info MESH [--json]: reads a mesh and prints its validation report (analyzeMesh) and
-// whether `ssv approximate` would accept it (prepareMesh).
+// ssv info MESH [--json]: reads a mesh and prints its format, nodes, meshes and parts, its
+// validation report (analyzeMesh) and whether `ssv approximate` would accept it (prepareMesh).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -16,16 +16,21 @@ int runInfo(int argc, char** argv) {
   CLI::App app{"Validate a triangle mesh and print its report.", "info"};
   std::string meshPath;
   bool json = false, allowOpen = false;
-  app.add_option("mesh", meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
+  app.add_option("mesh", meshPath,
+                 "input mesh (OFF, OBJ, STL, PLY, glTF/GLB, or a format of the Open Asset Import "
+                 "Library: FBX, COLLADA, .blend, 3DS, X, ...)")
+      ->required();
   app.add_flag("--json", json, "print the report as one JSON object");
   app.add_flag("--allow-open", allowOpen, "judge readiness as `approximate --allow-open` would");
   if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
 
-  Result<TriangleMesh> mesh = io::readMesh(meshPath);
-  if (!mesh.ok()) {
-    std::fprintf(stderr, "%s\n", mesh.error().c_str());
+  Result<io::ImportedMesh> read = io::readMeshWithSource(meshPath);
+  if (!read.ok()) {
+    std::fprintf(stderr, "%s\n", read.error().c_str());
     return kExitFailure;
   }
+  const TriangleMesh* mesh = &read->mesh;
+  const io::MeshSourceInfo& src = read->source;
   const io::MeshReport r = io::analyzeMesh(*mesh);
   io::PrepareMeshOptions prep;
   prep.allowOpen = allowOpen;
@@ -34,6 +39,12 @@ int runInfo(int argc, char** argv) {
   if (json) {
     nlohmann::json j;
     j["mesh"] = meshPath;
+    j["format"] = src.format;
+    j["nodes"] = src.nodes;
+    j["meshes"] = src.meshes;
+    j["parts"] = src.partNames;
+    j["up_axis"] = src.upAxis.empty() ? nlohmann::json(nullptr) : nlohmann::json(src.upAxis);
+    j["unit_m"] = src.unitMeters > 0 ? nlohmann::json(src.unitMeters) : nlohmann::json(nullptr);
     j["vertices"] = r.vertices;
     j["triangles"] = r.triangles;
     j["closed"] = r.closed();
@@ -63,9 +74,17 @@ int runInfo(int argc, char** argv) {
               r.oriented() ? "oriented" : "inconsistently oriented");
   if (r.genus >= 0) std::printf(", genus %d", r.genus);
   std::printf("\n");
-  std::printf("  boundary edges %d, non-manifold edges %d, non-manifold vertices %d, "
-              "inconsistent edges %d\n",
-              r.boundaryEdges, r.nonManifoldEdges, r.nonManifoldVertices, r.inconsistentEdges);
+  std::printf("  format %s", src.format.c_str());
+  if (src.nodes > 0) std::printf(", %d node(s)", src.nodes);
+  if (src.meshes > 0) std::printf(", %d mesh(es)", src.meshes);
+  if (!src.partNames.empty()) std::printf(", %zu part(s) with triangles", src.partNames.size());
+  if (!src.upAxis.empty()) std::printf(", up %s", src.upAxis.c_str());
+  if (src.unitMeters > 0) std::printf(", unit %.6g m", src.unitMeters);
+  std::printf("\n");
+  std::printf(
+      "  boundary edges %d, non-manifold edges %d, non-manifold vertices %d, "
+      "inconsistent edges %d\n",
+      r.boundaryEdges, r.nonManifoldEdges, r.nonManifoldVertices, r.inconsistentEdges);
   std::printf("  degenerate triangles %d, duplicate triangles %d, non-finite vertices %d\n",
               r.degenerateTriangles, r.duplicateTriangles, r.nonFiniteVertices);
   std::printf("  bbox diagonal %.6g, volume %.6g, area %.6g\n", r.bboxDiagonal, r.volume, r.area);

@@ -5,7 +5,7 @@ file(GLOB SSV_IO_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(ssv_io ${SSV_IO_SOURCES})
 add_library(ssv::io ALIAS ssv_io)
 target_include_directories(ssv_io PUBLIC include)
-target_link_libraries(ssv_io PUBLIC ssv::approx ssv::geometry nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
+target_link_libraries(ssv_io PUBLIC ssv::approx ssv::geometry nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF)  # and assimp, after it (top CMakeLists.txt)
 if(SSV_BUILD_FUZZERS)
   # The weld and the mesh analysis (topology sorts, union-find, volumes) parse nothing: libFuzzer's
   # comparison tracing there took over half of a reader fuzzer's time and guides no mutation. Their
