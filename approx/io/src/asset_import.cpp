@@ -76,8 +76,10 @@ std::string oneLine(const std::string& s) {
   return r;
 }
 
-constexpr unsigned kPostProcess =
-    aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+/// Polygons triangulated, points and lines in meshes of their own. The library's own validation
+/// step is not run: it refuses whole files for a light without a node; collectScene checks what
+/// the walk reads (indices, pointers, depth) instead.
+constexpr unsigned kPostProcess = aiProcess_Triangulate | aiProcess_SortByPType;
 
 void configure(Assimp::Importer& importer) {
   // A skeleton-only file (BVH, MD5 without mesh) gets no made-up bone geometry.
@@ -149,7 +151,8 @@ Result<ImportedMesh> importInProcess(const std::string& path, std::string_view b
   }
   if (scene == nullptr) {
     const std::string why = oneLine(importer.GetErrorString());
-    return R::failure(path + ": " + (why.empty() ? std::string("cannot be imported") : why));
+    return R::failure(path + ": the Open Asset Import Library cannot read it" +
+                      (why.empty() ? std::string() : " (" + why + ")"));
   }
   ImportedMesh out;
   const size_t index = importer.GetImporterIndex(lowerExtensionOf(path).c_str());

@@ -106,6 +106,9 @@ std::string describeStatus(int status, unsigned timeoutSeconds) {
 
 [[noreturn]] void runChild(int fd, const std::string& path, unsigned timeoutSeconds) {
   if (timeoutSeconds > 0) alarm(timeoutSeconds);
+  // Parsers of the library print to stdout and stderr: the caller's one-line error says it all.
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null >= 0) ::dup2(null, 1), ::dup2(null, 2);
   // Test hook: lets tests make the child die the way a crashing parser does.
   const char* crash = std::getenv("SSV_TEST_IMPORT_CRASH");
   if (crash != nullptr && path.find(crash) != std::string::npos) std::abort();

@@ -85,6 +85,7 @@ Status addMesh(Walk& w, const aiMesh& mesh, const aiMatrix4x4& m, int part) {
   for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
     const aiFace& face = mesh.mFaces[f];
     if (face.mNumIndices != 3) continue;
+    if (face.mIndices == nullptr) return Status::failure("a face has no index array");
     std::array<int, 3> t{};
     for (int k = 0; k < 3; ++k) {
       const unsigned idx = face.mIndices[k];
@@ -100,6 +101,9 @@ Status addMesh(Walk& w, const aiMesh& mesh, const aiMatrix4x4& m, int part) {
 Status walkNode(Walk& w, const aiNode& node, const aiMatrix4x4& parent, int depth) {
   if (depth > kMaxNodeDepth) return Status::failure("the node graph is deeper than 1024 levels");
   ++w.nodes;
+  if ((node.mNumMeshes > 0 && node.mMeshes == nullptr) ||
+      (node.mNumChildren > 0 && node.mChildren == nullptr))
+    return Status::failure("a node has a missing array");
   const aiMatrix4x4 m = parent * node.mTransformation;
   const int part = static_cast<int>(w.out.source.partNames.size());
   const int before = w.out.mesh.numTriangles();
@@ -126,6 +130,8 @@ Status collectScene(const aiScene& scene, ImportedMesh& out) {
   Walk w{scene, out};
   out.source.meshes = static_cast<int>(scene.mNumMeshes);
   readDeclaredFrame(scene, out.source);
+  if (scene.mNumMeshes > 0 && scene.mMeshes == nullptr)
+    return Status::failure("the scene has no mesh array");
   if (scene.mRootNode != nullptr) {
     if (Status s = walkNode(w, *scene.mRootNode, aiMatrix4x4(), 0); !s) return s;
   }
@@ -135,7 +141,11 @@ Status collectScene(const aiScene& scene, ImportedMesh& out) {
       return Status::failure("a vertex has a non-finite coordinate (after its node transform)");
   }
   if (out.mesh.numTriangles() > 0) return Status();
-  if (scene.mNumMeshes == 0) return Status::failure("no triangles: no meshes in the file");
+  if (scene.mNumMeshes == 0) {
+    return Status::failure(
+        "no triangles: no meshes in the file (cameras, lights, skeletons or "
+        "animation only)");
+  }
   if (w.points > 0 && w.lines == 0) return Status::failure("no triangles: a point cloud");
   if (w.lines > 0) return Status::failure("no triangles: only points and lines");
   return Status::failure("no triangles: no node references a mesh with faces");

@@ -16,8 +16,8 @@ namespace ssv::io {
 Status writeFileAtomic(const std::string& path, std::string_view bytes) {
   // pid + a per-process counter: concurrent writers (processes or threads) never share a temp.
   static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter.fetch_add(1));
+  const std::string tmp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) {
     return Status::failure(path + ": cannot write (" + std::strerror(errno) +

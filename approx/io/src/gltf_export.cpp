@@ -85,7 +85,8 @@ TriangleMesh rssHullMesh(double sizeX, double sizeZ, double radius, int rings, i
       const double th = M_PI * i / rings;
       for (int j = 0; j <= steps; ++j) {
         const double ph = 0.5 * M_PI * (q + static_cast<double>(j) / steps);
-        grid[q].push_back(add(c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th))));
+        grid[q].push_back(add(
+            c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th))));
       }
     }
   }
@@ -101,7 +102,8 @@ TriangleMesh rssHullMesh(double sizeX, double sizeZ, double radius, int rings, i
   for (int q = 0; q < 4; ++q) {
     const int q2 = (q + 1) % 4;
     for (int i = 0; i < rings; ++i) {
-      for (int j = 0; j < steps; ++j) quad(V(q, i, j), V(q, i + 1, j), V(q, i + 1, j + 1), V(q, i, j + 1));
+      for (int j = 0; j < steps; ++j)
+        quad(V(q, i, j), V(q, i + 1, j), V(q, i + 1, j + 1), V(q, i, j + 1));
       // side strip to the next corner
       const int a = V(q, i, steps), b = V(q, i + 1, steps), c = V(q2, i + 1, 0), d = V(q2, i, 0);
       m.triangles.push_back({a, b, c});
@@ -133,7 +135,8 @@ class GlbBuilder {
               const std::vector<std::array<int, 3>>& triangles, bool withNormals) {
     std::vector<float> pos;
     pos.reserve(positions.size() * 3);
-    std::vector<double> mn(3, std::numeric_limits<double>::infinity()), mx(3, -std::numeric_limits<double>::infinity());
+    std::vector<double> mn(3, std::numeric_limits<double>::infinity()),
+        mx(3, -std::numeric_limits<double>::infinity());
     for (const Vec3& p : positions) {
       for (int k = 0; k < 3; ++k) {
         const float f = static_cast<float>(p[k]);
@@ -144,14 +147,15 @@ class GlbBuilder {
     }
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.attributes["POSITION"] = addAccessor(addView(pos.data(), pos.size() * 4, kArrayBuffer),
-                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                                              positions.size(), mn, mx);
+    prim.attributes["POSITION"] =
+        addAccessor(addView(pos.data(), pos.size() * 4, kArrayBuffer),
+                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, positions.size(), mn, mx);
     if (withNormals) {
       std::vector<Vec3> n(positions.size(), Vec3::Zero());
       for (const auto& t : triangles) {
         const Vec3 a = positions[static_cast<size_t>(t[0])];
-        const Vec3 fn = (positions[static_cast<size_t>(t[1])] - a).cross(positions[static_cast<size_t>(t[2])] - a);
+        const Vec3 fn = (positions[static_cast<size_t>(t[1])] - a)
+                            .cross(positions[static_cast<size_t>(t[2])] - a);
         for (int c : t) n[static_cast<size_t>(c)] += fn;  // area-weighted
       }
       std::vector<float> nf;
@@ -163,9 +167,9 @@ class GlbBuilder {
         f.normalize();
         for (int k = 0; k < 3; ++k) nf.push_back(f[k]);
       }
-      prim.attributes["NORMAL"] = addAccessor(addView(nf.data(), nf.size() * 4, kArrayBuffer),
-                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                                              n.size(), {}, {});
+      prim.attributes["NORMAL"] =
+          addAccessor(addView(nf.data(), nf.size() * 4, kArrayBuffer),
+                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n.size(), {}, {});
     }
     if (positions.size() <= 65535) {
       std::vector<std::uint16_t> idx;
@@ -263,11 +267,12 @@ Result<Value> motionOf(const GltfBody& body, double mass, const Mat3& up, double
   if (body.density > 0 && body.mesh && body.mesh->numTriangles() > 0) {
     const MassProperties mp = meshMassProperties(*body.mesh);
     if (!(mp.volume > 0)) {
-      return Result<Value>::failure("body '" + body.name + "': mesh volume is " + std::to_string(mp.volume) +
-                                    " (mesh is open or inward-facing)");
+      return Result<Value>::failure("body '" + body.name + "': mesh volume is " +
+                                    std::to_string(mp.volume) + " (mesh is open or inward-facing)");
     }
     const double s3 = scale * scale * scale;
-    const PrincipalInertia pi = principalInertia(body.density * s3 * scale * scale * (up * mp.inertia * up.transpose()));
+    const PrincipalInertia pi =
+        principalInertia(body.density * s3 * scale * scale * (up * mp.inertia * up.transpose()));
     motion["mass"] = num(body.density * s3 * mp.volume);
     motion["centerOfMass"] = numbers(up * (scale * mp.centroid));
     motion["inertiaDiagonal"] = numbers(pi.moments);

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "mesh_readers.h"
@@ -152,6 +153,21 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
 
 namespace {
 
+/// A glTF 1.0 file (GLB container version 1, or JSON whose asset.version is below 2 or absent):
+/// the toolkit reads glTF 2.0 only, the library reads 1.0.
+bool isGltf1(std::string_view bytes) {
+  if (bytes.size() >= 8 && bytes.substr(0, 4) == "glTF") {
+    return static_cast<unsigned char>(bytes[4]) == 1 && bytes[5] == 0 && bytes[6] == 0 &&
+           bytes[7] == 0;
+  }
+  const nlohmann::json j = nlohmann::json::parse(bytes, nullptr, false);
+  if (!j.is_object()) return false;
+  const auto asset = j.find("asset");
+  if (asset == j.end() || !asset->is_object() || !asset->contains("version")) return true;
+  const nlohmann::json& v = (*asset)["version"];
+  return v.is_string() && !v.get<std::string>().empty() && v.get<std::string>()[0] < '2';
+}
+
 const char* formatName(MeshFormat f) {
   switch (f) {
     case MeshFormat::kOff:
@@ -189,6 +205,11 @@ Result<ImportedMesh> readMeshWithSource(const std::string& path, const ReadMeshO
   Result<std::string> bytes = readFile(path);
   if (!bytes) return R::failure(bytes.error());
   Result<TriangleMesh> mesh = readMeshFromMemory(*bytes, *format, path, options);
+  if (!mesh && *format == MeshFormat::kGltf && isGltf1(*bytes)) {
+    Result<ImportedMesh> r = importAsset(path, options.import);
+    if (r) detail::weldCoincidentVertices(r->mesh);
+    return r;
+  }
   if (!mesh) return R::failure(mesh.error());
   ImportedMesh out;
   out.mesh = std::move(*mesh);

@@ -34,7 +34,7 @@ struct HalfEdge {
 };
 
 struct Topology {
-  std::vector<char> proper;   // per triangle: 3 distinct in-range indices
+  std::vector<char> proper;    // per triangle: 3 distinct in-range indices
   std::vector<HalfEdge> half;  // sorted by (lo, hi, tri)
   int boundaryEdges = 0, nonManifoldEdges = 0, inconsistentEdges = 0, edges = 0;
 };
@@ -265,7 +265,9 @@ Adjacency manifoldAdjacency(int triangles, const Topology& topo) {
   a.count.assign(static_cast<size_t>(triangles), 0);
   for (size_t i = 0; i < topo.half.size();) {
     size_t j = i + 1;
-    while (j < topo.half.size() && topo.half[j].lo == topo.half[i].lo && topo.half[j].hi == topo.half[i].hi) ++j;
+    while (j < topo.half.size() && topo.half[j].lo == topo.half[i].lo &&
+           topo.half[j].hi == topo.half[i].hi)
+      ++j;
     if (j - i == 2) {
       const HalfEdge& x = topo.half[i];
       const HalfEdge& y = topo.half[i + 1];
@@ -330,7 +332,8 @@ MeshReport analyzeMesh(const TriangleMesh& mesh) {
     for (int c : mesh.triangles[static_cast<size_t>(t)]) {
       if (!referenced[static_cast<size_t>(c)]) {
         referenced[static_cast<size_t>(c)] = 1;
-        if (mesh.vertices[static_cast<size_t>(c)].allFinite()) box.extend(mesh.vertices[static_cast<size_t>(c)]);
+        if (mesh.vertices[static_cast<size_t>(c)].allFinite())
+          box.extend(mesh.vertices[static_cast<size_t>(c)]);
       }
     }
   }
@@ -370,8 +373,8 @@ MeshReport analyzeMesh(const TriangleMesh& mesh) {
   }
   if (r.closed() && r.manifold() && r.orientable && components > 0) {
     // χ = V − E + F per component; genus g = (2 − χ) / 2; the report sums over components.
-    std::vector<int> compV(static_cast<size_t>(components), 0), compE(static_cast<size_t>(components), 0),
-        compF(static_cast<size_t>(components), 0);
+    std::vector<int> compV(static_cast<size_t>(components), 0),
+        compE(static_cast<size_t>(components), 0), compF(static_cast<size_t>(components), 0);
     std::vector<int> vComp(static_cast<size_t>(r.vertices), -1);
     for (int t = 0; t < r.triangles; ++t) {
       const int c = comp[static_cast<size_t>(t)];
@@ -384,12 +387,14 @@ MeshReport analyzeMesh(const TriangleMesh& mesh) {
         }
       }
     }
-    for (size_t i = 0; i < topo.half.size(); i += 2) ++compE[static_cast<size_t>(comp[static_cast<size_t>(topo.half[i].tri)])];
+    for (size_t i = 0; i < topo.half.size(); i += 2)
+      ++compE[static_cast<size_t>(comp[static_cast<size_t>(topo.half[i].tri)])];
     int genus = 0;
     bool ok = true;
     r.componentGenus.clear();
     for (int c = 0; c < components; ++c) {
-      const int chi = compV[static_cast<size_t>(c)] - compE[static_cast<size_t>(c)] + compF[static_cast<size_t>(c)];
+      const int chi = compV[static_cast<size_t>(c)] - compE[static_cast<size_t>(c)] +
+                      compF[static_cast<size_t>(c)];
       if ((2 - chi) % 2 != 0 || chi > 2) ok = false;
       r.componentGenus.push_back((2 - chi) / 2);
       genus += (2 - chi) / 2;
@@ -452,11 +457,13 @@ std::vector<char> keptTriangles(const TriangleMesh& mesh, const MeshReport& in,
     if (dup[static_cast<size_t>(t)]) keep[static_cast<size_t>(t)] = 0, ++duplicates;
   }
   if (repeated > 0) {
-    out.warnings.push_back(path + ": dropped " + plural(repeated, "degenerate triangle", "degenerate triangles") +
+    out.warnings.push_back(path + ": dropped " +
+                           plural(repeated, "degenerate triangle", "degenerate triangles") +
                            " (repeated vertex index)");
   }
   if (duplicates > 0) {
-    out.warnings.push_back(path + ": dropped " + plural(duplicates, "duplicate triangle", "duplicate triangles") +
+    out.warnings.push_back(path + ": dropped " +
+                           plural(duplicates, "duplicate triangle", "duplicate triangles") +
                            " (same vertices as an earlier triangle)");
   }
   // 2. Zero-area triangles: drop them all only if that opens nothing.
@@ -464,7 +471,8 @@ std::vector<char> keptTriangles(const TriangleMesh& mesh, const MeshReport& in,
     std::vector<char> trial = keep;
     int zero = 0;
     for (int t = 0; t < nt; ++t) {
-      if (keep[static_cast<size_t>(t)] && zeroArea(mesh, t)) trial[static_cast<size_t>(t)] = 0, ++zero;
+      if (keep[static_cast<size_t>(t)] && zeroArea(mesh, t))
+        trial[static_cast<size_t>(t)] = 0, ++zero;
     }
     if (zero > 0) {
       // Without duplicates `keep` is exactly the proper triangles analyzeMesh counted edges of.
@@ -472,9 +480,11 @@ std::vector<char> keptTriangles(const TriangleMesh& mesh, const MeshReport& in,
           duplicates == 0 ? in.boundaryEdges : buildTopology(mesh, &keep).boundaryEdges;
       if (buildTopology(mesh, &trial).boundaryEdges <= boundaryBefore) {
         keep = trial;
-        out.warnings.push_back(path + ": dropped " + plural(zero, "zero-area triangle", "zero-area triangles"));
+        out.warnings.push_back(path + ": dropped " +
+                               plural(zero, "zero-area triangle", "zero-area triangles"));
       } else {
-        out.warnings.push_back(path + ": kept " + plural(zero, "zero-area triangle", "zero-area triangles") +
+        out.warnings.push_back(path + ": kept " +
+                               plural(zero, "zero-area triangle", "zero-area triangles") +
                                " (removing them would open the mesh)");
       }
     }
@@ -508,7 +518,8 @@ Status compactKept(const TriangleMesh& mesh, const MeshReport& in, const std::ve
   }
   if (out.mesh.numVertices() < in.vertices) {
     out.warnings.push_back(path + ": dropped " +
-                           plural(in.vertices - out.mesh.numVertices(), "unreferenced vertex", "unreferenced vertices"));
+                           plural(in.vertices - out.mesh.numVertices(), "unreferenced vertex",
+                                  "unreferenced vertices"));
   }
   for (int t = 0; t < nt; ++t) {
     if (!keep[static_cast<size_t>(t)]) continue;
@@ -529,7 +540,8 @@ Status refuseDefects(const TriangleMesh& mesh, const Topology& topo,
                      const PrepareMeshOptions& options, const std::string& path) {
   std::vector<std::string> defects;
   if (topo.boundaryEdges > 0 && !options.allowOpen) {
-    defects.push_back("open (" + plural(topo.boundaryEdges, "boundary edge", "boundary edges") + ")");
+    defects.push_back("open (" + plural(topo.boundaryEdges, "boundary edge", "boundary edges") +
+                      ")");
   }
   if (topo.nonManifoldEdges > 0) {
     defects.push_back("non-manifold (" + plural(topo.nonManifoldEdges, "edge", "edges") +
@@ -585,7 +597,9 @@ Status orientComponents(const Topology& topo, int components, const ComponentTri
                              " traversed twice in the same direction); re-orient it");
     }
     for (int t = 0; t < ft; ++t) {
-      if (flip[static_cast<size_t>(t)]) std::swap(out.mesh.triangles[static_cast<size_t>(t)][1], out.mesh.triangles[static_cast<size_t>(t)][2]);
+      if (flip[static_cast<size_t>(t)])
+        std::swap(out.mesh.triangles[static_cast<size_t>(t)][1],
+                  out.mesh.triangles[static_cast<size_t>(t)][2]);
     }
     out.warnings.push_back(path + ": re-oriented " + plural(reoriented, "triangle", "triangles") +
                            " for a consistent orientation");

@@ -16,7 +16,7 @@ namespace ssv::io {
 
 namespace {
 
-constexpr double kMjcfMinSize = 1e-9;    // m: smallest radius / half size written
+constexpr double kMjcfMinSize = 1e-9;     // m: smallest radius / half size written
 constexpr double kMjcfMinLength = 1e-12;  // m: shorter cores are treated as points
 
 std::string xmlNum(double d) {
@@ -25,7 +25,9 @@ std::string xmlNum(double d) {
   return buf;
 }
 
-std::string xmlVec(const Vec3& v) { return xmlNum(v.x()) + " " + xmlNum(v.y()) + " " + xmlNum(v.z()); }
+std::string xmlVec(const Vec3& v) {
+  return xmlNum(v.x()) + " " + xmlNum(v.y()) + " " + xmlNum(v.z());
+}
 
 std::string xmlQuat(Quat q) {
   q.normalize();
@@ -37,12 +39,23 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -90,7 +103,9 @@ std::vector<std::string> mjcfBodyNames(const std::vector<MjcfBody>& bodies) {
   std::set<std::string> seen;
   for (size_t i = 0; i < bodies.size(); ++i) {
     std::string n = bodies[i].name;
-    if (n.empty()) n = std::string("body").append(std::to_string(i));  // (GCC 12's -Wrestrict misfires on "lit" + string)
+    if (n.empty())
+      n = std::string("body").append(
+          std::to_string(i));  // (GCC 12's -Wrestrict misfires on "lit" + string)
     if (!seen.insert(n).second) n.append("_").append(std::to_string(i));
     seen.insert(n);
     names.push_back(n);
@@ -115,17 +130,21 @@ Result<std::string> mjcfInertialXml(const MjcfBody& b, const std::string& name) 
   // with an iterative Jacobi method good to ~1e-7 only, diaginertia + quat are kept exactly.
   const PrincipalInertia pi = principalInertia(b.density * mp.inertia);
   return "      <inertial pos=\"" + xmlVec(mp.centroid) + "\" quat=\"" + xmlQuat(Quat(pi.axes)) +
-         "\" mass=\"" + xmlNum(b.density * mp.volume) + "\" diaginertia=\"" + xmlVec(pi.moments) + "\"/>\n";
+         "\" mass=\"" + xmlNum(b.density * mp.volume) + "\" diaginertia=\"" + xmlVec(pi.moments) +
+         "\"/>\n";
 }
 
 bool mjcfFiniteSsv(const SSV& s) {
   return std::visit(
       [](const auto& v) {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, PointSSV>) return v.center.allFinite() && std::isfinite(v.radius);
-        if constexpr (std::is_same_v<T, LineSSV>) return v.a.allFinite() && v.b.allFinite() && std::isfinite(v.radius);
+        if constexpr (std::is_same_v<T, PointSSV>)
+          return v.center.allFinite() && std::isfinite(v.radius);
+        if constexpr (std::is_same_v<T, LineSSV>)
+          return v.a.allFinite() && v.b.allFinite() && std::isfinite(v.radius);
         if constexpr (std::is_same_v<T, RectSSV>) {
-          return v.origin.allFinite() && v.edge0.allFinite() && v.edge1.allFinite() && std::isfinite(v.radius);
+          return v.origin.allFinite() && v.edge0.allFinite() && v.edge1.allFinite() &&
+                 std::isfinite(v.radius);
         }
       },
       s);
@@ -145,12 +164,14 @@ std::string mjcfHeaderXml(const MjcfModel& model, const std::vector<std::string>
     s += "/>\n";
   }
   if (model.friction > 0) {
-    s += "  <default>\n    <geom friction=\"" + xmlNum(model.friction) + " 0.005 0.0001\"/>\n  </default>\n";
+    s += "  <default>\n    <geom friction=\"" + xmlNum(model.friction) +
+         " 0.005 0.0001\"/>\n  </default>\n";
   }
   if (!meshFiles.empty()) {
     s += "  <asset>\n";
     for (size_t k = 0; k < meshFiles.size(); ++k) {
-      s += "    <mesh name=\"mesh" + std::to_string(k) + "\" file=\"" + xmlEscape(meshFiles[k]) + "\"/>\n";
+      s += "    <mesh name=\"mesh" + std::to_string(k) + "\" file=\"" + xmlEscape(meshFiles[k]) +
+           "\"/>\n";
     }
     s += "  </asset>\n";
   }
@@ -169,12 +190,14 @@ std::string mjcfHeaderXml(const MjcfModel& model, const std::vector<std::string>
 std::vector<MjcfGeom> mjcfGeoms(const SSV& ssv) {
   const double r = std::max(kMjcfMinSize, radiusOf(ssv));
   switch (kindOf(ssv)) {
-    case SSVKind::kPoint: return {sphereGeom(std::get<PointSSV>(ssv).center, r)};
+    case SSVKind::kPoint:
+      return {sphereGeom(std::get<PointSSV>(ssv).center, r)};
     case SSVKind::kLine: {
       const auto& l = std::get<LineSSV>(ssv);
       return {capsuleGeom(l.a, l.b, r)};
     }
-    case SSVKind::kRect: break;
+    case SSVKind::kRect:
+      break;
   }
   const auto& rc = std::get<RectSSV>(ssv);
   const double a = rc.edge0.norm(), b = rc.edge1.norm();
@@ -193,7 +216,8 @@ std::vector<MjcfGeom> mjcfGeoms(const SSV& ssv) {
   box.size = Vec3(0.5 * a, 0.5 * b, r);
   std::vector<MjcfGeom> out{box};
   const auto c = rc.corners();
-  for (int e = 0; e < 4; ++e) out.push_back(capsuleGeom(c[static_cast<size_t>(e)], c[static_cast<size_t>((e + 1) % 4)], r));
+  for (int e = 0; e < 4; ++e)
+    out.push_back(capsuleGeom(c[static_cast<size_t>(e)], c[static_cast<size_t>((e + 1) % 4)], r));
   return out;
 }
 
@@ -222,14 +246,16 @@ Result<MjcfResult> writeMjcf(const std::string& path, const MjcfModel& model) {
   }
   std::vector<std::string> meshFiles;
   for (size_t k = 0; k < meshes.size(); ++k) {
-    meshFiles.push_back(xml.stem().string() + (meshes.size() == 1 ? "" : "." + std::to_string(k)) + ".stl");
+    meshFiles.push_back(xml.stem().string() + (meshes.size() == 1 ? "" : "." + std::to_string(k)) +
+                        ".stl");
   }
   // 2. The XML text (all checks before any file is written).
   std::string s = mjcfHeaderXml(model, meshFiles);
   for (size_t i = 0; i < model.bodies.size(); ++i) {
     const MjcfBody& b = model.bodies[i];
     const std::string& name = names[i];
-    if (!b.pose.p.allFinite() || !b.pose.R.allFinite()) return fail("body '" + name + "' has a non-finite pose");
+    if (!b.pose.p.allFinite() || !b.pose.R.allFinite())
+      return fail("body '" + name + "' has a non-finite pose");
     Result<std::string> inertial = mjcfInertialXml(b, name);
     if (!inertial.ok()) return fail(inertial.error());
     s += "    <body name=\"" + xmlEscape(name) + "\" pos=\"" + xmlVec(b.pose.p) + "\" quat=\"" +
@@ -237,17 +263,21 @@ Result<MjcfResult> writeMjcf(const std::string& path, const MjcfModel& model) {
     if (model.freeJoints) s += "      <freejoint name=\"" + xmlEscape(name) + ".free\"/>\n";
     s += *inertial;
     for (size_t k = 0; k < b.ssvs.size(); ++k) {
-      if (!mjcfFiniteSsv(b.ssvs[k])) return fail("body '" + name + "' ssv " + std::to_string(k) + " is not finite");
+      if (!mjcfFiniteSsv(b.ssvs[k]))
+        return fail("body '" + name + "' ssv " + std::to_string(k) + " is not finite");
       const std::vector<MjcfGeom> geoms = mjcfGeoms(b.ssvs[k]);
       const std::string base = name + ".ssv" + std::to_string(k);
       for (size_t g = 0; g < geoms.size(); ++g) {
-        s += mjcfGeomXml(geoms[g], geoms.size() == 1 ? base : base + (g == 0 ? ".box" : ".edge" + std::to_string(g - 1)));
+        s += mjcfGeomXml(
+            geoms[g],
+            geoms.size() == 1 ? base : base + (g == 0 ? ".box" : ".edge" + std::to_string(g - 1)));
       }
     }
     const auto it = meshIndex.find(b.mesh);
     if (it != meshIndex.end() && it->second >= 0) {
       s += "      <geom name=\"" + xmlEscape(name) + ".render\" type=\"mesh\" mesh=\"mesh" +
-           std::to_string(it->second) + "\" contype=\"0\" conaffinity=\"0\" group=\"1\" "
+           std::to_string(it->second) +
+           "\" contype=\"0\" conaffinity=\"0\" group=\"1\" "
            "rgba=\"0.8 0.8 0.8 1\"/>\n";
     }
     s += "    </body>\n";

@@ -168,7 +168,8 @@ Eigen::Matrix4d nodeMatrix(const tinygltf::Node& n) {
   }
   Eigen::Matrix4d t = Eigen::Matrix4d::Identity(), r = Eigen::Matrix4d::Identity(),
                   s = Eigen::Matrix4d::Identity();
-  if (n.translation.size() == 3) t.block<3, 1>(0, 3) = Vec3(n.translation[0], n.translation[1], n.translation[2]);
+  if (n.translation.size() == 3)
+    t.block<3, 1>(0, 3) = Vec3(n.translation[0], n.translation[1], n.translation[2]);
   if (n.rotation.size() == 4) {
     Quat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);  // glTF: x, y, z, w
     if (q.norm() > 0) q.normalize();
@@ -210,7 +211,8 @@ class GltfMeshBuilder {
       }
     }
     const Eigen::Matrix4d world = parent * nodeMatrix(node);
-    if (!world.allFinite()) return fail("node " + std::to_string(nodeIndex) + " has a non-finite transform");
+    if (!world.allFinite())
+      return fail("node " + std::to_string(nodeIndex) + " has a non-finite transform");
     if (node.mesh >= 0) {
       if (node.mesh >= static_cast<int>(model_.meshes.size())) {
         return fail("node " + std::to_string(nodeIndex) + " references mesh " +
@@ -219,8 +221,9 @@ class GltfMeshBuilder {
       }
       const tinygltf::Mesh& mesh = model_.meshes[static_cast<size_t>(node.mesh)];
       for (size_t p = 0; p < mesh.primitives.size(); ++p) {
-        Status s = addPrimitive(mesh.primitives[p], world,
-                                "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p));
+        Status s =
+            addPrimitive(mesh.primitives[p], world,
+                         "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p));
         if (!s) return s;
       }
     }
@@ -255,7 +258,8 @@ class GltfMeshBuilder {
 
   Status view(int accessorIndex, const std::string& what, View& v) const {
     if (accessorIndex < 0 || accessorIndex >= static_cast<int>(model_.accessors.size())) {
-      return fail(what + " uses accessor " + std::to_string(accessorIndex) + " which does not exist");
+      return fail(what + " uses accessor " + std::to_string(accessorIndex) +
+                  " which does not exist");
     }
     const tinygltf::Accessor& a = model_.accessors[static_cast<size_t>(accessorIndex)];
     const std::string acc = what + " (accessor " + std::to_string(accessorIndex) + ")";
@@ -273,7 +277,8 @@ class GltfMeshBuilder {
       return fail(acc + " has no bufferView (an all-zero accessor), which is not supported");
     }
     if (a.bufferView >= static_cast<int>(model_.bufferViews.size())) {
-      return fail(acc + " references bufferView " + std::to_string(a.bufferView) + " which does not exist");
+      return fail(acc + " references bufferView " + std::to_string(a.bufferView) +
+                  " which does not exist");
     }
     const tinygltf::BufferView& bv = model_.bufferViews[static_cast<size_t>(a.bufferView)];
     if (bv.buffer < 0 || bv.buffer >= static_cast<int>(model_.buffers.size())) {
@@ -282,8 +287,9 @@ class GltfMeshBuilder {
     }
     const tinygltf::Buffer& buf = model_.buffers[static_cast<size_t>(bv.buffer)];
     if (bv.byteOffset > buf.data.size() || bv.byteLength > buf.data.size() - bv.byteOffset) {
-      return fail("bufferView " + std::to_string(a.bufferView) + " extends past the end of buffer " +
-                  std::to_string(bv.buffer) + " (" + std::to_string(buf.data.size()) + " bytes)");
+      return fail("bufferView " + std::to_string(a.bufferView) +
+                  " extends past the end of buffer " + std::to_string(bv.buffer) + " (" +
+                  std::to_string(buf.data.size()) + " bytes)");
     }
     v.stride = bv.byteStride ? bv.byteStride : elemSize;
     if (v.stride < elemSize) return fail(acc + " has a byteStride smaller than its element");
@@ -302,15 +308,47 @@ class GltfMeshBuilder {
     if (!v.data) return 0.0;
     const unsigned char* p = v.data + v.stride * i;
     switch (v.componentType) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: { float x; std::memcpy(&x, p + 4 * c, 4); return x; }
-      case TINYGLTF_COMPONENT_TYPE_DOUBLE: { double x; std::memcpy(&x, p + 8 * c, 8); return x; }
-      case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t x; std::memcpy(&x, p + c, 1); return v.normalized ? std::max(x / 127.0, -1.0) : x; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { std::uint8_t x = p[c]; return v.normalized ? x / 255.0 : x; }
-      case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t x; std::memcpy(&x, p + 2 * c, 2); return v.normalized ? std::max(x / 32767.0, -1.0) : x; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t x; std::memcpy(&x, p + 2 * c, 2); return v.normalized ? x / 65535.0 : x; }
-      case TINYGLTF_COMPONENT_TYPE_INT: { std::int32_t x; std::memcpy(&x, p + 4 * c, 4); return x; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t x; std::memcpy(&x, p + 4 * c, 4); return x; }
-      default: return 0.0;
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float x;
+        std::memcpy(&x, p + 4 * c, 4);
+        return x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_DOUBLE: {
+        double x;
+        std::memcpy(&x, p + 8 * c, 8);
+        return x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        std::int8_t x;
+        std::memcpy(&x, p + c, 1);
+        return v.normalized ? std::max(x / 127.0, -1.0) : x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+        std::uint8_t x = p[c];
+        return v.normalized ? x / 255.0 : x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        std::int16_t x;
+        std::memcpy(&x, p + 2 * c, 2);
+        return v.normalized ? std::max(x / 32767.0, -1.0) : x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t x;
+        std::memcpy(&x, p + 2 * c, 2);
+        return v.normalized ? x / 65535.0 : x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_INT: {
+        std::int32_t x;
+        std::memcpy(&x, p + 4 * c, 4);
+        return x;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        std::uint32_t x;
+        std::memcpy(&x, p + 4 * c, 4);
+        return x;
+      }
+      default:
+        return 0.0;
     }
   }
 
@@ -357,7 +395,8 @@ class GltfMeshBuilder {
         idx[i] = static_cast<std::int64_t>(component(iv, i, 0));
         if (idx[i] >= static_cast<std::int64_t>(pv.count)) {
           return fail(what + " index " + std::to_string(i) + " references vertex " +
-                      std::to_string(idx[i]) + " but the primitive has " + std::to_string(pv.count));
+                      std::to_string(idx[i]) + " but the primitive has " +
+                      std::to_string(pv.count));
         }
       }
     } else {
@@ -377,8 +416,10 @@ class GltfMeshBuilder {
       for (size_t i = 0; i + 2 < n; i += 3) emit(idx[i], idx[i + 1], idx[i + 2]);
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
       for (size_t i = 0; i + 2 < n; ++i) {
-        if (i % 2 == 0) emit(idx[i], idx[i + 1], idx[i + 2]);
-        else emit(idx[i + 1], idx[i], idx[i + 2]);
+        if (i % 2 == 0)
+          emit(idx[i], idx[i + 1], idx[i + 2]);
+        else
+          emit(idx[i + 1], idx[i], idx[i + 2]);
       }
     } else {
       for (size_t i = 1; i + 1 < n; ++i) emit(idx[0], idx[i], idx[i + 1]);
@@ -421,7 +462,8 @@ Result<TriangleMesh> parseGltf(std::string_view data, const std::string& name,
                                     static_cast<unsigned int>(data.size()), baseDir);
   }
   if (!ok) {
-    return R::failure(name + ": malformed glTF (" + oneLine(err.empty() ? "unknown error" : err) + ")");
+    return R::failure(name + ": malformed glTF (" + oneLine(err.empty() ? "unknown error" : err) +
+                      ")");
   }
   for (const std::string& ext : model.extensionsRequired) {
     if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression") {

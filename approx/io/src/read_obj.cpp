@@ -12,12 +12,12 @@ namespace {
 
 bool isKnownIgnoredStatement(std::string_view k) {
   static constexpr std::string_view kKnown[] = {
-      "vt",     "vn",     "vp",       "g",        "o",          "s",       "usemtl",  "mtllib",
-      "l",      "p",      "mg",       "lod",      "bevel",      "c_interp", "d_interp", "shadow_obj",
-      "trace_obj", "ctech", "stech",  "call",     "csh",        "maplib",  "usemap",  "con",
-      "sp",     "end",    "trim",     "hole",     "scrv",       "bmat",    "step",    "curv",
-      "curv2",  "surf",   "parm",     "cstype",   "deg",        "bsp",     "bzp",     "cdc",
-      "cdp",    "res",    "vc",       "usemap"};
+      "vt",        "vn",    "vp",    "g",      "o",     "s",        "usemtl",   "mtllib",
+      "l",         "p",     "mg",    "lod",    "bevel", "c_interp", "d_interp", "shadow_obj",
+      "trace_obj", "ctech", "stech", "call",   "csh",   "maplib",   "usemap",   "con",
+      "sp",        "end",   "trim",  "hole",   "scrv",  "bmat",     "step",     "curv",
+      "curv2",     "surf",  "parm",  "cstype", "deg",   "bsp",      "bzp",      "cdc",
+      "cdp",       "res",   "vc",    "usemap"};
   for (std::string_view s : kKnown) {
     if (k == s) return true;
   }

@@ -123,8 +123,7 @@ Result<TriangleMesh> parseOff(std::string_view data, const std::string& name) {
     }
     if (n >= static_cast<std::int64_t>(tokens.size())) {  // n + 1 tokens needed (no overflow)
       return fail(lineTag(lr.lineNumber()) + "face " + std::to_string(f) + " declares " +
-                  std::to_string(n) + " vertices but lists " +
-                  std::to_string(tokens.size() - 1));
+                  std::to_string(n) + " vertices but lists " + std::to_string(tokens.size() - 1));
     }
     poly.clear();
     for (std::int64_t k = 1; k <= n; ++k) {

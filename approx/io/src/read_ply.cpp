@@ -15,7 +15,17 @@ namespace ssv::io::detail {
 
 namespace {
 
-enum class PlyType { kInt8, kUInt8, kInt16, kUInt16, kInt32, kUInt32, kFloat32, kFloat64, kInvalid };
+enum class PlyType {
+  kInt8,
+  kUInt8,
+  kInt16,
+  kUInt16,
+  kInt32,
+  kUInt32,
+  kFloat32,
+  kFloat64,
+  kInvalid
+};
 
 PlyType plyType(std::string_view s) {
   if (s == "char" || s == "int8") return PlyType::kInt8;
@@ -32,14 +42,19 @@ PlyType plyType(std::string_view s) {
 size_t typeSize(PlyType t) {
   switch (t) {
     case PlyType::kInt8:
-    case PlyType::kUInt8: return 1;
+    case PlyType::kUInt8:
+      return 1;
     case PlyType::kInt16:
-    case PlyType::kUInt16: return 2;
+    case PlyType::kUInt16:
+      return 2;
     case PlyType::kInt32:
     case PlyType::kUInt32:
-    case PlyType::kFloat32: return 4;
-    case PlyType::kFloat64: return 8;
-    case PlyType::kInvalid: return 0;
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
+    case PlyType::kInvalid:
+      return 0;
   }
   return 0;
 }
@@ -59,7 +74,7 @@ bool isIntegral(PlyType t) { return t != PlyType::kFloat32 && t != PlyType::kFlo
 
 struct PlyProperty {
   std::string name;
-  PlyType type = PlyType::kInvalid;   // value type (item type for lists)
+  PlyType type = PlyType::kInvalid;       // value type (item type for lists)
   PlyType countType = PlyType::kInvalid;  // kInvalid for scalar properties
   bool isList() const { return countType != PlyType::kInvalid; }
 };
@@ -74,7 +89,8 @@ struct PlyElement {
 class BinaryCursor {
  public:
   BinaryCursor(std::string_view data, size_t pos, bool bigEndian)
-      : data_(data), pos_(std::min(pos, data.size())),
+      : data_(data),
+        pos_(std::min(pos, data.size())),
         swap_(bigEndian != (std::endian::native == std::endian::big)) {}
   bool read(PlyType t, double& v) {
     const size_t n = typeSize(t);
@@ -86,15 +102,54 @@ class BinaryCursor {
       for (size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     }
     switch (t) {
-      case PlyType::kInt8: { std::int8_t x; std::memcpy(&x, b, 1); v = x; break; }
-      case PlyType::kUInt8: { v = b[0]; break; }
-      case PlyType::kInt16: { std::int16_t x; std::memcpy(&x, b, 2); v = x; break; }
-      case PlyType::kUInt16: { std::uint16_t x; std::memcpy(&x, b, 2); v = x; break; }
-      case PlyType::kInt32: { std::int32_t x; std::memcpy(&x, b, 4); v = x; break; }
-      case PlyType::kUInt32: { std::uint32_t x; std::memcpy(&x, b, 4); v = x; break; }
-      case PlyType::kFloat32: { float x; std::memcpy(&x, b, 4); v = x; break; }
-      case PlyType::kFloat64: { double x; std::memcpy(&x, b, 8); v = x; break; }
-      case PlyType::kInvalid: return false;
+      case PlyType::kInt8: {
+        std::int8_t x;
+        std::memcpy(&x, b, 1);
+        v = x;
+        break;
+      }
+      case PlyType::kUInt8: {
+        v = b[0];
+        break;
+      }
+      case PlyType::kInt16: {
+        std::int16_t x;
+        std::memcpy(&x, b, 2);
+        v = x;
+        break;
+      }
+      case PlyType::kUInt16: {
+        std::uint16_t x;
+        std::memcpy(&x, b, 2);
+        v = x;
+        break;
+      }
+      case PlyType::kInt32: {
+        std::int32_t x;
+        std::memcpy(&x, b, 4);
+        v = x;
+        break;
+      }
+      case PlyType::kUInt32: {
+        std::uint32_t x;
+        std::memcpy(&x, b, 4);
+        v = x;
+        break;
+      }
+      case PlyType::kFloat32: {
+        float x;
+        std::memcpy(&x, b, 4);
+        v = x;
+        break;
+      }
+      case PlyType::kFloat64: {
+        double x;
+        std::memcpy(&x, b, 8);
+        v = x;
+        break;
+      }
+      case PlyType::kInvalid:
+        return false;
     }
     return true;
   }
@@ -151,9 +206,12 @@ Result<PlyHeader> parsePlyHeader(LineReader& lr) {
     const std::string at = "header line " + std::to_string(lr.lineNumber()) + ": ";
     if (k == "format") {
       if (tokens.size() < 2) return Result<PlyHeader>::failure(at + "'format' without a value");
-      if (tokens[1] == "ascii") format = Format::kAscii;
-      else if (tokens[1] == "binary_little_endian") format = Format::kLittle;
-      else if (tokens[1] == "binary_big_endian") format = Format::kBig;
+      if (tokens[1] == "ascii")
+        format = Format::kAscii;
+      else if (tokens[1] == "binary_little_endian")
+        format = Format::kLittle;
+      else if (tokens[1] == "binary_big_endian")
+        format = Format::kBig;
       else
         return Result<PlyHeader>::failure(at + "unknown format '" + printable(tokens[1]) + "'");
     } else if (k == "comment" || k == "obj_info" || k == "Created") {

@@ -96,8 +96,8 @@ Result<TriangleMesh> parseAsciiStl(std::string_view data, const std::string& nam
     } else if (k == "endfacet") {
       if (!inFacet) return fail(lr.lineNumber(), "'endfacet' without 'facet'");
       if (poly.size() < 3) {
-        return fail(lr.lineNumber(), "facet has " + std::to_string(poly.size()) +
-                                         " vertices (at least 3 needed)");
+        return fail(lr.lineNumber(),
+                    "facet has " + std::to_string(poly.size()) + " vertices (at least 3 needed)");
       }
       appendFan(poly, mesh.triangles);
       inFacet = false;

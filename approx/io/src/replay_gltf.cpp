@@ -77,8 +77,8 @@ Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bod
   }
   // 1. The static bodies through writeGltf, to a temporary file next to the output.
   static int counter = 0;
-  const std::string tmp = path + ".bodies.tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter++);
+  const std::string tmp =
+      path + ".bodies.tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   GltfExportOptions go;
   go.zUp = options.zUp;
   go.statics = options.statics;
@@ -98,7 +98,8 @@ Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bod
                                    static_cast<unsigned int>(bytes->size()))) {
     return fail("could not re-read the body glTF (" + err + ")");
   }
-  if (model.scenes.empty() || model.scenes[0].nodes.size() != bodies.size() + options.statics.size() ||
+  if (model.scenes.empty() ||
+      model.scenes[0].nodes.size() != bodies.size() + options.statics.size() ||
       model.buffers.size() != 1) {
     return fail("unexpected body glTF layout");
   }
@@ -153,7 +154,8 @@ Status writeReplayGltf(const std::string& path, const std::vector<GltfBody>& bod
   model.animations.push_back(std::move(anim));
   while (model.buffers[0].data.size() % 4 != 0) model.buffers[0].data.push_back(0);
   std::ostringstream out;
-  if (!loader.WriteGltfSceneToStream(&model, out, false, true)) return fail("glTF serialisation failed");
+  if (!loader.WriteGltfSceneToStream(&model, out, false, true))
+    return fail("glTF serialisation failed");
   Status w = writeFileAtomic(path, out.str());
   if (!w.ok()) return w;
   return Status();

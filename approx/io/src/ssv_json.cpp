@@ -85,14 +85,20 @@ int maxDepth(const std::string& text) {
   bool inString = false, escape = false;
   for (char c : text) {
     if (inString) {
-      if (escape) escape = false;
-      else if (c == '\\') escape = true;
-      else if (c == '"') inString = false;
+      if (escape)
+        escape = false;
+      else if (c == '\\')
+        escape = true;
+      else if (c == '"')
+        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
-    else if (c == '[' || c == '{') best = std::max(best, ++depth);
-    else if (c == ']' || c == '}') --depth;
+    if (c == '"')
+      inString = true;
+    else if (c == '[' || c == '{')
+      best = std::max(best, ++depth);
+    else if (c == ']' || c == '}')
+      --depth;
   }
   return best;
 }
@@ -155,7 +161,8 @@ class Checker {
   std::string point(const json& v, const std::string& field, Vec3& out) const {
     if (!v.is_array() || v.size() != 3) return err(field, "must be an array [x, y, z]");
     for (int k = 0; k < 3; ++k) {
-      const std::string e = number(v[static_cast<size_t>(k)], field + "[" + std::to_string(k) + "]", out[k]);
+      const std::string e =
+          number(v[static_cast<size_t>(k)], field + "[" + std::to_string(k) + "]", out[k]);
       if (!e.empty()) return e;
     }
     return "";
@@ -173,7 +180,9 @@ json ssvToJson(const SSV& s) {
   j["radius"] = radiusOf(s);
   json pts = json::array();
   switch (kindOf(s)) {
-    case SSVKind::kPoint: pts.push_back(vec3ToJson(std::get<PointSSV>(s).center)); break;
+    case SSVKind::kPoint:
+      pts.push_back(vec3ToJson(std::get<PointSSV>(s).center));
+      break;
     case SSVKind::kLine: {
       const auto& l = std::get<LineSSV>(s);
       pts.push_back(vec3ToJson(l.a));
@@ -202,10 +211,14 @@ Result<SSV> ssvFromJson(const json& j, const std::string& where) {
   if (!type->is_string()) return fail(".type must be a string");
   const std::string t = type->get<std::string>();
   size_t want = 0;
-  if (t == "point") want = 1;
-  else if (t == "line") want = 2;
-  else if (t == "rectangle") want = 3;
-  else return fail(".type '" + t.substr(0, 40) + "' is not one of point, line, rectangle");
+  if (t == "point")
+    want = 1;
+  else if (t == "line")
+    want = 2;
+  else if (t == "rectangle")
+    want = 3;
+  else
+    return fail(".type '" + t.substr(0, 40) + "' is not one of point, line, rectangle");
   auto rad = j.find("radius");
   if (rad == j.end()) return fail(".radius is missing");
   if (!rad->is_number()) return fail(".radius must be a number");
@@ -286,14 +299,16 @@ std::string toJsonText(const ApproximationFile& file) {
 Result<ApproximationFile> parseApproximation(const std::string& text, const std::string& path) {
   using R = Result<ApproximationFile>;
   if (text.empty()) return R::failure(path + ": file is empty");
-  if (maxDepth(text) > 64) return R::failure(path + ": malformed JSON (nesting deeper than 64 levels)");
+  if (maxDepth(text) > 64)
+    return R::failure(path + ": malformed JSON (nesting deeper than 64 levels)");
   json j;
   try {
     j = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e7777
     std::string what = e.what();
     const size_t close = what.find("] ");
-    if (what.rfind("[json.exception", 0) == 0 && close != std::string::npos) what = what.substr(close + 2);
+    if (what.rfind("[json.exception", 0) == 0 && close != std::string::npos)
+      what = what.substr(close + 2);
     return R::failure(path + ": malformed JSON (" + what + ")");
   }
   const Checker ck(path);
@@ -301,7 +316,8 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   if (!j.is_object()) return R::failure(path + ": top level must be a JSON object");
   auto fmt = j.find("format");
   if (fmt == j.end() || !fmt->is_string() || fmt->get<std::string>() != "ssv-approximation") {
-    return R::failure(path + ": not an SSV approximation (\"format\" must be \"ssv-approximation\")");
+    return R::failure(path +
+                      ": not an SSV approximation (\"format\" must be \"ssv-approximation\")");
   }
   std::int64_t version = 0;
   if (std::string e = ck.integer(j, "version", "version", version); failIf(e)) return R::failure(e);
@@ -322,10 +338,14 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   if (!sp->is_string()) return R::failure(ck.err("source.path", "must be a string"));
   f.sourcePath = sp->get<std::string>();
   std::int64_t tris = 0, verts = 0;
-  if (std::string e = ck.integer(*source, "triangles", "source.triangles", tris); failIf(e)) return R::failure(e);
-  if (std::string e = ck.integer(*source, "vertices", "source.vertices", verts); failIf(e)) return R::failure(e);
-  if (tris < 0 || tris > INT32_MAX) return R::failure(ck.err("source.triangles", "must be between 0 and 2^31-1"));
-  if (verts < 0 || verts > INT32_MAX) return R::failure(ck.err("source.vertices", "must be between 0 and 2^31-1"));
+  if (std::string e = ck.integer(*source, "triangles", "source.triangles", tris); failIf(e))
+    return R::failure(e);
+  if (std::string e = ck.integer(*source, "vertices", "source.vertices", verts); failIf(e))
+    return R::failure(e);
+  if (tris < 0 || tris > INT32_MAX)
+    return R::failure(ck.err("source.triangles", "must be between 0 and 2^31-1"));
+  if (verts < 0 || verts > INT32_MAX)
+    return R::failure(ck.err("source.vertices", "must be between 0 and 2^31-1"));
   f.sourceTriangles = static_cast<int>(tris);
   f.sourceVertices = static_cast<int>(verts);
 
@@ -337,7 +357,8 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
     f.ssvs.push_back(*s);
   }
   const json* region = nullptr;
-  if (std::string e = ck.array(j, "triangle_region", "triangle_region", region); failIf(e)) return R::failure(e);
+  if (std::string e = ck.array(j, "triangle_region", "triangle_region", region); failIf(e))
+    return R::failure(e);
   if (static_cast<std::int64_t>(region->size()) != tris) {
     return R::failure(path + ": triangle_region has " + std::to_string(region->size()) +
                       " entries but source.triangles is " + std::to_string(tris));
@@ -355,11 +376,17 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   }
   const json* err = nullptr;
   if (std::string e = ck.object(j, "error", "error", err); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "epsilon", "error.epsilon", f.error.epsilon); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "epsilon1", "error.epsilon1", f.error.epsilon1); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "epsilon2", "error.epsilon2", f.error.epsilon2); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "hausdorff", "error.hausdorff", f.error.hausdorff); failIf(e)) return R::failure(e);
-  if (std::string e = ck.number(*err, "bbox_diagonal", "error.bbox_diagonal", f.error.bboxDiagonal); failIf(e)) return R::failure(e);
+  if (std::string e = ck.number(*err, "epsilon", "error.epsilon", f.error.epsilon); failIf(e))
+    return R::failure(e);
+  if (std::string e = ck.number(*err, "epsilon1", "error.epsilon1", f.error.epsilon1); failIf(e))
+    return R::failure(e);
+  if (std::string e = ck.number(*err, "epsilon2", "error.epsilon2", f.error.epsilon2); failIf(e))
+    return R::failure(e);
+  if (std::string e = ck.number(*err, "hausdorff", "error.hausdorff", f.error.hausdorff); failIf(e))
+    return R::failure(e);
+  if (std::string e = ck.number(*err, "bbox_diagonal", "error.bbox_diagonal", f.error.bboxDiagonal);
+      failIf(e))
+    return R::failure(e);
   if (err->contains("iou")) {
     double iou = 0;
     if (std::string e = ck.number((*err)["iou"], "error.iou", iou); failIf(e)) return R::failure(e);
@@ -367,10 +394,20 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
   }
   if (err->contains("union_epsilon")) {  // then all four union keys
     approx::UnionError u;
-    if (std::string e = ck.number(*err, "union_epsilon", "error.union_epsilon", u.epsilon); failIf(e)) return R::failure(e);
-    if (std::string e = ck.number(*err, "union_mesh_to_ssv", "error.union_mesh_to_ssv", u.meshToSsv); failIf(e)) return R::failure(e);
-    if (std::string e = ck.number(*err, "union_ssv_to_mesh", "error.union_ssv_to_mesh", u.ssvToMesh); failIf(e)) return R::failure(e);
-    if (std::string e = ck.number(*err, "union_hausdorff", "error.union_hausdorff", u.hausdorff); failIf(e)) return R::failure(e);
+    if (std::string e = ck.number(*err, "union_epsilon", "error.union_epsilon", u.epsilon);
+        failIf(e))
+      return R::failure(e);
+    if (std::string e =
+            ck.number(*err, "union_mesh_to_ssv", "error.union_mesh_to_ssv", u.meshToSsv);
+        failIf(e))
+      return R::failure(e);
+    if (std::string e =
+            ck.number(*err, "union_ssv_to_mesh", "error.union_ssv_to_mesh", u.ssvToMesh);
+        failIf(e))
+      return R::failure(e);
+    if (std::string e = ck.number(*err, "union_hausdorff", "error.union_hausdorff", u.hausdorff);
+        failIf(e))
+      return R::failure(e);
     f.error.unionError = u;
   }
   if (auto st = j.find("stats"); st != j.end()) {
@@ -381,11 +418,15 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
     if (!ma->is_object()) return R::failure(ck.err("medial_axis", "must be an object"));
     approx::MedialAxisData m;
     const json *pts = nullptr, *rad = nullptr, *reg = nullptr;
-    if (std::string e = ck.array(*ma, "points", "medial_axis.points", pts); failIf(e)) return R::failure(e);
-    if (std::string e = ck.array(*ma, "radius", "medial_axis.radius", rad); failIf(e)) return R::failure(e);
-    if (std::string e = ck.array(*ma, "region", "medial_axis.region", reg); failIf(e)) return R::failure(e);
+    if (std::string e = ck.array(*ma, "points", "medial_axis.points", pts); failIf(e))
+      return R::failure(e);
+    if (std::string e = ck.array(*ma, "radius", "medial_axis.radius", rad); failIf(e))
+      return R::failure(e);
+    if (std::string e = ck.array(*ma, "region", "medial_axis.region", reg); failIf(e))
+      return R::failure(e);
     if (rad->size() != pts->size() || reg->size() != pts->size()) {
-      return R::failure(path + ": medial_axis.points, .radius and .region must have the same length (" +
+      return R::failure(path +
+                        ": medial_axis.points, .radius and .region must have the same length (" +
                         std::to_string(pts->size()) + ", " + std::to_string(rad->size()) + ", " +
                         std::to_string(reg->size()) + ")");
     }
@@ -394,12 +435,16 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
       Vec3 p;
       double r = 0;
       std::int64_t g = 0;
-      if (std::string e = ck.point((*pts)[i], "medial_axis.points" + idx, p); failIf(e)) return R::failure(e);
-      if (std::string e = ck.number((*rad)[i], "medial_axis.radius" + idx, r); failIf(e)) return R::failure(e);
-      if (std::string e = ck.integer((*reg)[i], "medial_axis.region" + idx, g); failIf(e)) return R::failure(e);
+      if (std::string e = ck.point((*pts)[i], "medial_axis.points" + idx, p); failIf(e))
+        return R::failure(e);
+      if (std::string e = ck.number((*rad)[i], "medial_axis.radius" + idx, r); failIf(e))
+        return R::failure(e);
+      if (std::string e = ck.integer((*reg)[i], "medial_axis.region" + idx, g); failIf(e))
+        return R::failure(e);
       if (g < -1 || g >= static_cast<std::int64_t>(f.ssvs.size())) {
         return R::failure(path + ": medial_axis.region" + idx + " = " + std::to_string(g) +
-                          " out of range (-1 or an index into " + std::to_string(f.ssvs.size()) + " ssvs)");
+                          " out of range (-1 or an index into " + std::to_string(f.ssvs.size()) +
+                          " ssvs)");
       }
       m.points.push_back(p);
       m.radius.push_back(r);
@@ -423,16 +468,16 @@ Status writeApproximation(const std::string& path, const ApproximationFile& file
     return Status::failure(path + ": not written: " + bad + " is not finite (JSON cannot hold it)");
   }
   if (file.triangleRegion.size() != static_cast<size_t>(file.sourceTriangles)) {
-    return Status::failure(path + ": not written: triangle_region has " +
-                           std::to_string(file.triangleRegion.size()) +
-                           " entries but source.triangles is " + std::to_string(file.sourceTriangles));
+    return Status::failure(
+        path + ": not written: triangle_region has " + std::to_string(file.triangleRegion.size()) +
+        " entries but source.triangles is " + std::to_string(file.sourceTriangles));
   }
   for (size_t i = 0; i < file.triangleRegion.size(); ++i) {
     const int r = file.triangleRegion[i];
     if (r < 0 || r >= static_cast<int>(file.ssvs.size())) {
-      return Status::failure(path + ": not written: triangle_region[" + std::to_string(i) + "] = " +
-                             std::to_string(r) + " out of range (" + std::to_string(file.ssvs.size()) +
-                             " ssvs)");
+      return Status::failure(path + ": not written: triangle_region[" + std::to_string(i) +
+                             "] = " + std::to_string(r) + " out of range (" +
+                             std::to_string(file.ssvs.size()) + " ssvs)");
     }
   }
   std::string text;
@@ -442,7 +487,8 @@ Status writeApproximation(const std::string& path, const ApproximationFile& file
   // perpendicularity to rounding next to a huge origin).
   if (Result<ApproximationFile> check = parseApproximation(text, path); !check) {
     const std::string& e = check.error();
-    return Status::failure(path + ": not written: " + e.substr(std::min(e.size(), path.size() + 2)));
+    return Status::failure(path +
+                           ": not written: " + e.substr(std::min(e.size(), path.size() + 2)));
   }
   return writeFileAtomic(path, text);
 }
