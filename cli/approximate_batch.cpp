@@ -48,7 +48,7 @@ struct JobResult {
   std::string mesh;    ///< file name inside the folder
   std::string output;  ///< OUTDIR/<stem>.ssv.json
   bool ok = false;
-  std::string error;   ///< one line when !ok
+  std::string error;  ///< one line when !ok
   long long triangles = -1;
   long long ssvs = -1;
   double epsOverDiag = -1.0;
@@ -100,12 +100,14 @@ int spawnAndWait(const std::vector<std::string>& args, const std::string& outFil
 void runJob(const std::string& exe, const BatchRequest& req, int threadsPerJob,
             const fs::path& tmpDir, int index, JobResult* job) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::string> args = {exe, "approximate", (fs::path(req.folder) / job->mesh).string(),
-                                   "-o", job->output, "--json", "-q"};
+  std::vector<std::string> args = {exe,  "approximate", (fs::path(req.folder) / job->mesh).string(),
+                                   "-o", job->output,   "--json",
+                                   "-q"};
   args.insert(args.end(), req.forwarded.begin(), req.forwarded.end());
   if (!req.mjcfFolder.empty()) {
     args.push_back("--mjcf");
-    args.push_back((fs::path(req.mjcfFolder) / (fs::path(job->mesh).stem().string() + ".xml")).string());
+    args.push_back(
+        (fs::path(req.mjcfFolder) / (fs::path(job->mesh).stem().string() + ".xml")).string());
   }
   if (!req.threadsGiven) {
     args.push_back("--threads");
@@ -114,8 +116,7 @@ void runJob(const std::string& exe, const BatchRequest& req, int threadsPerJob,
   const std::string out = (tmpDir / (std::to_string(index) + ".out")).string();
   const std::string err = (tmpDir / (std::to_string(index) + ".err")).string();
   const int status = spawnAndWait(args, out, err);
-  job->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  job->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string errText = slurp(err);
   if (status == -1) {
     job->error = job->mesh + ": could not start a job (" + exe + ")";
@@ -128,9 +129,9 @@ void runJob(const std::string& exe, const BatchRequest& req, int threadsPerJob,
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     const std::string line = lastLine(errText);
-    job->error = line.empty() ? job->mesh + ": failed (exit " +
-                                    std::to_string(WEXITSTATUS(status)) + ")"
-                              : line;
+    job->error = line.empty()
+                     ? job->mesh + ": failed (exit " + std::to_string(WEXITSTATUS(status)) + ")"
+                     : line;
     return;
   }
   const nlohmann::json j = nlohmann::json::parse(lastLine(slurp(out)), nullptr, false);
@@ -224,7 +225,8 @@ std::optional<std::vector<std::string>> listMeshes(const BatchRequest& req) {
   std::sort(meshes.begin(), meshes.end());
   if (meshes.empty()) {
     std::fprintf(stderr,
-                 "%s: folder has no mesh files (.off .obj .stl .ply .gltf .glb); nothing to do\n",
+                 "%s: folder has no mesh files (.off .obj .stl .ply .gltf .glb or a format of the "
+                 "Open Asset Import Library); nothing to do\n",
                  req.folder.c_str());
     return std::nullopt;
   }

@@ -19,6 +19,34 @@ TriangleMesh twoCapsules() {
                      makeCapsule({0, 3, 0}, {0, 3, 2}, 0.3, 16, 4));
 }
 
+/// `mesh` as a COLLADA file (one node, metres, +Y up: the library imports it unchanged).
+std::string colladaText(const TriangleMesh& mesh) {
+  std::string pos, idx;
+  for (const Vec3& v : mesh.vertices) {
+    pos += std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + " ";
+  }
+  for (const auto& t : mesh.triangles) {
+    idx += std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + " ";
+  }
+  const std::string nv = std::to_string(mesh.numVertices());
+  return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+         "version=\"1.4.1\"><asset><unit meter=\"1\"/><up_axis>Y_UP</up_axis></asset>"
+         "<library_geometries><geometry id=\"g\"><mesh><source id=\"p\"><float_array id=\"a\" "
+         "count=\"" +
+         std::to_string(3 * mesh.numVertices()) + "\">" + pos +
+         "</float_array><technique_common><accessor source=\"#a\" count=\"" + nv +
+         "\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+         "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source>"
+         "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>"
+         "<triangles count=\"" +
+         std::to_string(mesh.numTriangles()) +
+         "\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>" + idx +
+         "</p></triangles></mesh></geometry></library_geometries><library_visual_scenes>"
+         "<visual_scene id=\"s\"><node name=\"body\"><instance_geometry url=\"#g\"/></node>"
+         "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#s\"/>"
+         "</scene></COLLADA>\n";
+}
+
 class BatchTest : public CliFixture {
  protected:
   // in/: caps.off, torus.stl (good), open.off, empty.ply (bad), notes.txt (ignored).
@@ -64,6 +92,34 @@ TEST_F(BatchTest, WritesGoodMeshesReportsBadOnesAndFails) {
   EXPECT_EQ(rows[5].rfind("2 of 4 meshes approximated, 2 failed", 0), 0u) << rows[5];
   // Progress bar on stderr ends at 4/4.
   EXPECT_NE(r.err.find("4/4 meshes, 2 failed"), std::string::npos) << r.err;
+}
+
+// An importer that dies on one file (the test hook of asset_import_isolated.cpp aborts the child
+// importing a path containing "crash") fails that file in one line; the others are written.
+TEST_F(BatchTest, ACrashingImporterFailsOnlyItsFile) {
+  fs::create_directories(dir_ / "in");
+  spit(dir_ / "in" / "caps.off", offText(twoCapsules()));
+  spit(dir_ / "in" / "body.dae", colladaText(twoCapsules()));
+  spit(dir_ / "in" / "crash.dae", colladaText(twoCapsules()));
+  ::setenv("SSV_TEST_IMPORT_CRASH", "crash", 1);
+  const CmdResult r = run("approximate " + path("in") + " -o " + path("out") + " --jobs 2");
+  ::unsetenv("SSV_TEST_IMPORT_CRASH");
+  ASSERT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(files("out"), (std::vector<std::string>{"body.ssv.json", "caps.ssv.json"})) << r.out;
+  const Result<io::ApproximationFile> body = io::readApproximation(path("out/body.ssv.json"));
+  ASSERT_TRUE(body.ok()) << body.error();
+  EXPECT_EQ(body->sourceTriangles, twoCapsules().numTriangles());
+  const std::vector<std::string> rows = lines(r.out);
+  bool crashRow = false;
+  for (const std::string& row : rows) {
+    if (row.rfind("crash.dae", 0) == 0) {
+      crashRow = true;
+      EXPECT_NE(row.find("the importer crashed on this file (signal 6, SIGABRT)"),
+                std::string::npos)
+          << row;
+    }
+  }
+  EXPECT_TRUE(crashRow) << r.out;
 }
 
 TEST_F(BatchTest, OutputsIndependentOfJobsAndEqualToSingleRuns) {

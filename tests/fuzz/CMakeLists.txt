@@ -1,6 +1,7 @@
 # libFuzzer targets (SSV_BUILD_FUZZERS=ON, clang only; the top level adds
 # -fsanitize=fuzzer-no-link to everything so the libraries are coverage-instrumented).
-# One executable per reader plus the pair collide functions; seed corpora in corpus/<target>/.
+# One executable per reader (fuzz_assimp: the Open Asset Import Library path) plus the pair
+# collide functions; seed corpora in corpus/<target>/.
 # Run: tests/scripts/fuzz.sh [SECONDS_PER_TARGET] [BUILD_DIR].
 set(SSV_FUZZERS)
 foreach(_fmt off obj stl ply gltf)
@@ -18,7 +19,9 @@ add_executable(fuzz_edit_script edit_script_fuzzer.cpp)
 target_link_libraries(fuzz_edit_script PRIVATE ssv::approx ssv::io)
 add_executable(fuzz_collide collide_fuzzer.cpp)
 target_link_libraries(fuzz_collide PRIVATE ssv::geometry)
-list(APPEND SSV_FUZZERS fuzz_ssv_json fuzz_edit_script fuzz_collide)
+add_executable(fuzz_assimp asset_import_fuzzer.cpp)
+target_link_libraries(fuzz_assimp PRIVATE ssv::io)
+list(APPEND SSV_FUZZERS fuzz_ssv_json fuzz_edit_script fuzz_collide fuzz_assimp)
 if(TARGET ssv_scenes)
   add_executable(fuzz_scene_file scene_file_fuzzer.cpp)
   target_link_libraries(fuzz_scene_file PRIVATE ssv::scenes)

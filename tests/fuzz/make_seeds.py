@@ -220,7 +220,44 @@ def seeds_collide():
         put("collide", "random_%02d" % i, bytes(rng.randrange(256) for _ in range(160)))
 
 
+# The first byte of a fuzz_assimp input picks its importer (asset_import_fuzzer.cpp kExtensions).
+ASSIMP_EXTENSIONS = [".3ds", ".ase", ".lwo", ".md5mesh", ".raw", ".smd", ".x", ".xml", ".dae",
+                     ".fbx", ".blend", ".b3d", ".md2", ".iqm", ".ms3d", ".ac", ".cob", ".x3d",
+                     ".ogex", ".amf", ".nff", ".3mf"]
+ASSIMP_MODELS = "/usr/share/assimp/models"  # Debian's assimp-testmodels (examples/scripts/setup.sh)
+
+
+def seeds_assimp():
+    """The package's invalid/ models (its hostile files) and its valid models of at most 4 KiB in
+    the fuzzer's formats, each behind its extension byte; a COLLADA tetrahedron written here."""
+    def add(path, rel):
+        ext = os.path.splitext(path)[1].lower()
+        if ext not in ASSIMP_EXTENSIONS or os.path.getsize(path) > 4096:
+            return
+        with open(path, "rb") as f:
+            data = bytes([ASSIMP_EXTENSIONS.index(ext)]) + f.read()
+        put("assimp", rel.replace("/", "_").replace(" ", "_"), data)
+    for root, _, files in sorted(os.walk(ASSIMP_MODELS)):
+        for name in sorted(files):
+            path = os.path.join(root, name)
+            add(path, os.path.relpath(path, ASSIMP_MODELS))
+    pos = " ".join("%g %g %g" % v for v in TET_V)
+    idx = " ".join("%d %d %d" % f for f in TET_F)
+    dae = ('<?xml version="1.0"?><COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" '
+           'version="1.4.1"><library_geometries><geometry id="g"><mesh><source id="p">'
+           '<float_array id="a" count="12">%s</float_array><technique_common>'
+           '<accessor source="#a" count="4" stride="3"><param name="X" type="float"/>'
+           '<param name="Y" type="float"/><param name="Z" type="float"/></accessor>'
+           '</technique_common></source><vertices id="v"><input semantic="POSITION" source="#p"/>'
+           '</vertices><triangles count="4"><input semantic="VERTEX" source="#v" offset="0"/>'
+           '<p>%s</p></triangles></mesh></geometry></library_geometries><library_visual_scenes>'
+           '<visual_scene id="s"><node name="n"><translate>1 2 3</translate>'
+           '<instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>'
+           '<scene><instance_visual_scene url="#s"/></scene></COLLADA>\n') % (pos, idx)
+    put("assimp", "tet.dae", bytes([ASSIMP_EXTENSIONS.index(".dae")]) + dae.encode())
+
+
 if __name__ == "__main__":
     for f in (seeds_off, seeds_obj, seeds_stl, seeds_ply, seeds_gltf, seeds_ssv_json,
-              seeds_edit_script, seeds_scene_file, seeds_collide):
+              seeds_edit_script, seeds_scene_file, seeds_collide, seeds_assimp):
         f()

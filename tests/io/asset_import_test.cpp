@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include "asset_import_detail.h"
 #include "io_test_util.h"
@@ -115,6 +116,17 @@ TEST(ImportAsset, ACrashingImporterFailsThatFileOnly) {
   EXPECT_EQ(crashed.error(), bad + ": the importer crashed on this file (signal 6, SIGABRT)");
   ASSERT_TRUE(fine.ok()) << fine.error();
   EXPECT_EQ(fine->numTriangles(), 8);
+}
+
+// A 3MF file found by fuzz_assimp on which the library (5.2.5) aborts in its zip reader: the
+// child dies, the caller gets one line and goes on.
+TEST(ImportAsset, ARealLibraryCrashIsContained) {
+  const std::string path = std::string(SSV_SOURCE_DIR) + "/tests/io/data/assimp_3mf_abort.3mf";
+  const Result<TriangleMesh> r = readMesh(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().rfind(path + ": ", 0), 0u) << r.error();
+  EXPECT_EQ(r.error().find('\n'), std::string::npos) << r.error();
+  std::cout << r.error() << "\n";  // "the importer crashed on this file (signal 6, SIGABRT)"
 }
 
 TEST(ImportAsset, ErrorsAreOneLineAndTrue) {

@@ -50,7 +50,7 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print
 FLAGS="-timeout=20 -rss_limit_mb=2048"
 max_len_of() {  # target
   case $1 in
-    fuzz_off | fuzz_obj | fuzz_stl | fuzz_ply | fuzz_gltf) echo "${SSV_FUZZ_MAX_LEN:-8192}" ;;
+    fuzz_off | fuzz_obj | fuzz_stl | fuzz_ply | fuzz_gltf | fuzz_assimp) echo "${SSV_FUZZ_MAX_LEN:-8192}" ;;
     *) echo "${SSV_FUZZ_MAX_LEN:-65536}" ;;
   esac
 }
