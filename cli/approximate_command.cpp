@@ -1,8 +1,8 @@
 // ssv approximate MESH -o OUT.ssv.json [--gltf OUT.glb] [--regions LABELS.txt] [--json] ...
 // readMesh → prepareMesh (refuses open / non-manifold meshes) → approximate → writeApproximation
 // (atomic) and optional writeGltf. Prints a one-line summary (or --json stats) on stdout.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
@@ -170,11 +170,19 @@ struct ApproximateRequest {
   bool strict = false;
   int jobs = 0, threads = 0;
   bool methodGiven = false;  ///< --method on the command line (set after parsing)
+  double scale = 1.0;        ///< --scale: factor on the file's coordinates
 };
 
 /// Inputs, outputs and the region method's options, in the order --help lists them.
 void addInputAndMethodOptions(CLI::App& app, ApproximateRequest& r) {
-  app.add_option("mesh", r.meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
+  app.add_option("mesh", r.meshPath,
+                 "input mesh (OFF, OBJ, STL, PLY, glTF/GLB, or a format of the Open Asset Import "
+                 "Library: FBX, COLLADA, .blend, 3DS, X, ...)")
+      ->required();
+  app.add_option("--scale", r.scale,
+                 "multiply the file's coordinates by S (e.g. 0.01: centimetres to metres); "
+                 "recorded as source.scale")
+      ->check(CLI::PositiveNumber);
   app.add_option("-o,--output", r.outPath, "output .ssv.json")->required();
   app.add_option("--gltf", r.gltfPath, "also write a .glb with the render mesh and colliders");
   app.add_option("--mjcf", r.mjcfPath,
@@ -292,19 +300,35 @@ int resolveMethodOptions(ApproximateRequest& r) {
 
 using Progress = std::function<void(const std::string&)>;
 
-/// The input mesh as read and as prepared for the pipeline.
+/// The input mesh as read (times --scale) and as prepared for the pipeline.
 struct LoadedMesh {
   TriangleMesh input;
   io::PreparedMesh prepared;
+  io::MeshSourceInfo source;
 };
+
+/// The source keys of the .ssv.json: path, counts, the reader, declared frame, --scale.
+void setSource(io::ApproximationFile& file, const ApproximateRequest& r, const LoadedMesh& mesh) {
+  file.sourcePath = r.meshPath;
+  file.sourceTriangles = mesh.input.numTriangles();
+  file.sourceVertices = mesh.input.numVertices();
+  file.sourceFormat = mesh.source.format;
+  file.sourceUpAxis = mesh.source.upAxis;
+  file.sourceUnitMeters = mesh.source.unitMeters;
+  file.sourceScale = r.scale;
+}
 
 /// Reads, range-checks and prepares r.meshPath (prints the one-line error on failure).
 std::optional<LoadedMesh> loadMesh(const ApproximateRequest& r, const Progress& progress) {
   progress("reading " + r.meshPath);
-  Result<TriangleMesh> input = io::readMesh(r.meshPath);
-  if (!input.ok()) {
-    std::fprintf(stderr, "%s\n", input.error().c_str());
+  Result<io::ImportedMesh> read = io::readMeshWithSource(r.meshPath);
+  if (!read.ok()) {
+    std::fprintf(stderr, "%s\n", read.error().c_str());
     return std::nullopt;
+  }
+  TriangleMesh* input = &read->mesh;
+  if (r.scale != 1.0) {
+    for (Vec3& v : input->vertices) v *= r.scale;
   }
   // Coordinates whose squares overflow / underflow double make every distance meaningless.
   if (const std::string e = checkCoordinateRange(*input, r.meshPath); !e.empty()) {
@@ -321,7 +345,7 @@ std::optional<LoadedMesh> loadMesh(const ApproximateRequest& r, const Progress& 
     return std::nullopt;
   }
   for (const std::string& w : prepared->warnings) progress("warning: " + w);
-  return LoadedMesh{std::move(*input), std::move(*prepared)};
+  return LoadedMesh{std::move(*input), std::move(*prepared), std::move(read->source)};
 }
 
 /// `--stage medial`: the simplified medial axis only, written in the .ssv.json layout without
@@ -342,9 +366,7 @@ int runMedialStage(const ApproximateRequest& r, const LoadedMesh& mesh, const Pr
     return kExitFailure;
   }
   io::ApproximationFile file;
-  file.sourcePath = r.meshPath;
-  file.sourceTriangles = mesh.input.numTriangles();
-  file.sourceVertices = mesh.input.numVertices();
+  setSource(file, r, mesh);
   file.error.bboxDiagonal = mesh.prepared.mesh.bounds().diagonal();
   approx::MedialAxisData axis;
   axis.points = seg->medialAxis.points;
@@ -543,9 +565,7 @@ int approximateOneMesh(ApproximateRequest& r) {
     return kExitFailure;
   }
   io::ApproximationFile file;
-  file.sourcePath = r.meshPath;
-  file.sourceTriangles = mesh->input.numTriangles();
-  file.sourceVertices = mesh->input.numVertices();
+  setSource(file, r, *mesh);
   file.ssvs = res->ssvs;
   file.triangleRegion =
       mapToInput(mesh->input, mesh->prepared.originalTriangle, res->triangleRegion);

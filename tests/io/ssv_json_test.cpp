@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <cstring>
 
 #include "io_test_util.h"
@@ -17,19 +19,24 @@ using nlohmann::json;
 /// Random doubles over many magnitudes (and exact bit patterns that are hard to print).
 double randomDouble(test::SplitMix64& rng) {
   switch (rng.below(4)) {
-    case 0: return rng.uniform() * 2 - 1;
-    case 1: return (rng.uniform() - 0.5) * std::pow(10.0, rng.below(40) - 20);
+    case 0:
+      return rng.uniform() * 2 - 1;
+    case 1:
+      return (rng.uniform() - 0.5) * std::pow(10.0, rng.below(40) - 20);
     case 2: {
       double d;
       std::uint64_t bits = rng.next();
       std::memcpy(&d, &bits, 8);
       return std::isfinite(d) ? d : 0.1;
     }
-    default: return 1.0 / (1 + rng.below(1000));
+    default:
+      return 1.0 / (1 + rng.below(1000));
   }
 }
 
-Vec3 randomVec(test::SplitMix64& rng) { return Vec3(randomDouble(rng), randomDouble(rng), randomDouble(rng)); }
+Vec3 randomVec(test::SplitMix64& rng) {
+  return Vec3(randomDouble(rng), randomDouble(rng), randomDouble(rng));
+}
 
 ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
   test::SplitMix64 rng(seed);
@@ -39,8 +46,12 @@ ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
   for (int i = 0; i < 30; ++i) {
     const double r = std::abs(randomDouble(rng));
     switch (i % 3) {
-      case 0: f.ssvs.push_back(PointSSV{randomVec(rng), r}); break;
-      case 1: f.ssvs.push_back(LineSSV{randomVec(rng), randomVec(rng), r}); break;
+      case 0:
+        f.ssvs.push_back(PointSSV{randomVec(rng), r});
+        break;
+      case 1:
+        f.ssvs.push_back(LineSSV{randomVec(rng), randomVec(rng), r});
+        break;
       default: {
         // exactly perpendicular edges: e0 = (x, y, 0), e1 = (-y, x, z=0) scaled
         const double x = rng.uniform() + 0.1, y = rng.uniform() - 0.5, s = rng.uniform() + 0.5;
@@ -52,10 +63,19 @@ ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
   }
   f.sourceTriangles = 500;
   for (int t = 0; t < f.sourceTriangles; ++t) f.triangleRegion.push_back(rng.below(30));
-  f.error = {randomDouble(rng), randomDouble(rng), randomDouble(rng), randomDouble(rng), 1.60244, 0.93, {}};
+  f.error = {randomDouble(rng),
+             randomDouble(rng),
+             randomDouble(rng),
+             randomDouble(rng),
+             1.60244,
+             0.93,
+             {}};
   // Half the files carry the union error, half leave the optional union keys out.
-  if (seed % 4 < 2) f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125};
-  f.stats = {{"seconds", 1.25}, {"ssvs", {{"point", 10}, {"line", 10}, {"rectangle", 10}}}, {"note", "ok"}};
+  if (seed % 4 < 2)
+    f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125};
+  f.stats = {{"seconds", 1.25},
+             {"ssvs", {{"point", 10}, {"line", 10}, {"rectangle", 10}}},
+             {"note", "ok"}};
   if (withMedialAxis) {
     approx::MedialAxisData m;
     for (int i = 0; i < 40; ++i) {
@@ -72,7 +92,9 @@ void expectSameSSV(const SSV& a, const SSV& b) {
   ASSERT_EQ(a.index(), b.index());
   EXPECT_EQ(radiusOf(a), radiusOf(b));
   switch (kindOf(a)) {
-    case SSVKind::kPoint: EXPECT_EQ(std::get<PointSSV>(a).center, std::get<PointSSV>(b).center); break;
+    case SSVKind::kPoint:
+      EXPECT_EQ(std::get<PointSSV>(a).center, std::get<PointSSV>(b).center);
+      break;
     case SSVKind::kLine:
       EXPECT_EQ(std::get<LineSSV>(a).a, std::get<LineSSV>(b).a);
       EXPECT_EQ(std::get<LineSSV>(a).b, std::get<LineSSV>(b).b);
@@ -135,8 +157,14 @@ TEST(SsvJson, SchemaShape) {
   ApproximationFile f = randomFile(3, false);
   const json j = json::parse(toJsonText(f));
   EXPECT_EQ(j["format"], "ssv-approximation");
-  EXPECT_EQ(j["version"], 1);
-  EXPECT_TRUE(j["source"].contains("path") && j["source"].contains("triangles") && j["source"].contains("vertices"));
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_TRUE(j["source"].contains("path") && j["source"].contains("triangles") &&
+              j["source"].contains("vertices"));
+  // Version 2: the reader's name, the declared frame (null: none declared) and --scale.
+  EXPECT_TRUE(j["source"]["format"].is_string());
+  EXPECT_TRUE(j["source"]["up_axis"].is_null());
+  EXPECT_TRUE(j["source"]["unit_m"].is_null());
+  EXPECT_EQ(j["source"]["scale"], 1.0);
   EXPECT_EQ(j["ssvs"][0]["type"], "point");
   EXPECT_EQ(j["ssvs"][0]["points"].size(), 1u);
   EXPECT_EQ(j["ssvs"][1]["type"], "line");
@@ -169,6 +197,37 @@ std::string parseError(const json& j) {
   return r.ok() ? std::string("(parsed fine)") : r.error();
 }
 
+TEST(SsvJson, SourceFrameRoundTripsAndIsChecked) {
+  json j = minimal();
+  j["version"] = 2;
+  j["source"]["format"] = "Autodesk FBX Importer";
+  j["source"]["up_axis"] = "+Y";
+  j["source"]["unit_m"] = 0.01;
+  j["source"]["scale"] = 0.5;
+  const auto f = parseApproximation(j.dump(), "v.ssv.json");
+  ASSERT_TRUE(f.ok()) << f.error();
+  EXPECT_EQ(f->sourceFormat, "Autodesk FBX Importer");
+  EXPECT_EQ(f->sourceUpAxis, "+Y");
+  EXPECT_EQ(f->sourceUnitMeters, 0.01);
+  EXPECT_EQ(f->sourceScale, 0.5);
+  EXPECT_EQ(json::parse(toJsonText(*f))["source"], j["source"]);
+  // A version 1 file has none of them: the defaults (unknown, nothing declared, scale 1).
+  const auto v1 = parseApproximation(minimal().dump(), "v1.ssv.json");
+  ASSERT_TRUE(v1.ok()) << v1.error();
+  EXPECT_EQ(v1->sourceScale, 1.0);
+  EXPECT_TRUE(v1->sourceUpAxis.empty());
+  for (const auto& [key, bad, message] : std::vector<std::tuple<std::string, json, std::string>>{
+           {"scale", 0, "source.scale must be positive"},
+           {"scale", "x", "source.scale must be a number"},
+           {"unit_m", -1, "source.unit_m must be positive or null"},
+           {"up_axis", 3, "source.up_axis must be a string or null"},
+           {"format", 1, "source.format must be a string"}}) {
+    json b = j;
+    b["source"][key] = bad;
+    EXPECT_EQ(parseError(b), "out.ssv.json: " + message);
+  }
+}
+
 TEST(SsvJson, ReadsEveryVersionUpToTheCurrentOne) {
   for (int v = 1; v <= kSsvJsonFormatVersion; ++v) {
     json j = minimal();
@@ -184,10 +243,13 @@ TEST(SsvJson, SchemaViolationsNameTheField) {
   ASSERT_TRUE(parseApproximation(minimal().dump(), "out.ssv.json").ok());
   json j = minimal();
   j["ssvs"][3]["type"] = "rectangle";
-  EXPECT_EQ(parseError(j), "out.ssv.json: ssvs[3].points must have 3 points for a rectangle (has 1)");
+  EXPECT_EQ(parseError(j),
+            "out.ssv.json: ssvs[3].points must have 3 points for a rectangle (has 1)");
   j = minimal();
   j["ssvs"][2]["points"][2] = {1, 3, 0};
-  EXPECT_NE(parseError(j).find("out.ssv.json: ssvs[2] rectangle edges not perpendicular"), std::string::npos) << parseError(j);
+  EXPECT_NE(parseError(j).find("out.ssv.json: ssvs[2] rectangle edges not perpendicular"),
+            std::string::npos)
+      << parseError(j);
   j = minimal();
   j["triangle_region"] = {0, 1, 7};
   EXPECT_EQ(parseError(j), "out.ssv.json: triangle_region[2] = 7 out of range (5 ssvs)");
@@ -209,7 +271,8 @@ TEST(SsvJson, SchemaViolationsNameTheField) {
   EXPECT_NE(parseError(j).find("not an SSV approximation"), std::string::npos);
   j = minimal();
   j["ssvs"][1]["type"] = "cone";
-  EXPECT_EQ(parseError(j), "out.ssv.json: ssvs[1].type 'cone' is not one of point, line, rectangle");
+  EXPECT_EQ(parseError(j),
+            "out.ssv.json: ssvs[1].type 'cone' is not one of point, line, rectangle");
   j = minimal();
   j["ssvs"][0]["radius"] = -1;
   EXPECT_EQ(parseError(j), "out.ssv.json: ssvs[0].radius must be finite and >= 0");
@@ -243,7 +306,8 @@ TEST(SsvJson, SchemaViolationsNameTheField) {
   EXPECT_EQ(parseError(j), "out.ssv.json: ssvs must be an array");
   j = minimal();
   j["medial_axis"] = {{"points", {{0, 0, 0}}}, {"radius", {1, 2}}, {"region", {0}}};
-  EXPECT_NE(parseError(j).find("medial_axis.points, .radius and .region must have the same length"), std::string::npos);
+  EXPECT_NE(parseError(j).find("medial_axis.points, .radius and .region must have the same length"),
+            std::string::npos);
   j = minimal();
   j["medial_axis"] = {{"points", {{0, 0, 0}}}, {"radius", {1}}, {"region", {9}}};
   EXPECT_NE(parseError(j).find("medial_axis.region[0] = 9 out of range"), std::string::npos);
@@ -284,10 +348,12 @@ TEST(SsvJson, WriterRefusesWhatTheParserWouldRefuse) {
   EXPECT_FALSE(std::filesystem::exists(p)) << "no partial output";
   f = randomFile(5, false);
   // next to a large origin, the corners round the tiny edges off perpendicular
-  f.ssvs[2] = RectSSV{Vec3(1e6, 1e6, 0), Vec3(3.3e-10, 7.7e-10, 0), Vec3(-1.309e-9, 5.61e-10, 0), 1.0};
+  f.ssvs[2] =
+      RectSSV{Vec3(1e6, 1e6, 0), Vec3(3.3e-10, 7.7e-10, 0), Vec3(-1.309e-9, 5.61e-10, 0), 1.0};
   s = writeApproximation(p, f);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.error().find("ssvs[2] rectangle edges not perpendicular"), std::string::npos) << s.error();
+  EXPECT_NE(s.error().find("ssvs[2] rectangle edges not perpendicular"), std::string::npos)
+      << s.error();
   f = randomFile(5, false);
   f.triangleRegion[7] = 99;
   s = writeApproximation(p, f);
@@ -301,11 +367,15 @@ TEST(SsvJson, WriterRefusesWhatTheParserWouldRefuse) {
 TEST(SsvJson, SsvObjectHelpers) {
   const SSV r = RectSSV{Vec3(1, 2, 3), Vec3(2, 0, 0), Vec3(0, 0, 4), 0.25};
   const json j = ssvToJson(r);
-  EXPECT_EQ(j.dump(), R"({"points":[[1.0,2.0,3.0],[3.0,2.0,3.0],[1.0,2.0,7.0]],"radius":0.25,"type":"rectangle"})");
+  EXPECT_EQ(
+      j.dump(),
+      R"({"points":[[1.0,2.0,3.0],[3.0,2.0,3.0],[1.0,2.0,7.0]],"radius":0.25,"type":"rectangle"})");
   const Result<SSV> back = ssvFromJson(j, "f: ssvs[0]");
   ASSERT_TRUE(back.ok());
   expectSameSSV(r, *back);
-  EXPECT_EQ(ssvFromJson(json::array(), "f: ssvs[0]").error().rfind("f: ssvs[0] must be an object", 0), 0u);
+  EXPECT_EQ(
+      ssvFromJson(json::array(), "f: ssvs[0]").error().rfind("f: ssvs[0] must be an object", 0),
+      0u);
 }
 
 }  // namespace

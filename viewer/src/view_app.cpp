@@ -22,7 +22,8 @@ namespace {
 bool endsWith(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
   std::string tail = s.substr(s.size() - suffix.size());
-  std::transform(tail.begin(), tail.end(), tail.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(tail.begin(), tail.end(), tail.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return tail == suffix;
 }
 
@@ -32,7 +33,8 @@ struct GpuBody {
 
 class ViewApp {
  public:
-  explicit ViewApp(const ViewerOptions& o) : opt_(o), display_(o.display), grid_(o.grid), time_(o.time) {}
+  explicit ViewApp(const ViewerOptions& o)
+      : opt_(o), display_(o.display), grid_(o.grid), time_(o.time) {}
 
   bool load(std::string* error) {
     const std::string& f = opt_.file;
@@ -44,7 +46,8 @@ class ViewApp {
       }
       replay_ = std::move(*r);
       isReplay_ = replay_.duration > 0.0;
-      hasStatic_ = std::any_of(replay_.bodies.begin(), replay_.bodies.end(), [](const ReplayBody& b) { return b.isStatic; });
+      hasStatic_ = std::any_of(replay_.bodies.begin(), replay_.bodies.end(),
+                               [](const ReplayBody& b) { return b.isStatic; });
       return true;
     }
     ReplayBody body;
@@ -69,8 +72,10 @@ class ViewApp {
         return false;
       }
       body.mesh = std::move(*m);
+      for (Vec3& v : body.mesh.vertices) v *= a->sourceScale;  // as `approximate --scale` did
       body.ssvs = a->ssvs;
-      if (static_cast<int>(a->triangleRegion.size()) == body.mesh.numTriangles()) regions_ = a->triangleRegion;
+      if (static_cast<int>(a->triangleRegion.size()) == body.mesh.numTriangles())
+        regions_ = a->triangleRegion;
       epsilon_ = a->error.epsilon;
       diagonal_ = a->error.bboxDiagonal;
     } else {
@@ -121,18 +126,24 @@ class ViewApp {
     }
     const bool mesh = display_ != ProxyDisplay::kProxies, prox = display_ != ProxyDisplay::kMesh;
     for (std::size_t i = 0; i < replay_.bodies.size(); ++i) {
-      if (replay_.bodies[i].isStatic) continue;  // drawn last, translucent (walls would hide the pile)
+      if (replay_.bodies[i].isStatic)
+        continue;  // drawn last, translucent (walls would hide the pile)
       const Mat4f M = poseMatrix(bodyPose(replay_.bodies[i], time_));
-      if (mesh) renderer().drawTriangles(showRegions_ && gpu_[i].regions.count ? gpu_[i].regions : gpu_[i].mesh, M, cam, false);
+      if (mesh)
+        renderer().drawTriangles(
+            showRegions_ && gpu_[i].regions.count ? gpu_[i].regions : gpu_[i].mesh, M, cam, false);
     }
     for (std::size_t i = 0; i < replay_.bodies.size(); ++i) {
       const Mat4f M = poseMatrix(bodyPose(replay_.bodies[i], time_));
       // Proxies drawn alone are opaque-ish so their shape reads; over the mesh translucent.
       if (prox) renderer().drawTriangles(gpu_[i].proxies, M, cam, true, mesh ? 1.0f : 1.8f);
-      if (static_cast<int>(i) == picked_ && mesh) renderer().drawTriangles(gpu_[i].proxies, M, cam, true, 0.6f);
+      if (static_cast<int>(i) == picked_ && mesh)
+        renderer().drawTriangles(gpu_[i].proxies, M, cam, true, 0.6f);
     }
     for (std::size_t i = 0; i < replay_.bodies.size() && showWorld_; ++i) {
-      if (replay_.bodies[i].isStatic) renderer().drawTriangles(gpu_[i].mesh, poseMatrix(bodyPose(replay_.bodies[i], time_)), cam, true, 0.5f);
+      if (replay_.bodies[i].isStatic)
+        renderer().drawTriangles(gpu_[i].mesh, poseMatrix(bodyPose(replay_.bodies[i], time_)), cam,
+                                 true, 0.5f);
     }
   }
 
@@ -183,7 +194,9 @@ class ViewApp {
       ssvs += static_cast<int>(b.ssvs.size() + b.hullProxies.size());
     }
     ImGui::Text("bodies %d   triangles %d   proxies %d", int(replay_.bodies.size()), tris, ssvs);
-    if (epsilon_ > 0) ImGui::Text("epsilon %.4g (%.3f%% of diagonal)", epsilon_, diagonal_ > 0 ? 100 * epsilon_ / diagonal_ : 0.0);
+    if (epsilon_ > 0)
+      ImGui::Text("epsilon %.4g (%.3f%% of diagonal)", epsilon_,
+                  diagonal_ > 0 ? 100 * epsilon_ / diagonal_ : 0.0);
     int d = static_cast<int>(display_);
     ImGui::RadioButton("mesh", &d, 0);
     ImGui::SameLine();
@@ -218,10 +231,12 @@ class ViewApp {
     ImGui::Text("frame %d / %d", frame(), replay_.frameCount() - 1);
     float t = static_cast<float>(time_);
     ImGui::SetNextItemWidth(320);
-    if (ImGui::SliderFloat("time (s)", &t, 0.0f, static_cast<float>(replay_.duration), "%.3f")) time_ = t;
+    if (ImGui::SliderFloat("time (s)", &t, 0.0f, static_cast<float>(replay_.duration), "%.3f"))
+      time_ = t;
     float sp = static_cast<float>(speed_);
     ImGui::SetNextItemWidth(320);
-    if (ImGui::SliderFloat("speed", &sp, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) speed_ = sp;
+    if (ImGui::SliderFloat("speed", &sp, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic))
+      speed_ = sp;
     ImGui::Checkbox("loop", &loop_);
   }
 
@@ -258,7 +273,8 @@ class ViewApp {
       const ReplayBody& b = replay_.bodies[i];
       if (b.isStatic) continue;  // the ground and walls are not picked
       const Transform x = bodyPose(b, time_);
-      const approx::Ray local{x.R.transpose() * (ray.origin - x.p), x.R.transpose() * ray.direction};
+      const approx::Ray local{x.R.transpose() * (ray.origin - x.p),
+                              x.R.transpose() * ray.direction};
       double t = 0;
       if (approx::raycastMesh(b.mesh, local, &t) >= 0 && t < best) {
         best = t;
@@ -283,10 +299,11 @@ class ViewApp {
     if (opt_.camera) orbit_.set(*opt_.camera);
     int rc = 0;
     if (headless) {
-      rc = renderScreenshot(win_, opt_.width, opt_.height, opt_.screenshot, opt_.showUi, [&](int w, int h) {
-        drawScene(0, 0, w, h);
-        if (opt_.showUi) drawUi(w, h);
-      });
+      rc = renderScreenshot(win_, opt_.width, opt_.height, opt_.screenshot, opt_.showUi,
+                            [&](int w, int h) {
+                              drawScene(0, 0, w, h);
+                              if (opt_.showUi) drawUi(w, h);
+                            });
     } else {
       loop();
     }
@@ -319,7 +336,8 @@ class ViewApp {
         if (mouse.clicked()) pick(mouse.x, mouse.y, ww, wh);
       }
       if (!io.WantCaptureKeyboard) {
-        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsKeyPressed(GLFW_KEY_Q, false)) glfwSetWindowShouldClose(w, 1);
+        if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsKeyPressed(GLFW_KEY_Q, false))
+          glfwSetWindowShouldClose(w, 1);
         if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) {
           fitView();
           userMoved_ = true;
@@ -368,8 +386,8 @@ class ViewApp {
   ProxyDisplay display_;
   bool grid_;
   bool showRegions_ = false;
-  bool hasStatic_ = false;   ///< the replay carries a static world (ground, walls)
-  bool showWorld_ = true;    ///< draw it (panel checkbox, W)
+  bool hasStatic_ = false;  ///< the replay carries a static world (ground, walls)
+  bool showWorld_ = true;   ///< draw it (panel checkbox, W)
   double time_;
   bool playing_ = false, loop_ = true, help_ = false, userMoved_ = false;
   double speed_ = 1.0;

@@ -254,13 +254,44 @@ Result<SSV> ssvFromJson(const json& j, const std::string& where) {
   return SSV(RectSSV{p[0], e0, e1, r});
 }
 
+namespace {
+
+/// The optional keys of "source" (version 2 on): format, up_axis (string or null), unit_m
+/// (positive number or null), scale (positive number). Returns the error, "" when valid.
+std::string parseSourceFrame(const json& source, const Checker& ck, ApproximationFile& f) {
+  if (auto it = source.find("format"); it != source.end()) {
+    if (!it->is_string()) return ck.err("source.format", "must be a string");
+    f.sourceFormat = it->get<std::string>();
+  }
+  if (auto it = source.find("up_axis"); it != source.end() && !it->is_null()) {
+    if (!it->is_string()) return ck.err("source.up_axis", "must be a string or null");
+    f.sourceUpAxis = it->get<std::string>();
+  }
+  if (auto it = source.find("unit_m"); it != source.end() && !it->is_null()) {
+    if (std::string e = ck.number(*it, "source.unit_m", f.sourceUnitMeters); !e.empty()) return e;
+    if (f.sourceUnitMeters <= 0) return ck.err("source.unit_m", "must be positive or null");
+  }
+  if (auto it = source.find("scale"); it != source.end()) {
+    if (std::string e = ck.number(*it, "source.scale", f.sourceScale); !e.empty()) return e;
+    if (f.sourceScale <= 0) return ck.err("source.scale", "must be positive");
+  }
+  return "";
+}
+
+}  // namespace
+
 json toJson(const ApproximationFile& file) {
   json j = json::object();
   j["format"] = "ssv-approximation";
   j["version"] = kSsvJsonFormatVersion;
-  j["source"] = {{"path", file.sourcePath},
-                 {"triangles", file.sourceTriangles},
-                 {"vertices", file.sourceVertices}};
+  j["source"] = {
+      {"path", file.sourcePath},
+      {"triangles", file.sourceTriangles},
+      {"vertices", file.sourceVertices},
+      {"format", file.sourceFormat},
+      {"up_axis", file.sourceUpAxis.empty() ? json(nullptr) : json(file.sourceUpAxis)},
+      {"unit_m", file.sourceUnitMeters > 0 ? json(file.sourceUnitMeters) : json(nullptr)},
+      {"scale", file.sourceScale}};
   json ssvs = json::array();
   for (const SSV& s : file.ssvs) ssvs.push_back(ssvToJson(s));
   j["ssvs"] = std::move(ssvs);
@@ -348,6 +379,7 @@ Result<ApproximationFile> parseApproximation(const std::string& text, const std:
     return R::failure(ck.err("source.vertices", "must be between 0 and 2^31-1"));
   f.sourceTriangles = static_cast<int>(tris);
   f.sourceVertices = static_cast<int>(verts);
+  if (std::string e = parseSourceFrame(*source, ck, f); failIf(e)) return R::failure(e);
 
   const json* ssvs = nullptr;
   if (std::string e = ck.array(j, "ssvs", "ssvs", ssvs); failIf(e)) return R::failure(e);

@@ -2,13 +2,15 @@
 /// \file
 /// The `.ssv.json` file (format "ssv-approximation", version kSsvJsonFormatVersion):
 /// {"format":"ssv-approximation","version":1,
-///  "source":{"path","triangles","vertices"},
+///  "source":{"path","triangles","vertices","format","up_axis","unit_m","scale"},
 ///  "ssvs":[{"type":"point"|"line"|"rectangle","radius":r,"points":[[x,y,z],...]}],
 ///  "triangle_region":[one int per input triangle, index into ssvs],
 ///  "error":{"epsilon","epsilon1","epsilon2","hausdorff","bbox_diagonal", ...},
 ///  "stats":{...}, optional "medial_axis":{"points","radius","region"}}
 /// A point has 1 point, a line its 2 endpoints, a rectangle 3 corners p0, p1, p2 with core
-/// {p0 + s(p1−p0) + t(p2−p0)} and (p1−p0) ⟂ (p2−p0). Coordinates in the mesh's units.
+/// {p0 + s(p1−p0) + t(p2−p0)} and (p1−p0) ⟂ (p2−p0). Coordinates in the mesh's units times
+/// source.scale (`ssv approximate --scale`); source.up_axis and source.unit_m are what the file
+/// declares (null: nothing declared), source.format the reader's name (version 2 on).
 ///
 /// Versioning (docs/formats.md): the version moves whenever keys are added; the reader accepts
 /// every version from 1 to kSsvJsonFormatVersion (a key added after a file's version is
@@ -29,13 +31,17 @@
 namespace ssv::io {
 
 /// The `.ssv.json` format version this build writes (and the newest it reads).
-inline constexpr int kSsvJsonFormatVersion = 1;
+inline constexpr int kSsvJsonFormatVersion = 2;
 
 /// The contents of one `.ssv.json` file.
 struct ApproximationFile {
   std::string sourcePath;
   int sourceTriangles = 0;
   int sourceVertices = 0;
+  std::string sourceFormat;     ///< the reader's name ("OFF", "Autodesk FBX Importer"); "" unknown
+  std::string sourceUpAxis;     ///< declared up axis of the file ("+Y"); "" none declared
+  double sourceUnitMeters = 0;  ///< declared metres per file unit; 0 none declared
+  double sourceScale = 1;       ///< factor applied to the file's coordinates (> 0)
   std::vector<SSV> ssvs;
   std::vector<int> triangleRegion;  ///< one per input triangle, index into ssvs
   approx::ApproximationError error;
