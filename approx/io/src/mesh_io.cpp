@@ -130,9 +130,11 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
   if (alwaysWeld) {
     detail::weldCoincidentVertices(*r);
   } else if (options.weldCoincident) {
-    // Files with shared vertices: weld only when it does not make the topology worse (two
-    // distinct vertices at one position can be a deliberate pinch; welding would then create
-    // a non-manifold vertex or edge in an otherwise closed manifold mesh).
+    // Files with shared vertices: weld only when it does not make the topology worse, i.e. adds
+    // no more defects (non-manifold edges and vertices, boundary edges) than it removes: two
+    // distinct vertices at one position can be a deliberate pinch, which welding would turn
+    // into a non-manifold vertex of an otherwise closed manifold mesh, while an exporter that
+    // splits every vertex by its normals (Blender's PLY) leaves every edge a boundary edge.
     TriangleMesh welded = *r;
     detail::weldCoincidentVertices(welded);
     if (welded.numVertices() != r->numVertices()) {
@@ -141,9 +143,8 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
       bool worse = false;
       if (after.nonManifoldEdges + after.nonManifoldVertices + after.boundaryEdges > 0) {
         const TopologyDefects before = countTopologyDefects(*r);
-        worse = after.nonManifoldEdges + after.nonManifoldVertices >
-                    before.nonManifoldEdges + before.nonManifoldVertices ||
-                after.boundaryEdges > before.boundaryEdges;
+        worse = after.nonManifoldEdges + after.nonManifoldVertices + after.boundaryEdges >
+                before.nonManifoldEdges + before.nonManifoldVertices + before.boundaryEdges;
       }
       if (!worse) *r = std::move(welded);
     }

@@ -24,8 +24,9 @@ namespace ssv::io {
 
 struct ReadMeshOptions {
   /// Merge vertices with exactly equal coordinates in OFF/OBJ/PLY too (STL and glTF are always
-  /// welded), unless welding would add non-manifold or boundary edges or non-manifold vertices
-  /// (then the file's own indexing is kept). Off keeps the file's own vertex indexing.
+  /// welded), unless welding would add more defects (non-manifold edges and vertices, boundary
+  /// edges) than it removes (then the file's own indexing is kept). Off keeps the file's own
+  /// vertex indexing.
   bool weldCoincident = true;
   /// How imported (non-native) formats are run: in a child process by default.
   ImportOptions import;
