@@ -4,6 +4,7 @@
 // on stdout.
 #include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
@@ -89,11 +90,19 @@ struct ApproximateRequest {
   bool strict = false;
   int jobs = 0, threads = 0;
   bool methodGiven = false;  ///< --method on the command line (set after parsing)
+  double scale = 1.0;        ///< --scale: factor on the file's coordinates
 };
 
 /// Inputs, outputs and the region method's options, in the order --help lists them.
 void addInputAndMethodOptions(CLI::App& app, ApproximateRequest& r) {
-  app.add_option("mesh", r.meshPath, "input mesh (OFF, OBJ, STL, PLY, glTF/GLB)")->required();
+  app.add_option("mesh", r.meshPath,
+                 "input mesh (OFF, OBJ, STL, PLY, glTF/GLB, or a format of the Open Asset Import "
+                 "Library: FBX, COLLADA, .blend, 3DS, X, ...)")
+      ->required();
+  app.add_option("--scale", r.scale,
+                 "multiply the file's coordinates by S (e.g. 0.01: centimetres to metres); "
+                 "recorded as source.scale")
+      ->check(CLI::PositiveNumber);
   app.add_option("-o,--output", r.outPath, "output .ssv.json")->required();
   app.add_option("--gltf", r.gltfPath, "also write a .glb with the render mesh and colliders");
   app.add_option("--mjcf", r.mjcfPath,
@@ -220,7 +229,7 @@ std::optional<LoadedMesh> loadMesh(const ApproximateRequest& r, const Progress& 
   io::PrepareMeshOptions prep;
   prep.allowOpen = r.allowOpen;
   prep.fixOrientation = !r.strict;  // --strict: refuse instead of re-orienting
-  Result<LoadedMesh> mesh = scenes::readMeshInput(r.meshPath, prep, progress);
+  Result<LoadedMesh> mesh = scenes::readMeshInput(r.meshPath, prep, progress, r.scale);
   if (!mesh.ok()) {
     std::fprintf(stderr, "%s\n", mesh.error().c_str());
     return std::nullopt;
@@ -250,10 +259,7 @@ int runMedialStage(const ApproximateRequest& r, const LoadedMesh& mesh, const Pr
     return kExitFailure;
   }
   io::ApproximationFile file;
-  file.sourcePath = r.meshPath;
-  file.sourceTriangles = mesh.input.numTriangles();
-  file.sourceVertices = mesh.input.numVertices();
-  file.sourceDefects = mesh.prepared.defects;
+  scenes::setSource(file, mesh);
   file.error.bboxDiagonal = mesh.prepared.mesh.bounds().diagonal();
   approx::MedialAxisData axis;
   axis.points = seg->medialAxis.points;

@@ -99,11 +99,30 @@ Result<MeshInput> prepareMeshInput(TriangleMesh input, const std::string& path,
 }
 
 Result<MeshInput> readMeshInput(const std::string& path, const io::PrepareMeshOptions& options,
-                                const std::function<void(const std::string&)>& say) {
+                                const std::function<void(const std::string&)>& say,
+                                double scale) {
   say("reading " + path);
-  Result<TriangleMesh> input = io::readMesh(path);
-  if (!input.ok()) return Result<MeshInput>::failure(input.error());
-  return prepareMeshInput(std::move(*input), path, options, say);
+  Result<io::ImportedMesh> read = io::readMeshWithSource(path);
+  if (!read.ok()) return Result<MeshInput>::failure(read.error());
+  if (scale != 1.0) {
+    for (Vec3& v : read->mesh.vertices) v *= scale;
+  }
+  Result<MeshInput> mesh = prepareMeshInput(std::move(read->mesh), path, options, say);
+  if (!mesh.ok()) return mesh;
+  mesh->source = std::move(read->source);
+  mesh->scale = scale;
+  return mesh;
+}
+
+void setSource(io::ApproximationFile& file, const MeshInput& mesh) {
+  file.sourcePath = mesh.path;
+  file.sourceTriangles = mesh.input.numTriangles();
+  file.sourceVertices = mesh.input.numVertices();
+  file.sourceDefects = mesh.prepared.defects;
+  file.sourceFormat = mesh.source.format;
+  file.sourceUpAxis = mesh.source.upAxis;
+  file.sourceUnitMeters = mesh.source.unitMeters;
+  file.sourceScale = mesh.scale;
 }
 
 io::ApproximationFile approximationFile(const MeshInput& mesh,
@@ -111,10 +130,7 @@ io::ApproximationFile approximationFile(const MeshInput& mesh,
                                         const approx::ApproximateOptions& options,
                                         const std::string& level) {
   io::ApproximationFile file;
-  file.sourcePath = mesh.path;
-  file.sourceTriangles = mesh.input.numTriangles();
-  file.sourceVertices = mesh.input.numVertices();
-  file.sourceDefects = mesh.prepared.defects;
+  setSource(file, mesh);
   file.ssvs = result.ssvs;
   file.triangleRegion =
       regionsOfInput(mesh.input, mesh.prepared.originalTriangle, result.triangleRegion);

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "mesh_readers.h"
@@ -88,6 +89,7 @@ std::optional<MeshFormat> meshFormatFromPath(const std::string& path) {
   if (ext == ".stl") return MeshFormat::kStl;
   if (ext == ".ply") return MeshFormat::kPly;
   if (ext == ".gltf" || ext == ".glb") return MeshFormat::kGltf;
+  if (isImportedFormat(path)) return MeshFormat::kImported;
   return std::nullopt;
 }
 
@@ -100,20 +102,39 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
   }
   R r = R::failure(name + ": unknown format");
   switch (format) {
-    case MeshFormat::kOff: r = detail::parseOff(bytes, name); break;
-    case MeshFormat::kObj: r = detail::parseObj(bytes, name); break;
-    case MeshFormat::kStl: r = detail::parseStl(bytes, name); break;
-    case MeshFormat::kPly: r = detail::parsePly(bytes, name); break;
-    case MeshFormat::kGltf: r = detail::parseGltf(bytes, name, folderOf(name)); break;
+    case MeshFormat::kOff:
+      r = detail::parseOff(bytes, name);
+      break;
+    case MeshFormat::kObj:
+      r = detail::parseObj(bytes, name);
+      break;
+    case MeshFormat::kStl:
+      r = detail::parseStl(bytes, name);
+      break;
+    case MeshFormat::kPly:
+      r = detail::parsePly(bytes, name);
+      break;
+    case MeshFormat::kGltf:
+      r = detail::parseGltf(bytes, name, folderOf(name));
+      break;
+    case MeshFormat::kImported: {
+      Result<ImportedMesh> imported = importAssetFromMemory(bytes, name);
+      if (!imported) return R::failure(imported.error());
+      r = std::move(imported->mesh);
+      break;
+    }
   }
   if (!r) return r;
-  const bool alwaysWeld = format == MeshFormat::kStl || format == MeshFormat::kGltf;
+  const bool alwaysWeld =
+      format == MeshFormat::kStl || format == MeshFormat::kGltf || format == MeshFormat::kImported;
   if (alwaysWeld) {
     detail::weldCoincidentVertices(*r);
   } else if (options.weldCoincident) {
-    // Files with shared vertices: weld only when it does not make the topology worse (two
-    // distinct vertices at one position can be a deliberate pinch; welding would then create
-    // a non-manifold vertex or edge in an otherwise closed manifold mesh).
+    // Files with shared vertices: weld only when it does not make the topology worse, i.e. adds
+    // no more defects (non-manifold edges and vertices, boundary edges) than it removes: two
+    // distinct vertices at one position can be a deliberate pinch, which welding would turn
+    // into a non-manifold vertex of an otherwise closed manifold mesh, while an exporter that
+    // splits every vertex by its normals (Blender's PLY) leaves every edge a boundary edge.
     TriangleMesh welded = *r;
     detail::weldCoincidentVertices(welded);
     if (welded.numVertices() != r->numVertices()) {
@@ -122,9 +143,8 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
       bool worse = false;
       if (after.nonManifoldEdges + after.nonManifoldVertices + after.boundaryEdges > 0) {
         const TopologyDefects before = countTopologyDefects(*r);
-        worse = after.nonManifoldEdges + after.nonManifoldVertices >
-                    before.nonManifoldEdges + before.nonManifoldVertices ||
-                after.boundaryEdges > before.boundaryEdges;
+        worse = after.nonManifoldEdges + after.nonManifoldVertices + after.boundaryEdges >
+                before.nonManifoldEdges + before.nonManifoldVertices + before.boundaryEdges;
       }
       if (!worse) *r = std::move(welded);
     }
@@ -132,18 +152,76 @@ Result<TriangleMesh> readMeshFromMemory(std::string_view bytes, MeshFormat forma
   return r;
 }
 
-Result<TriangleMesh> readMesh(const std::string& path, const ReadMeshOptions& options) {
-  using R = Result<TriangleMesh>;
+namespace {
+
+/// A glTF 1.0 file (GLB container version 1, or JSON whose asset.version is below 2 or absent):
+/// the toolkit reads glTF 2.0 only, the library reads 1.0.
+bool isGltf1(std::string_view bytes) {
+  if (bytes.size() >= 8 && bytes.substr(0, 4) == "glTF") {
+    return static_cast<unsigned char>(bytes[4]) == 1 && bytes[5] == 0 && bytes[6] == 0 &&
+           bytes[7] == 0;
+  }
+  const nlohmann::json j = nlohmann::json::parse(bytes, nullptr, false);
+  if (!j.is_object()) return false;
+  const auto asset = j.find("asset");
+  if (asset == j.end() || !asset->is_object() || !asset->contains("version")) return true;
+  const nlohmann::json& v = (*asset)["version"];
+  return v.is_string() && !v.get<std::string>().empty() && v.get<std::string>()[0] < '2';
+}
+
+const char* formatName(MeshFormat f) {
+  switch (f) {
+    case MeshFormat::kOff:
+      return "OFF";
+    case MeshFormat::kObj:
+      return "Wavefront OBJ";
+    case MeshFormat::kStl:
+      return "STL";
+    case MeshFormat::kPly:
+      return "PLY";
+    case MeshFormat::kGltf:
+      return "glTF";
+    case MeshFormat::kImported:
+      break;
+  }
+  return "imported";
+}
+
+}  // namespace
+
+Result<ImportedMesh> readMeshWithSource(const std::string& path, const ReadMeshOptions& options) {
+  using R = Result<ImportedMesh>;
   const std::optional<MeshFormat> format = meshFormatFromPath(path);
   if (!format) {
     const std::string ext = lowerExtension(path);
     return R::failure(path + ": unknown mesh format " +
                       (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
-                      "; supported: .off .obj .stl .ply .gltf .glb");
+                      "; supported: .off .obj .stl .ply .gltf .glb and " + importedFormatList());
+  }
+  if (*format == MeshFormat::kImported) {
+    Result<ImportedMesh> r = importAsset(path, options.import);
+    if (r) detail::weldCoincidentVertices(r->mesh);  // keeps the triangle order (trianglePart)
+    return r;
   }
   Result<std::string> bytes = readFile(path);
   if (!bytes) return R::failure(bytes.error());
-  return readMeshFromMemory(*bytes, *format, path, options);
+  Result<TriangleMesh> mesh = readMeshFromMemory(*bytes, *format, path, options);
+  if (!mesh && *format == MeshFormat::kGltf && isGltf1(*bytes)) {
+    Result<ImportedMesh> r = importAsset(path, options.import);
+    if (r) detail::weldCoincidentVertices(r->mesh);
+    return r;
+  }
+  if (!mesh) return R::failure(mesh.error());
+  ImportedMesh out;
+  out.mesh = std::move(*mesh);
+  out.source.format = formatName(*format);
+  return out;
+}
+
+Result<TriangleMesh> readMesh(const std::string& path, const ReadMeshOptions& options) {
+  Result<ImportedMesh> r = readMeshWithSource(path, options);
+  if (!r) return Result<TriangleMesh>::failure(r.error());
+  return std::move(r->mesh);
 }
 
 Status writeMesh(const std::string& path, const TriangleMesh& mesh) {
@@ -171,8 +249,8 @@ Status writeMesh(const std::string& path, const TriangleMesh& mesh) {
       appendNumber(out, p.z()), out += '\n';
     }
     for (const auto& t : mesh.triangles) {
-      out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
-             std::to_string(t[2]) + "\n";
+      out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+             "\n";
     }
   } else if (ext == ".obj") {
     out = "# written by ssv-toolkit\n";

@@ -245,9 +245,14 @@ json toJson(const ApproximationFile& file) {
   json j = json::object();
   j["format"] = "ssv-approximation";
   j["version"] = kSsvJsonFormatVersion;
-  j["source"] = {{"path", file.sourcePath},
-                 {"triangles", file.sourceTriangles},
-                 {"vertices", file.sourceVertices}};
+  j["source"] = {
+      {"path", file.sourcePath},
+      {"triangles", file.sourceTriangles},
+      {"vertices", file.sourceVertices},
+      {"format", file.sourceFormat},
+      {"up_axis", file.sourceUpAxis.empty() ? json(nullptr) : json(file.sourceUpAxis)},
+      {"unit_m", file.sourceUnitMeters > 0 ? json(file.sourceUnitMeters) : json(nullptr)},
+      {"scale", file.sourceScale}};
   if (file.sourceDefects) {
     const MeshDefects& d = *file.sourceDefects;
     j["source"]["defects"] = {{"boundary_edges", d.boundaryEdges},
@@ -321,6 +326,28 @@ Status checkFormatAndVersion(const json& j, const Checker& ck, const std::string
 }
 
 /// "source": path, triangle and vertex counts.
+/// The optional keys of "source" (version 2 on): format, up_axis (string or null), unit_m
+/// (positive number or null), scale (positive number). Returns the error, "" when valid.
+std::string parseSourceFrame(const json& source, const Checker& ck, ApproximationFile& f) {
+  if (auto it = source.find("format"); it != source.end()) {
+    if (!it->is_string()) return ck.err("source.format", "must be a string");
+    f.sourceFormat = it->get<std::string>();
+  }
+  if (auto it = source.find("up_axis"); it != source.end() && !it->is_null()) {
+    if (!it->is_string()) return ck.err("source.up_axis", "must be a string or null");
+    f.sourceUpAxis = it->get<std::string>();
+  }
+  if (auto it = source.find("unit_m"); it != source.end() && !it->is_null()) {
+    if (std::string e = ck.number(*it, "source.unit_m", f.sourceUnitMeters); !e.empty()) return e;
+    if (f.sourceUnitMeters <= 0) return ck.err("source.unit_m", "must be positive or null");
+  }
+  if (auto it = source.find("scale"); it != source.end()) {
+    if (std::string e = ck.number(*it, "source.scale", f.sourceScale); !e.empty()) return e;
+    if (f.sourceScale <= 0) return ck.err("source.scale", "must be positive");
+  }
+  return "";
+}
+
 /// "source.defects" (version 2, optional): the input's defect counts.
 Status readDefects(const json& dj, const Checker& ck, ApproximationFile& f) {
   if (!dj.is_object()) return Status::failure(ck.err("source.defects", "must be an object"));
@@ -365,6 +392,7 @@ Status readSource(const json& j, const Checker& ck, ApproximationFile& f) {
     return Status::failure(ck.err("source.vertices", "must be between 0 and 2^31-1"));
   f.sourceTriangles = static_cast<int>(tris);
   f.sourceVertices = static_cast<int>(verts);
+  if (std::string e = parseSourceFrame(*source, ck, f); failIf(e)) return Status::failure(e);
   if (auto dj = source->find("defects"); dj != source->end()) return readDefects(*dj, ck, f);
   return {};
 }

@@ -10,6 +10,7 @@
 #include "ssv/approx/approximate.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
+#include "ssv/io/asset_import.h"
 #include "ssv/io/mesh_validate.h"
 #include "ssv/io/ssv_json.h"
 
@@ -18,8 +19,10 @@ namespace ssv::scenes {
 /// A mesh as read from a file and as prepared for the approximation.
 struct MeshInput {
   std::string path;           ///< as given (the document's "source"; used in messages)
-  TriangleMesh input;         ///< as read
+  TriangleMesh input;         ///< as read (times `scale`)
   io::PreparedMesh prepared;  ///< validated, oriented, degenerate triangles dropped
+  io::MeshSourceInfo source;  ///< the reader, the file's declared up axis and unit
+  double scale = 1.0;         ///< factor applied to the file's coordinates (> 0)
 };
 
 /// One line when the mesh's coordinates are outside what the pipeline can compute with (any
@@ -33,9 +36,15 @@ Result<MeshInput> prepareMeshInput(TriangleMesh input, const std::string& path,
                                    const io::PrepareMeshOptions& options,
                                    const std::function<void(const std::string&)>& say);
 
-/// Reads `path` (say: "reading PATH"), then prepareMeshInput.
+/// Reads `path` (say: "reading PATH"), multiplies its coordinates by `scale` (> 0), then
+/// prepareMeshInput.
 Result<MeshInput> readMeshInput(const std::string& path, const io::PrepareMeshOptions& options,
-                                const std::function<void(const std::string&)>& say);
+                                const std::function<void(const std::string&)>& say,
+                                double scale = 1.0);
+
+/// The "source" keys of the document of `mesh`: path, counts, defects, reader, declared frame,
+/// scale.
+void setSource(io::ApproximationFile& file, const MeshInput& mesh);
 
 /// Region of every input triangle from the regions of the kept ones (`originalTriangle`):
 /// dropped triangles take the smallest region among their vertex neighbours (repeated until
