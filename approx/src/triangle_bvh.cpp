@@ -82,12 +82,18 @@ float roundUp(double x) {
   return f;
 }
 
-// Binary median-split tree used only during construction.
-struct BuildNode {
+}  // namespace
+
+/// Binary median-split tree used only during construction.
+struct detail::BvhBuildNode {
   Aabb box;
   int left = -1, right = -1;  // children (inner) or −1
   int first = 0, count = 0;   // range in the triangle order
 };
+
+namespace {
+
+using BuildNode = detail::BvhBuildNode;
 
 struct Builder {
   const std::vector<Aabb>& triBox;
@@ -135,67 +141,99 @@ struct Builder {
   }
 };
 
+// Work on ranges of kChunk triangles (or nodes) is spread over the threads; every range
+// writes only its own entries, so the tree does not depend on the thread count.
+constexpr int kChunk = 4096;
+
+/// Per mesh triangle: its centroid and box; `order` the identity (the build permutes it).
+struct TriangleInputs {
+  std::vector<int> order;
+  std::vector<Vec3> centroids;
+  std::vector<Aabb> boxes;
+  Aabb all;  ///< the mesh's box
+};
+
+TriangleInputs triangleInputs(const TriangleMesh& mesh, int threads) {
+  const int n = mesh.numTriangles();
+  TriangleInputs in;
+  in.order.resize(static_cast<std::size_t>(n));
+  in.centroids.resize(static_cast<std::size_t>(n));
+  in.boxes.resize(static_cast<std::size_t>(n));
+  parallelRanges(n, kChunk, threads, [&](int, int begin, int end) {
+    for (int t = begin; t < end; ++t) {
+      in.order[std::size_t(t)] = t;
+      in.centroids[std::size_t(t)] = mesh.triangleCentroid(t);
+      const auto& tr = mesh.triangles[std::size_t(t)];
+      for (int k = 0; k < 3; ++k)
+        in.boxes[std::size_t(t)].extend(mesh.vertices[std::size_t(tr[std::size_t(k)])]);
+    }
+  });
+  for (const Aabb& b : in.boxes) in.all.extend(b);
+  return in;
+}
+
+/// The binary tree over in.order (permuted into the leaves' order) in pre-order. For large
+/// meshes with two or more threads the root is split here and its two subtrees are built as two
+/// TBB tasks (on disjoint ranges of `order`), then concatenated: the same nodes, in the same
+/// order, as one recursive build.
+std::vector<BuildNode> buildBinaryTree(TriangleInputs& in, int threads) {
+  const int n = int(in.order.size());
+  Builder b{in.boxes, in.centroids, in.order, {}};
+  b.nodes.reserve(std::size_t(n));
+  if (workerCount(threads) < 2 || n <= 2 * kChunk) {
+    b.build(0, n);
+    return std::move(b.nodes);
+  }
+  b.nodes.push_back({});
+  const int mid = b.splitRange(0, n, &b.nodes[0]);
+  Builder left{in.boxes, in.centroids, in.order, {}}, right{in.boxes, in.centroids, in.order, {}};
+  // Two tasks in an arena of two workers; TBB rethrows a task's exception here.
+  tbb::task_arena arena(2);
+  arena.execute(
+      [&] { tbb::parallel_invoke([&] { left.build(0, mid); }, [&] { right.build(mid, n); }); });
+  auto append = [&](const std::vector<BuildNode>& sub) {
+    const int base = int(b.nodes.size());
+    for (BuildNode bn : sub) {
+      if (bn.left >= 0) {
+        bn.left += base;
+        bn.right += base;
+      }
+      b.nodes.push_back(bn);
+    }
+    return base;
+  };
+  b.nodes[0].left = append(left.nodes);
+  b.nodes[0].right = append(right.nodes);
+  return std::move(b.nodes);
+}
+
+std::int32_t leafRef(const BuildNode& bn) { return ~std::int32_t((bn.first << 3) | bn.count); }
+
 }  // namespace
 
 TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
   const int n = mesh.numTriangles();
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::vector<Vec3> centroids(static_cast<std::size_t>(n));
-  std::vector<Aabb> boxes(static_cast<std::size_t>(n));
-  // Work on ranges of kChunk triangles (or nodes) is spread over the threads; every range
-  // writes only its own entries, so the tree does not depend on the thread count.
-  constexpr int kChunk = 4096;
-  parallelRanges(n, kChunk, threads, [&](int, int begin, int end) {
-    for (int t = begin; t < end; ++t) {
-      order[std::size_t(t)] = t;
-      centroids[std::size_t(t)] = mesh.triangleCentroid(t);
-      const auto& tr = mesh.triangles[std::size_t(t)];
-      for (int k = 0; k < 3; ++k)
-        boxes[std::size_t(t)].extend(mesh.vertices[std::size_t(tr[std::size_t(k)])]);
-    }
-  });
-  Aabb all;
-  for (const Aabb& b : boxes) all.extend(b);
+  TriangleInputs in = triangleInputs(mesh, threads);
   tris_.clear();
   slotOfTri_.assign(std::size_t(n), -1);
   if (n == 0) return;
   // Float rounding of a query point moves it by ≤ 2⁻²⁴·|p|; the margin covers that for every
   // point within a few bounding-box sizes of the mesh (queries farther away widen their bound
   // by the excess, see closest()).
-  const double scale = std::max(all.min.cwiseAbs().maxCoeff(), all.max.cwiseAbs().maxCoeff()) +
-                       all.extent().maxCoeff();
+  const double scale =
+      std::max(in.all.min.cwiseAbs().maxCoeff(), in.all.max.cwiseAbs().maxCoeff()) +
+      in.all.extent().maxCoeff();
   margin_ = 1e-6 * scale;
-
-  // The binary tree in pre-order. For large meshes with two or more threads the root is split
-  // here and its two subtrees are built as two TBB tasks (on disjoint ranges of `order`), then
-  // concatenated: the same nodes, in the same order, as one recursive build.
-  Builder b{boxes, centroids, order, {}};
-  b.nodes.reserve(std::size_t(n));
-  if (workerCount(threads) >= 2 && n > 2 * kChunk) {
-    b.nodes.push_back({});
-    const int mid = b.splitRange(0, n, &b.nodes[0]);
-    Builder left{boxes, centroids, order, {}}, right{boxes, centroids, order, {}};
-    // Two tasks in an arena of two workers; TBB rethrows a task's exception here.
-    tbb::task_arena arena(2);
-    arena.execute(
-        [&] { tbb::parallel_invoke([&] { left.build(0, mid); }, [&] { right.build(mid, n); }); });
-    auto append = [&](const std::vector<BuildNode>& sub) {
-      const int base = int(b.nodes.size());
-      for (BuildNode bn : sub) {
-        if (bn.left >= 0) {
-          bn.left += base;
-          bn.right += base;
-        }
-        b.nodes.push_back(bn);
-      }
-      return base;
-    };
-    b.nodes[0].left = append(left.nodes);
-    b.nodes[0].right = append(right.nodes);
-  } else {
-    b.build(0, n);
-  }
+  const std::vector<BuildNode> binary = buildBinaryTree(in, threads);
   scale_ = scale;
+  storeTriangles(mesh, in.order, threads);
+  collapseToFourWide(binary, threads);
+}
+
+/// tris_, bounds_ in the leaves' `order`, and slotOfTri_ (margin_ set).
+void TriangleBvh::storeTriangles(const TriangleMesh& mesh, const std::vector<int>& order,
+                                 int threads) {
+  const int n = int(order.size());
   tris_.resize(std::size_t(n));
   bounds_.resize(std::size_t(n));
   parallelRanges(n, kChunk, threads, [&](int, int begin, int end) {
@@ -223,135 +261,160 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
       slotOfTri_[std::size_t(t)] = s;
     }
   });
+}
 
-  // Collapse to 4 children: repeatedly open the child inner node with the largest box.
+namespace {
+
+/// Slot k of `nd` with no bounds beyond its box: no slab normal, an unbounded slab, no cylinder.
+template <class NodeT>
+void clearSlabAndCylinder(NodeT& nd, int k) {
+  nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
+  nd.slo[k] = -kInf;
+  nd.shi[k] = kInf;
+  nd.cx[k] = nd.cy[k] = nd.cz[k] = 0.0f;
+  nd.rad[k] = 0.0f;
+}
+
+/// Empty slots: no child, an inverted box and an unbounded slab, so queries skip them.
+template <class NodeT>
+void clearNode(NodeT& nd, std::int32_t empty) {
+  for (int k = 0; k < 4; ++k) {
+    nd.child[k] = empty;
+    for (int a = 0; a < 3; ++a) {
+      nd.lo[a][k] = kInf;
+      nd.hi[a][k] = -kInf;
+    }
+    clearSlabAndCylinder(nd, k);
+  }
+}
+
+}  // namespace
+
+/// Slot `slot` of `nd` bounds binary node `bn`'s triangles (tris_ set): its box, and where
+/// the triangles' normals agree, the slab along their mean normal and the cylinder around it.
+void TriangleBvh::setChildBounds(Node& nd, int slot, const BuildNode& bn) const {
+  const int k = slot;
+  const double m = margin_;
+  for (int a = 0; a < 3; ++a) {
+    nd.lo[a][k] = roundDown(bn.box.min[a] - m);
+    nd.hi[a][k] = roundUp(bn.box.max[a] + m);
+  }
+  // Slab {z : lo ≤ n·z ≤ hi} around the triangles along their mean normal (in float, |n| ≤ 1
+  // up to rounding), enlarged by the margin for the float evaluation of n·p.
+  Vec3 sum = Vec3::Zero();
+  double areaSum = 0.0;
+  for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+    const Tri& t = tris_[std::size_t(s2)];
+    const Vec3 c = (t.b - t.a).cross(t.c - t.a);
+    sum += c;
+    areaSum += c.norm();
+  }
+  clearSlabAndCylinder(nd, k);
+  const double len = sum.norm();
+  if (!(len > 0.3 * areaSum) || !std::isfinite(len)) return;  // wide normal cone: no slab
+  const Vec3 n = sum / len;
+  const float fx = float(n.x()), fy = float(n.y()), fz = float(n.z());
+  const Vec3 nf(fx, fy, fz);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+    const Tri& t = tris_[std::size_t(s2)];
+    for (const Vec3* v : {&t.a, &t.b, &t.c}) {
+      const double d = nf.dot(*v);
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+  }
+  nd.nx[k] = fx;
+  nd.ny[k] = fy;
+  nd.nz[k] = fz;
+  nd.slo[k] = roundDown(lo - 4.0 * m);
+  nd.shi[k] = roundUp(hi + 4.0 * m);
+  // Cylinder {z : |(z − c) × nf| ≤ rad} around the normal through the mean vertex c. It holds
+  // the triangles (the function is convex). The query evaluates |(p − c) × nf| in float for
+  // points with |p|∞ ≤ 2·scale_, off by less than 3·margin_ (including the rounding of p);
+  // the radius is enlarged by 8·margin_ to cover that.
+  Vec3 mean = Vec3::Zero();
+  for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+    const Tri& t = tris_[std::size_t(s2)];
+    mean += t.a + t.b + t.c;
+  }
+  mean /= 3.0 * bn.count;
+  const Vec3 cf(double(float(mean.x())), double(float(mean.y())), double(float(mean.z())));
+  double rad = 0.0;
+  for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
+    const Tri& t = tris_[std::size_t(s2)];
+    for (const Vec3* v : {&t.a, &t.b, &t.c}) rad = std::max(rad, (*v - cf).cross(nf).norm());
+  }
+  nd.cx[k] = float(cf.x());
+  nd.cy[k] = float(cf.y());
+  nd.cz[k] = float(cf.z());
+  nd.rad[k] = roundUp(rad * (1.0 + 1e-12) + 8.0 * m);
+}
+
+namespace {
+
+/// The up to four binary nodes that become the children of 4-wide node built from binary node
+/// `build`: its two children, then repeatedly the child inner node with the largest box opened.
+int collapsedChildren(const std::vector<BuildNode>& binary, int build, int kids[4]) {
+  int nk = 0;
+  kids[nk++] = binary[std::size_t(build)].left;
+  kids[nk++] = binary[std::size_t(build)].right;
+  while (nk < 4) {
+    int pick = -1;
+    double bestArea = -1.0;
+    for (int k = 0; k < nk; ++k) {
+      const BuildNode& bn = binary[std::size_t(kids[k])];
+      if (bn.left < 0) continue;
+      const Vec3 e = bn.box.extent();
+      const double area = e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+      if (area > bestArea) {
+        bestArea = area;
+        pick = k;
+      }
+    }
+    if (pick < 0) break;
+    const BuildNode& bn = binary[std::size_t(kids[pick])];
+    kids[pick] = bn.left;
+    kids[nk++] = bn.right;
+  }
+  return nk;
+}
+
+}  // namespace
+
+/// nodes_ from the binary tree (tris_ set): the structure first, depth first from the root
+/// (which binary node fills which slot), then every slot's bounds in parallel (each reads its
+/// subtree's triangles once).
+void TriangleBvh::collapseToFourWide(const std::vector<BuildNode>& binary, int threads) {
   nodes_.clear();
-  nodes_.reserve(b.nodes.size() / 2 + 1);
+  nodes_.reserve(binary.size() / 2 + 1);
+  nodes_.push_back({});
+  if (binary[0].left < 0) {  // a single leaf: the root holds it in slot 0
+    Node& nd = nodes_[0];
+    clearNode(nd, kEmpty);
+    setChildBounds(nd, 0, binary[0]);
+    nd.child[0] = leafRef(binary[0]);
+    return;
+  }
   struct Job {
     int build;  // binary node
     int node;   // 4-wide node to fill
   };
-  std::vector<Job> jobs;
-  auto leafRef = [](const BuildNode& bn) { return ~std::int32_t((bn.first << 3) | bn.count); };
-  const double m = margin_;
-  auto setBox = [&](Node& nd, int k, const BuildNode& bn) {
-    for (int a = 0; a < 3; ++a) {
-      nd.lo[a][k] = roundDown(bn.box.min[a] - m);
-      nd.hi[a][k] = roundUp(bn.box.max[a] + m);
-    }
-    // Slab {z : lo ≤ n·z ≤ hi} around the triangles along their mean normal (in float, |n| ≤ 1
-    // up to rounding), enlarged by the margin for the float evaluation of n·p.
-    Vec3 sum = Vec3::Zero();
-    double areaSum = 0.0;
-    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
-      const Tri& t = tris_[std::size_t(s2)];
-      const Vec3 c = (t.b - t.a).cross(t.c - t.a);
-      sum += c;
-      areaSum += c.norm();
-    }
-    nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
-    nd.slo[k] = -kInf;
-    nd.shi[k] = kInf;
-    nd.cx[k] = nd.cy[k] = nd.cz[k] = 0.0f;
-    nd.rad[k] = 0.0f;
-    const double len = sum.norm();
-    if (!(len > 0.3 * areaSum) || !std::isfinite(len)) return;  // wide normal cone: no slab
-    const Vec3 n = sum / len;
-    const float fx = float(n.x()), fy = float(n.y()), fz = float(n.z());
-    const Vec3 nf(fx, fy, fz);
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
-      const Tri& t = tris_[std::size_t(s2)];
-      for (const Vec3* v : {&t.a, &t.b, &t.c}) {
-        const double d = nf.dot(*v);
-        lo = std::min(lo, d);
-        hi = std::max(hi, d);
-      }
-    }
-    nd.nx[k] = fx;
-    nd.ny[k] = fy;
-    nd.nz[k] = fz;
-    nd.slo[k] = roundDown(lo - 4.0 * m);
-    nd.shi[k] = roundUp(hi + 4.0 * m);
-    // Cylinder {z : |(z − c) × nf| ≤ rad} around the normal through the mean vertex c. It holds
-    // the triangles (the function is convex). The query evaluates |(p − c) × nf| in float for
-    // points with |p|∞ ≤ 2·scale_, off by less than 3·margin_ (including the rounding of p);
-    // the radius is enlarged by 8·margin_ to cover that.
-    Vec3 mean = Vec3::Zero();
-    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
-      const Tri& t = tris_[std::size_t(s2)];
-      mean += t.a + t.b + t.c;
-    }
-    mean /= 3.0 * bn.count;
-    const Vec3 cf(double(float(mean.x())), double(float(mean.y())), double(float(mean.z())));
-    double rad = 0.0;
-    for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
-      const Tri& t = tris_[std::size_t(s2)];
-      for (const Vec3* v : {&t.a, &t.b, &t.c}) rad = std::max(rad, (*v - cf).cross(nf).norm());
-    }
-    nd.cx[k] = float(cf.x());
-    nd.cy[k] = float(cf.y());
-    nd.cz[k] = float(cf.z());
-    nd.rad[k] = roundUp(rad * (1.0 + 1e-12) + 8.0 * m);
-  };
-  // Empty slots: no child, an inverted box and an unbounded slab, so queries skip them.
-  const auto clearNode = [](Node& nd) {
-    for (int k = 0; k < 4; ++k) {
-      nd.child[k] = kEmpty;
-      for (int a = 0; a < 3; ++a) {
-        nd.lo[a][k] = kInf;
-        nd.hi[a][k] = -kInf;
-      }
-      nd.nx[k] = nd.ny[k] = nd.nz[k] = 0.0f;
-      nd.slo[k] = -kInf;
-      nd.shi[k] = kInf;
-      nd.cx[k] = nd.cy[k] = nd.cz[k] = 0.0f;
-      nd.rad[k] = 0.0f;
-    }
-  };
-  // Structure first (which binary node fills which slot), bounds after.
   struct BoxJob {
     int node, slot, build;
   };
-  std::vector<BoxJob> boxJobs;
-  nodes_.push_back({});
-  if (b.nodes[0].left < 0) {  // a single leaf: the root holds it in slot 0
-    Node& nd = nodes_[0];
-    clearNode(nd);
-    setBox(nd, 0, b.nodes[0]);
-    nd.child[0] = leafRef(b.nodes[0]);
-    return;
-  }
+  std::vector<Job> jobs;
   jobs.push_back({0, 0});
+  std::vector<BoxJob> boxJobs;
   while (!jobs.empty()) {
     const Job job = jobs.back();
     jobs.pop_back();
     int kids[4];
-    int nk = 0;
-    kids[nk++] = b.nodes[std::size_t(job.build)].left;
-    kids[nk++] = b.nodes[std::size_t(job.build)].right;
-    while (nk < 4) {
-      int pick = -1;
-      double bestArea = -1.0;
-      for (int k = 0; k < nk; ++k) {
-        const BuildNode& bn = b.nodes[std::size_t(kids[k])];
-        if (bn.left < 0) continue;
-        const Vec3 e = bn.box.extent();
-        const double area = e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
-        if (area > bestArea) {
-          bestArea = area;
-          pick = k;
-        }
-      }
-      if (pick < 0) break;
-      const BuildNode& bn = b.nodes[std::size_t(kids[pick])];
-      kids[pick] = bn.left;
-      kids[nk++] = bn.right;
-    }
+    const int nk = collapsedChildren(binary, job.build, kids);
     Node nd;
-    clearNode(nd);
+    clearNode(nd, kEmpty);
     for (int k = 0; k < nk; ++k) {
-      const BuildNode& bn = b.nodes[std::size_t(kids[k])];
+      const BuildNode& bn = binary[std::size_t(kids[k])];
       boxJobs.push_back({job.node, k, kids[k]});
       if (bn.left < 0) {
         nd.child[k] = leafRef(bn);
@@ -363,11 +426,10 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
     }
     nodes_[std::size_t(job.node)] = nd;
   }
-  // The children's bounds (each reads its subtree's triangles once) in parallel.
   parallelRanges(int(boxJobs.size()), 256, threads, [&](int, int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const BoxJob& j = boxJobs[std::size_t(i)];
-      setBox(nodes_[std::size_t(j.node)], j.slot, b.nodes[std::size_t(j.build)]);
+      setChildBounds(nodes_[std::size_t(j.node)], j.slot, binary[std::size_t(j.build)]);
     }
   });
 }
@@ -471,6 +533,90 @@ void TriangleBvh::closestPacket(const Vec3* points, int count, const int* hints,
   for (int i = 0; i < count; ++i) out[i] = qs[i].hit;
 }
 
+namespace {
+
+/// Lower bounds d[k] on the squared distance from query Q to the four children of `nd` (the
+/// largest of the box, slab and cylinder bounds, in float) and the bit mask of the children
+/// with d[k] ≤ Q.bound (empty slots included: the caller skips them).
+template <class NodeT, class QueryT>
+int childLowerBounds(const NodeT& nd, const QueryT& Q, float* d) {
+#if defined(__SSE2__)
+  const __m128 vx = _mm_set1_ps(Q.px), vy = _mm_set1_ps(Q.py), vz = _mm_set1_ps(Q.pz);
+  const __m128 zero = _mm_setzero_ps();
+  auto gap = [zero](const float* lo, const float* hi, __m128 v) {
+    return _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(lo), v), _mm_sub_ps(v, _mm_load_ps(hi))),
+                      zero);
+  };
+  const __m128 gx = gap(nd.lo[0], nd.hi[0], vx);
+  const __m128 gy = gap(nd.lo[1], nd.hi[1], vy);
+  const __m128 gz = gap(nd.lo[2], nd.hi[2], vz);
+  const __m128 box =
+      _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)), _mm_mul_ps(gz, gz));
+  const __m128 nx = _mm_load_ps(nd.nx), ny = _mm_load_ps(nd.ny), nz = _mm_load_ps(nd.nz);
+  const __m128 np =
+      _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, vx), _mm_mul_ps(ny, vy)), _mm_mul_ps(nz, vz));
+  const __m128 gs = gap(nd.slo, nd.shi, np);
+  // Cylinder: lateral distance |(p − c) × n| beyond the radius.
+  const __m128 rx = _mm_sub_ps(vx, _mm_load_ps(nd.cx));
+  const __m128 ry = _mm_sub_ps(vy, _mm_load_ps(nd.cy));
+  const __m128 rz = _mm_sub_ps(vz, _mm_load_ps(nd.cz));
+  const __m128 ux = _mm_sub_ps(_mm_mul_ps(ry, nz), _mm_mul_ps(rz, ny));
+  const __m128 uy = _mm_sub_ps(_mm_mul_ps(rz, nx), _mm_mul_ps(rx, nz));
+  const __m128 uz = _mm_sub_ps(_mm_mul_ps(rx, ny), _mm_mul_ps(ry, nx));
+  const __m128 ell = _mm_sqrt_ps(
+      _mm_add_ps(_mm_add_ps(_mm_mul_ps(ux, ux), _mm_mul_ps(uy, uy)), _mm_mul_ps(uz, uz)));
+  __m128 lat = _mm_max_ps(_mm_sub_ps(ell, _mm_load_ps(nd.rad)), zero);
+  if (!Q.cylinder) lat = zero;
+  const __m128 cyl = _mm_add_ps(_mm_mul_ps(gs, gs), _mm_mul_ps(lat, lat));
+  const __m128 dd = _mm_max_ps(box, cyl);
+  _mm_storeu_ps(d, dd);
+  return _mm_movemask_ps(_mm_cmple_ps(dd, _mm_set1_ps(Q.bound)));
+#else
+  int bits = 0;
+  for (int k = 0; k < 4; ++k) {
+    const float px = Q.px, py = Q.py, pz = Q.pz;
+    const float gx = std::max(std::max(nd.lo[0][k] - px, px - nd.hi[0][k]), 0.0f);
+    const float gy = std::max(std::max(nd.lo[1][k] - py, py - nd.hi[1][k]), 0.0f);
+    const float gz = std::max(std::max(nd.lo[2][k] - pz, pz - nd.hi[2][k]), 0.0f);
+    const float np = nd.nx[k] * px + nd.ny[k] * py + nd.nz[k] * pz;
+    const float gs = std::max(std::max(nd.slo[k] - np, np - nd.shi[k]), 0.0f);
+    const float rx = px - nd.cx[k], ry = py - nd.cy[k], rz = pz - nd.cz[k];
+    const float ux = ry * nd.nz[k] - rz * nd.ny[k];
+    const float uy = rz * nd.nx[k] - rx * nd.nz[k];
+    const float uz = rx * nd.ny[k] - ry * nd.nx[k];
+    const float lat =
+        Q.cylinder ? std::max(std::sqrt(ux * ux + uy * uy + uz * uz) - nd.rad[k], 0.0f) : 0.0f;
+    d[k] = std::max(gx * gx + gy * gy + gz * gz, gs * gs + lat * lat);
+    if (d[k] <= Q.bound) bits |= 1 << k;
+  }
+  return bits;
+#endif
+}
+
+/// The children with a nonzero childMask, farthest first (the smallest bound over the packet's
+/// queries as the key), so that the nearest is popped first; returns their number.
+int childrenFarthestFirst(const std::uint32_t childMask[4], const float (*d2)[4], int count,
+                          int idx[4]) {
+  float key[4];
+  int n = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (childMask[k] == 0) continue;
+    float kk = kInf;
+    for (int q = 0; q < count; ++q)
+      if (childMask[k] >> q & 1u) kk = std::min(kk, d2[q][k]);
+    key[k] = kk;
+    int j = n++;
+    while (j > 0 && key[idx[j - 1]] < kk) {
+      idx[j] = idx[j - 1];
+      --j;
+    }
+    idx[j] = k;
+  }
+  return n;
+}
+
+}  // namespace
+
 void TriangleBvh::search(Query* qs, int count) const {
   // Each stack entry keeps, per query of the packet, whether the subtree is still of interest
   // and its lower bound, re-checked against the (shrinking) bounds when it is popped.
@@ -508,78 +654,13 @@ void TriangleBvh::search(Query* qs, int count) const {
       if (!(mask >> q & 1u)) continue;
       const Query& Q = qs[q];
       float* d = d2[q];
-#if defined(__SSE2__)
-      {
-        const __m128 vx = _mm_set1_ps(Q.px), vy = _mm_set1_ps(Q.py), vz = _mm_set1_ps(Q.pz);
-        const __m128 zero = _mm_setzero_ps();
-        auto gap = [zero](const float* lo, const float* hi, __m128 v) {
-          return _mm_max_ps(
-              _mm_max_ps(_mm_sub_ps(_mm_load_ps(lo), v), _mm_sub_ps(v, _mm_load_ps(hi))), zero);
-        };
-        const __m128 gx = gap(nd.lo[0], nd.hi[0], vx);
-        const __m128 gy = gap(nd.lo[1], nd.hi[1], vy);
-        const __m128 gz = gap(nd.lo[2], nd.hi[2], vz);
-        const __m128 box =
-            _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)), _mm_mul_ps(gz, gz));
-        const __m128 nx = _mm_load_ps(nd.nx), ny = _mm_load_ps(nd.ny), nz = _mm_load_ps(nd.nz);
-        const __m128 np =
-            _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, vx), _mm_mul_ps(ny, vy)), _mm_mul_ps(nz, vz));
-        const __m128 gs = gap(nd.slo, nd.shi, np);
-        // Cylinder: lateral distance |(p − c) × n| beyond the radius.
-        const __m128 rx = _mm_sub_ps(vx, _mm_load_ps(nd.cx));
-        const __m128 ry = _mm_sub_ps(vy, _mm_load_ps(nd.cy));
-        const __m128 rz = _mm_sub_ps(vz, _mm_load_ps(nd.cz));
-        const __m128 ux = _mm_sub_ps(_mm_mul_ps(ry, nz), _mm_mul_ps(rz, ny));
-        const __m128 uy = _mm_sub_ps(_mm_mul_ps(rz, nx), _mm_mul_ps(rx, nz));
-        const __m128 uz = _mm_sub_ps(_mm_mul_ps(rx, ny), _mm_mul_ps(ry, nx));
-        const __m128 ell = _mm_sqrt_ps(
-            _mm_add_ps(_mm_add_ps(_mm_mul_ps(ux, ux), _mm_mul_ps(uy, uy)), _mm_mul_ps(uz, uz)));
-        __m128 lat = _mm_max_ps(_mm_sub_ps(ell, _mm_load_ps(nd.rad)), zero);
-        if (!Q.cylinder) lat = zero;
-        const __m128 cyl = _mm_add_ps(_mm_mul_ps(gs, gs), _mm_mul_ps(lat, lat));
-        const __m128 dd = _mm_max_ps(box, cyl);
-        _mm_storeu_ps(d, dd);
-        const int bits = _mm_movemask_ps(_mm_cmple_ps(dd, _mm_set1_ps(Q.bound)));
-        for (int k = 0; k < 4; ++k)
-          if ((bits >> k & 1) && nd.child[k] != kEmpty) childMask[k] |= 1u << q;
-      }
-#else
-      for (int k = 0; k < 4; ++k) {
-        const float px = Q.px, py = Q.py, pz = Q.pz;
-        const float gx = std::max(std::max(nd.lo[0][k] - px, px - nd.hi[0][k]), 0.0f);
-        const float gy = std::max(std::max(nd.lo[1][k] - py, py - nd.hi[1][k]), 0.0f);
-        const float gz = std::max(std::max(nd.lo[2][k] - pz, pz - nd.hi[2][k]), 0.0f);
-        const float np = nd.nx[k] * px + nd.ny[k] * py + nd.nz[k] * pz;
-        const float gs = std::max(std::max(nd.slo[k] - np, np - nd.shi[k]), 0.0f);
-        const float rx = px - nd.cx[k], ry = py - nd.cy[k], rz = pz - nd.cz[k];
-        const float ux = ry * nd.nz[k] - rz * nd.ny[k];
-        const float uy = rz * nd.nx[k] - rx * nd.nz[k];
-        const float uz = rx * nd.ny[k] - ry * nd.nx[k];
-        const float lat =
-            Q.cylinder ? std::max(std::sqrt(ux * ux + uy * uy + uz * uz) - nd.rad[k], 0.0f) : 0.0f;
-        d[k] = std::max(gx * gx + gy * gy + gz * gz, gs * gs + lat * lat);
-        if (d[k] <= Q.bound && nd.child[k] != kEmpty) childMask[k] |= 1u << q;
-      }
-#endif
+      const int bits = childLowerBounds(nd, Q, d);
+      for (int k = 0; k < 4; ++k)
+        if ((bits >> k & 1) && nd.child[k] != kEmpty) childMask[k] |= 1u << q;
     }
-    // Push the children of interest, farthest (smallest bound over the packet) first, so the
-    // nearest is visited first.
+    // Push the children of interest, farthest first, so the nearest is visited first.
     int idx[4];
-    float key[4];
-    int n = 0;
-    for (int k = 0; k < 4; ++k) {
-      if (childMask[k] == 0) continue;
-      float kk = kInf;
-      for (int q = 0; q < count; ++q)
-        if (childMask[k] >> q & 1u) kk = std::min(kk, d2[q][k]);
-      key[k] = kk;
-      int j = n++;
-      while (j > 0 && key[idx[j - 1]] < kk) {
-        idx[j] = idx[j - 1];
-        --j;
-      }
-      idx[j] = k;
-    }
+    const int n = childrenFarthestFirst(childMask, d2, count, idx);
     SSV_ASSERT(top + n <= 256);
     for (int j = 0; j < n; ++j) {
       const int k = idx[j];

@@ -27,6 +27,10 @@ struct ClosestHit {
   double distanceSquared = 0;  ///< |point − p|²
 };
 
+namespace detail {
+struct BvhBuildNode;  ///< a node of TriangleBvh's binary build tree (triangle_bvh.cpp)
+}  // namespace detail
+
 /// Median-split tree collapsed to 4 children per node (leaves of ≤ 4 triangles). Each child is
 /// bounded in single precision by its box (rounded outward, plus a small absolute margin), a
 /// slab along its mean normal and a cylinder around that normal (radius enlarged to cover the
@@ -82,7 +86,12 @@ class TriangleBvh {
     int id;
   };
   static constexpr std::int32_t kEmpty = INT32_MIN;
+  using BuildNode = detail::BvhBuildNode;
   struct Query;
+  // The construction's steps, in order (see the constructor).
+  void storeTriangles(const TriangleMesh& mesh, const std::vector<int>& order, int threads);
+  void setChildBounds(Node& nd, int slot, const BuildNode& bn) const;
+  void collapseToFourWide(const std::vector<BuildNode>& binary, int threads);
   void consider(Query& q, int slot) const;
   void seed(Query& q, const int* hints, int hintCount) const;
   void search(Query* qs, int count) const;
