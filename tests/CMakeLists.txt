@@ -15,7 +15,9 @@ ssv_add_tests_in(io ssv::io)
 # The MJCF export test loads the models with MuJoCo's own parser (benchmarks/mujoco_peer.h).
 target_link_libraries(mjcf_export_test PRIVATE mujoco::mujoco)
 target_include_directories(mjcf_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
-ssv_add_tests_in(approx ssv::approx ssv::io)
+ssv_add_tests_in(approx ssv::approx)
+# The test over the CGAL meshes reads them with io's readers.
+target_link_libraries(approximate_test PRIVATE ssv::io)
 if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim_bullet ssv::io)
   # The .bullet export test loads the file back with Bullet's own importer (Bullet extras).

@@ -1,28 +1,23 @@
-// Edit scripts (Kim et al. §5 edits as data): JSON round trip, deterministic replay, undo/redo.
+// Edit scripts (Kim et al. §5 edits as data): deterministic replay, undo/redo, hybrid
+// segmentation, the editor's incremental path (the JSON format:
+// tests/io/edit_script_json_test.cpp).
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <set>
 
 #include "side_camera.h"
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mesh_primitives.h"
-#include "ssv/io/edit_script_json.h"
+#include "ssv_bytes.h"
 
 namespace ssv::approx {
 namespace {
 
-using io::cameraFromJson;
-using io::cameraToJson;
-using io::editedApproximationFile;
-using io::editScriptToText;
-using io::EditSource;
-using io::parseEditScript;
-using io::segmentationToJsonText;
 using test::sideCamera;
+using test::ssvBytes;
 
 EditScript sampleScript() {
   Edit cut1{EditOp::kCut, sideCamera(), {Vec2(0.0, -0.8), Vec2(0.0, 0.8)}};
@@ -30,53 +25,6 @@ EditScript sampleScript() {
   Edit cut3{EditOp::kCut, sideCamera(), {Vec2(0.3, -0.8), Vec2(0.29, 0.8)}};
   Edit merge{EditOp::kMerge, sideCamera(), {Vec2(-0.1, 0.0), Vec2(0.0, 0.01), Vec2(0.1, 0.0)}};
   return {cut1, cut2, cut3, merge};
-}
-
-std::string ssvBytes(const std::vector<SSV>& v) {
-  std::string out;
-  for (const SSV& s : v)
-    std::visit(
-        [&](const auto& x) {
-          out.push_back(static_cast<char>(kindOf(SSV(x))));
-          out.append(reinterpret_cast<const char*>(&x), sizeof(x));
-        },
-        s);
-  return out;
-}
-
-TEST(EditScript, JsonRoundTripIsExact) {
-  const EditScript s = sampleScript();
-  const std::string text = editScriptToText(s);
-  auto parsed = parseEditScript(text, "edits.json");
-  ASSERT_TRUE(parsed.ok()) << parsed.error();
-  EXPECT_EQ(editScriptToText(*parsed), text);
-  ASSERT_EQ(parsed->size(), s.size());
-  EXPECT_EQ((*parsed)[3].op, EditOp::kMerge);
-  EXPECT_EQ((*parsed)[1].stroke[1], Vec2(-0.31, 0.8));
-  EXPECT_EQ((*parsed)[0].camera.eye, Vec3(8, 0, 0));
-}
-
-TEST(EditScript, RejectsMalformedScripts) {
-  EXPECT_FALSE(parseEditScript("{}", "e.json").ok());
-  EXPECT_FALSE(parseEditScript("[{\"op\":\"slice\"}]", "e.json").ok());
-  const auto r = parseEditScript(
-      "[{\"op\":\"cut\",\"camera\":{\"eye\":[1,0,0],\"target\":[0,0,0]},\"stroke\":[[0,0]]}]",
-      "e.json");
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().find("e.json: edit 0"), std::string::npos) << r.error();
-  EXPECT_FALSE(parseEditScript("[{\"op\":\"merge\",\"camera\":{\"eye\":[1,0,0]},\"stroke\":[[0,0]]}]",
-                               "e.json")
-                   .ok());
-  EXPECT_FALSE(parseEditScript("not json", "e.json").ok());
-  // Counts must be integers in the CLI's ranges: 2^32 + 8 must not wrap to a valid grid of 8.
-  for (const char* grow : {R"([{"op":"grow","grid":4294967304}])", R"([{"op":"grow","grid":2048}])",
-                           R"([{"op":"grow","grid":64.5}])", R"([{"op":"grow","max_ssvs":1e30}])",
-                           R"([{"op":"grow","max_ssvs":-1}])"}) {
-    const auto g = parseEditScript(grow, "e.json");
-    ASSERT_FALSE(g.ok()) << grow;
-    EXPECT_NE(g.error().find("e.json: edit 0"), std::string::npos) << g.error();
-  }
-  EXPECT_TRUE(parseEditScript(R"([{"op":"grow","grid":1024,"max_ssvs":0}])", "e.json").ok());
 }
 
 TEST(EditScript, ReplayIsDeterministicAndByteIdentical) {
@@ -89,11 +37,10 @@ TEST(EditScript, ReplayIsDeterministicAndByteIdentical) {
   ASSERT_EQ(a->outcomes.size(), 4u);
   for (const EditOutcome& o : a->outcomes) EXPECT_TRUE(o.applied) << o.message;
   EXPECT_EQ(a->segmentation.regionCount, 3);
-  auto parsed = parseEditScript(editScriptToText(script), "edits.json");
-  ASSERT_TRUE(parsed.ok());
-  auto b = applyEditScript(m, initial, *parsed);
+  auto b = applyEditScript(m, initial, script);
   ASSERT_TRUE(b.ok());
-  EXPECT_EQ(segmentationToJsonText(a->segmentation), segmentationToJsonText(b->segmentation));
+  EXPECT_EQ(a->segmentation.triangleRegion, b->segmentation.triangleRegion);
+  EXPECT_EQ(a->segmentation.regionCount, b->segmentation.regionCount);
   // Refit of the replayed segmentation is bit-identical too.
   EXPECT_EQ(ssvBytes(refitRegions(m, a->segmentation)), ssvBytes(refitRegions(m, b->segmentation)));
   // Partial replay = undo.
@@ -122,7 +69,7 @@ TEST(EditScript, HistoryCursorUndoRedo) {
   EXPECT_EQ(h.all()[2].op, EditOp::kMerge);
 }
 
-TEST(Camera, ProjectUnprojectRoundTripAndJson) {
+TEST(Camera, ProjectUnprojectRoundTrip) {
   Camera c;
   c.eye = Vec3(3, 2, 5);
   c.target = Vec3(0.5, -0.2, 0.1);
@@ -140,7 +87,8 @@ TEST(Camera, ProjectUnprojectRoundTripAndJson) {
     }
   // project() agrees with projection()·view().
   const Vec3 w(0.3, 0.1, -0.4);
-  const Eigen::Vector4d clip = c.projection() * c.view() * Eigen::Vector4d(w.x(), w.y(), w.z(), 1.0);
+  const Eigen::Vector4d clip =
+      c.projection() * c.view() * Eigen::Vector4d(w.x(), w.y(), w.z(), 1.0);
   const Vec2 p = c.project(w);
   EXPECT_NEAR(clip.x() / clip.w(), p.x(), 1e-12);
   EXPECT_NEAR(clip.y() / clip.w(), p.y(), 1e-12);
@@ -148,11 +96,6 @@ TEST(Camera, ProjectUnprojectRoundTripAndJson) {
   EXPECT_NEAR(c.project(c.target).norm(), 0.0, 1e-12);
   EXPECT_EQ(ndcFromViewport(Vec2(0, 0)), Vec2(-1, 1));
   EXPECT_EQ(viewportFromNdc(ndcFromViewport(Vec2(0.25, 0.75))), Vec2(0.25, 0.75));
-  auto back = cameraFromJson(cameraToJson(c), "cam");
-  ASSERT_TRUE(back.ok()) << back.error();
-  EXPECT_EQ(back->eye, c.eye);
-  EXPECT_EQ(back->aspect, c.aspect);
-  EXPECT_FALSE(cameraFromJson(nlohmann::json::parse("{\"eye\":[0,0,0],\"target\":[0,0,0]}"), "c").ok());
 }
 
 }  // namespace
@@ -185,15 +128,12 @@ TEST(Hybrid, CutThenGrowNeverCrossesTheCut) {
     const int bit = m.triangleCentroid(t).z() > 0 ? 1 : 2;
     side[static_cast<std::size_t>(s.triangleRegion[t])] |= bit;
   }
-  for (int l = 0; l < s.regionCount; ++l) EXPECT_NE(side[static_cast<std::size_t>(l)], 3) << "region " << l;
+  for (int l = 0; l < s.regionCount; ++l)
+    EXPECT_NE(side[static_cast<std::size_t>(l)], 3) << "region " << l;
   // Medial neighbour edges only join points of the same region.
   for (std::size_t i = 0; i < s.medial.size(); ++i)
-    for (int j : s.medialNeighbors[i]) ASSERT_EQ(s.medial[i].region, s.medial[static_cast<std::size_t>(j)].region);
-  // The grow edit round-trips through JSON.
-  auto parsed = parseEditScript(editScriptToText({cut, growEdit()}), "e.json");
-  ASSERT_TRUE(parsed.ok()) << parsed.error();
-  EXPECT_EQ((*parsed)[1].op, EditOp::kGrow);
-  EXPECT_EQ((*parsed)[1].grid, 48);
+    for (int j : s.medialNeighbors[i])
+      ASSERT_EQ(s.medial[i].region, s.medial[static_cast<std::size_t>(j)].region);
 }
 
 TEST(Hybrid, GrowThenCutSplitsTheRodRegion) {
@@ -211,7 +151,8 @@ TEST(Hybrid, GrowThenCutSplitsTheRodRegion) {
     std::set<int> ring;
     for (int t = 0; t < m.numTriangles(); ++t) {
       const Vec3 c = m.triangleCentroid(t);
-      if (std::abs(std::hypot(c.x(), c.y()) - 0.4) < 0.03 && std::abs(c.z() - z) < 0.08) ring.insert(g.triangleRegion[t]);
+      if (std::abs(std::hypot(c.x(), c.y()) - 0.4) < 0.03 && std::abs(c.z() - z) < 0.08)
+        ring.insert(g.triangleRegion[t]);
     }
     if (ring.size() != 1) continue;
     bool below = false, above = false;
@@ -271,7 +212,8 @@ TEST(Hybrid, PreGrowthCutIsAConstraintOfRegionGrowing) {
   auto spansBothSides = [&](const Segmentation& s) {
     std::vector<int> side(static_cast<std::size_t>(s.regionCount), 0);
     for (int t = 0; t < m.numTriangles(); ++t)
-      side[static_cast<std::size_t>(s.triangleRegion[t])] |= 1 << cutLabels[static_cast<std::size_t>(t)];
+      side[static_cast<std::size_t>(s.triangleRegion[t])] |=
+          1 << cutLabels[static_cast<std::size_t>(t)];
     return std::count(side.begin(), side.end(), 3);
   };
   EXPECT_GT(spansBothSides(unconstrained->segmentation), 0);
@@ -284,7 +226,8 @@ TEST(Hybrid, PreGrowthCutIsAConstraintOfRegionGrowing) {
   EXPECT_GE(held->segmentation.regionCount, 2);
   for (int t = 0; t < m.numTriangles(); ++t) {
     const int mp = held->triangleMedial[static_cast<std::size_t>(t)];
-    ASSERT_EQ(cutLabels[static_cast<std::size_t>(held->medialAxis.closestTriangle[static_cast<std::size_t>(mp)])],
+    ASSERT_EQ(cutLabels[static_cast<std::size_t>(
+                  held->medialAxis.closestTriangle[static_cast<std::size_t>(mp)])],
               cutLabels[static_cast<std::size_t>(t)]);
   }
   // A label vector of the wrong size is an input error.
@@ -306,7 +249,9 @@ TEST(Hybrid, CutThenGrowDuplicatesMedialPointsSharedAcrossTheCut) {
     side[static_cast<std::size_t>(s.triangleRegion[t])] |= m.triangleCentroid(t).z() > 0 ? 1 : 2;
   std::map<std::array<double, 3>, int> sidesAt;
   for (const MedialPoint& p : s.medial)
-    if (p.region >= 0) sidesAt[{p.position.x(), p.position.y(), p.position.z()}] |= side[static_cast<std::size_t>(p.region)];
+    if (p.region >= 0)
+      sidesAt[{p.position.x(), p.position.y(), p.position.z()}] |=
+          side[static_cast<std::size_t>(p.region)];
   int shared = 0;
   for (const auto& [pos, mask] : sidesAt)
     if (mask == 3) {
@@ -338,22 +283,6 @@ TEST(EditScript, ApproximateWithEditsEqualsTheIncrementalEditorStateAndIsByteIde
     ssvs = next;
   }
   EXPECT_EQ(ssvBytes(ssvs), ssvBytes(a->ssvs));
-  // The saved file: same bytes from a script that went through JSON.
-  EditSource src;
-  src.meshPath = "dumbbell.off";
-  src.inputTriangles = m.numTriangles();
-  src.inputVertices = m.numVertices();
-  src.baseName = "one region";
-  const std::string text = io::toJsonText(editedApproximationFile(*a, src));
-  auto parsed = parseEditScript(editScriptToText(script), "e.json");
-  ASSERT_TRUE(parsed.ok());
-  auto b = approximateWithEdits(m, initial, *parsed);
-  ASSERT_TRUE(b.ok());
-  EXPECT_EQ(io::toJsonText(editedApproximationFile(*b, src)), text);
-  const io::ApproximationFile f = editedApproximationFile(*a, src);
-  EXPECT_EQ(f.triangleRegion, a->segmentation.triangleRegion);
-  EXPECT_EQ(f.stats["method"], "edit");
-  EXPECT_GT(f.error.epsilon, 0.0);
 }
 
 }  // namespace
