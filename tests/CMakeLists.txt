@@ -17,6 +17,7 @@ target_link_libraries(mjcf_export_test PRIVATE mujoco::mujoco)
 target_include_directories(mjcf_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 # The importer test checks the child-process wire format and the file rule (internal headers).
 target_include_directories(asset_import_test PRIVATE ${PROJECT_SOURCE_DIR}/approx/io/src)
+# The approx tests over the CGAL meshes read them with io's readers.
 ssv_add_tests_in(approx ssv::approx ssv::io)
 if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim_bullet ssv::io)
