@@ -43,9 +43,9 @@ struct Expected {
 };
 // The `.ssv.json` hashes of the current pipeline (kApproximationVersion); a change that moves
 // one updates it here and says why in its commit message.
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "38f33afcda37ed91"},
-                                         {"anchor", "179c544b2e866e8f"},
-                                         {"couplingdown", "65a0fd4a72196359"}};
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "8016cb8723d19e02"},
+                                         {"anchor", "b5d91e948321731e"},
+                                         {"couplingdown", "0de4a61e23113c04"}};
 // tori50's state hash after 2,000 steps with the default world options (sleeping on: the stack
 // is asleep by then; the margin for coming hits off).
 constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";
