@@ -67,7 +67,8 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 /// The crossing abscissae are rounded, so points within rounding of the surface may go either
 /// way. `grid` should cover the mesh (points beyond its (y,z) range get 0); non-finite points
 /// get 0. A mesh that is not closed and consistent gets its generalized winding number rounded
-/// to the nearest integer instead. Cost: one pass over the triangles, then per point the triangles of its column.
+/// to the nearest integer instead. Cost: one pass over the triangles, then per point the triangles
+/// of its column.
 std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points);
 
