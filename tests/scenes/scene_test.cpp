@@ -164,6 +164,27 @@ TEST(Scenes, CacheReturnsTheSameSSVs) {
   }
 }
 
+// `ssv approximate` accepts open meshes, but a body's mass comes from its enclosed volume: a
+// scene refuses an open body mesh with one line naming the file and its defects.
+TEST(Scenes, OpenBodyMeshIsOneLineError) {
+  const std::string dir = tempDir("open_body");
+  TriangleMesh open = makeRoundedSlab(1.0, 0.6, 0.1, 16);
+  open.triangles.pop_back();
+  ASSERT_TRUE(io::writeMesh(dir + "/open.off", open).ok());
+  std::ofstream(dir + "/open.json") << R"({"name": "open", "bodies": [{"mesh": "open.off",
+    "position": [0, 0, 0.2]}]})";
+  Result<SceneSpec> spec = findScene(dir + "/open.json");
+  ASSERT_TRUE(spec.ok()) << spec.error();
+  SceneOptions off;
+  off.cacheDir = "";
+  const Result<Scene> scene = realizeScene(*spec, off);
+  ASSERT_FALSE(scene.ok());
+  EXPECT_NE(scene.error().find("open.off: body mass needs a closed manifold mesh (3 boundary edges"),
+            std::string::npos)
+      << scene.error();
+  EXPECT_EQ(scene.error().find('\n'), std::string::npos);
+}
+
 // An RSS is stored by its corners (origin, origin + edge0, origin + edge1), so its edges come
 // back from the cache rounded; the scene must use the stored SSVs in every case, so that the
 // run that computes them simulates exactly what later runs (reading them) do.
