@@ -95,7 +95,7 @@ Result<MeshInput> prepareMeshInput(TriangleMesh input, const std::string& path,
   Result<io::PreparedMesh> prepared = io::prepareMesh(input, path, options);
   if (!prepared.ok()) return Result<MeshInput>::failure(prepared.error());
   for (const std::string& w : prepared->warnings) say("warning: " + w);
-  return MeshInput{path, std::move(input), std::move(*prepared)};
+  return MeshInput{path, std::move(input), std::move(*prepared), {}, 1.0};
 }
 
 Result<MeshInput> readMeshInput(const std::string& path, const io::PrepareMeshOptions& options,
