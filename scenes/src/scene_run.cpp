@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 
 namespace ssv::scenes {
 
@@ -63,8 +64,9 @@ void addSample(const Scene& scene, const sim::World& world, double t, double pen
 }
 
 /// Steps the world `steps` times, recording each step's wall time (ms, into `ms`) and CPU time
-/// (returned, ms), the deepest penetration, NaNs and the samples at options.sampleHz.
-double stepAndSample(const Scene& scene, const RunOptions& options, std::int64_t steps,
+/// (returned, ms), the deepest penetration, NaNs and the samples at options.sampleHz; nullopt
+/// when options.onProgress cancels the run.
+std::optional<double> stepAndSample(const Scene& scene, const RunOptions& options, std::int64_t steps,
                      sim::World& world, RunResult* r, std::vector<double>* ms) {
   double cpuMs = 0.0;
   std::int64_t nextSample = 1;
@@ -94,7 +96,7 @@ double stepAndSample(const Scene& scene, const RunOptions& options, std::int64_t
     }
     if (options.onProgress &&
         !options.onProgress("step", static_cast<double>(s) / static_cast<double>(steps)))
-      return Result<RunResult>::failure(approx::kCancelled);
+      return std::nullopt;
     if (options.progress) {
       const int percent = static_cast<int>(100 * s / std::max<std::int64_t>(1, steps));
       if (percent / 10 != lastPercent / 10) {
@@ -170,9 +172,10 @@ Result<RunResult> runScene(const Scene& scene, const RunOptions& options) {
   addSample(scene, world, 0.0, world.maxPenetration(), &r);
   std::vector<double> ms;
   ms.reserve(static_cast<std::size_t>(steps));
-  const double cpuMs = stepAndSample(scene, options, steps, world, &r, &ms);
+  const std::optional<double> cpuMs = stepAndSample(scene, options, steps, world, &r, &ms);
+  if (!cpuMs) return Result<RunResult>::failure(approx::kCancelled);
   finalMetrics(scene, world, inside, &r);
-  stepTimeStats(ms, cpuMs, &r);
+  stepTimeStats(ms, *cpuMs, &r);
   return r;
 }
 
