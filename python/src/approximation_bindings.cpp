@@ -16,6 +16,7 @@
 #include "ssv/approx/edit_script.h"
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/io/atomic_file.h"
+#include "ssv/io/edit_script_json.h"
 #include "ssv/io/gltf_export.h"
 #include "ssv/io/mesh_io.h"
 #include "ssv/io/mjcf_export.h"
@@ -90,7 +91,7 @@ Result<io::ApproximationFile> approximateEdits(const scenes::MeshInput& in, cons
   if (base != "medial" && base != "components")
     return R::failure("edits start from the editor's base: method medial or components, not '" +
                       base + "'");
-  auto script = approx::readEditScript(*o.edits);
+  auto script = io::readEditScript(*o.edits);
   if (!script) return R::failure(script.error());
   approx::EditBaseOptions bo;
   bo.medial = base == "medial";
@@ -100,7 +101,7 @@ Result<io::ApproximationFile> approximateEdits(const scenes::MeshInput& in, cons
   auto edited = approx::approximateWithEdits(in.prepared.mesh, eb.segmentation, *script, {},
                                              opt.fit, opt.error);
   if (!edited) return R::failure(*o.edits + ": " + edited.error());
-  approx::EditSource src;
+  io::EditSource src;
   src.meshPath = in.path;
   src.inputTriangles = in.input.numTriangles();
   src.inputVertices = in.input.numVertices();
@@ -108,7 +109,7 @@ Result<io::ApproximationFile> approximateEdits(const scenes::MeshInput& in, cons
   src.baseName = eb.name;
   src.level = o.level;
   src.maxSSVs = bo.medial ? opt.medial.maxSSVs : 0;
-  return approx::editedApproximationFile(*edited, src);
+  return io::editedApproximationFile(*edited, src);
 }
 
 // Everything one approximation owns, so that a worker abandoned on Ctrl+C can finish alone.
