@@ -200,25 +200,23 @@ TEST_F(CliTest, RegionsFileAndKMeans) {
   EXPECT_FALSE(fs::exists(path("s.ssv.json")));
 }
 
-TEST_F(CliTest, OpenMeshIsRefused) {
+TEST_F(CliTest, OpenMeshIsApproximatedWithOneDefectsLine) {
   ssv::TriangleMesh mesh = ssv::makeIcosphere({0, 0, 0}, 1.0, 2);
   mesh.triangles.pop_back();
   writeOff(path("open.off"), mesh);
-  const CmdResult r = run("approximate " + path("open.off") + " -o " + path("open.ssv.json"));
-  EXPECT_EQ(r.code, 1);
-  // Progress lines start with "[ssv"; exactly one error line, naming the file.
-  std::istringstream lines(r.err);
-  std::string line, errorLine;
-  int errors = 0;
-  while (std::getline(lines, line)) {
-    if (line.rfind("[ssv", 0) == 0) continue;
-    ++errors;
-    errorLine = line;
-  }
-  EXPECT_EQ(errors, 1) << r.err;
-  EXPECT_NE(errorLine.find(path("open.off")), std::string::npos) << errorLine;
-  EXPECT_NE(errorLine.find("boundary"), std::string::npos) << errorLine;
-  EXPECT_FALSE(fs::exists(path("open.ssv.json")));
+  const CmdResult r =
+      run("approximate " + path("open.off") + " -o " + path("open.ssv.json") + " -q");
+  EXPECT_EQ(r.code, 0) << r.err;
+  // Even with -q: exactly one stderr line, the defects warning, naming the file.
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  const std::string warningLine = r.err;
+  EXPECT_NE(warningLine.find(path("open.off") + ": warning: defects:"), std::string::npos)
+      << warningLine;
+  EXPECT_NE(warningLine.find("3 boundary edges"), std::string::npos) << warningLine;
+  ASSERT_TRUE(fs::exists(path("open.ssv.json")));
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(path("open.ssv.json")));
+  EXPECT_EQ(j.at("source").at("defects").at("boundary_edges"), 3);
+  EXPECT_FALSE(j.at("ssvs").empty());
 }
 
 TEST_F(CliTest, MissingFileIsRefused) {
@@ -280,7 +278,7 @@ TEST_F(CliTest, InfoReportsTopology) {
   const nlohmann::json k = nlohmann::json::parse(r.out);
   EXPECT_EQ(k.at("closed"), false);
   EXPECT_EQ(k.at("boundary_edges"), 3);
-  EXPECT_EQ(k.at("ready"), false);
+  EXPECT_EQ(k.at("ready"), true);  // open meshes are approximated; the defects are reported
 
   r = run("info " + path("missing.off"));
   EXPECT_EQ(r.code, 1);

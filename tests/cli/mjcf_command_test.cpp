@@ -104,17 +104,16 @@ TEST_F(MjcfCommandTest, BatchWritesOneModelPerMesh) {
 }
 
 TEST_F(MjcfCommandTest, RefusedMeshOrPathWritesNoModel) {
-  TriangleMesh open = makeBox(Vec3::Zero(), Vec3(1, 1, 1));
-  open.triangles.pop_back();
-  spit(dir_ / "open.off", offText(open));
-  CmdResult r = run("approximate " + path("open.off") + " -o " + path("o.ssv.json") + " --mjcf " + path("o.xml"));
+  // Every triangle degenerate: nothing to approximate, a one-line error and no file written.
+  spit(dir_ / "flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+  CmdResult r = run("approximate " + path("flat.off") + " -o " + path("o.ssv.json") + " --mjcf " + path("o.xml"));
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(files(), (std::vector<std::string>{"open.off"}));
+  EXPECT_EQ(files(), (std::vector<std::string>{"flat.off"}));
   spit(dir_ / "box.off", offText(makeBox(Vec3::Zero(), Vec3(1, 1, 1))));
   r = run("approximate " + path("box.off") + " -o " + path("b.ssv.json") + " --mjcf " + path("no/such/b.xml"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("b.xml: cannot write (folder"), std::string::npos) << r.err;
-  EXPECT_EQ(files(), (std::vector<std::string>{"box.off", "open.off"}));
+  EXPECT_EQ(files(), (std::vector<std::string>{"box.off", "flat.off"}));
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ TEST_F(VersionCommand, PrintsToolkitFormatAndBulletBuild) {
   const std::vector<std::string> l = lines(r.out);
   ASSERT_EQ(l.size(), 3u) << r.out;
   EXPECT_EQ(l[0], std::string("ssv ") + kToolkitVersion);
-  EXPECT_EQ(l[1], ".ssv.json format 1");
+  EXPECT_EQ(l[1], ".ssv.json format 2");
   EXPECT_EQ(l[2], "Bullet 3.24 system double");
   // MAJOR.MINOR.PATCH, the same numbers as the integer constants.
   EXPECT_EQ(std::string(kToolkitVersion), std::to_string(kToolkitVersionMajor) + "." +
