@@ -85,7 +85,7 @@ endforeach()
 # Requires and Libs from what each library links (public and private: the libraries are static).
 set(_ssv_pc_of_Eigen3::Eigen "eigen3 >= 3.4")
 set(_ssv_pc_of_nlohmann_json::nlohmann_json "nlohmann_json >= 3.11")
-set(_ssv_pc_of_TinyGLTF::TinyGLTF "tinygltf")
+set(_ssv_pc_of_TinyGLTF::TinyGLTF "tinygltf, assimp >= 5")  # assimp after tinygltf (top CMakeLists.txt)
 set(_ssv_pc_of_nanoflann::nanoflann "nanoflann >= 1.4")
 set(_ssv_pc_of_PkgConfig::BULLET "bullet-float64 >= ${SSV_BULLET_VERSION}")
 set(_ssv_pc_of_TBB::tbb "tbb")

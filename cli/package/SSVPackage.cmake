@@ -22,6 +22,6 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # pkg-config bullet-float64 >= the version built against, HACD-float64) and the other libraries'
 # development files.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libbullet-dev (>= ${SSV_BULLET_VERSION}), libbullet-extras-dev (>= ${SSV_BULLET_VERSION}), libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.11), libtinygltf-dev, libnanoflann-dev (>= 1.4), libtbb-dev, pkg-config")
+    "libbullet-dev (>= ${SSV_BULLET_VERSION}), libbullet-extras-dev (>= ${SSV_BULLET_VERSION}), libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.11), libtinygltf-dev, libassimp-dev, libnanoflann-dev (>= 1.4), libtbb-dev, pkg-config")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake (>= 3.25), g++")
 include(CPack)

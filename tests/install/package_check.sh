@@ -61,7 +61,7 @@ for m in geometry io approx sim scenes; do
 done
 pc=$(pkgc --cflags --libs ssv-scenes)
 for w in -lssv_scenes -lssv_approx -lssv_sim -lssv_io -lssv_geometry -DBT_USE_DOUBLE_PRECISION \
-         -lBulletDynamics-float64 -lHACD-float64 -ltbb -ltinygltf; do
+         -lBulletDynamics-float64 -lHACD-float64 -ltbb -ltinygltf -lassimp; do
   [[ " $pc " == *" $w "* ]] || fail "pkg-config ssv-scenes lacks $w: $pc"
 done
 step "pkg-config resolves in the moved prefix"
@@ -82,7 +82,7 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [ "$(field Package)" = ssv-toolkit ] || fail "Package: $(field Package)"
 [ "$(field Version)" = "$(sed -n 's/^ssv //p' "$tmp/version.txt")" ] || fail "Version: $(field Version)"
 depends=$(field Depends)
-for d in libbullet-dev libbullet-extras-dev libeigen3-dev nlohmann-json3-dev libtinygltf-dev \
+for d in libbullet-dev libbullet-extras-dev libeigen3-dev nlohmann-json3-dev libtinygltf-dev libassimp-dev \
          libnanoflann-dev libtbb-dev pkg-config libbullet3.24 libbullet-extras3.24 libtbb12 libc6 \
          libstdc++6; do
   [[ ", $depends," == *", $d "* || ", $depends," == *", $d,"* ]] || fail "Depends lacks $d: $depends"
