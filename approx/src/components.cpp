@@ -6,20 +6,9 @@
 
 #include "ssv/approx/approximate.h"
 #include "ssv/geometry/assert.h"
+#include "union_find.h"
 
 namespace ssv::approx {
-namespace {
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[static_cast<std::size_t>(x)] != x) {
-    parent[static_cast<std::size_t>(x)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    x = parent[static_cast<std::size_t>(x)];
-  }
-  return x;
-}
-
-}  // namespace
 
 std::vector<int> connectedComponents(const TriangleMesh& mesh, int* count) {
   const int n = mesh.numTriangles();
@@ -61,8 +50,8 @@ int compactLabels(std::vector<int>& labels) {
   std::vector<int> id(sorted.size(), -1);
   int next = 0;
   for (int& l : labels) {
-    const auto k = static_cast<std::size_t>(
-        std::lower_bound(sorted.begin(), sorted.end(), l) - sorted.begin());
+    const auto k = static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), l) -
+                                            sorted.begin());
     if (id[k] < 0) id[k] = next++;
     l = id[k];
   }

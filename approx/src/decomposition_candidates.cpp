@@ -18,17 +18,10 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
+#include "union_find.h"
 
 namespace ssv::approx {
 namespace {
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[std::size_t(x)] != x) {
-    parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
-    x = parent[std::size_t(x)];
-  }
-  return x;
-}
 
 /// Normal groups (either sign) by total area, for dominantFrame.
 struct NormalGroup {
