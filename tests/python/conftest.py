@@ -22,7 +22,7 @@ def ssv_exe():
 
 @pytest.fixture(scope="session")
 def meshes():
-    assert (MESHES / "cube.off").exists(), "data/meshes missing: run cli/scripts/setup.sh"
+    assert (MESHES / "cube.off").exists(), "data/meshes missing: run examples/scripts/setup.sh"
     return MESHES
 
 
