@@ -20,8 +20,8 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # What find_package(SSVToolkit) and the .pc files find: the Bullet build (FindSSVBullet.cmake:
 # pkg-config bullet-float64 >= the version built against, HACD-float64) and the other libraries'
-# development files.
+# development files (zlib1g-dev: libassimp-dev's CMake targets name libz.so without depending on it).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libbullet-dev (>= ${SSV_BULLET_VERSION}), libbullet-extras-dev (>= ${SSV_BULLET_VERSION}), libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.11), libtinygltf-dev, libassimp-dev, libnanoflann-dev (>= 1.4), libtbb-dev, pkg-config")
+    "libbullet-dev (>= ${SSV_BULLET_VERSION}), libbullet-extras-dev (>= ${SSV_BULLET_VERSION}), libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.11), libtinygltf-dev, libassimp-dev, zlib1g-dev, libnanoflann-dev (>= 1.4), libtbb-dev, pkg-config")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake (>= 3.25), g++")
 include(CPack)

@@ -82,7 +82,7 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [ "$(field Package)" = ssv-toolkit ] || fail "Package: $(field Package)"
 [ "$(field Version)" = "$(sed -n 's/^ssv //p' "$tmp/version.txt")" ] || fail "Version: $(field Version)"
 depends=$(field Depends)
-for d in libbullet-dev libbullet-extras-dev libeigen3-dev nlohmann-json3-dev libtinygltf-dev libassimp-dev \
+for d in libbullet-dev libbullet-extras-dev libeigen3-dev nlohmann-json3-dev libtinygltf-dev libassimp-dev zlib1g-dev \
          libnanoflann-dev libtbb-dev pkg-config libbullet3.24 libbullet-extras3.24 libtbb12 libc6 \
          libstdc++6; do
   [[ ", $depends," == *", $d "* || ", $depends," == *", $d,"* ]] || fail "Depends lacks $d: $depends"
