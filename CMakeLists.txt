@@ -43,10 +43,10 @@ find_package(CLI11 2.1 REQUIRED)      # command-line parsing of the ssv command
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)          # the one way to run work in parallel (approx, batch, sim)
 find_package(PkgConfig REQUIRED)
-# Bullet in double precision. pkg-config with IMPORTED_TARGET resolves absolute library paths
-# (Bullet's own CONFIG file gives paths relative to its prefix; CMake's FindBullet is single
-# precision only).
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64>=3.24)
+# Bullet 3.24 in double precision: -DSSV_BULLET=source (default; thread-safe, built once from
+# Debian's source package) or system (libbullet-dev); cmake/FindSSVBullet.cmake.
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+find_package(SSVBullet REQUIRED)
 # MuJoCo (Debian's libmujoco-dev): the peer of the benchmarks and the loader of the MJCF tests;
 # never linked by the toolkit's libraries (the MJCF writer is plain text, approx/io).
 if(SSV_BUILD_TESTS OR SSV_BUILD_BENCHMARKS)

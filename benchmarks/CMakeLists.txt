@@ -7,7 +7,7 @@ if(SSV_BENCH_SOURCES)
   target_compile_definitions(ssv_bench PRIVATE SSV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # collide_bench.cpp and bullet_bench.cpp compare against Bullet directly (benchmarks may see
   # Bullet); bullet_bench.cpp also uses sim's Bullet adapters (ssv::sim_bullet).
-  target_link_libraries(ssv_bench PRIVATE PkgConfig::BULLET)
+  target_link_libraries(ssv_bench PRIVATE SSV::Bullet)
   # scene_bench.cpp steps the exported scenes in MuJoCo (the peer; mujoco_peer.h).
   target_link_libraries(ssv_bench PRIVATE mujoco::mujoco)
   if(TARGET ssv_sim)

@@ -57,7 +57,7 @@ void addSimulateOptions(CLI::App& app, SimulateRequest& q) {
       ->excludes("--hit-margin");
   app.add_option(
          "--threads", q.threads,
-         "ssv mode: threads of the narrow phase (0 = all cores; the same results for every count)")
+         "threads of the step (0 = all cores; the same results for every count)")
       ->check(CLI::Range(0, 1024));
   app.add_option("--replay", q.replay, "write a glTF binary replay (60 Hz animation)");
   app.add_option(
@@ -170,7 +170,7 @@ nlohmann::json metricsJson(const SimulateRequest& q, const scenes::Scene& scene,
                       {"max", r.msMax}};
   j["cpu_ms_per_step"] = r.cpuMsMean;
   j["sleeping_bodies"] = r.sleepingBodiesEnd;
-  j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
+  j["threads"] = r.threads;  // threads of the step (sim::WorldOptions::threads)
   j["max_penetration"] = r.maxPenetration;
   j["penetration_at_end"] = r.penetrationAtEnd;
   j["kinetic_energy_end"] = r.kineticEnergyEnd;

@@ -9,17 +9,16 @@ if(SSV_SIM_SOURCES)
   add_library(ssv_sim ${SSV_SIM_SOURCES})
   add_library(ssv::sim ALIAS ssv_sim)
   target_include_directories(ssv_sim PUBLIC include)
-  target_link_libraries(ssv_sim PUBLIC ssv::geometry PRIVATE PkgConfig::BULLET)
+  target_link_libraries(ssv_sim PUBLIC ssv::geometry PRIVATE SSV::Bullet)
   add_library(ssv_sim_bullet INTERFACE)
   add_library(ssv::sim_bullet ALIAS ssv_sim_bullet)
-  target_link_libraries(ssv_sim_bullet INTERFACE ssv_sim PkgConfig::BULLET)
+  target_link_libraries(ssv_sim_bullet INTERFACE ssv_sim SSV::Bullet)
   # The parallel narrow phase (SSVCollisionDispatcher).
   target_link_libraries(ssv_sim PRIVATE TBB::tbb)
 endif()
 if(TARGET ssv_sim)
-  # HACD convex decomposition (Bullet extras, libbullet-extras-dev) for the `hull` baseline.
-  find_library(SSV_HACD_LIBRARY NAMES HACD-float64 REQUIRED)
-  target_link_libraries(ssv_sim PRIVATE ${SSV_HACD_LIBRARY})
+  # HACD convex decomposition (Bullet extras) for the `hull` baseline.
+  target_link_libraries(ssv_sim PRIVATE SSV::BulletHACD)
 endif()
 if(TARGET ssv_sim AND SSV_SANITIZE)
   # btDefaultSerializer::allocate (LinearMath/btSerializer.h, inlined here) hands out chunk

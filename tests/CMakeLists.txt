@@ -20,10 +20,7 @@ if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim_bullet ssv::io)
   # The .bullet export test loads the file back with Bullet's own importer (Bullet extras).
   if(TARGET bullet_export_test)
-    find_library(SSV_BULLET_IMPORTER_LIBRARY NAMES BulletWorldImporter-float64 REQUIRED)
-    find_library(SSV_BULLET_FILE_LOADER_LIBRARY NAMES BulletFileLoader-float64 REQUIRED)
-    target_link_libraries(bullet_export_test PRIVATE ${SSV_BULLET_IMPORTER_LIBRARY}
-                          ${SSV_BULLET_FILE_LOADER_LIBRARY})
+    target_link_libraries(bullet_export_test PRIVATE SSV::BulletImporter)
   endif()
 endif()
 if(TARGET ssv_scenes)
@@ -31,6 +28,11 @@ if(TARGET ssv_scenes)
   target_link_libraries(scene_export_test PRIVATE mujoco::mujoco)
   target_include_directories(scene_export_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 endif()
+# ssv_tests_sim_scenes: only the sim and scenes tests (the smaller suite CI runs against
+# -DSSV_BULLET=system; tests/scripts/test.sh).
+get_property(_ssv_sim_tests GLOBAL PROPERTY SSV_TESTS_sim)
+get_property(_ssv_scenes_tests GLOBAL PROPERTY SSV_TESTS_scenes)
+add_custom_target(ssv_tests_sim_scenes DEPENDS ${_ssv_sim_tests} ${_ssv_scenes_tests})
 # Command-line tests run the built `ssv` executable (path in SSV_EXE).
 file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 foreach(_t ${_cli_tests})
@@ -39,6 +41,8 @@ foreach(_t ${_cli_tests})
   add_dependencies(${_n} ssv)
   target_compile_definitions(${_n} PRIVATE SSV_EXE="$<TARGET_FILE:ssv>")
 endforeach()
+# The tori50 hash it holds depends on the Bullet build (SSV_BULLET).
+target_compile_definitions(determinism_test PRIVATE SSV_BULLET_THREADSAFE=$<BOOL:${SSV_BULLET_THREADSAFE}>)
 target_link_libraries(mjcf_command_test PRIVATE mujoco::mujoco)
 target_include_directories(mjcf_command_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 # Viewer tests (tests/viewer/*_test.cpp): link the viewer library, run under `xvfb-run -a` so the

@@ -11,4 +11,8 @@ function(ssv_add_test source)
                                              $<$<BOOL:${SSV_SANITIZE}>:SSV_SANITIZED=1>)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # The executables of each label (ssv_tests_<label> in tests/CMakeLists.txt builds them).
+  foreach(_label ${ARG_LABELS})
+    set_property(GLOBAL APPEND PROPERTY SSV_TESTS_${_label} ${name})
+  endforeach()
 endfunction()

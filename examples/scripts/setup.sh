@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs everything SSV Toolkit needs on Debian 12 (idempotent), then unpacks the CGAL demo
+# Installs everything SSV Toolkit needs on Debian 12 (idempotent), builds the thread-safe Bullet
+# (examples/scripts/build_bullet.sh, cached), then unpacks the CGAL demo
 # meshes into data/meshes and installs the Khronos glTF validator into tests/tools/.
 # Runs as root, or through sudo when not root.
 set -euo pipefail
@@ -15,6 +16,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri libglx-mesa0 xvfb xauth
   libcgal-demo python3 python3-matplotlib
   clang libclang-rt-14-dev libmujoco-dev
+  dpkg-dev ninja-build
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -26,6 +28,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -q
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+
+# Thread-safe Bullet 3.24 from Debian's source package (-DSSV_BULLET=source, the default),
+# built once per version into .cache/bullet/.
+bash examples/scripts/build_bullet.sh >/dev/null
 
 # Real meshes from Debian's libcgal-demo (never committed).
 if [ ! -f data/meshes/bunny00.off ]; then

@@ -10,8 +10,13 @@
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+#if BT_THREADSAFE
+#include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolverMt.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorldMt.h>
+#endif
 
 #include <tbb/info.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstring>
@@ -23,6 +28,7 @@
 #include "ssv/sim/bullet/ssv_body_shape.h"
 #include "ssv/sim/bullet/ssv_collision_algorithm.h"
 #include "ssv/sim/bullet/ssv_collision_dispatcher.h"
+#include "tbb_task_scheduler.h"
 
 namespace ssv::sim {
 
@@ -48,7 +54,12 @@ struct World::Impl {
   std::unique_ptr<btDefaultCollisionConfiguration> config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+  std::unique_ptr<btConstraintSolver> solver;  ///< the big islands' (parallel with BT_THREADSAFE)
+#if BT_THREADSAFE
+  std::unique_ptr<btConstraintSolverPoolMt> solverPool;  ///< the small islands', one per thread
+  std::unique_ptr<tbb::task_arena> arena;                ///< `threads` workers; the step runs in it
+#endif
+  int threads = 1;
   std::unique_ptr<SSVCollisionAlgorithm::CreateFunc> ssvContactFunc, ssvClosestFunc;  // ssv mode
   std::unique_ptr<btDiscreteDynamicsWorld> world;
   ShapeStore shapes;
@@ -63,6 +74,26 @@ struct World::Impl {
     for (auto& b : bodies) world->removeRigidBody(b.get());
     for (auto& b : statics) world->removeRigidBody(b.get());
     world.reset();
+  }
+
+  // The dynamics world: with BT_THREADSAFE Bullet's parallel one (btDiscreteDynamicsWorldMt:
+  // islands, integration and the solver on `threads` TBB workers, the big islands through
+  // btSequentialImpulseConstraintSolverMt, the small ones through a pool of sequential
+  // solvers), else Bullet's serial world on one thread.
+  void makeWorld() {
+#if BT_THREADSAFE
+    detail::installTbbTaskScheduler();
+    arena = std::make_unique<tbb::task_arena>(threads);
+    solver = std::make_unique<btSequentialImpulseConstraintSolverMt>();
+    solverPool = std::make_unique<btConstraintSolverPoolMt>(threads);
+    world = std::make_unique<btDiscreteDynamicsWorldMt>(
+        dispatcher.get(), broadphase.get(), solverPool.get(), solver.get(), config.get());
+#else
+    threads = opt.mode == CollisionMode::kSsv ? threads : 1;
+    solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+    world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                      solver.get(), config.get());
+#endif
   }
 
   void addStatic(btCollisionShape* shape, const btTransform& pose) {
@@ -85,16 +116,14 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   // ssv mode: the dispatcher that bounds coming hits for the SSV algorithm's margins.
   // More workers than cores would only wait for each other (and TBB caps them anyway).
   const int cores = std::max(1, tbb::info::default_concurrency());
+  s.threads = std::clamp(options.threads > 0 ? options.threads : cores, 1, cores);
   if (options.mode == CollisionMode::kSsv)
     s.dispatcher = std::make_unique<SSVCollisionDispatcher>(
-        s.config.get(), options.contacts.marginForHits,
-        std::clamp(options.threads > 0 ? options.threads : cores, 1, cores));
+        s.config.get(), options.contacts.marginForHits, s.threads);
   else
     s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
-  s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
-  s.world = std::make_unique<btDiscreteDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(),
-                                                      s.solver.get(), s.config.get());
+  s.makeWorld();
   s.world->setGravity(toBt(options.gravity));
   s.world->getSolverInfo().m_numIterations = options.solverIterations;
   s.world->getSolverInfo().m_leastSquaresResidualThreshold = options.solverResidual;
@@ -193,11 +222,18 @@ Result<int> World::addBody(const BodyDesc& desc) {
 
 void World::step(int steps) {
   const double dt = 1.0 / impl_->opt.hz;
-  for (int i = 0; i < steps; ++i) {
-    // maxSubSteps = 0: exactly one internal step of dt (no accumulator, no interpolation).
-    impl_->world->stepSimulation(dt, 0, dt);
-    ++impl_->steps;
-  }
+  auto run = [&] {
+    for (int i = 0; i < steps; ++i) {
+      // maxSubSteps = 0: exactly one internal step of dt (no accumulator, no interpolation).
+      impl_->world->stepSimulation(dt, 0, dt);
+      ++impl_->steps;
+    }
+  };
+#if BT_THREADSAFE
+  impl_->arena->execute(run);  // Bullet's parallel loops run on this world's workers
+#else
+  run();
+#endif
 }
 
 int World::bodyCount() const { return static_cast<int>(impl_->bodies.size()); }
@@ -239,10 +275,7 @@ int World::contactPointCount() const {
   return n;
 }
 
-int World::threads() const {
-  const auto* d = dynamic_cast<const SSVCollisionDispatcher*>(impl_->dispatcher.get());
-  return d != nullptr ? d->threads() : 1;
-}
+int World::threads() const { return impl_->threads; }
 
 int World::sleepingBodyCount() const {
   int n = 0;

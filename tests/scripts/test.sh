@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Set-up, build, and the whole test suite (the README's test command; .ci/run calls it):
-#   1. Release build (g++, -Werror) + ctest;
+#   1. Release build (g++, -Werror; the thread-safe Bullet built from Debian's source package,
+#      cached in .cache/bullet) + ctest; then a build against Debian's libbullet-dev
+#      (-DSSV_BULLET=system) + its sim and scenes tests;
 #   2. sanitizer build (cmake --preset asan: clang -O1, ASan + UBSan, plus the libFuzzer
 #      targets) + ctest of the whole suite again (except the README end-to-end script, which
 #      the Release run covers). The preset raises the inliner's threshold: UBSan's null /
@@ -32,6 +34,15 @@ cmake --build "$BUILD" -j"$JOBS"
 phase "Release build"
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" --timeout 600)
 phase "Release tests"
+# Debian's libbullet-dev (-DSSV_BULLET=system, not thread-safe) stays a supported build: the
+# libraries, the sim and scenes tests (SSV_SKIP_SYSTEM_BULLET=1 leaves this step out).
+if [ "${SSV_SKIP_SYSTEM_BULLET:-0}" != 1 ]; then
+  cmake -S . -B "$BUILD-system" -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD="$UNITY" \
+    -DSSV_BULLET=system -DSSV_BUILD_VIEWER=OFF -DSSV_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$BUILD-system" -j"$JOBS" --target ssv_tests_sim_scenes
+  (cd "$BUILD-system" && ctest --output-on-failure -j"$JOBS" --timeout 600 -L '^(sim|scenes)$')
+  phase "system-Bullet build and sim/scenes tests"
+fi
 if [ "${SSV_SKIP_SANITIZERS:-0}" = 1 ]; then exit 0; fi
 cmake --preset asan -DCMAKE_UNITY_BUILD="$UNITY" >/dev/null
 cmake --build --preset asan -j"$JOBS"

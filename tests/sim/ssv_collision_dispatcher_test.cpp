@@ -8,6 +8,9 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+#if BT_THREADSAFE
+#include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolverMt.h>
+#endif
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -178,6 +181,32 @@ TEST(SSVCollisionDispatcher, ParallelNarrowPhaseIsBitIdenticalToBulletsSerialDis
     EXPECT_EQ(c, contacts) << threads << " threads";
   }
 }
+
+#if BT_THREADSAFE
+// Bullet's parallel world (the thread-safe build): the pile's big island goes through
+// btSequentialImpulseConstraintSolverMt's batched solve (its threshold lowered from Bullet's
+// 250 manifolds so that 48 bodies reach it; that the batched solve ran shows in a hash other
+// than the unbatched one), the small islands of the first steps through the solver pool.
+// Every thread count gives the same state, run after run.
+TEST(SSVCollisionDispatcher, ParallelWorldIsBitIdenticalAcrossThreadCountsAndRuns) {
+  int& threshold = btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
+  const int saved = threshold;
+  int contacts = 0;
+  const std::uint64_t unbatched = pileStateHash(2, false, &contacts);
+  threshold = 20;
+  const std::uint64_t reference = pileStateHash(1, false, &contacts);
+  EXPECT_NE(reference, unbatched);
+  EXPECT_GT(contacts, 60);
+  for (int threads : {1, 2, 3, 8}) {
+    for (int run = 0; run < 2; ++run) {
+      int c = 0;
+      EXPECT_EQ(pileStateHash(threads, false, &c), reference) << threads << " threads, run " << run;
+      EXPECT_EQ(c, contacts) << threads << " threads, run " << run;
+    }
+  }
+  threshold = saved;
+}
+#endif
 
 }  // namespace
 }  // namespace ssv::sim

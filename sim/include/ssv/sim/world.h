@@ -69,11 +69,16 @@ struct WorldOptions {
   /// s. Bullet reads it from the process-wide gDeactivationTime, which World sets on
   /// construction: worlds in one process share the last one's value.
   double sleepTime = 0.5;
-  HullOptions hull;                      ///< hull mode: simplification + HACD parameters
-  /// ssv mode: threads of the narrow phase (SSVCollisionDispatcher; 0 = all cores, at most the
-  /// cores: tbb::info::default_concurrency). The results
-  /// are bit-identical for every value. Bullet's own modes step on one thread (Debian's Bullet
-  /// is built without BT_THREADSAFE).
+  HullOptions hull;  ///< hull mode: simplification + HACD parameters
+  /// Threads of the step (0 = all cores, at most the cores: tbb::info::default_concurrency).
+  /// With the thread-safe Bullet (the default build, SSV_BULLET=source: BT_THREADSAFE) the
+  /// whole step runs on a TBB arena of this many workers in every mode: the ssv mode's narrow
+  /// phase (SSVCollisionDispatcher) and Bullet's parallel world (btDiscreteDynamicsWorldMt:
+  /// islands, integration, btSequentialImpulseConstraintSolverMt for the big islands, a
+  /// btConstraintSolverPoolMt for the small ones; the other modes' narrow phase stays
+  /// Bullet's serial btCollisionDispatcher). With Debian's libbullet-dev (SSV_BULLET=system,
+  /// no BT_THREADSAFE) only the ssv mode's narrow phase is parallel and the other modes step
+  /// on one thread (threads() is 1 there). The results are bit-identical for every value.
   int threads = 0;
 };
 
@@ -133,7 +138,7 @@ class World {
   double maxPenetration() const;
   /// Number of contact points currently in Bullet's manifolds (including speculative ones).
   int contactPointCount() const;
-  /// Threads the narrow phase runs on (WorldOptions::threads resolved; 1 outside ssv mode).
+  /// Threads the step runs on (WorldOptions::threads resolved; see there for which stages).
   int threads() const;
   /// Number of bodies asleep (Bullet ISLAND_SLEEPING: deactivated, not simulated until touched).
   int sleepingBodyCount() const;
