@@ -47,8 +47,13 @@ constexpr Expected kExpectedSsvJson[] = {{"cactus", "38f33afcda37ed91"},
                                          {"anchor", "179c544b2e866e8f"},
                                          {"couplingdown", "65a0fd4a72196359"}};
 // tori50's state hash after 2,000 steps with the default world options (sleeping on: the stack
-// is asleep by then; the margin for coming hits off).
+// is asleep by then; the margin for coming hits off). Per Bullet build: the thread-safe one
+// (SSV_BULLET=source, Bullet's parallel world) and Debian's libbullet-dev (SSV_BULLET=system).
+#if SSV_BULLET_THREADSAFE
+constexpr const char* kExpectedTori50Hash = "6f593d58351ddeb1";
+#else
 constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";
+#endif
 
 class Determinism : public CliFixture {};
 
