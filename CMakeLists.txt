@@ -50,8 +50,9 @@ find_package(assimp 5 REQUIRED)      # the Open Asset Import Library: FBX, COLLA
 # in a process that also imports through assimp.
 set_property(TARGET TinyGLTF::TinyGLTF APPEND PROPERTY INTERFACE_LINK_LIBRARIES assimp::assimp)
 find_package(PkgConfig REQUIRED)
-# Bullet in double precision (PkgConfig::BULLET) and HACD (SSVBullet::HACD): one module, installed
-# with the CMake package so that its users find the same Bullet build.
+# Bullet 3.24 in double precision: -DSSV_BULLET=source (default; thread-safe, built once from
+# Debian's source package, cached outside the clone) or system (libbullet-dev). One module,
+# installed with the CMake package so that its users find the same Bullet build.
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cli/package)
 find_package(SSVBullet MODULE REQUIRED)
 # MuJoCo (Debian's libmujoco-dev): the peer of the benchmarks and the loader of the MJCF tests;

@@ -47,9 +47,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd == "--version") {
-    std::printf("ssv %s\n.ssv.json format %d\nBullet %s %s %s\n", ssv::kToolkitVersion,
+    // e.g. "Bullet 3.24 source thread-safe double" or "Bullet 3.24 system double".
+    std::printf("ssv %s\n.ssv.json format %d\nBullet %s %s%s %s\n", ssv::kToolkitVersion,
                 ssv::io::kSsvJsonFormatVersion, ssv::kBulletVersion, ssv::kBulletBuild,
-                ssv::kBulletPrecision);
+                ssv::kBulletThreadSafe ? " thread-safe" : "", ssv::kBulletPrecision);
     return 0;
   }
   // No exception leaves main: out of memory (a hostile input that slipped past the readers'

@@ -55,9 +55,8 @@ void addSimulateOptions(CLI::App& app, SimulateRequest& q) {
   app.add_flag("--no-hit-margin", q.noHitMargin,
                "ssv mode: speculative margins from the bodies' own velocities only (the default)")
       ->excludes("--hit-margin");
-  app.add_option(
-         "--threads", q.threads,
-         "ssv mode: threads of the narrow phase (0 = all cores; the same results for every count)")
+  app.add_option("--threads", q.threads,
+                 "threads of the step (0 = all cores; the same results for every count)")
       ->check(CLI::Range(0, 1024));
   app.add_option("--replay", q.replay, "write a glTF binary replay (60 Hz animation)");
   app.add_option(

@@ -1,11 +1,15 @@
 # Install rules: the public headers, the static libraries, the `ssv` command, the CMake package
 # SSVToolkit (SSVToolkitConfig.cmake, version file, targets ssv::geometry, ssv::io, ssv::approx,
-# ssv::sim, ssv::sim_bullet, ssv::scenes, FindSSVBullet.cmake) and one pkg-config file per library; then the
-# Debian package (cli/package/SSVPackage.cmake). Everything installed is relative to the prefix.
+# ssv::sim, ssv::sim_bullet, ssv::scenes, FindSSVBullet.cmake), one pkg-config file per library,
+# with the source build its Bullet (static libraries, headers, ssv-bullet.pc); then the Debian
+# package (cli/package/SSVPackage.cmake). Everything installed is relative to the prefix.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(SSV_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/SSVToolkit)
+# Where the source build's Bullet goes (relative to the prefix).
+set(SSV_INSTALL_BULLET_LIBDIR ${CMAKE_INSTALL_LIBDIR}/ssv/bullet)
+set(SSV_INSTALL_BULLET_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/ssv/bullet)
 set(_ssv_gen ${PROJECT_BINARY_DIR}/generated)
 
 # The .ssv.json format version, from the header that defines it (ssv/io/ssv_json.h).
@@ -48,6 +52,11 @@ foreach(_t ${SSV_INSTALLED_LIBRARIES} ssv ssv_viewer)
 endforeach()
 
 # ssv/geometry/version.h: the toolkit's version and the Bullet build (FindSSVBullet.cmake).
+if(SSV_BULLET_THREADSAFE)
+  set(SSV_BULLET_THREADSAFE_01 true)
+else()
+  set(SSV_BULLET_THREADSAFE_01 false)
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/cli/package/version.h.in ${_ssv_gen}/include/ssv/geometry/version.h @ONLY)
 target_include_directories(ssv_geometry PUBLIC $<BUILD_INTERFACE:${_ssv_gen}/include>)
 install(FILES ${_ssv_gen}/include/ssv/geometry/version.h
@@ -76,6 +85,20 @@ install(FILES ${_ssv_gen}/SSVToolkitConfig.cmake ${_ssv_gen}/SSVToolkitConfigVer
               ${PROJECT_SOURCE_DIR}/cli/package/FindSSVBullet.cmake
         DESTINATION ${SSV_INSTALL_CMAKEDIR})
 
+# The source build's Bullet (SSV_BULLET=source) ships with the package: its static libraries in
+# <libdir>/ssv/bullet, its headers in <includedir>/ssv/bullet, its licence next to the toolkit's
+# and ssv-bullet.pc; SSVToolkitConfig.cmake and the .pc files find them relative to the prefix.
+# A system-Bullet build names Debian's libbullet-dev instead.
+if(SSV_BULLET STREQUAL "source")
+  install(FILES ${SSV_BULLET_LIBRARIES} DESTINATION ${SSV_INSTALL_BULLET_LIBDIR})
+  install(DIRECTORY ${SSV_BULLET_INCLUDEDIR}/ DESTINATION ${SSV_INSTALL_BULLET_INCLUDEDIR}
+          PATTERN BulletFileLoader EXCLUDE PATTERN BulletWorldImporter EXCLUDE)
+  if(EXISTS ${SSV_BULLET_INCLUDEDIR}/../../share/doc/bullet/LICENSE.txt)
+    install(FILES ${SSV_BULLET_INCLUDEDIR}/../../share/doc/bullet/LICENSE.txt
+            DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/ssv-toolkit RENAME bullet-LICENSE.txt)
+  endif()
+endif()
+
 # pkg-config: ssv-<module>.pc, prefix found from the file's own place (${pcfiledir}).
 string(REGEX MATCHALL "[^/]+" _ssv_libdir_parts "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
 set(_ssv_pc_up "")
@@ -87,9 +110,13 @@ set(_ssv_pc_of_Eigen3::Eigen "eigen3 >= 3.4")
 set(_ssv_pc_of_nlohmann_json::nlohmann_json "nlohmann_json >= 3.11")
 set(_ssv_pc_of_TinyGLTF::TinyGLTF "tinygltf, assimp >= 5")  # assimp after tinygltf (top CMakeLists.txt)
 set(_ssv_pc_of_nanoflann::nanoflann "nanoflann >= 1.4")
-set(_ssv_pc_of_PkgConfig::BULLET "bullet-float64 >= ${SSV_BULLET_VERSION}")
+if(SSV_BULLET STREQUAL "source")
+  set(_ssv_pc_of_SSV::Bullet "ssv-bullet = ${PROJECT_VERSION}")
+else()
+  set(_ssv_pc_of_SSV::Bullet "bullet-float64 >= ${SSV_BULLET_VERSION}")
+endif()
 set(_ssv_pc_of_TBB::tbb "tbb")
-set(_ssv_lib_of_SSVBullet::HACD "-lHACD-float64")
+set(_ssv_lib_of_SSV::BulletHACD "-lHACD-float64")
 set(_ssv_lib_of_Threads::Threads "-pthread")
 foreach(_t ${SSV_INSTALLED_LIBRARIES})
   get_target_property(_links ${_t} LINK_LIBRARIES)
@@ -115,6 +142,28 @@ foreach(_t ${SSV_INSTALLED_LIBRARIES})
   configure_file(${PROJECT_SOURCE_DIR}/cli/package/ssv-module.pc.in ${_ssv_gen}/ssv-${_ssv_pc_module}.pc @ONLY)
   install(FILES ${_ssv_gen}/ssv-${_ssv_pc_module}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
+
+# ssv-bullet.pc: the source build's Bullet inside the prefix (ssv-sim.pc requires it).
+if(SSV_BULLET STREQUAL "source")
+  set(_ssv_pc_bullet_libs "")
+  foreach(_f IN LISTS SSV_BULLET_LIBRARIES)
+    get_filename_component(_n "${_f}" NAME_WE)
+    string(REGEX REPLACE "^lib" "-l" _n "${_n}")
+    string(APPEND _ssv_pc_bullet_libs " ${_n}")
+  endforeach()
+  file(WRITE ${_ssv_gen}/ssv-bullet.pc
+"prefix=\${pcfiledir}${_ssv_pc_up}
+libdir=\${prefix}/${SSV_INSTALL_BULLET_LIBDIR}
+includedir=\${prefix}/${SSV_INSTALL_BULLET_INCLUDEDIR}
+
+Name: ssv-bullet
+Description: ${SSV_BULLET_DESCRIPTION} (static; the Bullet SSV Toolkit ${PROJECT_VERSION} is built with)
+Version: ${PROJECT_VERSION}
+Libs: -L\${libdir}${_ssv_pc_bullet_libs} -pthread
+Cflags: -I\${includedir} -DBT_USE_DOUBLE_PRECISION -DBT_THREADSAFE=1
+")
+  install(FILES ${_ssv_gen}/ssv-bullet.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
 
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/THIRD-PARTY.md
         DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/ssv-toolkit)

@@ -19,9 +19,14 @@ set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # What find_package(SSVToolkit) and the .pc files find: the Bullet build (FindSSVBullet.cmake:
-# pkg-config bullet-float64 >= the version built against, HACD-float64) and the other libraries'
+# with SSV_BULLET=source the static Bullet inside the package; with system pkg-config
+# bullet-float64 >= the version built against and HACD-float64) and the other libraries'
 # development files (zlib1g-dev: libassimp-dev's CMake targets name libz.so without depending on it).
+set(_ssv_deb_bullet "")
+if(SSV_BULLET STREQUAL "system")
+  set(_ssv_deb_bullet "libbullet-dev (>= ${SSV_BULLET_VERSION}), libbullet-extras-dev (>= ${SSV_BULLET_VERSION}), ")
+endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libbullet-dev (>= ${SSV_BULLET_VERSION}), libbullet-extras-dev (>= ${SSV_BULLET_VERSION}), libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.11), libtinygltf-dev, libassimp-dev, zlib1g-dev, libnanoflann-dev (>= 1.4), libtbb-dev, pkg-config")
+    "${_ssv_deb_bullet}libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3.11), libtinygltf-dev, libassimp-dev, zlib1g-dev, libnanoflann-dev (>= 1.4), libtbb-dev, pkg-config")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake (>= 3.25), g++")
 include(CPack)

@@ -204,7 +204,7 @@ nlohmann::json runMetricsJson(const Scene& scene, const RunOptions& options, con
                       {"max", r.msMax}};
   j["cpu_ms_per_step"] = r.cpuMsMean;
   j["sleeping_bodies"] = r.sleepingBodiesEnd;
-  j["threads"] = r.threads;  // ssv mode's narrow phase; Bullet's own modes step on one thread
+  j["threads"] = r.threads;  // threads of the step (sim::WorldOptions::threads)
   j["max_penetration"] = r.maxPenetration;
   j["penetration_at_end"] = r.penetrationAtEnd;
   j["kinetic_energy_end"] = r.kineticEnergyEnd;

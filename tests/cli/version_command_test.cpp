@@ -22,7 +22,11 @@ TEST_F(VersionCommand, PrintsToolkitFormatAndBulletBuild) {
   ASSERT_EQ(l.size(), 3u) << r.out;
   EXPECT_EQ(l[0], std::string("ssv ") + kToolkitVersion);
   EXPECT_EQ(l[1], ".ssv.json format 2");
-  EXPECT_EQ(l[2], "Bullet 3.24 system double");
+  // The Bullet line names the build FindSSVBullet.cmake found (SSV_BULLET_DESCRIPTION).
+  EXPECT_EQ(l[2], SSV_BULLET_DESCRIPTION);
+  EXPECT_TRUE(l[2] == "Bullet 3.24 source thread-safe double" ||
+              l[2] == "Bullet 3.24 system double")
+      << l[2];
   // MAJOR.MINOR.PATCH, the same numbers as the integer constants.
   EXPECT_EQ(std::string(kToolkitVersion), std::to_string(kToolkitVersionMajor) + "." +
                                               std::to_string(kToolkitVersionMinor) + "." +
