@@ -33,9 +33,11 @@
 #   SSV_BULLET_DESCRIPTION  e.g. "Bullet 3.24 source thread-safe double"
 include(FindPackageHandleStandardArgs)
 
-set(SSV_BULLET "source" CACHE STRING
-    "Bullet build: source (thread-safe, built once from Debian's source package) or system (libbullet-dev)")
-set_property(CACHE SSV_BULLET PROPERTY STRINGS source system)
+if(NOT DEFINED SSV_BULLET)  # an installed package sets it (a plain variable)
+  set(SSV_BULLET "source" CACHE STRING
+      "Bullet build: source (thread-safe, built once from Debian's source package) or system (libbullet-dev)")
+  set_property(CACHE SSV_BULLET PROPERTY STRINGS source system)
+endif()
 # The Bullet version a package was built against (set by SSVToolkitConfig.cmake); else 3.24+.
 if(NOT DEFINED SSV_BULLET_REQUIRED_VERSION)
   set(SSV_BULLET_REQUIRED_VERSION 3.24)

@@ -93,10 +93,12 @@ if(SSV_BULLET STREQUAL "source")
   install(FILES ${SSV_BULLET_LIBRARIES} DESTINATION ${SSV_INSTALL_BULLET_LIBDIR})
   install(DIRECTORY ${SSV_BULLET_INCLUDEDIR}/ DESTINATION ${SSV_INSTALL_BULLET_INCLUDEDIR}
           PATTERN BulletFileLoader EXCLUDE PATTERN BulletWorldImporter EXCLUDE)
-  if(EXISTS ${SSV_BULLET_INCLUDEDIR}/../../share/doc/bullet/LICENSE.txt)
-    install(FILES ${SSV_BULLET_INCLUDEDIR}/../../share/doc/bullet/LICENSE.txt
-            DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/ssv-toolkit RENAME bullet-LICENSE.txt)
-  endif()
+  foreach(_f LICENSE.txt copyright)
+    if(EXISTS ${SSV_BULLET_INCLUDEDIR}/../../share/doc/bullet/${_f})
+      install(FILES ${SSV_BULLET_INCLUDEDIR}/../../share/doc/bullet/${_f}
+              DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/ssv-toolkit RENAME bullet-${_f})
+    endif()
+  endforeach()
 endif()
 
 # pkg-config: ssv-<module>.pc, prefix found from the file's own place (${pcfiledir}).

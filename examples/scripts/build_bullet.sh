@@ -79,10 +79,11 @@ for d in src/LinearMath src/BulletCollision src/BulletDynamics Extras/HACD \
   Extras/Serialize/BulletFileLoader Extras/Serialize/BulletWorldImporter; do
   cmake -DCMAKE_INSTALL_LOCAL_ONLY=ON -P "$DIR/build/$d/cmake_install.cmake" >&2
 done
-# The top-level headers (btBulletCollisionCommon.h, btBulletDynamicsCommon.h) and the licence.
+# The top-level headers (btBulletCollisionCommon.h, btBulletDynamicsCommon.h) and the licences
+# (Bullet's zlib LICENSE.txt; Debian's copyright file, which also covers HACD's BSD-3-Clause).
 cp "$DIR/src/bullet/src/"*.h "$PREFIX/include/bullet/"
 mkdir -p "$PREFIX/share/doc/bullet"
-cp "$DIR/src/bullet/LICENSE.txt" "$PREFIX/share/doc/bullet/"
+cp "$DIR/src/bullet/LICENSE.txt" "$DIR/src/bullet/debian/copyright" "$PREFIX/share/doc/bullet/"
 for l in "${LIBS[@]}"; do
   [ -f "$PREFIX/lib/lib$l-float64.a" ] || { log "missing $PREFIX/lib/lib$l-float64.a"; exit 1; }
 done

@@ -93,7 +93,7 @@ TEST_F(Determinism, SsvJsonIdenticalAcrossRunsAndThreadCounts) {
   }
 }
 
-// The two runs use 1 and 2 narrow-phase threads (--threads): the state must not depend on it.
+// The two runs use 1 and 2 threads of the step (--threads): the state must not depend on it.
 TEST_F(Determinism, Tori50StateAfter2000StepsIdenticalAcrossRunsAndThreadCounts) {
   std::string hash;
   // 8.333 s at 240 Hz = ceil(1999.92) = 2,000 steps (240 under the sanitizers).

@@ -83,7 +83,9 @@ for w in -lssv_scenes -lssv_approx -lssv_sim -lssv_io -lssv_geometry -DBT_USE_DO
   [[ " $pc " == *" $w "* ]] || fail "pkg-config ssv-scenes lacks $w: $pc"
 done
 if [ "$BULLET" = source ]; then
-  for w in "-I$P/include/ssv/bullet" "-L$P/lib/ssv/bullet" -DBT_THREADSAFE=1; do
+  [ "$(realpath "$(pkgc --variable=includedir ssv-bullet)")" = "$P/include/ssv/bullet" ] || fail "ssv-bullet.pc: includedir"
+  [ "$(realpath "$(pkgc --variable=libdir ssv-bullet)")" = "$P/lib/ssv/bullet" ] || fail "ssv-bullet.pc: libdir"
+  for w in "-I$(pkgc --variable=includedir ssv-bullet)" "-L$(pkgc --variable=libdir ssv-bullet)" -DBT_THREADSAFE=1; do
     [[ " $pc " == *" $w "* ]] || fail "pkg-config ssv-scenes lacks $w: $pc"
   done
 fi
