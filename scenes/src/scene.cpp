@@ -148,20 +148,16 @@ SceneSpec drop15() {
 
 /// pileN: the five meshes torus, bunny00, armadillo, elephant, knot1 in turn (longest edge
 /// 0.8 m, medial method, at most 8 SSVs), seeded uniform random orientations (seed = side), on a
-/// side × side × 10 grid 1 m apart whose lowest layer is at z = 0.6 m, inside four walls around
-/// a side × side m floor. Body i is at column i % side,
-/// row (i / side) % side, layer i / side²: the mesh changes from one body to the next.
+/// side × side × 10 PileGrid (positions and walls set by realizeScene): the mesh changes from
+/// one body to the next.
 SceneSpec pile(const std::string& name, int side) {
   static const char* kMeshes[5] = {kTorus, "bunny00", "armadillo", "elephant", "knot1"};
-  constexpr int kLayers = 10;
-  constexpr double kPitch = 1.0, kLowest = 0.6, kThick = 0.25;
   SceneSpec s;
   s.name = name;
-  const double inner = 0.5 * side * kPitch;                       // half interior, m
-  const double wallHeight = kLowest + kLayers * kPitch + kPitch;  // above the highest body
-  s.walls = boxWalls(inner, wallHeight, kThick);
+  s.pileGrid.side = side;
+  s.pileGrid.layers = 10;
   Rng rng(static_cast<std::uint64_t>(side));
-  const int count = side * side * kLayers;
+  const int count = side * side * s.pileGrid.layers;
   for (int i = 0; i < count; ++i) {
     BodySpec b;
     const char* mesh = kMeshes[i % 5];
@@ -171,9 +167,6 @@ SceneSpec pile(const std::string& name, int side) {
     b.maxSSVs = 8;
     b.method = "medial";
     b.pose.R = randomRotation(rng);
-    const int col = i % side, row = (i / side) % side, layer = i / (side * side);
-    b.pose.p = Vec3((col - 0.5 * (side - 1)) * kPitch, (row - 0.5 * (side - 1)) * kPitch,
-                    kLowest + layer * kPitch);
     s.bodies.push_back(b);
   }
   return s;
@@ -430,6 +423,39 @@ void restack(std::vector<SceneBody>& bodies) {
   }
 }
 
+/// Largest distance (m) from the mesh origin of any vertex of `mesh` or any point of `ssvs`.
+double pileBoundingRadius(const TriangleMesh& mesh, const std::vector<SSV>& ssvs) {
+  double r = 0.0;
+  for (const Vec3& v : mesh.vertices) r = std::max(r, v.norm());
+  for (const SSV& s : ssvs) {
+    const double sr = radiusOf(s);
+    if (const auto* p = std::get_if<PointSSV>(&s)) r = std::max(r, p->center.norm() + sr);
+    if (const auto* l = std::get_if<LineSSV>(&s))
+      r = std::max({r, l->a.norm() + sr, l->b.norm() + sr});
+    if (const auto* q = std::get_if<RectSSV>(&s)) {
+      for (const Vec3& c : q->corners()) r = std::max(r, c.norm() + sr);
+    }
+  }
+  return r;
+}
+
+/// Lays the bodies of a pile out on `grid` (see PileGrid) and puts the four walls around it.
+void layOutPile(const PileGrid& grid, Scene& scene) {
+  double rho = 0.0;
+  for (const SceneBody& b : scene.bodies) rho = std::max(rho, pileBoundingRadius(*b.mesh, *b.ssvs));
+  const double pitch = 2.0 * rho + grid.gap, lowest = rho + grid.gap;
+  const int side = grid.side;
+  for (std::size_t k = 0; k < scene.bodies.size(); ++k) {
+    const int i = static_cast<int>(k);
+    const int col = i % side, row = (i / side) % side, layer = i / (side * side);
+    scene.bodies[k].pose.p = Vec3((col - 0.5 * (side - 1)) * pitch,
+                                  (row - 0.5 * (side - 1)) * pitch, lowest + layer * pitch);
+  }
+  const int layers = std::max(
+      grid.layers, (static_cast<int>(scene.bodies.size()) + side * side - 1) / (side * side));
+  scene.walls = boxWalls(0.5 * side * pitch, lowest + layers * pitch + pitch, grid.wallThickness);
+}
+
 /// A body's mesh and SSVs, shared by every body with the same (mesh source, size, maxSSVs,
 /// method).
 using SharedShape =
@@ -494,6 +520,7 @@ Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
     scene.bodies.push_back(std::move(body));
   }
   if (spec.stack) restack(scene.bodies);
+  if (spec.pileGrid.side > 0) layOutPile(spec.pileGrid, scene);
   return scene;
 }
 

@@ -3,14 +3,17 @@
 // that must stand with the ssv narrow phase, determinism, and byte-identical, valid replays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <tuple>
 #include <sstream>
+#include <tuple>
+#include <variant>
 #include <vector>
 
 #include "ssv/geometry/distance.h"
@@ -391,24 +394,20 @@ TEST(Scenes, SceneFileRoundTrip) {
   }
 }
 
-// pile250 / pile1000 as scene.h specifies them: side × side × 10 bodies on a 1 m grid from
-// z = 0.6 m, the five meshes in turn, 0.8 m, max 8 SSVs, inside four walls around a side × side m
-// floor; the same spec (orientations included) every time.
-TEST(Scenes, PileLayout) {
+// pile250 / pile1000 as scene.h specifies them: side × side × 10 bodies on a PileGrid (5 cm
+// gap, positions and walls left to realizeScene), the five meshes in turn, 0.8 m, max 8 SSVs;
+// the same spec (orientations included) every time.
+TEST(Scenes, PileSpec) {
   for (const auto& [name, side] : {std::pair<const char*, int>{"pile250", 5}, {"pile1000", 10}}) {
     Result<SceneSpec> s = builtinScene(name);
     ASSERT_TRUE(s.ok()) << name;
     ASSERT_EQ(s->bodies.size(), static_cast<std::size_t>(side * side * 10)) << name;
-    ASSERT_EQ(s->walls.size(), 4u);
+    EXPECT_TRUE(s->walls.empty());
+    EXPECT_EQ(s->pileGrid.side, side);
+    EXPECT_EQ(s->pileGrid.layers, 10);
+    EXPECT_DOUBLE_EQ(s->pileGrid.gap, 0.05);
     EXPECT_FALSE(s->stack);
-    // Wall faces at ±side/2 (the floor is side × side m).
-    for (const WallSpec& w : s->walls) {
-      const double face = std::max(std::abs(w.pose.p.x()) - w.halfExtents.x(),
-                                   std::abs(w.pose.p.y()) - w.halfExtents.y());
-      EXPECT_NEAR(face, 0.5 * side, 1e-12) << name;
-    }
     const char* meshes[5] = {"torus", "bunny00", "armadillo", "elephant", "knot1"};
-    std::set<std::tuple<long, long, long>> cells;
     for (std::size_t i = 0; i < s->bodies.size(); ++i) {
       const BodySpec& b = s->bodies[i];
       EXPECT_NE(b.mesh.find(meshes[i % 5]), std::string::npos) << b.mesh;
@@ -416,15 +415,7 @@ TEST(Scenes, PileLayout) {
       EXPECT_EQ(b.maxSSVs, 8);
       EXPECT_NEAR((b.pose.R.transpose() * b.pose.R - Mat3::Identity()).norm(), 0.0, 1e-12);
       EXPECT_NEAR(b.pose.R.determinant(), 1.0, 1e-12);
-      const Vec3 g = (b.pose.p - Vec3(-0.5 * (side - 1), -0.5 * (side - 1), 0.6));  // grid units
-      for (int k = 0; k < 3; ++k) EXPECT_NEAR(g[k], std::round(g[k]), 1e-12) << name << " " << i;
-      EXPECT_LE(std::abs(b.pose.p.x()), 0.5 * side - 0.5 + 1e-12);
-      EXPECT_LE(std::abs(b.pose.p.y()), 0.5 * side - 0.5 + 1e-12);
-      EXPECT_GE(g.z(), -1e-12);
-      EXPECT_LE(g.z(), 9 + 1e-12);
-      cells.insert({std::lround(g.x()), std::lround(g.y()), std::lround(g.z())});
     }
-    EXPECT_EQ(cells.size(), s->bodies.size()) << name << ": one body per grid cell";
     Result<SceneSpec> again = builtinScene(name);
     ASSERT_TRUE(again.ok());
     EXPECT_EQ(again->bodies[7].pose.R, s->bodies[7].pose.R);  // seeded
@@ -432,9 +423,71 @@ TEST(Scenes, PileLayout) {
   }
 }
 
-// A short run (0.1 s, 24 steps: the lowest layer is still falling) of pile250 in both modes:
-// no NaN, every body inside the walls, and the only contacts are the touching neighbours of t = 0
-// (bounded by the bodies' reach, not a blow-up).
+/// Largest distance (m) from the mesh origin of a vertex of `b`'s mesh or a point of its SSVs.
+double bodyReach(const SceneBody& b) {
+  double r = 0.0;
+  for (const Vec3& v : b.mesh->vertices) r = std::max(r, v.norm());
+  for (const SSV& s : *b.ssvs) {
+    std::vector<Vec3> pts;
+    if (const auto* p = std::get_if<PointSSV>(&s)) pts = {p->center};
+    if (const auto* l = std::get_if<LineSSV>(&s)) pts = {l->a, l->b};
+    if (const auto* q = std::get_if<RectSSV>(&s)) {
+      for (const Vec3& c : q->corners()) pts.push_back(c);
+    }
+    for (const Vec3& p : pts) r = std::max(r, p.norm() + radiusOf(s));
+  }
+  return r;
+}
+
+// The realised pile250: one body per grid cell, every body's bounding sphere ≥ 5 cm clear of
+// every other's and of the floor, every body inside the walls (whose faces bound the
+// side·pitch floor), and no contact point after the first step in either mode.
+TEST(Scenes, Pile250StartsOutOfContact) {
+  Result<SceneSpec> spec = builtinScene("pile250");
+  ASSERT_TRUE(spec.ok());
+  for (const BodySpec& b : spec->bodies) {
+    if (b.mesh != "torus" && !std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing";
+  }
+  SceneOptions o;
+  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_pile_shared";
+  Result<Scene> s = realizeScene(*spec, o);
+  ASSERT_TRUE(s.ok()) << s.error();
+  ASSERT_EQ(s->walls.size(), 4u);
+  double rho = 0.0;
+  for (const SceneBody& b : s->bodies) rho = std::max(rho, bodyReach(b));
+  EXPECT_GT(rho, 0.4);  // 0.8 m bodies
+  double face = INFINITY;
+  for (const WallSpec& w : s->walls) {
+    face = std::min(face, std::max(std::abs(w.pose.p.x()) - w.halfExtents.x(),
+                                   std::abs(w.pose.p.y()) - w.halfExtents.y()));
+  }
+  EXPECT_NEAR(face, 0.5 * 5 * (2 * rho + 0.05), 1e-9);
+  std::set<std::tuple<long, long, long>> cells;
+  for (std::size_t i = 0; i < s->bodies.size(); ++i) {
+    const SceneBody& a = s->bodies[i];
+    EXPECT_EQ(a.pose.R, spec->bodies[i].pose.R);  // the layout moves, never turns
+    EXPECT_GE(a.pose.p.z() - bodyReach(a), 0.05 - 1e-9) << a.name;
+    EXPECT_LE(std::max(std::abs(a.pose.p.x()), std::abs(a.pose.p.y())) + bodyReach(a), face);
+    for (std::size_t j = 0; j < i; ++j) {
+      const SceneBody& b = s->bodies[j];
+      EXPECT_GE((a.pose.p - b.pose.p).norm() - bodyReach(a) - bodyReach(b), 0.05 - 1e-9);
+    }
+    const Vec3 g = a.pose.p / (2 * rho + 0.05);
+    cells.insert({std::lround(g.x() * 2), std::lround(g.y() * 2), std::lround(g.z())});
+  }
+  EXPECT_EQ(cells.size(), s->bodies.size()) << "one body per grid cell";
+  for (sim::CollisionMode mode : {sim::CollisionMode::kSsv, sim::CollisionMode::kBullet}) {
+    sim::WorldOptions wo;
+    wo.mode = mode;
+    Result<std::unique_ptr<sim::World>> w = buildWorld(*s, wo);
+    ASSERT_TRUE(w.ok()) << w.error();
+    (*w)->step(1);
+    EXPECT_EQ((*w)->contactPointCount(), 0) << sim::collisionModeName(mode);
+  }
+}
+
+// A short run (0.1 s, 24 steps: the lowest layer is landing) of pile250 in both modes: no NaN,
+// every body inside the walls, contacts shallow (no blow-up).
 TEST(Scenes, Pile250ShortRunStaysFiniteAndInside) {
   Result<SceneSpec> spec = builtinScene("pile250");
   ASSERT_TRUE(spec.ok());

@@ -47,6 +47,20 @@ struct WallSpec {
   Transform pose;                   ///< world from box
 };
 
+/// A pile laid out by realizeScene once the bodies' shapes are known: body i at column
+/// i % side, row (i / side) % side, layer i / side² of a side × side × layers grid of pitch
+/// 2ρ + gap centred on the origin in x and y, the lowest layer at z = ρ + gap, where ρ is the
+/// largest bounding radius of any body (about its pose origin, over its mesh and its SSVs): every
+/// body's bounding sphere is `gap` clear of its neighbours' and of the floor at t = 0, in any
+/// orientation. Four walls `wallThickness` thick stand around the side·pitch square floor, one
+/// pitch higher than the highest layer.
+struct PileGrid {
+  int side = 0;  ///< > 0: lay the bodies out (their poses keep their rotations); 0: poses as given
+  int layers = 0;
+  double gap = 0.05;            ///< m (more than the 2 cm speculative margin: no contact at t = 0)
+  double wallThickness = 0.25;  ///< m
+};
+
 struct SceneSpec {
   std::string name;
   bool ground = true;          ///< static half-space z ≤ 0
@@ -54,6 +68,8 @@ struct SceneSpec {
   /// A stack (tori): simulate reports top height, tilt and `standing`.
   bool stack = false;
   std::vector<BodySpec> bodies;
+  /// Piles (side > 0): realizeScene sets the bodies' positions and the walls (see PileGrid).
+  PileGrid pileGrid;
   std::string folder;  ///< folder of the scene file (for relative mesh paths); "" for built-ins
 };
 
@@ -101,9 +117,10 @@ std::vector<std::string> builtinSceneNames();
 ///     uniform random orientations, in 4 layers of ≤ 4 above a 6 m × 6 m box with 4 m walls.
 ///   pile250, pile1000: 5 × 5 × 10 and 10 × 10 × 10 dropped bodies, the meshes torus, bunny00,
 ///     armadillo, elephant, knot1 in turn (longest edge 0.8 m, medial, max 8 SSVs), seeded
-///     uniform random orientations, a grid 1 m apart from z = 0.6 m, four 11.6 m high walls
-///     around a 5 × 5 m (10 × 10 m) floor. Bodies of neighbouring cells may touch at t = 0 in
-///     unlucky orientations (0.8 m bodies reach up to 0.69 m from their centre).
+///     uniform random orientations (seed = side), laid out by realizeScene on a PileGrid with a
+///     5 cm gap: the pitch is the largest bounding diameter plus 5 cm, so no two bodies (and no
+///     body and the floor) are within 5 cm of each other at t = 0; four walls around the
+///     side·pitch square floor. The spec holds the orientations, the grid and no walls.
 Result<SceneSpec> builtinScene(const std::string& name);
 
 /// Parses a scene file (JSON; see docs/formats.md "Scene files"). Errors name the file in one line.
