@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <new>
@@ -33,6 +34,7 @@ struct Scratch {
   std::vector<std::pair<int, int>> pairs;  // candidate SSV pairs
   std::vector<ContactCandidate> candidates;
   std::vector<std::uint8_t> keep;
+  std::vector<btManifoldPoint> lastPoints;  // writeContacts: last step's points
 };
 Scratch& scratch() {
   thread_local Scratch s;
@@ -43,11 +45,6 @@ using detail::Motion;
 using detail::motionIn;
 using detail::relativeSpeedBound;
 using detail::sweepBound;
-
-std::uint64_t pairKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
 
 void warnUnsupportedOnce(int otherType) {
   // Atomic: the dispatcher may run the narrow phase of several pairs at once.
@@ -82,10 +79,14 @@ std::array<int, kMaxManifoldPoints> featureOccurrence(const Manifold& m) {
   return occurrence;
 }
 
-// Whether Bullet point p holds the feature of point k of m (m_index0 = id, m_index1 = occurrence).
-bool isFeature(const btManifoldPoint& p, const Manifold& m, const std::array<int, kMaxManifoldPoints>& occurrence,
-               int k) {
-  return p.m_index0 == static_cast<int>(m.points[static_cast<size_t>(k)].id) && p.m_index1 == occurrence[static_cast<size_t>(k)];
+// Whether Bullet point p holds the feature of point k of m, the manifold of SSV pair (partA,
+// partB): m_partId0/1 = the SSV indices, m_index0 = the narrow phase's id, m_index1 = its
+// occurrence.
+bool isSSVPairFeature(const btManifoldPoint& p, int partA, int partB, const Manifold& m,
+                      const std::array<int, kMaxManifoldPoints>& occurrence, int k) {
+  return p.m_partId0 == partA && p.m_partId1 == partB &&
+         p.m_index0 == static_cast<int>(m.points[static_cast<size_t>(k)].id) &&
+         p.m_index1 == occurrence[static_cast<size_t>(k)];
 }
 
 }  // namespace
@@ -112,43 +113,25 @@ void SSVCollisionAlgorithm::Emit::fill(btManifoldPoint& pt, const ManifoldPoint&
   pt.m_contactPointFlags = 0;
 }
 
-void SSVCollisionAlgorithm::Emit::operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask,
-                                           int partA, int partB) const {
-  if (closestPoints) {
-    emitClosest(pm, m, partA, partB);
-    return;
-  }
-  const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(m);
-  auto kept = [&](int k) { return (keepMask >> k) & 1u; };
-  auto sameFeature = [&](const btManifoldPoint& p, int k) { return isFeature(p, m, occurrence, k); };
-  // Drop points the narrow phase no longer reports (or the reduction no longer keeps).
-  for (int i = pm->getNumContacts() - 1; i >= 0; --i) {
-    bool keep = false;
-    for (int k = 0; k < m.pointCount && !keep; ++k) keep = kept(k) && sameFeature(pm->getContactPoint(i), k);
-    if (!keep) pm->removeContactPoint(i);
-  }
-  const btVector3 normalOnB = toBt(-(worldA.R * m.normal));  // on B, pointing to A
-  for (int k = 0; k < m.pointCount; ++k) {
-    if (!kept(k)) continue;
-    const ManifoldPoint& mp = m.points[static_cast<size_t>(k)];
-    const btVector3 wA = toBt(worldA.apply(mp.pointA));
-    const btVector3 wB = toBt(worldA.apply(mp.pointB));
-    int slot = -1;
-    for (int i = 0; i < pm->getNumContacts(); ++i)
-      if (sameFeature(pm->getContactPoint(i), k)) slot = i;
-    if (slot >= 0) {
-      // Same feature as last step: update the geometry in place and keep the accumulated
-      // impulses, lifetime and user data — what btPersistentManifold::replaceContactPoint does,
-      // without building and copying a whole btManifoldPoint.
-      fill(pm->getContactPoint(slot), mp, wA, wB, normalOnB, partA, partB);
-      continue;
-    }
-    btManifoldPoint pt(btVector3(0, 0, 0), btVector3(0, 0, 0), normalOnB, mp.separation);  // zeroes the rest
+btManifoldPoint SSVCollisionAlgorithm::Emit::point(const ManifoldPoint& mp, const Vec3& normalInA,
+                                                   const btManifoldPoint* last, int occurrence,
+                                                   int partA, int partB) const {
+  const btVector3 normalOnB = toBt(-(worldA.R * normalInA));  // on B, pointing to A
+  const btVector3 wA = toBt(worldA.apply(mp.pointA));
+  const btVector3 wB = toBt(worldA.apply(mp.pointB));
+  if (last != nullptr) {
+    // Same feature as last step: new geometry, the accumulated impulses, lifetime and user data
+    // kept (what btPersistentManifold::replaceContactPoint does).
+    btManifoldPoint pt = *last;
     fill(pt, mp, wA, wB, normalOnB, partA, partB);
-    pt.m_index0 = static_cast<int>(mp.id);
-    pt.m_index1 = occurrence[static_cast<size_t>(k)];
-    pm->addManifoldPoint(pt);
+    return pt;
   }
+  btManifoldPoint pt(btVector3(0, 0, 0), btVector3(0, 0, 0), normalOnB,
+                     mp.separation);  // zeroes the rest
+  fill(pt, mp, wA, wB, normalOnB, partA, partB);
+  pt.m_index0 = static_cast<int>(mp.id);
+  pt.m_index1 = occurrence;
+  return pt;
 }
 
 void SSVCollisionAlgorithm::Emit::emitClosest(btPersistentManifold* pm, const Manifold& m, int partA,
@@ -181,25 +164,20 @@ SSVCollisionAlgorithm::SSVCollisionAlgorithm(const btCollisionAlgorithmConstruct
                                            : nullptr) {}
 
 SSVCollisionAlgorithm::~SSVCollisionAlgorithm() {
-  for (const Entry& e : entries_) m_dispatcher->releaseManifold(e.manifold);
+  for (btPersistentManifold* pm : manifolds_) m_dispatcher->releaseManifold(pm);
 }
 
-btPersistentManifold* SSVCollisionAlgorithm::manifoldFor(std::uint64_t key, const btCollisionObject* a,
-                                                         const btCollisionObject* b, double threshold) {
-  while (cursor_ < entries_.size() && entries_[cursor_].key < key) {
-    m_dispatcher->releaseManifold(entries_[cursor_].manifold);
-    ++cursor_;
+void SSVCollisionAlgorithm::resizeManifolds(size_t count) {
+  while (manifolds_.size() > count) {
+    m_dispatcher->releaseManifold(manifolds_.back());
+    manifolds_.pop_back();
   }
-  btPersistentManifold* pm = nullptr;
-  if (cursor_ < entries_.size() && entries_[cursor_].key == key) {
-    pm = entries_[cursor_].manifold;
-    ++cursor_;
-  } else {
-    pm = m_dispatcher->getNewManifold(a, b);
-    pm->setContactBreakingThreshold(threshold);
+  while (manifolds_.size() < count)
+    manifolds_.push_back(m_dispatcher->getNewManifold(emit_.objA, emit_.objB));
+  for (btPersistentManifold* pm : manifolds_) {
+    pm->setContactBreakingThreshold(threshold_);
+    pm->clearManifold();
   }
-  next_.push_back({key, pm});
-  return pm;
 }
 
 void SSVCollisionAlgorithm::processCollision(const btCollisionObjectWrapper* body0Wrap,
@@ -320,7 +298,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   const bool cacheable = !closestPoints_ && pendingReusable_ && options_.cacheTolerance > 0.0 && dt > 0.0;
   const double moved = cacheable ? relativeDisplacementBound(pendingBInA_, bInA, shapeB->boundingRadius()) : 0.0;
   if (cacheable && pending_.empty() && moved + margin < pendingMinGap_) {
-    SSV_ASSERT(entries_.empty());
+    SSV_ASSERT(manifolds_.empty());
     reused_ = true;
     refreshed_.clear();
     return;
@@ -367,18 +345,38 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
 void SSVCollisionAlgorithm::writeContacts() {
   if (!toWrite_) return;
   toWrite_ = false;
-  next_.clear();
-  cursor_ = 0;
-  for (const Pending& q : reused_ ? refreshed_ : pending_) {
-    // No points, no manifold (an empty one would still go through Bullet's island sort and the
-    // solver's set-up every step); a manifold of the last step that gets none is released below.
-    if (q.keepMask == 0) continue;
-    emit_(manifoldFor(pairKey(q.partA, q.partB), emit_.objA, emit_.objB, threshold_), q.manifold, q.keepMask,
-          q.partA, q.partB);
+  const std::vector<Pending>& chosen = reused_ ? refreshed_ : pending_;
+  if (closestPoints_) {
+    resizeManifolds(chosen.empty() ? 0 : 1);
+    for (const Pending& q : chosen) {
+      emit_.emitClosest(manifolds_[0], q.manifold, q.partA, q.partB);
+    }
+    return;
   }
-  for (; cursor_ < entries_.size(); ++cursor_) m_dispatcher->releaseManifold(entries_[cursor_].manifold);
-  entries_.swap(next_);
-  next_.clear();
+  // All the chosen points of the body pair, in pending order, 4 to a manifold (what
+  // btPersistentManifold holds, so Bullet's own point replacement never runs): usually one.
+  int kept = 0;
+  for (const Pending& q : chosen) kept += std::popcount(q.keepMask);
+  std::vector<btManifoldPoint>& last = scratch().lastPoints;
+  last.clear();
+  for (const btPersistentManifold* pm : manifolds_)
+    for (int i = 0; i < pm->getNumContacts(); ++i) last.push_back(pm->getContactPoint(i));
+  resizeManifolds(static_cast<size_t>((kept + kPointsPerManifold - 1) / kPointsPerManifold));
+  int slot = 0;
+  for (const Pending& q : chosen) {
+    if (q.keepMask == 0) continue;
+    const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(q.manifold);
+    for (int k = 0; k < q.manifold.pointCount; ++k) {
+      if (((q.keepMask >> k) & 1u) == 0) continue;
+      const btManifoldPoint* same = nullptr;
+      for (const btManifoldPoint& p : last)
+        if (isSSVPairFeature(p, q.partA, q.partB, q.manifold, occurrence, k)) same = &p;
+      btPersistentManifold* pm = manifolds_[static_cast<size_t>(slot / kPointsPerManifold)];
+      pm->addManifoldPoint(emit_.point(q.manifold.points[static_cast<size_t>(k)], q.manifold.normal,
+                                       same, occurrence[static_cast<size_t>(k)], q.partA, q.partB));
+      ++slot;
+    }
+  }
   if (reused_) return;
   // The cache's reference needs the SSV pairs that kept points only (refreshKeptPoints).
   std::erase_if(pending_, [](const Pending& q) { return q.keepMask == 0; });
@@ -427,16 +425,14 @@ void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double
   // (bodies created interpenetrating, a blow-up), where the solver should see every point.
   if (n - required <= options_.reduction.maxPointsPerCluster || deepest <= -options_.noReductionDeeperThan) return;
   size_t c = 0;
-  size_t e = 0;  // merge cursor in entries_ (last step's manifolds, sorted by key like pending_)
   for (const Pending& q : pending_) {
-    const std::uint64_t key = pairKey(q.partA, q.partB);
-    while (e < entries_.size() && entries_[e].key < key) ++e;
-    const btPersistentManifold* last = (e < entries_.size() && entries_[e].key == key) ? entries_[e].manifold : nullptr;
     const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(q.manifold);
     for (int k = 0; k < q.manifold.pointCount; ++k, ++c) {
       bool persistent = false;
-      for (int i = 0; last != nullptr && i < last->getNumContacts() && !persistent; ++i)
-        persistent = isFeature(last->getContactPoint(i), q.manifold, occurrence, k);
+      for (const btPersistentManifold* pm : manifolds_)
+        for (int i = 0; i < pm->getNumContacts() && !persistent; ++i)
+          persistent =
+              isSSVPairFeature(pm->getContactPoint(i), q.partA, q.partB, q.manifold, occurrence, k);
       candidates[c].persistent = persistent;
     }
   }
@@ -475,7 +471,7 @@ bool SSVCollisionAlgorithm::refreshKeptPoints(const CollidePair& collidePair) {
 }
 
 void SSVCollisionAlgorithm::getAllContactManifolds(btManifoldArray& manifoldArray) {
-  for (const Entry& e : entries_) manifoldArray.push_back(e.manifold);
+  for (btPersistentManifold* pm : manifolds_) manifoldArray.push_back(pm);
 }
 
 btCollisionAlgorithm* SSVCollisionAlgorithm::CreateFunc::CreateCollisionAlgorithm(

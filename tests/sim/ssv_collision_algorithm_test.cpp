@@ -18,7 +18,10 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "bullet_test_util.h"
@@ -210,9 +213,10 @@ TEST(SSVCollisionAlgorithm, ContactPairTestSameContactInBothOrders) {
   }
 }
 
-// Manifolds for the solver: one per overlapping SSV pair, Bullet's convention (normal on B,
-// pointA = pointB + normal * distance), and points persist (same feature → same slot).
-TEST(SSVCollisionAlgorithm, OneManifoldPerSSVPairWithBulletConventions) {
+// The solver's manifold: one per body pair holding the points of every touching SSV pair (≤ 4),
+// Bullet's convention (normal on B, pointA = pointB + normal * distance), and points persist by
+// feature (their impulses survive the next narrow phase).
+TEST(SSVCollisionAlgorithm, OneManifoldPerBodyPairWithBulletConventions) {
   Fixture f;
   // Two bodies of two parallel capsules each, stacked crosswise: 4 touching SSV pairs.
   const std::vector<SSV> ssvs = {LineSSV{Vec3(-1, -0.5, 0), Vec3(1, -0.5, 0), 0.1},
@@ -226,29 +230,36 @@ TEST(SSVCollisionAlgorithm, OneManifoldPerSSVPairWithBulletConventions) {
   f.world.addCollisionObject(&o0);
   f.world.addCollisionObject(&o1);
   f.world.performDiscreteCollisionDetection();
-  ASSERT_EQ(f.dispatcher.getNumManifolds(), 4);
-  std::vector<btManifoldPoint> first;
-  for (int m = 0; m < 4; ++m) {
-    const btPersistentManifold* pm = f.dispatcher.getManifoldByIndexInternal(m);
-    ASSERT_EQ(pm->getNumContacts(), 1);  // crossing capsules: one point each
-    const btManifoldPoint& p = pm->getContactPoint(0);
+  ASSERT_EQ(f.dispatcher.getNumManifolds(), 1);
+  btPersistentManifold* pm = f.dispatcher.getManifoldByIndexInternal(0);
+  ASSERT_EQ(pm->getNumContacts(), 4);  // crossing capsules: one point per SSV pair
+  std::set<std::pair<int, int>> parts;
+  for (int k = 0; k < 4; ++k) {
+    const btManifoldPoint& p = pm->getContactPoint(k);
     EXPECT_NEAR(p.getDistance(), -0.005, 1e-12);
     const double sign = (pm->getBody0() == &o0) ? -1.0 : 1.0;  // normal on body1 → body0
     EXPECT_LT((toEigen(p.m_normalWorldOnB) - sign * Vec3::UnitZ()).norm(), 1e-12);
     EXPECT_LT((toEigen(p.getPositionWorldOnA()) -
                (toEigen(p.getPositionWorldOnB()) + toEigen(p.m_normalWorldOnB) * p.getDistance())).norm(), 1e-12);
-    first.push_back(p);
+    parts.insert({p.m_partId0, p.m_partId1});
   }
-  // Second pass: same manifolds, the applied impulse survives (warm start).
-  for (int m = 0; m < 4; ++m) f.dispatcher.getManifoldByIndexInternal(m)->getContactPoint(0).m_appliedImpulse = 1.0 + m;
+  EXPECT_EQ(parts.size(), 4u);  // each SSV pair once
+  // Second pass: the same manifold; each point's applied impulse stays with its SSV pair.
+  std::map<std::pair<int, int>, double> impulse;
+  for (int k = 0; k < 4; ++k) {
+    btManifoldPoint& p = pm->getContactPoint(k);
+    p.m_appliedImpulse = 1.0 + k;
+    impulse[{p.m_partId0, p.m_partId1}] = p.m_appliedImpulse;
+  }
   f.world.performDiscreteCollisionDetection();
-  ASSERT_EQ(f.dispatcher.getNumManifolds(), 4);
-  for (int m = 0; m < 4; ++m) {
-    const btPersistentManifold* pm = f.dispatcher.getManifoldByIndexInternal(m);
-    ASSERT_EQ(pm->getNumContacts(), 1);
-    EXPECT_EQ(pm->getContactPoint(0).m_appliedImpulse, 1.0 + m);
+  ASSERT_EQ(f.dispatcher.getNumManifolds(), 1);
+  pm = f.dispatcher.getManifoldByIndexInternal(0);
+  ASSERT_EQ(pm->getNumContacts(), 4);
+  for (int k = 0; k < 4; ++k) {
+    const btManifoldPoint& p = pm->getContactPoint(k);
+    EXPECT_EQ(p.m_appliedImpulse, (impulse[{p.m_partId0, p.m_partId1}]));
   }
-  // Separate the bodies: manifolds are released.
+  // Separate the bodies: the manifold is released.
   o1.getWorldTransform().setOrigin(btVector3(0, 0, 2.0));
   f.world.updateAabbs();
   f.world.performDiscreteCollisionDetection();

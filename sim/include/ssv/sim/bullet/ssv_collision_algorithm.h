@@ -5,17 +5,18 @@
 /// collideBoxSSV) to Bullet's btPersistentManifold, so that btSequentialImpulseConstraintSolver
 /// warm-starts and resolves the contacts.
 ///
-/// Per body pair the algorithm keeps ONE btPersistentManifold PER SSV PAIR whose bounding spheres
-/// are within the speculative margin (as btCompoundCollisionAlgorithm keeps one child manifold per
-/// child pair). The narrow-phase manifolds of all SSV pairs of the body pair are computed first;
-/// then the contact reduction (SSVContactOptions, ssv::reduceContacts) chooses the points the
-/// solver gets — per cluster of similar normals the ≤ 4 spread ones, plus every point that is
-/// ≥ 1 mm deep now or at the end of the step — and each SSV-pair manifold receives its chosen
-/// points (≤ 4, which is what btPersistentManifold holds, so Bullet's own point replacement never
-/// runs). Warm starting matches points by the narrow phase's
-/// feature ids (stored in btManifoldPoint::m_index0, occurrence in m_index1; m_partId0/1 are the
-/// SSV indices) instead of Bullet's nearest-point cache, so close points cannot steal each
-/// other's impulses; points the narrow phase no longer reports are removed.
+/// Per body pair the narrow-phase manifolds of all SSV pairs whose bounding spheres are within the
+/// speculative margin are computed first; then the contact reduction (SSVContactOptions,
+/// ssv::reduceContacts) chooses the points the solver gets — per cluster of similar normals
+/// (within 30°: Jolt's merging of manifolds with close normals) the ≤ 4 spread ones, plus every
+/// point that is ≥ 1 mm deep now or at the end of the step — and the chosen points of the whole
+/// body pair go into ONE btPersistentManifold (more only when more than 4 points are chosen,
+/// e.g. a body held from two sides or an impact: 4 to a manifold, which is what
+/// btPersistentManifold holds, so Bullet's own point replacement never runs). Each point keeps
+/// its own normal. Warm starting matches points by feature — the SSV pair (m_partId0/1 = the
+/// SSV indices), the narrow phase's feature id (m_index0) and its occurrence (m_index1) —
+/// instead of Bullet's nearest-point cache, so close points cannot steal each other's
+/// impulses; points no longer chosen are removed.
 ///
 /// Body-pair cache (SSVContactOptions::cacheTolerance, as Jolt's body pair cache): while B has
 /// moved less than the tolerance relative to A since the full narrow phase last ran for the
@@ -96,8 +97,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   }
   void getAllContactManifolds(btManifoldArray& manifoldArray) override;
 
-  /// Number of SSV-pair manifolds currently kept (for tests and statistics).
-  int manifoldCount() const { return static_cast<int>(entries_.size()); }
+  /// Number of Bullet manifolds this body pair currently holds (⌈chosen points / 4⌉; for tests
+  /// and statistics).
+  int manifoldCount() const { return static_cast<int>(manifolds_.size()); }
   /// Whether the last processCollision reused the previous points (the body-pair cache,
   /// SSVContactOptions::cacheTolerance) instead of running the narrow phase (for tests).
   bool reusedLastPoints() const { return reused_; }
@@ -113,10 +115,8 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   };
 
  private:
-  struct Entry {
-    std::uint64_t key;  ///< (part index of A) << 32 | (part index of B)
-    btPersistentManifold* manifold;
-  };
+  /// Points per Bullet manifold (btPersistentManifold's MANIFOLD_CACHE_SIZE).
+  static constexpr int kPointsPerManifold = 4;
   /// How a narrow-phase manifold (A's frame) becomes Bullet points: the bodies' roles, poses and
   /// materials of the current call (set by computeContacts, used by writeContacts).
   struct Emit {
@@ -130,9 +130,11 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
     bool closestPoints = false;
     void fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA,
               const btVector3& wB, const btVector3& normalOnB, int partA, int partB) const;
-    /// Writes the points of `m` whose bit is set in `keepMask` (bit k = point k) into `pm`.
-    void operator()(btPersistentManifold* pm, const Manifold& m, unsigned keepMask, int partA,
-                    int partB) const;
+    /// The Bullet point of narrow-phase point `mp` (normal `normalInA`, A's frame) of SSV pair
+    /// (partA, partB): `last`'s impulses and lifetime when it is the same feature last step
+    /// (null: a new point, feature `occurrence` of mp.id).
+    btManifoldPoint point(const ManifoldPoint& mp, const Vec3& normalInA,
+                          const btManifoldPoint* last, int occurrence, int partA, int partB) const;
     void emitClosest(btPersistentManifold* pm, const Manifold& m, int partA, int partB) const;
   };
   /// The narrow-phase manifold of one SSV pair (A's part, B's part) in this call.
@@ -165,11 +167,12 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// a kept feature is gone (then the whole narrow phase must run).
   template <class CollidePair>
   bool refreshKeptPoints(const CollidePair& collidePair);
-  btPersistentManifold* manifoldFor(std::uint64_t key, const btCollisionObject* a,
-                                    const btCollisionObject* b, double threshold);
+  /// Exactly `count` manifolds in manifolds_ (released from the back, new ones from the
+  /// dispatcher), all empty, with this call's breaking threshold.
+  void resizeManifolds(size_t count);
 
-  std::vector<Entry> entries_;  ///< sorted by key
-  std::vector<Entry> next_;     ///< scratch: entries of the current call
+  /// The body pair's Bullet manifolds (≤ 4 points each; usually one, none when apart).
+  std::vector<btPersistentManifold*> manifolds_;
   /// The narrow-phase manifolds of the last full narrow phase, with their keep masks (the
   /// body-pair cache's reference, SSVContactOptions::cacheTolerance). After the call only the
   /// SSV pairs that kept points stay (the cache re-collides those alone), so a body pair keeps
@@ -188,7 +191,6 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   Emit emit_;               ///< the current call's bodies (computeContacts → writeContacts)
   double threshold_ = 0.0;  ///< contact breaking threshold of new manifolds (m), this call
   bool toWrite_ = false;    ///< computeContacts left points (or releases) for writeContacts
-  size_t cursor_ = 0;       ///< merge position in entries_ during processCollision
   bool closestPoints_;
   /// The world's dispatcher when it bounds coming hits and options_.marginForHits, else null.
   const SSVCollisionDispatcher* hitDispatcher_;
