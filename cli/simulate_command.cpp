@@ -28,6 +28,7 @@ struct SimulateRequest {
   std::string sceneName, collision = "ssv", replay, mjcf, cacheDir = ".cache/ssv";
   double seconds = 10.0, hz = 240.0;
   int iterations = 0;
+  double residual = -1.0;
   int threads = 0;
   bool json = false, quiet = false, samples = false, allContacts = false, noCache = false,
        noHitMargin = false, hitMargin = false;
@@ -44,6 +45,10 @@ void addSimulateOptions(CLI::App& app, SimulateRequest& q) {
   app.add_option("--hz", q.hz, "fixed steps per second (default 240)");
   app.add_option("--solver-iterations", q.iterations,
                  "most sequential-impulse iterations per step (default 100; stops when converged)");
+  app.add_option("--solver-residual", q.residual,
+                 "solver stops once the largest squared velocity change of a row in an "
+                 "iteration is below this, (m/s)^2 (default 1e-3)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--all-contacts", q.allContacts,
                "ssv mode: no contact reduction (every narrow-phase point goes to the solver)");
   app.add_flag(
@@ -122,6 +127,7 @@ scenes::RunOptions runOptions(const SimulateRequest& q, sim::CollisionMode mode)
   ro.hz = q.hz;
   ro.progress = !q.quiet;
   ro.solverIterations = q.iterations;
+  ro.solverResidual = q.residual;
   ro.reduceContacts = !q.allContacts;
   ro.contactCache = !q.noCache;
   ro.marginForHits = q.hitMargin && !q.noHitMargin;
@@ -158,6 +164,9 @@ nlohmann::json metricsJson(const SimulateRequest& q, const scenes::Scene& scene,
   j["ssvs"] = scene.totalSSVs();
   j["steps"] = r.steps;
   j["solver_iterations"] = q.iterations > 0 ? q.iterations : sim::WorldOptions().solverIterations;
+  j["solver_residual"] = q.residual >= 0.0 ? q.residual : sim::WorldOptions().solverResidual;
+  // What the solver really ran (it stops once converged): per step, the most of any island.
+  j["solver_iterations_used"] = {{"mean", r.solverIterationsMean}, {"max", r.solverIterationsMost}};
   if (ro.mode == sim::CollisionMode::kSsv) {
     j["contact_reduction"] = !q.allContacts;
     j["contact_cache"] = !q.noCache;

@@ -31,6 +31,7 @@ sim::WorldOptions worldOptions(const RunOptions& options) {
   wo.hz = options.hz;
   wo.mode = options.mode;
   if (options.solverIterations > 0) wo.solverIterations = options.solverIterations;
+  if (options.solverResidual >= 0.0) wo.solverResidual = options.solverResidual;
   wo.contacts.reduce = options.reduceContacts;
   if (!options.contactCache) wo.contacts.cacheTolerance = 0.0;
   wo.contacts.marginForHits = options.marginForHits;
@@ -112,6 +113,8 @@ void finalMetrics(const Scene& scene, const sim::World& world, const Vec2& insid
   r->penetrationAtEnd = world.maxPenetration();
   r->kineticEnergyEnd = world.kineticEnergy();
   r->sleepingBodiesEnd = world.sleepingBodyCount();
+  r->solverIterationsMean = world.solverIterationCounts().meanPerStep;
+  r->solverIterationsMost = world.solverIterationCounts().most;
   if (!std::isfinite(r->kineticEnergyEnd)) r->nanDetected = true;
   r->topHeightEnd = topHeight(world);
   if (scene.stack) r->maxTiltDeg = std::max(r->maxTiltDeg, maxTiltDeg(world));

@@ -22,6 +22,7 @@
 #include <cstring>
 #include <string>
 
+#include "iteration_counting_solver.h"
 #include "ssv/sim/bullet/baseline_shapes.h"
 #include "ssv/sim/bullet/convert.h"
 #include "ssv/sim/bullet/ssv_body.h"
@@ -60,6 +61,14 @@ struct World::Impl {
   std::unique_ptr<tbb::task_arena> arena;                ///< `threads` workers; the step runs in it
 #endif
   int threads = 1;
+  /// The sequential solvers whose iteration counts World reports: the pool's (owned by the
+  /// pool) with BT_THREADSAFE, else the world's one solver; countedMt: the big islands' solver.
+  std::vector<detail::IterationCountingSolver<btSequentialImpulseConstraintSolver>*> counted;
+#if BT_THREADSAFE
+  detail::IterationCountingSolver<btSequentialImpulseConstraintSolverMt>* countedMt = nullptr;
+#endif
+  SolverIterationCounts iterations;
+  std::int64_t iterationSum = 0;  ///< Σ over steps of the step's most iterations
   std::unique_ptr<SSVCollisionAlgorithm::CreateFunc> ssvContactFunc, ssvClosestFunc;  // ssv mode
   std::unique_ptr<btDiscreteDynamicsWorld> world;
   ShapeStore shapes;
@@ -84,16 +93,41 @@ struct World::Impl {
 #if BT_THREADSAFE
     detail::installTbbTaskScheduler();
     arena = std::make_unique<tbb::task_arena>(threads);
-    solver = std::make_unique<btSequentialImpulseConstraintSolverMt>();
-    solverPool = std::make_unique<btConstraintSolverPoolMt>(threads);
+    auto big =
+        std::make_unique<detail::IterationCountingSolver<btSequentialImpulseConstraintSolverMt>>();
+    countedMt = big.get();
+    solver = std::move(big);
+    // The pool deletes its solvers (Bullet's aligned new / delete).
+    std::vector<btConstraintSolver*> pool;
+    for (int t = 0; t < threads; ++t) {
+      counted.push_back(new detail::IterationCountingSolver<btSequentialImpulseConstraintSolver>());
+      pool.push_back(counted.back());
+    }
+    solverPool = std::make_unique<btConstraintSolverPoolMt>(pool.data(), threads);
     world = std::make_unique<btDiscreteDynamicsWorldMt>(
         dispatcher.get(), broadphase.get(), solverPool.get(), solver.get(), config.get());
 #else
     threads = opt.mode == CollisionMode::kSsv ? threads : 1;
-    solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+    auto one =
+        std::make_unique<detail::IterationCountingSolver<btSequentialImpulseConstraintSolver>>();
+    counted.push_back(one.get());
+    solver = std::move(one);
     world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                       solver.get(), config.get());
 #endif
+  }
+
+  /// After a step: the most iterations any island took in it, into `iterations`.
+  void countIterations() {
+    int most = 0;
+    for (auto* c : counted) most = std::max(most, c->takeMostIterations());
+#if BT_THREADSAFE
+    most = std::max(most, countedMt->takeMostIterations());
+#endif
+    iterationSum += most;
+    iterations.lastStep = most;
+    iterations.most = std::max(iterations.most, most);
+    iterations.meanPerStep = static_cast<double>(iterationSum) / static_cast<double>(steps);
   }
 
   void addStatic(btCollisionShape* shape, const btTransform& pose) {
@@ -227,6 +261,7 @@ void World::step(int steps) {
       // maxSubSteps = 0: exactly one internal step of dt (no accumulator, no interpolation).
       impl_->world->stepSimulation(dt, 0, dt);
       ++impl_->steps;
+      impl_->countIterations();
     }
   };
 #if BT_THREADSAFE
@@ -276,6 +311,8 @@ int World::contactPointCount() const {
 }
 
 int World::threads() const { return impl_->threads; }
+
+SolverIterationCounts World::solverIterationCounts() const { return impl_->iterations; }
 
 int World::sleepingBodyCount() const {
   int n = 0;

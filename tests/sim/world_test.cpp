@@ -106,6 +106,36 @@ TEST(World, RestingBodySleepsAndAHitWakesIt) {
   }
 }
 
+// World::solverIterationCounts reports what the solver really ran: a capsule resting on the
+// ground converges in fewer than the cap (the residual threshold ends the iterations), and with
+// a residual threshold of 0 (never met) every step with a contact runs exactly the cap.
+TEST(World, SolverIterationCountsAreTheIterationsRun) {
+  for (double residual : {1e-3, 0.0}) {
+    WorldOptions opt;
+    opt.solverIterations = 7;
+    opt.solverResidual = residual;
+    opt.allowSleeping = false;
+    World w(opt);
+    EXPECT_EQ(w.solverIterationCounts().most, 0);  // no step yet
+    w.addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
+    ASSERT_TRUE(w.addBody(capsuleBody(Transform{Mat3::Identity(), Vec3(0, 0, 0.1)})));
+    w.step(240);
+    const SolverIterationCounts c = w.solverIterationCounts();
+    SCOPED_TRACE(residual);
+    EXPECT_LE(c.most, 7);
+    EXPECT_GE(c.lastStep, 1);
+    EXPECT_GE(c.meanPerStep, 1.0);
+    EXPECT_LE(c.meanPerStep, c.most);
+    if (residual > 0.0) {
+      EXPECT_LT(c.lastStep, 7);  // at rest: converged early
+    } else {
+      EXPECT_EQ(c.lastStep, 7);
+      EXPECT_EQ(c.most, 7);
+      EXPECT_DOUBLE_EQ(c.meanPerStep, 7.0);
+    }
+  }
+}
+
 TEST(World, LssRestsOnPlane) {
   for (CollisionMode mode : {CollisionMode::kSsv, CollisionMode::kBullet}) {
     WorldOptions opt = convergedSolver();

@@ -18,6 +18,8 @@ struct RunOptions {
   double sampleHz = 60.0;  ///< pose samples per second (replay, tilt/height curves)
   bool progress = false;   ///< progress on stderr
   int solverIterations = 0;  ///< > 0: overrides WorldOptions::solverIterations (default 100)
+  /// ≥ 0: overrides WorldOptions::solverResidual ((m/s)², default 1e-3); < 0: the default.
+  double solverResidual = -1.0;
   bool reduceContacts = true;  ///< ssv mode: WorldOptions::contacts.reduce
   bool contactCache = true;    ///< ssv mode: false sets WorldOptions::contacts.cacheTolerance = 0
   bool marginForHits = false;  ///< ssv mode: WorldOptions::contacts.marginForHits
@@ -36,6 +38,10 @@ struct RunResult {
   double kineticEnergyEnd = 0;   ///< J
   int sleepingBodiesEnd = 0;     ///< bodies asleep (deactivated) after the last step
   int threads = 1;               ///< threads the steps ran on (World::threads)
+  /// Velocity iterations the solver really ran (sim::World::solverIterationCounts): the mean
+  /// over steps of the most any island took in the step, and the most in any step.
+  double solverIterationsMean = 0;
+  int solverIterationsMost = 0;
   bool nanDetected = false;
   // Stacks (Scene::stack): top = highest centre of mass.
   double topHeightStart = 0, topHeightEnd = 0, maxTiltDeg = 0;

@@ -82,6 +82,14 @@ struct WorldOptions {
   int threads = 0;
 };
 
+/// Velocity iterations the sequential-impulse solver really ran: each island stops once its
+/// residual is below WorldOptions::solverResidual, or at WorldOptions::solverIterations.
+struct SolverIterationCounts {
+  int lastStep = 0;          ///< most iterations any island took in the last step (0: no step)
+  int most = 0;              ///< the largest lastStep so far
+  double meanPerStep = 0.0;  ///< mean of lastStep over all steps so far
+};
+
 /// A dynamic body. The mesh must be closed and outward-oriented (mass properties); the SSVs are
 /// in mesh coordinates.
 struct BodyDesc {
@@ -138,6 +146,8 @@ class World {
   double maxPenetration() const;
   /// Number of contact points currently in Bullet's manifolds (including speculative ones).
   int contactPointCount() const;
+  /// The solver's iterations (see SolverIterationCounts); deterministic like the state.
+  SolverIterationCounts solverIterationCounts() const;
   /// Threads the step runs on (WorldOptions::threads resolved; see there for which stages).
   int threads() const;
   /// Number of bodies asleep (Bullet ISLAND_SLEEPING: deactivated, not simulated until touched).
