@@ -244,14 +244,15 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
                                               const Plane& plane, const Box& box,
                                               const Transform& bInA, double margin,
                                               const CollidePair& collidePair) {
-  pending_.clear();
+  std::vector<Pending>& all = candidateScratch();
+  all.clear();
   pendingBInA_ = bInA;
   if (shapeA != nullptr) {
     std::vector<std::pair<int, int>>& pairs = scratch().pairs;
     pairs.clear();
     SSVBodyShape::overlappingPairs(*shapeA, shapeB, bInA, margin, &pairs);
     pendingMinGap_ = pairs.empty() ? SSVBodyShape::minSphereGap(*shapeA, shapeB, bInA) : -INFINITY;
-    for (const auto& [i, j] : pairs) pending_.push_back({i, j, collidePair(i, j)});
+    for (const auto& [i, j] : pairs) all.push_back({i, j, collidePair(i, j)});
     return;
   }
   double minGap = INFINITY;
@@ -261,9 +262,9 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
     const double gap = typeA == STATIC_PLANE_PROXYTYPE ? plane.normal.dot(c) - plane.offset : pointBoxDistance(c, box.halfExtents);
     minGap = std::min(minGap, gap - sj.radius);
     if (gap - sj.radius >= margin) continue;
-    pending_.push_back({0, j, collidePair(0, j)});
+    all.push_back({0, j, collidePair(0, j)});
   }
-  pendingMinGap_ = pending_.empty() ? minGap : -INFINITY;
+  pendingMinGap_ = all.empty() ? minGap : -INFINITY;
 }
 
 void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
@@ -340,6 +341,16 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   // the writes into the persistent manifolds.
   collideCandidates(shapeA, *shapeB, typeA, plane, box, bInA, margin, collidePair);
   selectKeptPoints(emit_, dt, struck);
+  // The cache's reference and writeContacts need the SSV pairs that kept points only: copied
+  // out of the thread's scratch, so pending_ grows to the most kept pairs once and then stays.
+  pending_.clear();
+  for (const Pending& q : candidateScratch())
+    if (q.keepMask != 0) pending_.push_back(q);
+}
+
+std::vector<SSVCollisionAlgorithm::Pending>& SSVCollisionAlgorithm::candidateScratch() {
+  thread_local std::vector<Pending> all;
+  return all;
 }
 
 void SSVCollisionAlgorithm::writeContacts() {
@@ -377,14 +388,11 @@ void SSVCollisionAlgorithm::writeContacts() {
       ++slot;
     }
   }
-  if (reused_) return;
-  // The cache's reference needs the SSV pairs that kept points only (refreshKeptPoints).
-  std::erase_if(pending_, [](const Pending& q) { return q.keepMask == 0; });
-  if (pending_.capacity() > 2 * pending_.size() + 4) pending_.shrink_to_fit();
 }
 
 void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double struck) {
-  for (Pending& q : pending_) q.keepMask = (1u << q.manifold.pointCount) - 1u;
+  std::vector<Pending>& all = candidateScratch();
+  for (Pending& q : all) q.keepMask = (1u << q.manifold.pointCount) - 1u;
   pendingReusable_ = !closestPoints_;
   if (closestPoints_ || !options_.reduce) return;
   // Candidates with their predicted gaps first; the persistence lookup only when the
@@ -399,7 +407,7 @@ void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double
     motionA = motionIn(emit.objA, emit.worldA);
     motionB = motionIn(emit.objB, emit.worldA);
   }
-  for (const Pending& q : pending_) {
+  for (const Pending& q : all) {
     for (int k = 0; k < q.manifold.pointCount; ++k) {
       const ManifoldPoint& mp = q.manifold.points[static_cast<size_t>(k)];
       ContactCandidate cand{0.5 * (mp.pointA + mp.pointB), q.manifold.normal, mp.separation, mp.separation, false};
@@ -425,7 +433,7 @@ void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double
   // (bodies created interpenetrating, a blow-up), where the solver should see every point.
   if (n - required <= options_.reduction.maxPointsPerCluster || deepest <= -options_.noReductionDeeperThan) return;
   size_t c = 0;
-  for (const Pending& q : pending_) {
+  for (const Pending& q : all) {
     const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(q.manifold);
     for (int k = 0; k < q.manifold.pointCount; ++k, ++c) {
       bool persistent = false;
@@ -439,7 +447,7 @@ void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double
   keep.resize(candidates.size());
   reduceContacts(candidates, keep, options_.reduction);
   c = 0;
-  for (Pending& q : pending_) {
+  for (Pending& q : all) {
     q.keepMask = 0;
     for (int k = 0; k < q.manifold.pointCount; ++k, ++c)
       if (keep[c]) q.keepMask |= 1u << k;

@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "ssv/geometry/assert.h"
@@ -19,6 +20,9 @@ namespace {
 // the calling thread. btParallelSum adds the range's per-index sums in index order, so a sum
 // (the solver's residual) is the same whatever the thread count and the split.
 class TbbTaskScheduler final : public btITaskScheduler {
+  /// parallelSum keeps up to this many per-index sums on the stack (8 kB in double).
+  static constexpr size_t kStackSums = 1024;
+
  public:
   TbbTaskScheduler() : btITaskScheduler("ssv-tbb") {}
 
@@ -41,7 +45,13 @@ class TbbTaskScheduler final : public btITaskScheduler {
   btScalar parallelSum(int iBegin, int iEnd, int grainSize,
                        const btIParallelSumBody& body) override {
     if (iEnd <= iBegin) return btScalar(0);
-    std::vector<btScalar> part(static_cast<size_t>(iEnd - iBegin));
+    // The per-index sums on the stack when they fit (the solver calls this every iteration:
+    // no allocation in the step), else on the heap. Not thread_local: a waiting thread may run
+    // another parallelSum's tasks.
+    const auto n = static_cast<size_t>(iEnd - iBegin);
+    std::array<btScalar, kStackSums> onStack;
+    std::vector<btScalar> onHeap(n > kStackSums ? n : 0);
+    btScalar* part = n > kStackSums ? onHeap.data() : onStack.data();
     const auto grain = static_cast<size_t>(std::max(1, grainSize));
     tbb::parallel_for(tbb::blocked_range<int>(iBegin, iEnd, grain),
                       [&](const tbb::blocked_range<int>& r) {
@@ -49,7 +59,7 @@ class TbbTaskScheduler final : public btITaskScheduler {
                           part[static_cast<size_t>(i - iBegin)] = body.sumLoop(i, i + 1);
                       });
     btScalar sum(0);
-    for (btScalar s : part) sum += s;
+    for (size_t i = 0; i < n; ++i) sum += part[i];
     return sum;
   }
 };

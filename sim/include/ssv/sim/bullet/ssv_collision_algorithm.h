@@ -152,13 +152,17 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// Sets emit_ for this call's bodies (roles, A's pose, B's pose in A, materials).
   void startEmit(const btCollisionObjectWrapper* wA, const btCollisionObjectWrapper* wB,
                  const Transform& worldA, const Transform& bInA, btManifoldResult* resultOut);
-  /// The full narrow phase: pending_ = collidePair(i, j) of every candidate SSV pair within
-  /// `margin` (bounding spheres, A's frame), pendingMinGap_ when there is none.
+  /// The calling thread's candidate SSV pairs of the current full narrow phase (reused from
+  /// pair to pair, so the step allocates nothing once it has seen its largest pair).
+  static std::vector<Pending>& candidateScratch();
+  /// The full narrow phase: candidateScratch() = collidePair(i, j) of every candidate SSV pair
+  /// within `margin` (bounding spheres, A's frame), pendingMinGap_ when there is none.
   template <class CollidePair>
   void collideCandidates(const SSVBodyShape* shapeA, const SSVBodyShape& shapeB, int typeA,
                          const Plane& plane, const Box& box, const Transform& bInA, double margin,
                          const CollidePair& collidePair);
-  /// Sets every Pending's keepMask (all points in closest-points mode or with reduction off);
+  /// Sets every candidateScratch() Pending's keepMask (all points in closest-points mode or
+  /// with reduction off);
   /// dt = the step (s), 0 when unknown; struck = how far a hit within the step can move the
   /// bodies' points towards each other beyond their current motion (m, SSVCollisionDispatcher).
   void selectKeptPoints(const Emit& emit, double dt, double struck);
@@ -173,9 +177,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
 
   /// The body pair's Bullet manifolds (≤ 4 points each; usually one, none when apart).
   std::vector<btPersistentManifold*> manifolds_;
-  /// The narrow-phase manifolds of the last full narrow phase, with their keep masks (the
-  /// body-pair cache's reference, SSVContactOptions::cacheTolerance). After the call only the
-  /// SSV pairs that kept points stay (the cache re-collides those alone), so a body pair keeps
+  /// The narrow-phase manifolds of the SSV pairs that kept points in the last full narrow
+  /// phase, with their keep masks (the body-pair cache's reference,
+  /// SSVContactOptions::cacheTolerance; the cache re-collides those alone), so a body pair keeps
   /// a few hundred bytes, not every candidate SSV pair's manifold.
   std::vector<Pending> pending_;
   Transform pendingBInA_;  ///< B's pose in A's frame when pending_ was computed
