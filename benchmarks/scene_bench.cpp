@@ -59,8 +59,9 @@ void BM_SceneStep(benchmark::State& state, const std::string& scene, ssv::sim::C
     return;
   }
   // Warm-up until settling has started: the tori are in contact at once; the drop15 bodies
-  // fall for about 1.5 s before the pile forms, the pile bodies (lowest layers at 0.6 m) land
-  // within 0.4 s and the upper layers keep landing for ~1.5 s more.
+  // fall for about 1.5 s before the pile forms; the piles' lowest layer (a bounding radius plus
+  // 5 cm above the floor: 0.59 m) lands within 0.35 s and the upper layers (1.12 m apart, the
+  // top one 10.7 m up) keep landing for ~1 s more.
   (*world)->step(scene == "drop15" ? 480 : scene.rfind("pile", 0) == 0 ? 240 : 60);
   for (auto _ : state) (*world)->step(1);
   state.SetItemsProcessed(state.iterations());
