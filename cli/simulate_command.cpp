@@ -48,7 +48,7 @@ void addSimulateOptions(CLI::App& app, SimulateRequest& q) {
   app.add_option("--solver-residual", q.residual,
                  "solver stops once the largest squared velocity change of a row in an "
                  "iteration is below this, (m/s)^2 (default 1e-3)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1.0e6));
   app.add_flag("--all-contacts", q.allContacts,
                "ssv mode: no contact reduction (every narrow-phase point goes to the solver)");
   app.add_flag(
