@@ -32,6 +32,7 @@ sim::WorldOptions worldOptions(const RunOptions& options) {
   wo.hz = options.hz;
   wo.mode = options.mode;
   if (options.solverIterations > 0) wo.solverIterations = options.solverIterations;
+  if (options.solverResidual >= 0.0) wo.solverResidual = options.solverResidual;
   wo.contacts.reduce = options.reduceContacts;
   if (!options.contactCache) wo.contacts.cacheTolerance = 0.0;
   wo.contacts.marginForHits = options.marginForHits;
@@ -117,6 +118,8 @@ void finalMetrics(const Scene& scene, const sim::World& world, const Vec2& insid
   r->penetrationAtEnd = world.maxPenetration();
   r->kineticEnergyEnd = world.kineticEnergy();
   r->sleepingBodiesEnd = world.sleepingBodyCount();
+  r->solverIterationsMean = world.solverIterationCounts().meanPerStep;
+  r->solverIterationsMost = world.solverIterationCounts().most;
   if (!std::isfinite(r->kineticEnergyEnd)) r->nanDetected = true;
   r->topHeightEnd = topHeight(world);
   if (scene.stack) r->maxTiltDeg = std::max(r->maxTiltDeg, maxTiltDeg(world));
@@ -192,6 +195,10 @@ nlohmann::json runMetricsJson(const Scene& scene, const RunOptions& options, con
   j["steps"] = r.steps;
   j["solver_iterations"] = options.solverIterations > 0 ? options.solverIterations
                                                         : sim::WorldOptions().solverIterations;
+  j["solver_residual"] =
+      options.solverResidual >= 0.0 ? options.solverResidual : sim::WorldOptions().solverResidual;
+  // What the solver really ran (it stops once converged): per step, the most of any island.
+  j["solver_iterations_used"] = {{"mean", r.solverIterationsMean}, {"max", r.solverIterationsMost}};
   if (options.mode == sim::CollisionMode::kSsv) {
     j["contact_reduction"] = options.reduceContacts;
     j["contact_cache"] = options.contactCache;
