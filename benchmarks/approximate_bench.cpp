@@ -13,6 +13,7 @@
 
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/medial_segmentation.h"
+#include "ssv/geometry/mesh_primitives.h"
 #include "ssv/io/mesh_io.h"
 
 namespace {
@@ -71,11 +72,73 @@ void BM_Approximate(benchmark::State& state, const std::string& name) {
   state.counters["epsilon_over_diag"] = eps;
 }
 
+// An 800k-triangle soup of three parts in one mesh: an icosphere (7 subdivisions) without its
+// top cap (open), a torus of 400 × 420 quads overlapping it, and a flat 280 × 280 grid of quads
+// beside them (a sheet): the winding-number path, the sheet path and the pipeline together.
+ssv::TriangleMesh soup800k() {
+  ssv::TriangleMesh m;
+  const auto append = [&m](const ssv::TriangleMesh& part) {
+    const int offset = m.numVertices();
+    m.vertices.insert(m.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (auto f : part.triangles) {
+      for (int& v : f) v += offset;
+      m.triangles.push_back(f);
+    }
+  };
+  const ssv::TriangleMesh sphere = ssv::makeIcosphere(ssv::Vec3::Zero(), 1.0, 7);
+  ssv::TriangleMesh open;
+  open.vertices = sphere.vertices;
+  for (int t = 0; t < sphere.numTriangles(); ++t)
+    if (sphere.triangleCentroid(t).z() < 0.8) open.triangles.push_back(sphere.triangles[size_t(t)]);
+  append(open);
+  ssv::TriangleMesh torus = ssv::makeTorus(1.2, 0.3, 400, 420);
+  for (ssv::Vec3& v : torus.vertices) v.x() += 0.8;
+  append(torus);
+  ssv::TriangleMesh grid;
+  const int n = 280;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      grid.vertices.emplace_back(3.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, 0.0);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      grid.triangles.push_back({a, b, d});
+      grid.triangles.push_back({a, d, c});
+    }
+  }
+  append(grid);
+  return m;
+}
+
+// BM_ApproximateSoup800k: approximate() with the defaults on soup800k() (all cores).
+void BM_ApproximateSoup800k(benchmark::State& state) {
+  const ssv::TriangleMesh mesh = soup800k();
+  ssv::approx::ApproximateOptions ao;
+  int ssvs = 0;
+  double eps = 0.0;
+  resetPeakRss();
+  for (auto _ : state) {
+    auto res = ssv::approx::approximate(mesh, ao);
+    if (!res.ok()) {
+      state.SkipWithError(res.error().c_str());
+      return;
+    }
+    ssvs = int(res->ssvs.size());
+    eps = res->error.unionError ? res->error.unionError->epsilon / res->error.bboxDiagonal : -1.0;
+    benchmark::DoNotOptimize(res->error.epsilon);
+  }
+  state.counters["peak_rss_mb"] = peakRssMb();
+  state.counters["triangles"] = double(mesh.numTriangles());
+  state.counters["ssvs"] = ssvs;
+  state.counters["union_epsilon_over_diag"] = eps;
+}
+
 BENCHMARK_CAPTURE(BM_Approximate, bunny00, std::string("bunny00"))
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Approximate, armadillo, std::string("armadillo"))
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Approximate, elephant, std::string("elephant"))
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ApproximateSoup800k)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

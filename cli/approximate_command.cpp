@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -91,6 +92,7 @@ struct ApproximateRequest {
   int jobs = 0, threads = 0;
   bool methodGiven = false;  ///< --method on the command line (set after parsing)
   double scale = 1.0;        ///< --scale: factor on the file's coordinates
+  bool perNode = false;      ///< --per-node: one approximation per node, -o is a folder
 };
 
 /// Inputs, outputs and the region method's options, in the order --help lists them.
@@ -161,6 +163,17 @@ void addFitErrorAndRunOptions(CLI::App& app, ApproximateRequest& r) {
       ->check(CLI::Range(1, 1024));
   app.add_option("--threads", r.threads, "worker threads per mesh (0 = all cores; same output)")
       ->check(CLI::Range(0, 1024));
+}
+
+/// Options for assets as artists ship them: sheets (thin parts) and one approximation per node.
+void addAssetOptions(CLI::App& app, ApproximateRequest& r) {
+  app.add_option("--min-thickness", r.opt.sheets.minThickness,
+                 "thinnest solid, mesh units: parts with no solid this thick (leaves, planes, "
+                 "one-sided walls) become SSVs at least this thick (default 0.5% of the diagonal)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--per-node", r.perNode,
+               "one approximation per node of the file (transforms applied): -o is a folder, "
+               "written OUT/<node>.ssv.json");
 }
 
 /// Refuses unwritable outputs before any work (and so never writes one file of several):
@@ -419,6 +432,117 @@ int approximateOneMesh(ApproximateRequest& r) {
   return kExitOk;
 }
 
+/// The file name stem of node `name` in --per-node: characters other than letters, digits,
+/// '.', '-' and '_' become '_' (an empty result "node"), a leading '.' too; a repeated stem
+/// gets "_2", "_3", ... in node order.
+std::string perNodeStem(const std::string& name, std::vector<std::string>* used) {
+  std::string stem;
+  for (char c : name) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                      (c == '.' && !stem.empty());
+    stem += keep ? c : '_';
+  }
+  if (stem.empty()) stem = "node";
+  std::string unique = stem;
+  for (int k = 2; std::find(used->begin(), used->end(), unique) != used->end(); ++k)
+    unique = stem + "_" + std::to_string(k);
+  used->push_back(unique);
+  return unique;
+}
+
+/// One node of --per-node: its triangles as their own mesh, approximated and written to
+/// r.outPath (the node's file). Returns the exit code (one-line error on failure).
+int approximateNode(const ApproximateRequest& r, const std::string& label, TriangleMesh input,
+                    const io::MeshSourceInfo& source, const Progress& progress) {
+  io::PrepareMeshOptions prep;
+  prep.fixOrientation = !r.strict;
+  Result<LoadedMesh> mesh = scenes::prepareMeshInput(std::move(input), label, prep, progress);
+  if (!mesh.ok()) {
+    std::fprintf(stderr, "%s\n", mesh.error().c_str());
+    return kExitFailure;
+  }
+  mesh->source = source;
+  mesh->source.partNames.clear();
+  mesh->source.trianglePart.clear();
+  mesh->scale = r.scale;
+  if (mesh->prepared.defects.any())
+    std::fprintf(stderr, "%s: warning: defects: %s\n", label.c_str(),
+                 io::describeDefects(mesh->prepared.defects).c_str());
+  const auto start = std::chrono::steady_clock::now();
+  Result<approx::ApproximateResult> res = approximate(mesh->prepared.mesh, r.opt);
+  if (!res.ok()) {
+    std::fprintf(stderr, "%s: %s\n", label.c_str(), res.error().c_str());
+    return kExitFailure;
+  }
+  const io::ApproximationFile file = scenes::approximationFile(*mesh, *res, r.opt, r.level);
+  if (!writeOutputs(r, *mesh, file, res->ssvs, progress)) return kExitFailure;
+  printSummary(r, *mesh, *res, file.stats,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return kExitOk;
+}
+
+/// --per-node: reads r.meshPath once and approximates each node holding triangles on its own
+/// (the file's coordinates, node transforms applied), writing OUT/<stem>.ssv.json (perNodeStem
+/// of the node's name; a file of the toolkit's own readers is one node named after the file).
+/// Every node is tried; the exit code is 1 when any failed.
+int runPerNode(ApproximateRequest& r) {
+  const Progress progress = [&](const std::string& msg) {
+    if (!r.quiet) std::fprintf(stderr, "[ssv approximate] %s\n", msg.c_str());
+  };
+  progress("reading " + r.meshPath);
+  Result<io::ImportedMesh> read = io::readMeshWithSource(r.meshPath);
+  if (!read.ok()) {
+    std::fprintf(stderr, "%s\n", read.error().c_str());
+    return kExitFailure;
+  }
+  for (Vec3& v : read->mesh.vertices) v *= r.scale;
+  const io::MeshSourceInfo& src = read->source;
+  std::vector<std::string> names = src.partNames;
+  std::vector<int> part = src.trianglePart;
+  if (names.empty() || part.size() != read->mesh.triangles.size()) {
+    names = {std::filesystem::path(r.meshPath).stem().string()};
+    part.assign(read->mesh.triangles.size(), 0);
+  }
+  std::vector<std::string> used;
+  int rc = kExitOk;
+  const std::string outDir = r.outPath;
+  for (std::size_t p = 0; p < names.size(); ++p) {
+    TriangleMesh node;
+    node.vertices = read->mesh.vertices;
+    for (std::size_t t = 0; t < part.size(); ++t)
+      if (part[t] == int(p)) node.triangles.push_back(read->mesh.triangles[t]);
+    if (node.triangles.empty()) continue;
+    ApproximateRequest nr = r;
+    nr.outPath =
+        (std::filesystem::path(outDir) / (perNodeStem(names[p], &used) + ".ssv.json")).string();
+    nr.meshPath = r.meshPath;
+    const std::string label = r.meshPath + " node '" + names[p] + "'";
+    if (approximateNode(nr, label, std::move(node), src, progress) != kExitOk) rc = kExitFailure;
+  }
+  return rc;
+}
+
+/// Checks --per-node's command line (a folder -o, created when missing; no other outputs)
+/// and runs it.
+int runPerNodeRequest(const CLI::App& app, ApproximateRequest& r) {
+  for (const char* o : {"--gltf", "--mjcf", "--bullet", "--edits", "--regions", "--stage"}) {
+    if (app.count(o) > 0) {
+      std::fprintf(stderr, "ssv approximate: --per-node writes .ssv.json files only, not %s\n", o);
+      return kExitUsage;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(r.outPath, ec);
+  if (!std::filesystem::is_directory(r.outPath) || ::access(r.outPath.c_str(), W_OK) != 0) {
+    std::fprintf(stderr, "%s: cannot write (not a writable folder); --per-node needs -o FOLDER\n",
+                 r.outPath.c_str());
+    return kExitFailure;
+  }
+  r.methodGiven = app.count("--method") > 0;
+  if (const int rc = resolveMethodOptions(r); rc >= 0) return rc;
+  return runPerNode(r);
+}
+
 }  // namespace
 
 int runApproximate(int argc, char** argv) {
@@ -426,8 +550,10 @@ int runApproximate(int argc, char** argv) {
   ApproximateRequest r;
   addInputAndMethodOptions(app, r);
   addFitErrorAndRunOptions(app, r);
+  addAssetOptions(app, r);
   if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
   if (std::filesystem::is_directory(r.meshPath)) return runBatch(app, r);
+  if (r.perNode) return runPerNodeRequest(app, r);
   if (r.jobs > 0) {
     std::fprintf(stderr, "ssv approximate: --jobs needs a folder of meshes, not '%s'\n",
                  r.meshPath.c_str());

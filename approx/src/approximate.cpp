@@ -3,6 +3,7 @@
 #include "ssv/approx/approximate.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -10,6 +11,8 @@
 #include <string>
 
 #include "ssv/approx/parallel.h"
+#include "ssv/approx/sheets.h"
+#include "ssv/geometry/closest_point.h"
 
 namespace ssv::approx {
 
@@ -235,12 +238,10 @@ void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options,
   res->medialAxis.reset();  // its labels are the medial regions'
 }
 
-}  // namespace
-
-Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const StageLog log(options.progress);
-  if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
+/// Stages 1–3 on `mesh` (regions, fits, the automatic stage): everything but the error.
+Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
+                                             const ApproximateOptions& options,
+                                             const StageLog& log) {
   const auto keepGoing = [&](const char* stage, double fraction) {
     return !options.onProgress || options.onProgress(stage, fraction);
   };
@@ -278,12 +279,134 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     if (!keepGoing("machined candidates", 0.7)) return cancelled();
     runAutoStage(mesh, options, &res);
   }
+  return res;
+}
+
+/// The triangles `tris` of `mesh` as a mesh of their own (vertices renumbered in order of use).
+TriangleMesh subMeshOfTriangles(const TriangleMesh& mesh, const std::vector<int>& tris) {
+  TriangleMesh sub;
+  std::vector<int> index(mesh.vertices.size(), -1);
+  for (int t : tris) {
+    std::array<int, 3> f = mesh.triangles[std::size_t(t)];
+    for (int& v : f) {
+      int& m = index[std::size_t(v)];
+      if (m < 0) {
+        m = sub.numVertices();
+        sub.vertices.push_back(mesh.vertices[std::size_t(v)]);
+      }
+      v = m;
+    }
+    sub.triangles.push_back(f);
+  }
+  return sub;
+}
+
+/// The triangles of `tris` not already covered by `ssvs`: a triangle whose corners and centroid
+/// all lie within `tolerance` of one SSV (signed distance ≤ tolerance) goes to the SSV nearest
+/// its centroid (`region`) and is dropped from the list.
+std::vector<int> sheetsNotCovered(const TriangleMesh& mesh, const std::vector<int>& tris,
+                                  const std::vector<SSV>& ssvs, double tolerance,
+                                  std::vector<int>* region) {
+  std::vector<int> left;
+  for (int t : tris) {
+    const auto& f = mesh.triangles[std::size_t(t)];
+    const Vec3 pts[4] = {mesh.triangleCentroid(t), mesh.vertices[std::size_t(f[0])],
+                         mesh.vertices[std::size_t(f[1])], mesh.vertices[std::size_t(f[2])]};
+    int best = -1;
+    double bestD = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+      double worst = -std::numeric_limits<double>::infinity();
+      for (const Vec3& p : pts) worst = std::max(worst, signedDistance(ssvs[j], p));
+      if (worst <= tolerance && signedDistance(ssvs[j], pts[0]) < bestD) {
+        bestD = signedDistance(ssvs[j], pts[0]);
+        best = int(j);
+      }
+    }
+    if (best < 0)
+      left.push_back(t);
+    else
+      (*region)[std::size_t(t)] = best;
+  }
+  return left;
+}
+
+/// A mesh with sheets (sheets.h): the pipeline on the other triangles (when any is not
+/// degenerate and the pipeline has regions for them), then thin SSVs on the sheet triangles
+/// those SSVs do not already cover (sheetsNotCovered; all triangles when there are none),
+/// appended after the solid's SSVs.
+Result<ApproximateResult> approximateWithSheets(const TriangleMesh& mesh,
+                                                const ApproximateOptions& options,
+                                                const std::vector<char>& sheet,
+                                                const StageLog& log) {
+  std::vector<int> sheetTris, solidTris;
+  bool solidHasArea = false;
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    (sheet[std::size_t(t)] ? sheetTris : solidTris).push_back(t);
+    if (!sheet[std::size_t(t)] && mesh.triangleArea(t) > 0.0) solidHasArea = true;
+  }
+  ApproximateResult res;
+  res.triangleRegion.assign(mesh.triangles.size(), 0);
+  res.decomposition = "sheets";
+  if (solidHasArea) {
+    log("%d sheet triangle(s); the pipeline on the other %d", int(sheetTris.size()),
+        int(solidTris.size()));
+    Result<ApproximateResult> solid =
+        approximateRegions(subMeshOfTriangles(mesh, solidTris), options, log);
+    if (!solid && solid.error() == kCancelled) return solid;
+    if (solid) {
+      res = std::move(*solid);
+      std::vector<int> labels(mesh.triangles.size(), 0);
+      for (std::size_t i = 0; i < solidTris.size(); ++i)
+        labels[std::size_t(solidTris[i])] = res.triangleRegion[i];
+      res.triangleRegion = std::move(labels);
+      res.decomposition += "+sheets";
+    } else {
+      log("no solid regions (%s): all triangles as sheets", solid.error().c_str());
+    }
+  }
+  if (res.ssvs.empty()) {  // no solid part: every triangle is covered as a sheet
+    sheetTris.clear();
+    for (int t = 0; t < mesh.numTriangles(); ++t) sheetTris.push_back(t);
+  } else {
+    sheetTris = sheetsNotCovered(mesh, sheetTris, res.ssvs,
+                                 resolvedMinThickness(mesh, options.sheets), &res.triangleRegion);
+  }
+  std::vector<int> labels;
+  const std::vector<SSV> thin = fitSheets(mesh, sheetTris, options.sheets, &labels);
+  log("sheets: %d SSV(s) over %d triangle(s)", int(thin.size()), int(sheetTris.size()));
+  const int offset = int(res.ssvs.size());
+  for (std::size_t i = 0; i < sheetTris.size(); ++i)
+    res.triangleRegion[std::size_t(sheetTris[i])] = offset + labels[i];
+  for (const SSV& s : thin) {
+    res.ssvs.push_back(s);
+    FitResult f;
+    f.ssv = s;
+    res.fits.push_back(f);
+  }
+  return res;
+}
+
+}  // namespace
+
+Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const StageLog log(options.progress);
+  if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
+  const std::vector<char> sheet =
+      options.coverSheets ? sheetTriangles(mesh, options.sheets) : std::vector<char>{};
+  const bool anySheet = std::find(sheet.begin(), sheet.end(), char(1)) != sheet.end();
+  Result<ApproximateResult> res = anySheet ? approximateWithSheets(mesh, options, sheet, log)
+                                           : approximateRegions(mesh, options, log);
+  if (!res) return res;
+  const auto keepGoing = [&](const char* stage, double fraction) {
+    return !options.onProgress || options.onProgress(stage, fraction);
+  };
   log("error (%d samples per SSV)", options.error.samplesPerSSV);
-  if (!keepGoing("error", 0.85)) return cancelled();
-  res.error = computeError(mesh, res.ssvs, res.triangleRegion, options.error);
+  if (!keepGoing("error", 0.85)) return Result<ApproximateResult>::failure(kCancelled);
+  res->error = computeError(mesh, res->ssvs, res->triangleRegion, options.error);
   log("done");
-  if (!keepGoing("done", 1.0)) return cancelled();
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!keepGoing("done", 1.0)) return Result<ApproximateResult>::failure(kCancelled);
+  res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
 

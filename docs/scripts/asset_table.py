@@ -5,9 +5,9 @@ union eps/diag | IoU | union Hausdorff/diag | seconds, then a median row. The de
 `.ssv.json` `source.defects` counts (boundary edges / non-manifold edges / non-manifold vertices /
 components / flipped patches). A refused asset gets its one-line error.
 
-usage: docs/scripts/asset_table.py [--ssv BUILD/cli/ssv] [--models DIR] [files...]
-Without files: the STL/OBJ/OFF real models of Debian's assimp-testmodels under --models
-(default /usr/share/assimp/models). Python 3 standard library only.
+usage: docs/scripts/asset_table.py [--ssv BUILD/cli/ssv] [--models DIR] [--more] [files...]
+Without files: the real models issue 29 names (REAL; with --more also MORE) of Debian's
+assimp-testmodels under --models (default /usr/share/assimp/models). Python 3 standard library only.
 """
 import argparse
 import json
@@ -17,9 +17,14 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-REAL = ["STL/Spider_binary.stl", "STL/Spider_ascii.stl", "OBJ/spider.obj", "STL/Wuson.stl",
-        "OBJ/WusonOBJ.obj", "OFF/Wuson.off", "STL/sphereWithHole.stl", "STL/3DSMaxExport.STL",
-        "OBJ/regr01.obj", "OBJ/concave_polygon.obj"]
+# The real models issue 29 names (game and film assets in several formats).
+REAL = ["STL/Spider_binary.stl", "OBJ/spider.obj", "FBX/spider.fbx", "STL/Wuson.stl",
+        "OBJ/WusonOBJ.obj", "PLY/Wuson.ply", "Collada/duck.dae", "BLEND/HUMAN.blend",
+        "BLEND/Suzanne_248.blend", "Collada/teapots.DAE", "3DS/fels.3ds",
+        "glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "STL/sphereWithHole.stl"]
+# Further STL/OBJ models with defects the readers' section measures (--more).
+MORE = ["STL/Spider_ascii.stl", "OFF/Wuson.off", "STL/3DSMaxExport.STL", "OBJ/regr01.obj",
+        "OBJ/concave_polygon.obj"]
 
 
 def median(v):
@@ -32,9 +37,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--ssv", default=os.path.join(ROOT, "build", "cli", "ssv"))
     ap.add_argument("--models", default="/usr/share/assimp/models")
+    ap.add_argument("--more", action="store_true", help="also the MORE models")
     ap.add_argument("files", nargs="*")
     args = ap.parse_args()
-    files = args.files or [os.path.join(args.models, f) for f in REAL]
+    files = args.files or [os.path.join(args.models, f) for f in REAL + (MORE if args.more else [])]
     rows = []
     print("| asset | format | triangles | defects (b / nme / nmv / comp / flip) | SSVs | "
           "union ε/diag | IoU | union Hausdorff/diag | seconds |")
@@ -52,7 +58,9 @@ def main():
                 continue
             j = json.loads(p.stdout)
             with open(out) as f:
-                d = json.load(f)["source"].get("defects", {})
+                src = json.load(f)["source"]
+            d = src.get("defects", {})
+            fmt = src.get("format", fmt).replace(" Importer", "")
             defects = "%d / %d / %d / %d / %d" % (
                 d.get("boundary_edges", 0), d.get("non_manifold_edges", 0),
                 d.get("non_manifold_vertices", 0), d.get("components", 0),

@@ -13,6 +13,8 @@
 #include <map>
 
 #include "ssv/approx/approximate.h"
+#include "ssv/approx/solid_mass.h"
+#include "ssv/approx/winding_number.h"
 #include "ssv/geometry/assert.h"
 #include "ssv/geometry/distance.h"
 #include "ssv/geometry/mesh_primitives.h"
@@ -206,10 +208,10 @@ Result<TriangleMesh> loadMesh(const BodySpec& b, const std::string& folder,
   if (!raw.ok()) return Result<TriangleMesh>::failure(raw.error());
   Result<io::PreparedMesh> prep = io::prepareMesh(*raw, path);
   if (!prep.ok()) return Result<TriangleMesh>::failure(prep.error());
-  // The body's mass and inertia come from the mesh's enclosed volume: it must be closed.
+  // An open or non-manifold mesh's mass comes from its winding-number solid (buildWorld).
   if (prep->defects.boundaryEdges > 0 || prep->defects.nonManifoldEdges > 0) {
-    return Result<TriangleMesh>::failure(path + ": body mass needs a closed manifold mesh (" +
-                                         io::describeDefects(prep->defects) + ")");
+    std::fprintf(stderr, "%s: warning: body mass from the winding-number solid (%s)\n",
+                 path.c_str(), io::describeDefects(prep->defects).c_str());
   }
   return normalised(std::move(prep->mesh), b.size);
 }
@@ -509,6 +511,8 @@ Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
   for (const WallSpec& w : scene.walls) world->addStaticBox(Box{w.halfExtents}, w.pose);
   // Hull mode: one (cached) decomposition per distinct mesh, in mesh coordinates.
   std::map<const TriangleMesh*, std::shared_ptr<const sim::ConvexHullSet>> hulls;
+  // Meshes that are not closed and consistent: one solid's mass properties per distinct mesh.
+  std::map<const TriangleMesh*, MassProperties> solids;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const SceneBody& b = scene.bodies[i];
     if (progress && (options.mode == sim::CollisionMode::kHull || scene.bodies.size() < 20 ||
@@ -521,6 +525,12 @@ Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
     d.ssvs = *b.ssvs;
     d.density = b.density;
     d.pose = b.pose;
+    if (!approx::isClosedConsistent(*b.mesh)) {
+      auto it = solids.find(b.mesh.get());
+      if (it == solids.end())
+        it = solids.emplace(b.mesh.get(), approx::solidMassProperties(*b.mesh, *b.ssvs).mass).first;
+      d.unitMass = it->second;
+    }
     if (options.mode == sim::CollisionMode::kHull) {
       auto it = hulls.find(b.mesh.get());
       if (it == hulls.end()) {

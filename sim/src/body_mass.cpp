@@ -10,8 +10,13 @@ Result<BodyMass> computeBodyMass(const TriangleMesh& mesh, double density) {
   if (!(density > 0.0))
     return Result<BodyMass>::failure("density must be positive, got " + std::to_string(density));
   if (mesh.numTriangles() == 0) return Result<BodyMass>::failure("mesh has no triangles");
-  const MassProperties mp = meshMassProperties(mesh);
-  if (!(mp.volume > 0.0))
+  return computeBodyMass(meshMassProperties(mesh), density);
+}
+
+Result<BodyMass> computeBodyMass(const MassProperties& mp, double density) {
+  if (!(density > 0.0))
+    return Result<BodyMass>::failure("density must be positive, got " + std::to_string(density));
+  if (!(mp.volume > 0.0) || !mp.centroid.allFinite() || !mp.inertia.allFinite())
     return Result<BodyMass>::failure("mesh volume is " + std::to_string(mp.volume) +
                                      " (mesh is open or inward-facing)");
   BodyMass out;

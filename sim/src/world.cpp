@@ -129,7 +129,8 @@ void World::addStaticBox(const Box& box, const Transform& pose) {
 
 Result<int> World::addBody(const BodyDesc& desc) {
   Impl& s = *impl_;
-  Result<BodyMass> mass = computeBodyMass(desc.mesh, desc.density);
+  Result<BodyMass> mass = desc.unitMass ? computeBodyMass(*desc.unitMass, desc.density)
+                                        : computeBodyMass(desc.mesh, desc.density);
   if (!mass) return Result<int>::failure(mass.error());
   const Transform& meshToBody = mass->meshToBody;
   btCollisionShape* shape = nullptr;

@@ -15,7 +15,8 @@ grep -qxF "$test" .ci/run || { echo ".ci/run does not call '$test' verbatim"; ex
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 SSV_BUILD_DIR="$BUILD" SSV_DEMO_OUT="$out" SSV_DEMO_QUICK=1 $demo
-for f in approximations.md armadillo.ssv.json armadillo.glb drop15.glb drop15.json drop15.png; do
+for f in approximations.md armadillo.ssv.json armadillo.glb duck.ssv.json duck.png duck_drop.glb \
+  duck_drop.metrics.json duck_drop.png drop15.glb drop15.json drop15.png; do
   [ -s "$out/$f" ] || { echo "demo did not write $f"; exit 1; }
 done
 echo "readme quick start ok"

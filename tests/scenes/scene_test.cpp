@@ -164,25 +164,39 @@ TEST(Scenes, CacheReturnsTheSameSSVs) {
   }
 }
 
-// `ssv approximate` accepts open meshes, but a body's mass comes from its enclosed volume: a
-// scene refuses an open body mesh with one line naming the file and its defects.
-TEST(Scenes, OpenBodyMeshIsOneLineError) {
+// An open body mesh (a slab missing one triangle) is a body: its mass comes from its
+// winding-number solid, about the closed slab's (the missing triangle barely changes the solid),
+// and the body falls onto the ground and comes to rest.
+TEST(Scenes, OpenBodyMeshGetsTheMassOfItsSolid) {
   const std::string dir = tempDir("open_body");
-  TriangleMesh open = makeRoundedSlab(1.0, 0.6, 0.1, 16);
+  const TriangleMesh closed = makeRoundedSlab(1.0, 0.6, 0.1, 16);
+  TriangleMesh open = closed;
   open.triangles.pop_back();
   ASSERT_TRUE(io::writeMesh(dir + "/open.off", open).ok());
-  std::ofstream(dir + "/open.json") << R"({"name": "open", "bodies": [{"mesh": "open.off",
-    "position": [0, 0, 0.2]}]})";
-  Result<SceneSpec> spec = findScene(dir + "/open.json");
-  ASSERT_TRUE(spec.ok()) << spec.error();
+  ASSERT_TRUE(io::writeMesh(dir + "/closed.off", closed).ok());
+  for (const char* name : {"open", "closed"}) {
+    std::ofstream(dir + "/" + name + ".json")
+        << "{\"name\": \"" << name << "\", \"bodies\": [{\"mesh\": \"" << name
+        << ".off\", \"position\": [0, 0, 0.3]}]}";
+  }
   SceneOptions off;
   off.cacheDir = "";
-  const Result<Scene> scene = realizeScene(*spec, off);
-  ASSERT_FALSE(scene.ok());
-  EXPECT_NE(scene.error().find("open.off: body mass needs a closed manifold mesh (3 boundary edges"),
-            std::string::npos)
-      << scene.error();
-  EXPECT_EQ(scene.error().find('\n'), std::string::npos);
+  double mass[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    Result<SceneSpec> spec = findScene(dir + (k == 0 ? "/open.json" : "/closed.json"));
+    ASSERT_TRUE(spec.ok()) << spec.error();
+    const Result<Scene> scene = realizeScene(*spec, off);
+    ASSERT_TRUE(scene.ok()) << scene.error();
+    Result<std::unique_ptr<sim::World>> world = buildWorld(*scene, {}, false);
+    ASSERT_TRUE(world.ok()) << world.error();
+    mass[k] = (*world)->mass(0);
+    (*world)->step(480);  // 2 s at the default 240 Hz: lands from 0.3 m and settles
+    EXPECT_GT((*world)->centerOfMass(0).z(), 0.0);
+    EXPECT_LT((*world)->centerOfMass(0).z(), 0.3);
+  }
+  ASSERT_GT(mass[1], 0.0);
+  // Voxels at grid 128 along the 1 m side against the exact volume: within a few percent.
+  EXPECT_NEAR(mass[0] / mass[1], 1.0, 0.05);
 }
 
 // An RSS is stored by its corners (origin, origin + edge0, origin + edge1), so its edges come

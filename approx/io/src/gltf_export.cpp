@@ -28,6 +28,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "ssv/approx/solid_mass.h"
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/geometry/ssv_mesh.h"
@@ -218,7 +219,7 @@ Value numbers(const Vec3& v) { return Value(Value::Array{num(v.x()), num(v.y()),
 Result<Value> motionOf(const GltfBody& body, double mass, const Mat3& up, double scale) {
   Value::Object motion;
   if (body.density > 0 && body.mesh && body.mesh->numTriangles() > 0) {
-    const MassProperties mp = meshMassProperties(*body.mesh);
+    const MassProperties mp = approx::solidMassProperties(*body.mesh, body.ssvs).mass;
     if (!(mp.volume > 0)) {
       return Result<Value>::failure("body '" + body.name + "': mesh volume is " + std::to_string(mp.volume) +
                                     " (mesh is open or inward-facing)");

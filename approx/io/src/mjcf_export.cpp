@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "ssv/approx/solid_mass.h"
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/io/atomic_file.h"
 #include "ssv/io/mesh_io.h"
@@ -121,7 +122,7 @@ Result<std::string> mjcfInertialXml(const MjcfBody& b, const std::string& name) 
   if (!b.mesh || b.mesh->numTriangles() == 0) {
     return Result<std::string>::failure("body '" + name + "' has no mesh for its mass");
   }
-  const MassProperties mp = meshMassProperties(*b.mesh);
+  const MassProperties mp = approx::solidMassProperties(*b.mesh, b.ssvs).mass;
   if (!(mp.volume > 0) || !mp.inertia.allFinite() || !mp.centroid.allFinite()) {
     return Result<std::string>::failure("body '" + name + "': mesh volume is " + xmlNum(mp.volume) +
                                         " (mesh is open or inward-facing)");

@@ -12,6 +12,7 @@
 #include "ssv/approx/fit.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/segmentation.h"
+#include "ssv/approx/sheets.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
 
@@ -35,7 +36,7 @@ const char* methodName(RegionMethod m);
 /// Version of the pipeline's output: bump whenever a change to segmentation, fitting or their
 /// defaults changes the SSVs approximate() returns for the same input. Caches of results (e.g.
 /// ssv::scenes' .cache/ssv) include it in their key, so a bump invalidates them.
-inline constexpr int kApproximationVersion = 14;
+inline constexpr int kApproximationVersion = 15;
 
 struct ApproximateOptions {
   RegionMethod method = RegionMethod::kAuto;  ///< default: the paper's method, or on machined
@@ -51,6 +52,12 @@ struct ApproximateOptions {
   FitOptions fit;
   ErrorOptions error;
   AutoMethodOptions autoMethod;  ///< kAuto and kSlabs
+  /// Cover sheets (sheets.h; default on): the triangles with no solid of the minimum thickness
+  /// on either side get thin SSVs (fitSheets) after the method's SSVs for the other triangles;
+  /// a mesh whose other triangles have no area, or give the method no regions, is all sheets.
+  /// Closed, consistently oriented meshes have none.
+  bool coverSheets = true;
+  SheetOptions sheets;    ///< minimum thickness and sheet budget
   bool progress = false;  ///< print stage progress on stderr
   /// Called between stages (and between the medial segmentation's stages) with the stage's
   /// name and the fraction of the run done, in [0, 1]; returning false cancels the run
@@ -73,9 +80,10 @@ struct ApproximateResult {
   double seconds = 0.0;  ///< wall time of the whole call (not deterministic; not for files)
 };
 
-/// Runs the pipeline on a prepared (closed, oriented) mesh. Fails (one line) on an empty mesh,
-/// a label count that differs from the triangle count, a negative label, clusters < 1, or a
-/// method that is not available.
+/// Runs the pipeline on a mesh (any triangle soup; sheets as ApproximateOptions::coverSheets
+/// says). The decomposition gets "+sheets" (or is "sheets") when sheet SSVs were added. Fails (one
+/// line) on an empty mesh, a label count that differs from the triangle count, a negative label,
+/// clusters < 1, or a method that is not available.
 Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options);
 
 /// Connected components through shared edges: label per triangle, labels 0..n−1 ordered by

@@ -5,6 +5,7 @@
 /// engine's diagonal local inertia is exact (Bullet would otherwise use the AABB box
 /// approximation of calculateLocalInertia).
 
+#include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/triangle_mesh.h"
 #include "ssv/geometry/types.h"
@@ -26,5 +27,9 @@ struct BodyMass {
 /// axes are kept; otherwise the eigenvectors (ascending eigenvalues, right-handed). Fails with a
 /// one-line message for an empty or inward/open mesh (volume ≤ 0) or density ≤ 0.
 Result<BodyMass> computeBodyMass(const TriangleMesh& mesh, double density);
+
+/// The same from given unit-density mass properties (mesh frame; e.g. of an open mesh's
+/// winding-number solid): fails for volume ≤ 0, non-finite values or density ≤ 0.
+Result<BodyMass> computeBodyMass(const MassProperties& unitDensity, double density);
 
 }  // namespace ssv::sim

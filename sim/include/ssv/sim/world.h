@@ -9,10 +9,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/manifold.h"
+#include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/result.h"
 #include "ssv/geometry/ssv.h"
 #include "ssv/geometry/triangle_mesh.h"
@@ -90,6 +92,9 @@ struct BodyDesc {
   /// ssv::scenes' on-disk cache of decomposeConvexHulls with WorldOptions::hull); null → addBody
   /// decomposes the mesh itself. Ignored by the other modes.
   std::shared_ptr<const ConvexHullSet> hulls;
+  /// Unit-density mass properties in mesh coordinates to use instead of `mesh`'s closed-surface
+  /// ones (e.g. the winding-number solid of an open mesh); empty: from `mesh`.
+  std::optional<MassProperties> unitMass;
 };
 
 class World {

@@ -35,9 +35,10 @@ struct GltfBody {
   std::string name;
   const TriangleMesh* mesh = nullptr;
   std::vector<SSV> ssvs;
-  /// kg/m³; > 0 (and a closed mesh): the motion gets mass, centerOfMass, inertiaDiagonal and
-  /// inertiaOrientation of the mesh (ssv::meshMassProperties, principalInertia: the same as
-  /// ssv simulate's bodies), in the node's (glTF, scaled) frame.
+  /// kg/m³; > 0: the motion gets mass, centerOfMass, inertiaDiagonal and inertiaOrientation of
+  /// the mesh's solid (approx::solidMassProperties: the closed surface, or the winding-number
+  /// solid of an open mesh; principalInertia: the same as ssv simulate's bodies), in the node's
+  /// (glTF, scaled) frame.
   double density = 0.0;
 };
 

@@ -27,10 +27,10 @@ inline constexpr int kMjcfMaxStlTriangles = 200000;
 /// One body of an MJCF model.
 struct MjcfBody {
   std::string name;                     ///< body name ("" → "body<i>"; repeats get "_<i>")
-  const TriangleMesh* mesh = nullptr;   ///< closed render mesh in body (mesh) coordinates
+  const TriangleMesh* mesh = nullptr;   ///< render mesh in body (mesh) coordinates
   std::vector<SSV> ssvs;                ///< colliders in body (mesh) coordinates
   Transform pose;                       ///< worldFromMesh (body pos / quat)
-  double density = 1000.0;              ///< kg/m³; mass and inertia from the mesh
+  double density = 1000.0;  ///< kg/m³; mass and inertia of the mesh's solid (solid_mass.h)
 };
 
 /// A static box (a wall): half extents (m) and world pose.
