@@ -87,12 +87,10 @@ SolidMass solidMassProperties(const TriangleMesh& mesh, const std::vector<SSV>& 
                               int gridCells) {
   SolidMass out;
   if (mesh.triangles.empty()) return out;
-  if (isClosedConsistent(mesh)) {
+  if (isClosedConsistent(mesh)) {  // signed: an inward-facing mesh keeps its negative volume
     out.mass = meshMassProperties(mesh);
-    if (out.mass.volume > 0.0) {
-      out.source = SolidSource::kClosedSurface;
-      return out;
-    }
+    out.source = SolidSource::kClosedSurface;
+    return out;
   }
   const VoxelGrid solid =
       voxelizeInterior(mesh, makeGridSpec(mesh.bounds(), std::max(gridCells, 1)));

@@ -3,6 +3,7 @@
 #   viewer/doc/tori50_replay.png          a frame of the tori50 replay (ssv simulate --replay, ssv view)
 #   viewer/doc/armadillo_edit_before.png  the editor on armadillo, automatic medial segmentation
 #   viewer/doc/armadillo_edit_after.png   the same after the cut in viewer/doc/armadillo_cut.edits.json
+#   viewer/doc/real_{spider,teapots,suzanne_248}.png  three assimp-testmodels assets under their SSVs
 #   benchmarks/results/vm_ms_per_step.png, vm_over_time.png (and vm.md, vm.json)
 #                                         the scene benchmarks and runs (benchmarks/scripts/bench_report.py)
 # Usage: docs/scripts/render_pictures.sh [path/to/build]   (default build)
@@ -43,6 +44,17 @@ shot edit data/meshes/armadillo.off --screenshot "$out/armadillo_edit_before.png
   --size 1120x480 --camera "$cam"
 shot edit data/meshes/armadillo.off --edits viewer/doc/armadillo_cut.edits.json \
   --screenshot "$out/armadillo_edit_after.png" --size 1120x480 --camera "$cam"
+# Three real assets of Debian's assimp-testmodels under their SSVs (default options), each
+# approximated from a copy in the work folder (the viewer opens only the .ssv.json's own folder).
+echo "[render_pictures] real assets: spider.obj, teapots.DAE, Suzanne_248.blend" >&2
+for m in OBJ/spider.obj Collada/teapots.DAE BLEND/Suzanne_248.blend; do
+  f="$(basename "$m")"
+  n="$(echo "${f%.*}" | tr 'A-Z' 'a-z')"
+  cp "/usr/share/assimp/models/$m" "$work/$f"
+  (cd "$work" && "$ssv" approximate "$f" -o "$n.ssv.json" --quiet && \
+    xvfb-run -a -s "-screen 0 1000x700x24" "$ssv" view "$n.ssv.json" \
+      --screenshot "$out/real_$n.png" --size 640x400)
+done
 ls -l "$out"/*.png >&2
 
 if [ "${SSV_PICTURES_SKIP_BENCH:-0}" != 1 ]; then

@@ -27,10 +27,12 @@ cat "$OUT/approximations.md"
 # triangles, in centimetres), approximated, pictured under its SSVs and dropped as a scene.
 DUCK=/usr/share/assimp/models/Collada/duck.dae
 echo "demo: a real game asset: $DUCK (approximation, picture, drop scene)" >&2
-"$SSV" approximate "$DUCK" --scale 0.01 -o "$OUT/duck.ssv.json" --gltf "$OUT/duck.glb" --quiet
-xvfb-run -a -s "-screen 0 1000x700x24" "$SSV" view "$OUT/duck.ssv.json" \
-  --screenshot "$OUT/duck.png" --size 800x560
+# From a copy in OUT: the viewer and scenes open meshes in the .ssv.json's / scene's folder only.
 cp "$DUCK" "$OUT/duck.dae"
+SSV_ABS="$(realpath "$SSV")"
+(cd "$OUT" && "$SSV_ABS" approximate duck.dae --scale 0.01 -o duck.ssv.json --gltf duck.glb --quiet &&
+  xvfb-run -a -s "-screen 0 1000x700x24" "$SSV_ABS" view duck.ssv.json --screenshot duck.png \
+    --size 800x560)
 cat > "$OUT/duck_drop.json" <<'JSON'
 {"name": "duck_drop", "bodies": [
   {"name": "duck0", "mesh": "duck.dae", "size": 0.5, "position": [0, 0, 0.4], "max_ssvs": 12},

@@ -47,8 +47,8 @@ TEST_F(RealAssets, EachImportedFormatFamilyIsApproximatedWithinThreePercent) {
 
 // --per-node: one file per node holding triangles, named after it, in the file's coordinates.
 TEST_F(RealAssets, PerNodeWritesOneApproximationPerNode) {
-  const CmdResult r =
-      run((kModels / "FBX/spider.fbx").string() + " --per-node -o " + path("nodes") + " --json -q");
+  const CmdResult r = run((kModels / "FBX/spider.fbx").string() + " --per-node -o " +
+                          path("nodes") + " --json -q --method components --samples 200");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::vector<std::string> written = files("nodes");
   ASSERT_GE(written.size(), 2u);
@@ -65,8 +65,8 @@ TEST_F(RealAssets, PerNodeWritesOneApproximationPerNode) {
     const nlohmann::json doc = nlohmann::json::parse(slurp(dir_ / "nodes" / f));
     triangles += doc["source"]["triangles"].get<int>();
   }
-  const CmdResult whole =
-      run((kModels / "FBX/spider.fbx").string() + " -o " + path("w.ssv.json") + " --json -q");
+  const CmdResult whole = run((kModels / "FBX/spider.fbx").string() + " -o " + path("w.ssv.json") +
+                              " --json -q --method components --samples 200");
   ASSERT_EQ(whole.code, 0) << whole.err;
   EXPECT_EQ(triangles, nlohmann::json::parse(whole.out)["triangles"].get<int>());
   // Other outputs are refused with --per-node.

@@ -13,7 +13,7 @@ namespace ssv::approx {
 
 /// Where solidMassProperties took the solid from.
 enum class SolidSource {
-  kClosedSurface,  ///< a closed, consistently oriented mesh: its surface (exact)
+  kClosedSurface,  ///< a closed, consistently oriented mesh: its surface (exact, signed)
   kWindingNumber,  ///< the winding-number solid (|w| ≥ ½) on a voxel grid
   kSsvUnion,       ///< the union of the SSVs on a voxel grid (the soup bounds no volume)
   kNone,           ///< neither has volume: volume 0
@@ -25,7 +25,8 @@ struct SolidMass {
 };
 
 /// Mass properties at unit density of the solid of `mesh`: meshMassProperties for a closed,
-/// outward-oriented mesh (isClosedConsistent with positive volume); otherwise the cells of a
+/// consistently oriented mesh (isClosedConsistent; signed, so an inward-facing one has negative
+/// volume, which callers refuse); otherwise the cells of a
 /// grid with `gridCells` cells along the longest side of the mesh's box that lie in the
 /// winding-number solid (voxelizeInterior), each a cube of the cell's size; when none does (a
 /// sheet), the cells inside the union of `ssvs` (on a grid over their box). Deterministic.
