@@ -2,7 +2,6 @@
 // readMesh → prepareMesh (counts open / non-manifold defects, one warning line) → approximate →
 // writeApproximation (atomic) and optional writeGltf. Prints a one-line summary (or --json stats)
 // on stdout.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -91,6 +90,7 @@ struct ApproximateRequest {
   int jobs = 0, threads = 0;
   bool methodGiven = false;  ///< --method on the command line (set after parsing)
   double scale = 1.0;        ///< --scale: factor on the file's coordinates
+  bool noRefine = false;     ///< --no-refine
 };
 
 /// Inputs, outputs and the region method's options, in the order --help lists them.
@@ -163,6 +163,14 @@ void addFitErrorAndRunOptions(CLI::App& app, ApproximateRequest& r) {
       ->check(CLI::Range(0, 1024));
 }
 
+/// The joint refinement and the enclosure (joint_refinement.h).
+void addRefineOptions(CLI::App& app, ApproximateRequest& r) {
+  app.add_flag("--no-refine", r.noRefine,
+               "skip the joint refinement of all SSVs against the union error and volume");
+  app.add_flag("--enclose", r.opt.enclose,
+               "grow the SSVs until their union covers every point of the mesh surface");
+}
+
 /// Refuses unwritable outputs before any work (and so never writes one file of several):
 /// kExitFailure with a one-line message, or −1 when every output can be written.
 int checkOutputsWritable(const ApproximateRequest& r) {
@@ -207,6 +215,7 @@ int resolveMethodOptions(ApproximateRequest& r) {
                : r.method == "slabs"  ? approx::RegionMethod::kSlabs
                                       : approx::RegionMethod::kComponents;
   opt.error.computeIoU = r.iou;
+  opt.refine.enabled = !r.noRefine;
   approx::SegmentationLevel lv = approx::SegmentationLevel::kBalanced;
   approx::parseSegmentationLevel(r.level, &lv);  // validated by IsMember above
   opt.medial = approx::medialPreset(lv);
@@ -234,7 +243,8 @@ std::optional<LoadedMesh> loadMesh(const ApproximateRequest& r, const Progress& 
     std::fprintf(stderr, "%s\n", mesh.error().c_str());
     return std::nullopt;
   }
-  if (mesh->prepared.defects.any()) {  // one line per asset, even with --quiet: the input is not clean
+  if (mesh->prepared.defects
+          .any()) {  // one line per asset, even with --quiet: the input is not clean
     std::fprintf(stderr, "%s: warning: defects: %s\n", r.meshPath.c_str(),
                  io::describeDefects(mesh->prepared.defects).c_str());
   }
@@ -426,6 +436,7 @@ int runApproximate(int argc, char** argv) {
   ApproximateRequest r;
   addInputAndMethodOptions(app, r);
   addFitErrorAndRunOptions(app, r);
+  addRefineOptions(app, r);
   if (const int rc = parseCommandLine(app, argc, argv); rc >= 0) return rc;
   if (std::filesystem::is_directory(r.meshPath)) return runBatch(app, r);
   if (r.jobs > 0) {

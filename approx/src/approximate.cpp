@@ -10,17 +10,24 @@
 #include <string>
 
 #include "ssv/approx/parallel.h"
+#include "ssv/approx/union_score.h"
 
 namespace ssv::approx {
 
 const char* methodName(RegionMethod m) {
   switch (m) {
-    case RegionMethod::kComponents: return "components";
-    case RegionMethod::kGiven: return "given";
-    case RegionMethod::kMedial: return "medial";
-    case RegionMethod::kKMeans: return "kmeans";
-    case RegionMethod::kAuto: return "auto";
-    case RegionMethod::kSlabs: return "slabs";
+    case RegionMethod::kComponents:
+      return "components";
+    case RegionMethod::kGiven:
+      return "given";
+    case RegionMethod::kMedial:
+      return "medial";
+    case RegionMethod::kKMeans:
+      return "kmeans";
+    case RegionMethod::kAuto:
+      return "auto";
+    case RegionMethod::kSlabs:
+      return "slabs";
   }
   return "?";
 }
@@ -235,6 +242,38 @@ void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options,
   res->medialAxis.reset();  // its labels are the medial regions'
 }
 
+/// Stage 4: the joint refinement (kept when it lowers the union score) and, with `enclose`, the
+/// enclosure; the fits' SSVs follow.
+void refineAndEnclose(const TriangleMesh& mesh, const ApproximateOptions& options,
+                      ApproximateResult* res) {
+  if (options.refine.enabled && !res->ssvs.empty()) {
+    RefineOptions ro = options.refine;
+    if (ro.threads == 0) ro.threads = options.medial.threads;
+    if (options.enclose)
+      ro.uncoveredWeight = std::max(ro.uncoveredWeight, options.encloseUncoveredWeight);
+    RefineResult refined = refineJointly(mesh, res->ssvs, ro);
+    bool keep = refined.iterations > 0;
+    if (keep && !options.enclose) {
+      const UnionScorer scorer(mesh);
+      keep = scorer.score(refined.ssvs).score < scorer.score(res->ssvs).score;
+    }
+    if (keep) {
+      res->ssvs = std::move(refined.ssvs);
+      res->refined = true;
+      res->refineSteps = refined.iterations;
+    }
+  }
+  if (options.enclose && !res->ssvs.empty()) {
+    EncloseResult e = encloseMesh(mesh, res->ssvs, options.enclosure);
+    res->ssvs = std::move(e.ssvs);
+    res->enclosed = true;
+    res->enclosureGrown = e.grown;
+    res->enclosureWorst = e.worstUncovered;
+  }
+  if (res->fits.size() == res->ssvs.size())
+    for (std::size_t j = 0; j < res->ssvs.size(); ++j) res->fits[j].ssv = res->ssvs[j];
+}
+
 }  // namespace
 
 Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
@@ -277,6 +316,13 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
     log("scoring slab stacks");
     if (!keepGoing("machined candidates", 0.7)) return cancelled();
     runAutoStage(mesh, options, &res);
+  }
+  if (options.refine.enabled || options.enclose) {
+    if (!keepGoing("refinement", 0.8)) return cancelled();
+    log("joint refinement of %d SSVs%s", int(res.ssvs.size()),
+        options.enclose ? ", enclosure" : "");
+    refineAndEnclose(mesh, options, &res);
+    log("refinement %s (%d steps)", res.refined ? "kept" : "not kept", res.refineSteps);
   }
   log("error (%d samples per SSV)", options.error.samplesPerSSV);
   if (!keepGoing("error", 0.85)) return cancelled();

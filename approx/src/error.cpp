@@ -95,6 +95,7 @@ struct SampleSide {
   double unionSum = 0.0;   ///< Σ weight · distance to the mesh over the union samples on ∂U
   double unionWeight = 0.0;  ///< Σ weight over the same samples (the area of ∂U they stand for)
   std::size_t unionCount = 0;
+  double unionMax = 0.0;  ///< max distance to the mesh over the same samples
 };
 
 /// The inputs shared by every SSV's samples.
@@ -141,15 +142,18 @@ void sampleEpsilon2(const SampleContext& c, std::size_t j, int count, std::uint6
 void sampleUnion(const SampleContext& c, std::size_t j, int count, std::uint64_t seed,
                  double weight, SampleSide& out) {
   int hint = -1;
-  double sum = 0.0;
+  double sum = 0.0, farthest = 0.0;
   std::size_t n = 0;
   for (const SurfaceSample& sample : sampleSurfaceWithNormals(c.ssvs[j], count, seed)) {
     if (!onUnionSurface(c.ssvs, c.boxes, j, sample.point, sample.normal, c.tol)) continue;
     const ClosestHit hit = c.bvh->closest(sample.point, hint);
     hint = hit.triangle;
-    sum += std::sqrt(hit.distanceSquared);
+    const double d = std::sqrt(hit.distanceSquared);
+    sum += d;
+    farthest = std::max(farthest, d);
     ++n;
   }
+  out.unionMax = farthest;
   out.unionSum = weight * sum;
   out.unionWeight = weight * static_cast<double>(n);
   out.unionCount = n;
@@ -203,6 +207,7 @@ SampleSide sampleSide(const SampleContext& c) {
     out.unionSum += of[j].unionSum;
     out.unionWeight += of[j].unionWeight;
     out.unionCount += of[j].unionCount;
+    out.unionMax = std::max(out.unionMax, of[j].unionMax);
   }
   out.epsilon2 = n2 > 0 ? sum2 / static_cast<double>(n2) : 0.0;
   return out;
@@ -284,12 +289,17 @@ ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>
       u.ssvToMesh = samples.unionWeight > 0.0 ? samples.unionSum / samples.unionWeight : 0.0;
       u.samples = static_cast<std::int64_t>(samples.unionCount);
       u.exposedArea = samples.unionWeight;
+      u.ssvToMeshMax = samples.unionMax;
       u.epsilon = 0.5 * (u.meshToSsv + u.ssvToMesh);
       u.hausdorff = hausdorff;
       err.unionError = u;
     }
   }
-  if (options.computeIoU) err.iou = volumeIoU(mesh, ssvs, std::max(1, options.iouGrid));
+  if (options.computeIoU) {
+    const VolumeOverlap v = volumeOverlap(mesh, ssvs, std::max(1, options.iouGrid));
+    err.iou = v.iou;
+    err.outsideFraction = v.outsideFraction;
+  }
   return err;
 }
 

@@ -66,8 +66,7 @@ std::vector<Q2> snapYZ(const TriangleMesh& mesh, const GridSpec& grid) {
 // YZ projection does not contain p (symbolically perturbed), else the sign os of its
 // projected orientation, with *x the ray's crossing (x coordinate in mesh units). Entering
 // through a face with n_x < 0 (os < 0) raises the winding number by one.
-int rayCrossing(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const Q2& p,
-                double* x) {
+int rayCrossing(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const Q2& p, double* x) {
   const auto& tri = mesh.triangles[std::size_t(t)];
   const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
   const i128 orient = edgeFunction(a, b, c);
@@ -304,9 +303,13 @@ std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
 }
 
 double volumeIoU(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells) {
+  return volumeOverlap(mesh, ssvs, gridCells).iou;
+}
+
+VolumeOverlap volumeOverlap(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells) {
   Aabb box = mesh.bounds();
   for (const SSV& s : ssvs) box.extend(ssvBounds(s));
-  if (box.empty()) return 0.0;
+  if (box.empty()) return {};
   const GridSpec g = makeGridSpec(box, std::max(1, gridCells), 1);
   VoxelGrid vox = voxelizeInterior(mesh, g);
   std::vector<std::uint8_t> covered(vox.inside.size(), 0);
@@ -329,12 +332,16 @@ double volumeIoU(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gri
           if (signedDistance(s, g.center(i, j, k)) <= 0.0) covered[c] = 1;
         }
   }
-  std::int64_t inter = 0, uni = 0;
+  std::int64_t inter = 0, uni = 0, ssvCells = 0;
   for (std::size_t c = 0; c < covered.size(); ++c) {
     inter += (covered[c] & vox.inside[c]);
     uni += (covered[c] | vox.inside[c]);
+    ssvCells += covered[c];
   }
-  return uni == 0 ? 0.0 : double(inter) / double(uni);
+  VolumeOverlap v;
+  v.iou = uni == 0 ? 0.0 : double(inter) / double(uni);
+  v.outsideFraction = ssvCells == 0 ? 0.0 : double(ssvCells - inter) / double(ssvCells);
+  return v;
 }
 
 }  // namespace ssv::approx

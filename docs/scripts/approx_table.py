@@ -15,12 +15,13 @@ without it every *.off in --meshes is tried. Python 3 standard library only.
 Hausdorff/diag and the paper's eps/diag of each, and a median row. --set cad is the 13 CGAL
 machined parts of issue 21, --set organic the eight organic meshes it must not regress.
 
---compare-errors [--set ...] [--before OLD/cli/ssv]: per mesh the default method's SSVs, its
+--compare-errors [--set ...] [--before OLD/cli/ssv] [--before-args '--no-refine']: per mesh the
+default method's SSVs, its
 union eps/diag (area-uniform over the union's surface), the samples that mean is over, the paper's
 eps/diag (eq. 2), IoU and Hausdorff/diag, side by side, and a median row; with --before, an older
-build's union eps/diag and IoU on the same mesh as well (that build's own reading). --set
-holdout-organic / holdout-cad are closed CGAL meshes no issue names (for checks outside the
-tuned sets).
+build's (or, with --before-args, the same build's with those options) union eps/diag, paper
+eps/diag, IoU and Hausdorff/diag on the same mesh as well. --set holdout-organic / holdout-cad /
+holdout-machined are CGAL meshes no issue names (for checks outside the tuned sets).
 
 --compare-kmeans (like the paper's Fig. 11): runs the medial method, then the k-means baseline
 (`--method kmeans --clusters <medial SSV count>`) on each mesh, both with --iou, and prints one
@@ -124,6 +125,8 @@ SETS = {
     "holdout-organic": ["bear", "blobby", "cactus", "retinal", "triceratops", "bull", "camel",
                         "cow", "elk"],
     "holdout-cad": ["anchor_dense", "pinion_small"],
+    "holdout-machined": ["anchor_dense", "pinion_small", "joint", "itemb", "part", "dragknob",
+                         "pipe", "u", "cross", "oblong", "blade"],
 }
 UNION_METHODS = (("auto", []), ("medial", ["--method", "medial"]), ("kmeans", None),
                  ("components", ["--method", "components"]))
@@ -191,8 +194,14 @@ def compare_errors(args, extra, out_dir):
     if "--iou" not in extra:
         extra = extra + ["--iou"]
     names = args.files or [n + ".off" for n in SETS[args.set]]
-    before = ["before union ε/diag", "before IoU"] if args.before else []
+    if args.before_args is not None and not args.before:
+        args.before = args.ssv
+    before = (["before union ε/diag", "before paper ε/diag", "before IoU", "before Hausdorff/diag"]
+              if args.before else [])
     cols = ["SSVs", "union ε/diag", "union samples", "paper ε/diag", "IoU", "Hausdorff/diag"]
+    enclose = "--enclose" in extra
+    if enclose:
+        cols += ["outside volume", "sticks out/diag", "uncovered/diag"]
     print("| mesh | " + " | ".join(cols + before) + " | kept |")
     print("|---|" + "---:|" * (len(cols) + len(before)) + "---|")
     failures, rows = 0, []
@@ -203,16 +212,22 @@ def compare_errors(args, extra, out_dir):
         old = None
         if j is not None and args.before:
             old_args = argparse.Namespace(**dict(vars(args), ssv=args.before))
-            old, err = run(old_args, path, os.path.join(out_dir, stem + ".before.ssv.json"), [],
-                           extra)
+            old, err = run(old_args, path, os.path.join(out_dir, stem + ".before.ssv.json"),
+                           (args.before_args or "").split(), extra)
         if j is None or (args.before and old is None):
             print("| %s | FAILED: %s |" % (stem, err))
             failures += 1
             continue
         rows.append((j, old))
-        old_cells = (" | %.3f %% | %.3f" % (100.0 * old["union_epsilon_over_diag"], old["iou"])
-                     if old else "")
-        print("| %s | %s%s | %s |" % (stem, error_cells(j), old_cells, j.get("decomposition", "?")))
+        old_cells = (" | %.3f %% | %.3f %% | %.3f | %.1f %%" % (
+            100.0 * old["union_epsilon_over_diag"], 100.0 * old["epsilon_over_diag"], old["iou"],
+            100.0 * old["union_hausdorff_over_diag"]) if old else "")
+        out_cells = (" | %.3f | %.2f %% | %.1e" % (
+            j.get("outside_volume_fraction", float("nan")),
+            100.0 * j["union_ssv_to_mesh_max_over_diag"],
+            j.get("enclosure_uncovered_over_diag", float("nan"))) if enclose else "")
+        print("| %s | %s%s%s | %s |" % (stem, error_cells(j), out_cells, old_cells,
+                                       j.get("decomposition", "?")))
         sys.stdout.flush()
     if rows:
         js = [r[0] for r in rows]
@@ -221,11 +236,18 @@ def compare_errors(args, extra, out_dir):
             median([j.get("union_samples", 0) for j in js]),
             100.0 * median([j["epsilon_over_diag"] for j in js]), median([j["iou"] for j in js]),
             100.0 * median([j["union_hausdorff_over_diag"] for j in js]))
+        if enclose:
+            cells += " | %.3f | %.2f %% | max %.1e" % (
+                median([j.get("outside_volume_fraction", float("nan")) for j in js]),
+                100.0 * median([j["union_ssv_to_mesh_max_over_diag"] for j in js]),
+                max([j.get("enclosure_uncovered_over_diag", float("nan")) for j in js]))
         if args.before:
             olds = [r[1] for r in rows]
-            cells += " | %.3f %% | %.3f" % (
+            cells += " | %.3f %% | %.3f %% | %.3f | %.1f %%" % (
                 100.0 * median([o["union_epsilon_over_diag"] for o in olds]),
-                median([o["iou"] for o in olds]))
+                100.0 * median([o["epsilon_over_diag"] for o in olds]),
+                median([o["iou"] for o in olds]),
+                100.0 * median([o["union_hausdorff_over_diag"] for o in olds]))
         print("| **median** | %s | |" % cells)
     return 1 if failures else 0
 
@@ -246,6 +268,9 @@ def main():
                     help="the default method's union eps, the paper's eps and IoU side by side")
     ap.add_argument("--before", default=None,
                     help="with --compare-errors: an older ssv build to compare with")
+    ap.add_argument("--before-args", default=None,
+                    help="with --compare-errors: options of the 'before' run (e.g. '--no-refine'; "
+                         "the same build unless --before is given)")
     ap.add_argument("--set", choices=sorted(SETS), default="cad",
                     help="meshes of --compare-union / --compare-errors when none are given (default cad)")
     ap.add_argument("--out-dir", default=None, help="keep the .ssv.json files here")

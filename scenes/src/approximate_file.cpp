@@ -99,8 +99,7 @@ Result<MeshInput> prepareMeshInput(TriangleMesh input, const std::string& path,
 }
 
 Result<MeshInput> readMeshInput(const std::string& path, const io::PrepareMeshOptions& options,
-                                const std::function<void(const std::string&)>& say,
-                                double scale) {
+                                const std::function<void(const std::string&)>& say, double scale) {
   say("reading " + path);
   Result<io::ImportedMesh> read = io::readMeshWithSource(path);
   if (!read.ok()) return Result<MeshInput>::failure(read.error());
@@ -158,6 +157,14 @@ io::ApproximationFile approximationFile(const MeshInput& mesh,
   st["epsilon2_over_diag"] = result.error.epsilon2 / diag;
   st["hausdorff_over_diag"] = result.error.hausdorff / diag;
   if (result.error.iou) st["iou"] = *result.error.iou;
+  if (result.error.outsideFraction) st["outside_volume_fraction"] = *result.error.outsideFraction;
+  st["refined"] = result.refined;
+  st["refine_steps"] = result.refineSteps;
+  if (result.enclosed) {
+    st["enclosed"] = true;
+    st["enclosure_grown"] = result.enclosureGrown;
+    st["enclosure_uncovered_over_diag"] = result.enclosureWorst / diag;
+  }
   if (const auto& u = result.error.unionError) {
     st["union_epsilon"] = u->epsilon;
     st["union_epsilon_over_diag"] = u->epsilon / diag;
@@ -165,6 +172,7 @@ io::ApproximationFile approximationFile(const MeshInput& mesh,
     st["union_ssv_to_mesh_over_diag"] = u->ssvToMesh / diag;
     st["union_hausdorff_over_diag"] = u->hausdorff / diag;
     st["union_samples"] = u->samples;
+    st["union_ssv_to_mesh_max_over_diag"] = u->ssvToMeshMax / diag;
   }
   st["samples_per_ssv"] = options.error.samplesPerSSV;
   st["similarity_ratio"] = options.fit.similarityRatio;

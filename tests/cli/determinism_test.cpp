@@ -43,9 +43,9 @@ struct Expected {
 };
 // The `.ssv.json` hashes of the current pipeline (kApproximationVersion); a change that moves
 // one updates it here and says why in its commit message.
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "56771c695bc9b72e"},
-                                         {"anchor", "6ddaceefb68f23c9"},
-                                         {"couplingdown", "111645cc30431ebd"}};
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "54ff81c68ef8040a"},
+                                         {"anchor", "8391bff3851f122b"},
+                                         {"couplingdown", "b480275ba05279d8"}};
 // tori50's state hash after 2,000 steps with the default world options (sleeping on: the stack
 // is asleep by then; the margin for coming hits off).
 constexpr const char* kExpectedTori50Hash = "2cfc3083d20fe2fa";

@@ -10,6 +10,7 @@
 #include "ssv/approx/auto_method.h"
 #include "ssv/approx/error.h"
 #include "ssv/approx/fit.h"
+#include "ssv/approx/joint_refinement.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/segmentation.h"
 #include "ssv/geometry/result.h"
@@ -35,7 +36,7 @@ const char* methodName(RegionMethod m);
 /// Version of the pipeline's output: bump whenever a change to segmentation, fitting or their
 /// defaults changes the SSVs approximate() returns for the same input. Caches of results (e.g.
 /// ssv::scenes' .cache/ssv) include it in their key, so a bump invalidates them.
-inline constexpr int kApproximationVersion = 14;
+inline constexpr int kApproximationVersion = 16;
 
 struct ApproximateOptions {
   RegionMethod method = RegionMethod::kAuto;  ///< default: the paper's method, or on machined
@@ -45,12 +46,21 @@ struct ApproximateOptions {
   /// givenRegions before compaction, e.g. Segmentation::medial); each region's points become
   /// the medial prior of its fit (fit.h). Points with a label outside the regions are ignored.
   std::vector<MedialPoint> givenMedial;
-  int clusters = 12;              ///< for kKMeans: number of clusters (≥ 1)
-  std::uint64_t seed = 1;         ///< for kKMeans: k-means++ seeding
+  int clusters = 12;       ///< for kKMeans: number of clusters (≥ 1)
+  std::uint64_t seed = 1;  ///< for kKMeans: k-means++ seeding
   MedialSegmentationOptions medial = medialPreset(SegmentationLevel::kBalanced);  ///< kMedial
   FitOptions fit;
   ErrorOptions error;
   AutoMethodOptions autoMethod;  ///< kAuto and kSlabs
+  /// The joint refinement after fitting (and the automatic stage), every method: its result
+  /// is kept when it lowers the union score (UnionScorer: ε_union, IoU and Hausdorff).
+  RefineOptions refine;
+  /// Grow the SSVs until their union covers every point of the mesh surface (encloseMesh),
+  /// after a refinement that leans towards covering (RefineOptions::uncoveredWeight raised to
+  /// encloseUncoveredWeight). Default off.
+  bool enclose = false;
+  double encloseUncoveredWeight = 4.0;
+  EncloseOptions enclosure;
   bool progress = false;  ///< print stage progress on stderr
   /// Called between stages (and between the medial segmentation's stages) with the stage's
   /// name and the fraction of the run done, in [0, 1]; returning false cancels the run
@@ -70,7 +80,12 @@ struct ApproximateResult {
   /// the method's name.
   std::string decomposition;
   double planarFraction = -1.0;  ///< kAuto: planarPatchFraction of the mesh (−1: not computed)
-  double seconds = 0.0;  ///< wall time of the whole call (not deterministic; not for files)
+  bool refined = false;          ///< the joint refinement's result was kept
+  int refineSteps = 0;           ///< its accepted steps (0 when not kept)
+  bool enclosed = false;         ///< encloseMesh ran (ApproximateOptions::enclose)
+  int enclosureGrown = 0;        ///< SSVs it grew
+  double enclosureWorst = 0.0;   ///< its check (EncloseResult::worstUncovered), mesh units
+  double seconds = 0.0;          ///< wall time of the whole call (not deterministic; not for files)
 };
 
 /// Runs the pipeline on a prepared (closed, oriented) mesh. Fails (one line) on an empty mesh,

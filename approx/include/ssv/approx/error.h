@@ -15,12 +15,15 @@ namespace ssv::approx {
 /// The union error: the mesh surface M against the surface ∂U of the union U of the SSVs, in
 /// mesh units. See computeError for how each term is sampled.
 struct UnionError {
-  double epsilon = 0.0;    ///< ½(meshToSsv + ssvToMesh)
-  double meshToSsv = 0.0;  ///< mean distance of the mesh vertices to ∂U
-  double ssvToMesh = 0.0;  ///< area-uniform mean distance of the points of ∂U to M
-  double hausdorff = 0.0;  ///< max of both directions (two-sided Hausdorff, sampled)
+  double epsilon = 0.0;      ///< ½(meshToSsv + ssvToMesh)
+  double meshToSsv = 0.0;    ///< mean distance of the mesh vertices to ∂U
+  double ssvToMesh = 0.0;    ///< area-uniform mean distance of the points of ∂U to M
+  double hausdorff = 0.0;    ///< max of both directions (two-sided Hausdorff, sampled)
   std::int64_t samples = 0;  ///< samples on ∂U the ssvToMesh mean is over (0: not stated)
   double exposedArea = 0.0;  ///< area of ∂U the samples stand for, mesh units² (0: not stated)
+  /// Max distance to M over the same samples of ∂U: for an enclosing fit, how far the union
+  /// sticks out of the mesh (mesh units).
+  double ssvToMeshMax = 0.0;
 };
 
 /// The error of an approximation (computeError), mesh units.
@@ -30,7 +33,9 @@ struct ApproximationError {
   double epsilon2 = 0.0;   ///< eq. (4): mean distance of SSV samples to nearest region vertex
   double hausdorff = 0.0;  ///< two-sided Hausdorff between mesh vertices/samples and SSVs
   double bboxDiagonal = 0.0;
-  std::optional<double> iou;             ///< volume IoU of the SSV union vs the mesh interior
+  std::optional<double> iou;  ///< volume IoU of the SSV union vs the mesh interior
+  /// With iou: the fraction of the union's volume outside the mesh (same grid), in [0, 1].
+  std::optional<double> outsideFraction;
   std::optional<UnionError> unionError;  ///< when ErrorOptions::computeUnion is set
 };
 
@@ -89,7 +94,8 @@ bool iouAvailable();
 ///                 (an estimate of the area of ∂U),
 ///     epsilon = ½(meshToSsv + ssvToMesh), hausdorff = the two-sided maximum (the same value as
 ///     `hausdorff`). The score the pipeline's candidate decompositions are ranked by.
-/// - iou: only when computeIoU is set: volumeIoU (voxelize.h) on an iouGrid grid.
+/// - iou, outsideFraction: only when computeIoU is set: volumeOverlap (voxelize.h) on an iouGrid
+///   grid.
 /// - bboxDiagonal: of the mesh; divide by it for the relative numbers.
 ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
                                 const std::vector<int>& triangleRegion,

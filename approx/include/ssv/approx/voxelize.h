@@ -72,6 +72,16 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points);
 
+/// The union U of some SSVs against the interior M of a mesh, by volume (cell counts).
+struct VolumeOverlap {
+  double iou = 0.0;              ///< |U ∩ M| / |U ∪ M| (0 when both are empty)
+  double outsideFraction = 0.0;  ///< |U \ M| / |U|: how much of the union sticks out (0: empty U)
+};
+
+/// volumeIoU and the outside fraction of the same grid.
+VolumeOverlap volumeOverlap(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
+                            int gridCells = 96);
+
 /// Volume intersection-over-union of the union of `ssvs` and the interior of `mesh`, measured
 /// on cell centres of a grid with `gridCells` cells along the longest axis of the bounding box
 /// of mesh and SSVs. Deterministic. Returns 0 when both are empty.

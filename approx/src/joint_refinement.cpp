@@ -1,0 +1,582 @@
+// Joint refinement of all SSVs against the union error with a volume term, and enclosing fits.
+// See joint_refinement.h.
+#include "ssv/approx/joint_refinement.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "ssv/approx/error.h"
+#include "ssv/approx/parallel.h"
+#include "ssv/approx/triangle_bvh.h"
+#include "ssv/approx/voxelize.h"
+#include "ssv/geometry/assert.h"
+#include "ssv/geometry/closest_point.h"
+#include "ssv/geometry/mass_properties.h"
+#include "ssv/geometry/random.h"
+#include "ssv/geometry/sampling.h"
+
+namespace ssv::approx {
+namespace {
+
+/// Parameters of one SSV (unused entries stay 0): point [centre 0–2, radius 3]; line [a 0–2,
+/// b 3–5, radius 6]; rectangle [centre 0–2, frame rotation 3–5 (radians, about the centre),
+/// half-extent along u 6, along v 7, radius 8].
+using JointVec = Eigen::Matrix<double, 9, 1>;
+using JointMat = Eigen::Matrix<double, 9, 9>;
+
+/// One SSV in the refinement's parameters.
+struct JointSsv {
+  SSVKind kind = SSVKind::kPoint;
+  Vec3 p0 = Vec3::Zero();           ///< point: centre; line: a; rectangle: centre
+  Vec3 p1 = Vec3::Zero();           ///< line: b
+  Mat3 frame = Mat3::Identity();    ///< rectangle: columns u ∥ edge0, v ∥ edge1, normal
+  double halfA = 0.0, halfB = 0.0;  ///< rectangle: half-extents along u and v
+  double radius = 0.0;
+};
+
+JointSsv toJoint(const SSV& s) {
+  JointSsv j;
+  j.kind = kindOf(s);
+  if (const auto* p = std::get_if<PointSSV>(&s)) {
+    j.p0 = p->center;
+    j.radius = p->radius;
+  } else if (const auto* l = std::get_if<LineSSV>(&s)) {
+    j.p0 = l->a;
+    j.p1 = l->b;
+    j.radius = l->radius;
+  } else {
+    const RectSSV& r = std::get<RectSSV>(s);
+    j.p0 = r.center();
+    j.halfA = 0.5 * r.edge0.norm();
+    j.halfB = 0.5 * r.edge1.norm();
+    const Vec3 u = j.halfA > 0.0 ? Vec3(r.edge0.normalized()) : Vec3::UnitX();
+    Vec3 v = r.edge1 - r.edge1.dot(u) * u;
+    v = v.norm() > 0.0 ? Vec3(v.normalized()) : Vec3(u.unitOrthogonal());
+    j.frame.col(0) = u;
+    j.frame.col(1) = v;
+    j.frame.col(2) = u.cross(v);
+    j.radius = r.radius;
+  }
+  return j;
+}
+
+SSV fromJoint(const JointSsv& j) {
+  switch (j.kind) {
+    case SSVKind::kPoint:
+      return PointSSV{j.p0, j.radius};
+    case SSVKind::kLine:
+      return LineSSV{j.p0, j.p1, j.radius};
+    case SSVKind::kRect:
+      break;
+  }
+  const Vec3 u = j.frame.col(0), v = j.frame.col(1);
+  return RectSSV{j.p0 - j.halfA * u - j.halfB * v, 2.0 * j.halfA * u, 2.0 * j.halfB * v, j.radius};
+}
+
+/// ∂(dir · p)/∂θ for the surface point p = c + r·m of `s`, held at its core point c (a
+/// segment's parameter, a rectangle's in-plane coordinates and clamped sides fixed) and its
+/// outward normal m.
+JointVec surfaceGradient(const JointSsv& s, const Vec3& c, const Vec3& m, const Vec3& dir) {
+  JointVec g = JointVec::Zero();
+  g.segment<3>(0) = dir;
+  if (s.kind == SSVKind::kPoint) {
+    g[3] = m.dot(dir);
+  } else if (s.kind == SSVKind::kLine) {
+    double t = 0.0;
+    closestPointOnSegment(c, s.p0, s.p1, &t);
+    g.segment<3>(0) = (1.0 - t) * dir;
+    g.segment<3>(3) = t * dir;
+    g[6] = m.dot(dir);
+  } else {
+    const Vec3 q = c - s.p0;
+    g.segment<3>(3) = (q + s.radius * m).cross(dir);
+    const double a = q.dot(s.frame.col(0)), b = q.dot(s.frame.col(1));
+    const double ua = s.frame.col(0).dot(dir), vb = s.frame.col(1).dot(dir);
+    // On a clamped side the core point moves with the half-extent; a zero extent grows
+    // towards dir.
+    if (std::abs(a) >= s.halfA * (1.0 - 1e-9))
+      g[6] = s.halfA > 0.0 ? std::copysign(ua, a) : std::abs(ua);
+    if (std::abs(b) >= s.halfB * (1.0 - 1e-9))
+      g[7] = s.halfB > 0.0 ? std::copysign(vb, b) : std::abs(vb);
+    g[8] = m.dot(dir);
+  }
+  return g;
+}
+
+/// Signed distance of x to `s` (`flat` = fromJoint(s)) and its gradient in s's parameters.
+JointVec signedDistanceGradient(const JointSsv& s, const SSV& flat, const Vec3& x, double* sd) {
+  const Vec3 c = closestPointOnCore(flat, x);
+  const Vec3 d = x - c;
+  const double len = d.norm();
+  *sd = len - s.radius;
+  Vec3 n = s.kind == SSVKind::kRect ? Vec3(s.frame.col(2)) : Vec3::UnitX();
+  if (len > 0.0) n = d / len;
+  return -surfaceGradient(s, c, n, n);
+}
+
+/// One weighted residual e (mesh units) of SSV `ssv` with its gradient.
+struct JointResidual {
+  int ssv = 0;
+  double e = 0.0;
+  double weight = 0.0;  ///< before the term's normalisation
+  JointVec gradient = JointVec::Zero();
+};
+
+/// The residuals of one term, in a fixed order, and the sum of their weights.
+struct JointTerm {
+  std::vector<JointResidual> residuals;
+  double totalWeight = 0.0;
+};
+
+/// What stays fixed over the refinement: the mesh, its BVH, the vertex subset and the volume
+/// term's cells.
+struct JointProblem {
+  const TriangleMesh& mesh;
+  TriangleBvh bvh;
+  std::vector<Vec3> vertices;      ///< strided subset of the used vertices
+  std::vector<Vec3> insideCells;   ///< grid cell centres inside the mesh
+  std::vector<Vec3> outsideCells;  ///< grid cell centres outside the mesh
+  double diagonal = 0.0;
+  const RefineOptions& options;
+};
+
+/// Concatenates per-chunk residual lists in chunk order (deterministic for any thread count).
+JointTerm gatherChunks(std::vector<std::vector<JointResidual>>& chunks) {
+  JointTerm t;
+  for (auto& c : chunks)
+    for (JointResidual& r : c) {
+      t.totalWeight += r.weight;
+      t.residuals.push_back(std::move(r));
+    }
+  return t;
+}
+
+/// Index of the SSV with the smallest signed distance at x (ties: the lower index).
+int activeSsv(const std::vector<SSV>& flat, const Vec3& x, double* best) {
+  int k = 0;
+  *best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < flat.size(); ++j) {
+    const double sd = signedDistance(flat[j], x);
+    if (sd < *best) {
+      *best = sd;
+      k = int(j);
+    }
+  }
+  return k;
+}
+
+/// Mesh → union: min_j sd_j(x) per vertex of the subset, the active SSV's gradient.
+JointTerm meshTerm(const JointProblem& p, const std::vector<JointSsv>& js,
+                   const std::vector<SSV>& flat) {
+  constexpr int kChunk = 512;
+  const int n = int(p.vertices.size());
+  std::vector<std::vector<JointResidual>> chunks(std::size_t((n + kChunk - 1) / kChunk));
+  parallelRanges(n, kChunk, p.options.threads, [&](int c, int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const Vec3& x = p.vertices[std::size_t(i)];
+      double best = 0.0;
+      const int k = activeSsv(flat, x, &best);
+      JointResidual r;
+      r.ssv = k;
+      r.gradient = signedDistanceGradient(js[std::size_t(k)], flat[std::size_t(k)], x, &r.e);
+      r.weight = r.e > 0.0 ? p.options.uncoveredWeight : 1.0;
+      chunks[std::size_t(c)].push_back(r);
+    }
+  });
+  return gatherChunks(chunks);
+}
+
+/// The smallest gap g ∈ (0, reach) from p (outward normal n, on SSV j) to another SSV whose
+/// outward normal there opposes n (a face across a sliver), with that SSV's outward direction;
+/// reach when there is none.
+double sliverGap(const std::vector<SSV>& flat, const std::vector<Aabb>& boxes, std::size_t j,
+                 const Vec3& p, const Vec3& n, double reach, Vec3* away) {
+  double best = reach;
+  for (std::size_t k = 0; k < flat.size(); ++k) {
+    if (k == j || (p.array() < boxes[k].min.array() - reach).any() ||
+        (p.array() > boxes[k].max.array() + reach).any())
+      continue;
+    const Vec3 out = p - closestPointOnCore(flat[k], p);
+    const double gap = out.norm() - radiusOf(flat[k]);
+    if (gap <= 0.0 || gap >= best || out.dot(n) >= 0.0) continue;
+    best = gap;
+    *away = out.normalized();
+  }
+  return best;
+}
+
+/// Union → mesh: unionSamples samples of the SSVs' surfaces split by area (seeds in SSV order),
+/// those on the union's surface weighted by their SSV's area over its count; e = the distance
+/// to the mesh, the gradient of the sample's SSV along the direction away from the mesh — or,
+/// where smaller, the gap across a sliver to an opposing face (sliverGap within
+/// contactTolerance), so that opening a sliver between touching SSVs costs its width, not at
+/// once the faces' distance to the mesh.
+JointTerm unionTerm(const JointProblem& p, const std::vector<JointSsv>& js,
+                    const std::vector<SSV>& flat) {
+  const std::size_t m = flat.size();
+  std::vector<double> area(m);
+  double total = 0.0;
+  for (std::size_t j = 0; j < m; ++j) total += (area[j] = ssvSurfaceArea(flat[j]));
+  std::vector<Aabb> boxes(m);
+  for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(flat[j]);
+  std::vector<std::uint64_t> seeds(m);
+  std::uint64_t state = p.options.seed ^ 0x6a6f696e74ULL;
+  for (std::size_t j = 0; j < m; ++j) seeds[j] = splitmix64(state);
+  const double tol = 1e-9 * p.diagonal, reach = p.options.contactTolerance * p.diagonal;
+  std::vector<std::vector<JointResidual>> rows(m);
+  parallelRows(int(m), p.options.threads, [&](int jj) {
+    const std::size_t j = std::size_t(jj);
+    const double share = total > 0.0 ? area[j] / total : 1.0 / double(m);
+    const int count = std::max(1, int(std::lround(p.options.unionSamples * share)));
+    int hint = -1;
+    for (const SurfaceSample& s : sampleSurfaceWithNormals(flat[j], count, seeds[j])) {
+      if (!onUnionSurface(flat, boxes, j, s.point, s.normal, tol)) continue;
+      const ClosestHit hit = p.bvh.closest(s.point, hint);
+      hint = hit.triangle;
+      Vec3 dir = s.point - hit.point;
+      double e = dir.norm();
+      if (!(e > tol)) continue;  // on the mesh: no residual, no direction
+      dir /= e;
+      Vec3 away = Vec3::Zero();
+      const double gap = sliverGap(flat, boxes, j, s.point, s.normal, std::min(e, reach), &away);
+      if (gap < std::min(e, reach)) {
+        e = gap;
+        dir = away;
+      }
+      JointResidual r;
+      r.ssv = jj;
+      r.e = e;
+      r.weight = area[j] / double(count);
+      r.gradient = surfaceGradient(js[j], s.point - js[j].radius * s.normal, s.normal, dir);
+      rows[j].push_back(r);
+    }
+  });
+  return gatherChunks(rows);
+}
+
+/// Volume: cells inside the mesh and outside the union pull the nearest SSV over them (e =
+/// min sd > 0); cells outside the mesh push every SSV containing them off (e = sd_j < 0).
+JointTerm volumeTerm(const JointProblem& p, const std::vector<JointSsv>& js,
+                     const std::vector<SSV>& flat) {
+  const int nIn = int(p.insideCells.size()), nOut = int(p.outsideCells.size());
+  std::vector<Aabb> boxes(flat.size());
+  for (std::size_t j = 0; j < flat.size(); ++j) boxes[j] = ssvBounds(flat[j]);
+  constexpr int kChunk = 1024;
+  std::vector<std::vector<JointResidual>> chunks(std::size_t((nIn + nOut + kChunk - 1) / kChunk));
+  parallelRanges(nIn + nOut, kChunk, p.options.threads, [&](int c, int begin, int end) {
+    auto& out = chunks[std::size_t(c)];
+    for (int i = begin; i < end; ++i) {
+      JointResidual r;
+      r.weight = 1.0;
+      if (i < nIn) {
+        const Vec3& x = p.insideCells[std::size_t(i)];
+        double best = 0.0;
+        const int k = activeSsv(flat, x, &best);
+        if (best <= 0.0) continue;
+        r.ssv = k;
+        r.gradient = signedDistanceGradient(js[std::size_t(k)], flat[std::size_t(k)], x, &r.e);
+        out.push_back(r);
+        continue;
+      }
+      const Vec3& x = p.outsideCells[std::size_t(i - nIn)];
+      for (std::size_t j = 0; j < flat.size(); ++j) {
+        if ((x.array() < boxes[j].min.array()).any() || (x.array() > boxes[j].max.array()).any())
+          continue;
+        r.ssv = int(j);
+        r.gradient = signedDistanceGradient(js[j], flat[j], x, &r.e);
+        if (r.e < 0.0) out.push_back(r);
+      }
+    }
+  });
+  JointTerm t = gatherChunks(chunks);
+  t.totalWeight = double(std::max(1, nIn));  // mean over the mesh's interior cells
+  return t;
+}
+
+/// The Gauss–Newton normal equations, one block per SSV, and the objective at the point.
+struct JointSystem {
+  std::vector<JointMat> H;
+  std::vector<JointVec> g;
+  double objective = 0.0;
+};
+
+/// Adds `term`, its weights divided by its total weight and times `scale`.
+void accumulate(const JointTerm& term, double scale, JointSystem* sys) {
+  if (term.totalWeight <= 0.0) return;
+  const double f = scale / term.totalWeight;
+  for (const JointResidual& r : term.residuals) {
+    const double w = f * r.weight;
+    sys->H[std::size_t(r.ssv)].noalias() += w * r.gradient * r.gradient.transpose();
+    sys->g[std::size_t(r.ssv)] += w * r.e * r.gradient;
+    sys->objective += w * r.e * r.e;
+  }
+}
+
+/// The objective and normal equations at `js`.
+JointSystem evaluate(const JointProblem& p, const std::vector<JointSsv>& js) {
+  std::vector<SSV> flat;
+  for (const JointSsv& s : js) flat.push_back(fromJoint(s));
+  JointSystem sys;
+  sys.H.assign(js.size(), JointMat::Zero());
+  sys.g.assign(js.size(), JointVec::Zero());
+  accumulate(meshTerm(p, js, flat), 1.0, &sys);
+  accumulate(unionTerm(p, js, flat), 1.0, &sys);
+  if (p.options.volumeWeight > 0.0)
+    accumulate(volumeTerm(p, js, flat), p.options.volumeWeight, &sys);
+  return sys;
+}
+
+/// One damped step: per SSV (H + μ·diag H) δ = −g, scaled down so that no core point, radius or
+/// extent moves more than maxStep · diagonal (a frame's turn counted at the rectangle's corners);
+/// radii kept
+/// ≥ 1e-4 · diagonal and extents ≥ 0.
+std::vector<JointSsv> dampedStep(const JointProblem& p, const std::vector<JointSsv>& js,
+                                 const JointSystem& sys, double mu) {
+  std::vector<JointSsv> out = js;
+  const double maxMove = p.options.maxStep * p.diagonal;
+  for (std::size_t j = 0; j < js.size(); ++j) {
+    JointMat A = sys.H[j];
+    for (int k = 0; k < 9; ++k) A(k, k) = A(k, k) > 0.0 ? A(k, k) * (1.0 + mu) : 1.0;
+    JointVec d = -A.ldlt().solve(sys.g[j]);
+    if (!d.allFinite()) continue;
+    JointSsv& s = out[j];
+    const bool rect = s.kind == SSVKind::kRect;
+    double move = d.segment<3>(0).norm();
+    if (!rect) move = std::max(move, d.segment<3>(3).norm());
+    for (int k = 3; k < 9; ++k)
+      if (!rect || k >= 6) move = std::max(move, std::abs(d[k]));
+    double scale = move > maxMove ? maxMove / move : 1.0;
+    // A frame's turn moves the rectangle's corners by |ω| times its half-diagonal.
+    const double arm = std::hypot(s.halfA, s.halfB) + s.radius;
+    if (rect && d.segment<3>(3).norm() * arm * scale > maxMove)
+      scale = maxMove / (d.segment<3>(3).norm() * arm);
+    d *= scale;
+    s.p0 += d.segment<3>(0);
+    if (s.kind == SSVKind::kPoint) {
+      s.radius += d[3];
+    } else if (s.kind == SSVKind::kLine) {
+      s.p1 += d.segment<3>(3);
+      s.radius += d[6];
+    } else {
+      const Vec3 w = d.segment<3>(3);
+      if (w.norm() > 0.0)
+        s.frame = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * s.frame;
+      s.halfA = std::max(0.0, s.halfA + d[6]);
+      s.halfB = std::max(0.0, s.halfB + d[7]);
+      s.radius += d[8];
+    }
+    s.radius = std::max(s.radius, 1e-4 * p.diagonal);
+  }
+  return out;
+}
+
+/// The used vertices, strided to at most `maxVertices`.
+std::vector<Vec3> vertexSubset(const TriangleMesh& mesh, int maxVertices) {
+  std::vector<char> used(mesh.vertices.size(), 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) used[std::size_t(v)] = 1;
+  std::vector<Vec3> all;
+  for (std::size_t v = 0; v < used.size(); ++v)
+    if (used[v]) all.push_back(mesh.vertices[v]);
+  const std::size_t cap = std::size_t(std::max(1, maxVertices));
+  if (all.size() <= cap) return all;
+  std::vector<Vec3> out;
+  const double stride = double(all.size()) / double(cap);
+  for (std::size_t i = 0; i < cap; ++i) out.push_back(all[std::size_t(double(i) * stride)]);
+  return out;
+}
+
+/// Cell centres of a grid over the mesh's box (padded by 4 cells), split by voxelizeInterior.
+void classifyCells(const TriangleMesh& mesh, int cells, JointProblem* p) {
+  const GridSpec g = makeGridSpec(mesh.bounds(), std::max(4, cells), 4);
+  const VoxelGrid vox = voxelizeInterior(mesh, g);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        (vox.inside[std::size_t(g.index(i, j, k))] ? p->insideCells : p->outsideCells)
+            .push_back(g.center(i, j, k));
+}
+
+}  // namespace
+
+RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
+                           const RefineOptions& options) {
+  RefineResult res;
+  res.ssvs = ssvs;
+  if (ssvs.empty() || mesh.triangles.empty()) return res;
+  JointProblem p{mesh,
+                 TriangleBvh(mesh, options.threads),
+                 vertexSubset(mesh, options.maxVertices),
+                 {},
+                 {},
+                 mesh.bounds().diagonal(),
+                 options};
+  if (options.volumeWeight > 0.0) classifyCells(mesh, options.grid, &p);
+  std::vector<JointSsv> x;
+  for (const SSV& s : ssvs) x.push_back(toJoint(s));
+  JointSystem sys = evaluate(p, x);
+  res.objectiveBefore = res.objectiveAfter = sys.objective;
+  double mu = 1e-2;
+  for (int it = 0; it < options.iterations; ++it) {
+    bool accepted = false;
+    for (int tries = 0; tries < 6 && !accepted; ++tries) {
+      std::vector<JointSsv> trial = dampedStep(p, x, sys, mu);
+      JointSystem next = evaluate(p, trial);
+      if (next.objective < sys.objective) {
+        const double drop = (sys.objective - next.objective) / std::max(sys.objective, 1e-300);
+        x = std::move(trial);
+        sys = std::move(next);
+        mu = std::max(1e-6, mu * 0.3);
+        accepted = true;
+        ++res.iterations;
+        if (drop < 1e-4) it = options.iterations;  // converged
+      } else {
+        mu *= 8.0;
+      }
+    }
+    if (!accepted) break;
+  }
+  if (res.iterations == 0) return res;
+  res.objectiveAfter = sys.objective;
+  res.ssvs.clear();
+  for (const JointSsv& s : x) res.ssvs.push_back(fromJoint(s));
+  return res;
+}
+
+namespace {
+
+/// The radius SSV s needs to hold the points `pts` (their largest core distance).
+double radiusToHold(const SSV& s, const Vec3* pts, int n) {
+  double r = 0.0;
+  for (int i = 0; i < n; ++i) r = std::max(r, distanceToCore(s, pts[i]));
+  return r;
+}
+
+SSV withRadius(SSV s, double r) {
+  std::visit([&](auto& v) { v.radius = r; }, s);
+  return s;
+}
+
+/// The pieces encloseTriangle settled (each held whole by at least one SSV) and the SSVs grown.
+struct EnclosePieces {
+  std::vector<std::array<Vec3, 3>> pieces;
+  std::vector<char> grown;
+};
+
+/// Shrinks each SSV's radius, largest volume first, to the least that still holds every piece
+/// no other SSV holds (at least min(its radius, floor)): coverage is kept exactly, and growth
+/// made redundant by later growth is taken back.
+void shrinkRadii(const EnclosePieces& work, double margin, double floor, std::vector<SSV>* ssvs) {
+  const std::size_t m = ssvs->size(), n = work.pieces.size();
+  std::vector<char> holds(n * m, 0);
+  std::vector<int> count(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < m; ++j)
+      if (radiusToHold((*ssvs)[j], work.pieces[i].data(), 3) <= radiusOf((*ssvs)[j])) {
+        holds[i * m + j] = 1;
+        ++count[i];
+      }
+  std::vector<std::size_t> order(m);
+  for (std::size_t j = 0; j < m; ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return ssvVolume((*ssvs)[x]) > ssvVolume((*ssvs)[y]);
+  });
+  for (std::size_t j : order) {
+    SSV& s = (*ssvs)[j];
+    double need = std::min(radiusOf(s), floor);
+    for (std::size_t i = 0; i < n; ++i)
+      if (holds[i * m + j] && count[i] == 1)
+        need = std::max(need, radiusToHold(s, work.pieces[i].data(), 3) + margin);
+    if (need >= radiusOf(s)) continue;
+    s = withRadius(s, need);
+    for (std::size_t i = 0; i < n; ++i)
+      if (holds[i * m + j] && radiusToHold(s, work.pieces[i].data(), 3) > need) {
+        holds[i * m + j] = 0;
+        --count[i];
+        SSV_ASSERT(count[i] >= 1);
+      }
+  }
+}
+
+/// Covers the triangle (a, b, c): kept when one SSV holds its corners, split while larger
+/// than splitEdge (and above maxDepth), else the SSV whose radius grows over it for the
+/// smallest volume increase is grown.
+void encloseTriangle(const Vec3& a, const Vec3& b, const Vec3& c, int depth, double splitEdge,
+                     const EncloseOptions& o, double margin, EncloseResult* res,
+                     EnclosePieces* work) {
+  const Vec3 pts[3] = {a, b, c};
+  std::vector<SSV>& s = res->ssvs;
+  for (const SSV& v : s)
+    if (radiusToHold(v, pts, 3) <= radiusOf(v)) {
+      work->pieces.push_back({a, b, c});
+      return;
+    }
+  const double edge = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+  if (depth < o.maxDepth && edge > splitEdge) {
+    const Vec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+    encloseTriangle(a, ab, ca, depth + 1, splitEdge, o, margin, res, work);
+    encloseTriangle(ab, b, bc, depth + 1, splitEdge, o, margin, res, work);
+    encloseTriangle(ca, bc, c, depth + 1, splitEdge, o, margin, res, work);
+    encloseTriangle(ab, bc, ca, depth + 1, splitEdge, o, margin, res, work);
+    return;
+  }
+  std::size_t best = 0;
+  double bestCost = std::numeric_limits<double>::infinity(), bestRadius = 0.0;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const double r = radiusToHold(s[j], pts, 3) + margin;
+    const double cost = ssvVolume(withRadius(s[j], r)) - ssvVolume(s[j]);
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = j;
+      bestRadius = r;
+    }
+  }
+  res->volumeAdded += bestCost;
+  s[best] = withRadius(s[best], bestRadius);
+  work->grown[best] = 1;
+  work->pieces.push_back({a, b, c});
+}
+
+/// max(0, min_j sd_j(x)) over each triangle's corners, edge midpoints and centroid.
+double worstUncoveredPoint(const TriangleMesh& mesh, const std::vector<SSV>& ssvs) {
+  double worst = 0.0;
+  for (const auto& tri : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[std::size_t(tri[0])], &b = mesh.vertices[std::size_t(tri[1])],
+               &c = mesh.vertices[std::size_t(tri[2])];
+    for (const Vec3& x : {a, b, c, Vec3(0.5 * (a + b)), Vec3(0.5 * (b + c)), Vec3(0.5 * (c + a)),
+                          Vec3((a + b + c) / 3.0)}) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
+      worst = std::max(worst, best);
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+EncloseResult encloseMesh(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
+                          const EncloseOptions& options) {
+  SSV_ASSERT(!ssvs.empty());
+  EncloseResult res;
+  res.ssvs = ssvs;
+  const double diag = mesh.bounds().diagonal();
+  EnclosePieces work;
+  work.grown.assign(ssvs.size(), 0);
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    encloseTriangle(mesh.vertices[std::size_t(tri[0])], mesh.vertices[std::size_t(tri[1])],
+                    mesh.vertices[std::size_t(tri[2])], 0, options.splitEdge * diag, options,
+                    options.margin * diag, &res, &work);
+  }
+  shrinkRadii(work, options.margin * diag, 1e-3 * diag, &res.ssvs);
+  for (std::size_t j = 0; j < ssvs.size(); ++j)
+    res.grown += radiusOf(res.ssvs[j]) > radiusOf(ssvs[j]) ? 1 : 0;
+  res.worstUncovered = worstUncoveredPoint(mesh, res.ssvs);
+  return res;
+}
+
+}  // namespace ssv::approx

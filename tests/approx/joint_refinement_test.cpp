@@ -1,0 +1,177 @@
+// The joint refinement (refineJointly) recovers known shapes from perturbed starts and is the
+// same for every thread count; the enclosure (encloseMesh, approximate with enclose) covers
+// every vertex and a dense surface sample, checked with an independent point-to-SSV distance.
+#include "ssv/approx/joint_refinement.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ssv/approx/approximate.h"
+#include "ssv/geometry/mesh_primitives.h"
+#include "ssv/io/mesh_io.h"
+#include "ssv/io/mesh_validate.h"
+
+namespace ssv::approx {
+namespace {
+
+/// Distance from x to the surface of s (negative inside), written out from the definitions
+/// (not ssv::signedDistance): clamped projections onto the segment / rectangle.
+double independentSignedDistance(const SSV& s, const Vec3& x) {
+  Vec3 c;
+  double r;
+  if (const auto* p = std::get_if<PointSSV>(&s)) {
+    c = p->center;
+    r = p->radius;
+  } else if (const auto* l = std::get_if<LineSSV>(&s)) {
+    const Vec3 d = l->b - l->a;
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((x - l->a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    c = l->a + t * d;
+    r = l->radius;
+  } else {
+    const RectSSV& q = std::get<RectSSV>(s);
+    const double a2 = q.edge0.squaredNorm(), b2 = q.edge1.squaredNorm();
+    const double u = a2 > 0 ? std::clamp((x - q.origin).dot(q.edge0) / a2, 0.0, 1.0) : 0.0;
+    const double v = b2 > 0 ? std::clamp((x - q.origin).dot(q.edge1) / b2, 0.0, 1.0) : 0.0;
+    c = q.origin + u * q.edge0 + v * q.edge1;
+    r = q.radius;
+  }
+  return (x - c).norm() - r;
+}
+
+/// The largest distance outside the union over the mesh vertices and `samples` area-uniform
+/// points of its triangles (std::mt19937_64, independent of the toolkit's sampler).
+double worstUncovered(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int samples) {
+  auto outside = [&](const Vec3& x) {
+    double best = 1e300;
+    for (const SSV& s : ssvs) best = std::min(best, independentSignedDistance(s, x));
+    return std::max(0.0, best);
+  };
+  double worst = 0.0;
+  for (const Vec3& v : mesh.vertices) worst = std::max(worst, outside(v));
+  std::vector<double> cumulative;
+  double total = 0.0;
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    const Vec3 &a = mesh.vertices[std::size_t(tri[0])], &b = mesh.vertices[std::size_t(tri[1])],
+               &c = mesh.vertices[std::size_t(tri[2])];
+    total += 0.5 * (b - a).cross(c - a).norm();
+    cumulative.push_back(total);
+  }
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (int i = 0; i < samples; ++i) {
+    const std::size_t t =
+        std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u01(rng) * total) -
+                    cumulative.begin());
+    const auto& tri = mesh.triangles[std::min(t, cumulative.size() - 1)];
+    double s = u01(rng), w = u01(rng);
+    if (s + w > 1.0) {
+      s = 1.0 - s;
+      w = 1.0 - w;
+    }
+    const Vec3& a = mesh.vertices[std::size_t(tri[0])];
+    worst = std::max(worst, outside(a + s * (mesh.vertices[std::size_t(tri[1])] - a) +
+                                    w * (mesh.vertices[std::size_t(tri[2])] - a)));
+  }
+  return worst;
+}
+
+TEST(JointRefinement, RecoversASphereFromAnOffsetStart) {
+  const TriangleMesh mesh = makeIcosphere(Vec3::Zero(), 1.0, 3);
+  const std::vector<SSV> start = {PointSSV{Vec3(0.2, -0.1, 0.05), 0.7}};
+  const RefineResult r = refineJointly(mesh, start, {});
+  ASSERT_EQ(r.ssvs.size(), 1u);
+  const PointSSV& p = std::get<PointSSV>(r.ssvs[0]);
+  EXPECT_LT(p.center.norm(), 0.02);
+  EXPECT_NEAR(p.radius, 1.0, 0.02);
+  EXPECT_GT(r.iterations, 0);
+  EXPECT_LT(r.objectiveAfter, 0.01 * r.objectiveBefore);
+}
+
+TEST(JointRefinement, RecoversACapsuleAndASlab) {
+  const TriangleMesh capsule = makeCapsule(Vec3(-1, 0, 0), Vec3(1, 0, 0), 0.4, 24, 6);
+  const RefineResult c =
+      refineJointly(capsule, {LineSSV{Vec3(-0.7, 0.1, 0), Vec3(0.8, -0.1, 0.1), 0.3}}, {});
+  const LineSSV& l = std::get<LineSSV>(c.ssvs[0]);
+  EXPECT_NEAR(l.radius, 0.4, 0.02);
+  EXPECT_LT(std::min((l.a - Vec3(-1, 0, 0)).norm(), (l.b - Vec3(-1, 0, 0)).norm()), 0.05);
+  EXPECT_LT(std::min((l.a - Vec3(1, 0, 0)).norm(), (l.b - Vec3(1, 0, 0)).norm()), 0.05);
+
+  // A slab from a tilted, too thick, too small start: the frame and the centre are recovered and
+  // the radius moves towards the true one (the extents can stop short in a local minimum).
+  const TriangleMesh slab = makeRoundedSlab(2.0, 1.0, 0.2, 16);  // centred, z = 0
+  const RectSSV tilted{Vec3(-0.8, -0.4, 0.05), Vec3(1.6, 0.0, 0.1), Vec3(0.0, 0.8, 0.0), 0.3};
+  const RefineResult s = refineJointly(slab, {tilted}, {});
+  const RectSSV& q = std::get<RectSSV>(s.ssvs[0]);
+  EXPECT_LT(s.objectiveAfter, 0.5 * s.objectiveBefore);
+  EXPECT_LT(std::abs(q.radius - 0.2), 0.1);
+  EXPECT_GT(std::abs(q.normal().z()), 0.999);
+  EXPECT_LT(q.center().norm(), 0.02);
+}
+
+TEST(JointRefinement, SameForEveryThreadCount) {
+  const TriangleMesh mesh = makeDumbbell(0.5, 0.2, 2.0, 24);
+  const std::vector<SSV> start = {PointSSV{Vec3(-1.0, 0.1, 0), 0.4},
+                                  PointSSV{Vec3(1.1, 0, 0), 0.45},
+                                  LineSSV{Vec3(-0.8, 0, 0), Vec3(0.8, 0, 0.05), 0.15}};
+  RefineOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const RefineResult a = refineJointly(mesh, start, one), b = refineJointly(mesh, start, two);
+  ASSERT_EQ(a.ssvs.size(), b.ssvs.size());
+  EXPECT_EQ(a.objectiveAfter, b.objectiveAfter);
+  for (std::size_t j = 0; j < a.ssvs.size(); ++j)
+    EXPECT_EQ(radiusOf(a.ssvs[j]), radiusOf(b.ssvs[j]));
+  EXPECT_LT(a.objectiveAfter, a.objectiveBefore);
+}
+
+TEST(JointRefinement, EncloseCoversABoxWithSmallSpheres) {
+  const TriangleMesh box = makeBox(Vec3::Zero(), Vec3(1.0, 0.5, 0.25));
+  const std::vector<SSV> start = {PointSSV{Vec3(-0.5, 0, 0), 0.3}, PointSSV{Vec3(0.5, 0, 0), 0.3}};
+  const EncloseResult e = encloseMesh(box, start);
+  const double diag = box.bounds().diagonal();
+  EXPECT_LE(worstUncovered(box, e.ssvs, 200000), 1e-6 * diag);
+  EXPECT_EQ(e.grown, 2);
+  EXPECT_GT(worstUncovered(box, start, 20000), 0.1);  // the start does not cover it
+}
+
+// The enclosure on CGAL meshes (organic and machined), through the pipeline.
+TEST(JointRefinement, EncloseHoldsOnCgalMeshes) {
+  const std::string dir = std::string(SSV_SOURCE_DIR) + "/data/meshes/";
+  const char* files[] = {"femur.off", "elephant.off", "anchor.off", "cube-meshed.off",
+                         "handle.off"};
+  int ran = 0;
+  for (const char* file : files) {
+#ifdef SSV_SANITIZED
+    if (std::string(file) != "femur.off") continue;
+#endif
+    const std::string path = dir + file;
+    Result<TriangleMesh> in = io::readMesh(path);
+    if (!in.ok()) continue;
+    Result<io::PreparedMesh> prep = io::prepareMesh(*in, path, {});
+    ASSERT_TRUE(prep.ok()) << prep.error();
+    ApproximateOptions o;
+    o.enclose = true;
+    o.error.computeIoU = true;
+    const Result<ApproximateResult> r = approximate(prep->mesh, o);
+    ASSERT_TRUE(r.ok()) << file << ": " << r.error();
+    ++ran;
+    const double diag = r->error.bboxDiagonal;
+    const double worst = worstUncovered(prep->mesh, r->ssvs, 300000);
+    std::printf("%s: %zu SSVs, worst uncovered %.3g of diag, IoU %.3f, outside %.3f\n", file,
+                r->ssvs.size(), worst / diag, *r->error.iou, *r->error.outsideFraction);
+    EXPECT_TRUE(r->enclosed) << file;
+    EXPECT_LE(worst, 1e-6 * diag) << file;
+    EXPECT_GT(*r->error.iou, 0.3) << file;
+  }
+  if (ran == 0) GTEST_SKIP() << "no meshes in " << dir;
+}
+
+}  // namespace
+}  // namespace ssv::approx
