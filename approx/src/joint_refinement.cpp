@@ -304,7 +304,7 @@ struct JointSystem {
 };
 
 /// Adds `term`, its weights divided by its total weight and times `scale`.
-void accumulate(const JointTerm& term, double scale, JointSystem* sys) {
+void accumulateTerm(const JointTerm& term, double scale, JointSystem* sys) {
   if (term.totalWeight <= 0.0) return;
   const double f = scale / term.totalWeight;
   for (const JointResidual& r : term.residuals) {
@@ -316,23 +316,22 @@ void accumulate(const JointTerm& term, double scale, JointSystem* sys) {
 }
 
 /// The objective and normal equations at `js`.
-JointSystem evaluate(const JointProblem& p, const std::vector<JointSsv>& js) {
+JointSystem evaluateJoint(const JointProblem& p, const std::vector<JointSsv>& js) {
   std::vector<SSV> flat;
   for (const JointSsv& s : js) flat.push_back(fromJoint(s));
   JointSystem sys;
   sys.H.assign(js.size(), JointMat::Zero());
   sys.g.assign(js.size(), JointVec::Zero());
-  accumulate(meshTerm(p, js, flat), 1.0, &sys);
-  accumulate(unionTerm(p, js, flat), 1.0, &sys);
+  accumulateTerm(meshTerm(p, js, flat), 1.0, &sys);
+  accumulateTerm(unionTerm(p, js, flat), 1.0, &sys);
   if (p.options.volumeWeight > 0.0)
-    accumulate(volumeTerm(p, js, flat), p.options.volumeWeight, &sys);
+    accumulateTerm(volumeTerm(p, js, flat), p.options.volumeWeight, &sys);
   return sys;
 }
 
 /// One damped step: per SSV (H + μ·diag H) δ = −g, scaled down so that no core point, radius or
 /// extent moves more than maxStep · diagonal (a frame's turn counted at the rectangle's corners);
-/// radii kept
-/// ≥ 1e-4 · diagonal and extents ≥ 0.
+/// radii and extents kept ≥ 1e-4 · diagonal (a rectangle stays a rectangle).
 std::vector<JointSsv> dampedStep(const JointProblem& p, const std::vector<JointSsv>& js,
                                  const JointSystem& sys, double mu) {
   std::vector<JointSsv> out = js;
@@ -364,8 +363,8 @@ std::vector<JointSsv> dampedStep(const JointProblem& p, const std::vector<JointS
       const Vec3 w = d.segment<3>(3);
       if (w.norm() > 0.0)
         s.frame = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * s.frame;
-      s.halfA = std::max(0.0, s.halfA + d[6]);
-      s.halfB = std::max(0.0, s.halfB + d[7]);
+      s.halfA = std::max(1e-4 * p.diagonal, s.halfA + d[6]);
+      s.halfB = std::max(1e-4 * p.diagonal, s.halfB + d[7]);
       s.radius += d[8];
     }
     s.radius = std::max(s.radius, 1e-4 * p.diagonal);
@@ -417,14 +416,14 @@ RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssv
   if (options.volumeWeight > 0.0) classifyCells(mesh, options.grid, &p);
   std::vector<JointSsv> x;
   for (const SSV& s : ssvs) x.push_back(toJoint(s));
-  JointSystem sys = evaluate(p, x);
+  JointSystem sys = evaluateJoint(p, x);
   res.objectiveBefore = res.objectiveAfter = sys.objective;
   double mu = 1e-2;
   for (int it = 0; it < options.iterations; ++it) {
     bool accepted = false;
     for (int tries = 0; tries < 6 && !accepted; ++tries) {
       std::vector<JointSsv> trial = dampedStep(p, x, sys, mu);
-      JointSystem next = evaluate(p, trial);
+      JointSystem next = evaluateJoint(p, trial);
       if (next.objective < sys.objective) {
         const double drop = (sys.objective - next.objective) / std::max(sys.objective, 1e-300);
         x = std::move(trial);
@@ -455,7 +454,7 @@ double radiusToHold(const SSV& s, const Vec3* pts, int n) {
   return r;
 }
 
-SSV withRadius(SSV s, double r) {
+SSV withRadiusOf(SSV s, double r) {
   std::visit([&](auto& v) { v.radius = r; }, s);
   return s;
 }
@@ -491,7 +490,7 @@ void shrinkRadii(const EnclosePieces& work, double margin, double floor, std::ve
       if (holds[i * m + j] && count[i] == 1)
         need = std::max(need, radiusToHold(s, work.pieces[i].data(), 3) + margin);
     if (need >= radiusOf(s)) continue;
-    s = withRadius(s, need);
+    s = withRadiusOf(s, need);
     for (std::size_t i = 0; i < n; ++i)
       if (holds[i * m + j] && radiusToHold(s, work.pieces[i].data(), 3) > need) {
         holds[i * m + j] = 0;
@@ -527,7 +526,7 @@ void encloseTriangle(const Vec3& a, const Vec3& b, const Vec3& c, int depth, dou
   double bestCost = std::numeric_limits<double>::infinity(), bestRadius = 0.0;
   for (std::size_t j = 0; j < s.size(); ++j) {
     const double r = radiusToHold(s[j], pts, 3) + margin;
-    const double cost = ssvVolume(withRadius(s[j], r)) - ssvVolume(s[j]);
+    const double cost = ssvVolume(withRadiusOf(s[j], r)) - ssvVolume(s[j]);
     if (cost < bestCost) {
       bestCost = cost;
       best = j;
@@ -535,7 +534,7 @@ void encloseTriangle(const Vec3& a, const Vec3& b, const Vec3& c, int depth, dou
     }
   }
   res->volumeAdded += bestCost;
-  s[best] = withRadius(s[best], bestRadius);
+  s[best] = withRadiusOf(s[best], bestRadius);
   work->grown[best] = 1;
   work->pieces.push_back({a, b, c});
 }
