@@ -12,18 +12,25 @@
 
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/sheets.h"
+#include "ssv/approx/union_score.h"
 #include "ssv/geometry/closest_point.h"
 
 namespace ssv::approx {
 
 const char* methodName(RegionMethod m) {
   switch (m) {
-    case RegionMethod::kComponents: return "components";
-    case RegionMethod::kGiven: return "given";
-    case RegionMethod::kMedial: return "medial";
-    case RegionMethod::kKMeans: return "kmeans";
-    case RegionMethod::kAuto: return "auto";
-    case RegionMethod::kSlabs: return "slabs";
+    case RegionMethod::kComponents:
+      return "components";
+    case RegionMethod::kGiven:
+      return "given";
+    case RegionMethod::kMedial:
+      return "medial";
+    case RegionMethod::kKMeans:
+      return "kmeans";
+    case RegionMethod::kAuto:
+      return "auto";
+    case RegionMethod::kSlabs:
+      return "slabs";
   }
   return "?";
 }
@@ -238,7 +245,48 @@ void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options,
   res->medialAxis.reset();  // its labels are the medial regions'
 }
 
-/// Stages 1–3 on `mesh` (regions, fits, the automatic stage): everything but the error.
+/// The fits' SSVs follow res->ssvs (after the refinement or the enclosure moved them).
+void syncFitsToSSVs(ApproximateResult* res) {
+  if (res->fits.size() == res->ssvs.size())
+    for (std::size_t j = 0; j < res->ssvs.size(); ++j) res->fits[j].ssv = res->ssvs[j];
+}
+
+/// Stage 4: the joint refinement of `res`'s SSVs against `mesh`, kept when it lowers the union
+/// score (with `enclose`, kept whenever it took a step: it leans towards covering).
+void refineStage(const TriangleMesh& mesh, const ApproximateOptions& options,
+                 ApproximateResult* res) {
+  if (!options.refine.enabled || res->ssvs.empty()) return;
+  RefineOptions ro = options.refine;
+  if (ro.threads == 0) ro.threads = options.medial.threads;
+  if (options.enclose)
+    ro.uncoveredWeight = std::max(ro.uncoveredWeight, options.encloseUncoveredWeight);
+  RefineResult refined = refineJointly(mesh, res->ssvs, ro);
+  bool keep = refined.iterations > 0;
+  if (keep && !options.enclose) {
+    const UnionScorer scorer(mesh);
+    keep = scorer.score(refined.ssvs).score < scorer.score(res->ssvs).score;
+  }
+  if (!keep) return;
+  res->ssvs = std::move(refined.ssvs);
+  res->refined = true;
+  res->refineSteps = refined.iterations;
+  syncFitsToSSVs(res);
+}
+
+/// Stage 5 (ApproximateOptions::enclose): the SSVs grown until their union covers `mesh`.
+void encloseStage(const TriangleMesh& mesh, const ApproximateOptions& options,
+                  ApproximateResult* res) {
+  if (!options.enclose || res->ssvs.empty()) return;
+  EncloseResult e = encloseMesh(mesh, res->ssvs, options.enclosure);
+  res->ssvs = std::move(e.ssvs);
+  res->enclosed = true;
+  res->enclosureGrown = e.grown;
+  res->enclosureWorst = e.worstUncovered;
+  syncFitsToSSVs(res);
+}
+
+/// Stages 1–4 on `mesh` (regions, fits, the automatic stage, the refinement): everything but
+/// the sheets, the enclosure and the error.
 Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
                                              const ApproximateOptions& options,
                                              const StageLog& log) {
@@ -278,6 +326,12 @@ Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
     log("scoring slab stacks");
     if (!keepGoing("machined candidates", 0.7)) return cancelled();
     runAutoStage(mesh, options, &res);
+  }
+  if (options.refine.enabled) {
+    if (!keepGoing("refinement", 0.8)) return cancelled();
+    log("joint refinement of %d SSVs", int(res.ssvs.size()));
+    refineStage(mesh, options, &res);
+    log("refinement %s (%d steps)", res.refined ? "kept" : "not kept", res.refineSteps);
   }
   return res;
 }
@@ -401,6 +455,11 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   const auto keepGoing = [&](const char* stage, double fraction) {
     return !options.onProgress || options.onProgress(stage, fraction);
   };
+  if (options.enclose) {
+    if (!keepGoing("enclosure", 0.82)) return Result<ApproximateResult>::failure(kCancelled);
+    log("enclosure of the mesh by %d SSVs", int(res->ssvs.size()));
+    encloseStage(mesh, options, &*res);
+  }
   log("error (%d samples per SSV)", options.error.samplesPerSSV);
   if (!keepGoing("error", 0.85)) return Result<ApproximateResult>::failure(kCancelled);
   res->error = computeError(mesh, res->ssvs, res->triangleRegion, options.error);
