@@ -32,9 +32,9 @@ namespace ssv::scenes {
 
 namespace {
 
+using detail::cachePath;
 using detail::hex;
 using detail::meshHash;
-using detail::cachePath;
 
 constexpr const char* kTorus = "torus";
 constexpr double kTorusR = 1.0, kTorusr = 0.25;
@@ -120,10 +120,14 @@ std::vector<WallSpec> boxWalls(double inner, double height, double thick) {
 
 SceneSpec drop15() {
   // 15 closed, manifold CGAL demo meshes; sum of triangles = 546,852 (bunny00 twice).
-  static const char* kMeshes[15] = {
-      "bunny00", "refined_elephant", "armadillo", "diplodocus", "man",
-      "fandisk_large", "bear", "bear_bis", "camel", "turbine",
-      "cheese", "fandisk", "bull", "knot2", "bunny00"};
+  static const char* kMeshes[15] = {"bunny00",   "refined_elephant",
+                                    "armadillo", "diplodocus",
+                                    "man",       "fandisk_large",
+                                    "bear",      "bear_bis",
+                                    "camel",     "turbine",
+                                    "cheese",    "fandisk",
+                                    "bull",      "knot2",
+                                    "bunny00"};
   SceneSpec s;
   s.name = "drop15";
   const double inner = 3.0, wallHeight = 4.0, thick = 0.25;  // half interior, m
@@ -213,6 +217,10 @@ approx::ApproximateOptions approxOptions(const std::string& method, int maxSSVs)
   approx::ApproximateOptions o;
   o.medial = approx::medialPreset(approx::SegmentationLevel::kBalanced);
   o.medial.maxSSVs = maxSSVs;
+  // Bodies keep the segmentation's fits, unrefined: the joint refinement's strided samples make
+  // a symmetric body (the stacks' tori) slightly uneven, and a 50-high stack of Bullet's capsule
+  // compounds of such tori topples (Scenes.Tori50StandsWithBullet).
+  o.refine.enabled = false;
   if (method == "medial_capsules") {
     o.method = approx::RegionMethod::kMedial;
     o.fit.forceKind = static_cast<int>(SSVKind::kLine);
@@ -248,19 +256,20 @@ Result<std::vector<SSV>> approximateCached(const TriangleMesh& mesh, const std::
                                            const SceneOptions& options) {
   const std::string key = std::string(kCacheVersion) + "|approx-v" +
                           std::to_string(approx::kApproximationVersion) + "|" + method +
-                          "|balanced|maxSSVs=" +
-                          std::to_string(maxSSVs) + "|mesh=" + hex(meshHash(mesh));
+                          "|balanced|maxSSVs=" + std::to_string(maxSSVs) +
+                          "|mesh=" + hex(meshHash(mesh));
   const std::string file = cachePath(options.cacheDir, key, ".ssvs.json");
   if (!file.empty() && std::filesystem::exists(file)) {
     Result<std::vector<SSV>> cached = readCache(file, key);
     if (cached.ok()) return cached;
   }
   if (options.progress) {
-    std::fprintf(stderr, "scenes: approximating %s (%d triangles, max %d SSVs)...\n",
-                 label.c_str(), mesh.numTriangles(), maxSSVs);
+    std::fprintf(stderr, "scenes: approximating %s (%d triangles, max %d SSVs)...\n", label.c_str(),
+                 mesh.numTriangles(), maxSSVs);
   }
   approx::ApproximateOptions ao = approxOptions(method, maxSSVs);
-  ao.medial.threads = options.threads;  // not in the key: the pipeline's output does not depend on it
+  ao.medial.threads =
+      options.threads;  // not in the key: the pipeline's output does not depend on it
   Result<approx::ApproximateResult> r = approx::approximate(mesh, ao);
   if (!r.ok()) return Result<std::vector<SSV>>::failure(label + ": " + r.error());
   if (options.progress) {
@@ -393,8 +402,8 @@ Result<SceneSpec> builtinScene(const std::string& name) {
 }
 
 Result<SceneSpec> findScene(const std::string& nameOrPath) {
-  const bool isFile = nameOrPath.size() > 5 &&
-                      nameOrPath.compare(nameOrPath.size() - 5, 5, ".json") == 0;
+  const bool isFile =
+      nameOrPath.size() > 5 && nameOrPath.compare(nameOrPath.size() - 5, 5, ".json") == 0;
   if (isFile) return readSceneFile(nameOrPath);
   return builtinScene(nameOrPath);
 }
@@ -531,8 +540,8 @@ Result<Scene> realizeScene(const SceneSpec& spec, const SceneOptions& options) {
   return scene;
 }
 
-Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
-                                               const sim::WorldOptions& options, bool progress) {
+Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene, const sim::WorldOptions& options,
+                                               bool progress) {
   auto world = std::make_unique<sim::World>(options);
   if (scene.ground) world->addStaticPlane(Plane{Vec3::UnitZ(), 0.0});
   for (const WallSpec& w : scene.walls) world->addStaticBox(Box{w.halfExtents}, w.pose);
@@ -542,8 +551,8 @@ Result<std::unique_ptr<sim::World>> buildWorld(const Scene& scene,
   std::map<const TriangleMesh*, MassProperties> solids;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const SceneBody& b = scene.bodies[i];
-    if (progress && (options.mode == sim::CollisionMode::kHull || scene.bodies.size() < 20 ||
-                     i % 10 == 0)) {
+    if (progress &&
+        (options.mode == sim::CollisionMode::kHull || scene.bodies.size() < 20 || i % 10 == 0)) {
       std::fprintf(stderr, "simulate: adding body %zu/%zu (%s)\n", i + 1, scene.bodies.size(),
                    b.name.c_str());
     }

@@ -69,6 +69,7 @@ ApproximationFile randomFile(std::uint64_t seed, bool withMedialAxis) {
              randomDouble(rng),
              1.60244,
              0.93,
+             {},
              {}};
   // Half the files carry the union error, half leave the optional union keys out.
   if (seed % 4 < 2) f.error.unionError = {randomDouble(rng), randomDouble(rng), randomDouble(rng), 0.125, 12345, 0.75};
