@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "cgal_mesh.h"
 #include "ssv/geometry/mesh_primitives.h"
-#include "ssv/io/mesh_io.h"
-#include "ssv/io/mesh_validate.h"
 
 namespace ssv::approx {
 namespace {
@@ -43,7 +42,8 @@ TEST(Approximate, TwoDisjointCapsulesGiveTwoLSS) {
   const TriangleMesh b = makeCapsule(Vec3(0, 3, 0), Vec3(0, 3, 2.5), 0.3, 32, 8);
   const TriangleMesh mesh = concatenate(a, b);
   ApproximateOptions opt;
-  EXPECT_EQ(opt.method, RegionMethod::kAuto);  // the paper's method, or what the union error prefers
+  EXPECT_EQ(opt.method,
+            RegionMethod::kAuto);  // the paper's method, or what the union error prefers
   opt.method = RegionMethod::kComponents;
   const Result<ApproximateResult> r = approximate(mesh, opt);
   ASSERT_TRUE(r.ok()) << r.error();
@@ -126,9 +126,7 @@ TEST(Approximate, MedialMethodFillsMedialAxis) {
   for (int l : r->triangleRegion) EXPECT_LT(l, static_cast<int>(r->ssvs.size()));
 }
 
-TEST(Approximate, EmptyMeshFails) {
-  EXPECT_FALSE(approximate(TriangleMesh{}, {}).ok());
-}
+TEST(Approximate, EmptyMeshFails) { EXPECT_FALSE(approximate(TriangleMesh{}, {}).ok()); }
 
 }  // namespace
 }  // namespace ssv::approx
@@ -144,19 +142,24 @@ namespace {
 // not what is asserted here except the SSV count 3–20.
 struct MeshCase {
   const char* file;
-  double maxEps;   // ε/diag
+  double maxEps;  // ε/diag
   double minIoU;
 };
 
 TEST(ApproximateRealMeshes, MedialDefaultOnCgalMeshes) {
-  const std::string dir = std::string(SSV_SOURCE_DIR) + "/data/meshes/";
-  const MeshCase cases[] = {
-      {"armadillo.off", 0.011, 0.76}, {"bunny00.off", 0.016, 0.80}, {"dino.off", 0.012, 0.67},
-      {"homer.off", 0.011, 0.79},     {"elephant.off", 0.014, 0.70}, {"hand.off", 0.026, 0.74},
-      {"femur.off", 0.015, 0.68},     {"fandisk.off", 0.023, 0.53},
-      // multi-component / genus > 0: must work and give a sensible count
-      {"knot1.off", 0.05, 0.3}, {"couplingdown.off", 0.05, 0.3},
-      {"double-torus-example.off", 0.05, 0.3}};
+  const std::string dir = test::cgalMeshDir();
+  const MeshCase cases[] = {{"armadillo.off", 0.011, 0.76},
+                            {"bunny00.off", 0.016, 0.80},
+                            {"dino.off", 0.012, 0.67},
+                            {"homer.off", 0.011, 0.79},
+                            {"elephant.off", 0.014, 0.70},
+                            {"hand.off", 0.026, 0.74},
+                            {"femur.off", 0.015, 0.68},
+                            {"fandisk.off", 0.023, 0.53},
+                            // multi-component / genus > 0: must work and give a sensible count
+                            {"knot1.off", 0.05, 0.3},
+                            {"couplingdown.off", 0.05, 0.3},
+                            {"double-torus-example.off", 0.05, 0.3}};
   int ran = 0;
   for (const MeshCase& c : cases) {
 #ifdef SSV_SANITIZED
@@ -164,16 +167,13 @@ TEST(ApproximateRealMeshes, MedialDefaultOnCgalMeshes) {
     const std::string f = c.file;
     if (f != "elephant.off" && f != "knot1.off" && f != "double-torus-example.off") continue;
 #endif
-    const std::string path = dir + c.file;
-    Result<TriangleMesh> in = io::readMesh(path);
-    if (!in.ok()) continue;
-    Result<io::PreparedMesh> prep = io::prepareMesh(*in, path, {});
-    ASSERT_TRUE(prep.ok()) << prep.error();
+    const std::optional<TriangleMesh> mesh = test::preparedCgalMesh(c.file);
+    if (!mesh) continue;
     ApproximateOptions opt;  // default: medial, balanced
     opt.error.computeIoU = true;
     opt.error.iouGrid = 48;
     opt.error.samplesPerSSV = 500;
-    const Result<ApproximateResult> r = approximate(prep->mesh, opt);
+    const Result<ApproximateResult> r = approximate(*mesh, opt);
     ASSERT_TRUE(r.ok()) << c.file << ": " << r.error();
     ++ran;
     const double eps = r->error.epsilon / r->error.bboxDiagonal;

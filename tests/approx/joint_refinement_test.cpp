@@ -11,10 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "cgal_mesh.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/geometry/mesh_primitives.h"
-#include "ssv/io/mesh_io.h"
-#include "ssv/io/mesh_validate.h"
 
 namespace ssv::approx {
 namespace {
@@ -143,7 +142,7 @@ TEST(JointRefinement, EncloseCoversABoxWithSmallSpheres) {
 
 // The enclosure on CGAL meshes (organic and machined), through the pipeline.
 TEST(JointRefinement, EncloseHoldsOnCgalMeshes) {
-  const std::string dir = std::string(SSV_SOURCE_DIR) + "/data/meshes/";
+  const std::string dir = test::cgalMeshDir();
   const char* files[] = {"femur.off", "elephant.off", "anchor.off", "cube-meshed.off",
                          "handle.off"};
   int ran = 0;
@@ -151,19 +150,16 @@ TEST(JointRefinement, EncloseHoldsOnCgalMeshes) {
 #ifdef SSV_SANITIZED
     if (std::string(file) != "femur.off") continue;
 #endif
-    const std::string path = dir + file;
-    Result<TriangleMesh> in = io::readMesh(path);
-    if (!in.ok()) continue;
-    Result<io::PreparedMesh> prep = io::prepareMesh(*in, path, {});
-    ASSERT_TRUE(prep.ok()) << prep.error();
+    const std::optional<TriangleMesh> mesh = test::preparedCgalMesh(file);
+    if (!mesh) continue;
     ApproximateOptions o;
     o.enclose = true;
     o.error.computeIoU = true;
-    const Result<ApproximateResult> r = approximate(prep->mesh, o);
+    const Result<ApproximateResult> r = approximate(*mesh, o);
     ASSERT_TRUE(r.ok()) << file << ": " << r.error();
     ++ran;
     const double diag = r->error.bboxDiagonal;
-    const double worst = worstUncovered(prep->mesh, r->ssvs, 300000);
+    const double worst = worstUncovered(*mesh, r->ssvs, 300000);
     std::printf("%s: %zu SSVs, worst uncovered %.3g of diag, IoU %.3f, outside %.3f\n", file,
                 r->ssvs.size(), worst / diag, *r->error.iou, *r->error.outsideFraction);
     EXPECT_TRUE(r->enclosed) << file;

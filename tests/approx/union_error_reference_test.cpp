@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "cgal_mesh.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/error.h"
-#include "ssv/io/mesh_io.h"
-#include "ssv/io/mesh_validate.h"
 
 namespace ssv::approx {
 namespace {
@@ -254,7 +253,7 @@ Reference bruteForce(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int
 // Organic and machined meshes of up to 8,000 triangles (the brute force is quadratic), the
 // default method (medial on the organic ones, slabs, sections or edits on the machined ones).
 TEST(UnionErrorReference, MatchesBruteForceOnCgalMeshes) {
-  const std::string dir = std::string(SSV_SOURCE_DIR) + "/data/meshes/";
+  const std::string dir = test::cgalMeshDir();
   const char* files[] = {"elephant.off",    "femur.off",  "dino.off",   "hand.off",
                          "cactus.off",      "blobby.off", "anchor.off", "couplingdown.off",
                          "cube-meshed.off", "handle.off", "spool.off",  "pinion.off"};
@@ -263,17 +262,14 @@ TEST(UnionErrorReference, MatchesBruteForceOnCgalMeshes) {
 #ifdef SSV_SANITIZED
     if (std::string(file) != "anchor.off") continue;
 #endif
-    const std::string path = dir + file;
-    Result<TriangleMesh> in = io::readMesh(path);
-    if (!in.ok()) continue;
-    Result<io::PreparedMesh> prep = io::prepareMesh(*in, path, {});
-    ASSERT_TRUE(prep.ok()) << prep.error();
-    const Result<ApproximateResult> r = approximate(prep->mesh, {});
+    const std::optional<TriangleMesh> mesh = test::preparedCgalMesh(file);
+    if (!mesh) continue;
+    const Result<ApproximateResult> r = approximate(*mesh, {});
     ASSERT_TRUE(r.ok()) << file << ": " << r.error();
     ASSERT_TRUE(r->error.unionError.has_value());
     ++ran;
     const UnionError& u = *r->error.unionError;
-    const Reference ref = bruteForce(prep->mesh, r->ssvs, 100000);
+    const Reference ref = bruteForce(*mesh, r->ssvs, 100000);
     const double diag = r->error.bboxDiagonal;
     std::printf(
         "%s: %zu SSVs, ssv->mesh %.4f %% (brute force %.4f %%, %d samples; toolkit %lld), "
