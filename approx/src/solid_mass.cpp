@@ -51,34 +51,7 @@ MassProperties solidMassOfCells(const VoxelGrid& v) {
 VoxelGrid solidSsvCells(const std::vector<SSV>& ssvs, int gridCells) {
   Aabb box;
   for (const SSV& s : ssvs) box.extend(ssvBounds(s));
-  VoxelGrid v;
-  v.grid = makeGridSpec(box, gridCells);
-  const GridSpec& g = v.grid;
-  v.inside.assign(std::size_t(g.cellCount()), 0);
-  for (const SSV& s : ssvs) {
-    const Aabb b = ssvBounds(s);
-    const auto lo = [&](int axis) {
-      return std::clamp(int(std::floor((b.min[axis] - g.origin[axis]) / g.cellSize)), 0,
-                        (axis == 0   ? g.nx
-                         : axis == 1 ? g.ny
-                                     : g.nz) -
-                            1);
-    };
-    const auto hi = [&](int axis) {
-      return std::clamp(int(std::ceil((b.max[axis] - g.origin[axis]) / g.cellSize)), 0,
-                        (axis == 0   ? g.nx
-                         : axis == 1 ? g.ny
-                                     : g.nz) -
-                            1);
-    };
-    for (int k = lo(2); k <= hi(2); ++k)
-      for (int j = lo(1); j <= hi(1); ++j)
-        for (int i = lo(0); i <= hi(0); ++i)
-          if (signedDistance(s, g.center(i, j, k)) <= 0.0)
-            v.inside[std::size_t(g.index(i, j, k))] = 1;
-  }
-  for (std::uint8_t c : v.inside) v.insideCount += c;
-  return v;
+  return voxelizeSSVs(ssvs, makeGridSpec(box, gridCells));
 }
 
 }  // namespace

@@ -306,16 +306,14 @@ double volumeIoU(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gri
   return volumeOverlap(mesh, ssvs, gridCells).iou;
 }
 
-VolumeOverlap volumeOverlap(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells) {
-  Aabb box = mesh.bounds();
-  for (const SSV& s : ssvs) box.extend(ssvBounds(s));
-  if (box.empty()) return {};
-  const GridSpec g = makeGridSpec(box, std::max(1, gridCells), 1);
-  VoxelGrid vox = voxelizeInterior(mesh, g);
-  std::vector<std::uint8_t> covered(vox.inside.size(), 0);
+VoxelGrid voxelizeSSVs(const std::vector<SSV>& ssvs, const GridSpec& g) {
+  VoxelGrid v;
+  v.grid = g;
+  v.inside.assign(std::size_t(g.cellCount()), 0);
   const double h = g.cellSize;
   for (const SSV& s : ssvs) {
     const Aabb b = ssvBounds(s);
+    // The cells whose centre o + (i + ½)h lies in [b.min, b.max] along each axis.
     auto lo = [&](int a) {
       return std::max(0, int(std::floor((b.min[a] - g.origin[a]) / h - 0.5)));
     };
@@ -327,11 +325,21 @@ VolumeOverlap volumeOverlap(const TriangleMesh& mesh, const std::vector<SSV>& ss
     for (int k = k0; k <= k1; ++k)
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
-          const std::size_t c = std::size_t(g.index(i, j, k));
-          if (covered[c]) continue;
-          if (signedDistance(s, g.center(i, j, k)) <= 0.0) covered[c] = 1;
+          std::uint8_t& c = v.inside[std::size_t(g.index(i, j, k))];
+          if (!c && signedDistance(s, g.center(i, j, k)) <= 0.0) c = 1;
         }
   }
+  for (std::uint8_t c : v.inside) v.insideCount += c;
+  return v;
+}
+
+VolumeOverlap volumeOverlap(const TriangleMesh& mesh, const std::vector<SSV>& ssvs, int gridCells) {
+  Aabb box = mesh.bounds();
+  for (const SSV& s : ssvs) box.extend(ssvBounds(s));
+  if (box.empty()) return {};
+  const GridSpec g = makeGridSpec(box, std::max(1, gridCells), 1);
+  const VoxelGrid vox = voxelizeInterior(mesh, g);
+  const std::vector<std::uint8_t> covered = voxelizeSSVs(ssvs, g).inside;
   std::int64_t inter = 0, uni = 0, ssvCells = 0;
   for (std::size_t c = 0; c < covered.size(); ++c) {
     inter += (covered[c] & vox.inside[c]);

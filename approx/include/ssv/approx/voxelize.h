@@ -72,6 +72,10 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points);
 
+/// The cells of `grid` whose centre is inside (signed distance ≤ 0) one of `ssvs`: the union's
+/// occupancy, in GridSpec linear order. Deterministic; cost per SSV the cells of its bounds.
+VoxelGrid voxelizeSSVs(const std::vector<SSV>& ssvs, const GridSpec& grid);
+
 /// The union U of some SSVs against the interior M of a mesh, by volume (cell counts).
 struct VolumeOverlap {
   double iou = 0.0;              ///< |U ∩ M| / |U ∪ M| (0 when both are empty)
