@@ -46,7 +46,7 @@ constexpr int kTorusMajor = 50, kTorusMinor = 20;
 constexpr double kStackGap = 1e-4;
 // Bump when the scenes' use of the pipeline (options, cache format) changes; changes inside the
 // pipeline bump approx::kApproximationVersion, which is part of the key as well.
-constexpr const char* kCacheVersion = "scenes-cache-v2";
+constexpr const char* kCacheVersion = "scenes-cache-v3";
 
 Transform rotZ(double angle) {
   Transform t;

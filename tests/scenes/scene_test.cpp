@@ -9,9 +9,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
 #include <tuple>
 #include <variant>
 #include <vector>
@@ -474,19 +476,47 @@ double bodyReach(const SceneBody& b) {
   return r;
 }
 
+// pile250 as builtinScene gives it, realised once for the tests below (its meshes approximated
+// through the shared test cache); a test skips when one of its meshes is missing.
+class ScenesPile250 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    spec_ = std::make_unique<Result<SceneSpec>>(builtinScene("pile250"));
+    if (!spec_->ok()) return;
+    for (const BodySpec& b : (*spec_)->bodies) {
+      if (b.mesh != "torus" && !std::filesystem::exists(b.mesh)) {
+        missing_ = b.mesh;
+        return;
+      }
+    }
+    SceneOptions o;
+    o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_pile_shared";
+    scene_ = std::make_unique<Result<Scene>>(realizeScene(**spec_, o));
+  }
+  static void TearDownTestSuite() {
+    scene_.reset();
+    spec_.reset();
+  }
+  void SetUp() override {
+    ASSERT_TRUE(spec_->ok()) << spec_->error();
+    if (!missing_.empty()) GTEST_SKIP() << missing_ << " missing";
+    ASSERT_TRUE(scene_->ok()) << scene_->error();
+  }
+  static const SceneSpec& pileSpec() { return **spec_; }
+  static const Scene& pileScene() { return **scene_; }
+
+ private:
+  static inline std::unique_ptr<Result<SceneSpec>> spec_;
+  static inline std::unique_ptr<Result<Scene>> scene_;
+  static inline std::string missing_;
+};
+
 // The realised pile250: one body per grid cell, every body's bounding sphere ≥ 5 cm clear of
 // every other's and of the floor, every body inside the walls (whose faces bound the
 // side·pitch floor), and no contact point after the first step in either mode.
-TEST(Scenes, Pile250StartsOutOfContact) {
-  Result<SceneSpec> spec = builtinScene("pile250");
-  ASSERT_TRUE(spec.ok());
-  for (const BodySpec& b : spec->bodies) {
-    if (b.mesh != "torus" && !std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing";
-  }
-  SceneOptions o;
-  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_pile_shared";
-  Result<Scene> s = realizeScene(*spec, o);
-  ASSERT_TRUE(s.ok()) << s.error();
+TEST_F(ScenesPile250, StartsOutOfContact) {
+  const SceneSpec* spec = &pileSpec();
+  const Scene* s = &pileScene();
   ASSERT_EQ(s->walls.size(), 4u);
   double rho = 0.0;
   for (const SceneBody& b : s->bodies) rho = std::max(rho, bodyReach(b));
@@ -523,16 +553,8 @@ TEST(Scenes, Pile250StartsOutOfContact) {
 
 // A short run (0.1 s, 24 steps: the lowest layer is landing) of pile250 in both modes: no NaN,
 // every body inside the walls, contacts shallow (no blow-up).
-TEST(Scenes, Pile250ShortRunStaysFiniteAndInside) {
-  Result<SceneSpec> spec = builtinScene("pile250");
-  ASSERT_TRUE(spec.ok());
-  for (const BodySpec& b : spec->bodies) {
-    if (b.mesh != "torus" && !std::filesystem::exists(b.mesh)) GTEST_SKIP() << b.mesh << " missing";
-  }
-  SceneOptions o;
-  o.cacheDir = std::string(SSV_BINARY_DIR) + "/scene_test_tmp/cache_pile_shared";
-  Result<Scene> s = realizeScene(*spec, o);
-  ASSERT_TRUE(s.ok()) << s.error();
+TEST_F(ScenesPile250, ShortRunStaysFiniteAndInside) {
+  const Scene* s = &pileScene();
   for (sim::CollisionMode mode : {sim::CollisionMode::kSsv, sim::CollisionMode::kBullet}) {
     RunOptions ro;
     ro.mode = mode;
