@@ -72,6 +72,17 @@ function(_ssv_bullet_build_source)
   set(SSV_BULLET_INCLUDEDIR "${SSV_BULLET_PREFIX}/include/bullet" PARENT_SCOPE)
 endfunction()
 
+# find_library/find_path results are cached: a build folder switched to the other SSV_BULLET (or
+# to another source prefix) forgets the paths the previous one found.
+set(_ssv_bullet_libs LinearMath BulletCollision BulletDynamics HACD BulletFileLoader BulletWorldImporter)
+if(DEFINED _SSV_BULLET_PATHS_FOR AND NOT _SSV_BULLET_PATHS_FOR STREQUAL SSV_BULLET)
+  foreach(_l ${_ssv_bullet_libs})
+    unset(SSV_BULLET_${_l}_LIBRARY CACHE)
+  endforeach()
+  unset(SSV_BULLET_INCLUDEDIR CACHE)
+endif()
+set(_SSV_BULLET_PATHS_FOR "${SSV_BULLET}" CACHE INTERNAL "SSV_BULLET the cached Bullet paths belong to")
+
 set(_ssv_bullet_search "")
 if(SSV_BULLET STREQUAL "source")
   if(NOT DEFINED SSV_BULLET_LIBDIR)  # the toolkit's own build (an installed package sets it)
@@ -99,7 +110,13 @@ endif()
 
 # One imported library per Bullet library (static with source, shared with system).
 set(SSV_BULLET_LIBRARIES "")
-foreach(_l LinearMath BulletCollision BulletDynamics HACD BulletFileLoader BulletWorldImporter)
+foreach(_l ${_ssv_bullet_libs})
+  if(SSV_BULLET STREQUAL "source" AND SSV_BULLET_${_l}_LIBRARY)
+    get_filename_component(_dir "${SSV_BULLET_${_l}_LIBRARY}" DIRECTORY)
+    if(NOT _dir STREQUAL SSV_BULLET_LIBDIR)
+      unset(SSV_BULLET_${_l}_LIBRARY CACHE)
+    endif()
+  endif()
   find_library(SSV_BULLET_${_l}_LIBRARY NAMES ${_l}-float64 ${_ssv_bullet_search})
   if(SSV_BULLET_${_l}_LIBRARY AND NOT TARGET SSV::Bullet${_l})
     add_library(SSV::Bullet${_l} UNKNOWN IMPORTED)
