@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 #include "ssv/approx/error.h"
@@ -53,29 +55,113 @@ std::vector<NormalGroup> normalGroups(const TriangleMesh& mesh, const std::vecto
 /// Bounds along frame axes of triangle t clipped to lo ≤ (frameᵀx)[axis] ≤ hi.
 void addClipped(const std::array<Vec3, 3>& p, int axis, double lo, double hi, Vec3* bmin,
                 Vec3* bmax, bool* any) {
-  // Sutherland–Hodgman against the two planes, in frame coordinates.
-  std::vector<Vec3> poly(p.begin(), p.end()), next;
+  // Sutherland–Hodgman against the two planes, in frame coordinates: a triangle clipped by
+  // two planes keeps at most 5 corners (each plane adds at most one).
+  std::array<Vec3, 8> poly, next;
+  std::size_t size = 3, nextSize = 0;
+  for (std::size_t i = 0; i < 3; ++i) poly[i] = p[i];
   for (int side = 0; side < 2; ++side) {
-    next.clear();
+    nextSize = 0;
     auto in = [&](const Vec3& x) { return side == 0 ? x[axis] >= lo : x[axis] <= hi; };
     const double plane = side == 0 ? lo : hi;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
+    for (std::size_t i = 0; i < size; ++i) {
       const Vec3& a = poly[i];
-      const Vec3& b = poly[(i + 1) % poly.size()];
-      if (in(a)) next.push_back(a);
+      const Vec3& b = poly[(i + 1) % size];
+      if (in(a)) next[nextSize++] = a;
       if (in(a) != in(b)) {
         const double s = (plane - a[axis]) / (b[axis] - a[axis]);
-        next.push_back(a + s * (b - a));
+        next[nextSize++] = a + s * (b - a);
       }
     }
-    poly.swap(next);
-    if (poly.empty()) return;
+    SSV_ASSERT(nextSize <= poly.size());
+    std::swap(poly, next);
+    size = nextSize;
+    if (size == 0) return;
   }
-  for (const Vec3& x : poly) {
-    *bmin = bmin->cwiseMin(x);
-    *bmax = bmax->cwiseMax(x);
+  for (std::size_t i = 0; i < size; ++i) {
+    *bmin = bmin->cwiseMin(poly[i]);
+    *bmax = bmax->cwiseMax(poly[i]);
   }
   *any = true;
+}
+
+/// A part's triangles with its vertices in a frame's coordinates (frameᵀx), each vertex
+/// transformed once.
+struct FramedPart {
+  std::vector<Vec3> vertices;                 ///< frame coordinates of the part's vertices
+  std::vector<std::array<int, 3>> triangles;  ///< corners, indices into `vertices`
+};
+
+FramedPart framedPart(const TriangleMesh& mesh, const std::vector<int>& triangles,
+                      const Mat3& frame) {
+  std::vector<int> used;
+  used.reserve(3 * triangles.size());
+  for (int t : triangles)
+    for (int v : mesh.triangles[std::size_t(t)]) used.push_back(v);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  const Mat3 toFrame = frame.transpose();
+  FramedPart part;
+  part.vertices.reserve(used.size());
+  for (int v : used) part.vertices.push_back(toFrame * mesh.vertices[std::size_t(v)]);
+  part.triangles.reserve(triangles.size());
+  for (int t : triangles) {
+    std::array<int, 3> f = mesh.triangles[std::size_t(t)];
+    for (int& v : f) v = int(std::lower_bound(used.begin(), used.end(), v) - used.begin());
+    part.triangles.push_back(f);
+  }
+  return part;
+}
+
+/// slabStack on a framed part: one pass over the triangles, each clipped only to the slabs its
+/// extent along `axis` overlaps (the slab bounds grow with the slab index, so those form one
+/// interval, found by binary search).
+std::vector<SSV> slabStackOfPart(const FramedPart& part, const Mat3& frame, int axis, int n) {
+  SSV_ASSERT(n >= 1 && axis >= 0 && axis < 3);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& f : part.triangles)
+    for (int v : f) {
+      const double c = part.vertices[std::size_t(v)][axis];
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
+    }
+  std::vector<SSV> out;
+  if (!(hi >= lo)) return out;
+  const double w = (hi - lo) / n;
+  std::vector<double> slabLo(static_cast<std::size_t>(n)), slabHi(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    slabLo[std::size_t(i)] = lo + w * i;
+    slabHi[std::size_t(i)] = i + 1 == n ? hi : lo + w * (i + 1);
+  }
+  std::vector<Vec3> bmin(static_cast<std::size_t>(n),
+                         Vec3::Constant(std::numeric_limits<double>::infinity()));
+  std::vector<Vec3> bmax(static_cast<std::size_t>(n), -bmin[0]);
+  std::vector<char> any(static_cast<std::size_t>(n), 0);
+  for (const auto& f : part.triangles) {
+    const std::array<Vec3, 3> p = {part.vertices[std::size_t(f[0])],
+                                   part.vertices[std::size_t(f[1])],
+                                   part.vertices[std::size_t(f[2])]};
+    const double tmin = std::min({p[0][axis], p[1][axis], p[2][axis]});
+    const double tmax = std::max({p[0][axis], p[1][axis], p[2][axis]});
+    // Slabs i with slabHi[i] ≥ tmin and slabLo[i] ≤ tmax (both bounds non-decreasing in i).
+    const std::size_t first =
+        std::size_t(std::lower_bound(slabHi.begin(), slabHi.end(), tmin) - slabHi.begin());
+    const std::size_t last =
+        std::size_t(std::upper_bound(slabLo.begin(), slabLo.end(), tmax) - slabLo.begin());
+    for (std::size_t i = first; i < last; ++i) {
+      bool hit = false;
+      addClipped(p, axis, slabLo[i], slabHi[i], &bmin[i], &bmax[i], &hit);
+      any[i] = char(any[i] | hit);
+    }
+  }
+  for (std::size_t i = 0; i < std::size_t(n); ++i) {
+    if (!any[i]) continue;
+    bmin[i][axis] = slabLo[i];
+    bmax[i][axis] = slabHi[i];
+    out.push_back(
+        inscribedSSV(frame * (0.5 * (bmin[i] + bmax[i])), frame, 0.5 * (bmax[i] - bmin[i])));
+  }
+  return out;
 }
 
 /// Largest rectangle of set cells of the nu × nv mask (u fastest), by the histogram method;
@@ -189,37 +275,7 @@ Mat3 dominantFrame(const TriangleMesh& mesh, const std::vector<int>& triangles,
 std::vector<SSV> slabStack(const TriangleMesh& mesh, const std::vector<int>& triangles,
                            const Mat3& frame, int axis, int n) {
   SSV_ASSERT(n >= 1 && axis >= 0 && axis < 3);
-  const Mat3 toFrame = frame.transpose();
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (int t : triangles)
-    for (int v : mesh.triangles[std::size_t(t)]) {
-      const double c = (toFrame * mesh.vertices[std::size_t(v)])[axis];
-      lo = std::min(lo, c);
-      hi = std::max(hi, c);
-    }
-  std::vector<SSV> out;
-  if (!(hi >= lo)) return out;
-  const double w = (hi - lo) / n;
-  for (int i = 0; i < n; ++i) {
-    const double a = lo + w * i, b = i + 1 == n ? hi : lo + w * (i + 1);
-    Vec3 bmin = Vec3::Constant(std::numeric_limits<double>::infinity()), bmax = -bmin;
-    bool any = false;
-    for (int t : triangles) {
-      const auto& tr = mesh.triangles[std::size_t(t)];
-      const std::array<Vec3, 3> p = {toFrame * mesh.vertices[std::size_t(tr[0])],
-                                     toFrame * mesh.vertices[std::size_t(tr[1])],
-                                     toFrame * mesh.vertices[std::size_t(tr[2])]};
-      if (std::max({p[0][axis], p[1][axis], p[2][axis]}) < a ||
-          std::min({p[0][axis], p[1][axis], p[2][axis]}) > b)
-        continue;
-      addClipped(p, axis, a, b, &bmin, &bmax, &any);
-    }
-    if (!any) continue;
-    bmin[axis] = a;
-    bmax[axis] = b;
-    out.push_back(inscribedSSV(frame * (0.5 * (bmin + bmax)), frame, 0.5 * (bmax - bmin)));
-  }
-  return out;
+  return slabStackOfPart(framedPart(mesh, triangles, frame), frame, axis, n);
 }
 
 SectionVolume::SectionVolume(const TriangleMesh& mesh, const std::vector<int>& triangles,
@@ -335,42 +391,48 @@ std::vector<int> nearestSSVRegions(const TriangleMesh& mesh, const std::vector<S
 namespace {
 
 /// slabDecompositions' hole-aware half: per frame, axis, slab count and rectangles per slab,
-/// each component's SectionVolume slabs (a component too thin for its grid: its slabStack).
+/// each component's SectionVolume slabs (a component too thin for its grid: its slab stack).
+/// The volumes, then the (frame, axis, count) groups, are built in parallel and appended in
+/// order.
 void sectionDecompositions(const TriangleMesh& mesh, const std::vector<std::vector<int>>& parts,
                            const std::vector<std::array<Mat3, 2>>& frames,
+                           const std::vector<std::array<FramedPart, 2>>& framed,
                            const std::vector<std::array<Vec3, 2>>& extent, int budget,
                            std::vector<Decomposition>* out) {
   static constexpr int kSlabs[] = {1, 2, 3, 4, 5, 6, 8, 10};
   static constexpr int kPerSlab[] = {1, 2, 3, 4, 6, 8};
+  constexpr int kSlabCounts = int(std::size(kSlabs));
   const std::size_t C = parts.size();
-  for (int f = 0; f < 2; ++f) {
-    std::vector<std::unique_ptr<SectionVolume>> volumes;
+  std::vector<std::array<std::unique_ptr<SectionVolume>, 2>> volumes(C);
+  parallelRows(2 * int(C), 0, [&](int r) {
+    const std::size_t c = std::size_t(r / 2), f = std::size_t(r % 2);
+    volumes[c][f] = std::make_unique<SectionVolume>(mesh, parts[c], frames[c][f]);
+  });
+  std::vector<std::vector<Decomposition>> groups(std::size_t(2 * 3 * kSlabCounts));
+  parallelRows(int(groups.size()), 0, [&](int g) {
+    const int f = g / (3 * kSlabCounts), axis = (g / kSlabCounts) % 3, n = kSlabs[g % kSlabCounts];
+    double maxExtent = 0.0;
     for (std::size_t c = 0; c < C; ++c)
-      volumes.push_back(std::make_unique<SectionVolume>(mesh, parts[c], frames[c][std::size_t(f)]));
-    for (int axis = 0; axis < 3; ++axis) {
-      double maxExtent = 0.0;
-      for (std::size_t c = 0; c < C; ++c)
-        maxExtent = std::max(maxExtent, extent[c][std::size_t(f)][axis]);
-      for (int n : kSlabs) {
-        std::size_t previous = 0;  // more rectangles allowed but none added: the same SSVs
-        for (int k : kPerSlab) {
-          Decomposition cand;
-          cand.name = "sections";
-          for (std::size_t c = 0; c < C; ++c) {
-            const double e = extent[c][std::size_t(f)][axis];
-            const int nc =
-                std::max(1, int(std::lround(n * (maxExtent > 0.0 ? e / maxExtent : 1.0))));
-            std::vector<SSV> s = volumes[c]->sectionSlabs(axis, nc, k);
-            if (s.empty()) s = slabStack(mesh, parts[c], frames[c][std::size_t(f)], axis, nc);
-            cand.ssvs.insert(cand.ssvs.end(), s.begin(), s.end());
-          }
-          if (cand.ssvs.size() == previous || int(cand.ssvs.size()) > budget) break;
-          previous = cand.ssvs.size();
-          out->push_back(std::move(cand));
-        }
+      maxExtent = std::max(maxExtent, extent[c][std::size_t(f)][axis]);
+    std::size_t previous = 0;  // more rectangles allowed but none added: the same SSVs
+    for (int k : kPerSlab) {
+      Decomposition cand;
+      cand.name = "sections";
+      for (std::size_t c = 0; c < C; ++c) {
+        const double e = extent[c][std::size_t(f)][axis];
+        const int nc = std::max(1, int(std::lround(n * (maxExtent > 0.0 ? e / maxExtent : 1.0))));
+        std::vector<SSV> s = volumes[c][std::size_t(f)]->sectionSlabs(axis, nc, k);
+        if (s.empty())
+          s = slabStackOfPart(framed[c][std::size_t(f)], frames[c][std::size_t(f)], axis, nc);
+        cand.ssvs.insert(cand.ssvs.end(), s.begin(), s.end());
       }
+      if (cand.ssvs.size() == previous || int(cand.ssvs.size()) > budget) break;
+      previous = cand.ssvs.size();
+      groups[std::size_t(g)].push_back(std::move(cand));
     }
-  }
+  });
+  for (std::vector<Decomposition>& group : groups)
+    for (Decomposition& cand : group) out->push_back(std::move(cand));
 }
 
 }  // namespace
@@ -402,7 +464,19 @@ std::vector<Decomposition> slabDecompositions(const TriangleMesh& mesh,
       extent[std::size_t(c)][std::size_t(f)] = hi - lo;
     }
   }
-  std::vector<Decomposition> out;
+  // The parts in their frames (each vertex transformed once per frame), then the candidates
+  // (frame, axis, count) in order, up to the first count beyond the budget per (frame, axis),
+  // built in parallel (each writes only its own).
+  std::vector<std::array<FramedPart, 2>> framed(static_cast<std::size_t>(componentCount));
+  parallelRows(2 * componentCount, 0, [&](int r) {
+    const std::size_t c = std::size_t(r / 2), f = std::size_t(r % 2);
+    framed[c][f] = framedPart(mesh, parts[c], frames[c][f]);
+  });
+  struct SlabJob {
+    int frame, axis;
+    std::vector<int> perPart;
+  };
+  std::vector<SlabJob> jobs;
   static constexpr int kCounts[] = {1, 2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 16, 20};
   for (int f = 0; f < 2; ++f)
     for (int axis = 0; axis < 3; ++axis) {
@@ -419,18 +493,25 @@ std::vector<Decomposition> slabDecompositions(const TriangleMesh& mesh,
           total += perPart[std::size_t(c)];
         }
         if (total > budget) break;
-        Decomposition cand;
-        cand.name = "slabs";
-        for (int c = 0; c < componentCount; ++c) {
-          const std::vector<SSV> s =
-              slabStack(mesh, parts[std::size_t(c)], frames[std::size_t(c)][std::size_t(f)], axis,
-                        perPart[std::size_t(c)]);
-          cand.ssvs.insert(cand.ssvs.end(), s.begin(), s.end());
-        }
-        if (!cand.ssvs.empty()) out.push_back(std::move(cand));
+        jobs.push_back({f, axis, std::move(perPart)});
       }
     }
-  sectionDecompositions(mesh, parts, frames, extent, budget, &out);
+  std::vector<Decomposition> slabs(jobs.size());
+  parallelRows(int(jobs.size()), 0, [&](int i) {
+    const SlabJob& job = jobs[std::size_t(i)];
+    Decomposition& cand = slabs[std::size_t(i)];
+    cand.name = "slabs";
+    for (int c = 0; c < componentCount; ++c) {
+      const std::vector<SSV> s = slabStackOfPart(framed[std::size_t(c)][std::size_t(job.frame)],
+                                                 frames[std::size_t(c)][std::size_t(job.frame)],
+                                                 job.axis, job.perPart[std::size_t(c)]);
+      cand.ssvs.insert(cand.ssvs.end(), s.begin(), s.end());
+    }
+  });
+  std::vector<Decomposition> out;
+  for (Decomposition& cand : slabs)
+    if (!cand.ssvs.empty()) out.push_back(std::move(cand));
+  sectionDecompositions(mesh, parts, frames, framed, extent, budget, &out);
   return out;
 }
 

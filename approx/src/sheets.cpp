@@ -67,9 +67,10 @@ std::vector<char> sheetTriangles(const TriangleMesh& mesh, const SheetOptions& o
     }
     const Vec3 c = mesh.triangleCentroid(t);
     const Vec3 step = (half / len) * n;
-    const bool front = std::abs(wn.at(c + step)) >= 0.5;
-    const bool back = std::abs(wn.at(c - step)) >= 0.5;
-    sheet[std::size_t(t)] = (!front && !back) ? 1 : 0;
+    // The inner side first (solid for an outward-oriented closed part): when it is solid the
+    // triangle is no sheet, whatever the front.
+    if (std::abs(wn.at(c - step)) >= 0.5) return;
+    sheet[std::size_t(t)] = std::abs(wn.at(c + step)) >= 0.5 ? 0 : 1;
   });
   return sheet;
 }
