@@ -23,6 +23,7 @@ namespace ssv::approx {
 struct UnionScorer::Data {
   UnionScoreOptions options;
   double diagonal = 1.0;
+  Aabb box;  // the mesh's bounds
   std::unique_ptr<TriangleBvh> bvh;
   std::vector<Vec3> vertices;  // strided subset
   VoxelGrid interior;          // coarse inside flags of the mesh
@@ -32,6 +33,7 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
     : d_(std::make_unique<Data>()) {
   d_->options = options;
   const Aabb box = mesh.bounds();
+  d_->box = box;
   d_->diagonal = std::max(box.diagonal(), 1e-300);
   d_->bvh = std::make_unique<TriangleBvh>(mesh);
   const int V = mesh.numVertices();
@@ -44,6 +46,113 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
 }
 
 UnionScorer::~UnionScorer() = default;
+
+namespace {
+
+/// The union scorer's SSV surface samples on ∂U: point and owning SSV, in sampling order.
+struct UnionScoreSamples {
+  std::vector<Vec3> points;
+  std::vector<int> owner;
+};
+
+/// Area-proportional samples of every SSV (at least 16 each; SSV j's from the j-th draw of the
+/// seed's splitmix64 sequence) not strictly inside another SSV (onUnionSurface).
+UnionScoreSamples unionScoreSamples(const std::vector<SSV>& ssvs, const std::vector<Aabb>& boxes,
+                                    const UnionScoreOptions& options, double diagonal) {
+  const std::size_t m = ssvs.size();
+  double totalArea = 0.0;
+  std::vector<double> area(m);
+  for (std::size_t j = 0; j < m; ++j) totalArea += area[j] = ssvSurfaceArea(ssvs[j]);
+  std::uint64_t seedState = options.seed;
+  const double tol = 1e-9 * diagonal;
+  UnionScoreSamples out;
+  for (std::size_t j = 0; j < m; ++j) {
+    const int count = std::max(
+        16, totalArea > 0.0 ? int(std::lround(options.samples * area[j] / totalArea)) : 16);
+    for (const SurfaceSample& sample :
+         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState))) {
+      if (!onUnionSurface(ssvs, boxes, j, sample.point, sample.normal, tol)) continue;
+      out.points.push_back(sample.point);
+      out.owner.push_back(int(j));
+    }
+  }
+  return out;
+}
+
+/// Spreads the low 21 bits of x to every third bit (for a 63-bit Morton code).
+std::uint64_t unionScoreSpreadBits(std::uint64_t x) {
+  x &= 0x1fffffULL;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+/// Distance from each point to the mesh (TriangleBvh::closest). The points are visited in
+/// Morton order of `box` (neighbours along the curve are near each other, so a point's hint,
+/// the previous point's closest triangle, prunes most of the tree), in parallel chunks; the
+/// answer of closest does not depend on hints, so neither do the distances.
+std::vector<double> unionScoreDistances(const TriangleBvh& bvh, const Aabb& box,
+                                        const std::vector<Vec3>& points) {
+  const std::size_t n = points.size();
+  const Vec3 lo = box.min;
+  const double extent = std::max(box.extent().maxCoeff(), 1e-300);
+  std::vector<std::pair<std::uint64_t, int>> order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t key = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double u = std::clamp((points[i][a] - lo[a]) / extent, 0.0, 1.0);
+      key |= unionScoreSpreadBits(std::uint64_t(u * double(0x1fffff))) << a;
+    }
+    order[i] = {key, int(i)};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<double> dist(n);
+  parallelRanges(int(n), 512, 0, [&](int, int begin, int end) {
+    int hint = -1;
+    for (int r = begin; r < end; ++r) {
+      const std::size_t i = std::size_t(order[std::size_t(r)].second);
+      const ClosestHit hit = bvh.closest(points[i], hint);
+      hint = hit.triangle;
+      dist[i] = std::sqrt(hit.distanceSquared);
+    }
+  });
+  return dist;
+}
+
+/// Coarse IoU of the union against the interior grid: the cells inside any SSV (each SSV
+/// visits the cells of its box).
+double unionScoreIoU(const VoxelGrid& interior, const std::vector<SSV>& ssvs,
+                     const std::vector<Aabb>& boxes) {
+  const GridSpec& g = interior.grid;
+  std::vector<std::uint8_t> covered(interior.inside.size(), 0);
+  for (std::size_t j = 0; j < ssvs.size(); ++j) {
+    auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
+    const int i0 = std::max(0, cell(boxes[j].min.x(), g.origin.x()));
+    const int i1 = std::min(g.nx - 1, cell(boxes[j].max.x(), g.origin.x()));
+    const int j0 = std::max(0, cell(boxes[j].min.y(), g.origin.y()));
+    const int j1 = std::min(g.ny - 1, cell(boxes[j].max.y(), g.origin.y()));
+    const int k0 = std::max(0, cell(boxes[j].min.z(), g.origin.z()));
+    const int k1 = std::min(g.nz - 1, cell(boxes[j].max.z(), g.origin.z()));
+    for (int k = k0; k <= k1; ++k)
+      for (int jj = j0; jj <= j1; ++jj)
+        for (int i = i0; i <= i1; ++i) {
+          std::uint8_t& c = covered[std::size_t(g.index(i, jj, k))];
+          if (!c && signedDistance(ssvs[j], g.center(i, jj, k)) <= 0.0) c = 1;
+        }
+  }
+  std::int64_t both = 0, either = 0;
+  for (std::size_t c = 0; c < covered.size(); ++c) {
+    both += covered[c] && interior.inside[c];
+    either += covered[c] || interior.inside[c];
+  }
+  // SSV volume beyond the padded grid is not counted (ε_union sees it).
+  return either > 0 ? double(both) / double(either) : 0.0;
+}
+
+}  // namespace
 
 UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   const Data& d = *d_;
@@ -69,61 +178,21 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
     }
   }
   const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
-  // Union → mesh: area-proportional samples not strictly inside another SSV.
-  double totalArea = 0.0;
-  std::vector<double> area(m);
-  for (std::size_t j = 0; j < m; ++j) totalArea += area[j] = ssvSurfaceArea(ssvs[j]);
-  std::uint64_t seedState = d.options.seed;
-  const double tol = 1e-9 * d.diagonal;
+  // Union → mesh: the samples on ∂U, their distances summed in sampling order.
+  const UnionScoreSamples samples = unionScoreSamples(ssvs, boxes, d.options, d.diagonal);
+  const std::vector<double> dist = unionScoreDistances(*d.bvh, d.box, samples.points);
   double sampleSum = 0.0;
-  std::size_t sampleCount = 0;
-  for (std::size_t j = 0; j < m; ++j) {
-    const int count = std::max(
-        16, totalArea > 0.0 ? int(std::lround(d.options.samples * area[j] / totalArea)) : 16);
-    int hint = -1;
-    for (const SurfaceSample& sample :
-         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState))) {
-      const Vec3& s = sample.point;
-      if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
-      const ClosestHit hit = d.bvh->closest(s, hint);
-      hint = hit.triangle;
-      const double dist = std::sqrt(hit.distanceSquared);
-      sampleSum += dist;
-      if (dist > out.hausdorff) {
-        out.hausdorff = dist;
-        out.farthestPoint = s;
-        out.farthestSSV = int(j);
-      }
-      ++sampleCount;
+  for (std::size_t i = 0; i < dist.size(); ++i) {
+    sampleSum += dist[i];
+    if (dist[i] > out.hausdorff) {
+      out.hausdorff = dist[i];
+      out.farthestPoint = samples.points[i];
+      out.farthestSSV = samples.owner[i];
     }
   }
-  const double ssvToMesh = sampleCount > 0 ? sampleSum / double(sampleCount) : 0.0;
+  const double ssvToMesh = dist.empty() ? 0.0 : sampleSum / double(dist.size());
   out.epsilon = 0.5 * (meshToSsv + ssvToMesh);
-  // Coarse IoU: cells of the mesh's grid inside any SSV (each SSV visits its bbox's cells).
-  const GridSpec& g = d.interior.grid;
-  std::vector<std::uint8_t> covered(d.interior.inside.size(), 0);
-  for (std::size_t j = 0; j < m; ++j) {
-    auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
-    const int i0 = std::max(0, cell(boxes[j].min.x(), g.origin.x()));
-    const int i1 = std::min(g.nx - 1, cell(boxes[j].max.x(), g.origin.x()));
-    const int j0 = std::max(0, cell(boxes[j].min.y(), g.origin.y()));
-    const int j1 = std::min(g.ny - 1, cell(boxes[j].max.y(), g.origin.y()));
-    const int k0 = std::max(0, cell(boxes[j].min.z(), g.origin.z()));
-    const int k1 = std::min(g.nz - 1, cell(boxes[j].max.z(), g.origin.z()));
-    for (int k = k0; k <= k1; ++k)
-      for (int jj = j0; jj <= j1; ++jj)
-        for (int i = i0; i <= i1; ++i) {
-          std::uint8_t& c = covered[std::size_t(g.index(i, jj, k))];
-          if (!c && signedDistance(ssvs[j], g.center(i, jj, k)) <= 0.0) c = 1;
-        }
-  }
-  std::int64_t both = 0, either = 0;
-  for (std::size_t c = 0; c < covered.size(); ++c) {
-    both += covered[c] && d.interior.inside[c];
-    either += covered[c] || d.interior.inside[c];
-  }
-  // SSV volume beyond the padded grid is not counted (ε_union sees it).
-  out.iou = either > 0 ? double(both) / double(either) : 0.0;
+  out.iou = unionScoreIoU(d.interior, ssvs, boxes);
   out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou) +
               d.options.hausdorffWeight * out.hausdorff / d.diagonal;
   return out;
