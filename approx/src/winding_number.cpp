@@ -1,8 +1,11 @@
 #include "ssv/approx/winding_number.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <utility>
 
@@ -26,12 +29,41 @@ double triangleSolidAngle(const Vec3& a0, const Vec3& b0, const Vec3& c0, const 
   return 2.0 * std::atan2(det, den);
 }
 
+namespace {
+
+/// Nodes of FastWindingNumber's tree over n triangles: a range of more than kLeafSize is split
+/// at n/2 into two subtrees, so the count depends on n only. Memoised in `memo` (a handful of
+/// sizes per level).
+int windingTreeNodeCount(int n, std::map<int, int>& memo) {
+  if (n <= kLeafSize) return 1;
+  const auto it = memo.find(n);
+  if (it != memo.end()) return it->second;
+  const int count = 1 + windingTreeNodeCount(n / 2, memo) + windingTreeNodeCount(n - n / 2, memo);
+  memo.emplace(n, count);
+  return count;
+}
+
+/// Ranges at least this long build their two subtrees as two parallel tasks.
+constexpr int kWindingParallelRange = 16384;
+
+}  // namespace
+
+/// The state of one build: the triangles' centroids (permuted with tris_), scratch space for
+/// the partitions (a node uses its own range only) and the subtree node counts.
+struct FastWindingNumber::BuildState {
+  std::vector<Vec3> centroids;
+  std::vector<int> order;
+  std::vector<Tri> trisScratch;
+  std::vector<Vec3> centroidsScratch;
+  std::map<int, int> nodeCounts;  ///< subtree node count per range length > kLeafSize
+};
+
 FastWindingNumber::FastWindingNumber(const TriangleMesh& mesh, double beta) : beta_(beta) {
   SSV_ASSERT(beta > 0.0);
   const int T = mesh.numTriangles();
   tris_.reserve(std::size_t(T));
-  std::vector<Vec3> centroids;
-  centroids.reserve(std::size_t(T));
+  BuildState state;
+  state.centroids.reserve(std::size_t(T));
   for (int t = 0; t < T; ++t) {
     const auto& f = mesh.triangles[std::size_t(t)];
     const Tri tri{mesh.vertices[std::size_t(f[0])], mesh.vertices[std::size_t(f[1])],
@@ -39,18 +71,24 @@ FastWindingNumber::FastWindingNumber(const TriangleMesh& mesh, double beta) : be
     if (!(tri.a.allFinite() && tri.b.allFinite() && tri.c.allFinite())) continue;
     if ((tri.b - tri.a).cross(tri.c - tri.a).squaredNorm() == 0.0) continue;  // no solid angle
     tris_.push_back(tri);
-    centroids.push_back((tri.a + tri.b + tri.c) / 3.0);
+    state.centroids.push_back((tri.a + tri.b + tri.c) / 3.0);
   }
   if (tris_.empty()) return;
-  nodes_.reserve(2 * tris_.size() / kLeafSize + 2);
-  build(0, int(tris_.size()), centroids);
+  const int n = int(tris_.size());
+  state.order.resize(std::size_t(n));
+  state.trisScratch.resize(std::size_t(n));
+  state.centroidsScratch.resize(std::size_t(n));
+  nodes_.resize(std::size_t(windingTreeNodeCount(n, state.nodeCounts)));
+  build(0, 0, n, state);
 }
 
-// Median split of [begin, end) along the longest axis of the centroids' box (ties by the
-// original order, so the tree is deterministic); fills the node's moments.
-int FastWindingNumber::build(int begin, int end, std::vector<Vec3>& centroids) {
-  const int id = int(nodes_.size());
-  nodes_.push_back(Node{Vec3::Zero(), Vec3::Zero(), Mat3::Zero(), 0.0, begin, end, -1, -1});
+// Node `id` (its subtree's nodes in pre-order from id: the left subtree from id + 1, the right
+// after it) over [begin, end): its moments, then for more than kLeafSize triangles a median
+// split along the longest axis of the centroids' box (ties by the position in the range, so the
+// tree is deterministic) and the two subtrees, in parallel for long ranges (disjoint ranges
+// and node ids: the same tree for any thread count).
+void FastWindingNumber::build(int id, int begin, int end, BuildState& state) {
+  std::vector<Vec3>& centroids = state.centroids;
   Vec3 sumAc = Vec3::Zero(), areaNormal = Vec3::Zero();
   double area = 0.0;
   Aabb box;
@@ -73,33 +111,38 @@ int FastWindingNumber::build(int begin, int end, std::vector<Vec3>& centroids) {
     r2 = std::max({r2, (tri.a - center).squaredNorm(), (tri.b - center).squaredNorm(),
                    (tri.c - center).squaredNorm()});
   }
-  nodes_[std::size_t(id)].center = center;
-  nodes_[std::size_t(id)].areaNormal = areaNormal;
-  nodes_[std::size_t(id)].second = second;
-  nodes_[std::size_t(id)].radius = std::sqrt(r2);
-  if (end - begin <= kLeafSize) return id;
+  Node& node = nodes_[std::size_t(id)];
+  node = Node{center, areaNormal, second, std::sqrt(r2), begin, end, -1, -1};
+  if (end - begin <= kLeafSize) return;
   int axis = 0;
   box.extent().maxCoeff(&axis);
   const int mid = begin + (end - begin) / 2;
-  std::vector<int> order(std::size_t(end - begin));
-  std::iota(order.begin(), order.end(), begin);
-  std::nth_element(order.begin(), order.begin() + (mid - begin), order.end(), [&](int x, int y) {
+  int* order = state.order.data();
+  std::iota(order + begin, order + end, begin);
+  std::nth_element(order + begin, order + mid, order + end, [&](int x, int y) {
     const double cx = centroids[std::size_t(x)][axis], cy = centroids[std::size_t(y)][axis];
     return cx < cy || (cx == cy && x < y);
   });
-  std::vector<Tri> tris(order.size());
-  std::vector<Vec3> cents(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    tris[k] = tris_[std::size_t(order[k])];
-    cents[k] = centroids[std::size_t(order[k])];
+  for (int k = begin; k < end; ++k) {
+    state.trisScratch[std::size_t(k)] = tris_[std::size_t(order[k])];
+    state.centroidsScratch[std::size_t(k)] = centroids[std::size_t(order[k])];
   }
-  std::copy(tris.begin(), tris.end(), tris_.begin() + begin);
-  std::copy(cents.begin(), cents.end(), centroids.begin() + begin);
-  const int left = build(begin, mid, centroids);
-  const int right = build(mid, end, centroids);
-  nodes_[std::size_t(id)].left = left;
-  nodes_[std::size_t(id)].right = right;
-  return id;
+  std::copy(state.trisScratch.begin() + begin, state.trisScratch.begin() + end,
+            tris_.begin() + begin);
+  std::copy(state.centroidsScratch.begin() + begin, state.centroidsScratch.begin() + end,
+            centroids.begin() + begin);
+  const int left = id + 1;
+  // Every subtree size was counted before the build (read only here, from parallel tasks).
+  const int right = left + (mid - begin <= kLeafSize ? 1 : state.nodeCounts.at(mid - begin));
+  node.left = left;
+  node.right = right;
+  if (end - begin >= kWindingParallelRange) {
+    tbb::parallel_invoke([&] { build(left, begin, mid, state); },
+                         [&] { build(right, mid, end, state); });
+  } else {
+    build(left, begin, mid, state);
+    build(right, mid, end, state);
+  }
 }
 
 double FastWindingNumber::at(const Vec3& q) const {

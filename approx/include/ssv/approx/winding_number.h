@@ -45,7 +45,8 @@ class FastWindingNumber {
     int begin, end;   ///< triangle range [begin, end) in tris_
     int left, right;  ///< children, -1 for a leaf
   };
-  int build(int begin, int end, std::vector<Vec3>& centroids);
+  struct BuildState;
+  void build(int id, int begin, int end, BuildState& state);
   double nodeValue(int node, const Vec3& q) const;
 
   std::vector<Tri> tris_;
