@@ -1,10 +1,12 @@
 #include "ssv/approx/winding_number.h"
 
 #include <tbb/parallel_invoke.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <utility>
@@ -112,7 +114,10 @@ void FastWindingNumber::build(int id, int begin, int end, BuildState& state) {
                    (tri.c - center).squaredNorm()});
   }
   Node& node = nodes_[std::size_t(id)];
-  node = Node{center, areaNormal, second, std::sqrt(r2), begin, end, -1, -1};
+  const double radius = std::sqrt(r2);
+  node =
+      Node{center, beta_ * beta_ * radius * radius, begin, end, -1, -1, second.trace(), areaNormal,
+           second};
   if (end - begin <= kLeafSize) return;
   int axis = 0;
   box.extent().maxCoeff(&axis);
@@ -155,11 +160,11 @@ double FastWindingNumber::at(const Vec3& q) const {
     const Node& n = nodes_[std::size_t(stack[std::size_t(--top)])];
     const Vec3 d = n.center - q;
     const double dist2 = d.squaredNorm();
-    if (dist2 > beta_ * beta_ * n.radius * n.radius) {
+    if (dist2 > n.farRadius2) {
       // Σ a_t n_t · ∇G(c_t − q), ∇G(x) = x / 4π|x|³, Taylor-expanded about the node centre:
       // N·∇G(d) + Σ_ij C_ij ∂_j∇_iG(d), the Hessian being (I − 3 d̂d̂ᵀ) / 4π|d|³.
       const double inv3 = 1.0 / (dist2 * std::sqrt(dist2));
-      const double hess = n.second.trace() - 3.0 * d.dot(n.second * d) / dist2;
+      const double hess = n.trace - 3.0 * d.dot(n.second * d) / dist2;
       sum += kInvFourPi * inv3 * (n.areaNormal.dot(d) + hess);
     } else if (n.left < 0) {
       for (int t = n.begin; t < n.end; ++t) {
@@ -183,18 +188,26 @@ double FastWindingNumber::exact(const Vec3& q) const {
 }
 
 bool isClosedConsistent(const TriangleMesh& mesh) {
-  std::vector<std::pair<int, int>> half;
-  half.reserve(3 * mesh.triangles.size());
-  for (const auto& f : mesh.triangles) {
+  // Every directed edge (u, v) once, and the set of their reverses (v, u) the same set: sort
+  // both key lists (u·2³² + v) and compare.
+  const std::size_t count = 3 * mesh.triangles.size();
+  std::vector<std::uint64_t> half(count), twin(count);
+  const auto key = [](int u, int v) {
+    return std::uint64_t(std::uint32_t(u)) << 32 | std::uint64_t(std::uint32_t(v));
+  };
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& f = mesh.triangles[t];
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) return false;
-    for (int e = 0; e < 3; ++e) half.emplace_back(f[std::size_t(e)], f[std::size_t((e + 1) % 3)]);
+    for (std::size_t e = 0; e < 3; ++e) {
+      const int u = f[e], v = f[(e + 1) % 3];
+      half[3 * t + e] = key(u, v);
+      twin[3 * t + e] = key(v, u);
+    }
   }
-  std::sort(half.begin(), half.end());
+  tbb::parallel_invoke([&] { tbb::parallel_sort(half.begin(), half.end()); },
+                       [&] { tbb::parallel_sort(twin.begin(), twin.end()); });
   if (std::adjacent_find(half.begin(), half.end()) != half.end()) return false;
-  for (const auto& [u, v] : half) {
-    if (!std::binary_search(half.begin(), half.end(), std::make_pair(v, u))) return false;
-  }
-  return true;
+  return half == twin;
 }
 
 }  // namespace ssv::approx

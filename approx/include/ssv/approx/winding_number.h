@@ -37,17 +37,20 @@ class FastWindingNumber {
   struct Tri {
     Vec3 a, b, c;
   };
+  /// What a query reads first (centre, far-field threshold, links) leads; the moments, read
+  /// only for a far node, follow.
   struct Node {
-    Vec3 center;      ///< area-weighted centroid of the node's triangles
-    Vec3 areaNormal;  ///< Σ area · unit normal (½ Σ cross products), mesh units²
-    Mat3 second;      ///< Σ (area · normal)_i (centroid − center)_j, mesh units³
-    double radius;    ///< max distance from center to a vertex of the node's triangles
-    int begin, end;   ///< triangle range [begin, end) in tris_
-    int left, right;  ///< children, -1 for a leaf
+    Vec3 center;        ///< area-weighted centroid of the node's triangles
+    double farRadius2;  ///< (beta · radius)², radius = max distance from center to a vertex
+    int begin, end;     ///< triangle range [begin, end) in tris_
+    int left, right;    ///< children, -1 for a leaf
+    double trace;       ///< trace of `second`, mesh units³
+    Vec3 areaNormal;    ///< Σ area · unit normal (½ Σ cross products), mesh units²
+    Mat3 second;        ///< Σ (area · normal)_i (centroid − center)_j, mesh units³
   };
+
   struct BuildState;
   void build(int id, int begin, int end, BuildState& state);
-  double nodeValue(int node, const Vec3& q) const;
 
   std::vector<Tri> tris_;
   std::vector<Node> nodes_;
