@@ -1,6 +1,8 @@
 // The union score and the greedy moves against it. See union_score.h.
 #include "ssv/approx/union_score.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -35,14 +37,18 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
   const Aabb box = mesh.bounds();
   d_->box = box;
   d_->diagonal = std::max(box.diagonal(), 1e-300);
-  d_->bvh = std::make_unique<TriangleBvh>(mesh);
   const int V = mesh.numVertices();
   const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
   for (int v = 0; v < V; v += stride) d_->vertices.push_back(mesh.vertices[std::size_t(v)]);
   // Padded by an eighth of the grid on every side, so that SSV volume beyond the mesh's box
   // counts against the IoU too.
   const int cells = std::max(2, options.grid);
-  d_->interior = voxelizeInterior(mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
+  // The tree and the interior grid are independent: built side by side.
+  tbb::parallel_invoke([&] { d_->bvh = std::make_unique<TriangleBvh>(mesh); },
+                       [&] {
+                         d_->interior = voxelizeInterior(
+                             mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
+                       });
 }
 
 UnionScorer::~UnionScorer() = default;

@@ -105,14 +105,21 @@ void FastWindingNumber::build(int id, int begin, int end, BuildState& state) {
   }
   const Vec3 center = area > 0.0 ? Vec3(sumAc / area) : box.center();
   double r2 = 0.0;
-  Mat3 second = Mat3::Zero();
+  // second = Σ (½ cross) (centroid − center)ᵀ, accumulated entrywise in registers (column j, row
+  // i: s[i + 3j], the same products and sums as the matrix expression).
+  double s[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int t = begin; t < end; ++t) {
     const Tri& tri = tris_[std::size_t(t)];
-    second += (0.5 * (tri.b - tri.a).cross(tri.c - tri.a)) *
-              (centroids[std::size_t(t)] - center).transpose();
+    const Vec3 n = 0.5 * (tri.b - tri.a).cross(tri.c - tri.a);
+    const Vec3 dc = centroids[std::size_t(t)] - center;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) s[i + 3 * j] += n[i] * dc[j];
     r2 = std::max({r2, (tri.a - center).squaredNorm(), (tri.b - center).squaredNorm(),
                    (tri.c - center).squaredNorm()});
   }
+  Mat3 second;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) second(i, j) = s[i + 3 * j];
   Node& node = nodes_[std::size_t(id)];
   const double radius = std::sqrt(r2);
   node =
