@@ -97,9 +97,10 @@ std::uint64_t unionScoreSpreadBits(std::uint64_t x) {
 }
 
 /// Distance from each point to the mesh (TriangleBvh::closest). The points are visited in
-/// Morton order of `box` (neighbours along the curve are near each other, so a point's hint,
-/// the previous point's closest triangle, prunes most of the tree), in parallel chunks; the
-/// answer of closest does not depend on hints, so neither do the distances.
+/// Morton order of `box`, in parallel chunks, in packets of consecutive ones (neighbours along
+/// the curve are near each other: one traversal serves the packet, and the previous packet's
+/// closest triangles, the hints, prune most of the tree); the answer of closest does not depend
+/// on hints or packets, so neither do the distances.
 std::vector<double> unionScoreDistances(const TriangleBvh& bvh, const Aabb& box,
                                         const std::vector<Vec3>& points) {
   const std::size_t n = points.size();
@@ -117,12 +118,19 @@ std::vector<double> unionScoreDistances(const TriangleBvh& bvh, const Aabb& box,
   std::sort(order.begin(), order.end());
   std::vector<double> dist(n);
   parallelRanges(int(n), 512, 0, [&](int, int begin, int end) {
-    int hint = -1;
-    for (int r = begin; r < end; ++r) {
-      const std::size_t i = std::size_t(order[std::size_t(r)].second);
-      const ClosestHit hit = bvh.closest(points[i], hint);
-      hint = hit.triangle;
-      dist[i] = std::sqrt(hit.distanceSquared);
+    constexpr int P = TriangleBvh::kPacket;
+    int hints[4 * P];  // per point of a packet: the previous packet's closest triangles
+    for (int& h : hints) h = -1;
+    for (int r = begin; r < end; r += P) {
+      const int cnt = std::min(P, end - r);
+      Vec3 pts[P];
+      for (int k = 0; k < cnt; ++k) pts[k] = points[std::size_t(order[std::size_t(r + k)].second)];
+      ClosestHit hits[P];
+      bvh.closestPacket(pts, cnt, hints, hits);
+      for (int k = 0; k < cnt; ++k) {
+        dist[std::size_t(order[std::size_t(r + k)].second)] = std::sqrt(hits[k].distanceSquared);
+        for (int m = 0; m < P; ++m) hints[4 * m + k] = hits[k].triangle;
+      }
     }
   });
   return dist;
