@@ -112,12 +112,12 @@ std::vector<std::uint8_t> nearSurfaceCells(const TriangleMesh& mesh, const GridS
 // are not closed and consistent. Cells near a triangle are evaluated each; elsewhere w is
 // harmonic and smooth, so it is sampled every kBlock cells and a block of cells away from the
 // surface whose eight corner samples agree takes their side, the others are evaluated each.
-VoxelGrid voxelizeBySoupWinding(const TriangleMesh& mesh, const GridSpec& g) {
+VoxelGrid voxelizeBySoupWinding(const TriangleMesh& mesh, const GridSpec& g,
+                                const FastWindingNumber& wn) {
   constexpr int kBlock = 4;
   VoxelGrid out;
   out.grid = g;
   out.inside.assign(std::size_t(g.cellCount()), 0);
-  const FastWindingNumber wn(mesh);
   const std::vector<std::uint8_t> near = nearSurfaceCells(mesh, g);
   auto solid = [&](int i, int j, int k) {
     return std::uint8_t(std::abs(wn.at(g.center(i, j, k))) >= 0.5 ? 1 : 0);
@@ -193,7 +193,7 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   const std::int64_t cells = grid.cellCount();
   out.inside.assign(std::size_t(cells), 0);
   if (cells == 0) return out;
-  if (!isClosedConsistent(mesh)) return voxelizeBySoupWinding(mesh, grid);
+  if (!isClosedConsistent(mesh)) return voxelizeBySoupWinding(mesh, grid, FastWindingNumber(mesh));
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const double h = grid.cellSize;
 
@@ -248,14 +248,7 @@ std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points) {
   std::vector<int> w(points.size(), 0);
   if (points.empty() || mesh.triangles.empty() || grid.ny <= 0 || grid.nz <= 0) return w;
-  if (!isClosedConsistent(mesh)) {
-    const FastWindingNumber wn(mesh);
-    parallelRanges(int(points.size()), 256, 0, [&](int, int begin, int end) {
-      for (int i = begin; i < end; ++i)
-        w[std::size_t(i)] = int(std::lround(wn.at(points[std::size_t(i)])));
-    });
-    return w;
-  }
+  if (!isClosedConsistent(mesh)) return soupWindingNumbers(FastWindingNumber(mesh), points);
   const std::vector<Q2> q = snapYZ(mesh, grid);
   const int ny = grid.ny, nz = grid.nz;
   // Triangles per (y,z) column cell of the grid, by their snapped YZ boxes (CSR).
@@ -299,6 +292,26 @@ std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
     }
     w[i] = sum;
   }
+  return w;
+}
+
+VoxelGrid voxelizeSoupInterior(const TriangleMesh& mesh, const GridSpec& grid,
+                               const FastWindingNumber& winding) {
+  if (grid.cellCount() == 0) {
+    VoxelGrid out;
+    out.grid = grid;
+    return out;
+  }
+  return voxelizeBySoupWinding(mesh, grid, winding);
+}
+
+std::vector<int> soupWindingNumbers(const FastWindingNumber& winding,
+                                    const std::vector<Vec3>& points) {
+  std::vector<int> w(points.size(), 0);
+  parallelRanges(int(points.size()), 256, 0, [&](int, int begin, int end) {
+    for (int i = begin; i < end; ++i)
+      w[std::size_t(i)] = int(std::lround(winding.at(points[std::size_t(i)])));
+  });
   return w;
 }
 

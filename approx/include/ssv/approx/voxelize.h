@@ -60,6 +60,14 @@ struct VoxelGrid {
 /// the cell centres (FastWindingNumber): inside = |w| ≥ ½, on all cores, deterministic.
 VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 
+class FastWindingNumber;
+
+/// voxelizeInterior's rule for a mesh that is not closed and consistent, with its generalized
+/// winding number `winding` (a FastWindingNumber of `mesh`) given, for callers that classify
+/// the same soup more than once (computeDistanceField): the same cells as voxelizeInterior.
+VoxelGrid voxelizeSoupInterior(const TriangleMesh& mesh, const GridSpec& grid,
+                               const FastWindingNumber& winding);
+
 /// Winding numbers of `mesh` at `points` by the rule of voxelizeInterior (the +x ray from
 /// −∞ to the point, the point's (y,z) snapped to the lattice of `grid`, containment exact with
 /// the same symbolic perturbation; each crossing before the point adds −sign(n_x)): +1 inside
@@ -71,6 +79,11 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 /// of its column.
 std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points);
+
+/// windingNumbers' rule for a mesh that is not closed and consistent: `winding` (its
+/// FastWindingNumber) at each point rounded to the nearest integer, on all cores.
+std::vector<int> soupWindingNumbers(const FastWindingNumber& winding,
+                                    const std::vector<Vec3>& points);
 
 /// The cells of `grid` whose centre is inside (signed distance ≤ 0) one of `ssvs`: the union's
 /// occupancy, in GridSpec linear order. Deterministic; cost per SSV the cells of its bounds.
