@@ -149,6 +149,14 @@ std::vector<SSV> slabStackOfPart(const FramedPart& part, const Mat3& frame, int 
     const std::size_t last =
         std::size_t(std::upper_bound(slabLo.begin(), slabLo.end(), tmax) - slabLo.begin());
     for (std::size_t i = first; i < last; ++i) {
+      if (tmin >= slabLo[i] && tmax <= slabHi[i]) {  // within the slab: clipping keeps it whole
+        for (const Vec3& x : p) {
+          bmin[i] = bmin[i].cwiseMin(x);
+          bmax[i] = bmax[i].cwiseMax(x);
+        }
+        any[i] = 1;
+        continue;
+      }
       bool hit = false;
       addClipped(p, axis, slabLo[i], slabHi[i], &bmin[i], &bmax[i], &hit);
       any[i] = char(any[i] | hit);
