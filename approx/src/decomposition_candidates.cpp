@@ -400,8 +400,7 @@ namespace {
 
 /// slabDecompositions' hole-aware half: per frame, axis, slab count and rectangles per slab,
 /// each component's SectionVolume slabs (a component too thin for its grid: its slab stack).
-/// The volumes, then the (frame, axis, count) groups, are built in parallel and appended in
-/// order.
+/// The (frame, axis, count) groups are built in parallel and appended in order.
 void sectionDecompositions(const TriangleMesh& mesh, const std::vector<std::vector<int>>& parts,
                            const std::vector<std::array<Mat3, 2>>& frames,
                            const std::vector<std::array<FramedPart, 2>>& framed,
@@ -411,11 +410,12 @@ void sectionDecompositions(const TriangleMesh& mesh, const std::vector<std::vect
   static constexpr int kPerSlab[] = {1, 2, 3, 4, 6, 8};
   constexpr int kSlabCounts = int(std::size(kSlabs));
   const std::size_t C = parts.size();
+  // One volume at a time (each voxelisation runs on all cores; a soup's winding-number tree
+  // is the largest buffer of the stage).
   std::vector<std::array<std::unique_ptr<SectionVolume>, 2>> volumes(C);
-  parallelRows(2 * int(C), 0, [&](int r) {
-    const std::size_t c = std::size_t(r / 2), f = std::size_t(r % 2);
-    volumes[c][f] = std::make_unique<SectionVolume>(mesh, parts[c], frames[c][f]);
-  });
+  for (std::size_t c = 0; c < C; ++c)
+    for (std::size_t f = 0; f < 2; ++f)
+      volumes[c][f] = std::make_unique<SectionVolume>(mesh, parts[c], frames[c][f]);
   std::vector<std::vector<Decomposition>> groups(std::size_t(2 * 3 * kSlabCounts));
   parallelRows(int(groups.size()), 0, [&](int g) {
     const int f = g / (3 * kSlabCounts), axis = (g / kSlabCounts) % 3, n = kSlabs[g % kSlabCounts];

@@ -50,13 +50,11 @@ constexpr int kWindingParallelRange = 16384;
 
 }  // namespace
 
-/// The state of one build: the triangles' centroids (permuted with tris_), scratch space for
-/// the partitions (a node uses its own range only) and the subtree node counts.
+/// The state of one build: the triangles' centroids (permuted with tris_), the partitions'
+/// permutation (a node uses its own range only) and the subtree node counts.
 struct FastWindingNumber::BuildState {
   std::vector<Vec3> centroids;
   std::vector<int> order;
-  std::vector<Tri> trisScratch;
-  std::vector<Vec3> centroidsScratch;
   std::map<int, int> nodeCounts;  ///< subtree node count per range length > kLeafSize
 };
 
@@ -78,8 +76,6 @@ FastWindingNumber::FastWindingNumber(const TriangleMesh& mesh, double beta) : be
   if (tris_.empty()) return;
   const int n = int(tris_.size());
   state.order.resize(std::size_t(n));
-  state.trisScratch.resize(std::size_t(n));
-  state.centroidsScratch.resize(std::size_t(n));
   nodes_.resize(std::size_t(windingTreeNodeCount(n, state.nodeCounts)));
   build(0, 0, n, state);
 }
@@ -135,14 +131,25 @@ void FastWindingNumber::build(int id, int begin, int end, BuildState& state) {
     const double cx = centroids[std::size_t(x)][axis], cy = centroids[std::size_t(y)][axis];
     return cx < cy || (cx == cy && x < y);
   });
+  // Apply the permutation in place, cycle by cycle (order[k]: the position whose triangle
+  // moves to k; a placed position is marked ~source).
   for (int k = begin; k < end; ++k) {
-    state.trisScratch[std::size_t(k)] = tris_[std::size_t(order[k])];
-    state.centroidsScratch[std::size_t(k)] = centroids[std::size_t(order[k])];
+    if (order[k] < 0) continue;
+    const Tri firstTri = tris_[std::size_t(k)];
+    const Vec3 firstCentroid = centroids[std::size_t(k)];
+    for (int dst = k;;) {
+      const int src = order[dst];
+      order[dst] = ~src;
+      if (src == k) {
+        tris_[std::size_t(dst)] = firstTri;
+        centroids[std::size_t(dst)] = firstCentroid;
+        break;
+      }
+      tris_[std::size_t(dst)] = tris_[std::size_t(src)];
+      centroids[std::size_t(dst)] = centroids[std::size_t(src)];
+      dst = src;
+    }
   }
-  std::copy(state.trisScratch.begin() + begin, state.trisScratch.begin() + end,
-            tris_.begin() + begin);
-  std::copy(state.centroidsScratch.begin() + begin, state.centroidsScratch.begin() + end,
-            centroids.begin() + begin);
   const int left = id + 1;
   // Every subtree size was counted before the build (read only here, from parallel tasks).
   const int right = left + (mid - begin <= kLeafSize ? 1 : state.nodeCounts.at(mid - begin));
