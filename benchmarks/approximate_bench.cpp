@@ -72,10 +72,11 @@ void BM_Approximate(benchmark::State& state, const std::string& name) {
   state.counters["epsilon_over_diag"] = eps;
 }
 
-// An 800k-triangle soup of three parts in one mesh: an icosphere (7 subdivisions) without its
-// top cap (open), a torus of 400 × 420 quads overlapping it, and a flat 280 × 280 grid of quads
-// beside them (a sheet): the winding-number path, the sheet path and the pipeline together.
-ssv::TriangleMesh soup800k() {
+// A triangle soup of three parts in one mesh: an icosphere (`level` subdivisions) without its
+// top cap (open), a torus of 400s × 420s quads overlapping it, and a flat 280s × 280s grid of
+// quads beside them (a sheet): the winding-number path, the sheet path and the pipeline
+// together. level 7, s = 1: 787,642 triangles.
+ssv::TriangleMesh soup(int level, double s) {
   ssv::TriangleMesh m;
   const auto append = [&m](const ssv::TriangleMesh& part) {
     const int offset = m.numVertices();
@@ -85,17 +86,17 @@ ssv::TriangleMesh soup800k() {
       m.triangles.push_back(f);
     }
   };
-  const ssv::TriangleMesh sphere = ssv::makeIcosphere(ssv::Vec3::Zero(), 1.0, 7);
+  const ssv::TriangleMesh sphere = ssv::makeIcosphere(ssv::Vec3::Zero(), 1.0, level);
   ssv::TriangleMesh open;
   open.vertices = sphere.vertices;
   for (int t = 0; t < sphere.numTriangles(); ++t)
     if (sphere.triangleCentroid(t).z() < 0.8) open.triangles.push_back(sphere.triangles[size_t(t)]);
   append(open);
-  ssv::TriangleMesh torus = ssv::makeTorus(1.2, 0.3, 400, 420);
+  ssv::TriangleMesh torus = ssv::makeTorus(1.2, 0.3, int(400 * s), int(420 * s));
   for (ssv::Vec3& v : torus.vertices) v.x() += 0.8;
   append(torus);
   ssv::TriangleMesh grid;
-  const int n = 280;
+  const int n = int(280 * s);
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i)
       grid.vertices.emplace_back(3.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, 0.0);
@@ -110,9 +111,10 @@ ssv::TriangleMesh soup800k() {
   return m;
 }
 
-// BM_ApproximateSoup800k: approximate() with the defaults on soup800k() (all cores).
-void BM_ApproximateSoup800k(benchmark::State& state) {
-  const ssv::TriangleMesh mesh = soup800k();
+// BM_ApproximateSoup<size>: approximate() with the defaults on soup(level, s) (all cores);
+// BM_ApproximateSoup800k is level 7, s = 1. The sizes show the peak memory's growth.
+void BM_ApproximateSoupOf(benchmark::State& state, int level, double s) {
+  const ssv::TriangleMesh mesh = soup(level, s);
   ssv::approx::ApproximateOptions ao;
   int ssvs = 0;
   double eps = 0.0;
@@ -134,11 +136,26 @@ void BM_ApproximateSoup800k(benchmark::State& state) {
 }
 
 BENCHMARK_CAPTURE(BM_Approximate, bunny00, std::string("bunny00"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_Approximate, armadillo, std::string("armadillo"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_Approximate, elephant, std::string("elephant"))
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+void BM_ApproximateSoup800k(benchmark::State& state) { BM_ApproximateSoupOf(state, 7, 1.0); }
 BENCHMARK(BM_ApproximateSoup800k)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_ApproximateSoupOf, 197k, 6, 0.5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_ApproximateSoupOf, 543k, 7, 0.71)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace

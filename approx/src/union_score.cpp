@@ -1,8 +1,6 @@
 // The union score and the greedy moves against it. See union_score.h.
 #include "ssv/approx/union_score.h"
 
-#include <tbb/parallel_invoke.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -43,12 +41,10 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
   // Padded by an eighth of the grid on every side, so that SSV volume beyond the mesh's box
   // counts against the IoU too.
   const int cells = std::max(2, options.grid);
-  // The tree and the interior grid are independent: built side by side.
-  tbb::parallel_invoke([&] { d_->bvh = std::make_unique<TriangleBvh>(mesh); },
-                       [&] {
-                         d_->interior = voxelizeInterior(
-                             mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
-                       });
+  // The interior first: a soup's winding-number tree (transient) is gone before the closest-
+  // point tree is built (the two largest buffers of the automatic stage).
+  d_->interior = voxelizeInterior(mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
+  d_->bvh = std::make_unique<TriangleBvh>(mesh);
 }
 
 UnionScorer::~UnionScorer() = default;

@@ -203,43 +203,56 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   const std::int64_t stride = nx + 1;
   std::vector<std::int32_t> diff(std::size_t(stride) * ny * nz, 0);
 
-  for (int t = 0; t < mesh.numTriangles(); ++t) {
-    const auto& tri = mesh.triangles[std::size_t(t)];
-    const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
-    const std::int64_t ylo = std::min({a.y, b.y, c.y}), yhi = std::max({a.y, b.y, c.y});
-    const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
-    // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
-    int j0 = std::max(0, int(std::floor(double(ylo) / kLatticePerCell - 0.5)));
-    int j1 = std::min(ny - 1, int(std::ceil(double(yhi) / kLatticePerCell - 0.5)));
-    int k0 = std::max(0, int(std::floor(double(zlo) / kLatticePerCell - 0.5)));
-    int k1 = std::min(nz - 1, int(std::ceil(double(zhi) / kLatticePerCell - 0.5)));
-    for (int k = k0; k <= k1; ++k) {
-      for (int j = j0; j <= j1; ++j) {
-        const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
-        double x = 0.0;
-        const int os = rayCrossing(mesh, q, t, p, &x);
-        if (os == 0) continue;
-        // First cell whose centre lies beyond the crossing.
-        double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
-        int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
-        diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
+  // z-bands of columns in parallel: each band takes the crossings of the triangles reaching
+  // it into its own columns (integer sums: the same for any split), then its cells' count.
+  const int bands = std::max(1, std::min(nz, 4 * workerCount(0)));
+  std::vector<std::int64_t> bandCount(std::size_t(bands), 0);
+  parallelRows(bands, 0, [&](int band) {
+    const int kBand0 = int(std::int64_t(nz) * band / bands);
+    const int kBand1 = int(std::int64_t(nz) * (band + 1) / bands) - 1;
+    for (int t = 0; t < mesh.numTriangles(); ++t) {
+      const auto& tri = mesh.triangles[std::size_t(t)];
+      const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])],
+               &c = q[std::size_t(tri[2])];
+      const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
+      // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
+      const int k0 = std::max(kBand0, int(std::floor(double(zlo) / kLatticePerCell - 0.5)));
+      const int k1 = std::min(kBand1, int(std::ceil(double(zhi) / kLatticePerCell - 0.5)));
+      if (k0 > k1) continue;
+      const std::int64_t ylo = std::min({a.y, b.y, c.y}), yhi = std::max({a.y, b.y, c.y});
+      const int j0 = std::max(0, int(std::floor(double(ylo) / kLatticePerCell - 0.5)));
+      const int j1 = std::min(ny - 1, int(std::ceil(double(yhi) / kLatticePerCell - 0.5)));
+      for (int k = k0; k <= k1; ++k) {
+        for (int j = j0; j <= j1; ++j) {
+          const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
+          double x = 0.0;
+          const int os = rayCrossing(mesh, q, t, p, &x);
+          if (os == 0) continue;
+          // First cell whose centre lies beyond the crossing.
+          double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
+          int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
+          diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
+        }
       }
     }
-  }
-
+    std::int64_t count = 0;
+    for (int k = kBand0; k <= kBand1; ++k) {
+      for (int j = 0; j < ny; ++j) {
+        const std::int32_t* d =
+            &diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride)];
+        std::int32_t w = 0;
+        std::uint8_t* row = &out.inside[std::size_t(grid.index(0, j, k))];
+        for (int i = 0; i < nx; ++i) {
+          w += d[i];
+          row[i] = w != 0 ? 1 : 0;
+          count += row[i];
+        }
+      }
+    }
+    bandCount[std::size_t(band)] = count;
+  });
   std::int64_t count = 0;
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      const std::int32_t* d = &diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride)];
-      std::int32_t w = 0;
-      std::uint8_t* row = &out.inside[std::size_t(grid.index(0, j, k))];
-      for (int i = 0; i < nx; ++i) {
-        w += d[i];
-        row[i] = w != 0 ? 1 : 0;
-        count += row[i];
-      }
-    }
-  }
+  for (std::int64_t c : bandCount) count += c;
   out.insideCount = count;
   return out;
 }
