@@ -23,6 +23,7 @@ namespace ssv::approx {
 struct UnionScorer::Data {
   UnionScoreOptions options;
   double diagonal = 1.0;
+  Aabb box;  // the mesh's bounds
   std::unique_ptr<TriangleBvh> bvh;
   std::vector<Vec3> vertices;  // strided subset
   VoxelGrid interior;          // coarse inside flags of the mesh
@@ -32,18 +33,136 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
     : d_(std::make_unique<Data>()) {
   d_->options = options;
   const Aabb box = mesh.bounds();
+  d_->box = box;
   d_->diagonal = std::max(box.diagonal(), 1e-300);
-  d_->bvh = std::make_unique<TriangleBvh>(mesh);
   const int V = mesh.numVertices();
   const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
   for (int v = 0; v < V; v += stride) d_->vertices.push_back(mesh.vertices[std::size_t(v)]);
   // Padded by an eighth of the grid on every side, so that SSV volume beyond the mesh's box
   // counts against the IoU too.
   const int cells = std::max(2, options.grid);
+  // The interior first: a soup's winding-number tree (transient) is gone before the closest-
+  // point tree is built (the two largest buffers of the automatic stage).
   d_->interior = voxelizeInterior(mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
+  d_->bvh = std::make_unique<TriangleBvh>(mesh);
 }
 
 UnionScorer::~UnionScorer() = default;
+
+namespace {
+
+/// The union scorer's SSV surface samples on ∂U: point and owning SSV, in sampling order.
+struct UnionScoreSamples {
+  std::vector<Vec3> points;
+  std::vector<int> owner;
+};
+
+/// Area-proportional samples of every SSV (at least 16 each; SSV j's from the j-th draw of the
+/// seed's splitmix64 sequence) not strictly inside another SSV (onUnionSurface).
+UnionScoreSamples unionScoreSamples(const std::vector<SSV>& ssvs, const std::vector<Aabb>& boxes,
+                                    const UnionScoreOptions& options, double diagonal) {
+  const std::size_t m = ssvs.size();
+  double totalArea = 0.0;
+  std::vector<double> area(m);
+  for (std::size_t j = 0; j < m; ++j) totalArea += area[j] = ssvSurfaceArea(ssvs[j]);
+  std::uint64_t seedState = options.seed;
+  const double tol = 1e-9 * diagonal;
+  UnionScoreSamples out;
+  for (std::size_t j = 0; j < m; ++j) {
+    const int count = std::max(
+        16, totalArea > 0.0 ? int(std::lround(options.samples * area[j] / totalArea)) : 16);
+    for (const SurfaceSample& sample :
+         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState))) {
+      if (!onUnionSurface(ssvs, boxes, j, sample.point, sample.normal, tol)) continue;
+      out.points.push_back(sample.point);
+      out.owner.push_back(int(j));
+    }
+  }
+  return out;
+}
+
+/// Spreads the low 21 bits of x to every third bit (for a 63-bit Morton code).
+std::uint64_t unionScoreSpreadBits(std::uint64_t x) {
+  x &= 0x1fffffULL;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+/// Distance from each point to the mesh (TriangleBvh::closest). The points are visited in
+/// Morton order of `box`, in parallel chunks, in packets of consecutive ones (neighbours along
+/// the curve are near each other: one traversal serves the packet, and the previous packet's
+/// closest triangles, the hints, prune most of the tree); the answer of closest does not depend
+/// on hints or packets, so neither do the distances.
+std::vector<double> unionScoreDistances(const TriangleBvh& bvh, const Aabb& box,
+                                        const std::vector<Vec3>& points) {
+  const std::size_t n = points.size();
+  const Vec3 lo = box.min;
+  const double extent = std::max(box.extent().maxCoeff(), 1e-300);
+  std::vector<std::pair<std::uint64_t, int>> order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t key = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double u = std::clamp((points[i][a] - lo[a]) / extent, 0.0, 1.0);
+      key |= unionScoreSpreadBits(std::uint64_t(u * double(0x1fffff))) << a;
+    }
+    order[i] = {key, int(i)};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<double> dist(n);
+  parallelRanges(int(n), 512, 0, [&](int, int begin, int end) {
+    constexpr int P = TriangleBvh::kPacket;
+    int hints[4 * P];  // per point of a packet: the previous packet's closest triangles
+    for (int& h : hints) h = -1;
+    for (int r = begin; r < end; r += P) {
+      const int cnt = std::min(P, end - r);
+      Vec3 pts[P];
+      for (int k = 0; k < cnt; ++k) pts[k] = points[std::size_t(order[std::size_t(r + k)].second)];
+      ClosestHit hits[P];
+      bvh.closestPacket(pts, cnt, hints, hits);
+      for (int k = 0; k < cnt; ++k) {
+        dist[std::size_t(order[std::size_t(r + k)].second)] = std::sqrt(hits[k].distanceSquared);
+        for (int m = 0; m < P; ++m) hints[4 * m + k] = hits[k].triangle;
+      }
+    }
+  });
+  return dist;
+}
+
+/// Coarse IoU of the union against the interior grid: the cells inside any SSV (each SSV
+/// visits the cells of its box).
+double unionScoreIoU(const VoxelGrid& interior, const std::vector<SSV>& ssvs,
+                     const std::vector<Aabb>& boxes) {
+  const GridSpec& g = interior.grid;
+  std::vector<std::uint8_t> covered(interior.inside.size(), 0);
+  for (std::size_t j = 0; j < ssvs.size(); ++j) {
+    auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
+    const int i0 = std::max(0, cell(boxes[j].min.x(), g.origin.x()));
+    const int i1 = std::min(g.nx - 1, cell(boxes[j].max.x(), g.origin.x()));
+    const int j0 = std::max(0, cell(boxes[j].min.y(), g.origin.y()));
+    const int j1 = std::min(g.ny - 1, cell(boxes[j].max.y(), g.origin.y()));
+    const int k0 = std::max(0, cell(boxes[j].min.z(), g.origin.z()));
+    const int k1 = std::min(g.nz - 1, cell(boxes[j].max.z(), g.origin.z()));
+    for (int k = k0; k <= k1; ++k)
+      for (int jj = j0; jj <= j1; ++jj)
+        for (int i = i0; i <= i1; ++i) {
+          std::uint8_t& c = covered[std::size_t(g.index(i, jj, k))];
+          if (!c && signedDistance(ssvs[j], g.center(i, jj, k)) <= 0.0) c = 1;
+        }
+  }
+  std::int64_t both = 0, either = 0;
+  for (std::size_t c = 0; c < covered.size(); ++c) {
+    both += covered[c] && interior.inside[c];
+    either += covered[c] || interior.inside[c];
+  }
+  // SSV volume beyond the padded grid is not counted (ε_union sees it).
+  return either > 0 ? double(both) / double(either) : 0.0;
+}
+
+}  // namespace
 
 UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   const Data& d = *d_;
@@ -69,61 +188,21 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
     }
   }
   const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
-  // Union → mesh: area-proportional samples not strictly inside another SSV.
-  double totalArea = 0.0;
-  std::vector<double> area(m);
-  for (std::size_t j = 0; j < m; ++j) totalArea += area[j] = ssvSurfaceArea(ssvs[j]);
-  std::uint64_t seedState = d.options.seed;
-  const double tol = 1e-9 * d.diagonal;
+  // Union → mesh: the samples on ∂U, their distances summed in sampling order.
+  const UnionScoreSamples samples = unionScoreSamples(ssvs, boxes, d.options, d.diagonal);
+  const std::vector<double> dist = unionScoreDistances(*d.bvh, d.box, samples.points);
   double sampleSum = 0.0;
-  std::size_t sampleCount = 0;
-  for (std::size_t j = 0; j < m; ++j) {
-    const int count = std::max(
-        16, totalArea > 0.0 ? int(std::lround(d.options.samples * area[j] / totalArea)) : 16);
-    int hint = -1;
-    for (const SurfaceSample& sample :
-         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState))) {
-      const Vec3& s = sample.point;
-      if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
-      const ClosestHit hit = d.bvh->closest(s, hint);
-      hint = hit.triangle;
-      const double dist = std::sqrt(hit.distanceSquared);
-      sampleSum += dist;
-      if (dist > out.hausdorff) {
-        out.hausdorff = dist;
-        out.farthestPoint = s;
-        out.farthestSSV = int(j);
-      }
-      ++sampleCount;
+  for (std::size_t i = 0; i < dist.size(); ++i) {
+    sampleSum += dist[i];
+    if (dist[i] > out.hausdorff) {
+      out.hausdorff = dist[i];
+      out.farthestPoint = samples.points[i];
+      out.farthestSSV = samples.owner[i];
     }
   }
-  const double ssvToMesh = sampleCount > 0 ? sampleSum / double(sampleCount) : 0.0;
+  const double ssvToMesh = dist.empty() ? 0.0 : sampleSum / double(dist.size());
   out.epsilon = 0.5 * (meshToSsv + ssvToMesh);
-  // Coarse IoU: cells of the mesh's grid inside any SSV (each SSV visits its bbox's cells).
-  const GridSpec& g = d.interior.grid;
-  std::vector<std::uint8_t> covered(d.interior.inside.size(), 0);
-  for (std::size_t j = 0; j < m; ++j) {
-    auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
-    const int i0 = std::max(0, cell(boxes[j].min.x(), g.origin.x()));
-    const int i1 = std::min(g.nx - 1, cell(boxes[j].max.x(), g.origin.x()));
-    const int j0 = std::max(0, cell(boxes[j].min.y(), g.origin.y()));
-    const int j1 = std::min(g.ny - 1, cell(boxes[j].max.y(), g.origin.y()));
-    const int k0 = std::max(0, cell(boxes[j].min.z(), g.origin.z()));
-    const int k1 = std::min(g.nz - 1, cell(boxes[j].max.z(), g.origin.z()));
-    for (int k = k0; k <= k1; ++k)
-      for (int jj = j0; jj <= j1; ++jj)
-        for (int i = i0; i <= i1; ++i) {
-          std::uint8_t& c = covered[std::size_t(g.index(i, jj, k))];
-          if (!c && signedDistance(ssvs[j], g.center(i, jj, k)) <= 0.0) c = 1;
-        }
-  }
-  std::int64_t both = 0, either = 0;
-  for (std::size_t c = 0; c < covered.size(); ++c) {
-    both += covered[c] && d.interior.inside[c];
-    either += covered[c] || d.interior.inside[c];
-  }
-  // SSV volume beyond the padded grid is not counted (ε_union sees it).
-  out.iou = either > 0 ? double(both) / double(either) : 0.0;
+  out.iou = unionScoreIoU(d.interior, ssvs, boxes);
   out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou) +
               d.options.hausdorffWeight * out.hausdorff / d.diagonal;
   return out;

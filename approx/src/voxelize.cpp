@@ -112,12 +112,12 @@ std::vector<std::uint8_t> nearSurfaceCells(const TriangleMesh& mesh, const GridS
 // are not closed and consistent. Cells near a triangle are evaluated each; elsewhere w is
 // harmonic and smooth, so it is sampled every kBlock cells and a block of cells away from the
 // surface whose eight corner samples agree takes their side, the others are evaluated each.
-VoxelGrid voxelizeBySoupWinding(const TriangleMesh& mesh, const GridSpec& g) {
+VoxelGrid voxelizeBySoupWinding(const TriangleMesh& mesh, const GridSpec& g,
+                                const FastWindingNumber& wn) {
   constexpr int kBlock = 4;
   VoxelGrid out;
   out.grid = g;
   out.inside.assign(std::size_t(g.cellCount()), 0);
-  const FastWindingNumber wn(mesh);
   const std::vector<std::uint8_t> near = nearSurfaceCells(mesh, g);
   auto solid = [&](int i, int j, int k) {
     return std::uint8_t(std::abs(wn.at(g.center(i, j, k))) >= 0.5 ? 1 : 0);
@@ -193,7 +193,7 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   const std::int64_t cells = grid.cellCount();
   out.inside.assign(std::size_t(cells), 0);
   if (cells == 0) return out;
-  if (!isClosedConsistent(mesh)) return voxelizeBySoupWinding(mesh, grid);
+  if (!isClosedConsistent(mesh)) return voxelizeBySoupWinding(mesh, grid, FastWindingNumber(mesh));
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const double h = grid.cellSize;
 
@@ -203,43 +203,56 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   const std::int64_t stride = nx + 1;
   std::vector<std::int32_t> diff(std::size_t(stride) * ny * nz, 0);
 
-  for (int t = 0; t < mesh.numTriangles(); ++t) {
-    const auto& tri = mesh.triangles[std::size_t(t)];
-    const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
-    const std::int64_t ylo = std::min({a.y, b.y, c.y}), yhi = std::max({a.y, b.y, c.y});
-    const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
-    // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
-    int j0 = std::max(0, int(std::floor(double(ylo) / kLatticePerCell - 0.5)));
-    int j1 = std::min(ny - 1, int(std::ceil(double(yhi) / kLatticePerCell - 0.5)));
-    int k0 = std::max(0, int(std::floor(double(zlo) / kLatticePerCell - 0.5)));
-    int k1 = std::min(nz - 1, int(std::ceil(double(zhi) / kLatticePerCell - 0.5)));
-    for (int k = k0; k <= k1; ++k) {
-      for (int j = j0; j <= j1; ++j) {
-        const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
-        double x = 0.0;
-        const int os = rayCrossing(mesh, q, t, p, &x);
-        if (os == 0) continue;
-        // First cell whose centre lies beyond the crossing.
-        double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
-        int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
-        diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
+  // z-bands of columns in parallel: each band takes the crossings of the triangles reaching
+  // it into its own columns (integer sums: the same for any split), then its cells' count.
+  const int bands = std::max(1, std::min(nz, 4 * workerCount(0)));
+  std::vector<std::int64_t> bandCount(std::size_t(bands), 0);
+  parallelRows(bands, 0, [&](int band) {
+    const int kBand0 = int(std::int64_t(nz) * band / bands);
+    const int kBand1 = int(std::int64_t(nz) * (band + 1) / bands) - 1;
+    for (int t = 0; t < mesh.numTriangles(); ++t) {
+      const auto& tri = mesh.triangles[std::size_t(t)];
+      const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])],
+               &c = q[std::size_t(tri[2])];
+      const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
+      // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
+      const int k0 = std::max(kBand0, int(std::floor(double(zlo) / kLatticePerCell - 0.5)));
+      const int k1 = std::min(kBand1, int(std::ceil(double(zhi) / kLatticePerCell - 0.5)));
+      if (k0 > k1) continue;
+      const std::int64_t ylo = std::min({a.y, b.y, c.y}), yhi = std::max({a.y, b.y, c.y});
+      const int j0 = std::max(0, int(std::floor(double(ylo) / kLatticePerCell - 0.5)));
+      const int j1 = std::min(ny - 1, int(std::ceil(double(yhi) / kLatticePerCell - 0.5)));
+      for (int k = k0; k <= k1; ++k) {
+        for (int j = j0; j <= j1; ++j) {
+          const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
+          double x = 0.0;
+          const int os = rayCrossing(mesh, q, t, p, &x);
+          if (os == 0) continue;
+          // First cell whose centre lies beyond the crossing.
+          double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
+          int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
+          diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
+        }
       }
     }
-  }
-
+    std::int64_t count = 0;
+    for (int k = kBand0; k <= kBand1; ++k) {
+      for (int j = 0; j < ny; ++j) {
+        const std::int32_t* d =
+            &diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride)];
+        std::int32_t w = 0;
+        std::uint8_t* row = &out.inside[std::size_t(grid.index(0, j, k))];
+        for (int i = 0; i < nx; ++i) {
+          w += d[i];
+          row[i] = w != 0 ? 1 : 0;
+          count += row[i];
+        }
+      }
+    }
+    bandCount[std::size_t(band)] = count;
+  });
   std::int64_t count = 0;
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      const std::int32_t* d = &diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride)];
-      std::int32_t w = 0;
-      std::uint8_t* row = &out.inside[std::size_t(grid.index(0, j, k))];
-      for (int i = 0; i < nx; ++i) {
-        w += d[i];
-        row[i] = w != 0 ? 1 : 0;
-        count += row[i];
-      }
-    }
-  }
+  for (std::int64_t c : bandCount) count += c;
   out.insideCount = count;
   return out;
 }
@@ -248,14 +261,7 @@ std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points) {
   std::vector<int> w(points.size(), 0);
   if (points.empty() || mesh.triangles.empty() || grid.ny <= 0 || grid.nz <= 0) return w;
-  if (!isClosedConsistent(mesh)) {
-    const FastWindingNumber wn(mesh);
-    parallelRanges(int(points.size()), 256, 0, [&](int, int begin, int end) {
-      for (int i = begin; i < end; ++i)
-        w[std::size_t(i)] = int(std::lround(wn.at(points[std::size_t(i)])));
-    });
-    return w;
-  }
+  if (!isClosedConsistent(mesh)) return soupWindingNumbers(FastWindingNumber(mesh), points);
   const std::vector<Q2> q = snapYZ(mesh, grid);
   const int ny = grid.ny, nz = grid.nz;
   // Triangles per (y,z) column cell of the grid, by their snapped YZ boxes (CSR).
@@ -299,6 +305,26 @@ std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
     }
     w[i] = sum;
   }
+  return w;
+}
+
+VoxelGrid voxelizeSoupInterior(const TriangleMesh& mesh, const GridSpec& grid,
+                               const FastWindingNumber& winding) {
+  if (grid.cellCount() == 0) {
+    VoxelGrid out;
+    out.grid = grid;
+    return out;
+  }
+  return voxelizeBySoupWinding(mesh, grid, winding);
+}
+
+std::vector<int> soupWindingNumbers(const FastWindingNumber& winding,
+                                    const std::vector<Vec3>& points) {
+  std::vector<int> w(points.size(), 0);
+  parallelRanges(int(points.size()), 256, 0, [&](int, int begin, int end) {
+    for (int i = begin; i < end; ++i)
+      w[std::size_t(i)] = int(std::lround(winding.at(points[std::size_t(i)])));
+  });
   return w;
 }
 

@@ -1,8 +1,13 @@
 #include "ssv/approx/winding_number.h"
 
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <numeric>
 #include <utility>
 
@@ -26,12 +31,39 @@ double triangleSolidAngle(const Vec3& a0, const Vec3& b0, const Vec3& c0, const 
   return 2.0 * std::atan2(det, den);
 }
 
+namespace {
+
+/// Nodes of FastWindingNumber's tree over n triangles: a range of more than kLeafSize is split
+/// at n/2 into two subtrees, so the count depends on n only. Memoised in `memo` (a handful of
+/// sizes per level).
+int windingTreeNodeCount(int n, std::map<int, int>& memo) {
+  if (n <= kLeafSize) return 1;
+  const auto it = memo.find(n);
+  if (it != memo.end()) return it->second;
+  const int count = 1 + windingTreeNodeCount(n / 2, memo) + windingTreeNodeCount(n - n / 2, memo);
+  memo.emplace(n, count);
+  return count;
+}
+
+/// Ranges at least this long build their two subtrees as two parallel tasks.
+constexpr int kWindingParallelRange = 16384;
+
+}  // namespace
+
+/// The state of one build: the triangles' centroids (permuted with tris_), the partitions'
+/// permutation (a node uses its own range only) and the subtree node counts.
+struct FastWindingNumber::BuildState {
+  std::vector<Vec3> centroids;
+  std::vector<int> order;
+  std::map<int, int> nodeCounts;  ///< subtree node count per range length > kLeafSize
+};
+
 FastWindingNumber::FastWindingNumber(const TriangleMesh& mesh, double beta) : beta_(beta) {
   SSV_ASSERT(beta > 0.0);
   const int T = mesh.numTriangles();
   tris_.reserve(std::size_t(T));
-  std::vector<Vec3> centroids;
-  centroids.reserve(std::size_t(T));
+  BuildState state;
+  state.centroids.reserve(std::size_t(T));
   for (int t = 0; t < T; ++t) {
     const auto& f = mesh.triangles[std::size_t(t)];
     const Tri tri{mesh.vertices[std::size_t(f[0])], mesh.vertices[std::size_t(f[1])],
@@ -39,18 +71,22 @@ FastWindingNumber::FastWindingNumber(const TriangleMesh& mesh, double beta) : be
     if (!(tri.a.allFinite() && tri.b.allFinite() && tri.c.allFinite())) continue;
     if ((tri.b - tri.a).cross(tri.c - tri.a).squaredNorm() == 0.0) continue;  // no solid angle
     tris_.push_back(tri);
-    centroids.push_back((tri.a + tri.b + tri.c) / 3.0);
+    state.centroids.push_back((tri.a + tri.b + tri.c) / 3.0);
   }
   if (tris_.empty()) return;
-  nodes_.reserve(2 * tris_.size() / kLeafSize + 2);
-  build(0, int(tris_.size()), centroids);
+  const int n = int(tris_.size());
+  state.order.resize(std::size_t(n));
+  nodes_.resize(std::size_t(windingTreeNodeCount(n, state.nodeCounts)));
+  build(0, 0, n, state);
 }
 
-// Median split of [begin, end) along the longest axis of the centroids' box (ties by the
-// original order, so the tree is deterministic); fills the node's moments.
-int FastWindingNumber::build(int begin, int end, std::vector<Vec3>& centroids) {
-  const int id = int(nodes_.size());
-  nodes_.push_back(Node{Vec3::Zero(), Vec3::Zero(), Mat3::Zero(), 0.0, begin, end, -1, -1});
+// Node `id` (its subtree's nodes in pre-order from id: the left subtree from id + 1, the right
+// after it) over [begin, end): its moments, then for more than kLeafSize triangles a median
+// split along the longest axis of the centroids' box (ties by the position in the range, so the
+// tree is deterministic) and the two subtrees, in parallel for long ranges (disjoint ranges
+// and node ids: the same tree for any thread count).
+void FastWindingNumber::build(int id, int begin, int end, BuildState& state) {
+  std::vector<Vec3>& centroids = state.centroids;
   Vec3 sumAc = Vec3::Zero(), areaNormal = Vec3::Zero();
   double area = 0.0;
   Aabb box;
@@ -65,41 +101,67 @@ int FastWindingNumber::build(int begin, int end, std::vector<Vec3>& centroids) {
   }
   const Vec3 center = area > 0.0 ? Vec3(sumAc / area) : box.center();
   double r2 = 0.0;
-  Mat3 second = Mat3::Zero();
+  // second = Σ (½ cross) (centroid − center)ᵀ, accumulated entrywise in registers (column j, row
+  // i: s[i + 3j], the same products and sums as the matrix expression).
+  double s[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int t = begin; t < end; ++t) {
     const Tri& tri = tris_[std::size_t(t)];
-    second += (0.5 * (tri.b - tri.a).cross(tri.c - tri.a)) *
-              (centroids[std::size_t(t)] - center).transpose();
+    const Vec3 n = 0.5 * (tri.b - tri.a).cross(tri.c - tri.a);
+    const Vec3 dc = centroids[std::size_t(t)] - center;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) s[i + 3 * j] += n[i] * dc[j];
     r2 = std::max({r2, (tri.a - center).squaredNorm(), (tri.b - center).squaredNorm(),
                    (tri.c - center).squaredNorm()});
   }
-  nodes_[std::size_t(id)].center = center;
-  nodes_[std::size_t(id)].areaNormal = areaNormal;
-  nodes_[std::size_t(id)].second = second;
-  nodes_[std::size_t(id)].radius = std::sqrt(r2);
-  if (end - begin <= kLeafSize) return id;
+  Mat3 second;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) second(i, j) = s[i + 3 * j];
+  Node& node = nodes_[std::size_t(id)];
+  const double radius = std::sqrt(r2);
+  node =
+      Node{center, beta_ * beta_ * radius * radius, begin, end, -1, -1, second.trace(), areaNormal,
+           second};
+  if (end - begin <= kLeafSize) return;
   int axis = 0;
   box.extent().maxCoeff(&axis);
   const int mid = begin + (end - begin) / 2;
-  std::vector<int> order(std::size_t(end - begin));
-  std::iota(order.begin(), order.end(), begin);
-  std::nth_element(order.begin(), order.begin() + (mid - begin), order.end(), [&](int x, int y) {
+  int* order = state.order.data();
+  std::iota(order + begin, order + end, begin);
+  std::nth_element(order + begin, order + mid, order + end, [&](int x, int y) {
     const double cx = centroids[std::size_t(x)][axis], cy = centroids[std::size_t(y)][axis];
     return cx < cy || (cx == cy && x < y);
   });
-  std::vector<Tri> tris(order.size());
-  std::vector<Vec3> cents(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    tris[k] = tris_[std::size_t(order[k])];
-    cents[k] = centroids[std::size_t(order[k])];
+  // Apply the permutation in place, cycle by cycle (order[k]: the position whose triangle
+  // moves to k; a placed position is marked ~source).
+  for (int k = begin; k < end; ++k) {
+    if (order[k] < 0) continue;
+    const Tri firstTri = tris_[std::size_t(k)];
+    const Vec3 firstCentroid = centroids[std::size_t(k)];
+    for (int dst = k;;) {
+      const int src = order[dst];
+      order[dst] = ~src;
+      if (src == k) {
+        tris_[std::size_t(dst)] = firstTri;
+        centroids[std::size_t(dst)] = firstCentroid;
+        break;
+      }
+      tris_[std::size_t(dst)] = tris_[std::size_t(src)];
+      centroids[std::size_t(dst)] = centroids[std::size_t(src)];
+      dst = src;
+    }
   }
-  std::copy(tris.begin(), tris.end(), tris_.begin() + begin);
-  std::copy(cents.begin(), cents.end(), centroids.begin() + begin);
-  const int left = build(begin, mid, centroids);
-  const int right = build(mid, end, centroids);
-  nodes_[std::size_t(id)].left = left;
-  nodes_[std::size_t(id)].right = right;
-  return id;
+  const int left = id + 1;
+  // Every subtree size was counted before the build (read only here, from parallel tasks).
+  const int right = left + (mid - begin <= kLeafSize ? 1 : state.nodeCounts.at(mid - begin));
+  node.left = left;
+  node.right = right;
+  if (end - begin >= kWindingParallelRange) {
+    tbb::parallel_invoke([&] { build(left, begin, mid, state); },
+                         [&] { build(right, mid, end, state); });
+  } else {
+    build(left, begin, mid, state);
+    build(right, mid, end, state);
+  }
 }
 
 double FastWindingNumber::at(const Vec3& q) const {
@@ -112,11 +174,11 @@ double FastWindingNumber::at(const Vec3& q) const {
     const Node& n = nodes_[std::size_t(stack[std::size_t(--top)])];
     const Vec3 d = n.center - q;
     const double dist2 = d.squaredNorm();
-    if (dist2 > beta_ * beta_ * n.radius * n.radius) {
+    if (dist2 > n.farRadius2) {
       // Σ a_t n_t · ∇G(c_t − q), ∇G(x) = x / 4π|x|³, Taylor-expanded about the node centre:
       // N·∇G(d) + Σ_ij C_ij ∂_j∇_iG(d), the Hessian being (I − 3 d̂d̂ᵀ) / 4π|d|³.
       const double inv3 = 1.0 / (dist2 * std::sqrt(dist2));
-      const double hess = n.second.trace() - 3.0 * d.dot(n.second * d) / dist2;
+      const double hess = n.trace - 3.0 * d.dot(n.second * d) / dist2;
       sum += kInvFourPi * inv3 * (n.areaNormal.dot(d) + hess);
     } else if (n.left < 0) {
       for (int t = n.begin; t < n.end; ++t) {
@@ -140,18 +202,26 @@ double FastWindingNumber::exact(const Vec3& q) const {
 }
 
 bool isClosedConsistent(const TriangleMesh& mesh) {
-  std::vector<std::pair<int, int>> half;
-  half.reserve(3 * mesh.triangles.size());
-  for (const auto& f : mesh.triangles) {
+  // Every directed edge (u, v) once, and the set of their reverses (v, u) the same set: sort
+  // both key lists (u·2³² + v) and compare.
+  const std::size_t count = 3 * mesh.triangles.size();
+  std::vector<std::uint64_t> half(count), twin(count);
+  const auto key = [](int u, int v) {
+    return std::uint64_t(std::uint32_t(u)) << 32 | std::uint64_t(std::uint32_t(v));
+  };
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& f = mesh.triangles[t];
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) return false;
-    for (int e = 0; e < 3; ++e) half.emplace_back(f[std::size_t(e)], f[std::size_t((e + 1) % 3)]);
+    for (std::size_t e = 0; e < 3; ++e) {
+      const int u = f[e], v = f[(e + 1) % 3];
+      half[3 * t + e] = key(u, v);
+      twin[3 * t + e] = key(v, u);
+    }
   }
-  std::sort(half.begin(), half.end());
+  tbb::parallel_invoke([&] { tbb::parallel_sort(half.begin(), half.end()); },
+                       [&] { tbb::parallel_sort(twin.begin(), twin.end()); });
   if (std::adjacent_find(half.begin(), half.end()) != half.end()) return false;
-  for (const auto& [u, v] : half) {
-    if (!std::binary_search(half.begin(), half.end(), std::make_pair(v, u))) return false;
-  }
-  return true;
+  return half == twin;
 }
 
 }  // namespace ssv::approx
