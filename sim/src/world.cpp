@@ -23,6 +23,7 @@
 #include <string>
 
 #include "iteration_counting_solver.h"
+#include "max_residual_solver_mt.h"
 #include "ssv/sim/bullet/baseline_shapes.h"
 #include "ssv/sim/bullet/convert.h"
 #include "ssv/sim/bullet/ssv_body.h"
@@ -35,16 +36,21 @@ namespace ssv::sim {
 
 const char* collisionModeName(CollisionMode mode) {
   switch (mode) {
-    case CollisionMode::kSsv: return "ssv";
-    case CollisionMode::kBullet: return "bullet";
-    case CollisionMode::kMesh: return "mesh";
-    case CollisionMode::kHull: return "hull";
+    case CollisionMode::kSsv:
+      return "ssv";
+    case CollisionMode::kBullet:
+      return "bullet";
+    case CollisionMode::kMesh:
+      return "mesh";
+    case CollisionMode::kHull:
+      return "hull";
   }
   return "?";
 }
 
 Result<CollisionMode> parseCollisionMode(const char* name) {
-  for (CollisionMode m : {CollisionMode::kSsv, CollisionMode::kBullet, CollisionMode::kMesh, CollisionMode::kHull})
+  for (CollisionMode m :
+       {CollisionMode::kSsv, CollisionMode::kBullet, CollisionMode::kMesh, CollisionMode::kHull})
     if (std::strcmp(name, collisionModeName(m)) == 0) return m;
   return Result<CollisionMode>::failure(std::string("unknown collision mode '") + name +
                                         "' (expected ssv, bullet, mesh or hull)");
@@ -65,7 +71,7 @@ struct World::Impl {
   /// pool) with BT_THREADSAFE, else the world's one solver; countedMt: the big islands' solver.
   std::vector<detail::IterationCountingSolver<btSequentialImpulseConstraintSolver>*> counted;
 #if BT_THREADSAFE
-  detail::IterationCountingSolver<btSequentialImpulseConstraintSolverMt>* countedMt = nullptr;
+  detail::IterationCountingSolver<detail::MaxResidualSolverMt>* countedMt = nullptr;
 #endif
   SolverIterationCounts iterations;
   std::int64_t iterationSum = 0;  ///< Σ over steps of the step's most iterations
@@ -87,14 +93,14 @@ struct World::Impl {
 
   // The dynamics world: with BT_THREADSAFE Bullet's parallel one (btDiscreteDynamicsWorldMt:
   // islands, integration and the solver on `threads` TBB workers, the big islands through
-  // btSequentialImpulseConstraintSolverMt, the small ones through a pool of sequential
-  // solvers), else Bullet's serial world on one thread.
+  // btSequentialImpulseConstraintSolverMt (with the sequential solver's residual:
+  // MaxResidualSolverMt), the small ones through a pool of sequential solvers), else Bullet's
+  // serial world on one thread.
   void makeWorld() {
 #if BT_THREADSAFE
     detail::installTbbTaskScheduler();
     arena = std::make_unique<tbb::task_arena>(threads);
-    auto big =
-        std::make_unique<detail::IterationCountingSolver<btSequentialImpulseConstraintSolverMt>>();
+    auto big = std::make_unique<detail::IterationCountingSolver<detail::MaxResidualSolverMt>>();
     countedMt = big.get();
     solver = std::move(big);
     // The pool deletes its solvers (Bullet's aligned new / delete).
@@ -162,7 +168,8 @@ World::World(const WorldOptions& options) : impl_(std::make_unique<Impl>()) {
   s.world->getSolverInfo().m_numIterations = options.solverIterations;
   s.world->getSolverInfo().m_leastSquaresResidualThreshold = options.solverResidual;
   if (options.allowSleeping) {
-    SSV_ASSERT(options.sleepLinearSpeed >= 0.0 && options.sleepAngularSpeed >= 0.0 && options.sleepTime > 0.0);
+    SSV_ASSERT(options.sleepLinearSpeed >= 0.0 && options.sleepAngularSpeed >= 0.0 &&
+               options.sleepTime > 0.0);
     gDeactivationTime = static_cast<btScalar>(options.sleepTime);
     // Sleeping bodies do not move: their broadphase boxes stay valid (Bullet's default updates
     // every box every step).
@@ -238,7 +245,8 @@ Result<int> World::addBody(const BodyDesc& desc) {
       break;
     }
   }
-  btRigidBody::btRigidBodyConstructionInfo ci(mass->mass, nullptr, shape, toBt(mass->principalInertia));
+  btRigidBody::btRigidBodyConstructionInfo ci(mass->mass, nullptr, shape,
+                                              toBt(mass->principalInertia));
   ci.m_startWorldTransform = toBt(desc.pose * mass->bodyToMesh());
   ci.m_friction = s.opt.friction;
   ci.m_restitution = s.opt.restitution;
@@ -280,7 +288,9 @@ Transform World::bodyFrame(int i) const {
   return toEigen(impl_->bodies.at(static_cast<size_t>(i))->getWorldTransform());
 }
 Transform World::bodyPose(int i) const { return bodyFrame(i) * meshToBody(i); }
-Transform World::meshToBody(int i) const { return impl_->masses.at(static_cast<size_t>(i)).meshToBody; }
+Transform World::meshToBody(int i) const {
+  return impl_->masses.at(static_cast<size_t>(i)).meshToBody;
+}
 Vec3 World::centerOfMass(int i) const { return bodyFrame(i).p; }
 Vec3 World::linearVelocity(int i) const {
   return toEigen(impl_->bodies.at(static_cast<size_t>(i))->getLinearVelocity());
@@ -307,7 +317,8 @@ double World::maxPenetration() const {
 int World::contactPointCount() const {
   int n = 0;
   btDispatcher* d = impl_->world->getDispatcher();
-  for (int m = 0; m < d->getNumManifolds(); ++m) n += d->getManifoldByIndexInternal(m)->getNumContacts();
+  for (int m = 0; m < d->getNumManifolds(); ++m)
+    n += d->getManifoldByIndexInternal(m)->getNumContacts();
   return n;
 }
 
@@ -326,7 +337,8 @@ double World::kineticEnergy() const {
   for (int i = 0; i < bodyCount(); ++i) {
     const btRigidBody& b = *impl_->bodies[static_cast<size_t>(i)];
     const Vec3 v = toEigen(b.getLinearVelocity());
-    const Vec3 wLocal = toEigen(b.getWorldTransform().getBasis()).transpose() * toEigen(b.getAngularVelocity());
+    const Vec3 wLocal =
+        toEigen(b.getWorldTransform().getBasis()).transpose() * toEigen(b.getAngularVelocity());
     const Vec3 I = toEigen(b.getLocalInertia());
     e += 0.5 * mass(i) * v.squaredNorm() + 0.5 * wLocal.dot(I.cwiseProduct(wLocal));
   }

@@ -135,7 +135,8 @@ void forwardToDefaultNearCallback(btBroadphasePair& pair, btCollisionDispatcher&
 // 48 bodies (tori of 8 LSS, rounded slabs, balls, seeded random orientations) dropped in a 4 × 4
 // × 3 grid into a walled 2.4 m box, 1.5 s at 240 Hz: landing, piling and rolling against the
 // walls. Returns the state hash; `contacts` receives the contact point count at the end.
-std::uint64_t pileStateHash(int threads, bool bulletsSerialDispatch, int* contacts) {
+std::uint64_t pileStateHash(int threads, bool bulletsSerialDispatch, int* contacts,
+                            SolverIterationCounts* iterations = nullptr) {
   WorldOptions opt;
   opt.threads = threads;
   World w(opt);
@@ -164,10 +165,12 @@ std::uint64_t pileStateHash(int threads, bool bulletsSerialDispatch, int* contac
     EXPECT_TRUE(w.addBody(d));
   }
   if (bulletsSerialDispatch)
-    static_cast<btCollisionDispatcher*>(w.bulletWorld()->getDispatcher())->setNearCallback(&forwardToDefaultNearCallback);
+    static_cast<btCollisionDispatcher*>(w.bulletWorld()->getDispatcher())
+        ->setNearCallback(&forwardToDefaultNearCallback);
   EXPECT_TRUE(w.threads() >= 1 && w.threads() <= threads);  // at most the cores
   w.step(360);
   *contacts = w.contactPointCount();
+  if (iterations) *iterations = w.solverIterationCounts();
   return w.stateHash();
 }
 
@@ -205,6 +208,27 @@ TEST(SSVCollisionDispatcher, ParallelWorldIsBitIdenticalAcrossThreadCountsAndRun
     }
   }
   threshold = saved;
+}
+
+// The batched solve measures its residual as the sequential solver does (the largest squared
+// row residual of an iteration, not their sum), so with the same threshold it stops after
+// about as many iterations on the same pile (Bullet's sum of squares: about 1.3 times as many
+// on this small pile, several times as many on a pile of 1,000 bodies).
+TEST(SSVCollisionDispatcher, BatchedSolverStopsLikeTheSequentialOne) {
+  int& threshold = btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
+  const int saved = threshold;
+  int contacts = 0;
+  SolverIterationCounts sequential, batched;
+  pileStateHash(2, false, &contacts, &sequential);
+  threshold = 20;
+  pileStateHash(2, false, &contacts, &batched);
+  threshold = saved;
+  EXPECT_GT(sequential.meanPerStep, 5.0);  // the pile needs iterations: the test can tell
+  EXPECT_LT(sequential.most, WorldOptions{}.solverIterations);
+  EXPECT_LT(batched.meanPerStep, 1.15 * sequential.meanPerStep)
+      << "batched " << batched.meanPerStep << ", sequential " << sequential.meanPerStep;
+  EXPECT_GT(batched.meanPerStep, 0.85 * sequential.meanPerStep)
+      << "batched " << batched.meanPerStep << ", sequential " << sequential.meanPerStep;
 }
 #endif
 
