@@ -51,17 +51,40 @@ btScalar MaxResidualSolverMt::resolveAllJointConstraints(int iteration) {
   });
 }
 
+// The two hot passes solve their rows here (the base's resolveMultiple* per row would add a
+// call and its loop set-up to every row); the same rows in the same order.
 btScalar MaxResidualSolverMt::resolveAllContactConstraints() {
   const btAlignedObjectArray<int>& ix = m_batchedContactConstraints.m_constraintIndices;
   return maxOverBatches(m_batchedContactConstraints, true, [this, &ix](int i) {
-    return resolveMultipleContactConstraints(ix, i, i + 1);
+    const btSolverConstraint& row = m_tmpSolverContactConstraintPool[ix[i]];
+    const btScalar r = resolveSingleConstraintRowLowerLimit(
+        m_tmpSolverBodyPool[row.m_solverBodyIdA], m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
+    return r * r;
   });
 }
 
+/// A contact's friction rows (m_numFrictionDirections of them, bounded by friction × the
+/// contact's normal impulse); the squared residual is their sum. (The base's loop advances its
+/// index twice per row and so solves only the first of two directions.)
 btScalar MaxResidualSolverMt::resolveAllContactFrictionConstraints() {
   const btAlignedObjectArray<int>& ix = m_batchedContactConstraints.m_constraintIndices;
   return maxOverBatches(m_batchedContactConstraints, true, [this, &ix](int i) {
-    return resolveMultipleContactFrictionConstraints(ix, i, i + 1);
+    const int contact = ix[i];
+    const btScalar normalImpulse = m_tmpSolverContactConstraintPool[contact].m_appliedImpulse;
+    btScalar sum(0);
+    if (normalImpulse > btScalar(0)) {
+      const int begin = contact * m_numFrictionDirections;
+      for (int f = begin; f < begin + m_numFrictionDirections; ++f) {
+        btSolverConstraint& row = m_tmpSolverContactFrictionConstraintPool[f];
+        row.m_lowerLimit = -(row.m_friction * normalImpulse);
+        row.m_upperLimit = row.m_friction * normalImpulse;
+        const btScalar r =
+            resolveSingleConstraintRowGeneric(m_tmpSolverBodyPool[row.m_solverBodyIdA],
+                                              m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
+        sum += r * r;
+      }
+    }
+    return sum;
   });
 }
 
