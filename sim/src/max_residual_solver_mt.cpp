@@ -51,14 +51,16 @@ btScalar MaxResidualSolverMt::resolveAllJointConstraints(int iteration) {
   });
 }
 
-// The two hot passes solve their rows here (the base's resolveMultiple* per row would add a
-// call and its loop set-up to every row); the same rows in the same order.
+// The two hot passes solve their rows here, calling the row solver Bullet selected directly
+// (the base's resolveMultiple* per row, and its resolveSingleConstraintRow* wrapper, would add
+// calls to every row); the same rows in the same order.
 btScalar MaxResidualSolverMt::resolveAllContactConstraints() {
   const btAlignedObjectArray<int>& ix = m_batchedContactConstraints.m_constraintIndices;
-  return maxOverBatches(m_batchedContactConstraints, true, [this, &ix](int i) {
+  const btSingleConstraintRowSolver solve = m_resolveSingleConstraintRowLowerLimit;
+  return maxOverBatches(m_batchedContactConstraints, true, [this, &ix, solve](int i) {
     const btSolverConstraint& row = m_tmpSolverContactConstraintPool[ix[i]];
-    const btScalar r = resolveSingleConstraintRowLowerLimit(
-        m_tmpSolverBodyPool[row.m_solverBodyIdA], m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
+    const btScalar r = solve(m_tmpSolverBodyPool[row.m_solverBodyIdA],
+                             m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
     return r * r;
   });
 }
@@ -68,7 +70,8 @@ btScalar MaxResidualSolverMt::resolveAllContactConstraints() {
 /// index twice per row and so solves only the first of two directions.)
 btScalar MaxResidualSolverMt::resolveAllContactFrictionConstraints() {
   const btAlignedObjectArray<int>& ix = m_batchedContactConstraints.m_constraintIndices;
-  return maxOverBatches(m_batchedContactConstraints, true, [this, &ix](int i) {
+  const btSingleConstraintRowSolver solve = m_resolveSingleConstraintRowGeneric;
+  return maxOverBatches(m_batchedContactConstraints, true, [this, &ix, solve](int i) {
     const int contact = ix[i];
     const btScalar normalImpulse = m_tmpSolverContactConstraintPool[contact].m_appliedImpulse;
     btScalar sum(0);
@@ -78,9 +81,8 @@ btScalar MaxResidualSolverMt::resolveAllContactFrictionConstraints() {
         btSolverConstraint& row = m_tmpSolverContactFrictionConstraintPool[f];
         row.m_lowerLimit = -(row.m_friction * normalImpulse);
         row.m_upperLimit = row.m_friction * normalImpulse;
-        const btScalar r =
-            resolveSingleConstraintRowGeneric(m_tmpSolverBodyPool[row.m_solverBodyIdA],
-                                              m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
+        const btScalar r = solve(m_tmpSolverBodyPool[row.m_solverBodyIdA],
+                                 m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
         sum += r * r;
       }
     }
