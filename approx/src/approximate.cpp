@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/sheets.h"
+#include "ssv/approx/triangle_bvh.h"
 #include "ssv/approx/union_score.h"
 #include "ssv/geometry/closest_point.h"
 
@@ -61,6 +63,23 @@ class StageLog {
   bool enabled_;
   Clock::time_point start_ = Clock::now();
   std::clock_t cpuStart_ = std::clock();
+};
+
+/// A TriangleBvh of one mesh, built on first use and shared by the stages that measure
+/// distances to that mesh (the refinement, its union score, the error); the tree, and so every
+/// answer, is the same as each stage's own would be.
+class SharedMeshBvh {
+ public:
+  SharedMeshBvh(const TriangleMesh& mesh, int threads) : mesh_(mesh), threads_(threads) {}
+  const std::shared_ptr<const TriangleBvh>& get() {
+    if (!bvh_) bvh_ = std::make_shared<const TriangleBvh>(mesh_, threads_);
+    return bvh_;
+  }
+
+ private:
+  const TriangleMesh& mesh_;
+  int threads_;
+  std::shared_ptr<const TriangleBvh> bvh_;
 };
 
 /// The regions of the first stage: one label per triangle in 0..count−1, and the medial points
@@ -253,17 +272,17 @@ void syncFitsToSSVs(ApproximateResult* res) {
 
 /// Stage 4: the joint refinement of `res`'s SSVs against `mesh`, kept when it lowers the union
 /// score (with `enclose`, kept whenever it took a step: it leans towards covering).
-void refineStage(const TriangleMesh& mesh, const ApproximateOptions& options,
+void refineStage(const TriangleMesh& mesh, const ApproximateOptions& options, SharedMeshBvh& bvh,
                  ApproximateResult* res) {
   if (!options.refine.enabled || res->ssvs.empty()) return;
   RefineOptions ro = options.refine;
   if (ro.threads == 0) ro.threads = options.medial.threads;
   if (options.enclose)
     ro.uncoveredWeight = std::max(ro.uncoveredWeight, options.encloseUncoveredWeight);
-  RefineResult refined = refineJointly(mesh, res->ssvs, ro);
+  RefineResult refined = refineJointly(mesh, res->ssvs, ro, bvh.get().get());
   bool keep = refined.iterations > 0;
   if (keep && !options.enclose) {
-    const UnionScorer scorer(mesh);
+    const UnionScorer scorer(mesh, {}, bvh.get());
     keep = scorer.score(refined.ssvs).score < scorer.score(res->ssvs).score;
   }
   if (!keep) return;
@@ -288,8 +307,8 @@ void encloseStage(const TriangleMesh& mesh, const ApproximateOptions& options,
 /// Stages 1–4 on `mesh` (regions, fits, the automatic stage, the refinement): everything but
 /// the sheets, the enclosure and the error.
 Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
-                                             const ApproximateOptions& options,
-                                             const StageLog& log) {
+                                             const ApproximateOptions& options, const StageLog& log,
+                                             SharedMeshBvh& bvh) {
   const auto keepGoing = [&](const char* stage, double fraction) {
     return !options.onProgress || options.onProgress(stage, fraction);
   };
@@ -330,7 +349,7 @@ Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
   if (options.refine.enabled) {
     if (!keepGoing("refinement", 0.8)) return cancelled();
     log("joint refinement of %d SSVs", int(res.ssvs.size()));
-    refineStage(mesh, options, &res);
+    refineStage(mesh, options, bvh, &res);
     log("refinement %s (%d steps)", res.refined ? "kept" : "not kept", res.refineSteps);
   }
   return res;
@@ -404,8 +423,9 @@ Result<ApproximateResult> approximateWithSheets(const TriangleMesh& mesh,
   if (solidHasArea) {
     log("%d sheet triangle(s); the pipeline on the other %d", int(sheetTris.size()),
         int(solidTris.size()));
-    Result<ApproximateResult> solid =
-        approximateRegions(subMeshOfTriangles(mesh, solidTris), options, log);
+    const TriangleMesh solidMesh = subMeshOfTriangles(mesh, solidTris);
+    SharedMeshBvh solidBvh(solidMesh, options.medial.threads);
+    Result<ApproximateResult> solid = approximateRegions(solidMesh, options, log, solidBvh);
     if (!solid && solid.error() == kCancelled) return solid;
     if (solid) {
       res = std::move(*solid);
@@ -449,8 +469,9 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   const std::vector<char> sheet =
       options.coverSheets ? sheetTriangles(mesh, options.sheets) : std::vector<char>{};
   const bool anySheet = std::find(sheet.begin(), sheet.end(), char(1)) != sheet.end();
+  SharedMeshBvh bvh(mesh, options.medial.threads);
   Result<ApproximateResult> res = anySheet ? approximateWithSheets(mesh, options, sheet, log)
-                                           : approximateRegions(mesh, options, log);
+                                           : approximateRegions(mesh, options, log, bvh);
   if (!res) return res;
   const auto keepGoing = [&](const char* stage, double fraction) {
     return !options.onProgress || options.onProgress(stage, fraction);
@@ -462,7 +483,9 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   }
   log("error (%d samples per SSV)", options.error.samplesPerSSV);
   if (!keepGoing("error", 0.85)) return Result<ApproximateResult>::failure(kCancelled);
-  res->error = computeError(mesh, res->ssvs, res->triangleRegion, options.error);
+  const bool errorNeedsBvh = options.error.computeHausdorff || options.error.computeUnion;
+  res->error = computeError(mesh, res->ssvs, res->triangleRegion, options.error,
+                            errorNeedsBvh ? bvh.get().get() : nullptr);
   log("done");
   if (!keepGoing("done", 1.0)) return Result<ApproximateResult>::failure(kCancelled);
   res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

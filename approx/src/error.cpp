@@ -253,8 +253,8 @@ MeshSide meshSide(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
 }  // namespace
 
 ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                                const std::vector<int>& triangleRegion,
-                                const ErrorOptions& options) {
+                                const std::vector<int>& triangleRegion, const ErrorOptions& options,
+                                const TriangleBvh* meshBvh) {
   SSV_ASSERT(triangleRegion.size() == mesh.triangles.size());
   ApproximationError err;
   err.bboxDiagonal = mesh.bounds().diagonal();
@@ -265,15 +265,15 @@ ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>
 
   std::vector<Aabb> boxes(m);
   for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
-  std::unique_ptr<TriangleBvh> bvh;
+  std::unique_ptr<TriangleBvh> ownBvh;
   const bool toUnionSurface = options.computeHausdorff || options.computeUnion;
-  if (toUnionSurface) bvh = std::make_unique<TriangleBvh>(mesh);
+  if (toUnionSurface && !meshBvh) ownBvh = std::make_unique<TriangleBvh>(mesh);
+  const TriangleBvh* bvh = toUnionSurface ? (meshBvh ? meshBvh : ownBvh.get()) : nullptr;
   bool anyEmpty = false;
   for (const auto& ids : verts.ofRegion) anyEmpty = anyEmpty || ids.empty();
   const detail::PointTree allTree(anyEmpty ? verts.allUsed : std::vector<Vec3>{});
-  const SampleContext context{
-      mesh,    ssvs,      boxes,   verts,
-      allTree, bvh.get(), options, 1e-9 * std::max(err.bboxDiagonal, 1e-300)};
+  const SampleContext context{mesh,    ssvs, boxes,   verts,
+                              allTree, bvh,  options, 1e-9 * std::max(err.bboxDiagonal, 1e-300)};
   const SampleSide samples = sampleSide(context);
   err.epsilon2 = samples.epsilon2;
   err.epsilon = 0.5 * (err.epsilon1 + err.epsilon2);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "ssv/approx/error.h"
 #include "ssv/approx/parallel.h"
@@ -135,7 +136,7 @@ struct JointTerm {
 /// term's cells.
 struct JointProblem {
   const TriangleMesh& mesh;
-  TriangleBvh bvh;
+  const TriangleBvh& bvh;
   std::vector<Vec3> vertices;      ///< strided subset of the used vertices
   std::vector<Vec3> insideCells;   ///< grid cell centres inside the mesh
   std::vector<Vec3> outsideCells;  ///< grid cell centres outside the mesh
@@ -402,12 +403,14 @@ void classifyCells(const TriangleMesh& mesh, int cells, JointProblem* p) {
 }  // namespace
 
 RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                           const RefineOptions& options) {
+                           const RefineOptions& options, const TriangleBvh* bvh) {
   RefineResult res;
   res.ssvs = ssvs;
   if (ssvs.empty() || mesh.triangles.empty()) return res;
+  std::unique_ptr<TriangleBvh> ownBvh;
+  if (!bvh) ownBvh = std::make_unique<TriangleBvh>(mesh, options.threads);
   JointProblem p{mesh,
-                 TriangleBvh(mesh, options.threads),
+                 bvh ? *bvh : *ownBvh,
                  vertexSubset(mesh, options.maxVertices),
                  {},
                  {},

@@ -23,17 +23,22 @@ namespace ssv::approx {
 struct UnionScorer::Data {
   UnionScoreOptions options;
   double diagonal = 1.0;
-  std::unique_ptr<TriangleBvh> bvh;
+  std::shared_ptr<const TriangleBvh> bvh;
   std::vector<Vec3> vertices;  // strided subset
   VoxelGrid interior;          // coarse inside flags of the mesh
 };
 
 UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options)
+    : UnionScorer(mesh, options, std::make_shared<const TriangleBvh>(mesh)) {}
+
+UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options,
+                         std::shared_ptr<const TriangleBvh> bvh)
     : d_(std::make_unique<Data>()) {
+  SSV_ASSERT(bvh);
   d_->options = options;
   const Aabb box = mesh.bounds();
   d_->diagonal = std::max(box.diagonal(), 1e-300);
-  d_->bvh = std::make_unique<TriangleBvh>(mesh);
+  d_->bvh = std::move(bvh);
   const int V = mesh.numVertices();
   const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
   for (int v = 0; v < V; v += stride) d_->vertices.push_back(mesh.vertices[std::size_t(v)]);

@@ -13,6 +13,9 @@
 
 #include "cgal_mesh.h"
 #include "ssv/approx/approximate.h"
+#include "ssv/approx/error.h"
+#include "ssv/approx/triangle_bvh.h"
+#include "ssv/approx/union_score.h"
 #include "ssv/geometry/mesh_primitives.h"
 
 namespace ssv::approx {
@@ -128,6 +131,37 @@ TEST(JointRefinement, SameForEveryThreadCount) {
   for (std::size_t j = 0; j < a.ssvs.size(); ++j)
     EXPECT_EQ(radiusOf(a.ssvs[j]), radiusOf(b.ssvs[j]));
   EXPECT_LT(a.objectiveAfter, a.objectiveBefore);
+}
+
+// The pipeline builds one TriangleBvh per mesh for the refinement, its union score and the
+// error: each must give exactly what it gives with a tree of its own.
+TEST(JointRefinement, SharedBvhGivesTheSameResults) {
+  const TriangleMesh mesh = makeDumbbell(0.5, 0.2, 2.0, 24);
+  const std::vector<SSV> start = {PointSSV{Vec3(-1.0, 0.1, 0), 0.4},
+                                  PointSSV{Vec3(1.1, 0, 0), 0.45},
+                                  LineSSV{Vec3(-0.8, 0, 0), Vec3(0.8, 0, 0.05), 0.15}};
+  const auto bvh = std::make_shared<const TriangleBvh>(mesh, 1);
+  const RefineResult own = refineJointly(mesh, start, {});
+  const RefineResult shared = refineJointly(mesh, start, {}, bvh.get());
+  ASSERT_GT(own.iterations, 0);
+  EXPECT_EQ(shared.iterations, own.iterations);
+  EXPECT_EQ(shared.objectiveAfter, own.objectiveAfter);
+  const UnionScore a = UnionScorer(mesh).score(own.ssvs);
+  const UnionScore b = UnionScorer(mesh, {}, bvh).score(own.ssvs);
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.hausdorff, b.hausdorff);
+  std::vector<int> region(mesh.triangles.size(), 0);
+  for (std::size_t t = 0; t < region.size(); ++t)
+    region[t] = mesh.triangleCentroid(int(t)).x() < -0.5
+                    ? 0
+                    : (mesh.triangleCentroid(int(t)).x() > 0.5 ? 1 : 2);
+  const ApproximationError e = computeError(mesh, own.ssvs, region);
+  const ApproximationError f = computeError(mesh, own.ssvs, region, {}, bvh.get());
+  ASSERT_TRUE(e.unionError.has_value() && f.unionError.has_value());
+  EXPECT_GT(e.hausdorff, 0.0);
+  EXPECT_EQ(f.hausdorff, e.hausdorff);
+  EXPECT_EQ(f.unionError->epsilon, e.unionError->epsilon);
+  EXPECT_EQ(f.epsilon, e.epsilon);
 }
 
 TEST(JointRefinement, EncloseCoversABoxWithSmallSpheres) {

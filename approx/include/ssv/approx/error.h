@@ -12,6 +12,8 @@
 
 namespace ssv::approx {
 
+class TriangleBvh;
+
 /// The union error: the mesh surface M against the surface ∂U of the union U of the SSVs, in
 /// mesh units. See computeError for how each term is sampled.
 struct UnionError {
@@ -97,8 +99,11 @@ bool iouAvailable();
 /// - iou, outsideFraction: only when computeIoU is set: volumeOverlap (voxelize.h) on an iouGrid
 ///   grid.
 /// - bboxDiagonal: of the mesh; divide by it for the relative numbers.
+///
+/// `bvh` (optional): a TriangleBvh of `mesh` for the distances to the mesh (null: built here;
+/// the answers are the same either way).
 ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
                                 const std::vector<int>& triangleRegion,
-                                const ErrorOptions& options = {});
+                                const ErrorOptions& options = {}, const TriangleBvh* bvh = nullptr);
 
 }  // namespace ssv::approx

@@ -27,6 +27,8 @@
 
 namespace ssv::approx {
 
+class TriangleBvh;
+
 struct RefineOptions {
   bool enabled = true;        ///< run the stage (`ssv approximate --no-refine`: false)
   int iterations = 12;        ///< Levenberg–Marquardt iterations at most
@@ -57,9 +59,10 @@ struct RefineResult {
 /// Refines `ssvs` jointly against `mesh` (closed or not; the volume term classifies the grid by
 /// voxelizeInterior). Deterministic for any thread count: fixed sample seeds, sums reduced in a
 /// fixed order. Returns the input unchanged (objectiveAfter = objectiveBefore) when no step
-/// lowers the objective, or when `ssvs` or the mesh is empty.
+/// lowers the objective, or when `ssvs` or the mesh is empty. `bvh` (optional): a TriangleBvh
+/// of `mesh` for the distances to the mesh (null: built here; the result is the same).
 RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                           const RefineOptions& options = {});
+                           const RefineOptions& options = {}, const TriangleBvh* bvh = nullptr);
 
 struct EncloseOptions {
   /// A (sub)triangle whose longest edge exceeds this fraction of the bbox diagonal is split in

@@ -14,6 +14,8 @@
 
 namespace ssv::approx {
 
+class TriangleBvh;
+
 struct UnionScoreOptions {
   int samples = 6000;          ///< SSV surface samples in total (by area, at least 16 per SSV)
   int maxVertices = 3000;      ///< mesh vertices for the mesh → union mean (strided subset)
@@ -42,6 +44,9 @@ struct UnionScore {
 class UnionScorer {
  public:
   explicit UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options = {});
+  /// Same with `bvh`, a TriangleBvh of `mesh`, shared instead of built (the same scores).
+  UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options,
+              std::shared_ptr<const TriangleBvh> bvh);
   ~UnionScorer();
   UnionScore score(const std::vector<SSV>& ssvs) const;
 
