@@ -7,6 +7,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "closest_hits.h"
 #include "point_tree.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
@@ -141,17 +142,16 @@ void sampleEpsilon2(const SampleContext& c, std::size_t j, int count, std::uint6
 /// weighted sum of the distances to the mesh of those on ∂U into `out`.
 void sampleUnion(const SampleContext& c, std::size_t j, int count, std::uint64_t seed,
                  double weight, SampleSide& out) {
-  int hint = -1;
+  std::vector<Vec3> exposed;
+  for (const SurfaceSample& sample : sampleSurfaceWithNormals(c.ssvs[j], count, seed))
+    if (onUnionSurface(c.ssvs, c.boxes, j, sample.point, sample.normal, c.tol))
+      exposed.push_back(sample.point);
   double sum = 0.0, farthest = 0.0;
-  std::size_t n = 0;
-  for (const SurfaceSample& sample : sampleSurfaceWithNormals(c.ssvs[j], count, seed)) {
-    if (!onUnionSurface(c.ssvs, c.boxes, j, sample.point, sample.normal, c.tol)) continue;
-    const ClosestHit hit = c.bvh->closest(sample.point, hint);
-    hint = hit.triangle;
+  const std::size_t n = exposed.size();
+  for (const ClosestHit& hit : detail::closestHitsCoherent(*c.bvh, exposed)) {
     const double d = std::sqrt(hit.distanceSquared);
-    sum += d;
+    sum += d;  // in sample order
     farthest = std::max(farthest, d);
-    ++n;
   }
   out.unionMax = farthest;
   out.unionSum = weight * sum;

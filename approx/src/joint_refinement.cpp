@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 
+#include "closest_hits.h"
 #include "ssv/approx/error.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
@@ -232,11 +233,15 @@ JointTerm unionTerm(const JointProblem& p, const std::vector<JointSsv>& js,
     const std::size_t j = std::size_t(jj);
     const double share = total > 0.0 ? area[j] / total : 1.0 / double(m);
     const int count = std::max(1, int(std::lround(p.options.unionSamples * share)));
-    int hint = -1;
-    for (const SurfaceSample& s : sampleSurfaceWithNormals(flat[j], count, seeds[j])) {
-      if (!onUnionSurface(flat, boxes, j, s.point, s.normal, tol)) continue;
-      const ClosestHit hit = p.bvh.closest(s.point, hint);
-      hint = hit.triangle;
+    std::vector<SurfaceSample> exposed;
+    for (const SurfaceSample& s : sampleSurfaceWithNormals(flat[j], count, seeds[j]))
+      if (onUnionSurface(flat, boxes, j, s.point, s.normal, tol)) exposed.push_back(s);
+    std::vector<Vec3> points(exposed.size());
+    for (std::size_t i = 0; i < exposed.size(); ++i) points[i] = exposed[i].point;
+    const std::vector<ClosestHit> hits = detail::closestHitsCoherent(p.bvh, points);
+    for (std::size_t i = 0; i < exposed.size(); ++i) {
+      const SurfaceSample& s = exposed[i];
+      const ClosestHit& hit = hits[i];
       Vec3 dir = s.point - hit.point;
       double e = dir.norm();
       if (!(e > tol)) continue;  // on the mesh: no residual, no direction

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 
+#include "closest_hits.h"
 #include "ssv/approx/error.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/parallel.h"
@@ -85,14 +86,15 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   for (std::size_t j = 0; j < m; ++j) {
     const int count = std::max(
         16, totalArea > 0.0 ? int(std::lround(d.options.samples * area[j] / totalArea)) : 16);
-    int hint = -1;
+    std::vector<Vec3> exposed;
     for (const SurfaceSample& sample :
-         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState))) {
-      const Vec3& s = sample.point;
-      if (!onUnionSurface(ssvs, boxes, j, s, sample.normal, tol)) continue;
-      const ClosestHit hit = d.bvh->closest(s, hint);
-      hint = hit.triangle;
-      const double dist = std::sqrt(hit.distanceSquared);
+         sampleSurfaceWithNormals(ssvs[j], count, splitmix64(seedState)))
+      if (onUnionSurface(ssvs, boxes, j, sample.point, sample.normal, tol))
+        exposed.push_back(sample.point);
+    const std::vector<ClosestHit> hits = detail::closestHitsCoherent(*d.bvh, exposed);
+    for (std::size_t i = 0; i < exposed.size(); ++i) {  // in sample order
+      const Vec3& s = exposed[i];
+      const double dist = std::sqrt(hits[i].distanceSquared);
       sampleSum += dist;
       if (dist > out.hausdorff) {
         out.hausdorff = dist;
