@@ -17,6 +17,7 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
+#include "union_distance.h"
 
 namespace ssv::approx {
 namespace {
@@ -222,10 +223,10 @@ struct MeshSide {
 
 MeshSide meshSide(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
                   const std::vector<Vec3>& allUsed) {
+  const detail::CoreBoxes cores = detail::coreBoxesOf(ssvs);
+  const double slack = detail::unionDistanceSlack(mesh.bounds());
   auto toUnion = [&](const Vec3& x) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
-    return std::abs(best);
+    return std::abs(detail::minSignedDistance(ssvs, cores, x, slack));
   };
   const int V = int(allUsed.size()), T = mesh.numTriangles();
   constexpr int kChunk = 1024;

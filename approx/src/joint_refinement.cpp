@@ -19,6 +19,7 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
+#include "union_distance.h"
 
 namespace ssv::approx {
 namespace {
@@ -142,6 +143,7 @@ struct JointProblem {
   std::vector<Vec3> insideCells;   ///< grid cell centres inside the mesh
   std::vector<Vec3> outsideCells;  ///< grid cell centres outside the mesh
   double diagonal = 0.0;
+  double slack = 0.0;  ///< detail::unionDistanceSlack of the mesh's box
   const RefineOptions& options;
 };
 
@@ -157,16 +159,10 @@ JointTerm gatherChunks(std::vector<std::vector<JointResidual>>& chunks) {
 }
 
 /// Index of the SSV with the smallest signed distance at x (ties: the lower index).
-int activeSsv(const std::vector<SSV>& flat, const Vec3& x, double* best) {
+int activeSsv(const JointProblem& p, const std::vector<SSV>& flat, const detail::CoreBoxes& cores,
+              const Vec3& x, double* best) {
   int k = 0;
-  *best = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < flat.size(); ++j) {
-    const double sd = signedDistance(flat[j], x);
-    if (sd < *best) {
-      *best = sd;
-      k = int(j);
-    }
-  }
+  *best = detail::minSignedDistance(flat, cores, x, p.slack, &k);
   return k;
 }
 
@@ -175,12 +171,13 @@ JointTerm meshTerm(const JointProblem& p, const std::vector<JointSsv>& js,
                    const std::vector<SSV>& flat) {
   constexpr int kChunk = 512;
   const int n = int(p.vertices.size());
+  const detail::CoreBoxes cores = detail::coreBoxesOf(flat);
   std::vector<std::vector<JointResidual>> chunks(std::size_t((n + kChunk - 1) / kChunk));
   parallelRanges(n, kChunk, p.options.threads, [&](int c, int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const Vec3& x = p.vertices[std::size_t(i)];
       double best = 0.0;
-      const int k = activeSsv(flat, x, &best);
+      const int k = activeSsv(p, flat, cores, x, &best);
       JointResidual r;
       r.ssv = k;
       r.gradient = signedDistanceGradient(js[std::size_t(k)], flat[std::size_t(k)], x, &r.e);
@@ -270,6 +267,7 @@ JointTerm volumeTerm(const JointProblem& p, const std::vector<JointSsv>& js,
   const int nIn = int(p.insideCells.size()), nOut = int(p.outsideCells.size());
   std::vector<Aabb> boxes(flat.size());
   for (std::size_t j = 0; j < flat.size(); ++j) boxes[j] = ssvBounds(flat[j]);
+  const detail::CoreBoxes cores = detail::coreBoxesOf(flat);
   constexpr int kChunk = 1024;
   std::vector<std::vector<JointResidual>> chunks(std::size_t((nIn + nOut + kChunk - 1) / kChunk));
   parallelRanges(nIn + nOut, kChunk, p.options.threads, [&](int c, int begin, int end) {
@@ -280,7 +278,7 @@ JointTerm volumeTerm(const JointProblem& p, const std::vector<JointSsv>& js,
       if (i < nIn) {
         const Vec3& x = p.insideCells[std::size_t(i)];
         double best = 0.0;
-        const int k = activeSsv(flat, x, &best);
+        const int k = activeSsv(p, flat, cores, x, &best);
         if (best <= 0.0) continue;
         r.ssv = k;
         r.gradient = signedDistanceGradient(js[std::size_t(k)], flat[std::size_t(k)], x, &r.e);
@@ -414,13 +412,9 @@ RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssv
   if (ssvs.empty() || mesh.triangles.empty()) return res;
   std::unique_ptr<TriangleBvh> ownBvh;
   if (!bvh) ownBvh = std::make_unique<TriangleBvh>(mesh, options.threads);
-  JointProblem p{mesh,
-                 bvh ? *bvh : *ownBvh,
-                 vertexSubset(mesh, options.maxVertices),
-                 {},
-                 {},
-                 mesh.bounds().diagonal(),
-                 options};
+  JointProblem p{
+      mesh, bvh ? *bvh : *ownBvh,     vertexSubset(mesh, options.maxVertices),   {},
+      {},   mesh.bounds().diagonal(), detail::unionDistanceSlack(mesh.bounds()), options};
   if (options.volumeWeight > 0.0) classifyCells(mesh, options.grid, &p);
   std::vector<JointSsv> x;
   for (const SSV& s : ssvs) x.push_back(toJoint(s));

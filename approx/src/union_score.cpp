@@ -18,6 +18,7 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
+#include "union_distance.h"
 
 namespace ssv::approx {
 
@@ -27,6 +28,7 @@ struct UnionScorer::Data {
   std::shared_ptr<const TriangleBvh> bvh;
   std::vector<Vec3> vertices;  // strided subset
   VoxelGrid interior;          // coarse inside flags of the mesh
+  double slack = 0.0;          // detail::unionDistanceSlack of the mesh's box
 };
 
 UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options)
@@ -39,6 +41,7 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
   d_->options = options;
   const Aabb box = mesh.bounds();
   d_->diagonal = std::max(box.diagonal(), 1e-300);
+  d_->slack = detail::unionDistanceSlack(box);
   d_->bvh = std::move(bvh);
   const int V = mesh.numVertices();
   const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
@@ -64,9 +67,9 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
   // Mesh → union: |min_j sd_j| over the vertex subset.
   double meshSum = 0.0;
+  const detail::CoreBoxes cores = detail::coreBoxesOf(ssvs);
   for (const Vec3& x : d.vertices) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
+    const double best = detail::minSignedDistance(ssvs, cores, x, d.slack);
     meshSum += std::abs(best);
     if (std::abs(best) > out.hausdorff) {
       out.hausdorff = std::abs(best);
