@@ -28,8 +28,11 @@ inline std::uint32_t mortonCode3(std::uint32_t i, std::uint32_t j, std::uint32_t
 }
 
 /// hits[i] = bvh.closest(points[i]) for every i (the same answers, in the same slots).
+/// `ownHints` (optional, one per point, −1 = none): a triangle near each point (e.g. its answer
+/// in an earlier, similar query), tried besides the previous packet's.
 inline std::vector<ClosestHit> closestHitsCoherent(const TriangleBvh& bvh,
-                                                   const std::vector<Vec3>& points) {
+                                                   const std::vector<Vec3>& points,
+                                                   const std::vector<int>* ownHints = nullptr) {
   const std::size_t n = points.size();
   std::vector<ClosestHit> hits(n);
   if (n == 0) return hits;
@@ -59,9 +62,12 @@ inline std::vector<ClosestHit> closestHitsCoherent(const TriangleBvh& bvh,
   for (std::size_t b = 0; b < n; b += P) {
     const int count = int(std::min<std::size_t>(P, n - b));
     for (int q = 0; q < count; ++q) {
-      pts[std::size_t(q)] = points[order[b + std::size_t(q)].second];
+      const std::uint32_t i = order[b + std::size_t(q)].second;
+      pts[std::size_t(q)] = points[i];
       for (int h = 0; h < 4; ++h)
         hints[std::size_t(4 * q + h)] = h < P ? previous[std::size_t(h)] : -1;
+      // The point's own hint replaces the previous packet's hint for the same slot.
+      if (ownHints && (*ownHints)[i] >= 0) hints[std::size_t(4 * q + q)] = (*ownHints)[i];
     }
     bvh.closestPacket(pts.data(), count, hints.data(), out.data());
     for (int q = 0; q < count; ++q) {

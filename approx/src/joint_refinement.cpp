@@ -145,6 +145,10 @@ struct JointProblem {
   double diagonal = 0.0;
   double slack = 0.0;  ///< detail::unionDistanceSlack of the mesh's box
   const RefineOptions& options;
+  /// Per SSV and union sample (by index): the closest triangle at the last evaluation, a hint
+  /// for the next (the samples move little between evaluations; the answers do not depend on
+  /// it). Row j is written only by SSV j's task.
+  mutable std::vector<std::vector<int>> unionHints;
 };
 
 /// Concatenates per-chunk residual lists in chunk order (deterministic for any thread count).
@@ -231,11 +235,24 @@ JointTerm unionTerm(const JointProblem& p, const std::vector<JointSsv>& js,
     const double share = total > 0.0 ? area[j] / total : 1.0 / double(m);
     const int count = std::max(1, int(std::lround(p.options.unionSamples * share)));
     std::vector<SurfaceSample> exposed;
-    for (const SurfaceSample& s : sampleSurfaceWithNormals(flat[j], count, seeds[j]))
-      if (onUnionSurface(flat, boxes, j, s.point, s.normal, tol)) exposed.push_back(s);
+    std::vector<int> sampleOf;  // exposed → sample index
+    const std::vector<SurfaceSample> all = sampleSurfaceWithNormals(flat[j], count, seeds[j]);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (onUnionSurface(flat, boxes, j, all[i].point, all[i].normal, tol)) {
+        exposed.push_back(all[i]);
+        sampleOf.push_back(int(i));
+      }
+    std::vector<int>& cache = p.unionHints[j];
+    cache.resize(all.size(), -1);
     std::vector<Vec3> points(exposed.size());
-    for (std::size_t i = 0; i < exposed.size(); ++i) points[i] = exposed[i].point;
-    const std::vector<ClosestHit> hits = detail::closestHitsCoherent(p.bvh, points);
+    std::vector<int> hints(exposed.size());
+    for (std::size_t i = 0; i < exposed.size(); ++i) {
+      points[i] = exposed[i].point;
+      hints[i] = cache[std::size_t(sampleOf[i])];
+    }
+    const std::vector<ClosestHit> hits = detail::closestHitsCoherent(p.bvh, points, &hints);
+    for (std::size_t i = 0; i < exposed.size(); ++i)
+      cache[std::size_t(sampleOf[i])] = hits[i].triangle;
     for (std::size_t i = 0; i < exposed.size(); ++i) {
       const SurfaceSample& s = exposed[i];
       const ClosestHit& hit = hits[i];
@@ -412,10 +429,11 @@ RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssv
   if (ssvs.empty() || mesh.triangles.empty()) return res;
   std::unique_ptr<TriangleBvh> ownBvh;
   if (!bvh) ownBvh = std::make_unique<TriangleBvh>(mesh, options.threads);
-  JointProblem p{
-      mesh, bvh ? *bvh : *ownBvh,     vertexSubset(mesh, options.maxVertices),   {},
-      {},   mesh.bounds().diagonal(), detail::unionDistanceSlack(mesh.bounds()), options};
+  JointProblem p{mesh, bvh ? *bvh : *ownBvh,     vertexSubset(mesh, options.maxVertices),   {},
+                 {},   mesh.bounds().diagonal(), detail::unionDistanceSlack(mesh.bounds()), options,
+                 {}};
   if (options.volumeWeight > 0.0) classifyCells(mesh, options.grid, &p);
+  p.unionHints.resize(ssvs.size());
   std::vector<JointSsv> x;
   for (const SSV& s : ssvs) x.push_back(toJoint(s));
   JointSystem sys = evaluateJoint(p, x);
