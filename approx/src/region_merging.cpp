@@ -221,7 +221,7 @@ class RegionReducer {
   };
   static constexpr int kMaxFitTriangles = 700;
   static constexpr int kBalanceRounds = 4;
-  static constexpr int kBalancePatience = 2;
+  static constexpr int kBalancePatience = 1;
 
   /// Merge costs use a cheaper fit (a subset of the region's triangles, fewer vertices and
   /// evaluations, the medial prior only); the final SSVs are fitted again with the full options
@@ -487,7 +487,8 @@ bool RegionReducer::balance() {
     std::vector<SSV> nextSsvs;
     const double c = fitAll(next, K, &nextSsvs);
     // Σ J·|O_j| of the fits is noisy between rounds (ε₂ samples a discrete vertex set), so
-    // the rounds run on and the cheapest labelling seen, the start included, is kept.
+    // the cheapest labelling seen, the start included, is kept; the rounds run on while each
+    // is cheaper than all before it.
     if (c < bestCost) {
       bestCost = c;
       best = next;

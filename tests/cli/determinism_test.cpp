@@ -43,7 +43,7 @@ struct Expected {
 };
 // The `.ssv.json` hashes of the current pipeline (kApproximationVersion); a change that moves
 // one updates it here and says why in its commit message.
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "54ff81c68ef8040a"},
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "627937fabdfdc83a"},
                                          {"anchor", "8391bff3851f122b"},
                                          {"couplingdown", "b480275ba05279d8"}};
 // tori50's state hash after 2,000 steps with the default world options (sleeping on: the stack
@@ -105,8 +105,8 @@ TEST_F(Determinism, Tori50StateAfter2000StepsIdenticalAcrossRunsAndThreadCounts)
   // approximation's own run-to-run determinism is the test above, on cactus).
   const std::string cache = kHoldHashes ? std::string("''") : path("cache");
   for (int run_ = 0; run_ < 2; ++run_) {
-    const CmdResult r = run("simulate tori50 --seconds " + seconds + " --threads " + std::to_string(run_ + 1) +
-                            " --hz 240 --json --quiet --cache " + cache);
+    const CmdResult r = run("simulate tori50 --seconds " + seconds + " --threads " +
+                            std::to_string(run_ + 1) + " --hz 240 --json --quiet --cache " + cache);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
     ASSERT_TRUE(j.is_object()) << r.out;
