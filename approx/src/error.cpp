@@ -7,6 +7,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "closest_hits.h"
 #include "point_tree.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
@@ -16,6 +17,7 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
+#include "union_distance.h"
 
 namespace ssv::approx {
 namespace {
@@ -141,17 +143,16 @@ void sampleEpsilon2(const SampleContext& c, std::size_t j, int count, std::uint6
 /// weighted sum of the distances to the mesh of those on ∂U into `out`.
 void sampleUnion(const SampleContext& c, std::size_t j, int count, std::uint64_t seed,
                  double weight, SampleSide& out) {
-  int hint = -1;
+  std::vector<Vec3> exposed;
+  for (const SurfaceSample& sample : sampleSurfaceWithNormals(c.ssvs[j], count, seed))
+    if (onUnionSurface(c.ssvs, c.boxes, j, sample.point, sample.normal, c.tol))
+      exposed.push_back(sample.point);
   double sum = 0.0, farthest = 0.0;
-  std::size_t n = 0;
-  for (const SurfaceSample& sample : sampleSurfaceWithNormals(c.ssvs[j], count, seed)) {
-    if (!onUnionSurface(c.ssvs, c.boxes, j, sample.point, sample.normal, c.tol)) continue;
-    const ClosestHit hit = c.bvh->closest(sample.point, hint);
-    hint = hit.triangle;
+  const std::size_t n = exposed.size();
+  for (const ClosestHit& hit : detail::closestHitsCoherent(*c.bvh, exposed)) {
     const double d = std::sqrt(hit.distanceSquared);
-    sum += d;
+    sum += d;  // in sample order
     farthest = std::max(farthest, d);
-    ++n;
   }
   out.unionMax = farthest;
   out.unionSum = weight * sum;
@@ -222,10 +223,10 @@ struct MeshSide {
 
 MeshSide meshSide(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
                   const std::vector<Vec3>& allUsed) {
+  const detail::CoreBoxes cores = detail::coreBoxesOf(ssvs);
+  const double slack = detail::unionDistanceSlack(mesh.bounds());
   auto toUnion = [&](const Vec3& x) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
-    return std::abs(best);
+    return std::abs(detail::minSignedDistance(ssvs, cores, x, slack));
   };
   const int V = int(allUsed.size()), T = mesh.numTriangles();
   constexpr int kChunk = 1024;
@@ -253,8 +254,8 @@ MeshSide meshSide(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
 }  // namespace
 
 ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                                const std::vector<int>& triangleRegion,
-                                const ErrorOptions& options) {
+                                const std::vector<int>& triangleRegion, const ErrorOptions& options,
+                                const TriangleBvh* meshBvh) {
   SSV_ASSERT(triangleRegion.size() == mesh.triangles.size());
   ApproximationError err;
   err.bboxDiagonal = mesh.bounds().diagonal();
@@ -265,15 +266,15 @@ ApproximationError computeError(const TriangleMesh& mesh, const std::vector<SSV>
 
   std::vector<Aabb> boxes(m);
   for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
-  std::unique_ptr<TriangleBvh> bvh;
+  std::unique_ptr<TriangleBvh> ownBvh;
   const bool toUnionSurface = options.computeHausdorff || options.computeUnion;
-  if (toUnionSurface) bvh = std::make_unique<TriangleBvh>(mesh);
+  if (toUnionSurface && !meshBvh) ownBvh = std::make_unique<TriangleBvh>(mesh);
+  const TriangleBvh* bvh = toUnionSurface ? (meshBvh ? meshBvh : ownBvh.get()) : nullptr;
   bool anyEmpty = false;
   for (const auto& ids : verts.ofRegion) anyEmpty = anyEmpty || ids.empty();
   const detail::PointTree allTree(anyEmpty ? verts.allUsed : std::vector<Vec3>{});
-  const SampleContext context{
-      mesh,    ssvs,      boxes,   verts,
-      allTree, bvh.get(), options, 1e-9 * std::max(err.bboxDiagonal, 1e-300)};
+  const SampleContext context{mesh,    ssvs, boxes,   verts,
+                              allTree, bvh,  options, 1e-9 * std::max(err.bboxDiagonal, 1e-300)};
   const SampleSide samples = sampleSide(context);
   err.epsilon2 = samples.epsilon2;
   err.epsilon = 0.5 * (err.epsilon1 + err.epsilon2);

@@ -7,7 +7,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
+#include "closest_hits.h"
 #include "ssv/approx/error.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
@@ -17,6 +19,7 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
+#include "union_distance.h"
 
 namespace ssv::approx {
 namespace {
@@ -135,12 +138,17 @@ struct JointTerm {
 /// term's cells.
 struct JointProblem {
   const TriangleMesh& mesh;
-  TriangleBvh bvh;
+  const TriangleBvh& bvh;
   std::vector<Vec3> vertices;      ///< strided subset of the used vertices
   std::vector<Vec3> insideCells;   ///< grid cell centres inside the mesh
   std::vector<Vec3> outsideCells;  ///< grid cell centres outside the mesh
   double diagonal = 0.0;
+  double slack = 0.0;  ///< detail::unionDistanceSlack of the mesh's box
   const RefineOptions& options;
+  /// Per SSV and union sample (by index): the closest triangle at the last evaluation, a hint
+  /// for the next (the samples move little between evaluations; the answers do not depend on
+  /// it). Row j is written only by SSV j's task.
+  mutable std::vector<std::vector<int>> unionHints;
 };
 
 /// Concatenates per-chunk residual lists in chunk order (deterministic for any thread count).
@@ -155,16 +163,10 @@ JointTerm gatherChunks(std::vector<std::vector<JointResidual>>& chunks) {
 }
 
 /// Index of the SSV with the smallest signed distance at x (ties: the lower index).
-int activeSsv(const std::vector<SSV>& flat, const Vec3& x, double* best) {
+int activeSsv(const JointProblem& p, const std::vector<SSV>& flat, const detail::CoreBoxes& cores,
+              const Vec3& x, double* best) {
   int k = 0;
-  *best = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < flat.size(); ++j) {
-    const double sd = signedDistance(flat[j], x);
-    if (sd < *best) {
-      *best = sd;
-      k = int(j);
-    }
-  }
+  *best = detail::minSignedDistance(flat, cores, x, p.slack, &k);
   return k;
 }
 
@@ -173,12 +175,13 @@ JointTerm meshTerm(const JointProblem& p, const std::vector<JointSsv>& js,
                    const std::vector<SSV>& flat) {
   constexpr int kChunk = 512;
   const int n = int(p.vertices.size());
+  const detail::CoreBoxes cores = detail::coreBoxesOf(flat);
   std::vector<std::vector<JointResidual>> chunks(std::size_t((n + kChunk - 1) / kChunk));
   parallelRanges(n, kChunk, p.options.threads, [&](int c, int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const Vec3& x = p.vertices[std::size_t(i)];
       double best = 0.0;
-      const int k = activeSsv(flat, x, &best);
+      const int k = activeSsv(p, flat, cores, x, &best);
       JointResidual r;
       r.ssv = k;
       r.gradient = signedDistanceGradient(js[std::size_t(k)], flat[std::size_t(k)], x, &r.e);
@@ -231,11 +234,28 @@ JointTerm unionTerm(const JointProblem& p, const std::vector<JointSsv>& js,
     const std::size_t j = std::size_t(jj);
     const double share = total > 0.0 ? area[j] / total : 1.0 / double(m);
     const int count = std::max(1, int(std::lround(p.options.unionSamples * share)));
-    int hint = -1;
-    for (const SurfaceSample& s : sampleSurfaceWithNormals(flat[j], count, seeds[j])) {
-      if (!onUnionSurface(flat, boxes, j, s.point, s.normal, tol)) continue;
-      const ClosestHit hit = p.bvh.closest(s.point, hint);
-      hint = hit.triangle;
+    std::vector<SurfaceSample> exposed;
+    std::vector<int> sampleOf;  // exposed → sample index
+    const std::vector<SurfaceSample> all = sampleSurfaceWithNormals(flat[j], count, seeds[j]);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (onUnionSurface(flat, boxes, j, all[i].point, all[i].normal, tol)) {
+        exposed.push_back(all[i]);
+        sampleOf.push_back(int(i));
+      }
+    std::vector<int>& cache = p.unionHints[j];
+    cache.resize(all.size(), -1);
+    std::vector<Vec3> points(exposed.size());
+    std::vector<int> hints(exposed.size());
+    for (std::size_t i = 0; i < exposed.size(); ++i) {
+      points[i] = exposed[i].point;
+      hints[i] = cache[std::size_t(sampleOf[i])];
+    }
+    const std::vector<ClosestHit> hits = detail::closestHitsCoherent(p.bvh, points, &hints);
+    for (std::size_t i = 0; i < exposed.size(); ++i)
+      cache[std::size_t(sampleOf[i])] = hits[i].triangle;
+    for (std::size_t i = 0; i < exposed.size(); ++i) {
+      const SurfaceSample& s = exposed[i];
+      const ClosestHit& hit = hits[i];
       Vec3 dir = s.point - hit.point;
       double e = dir.norm();
       if (!(e > tol)) continue;  // on the mesh: no residual, no direction
@@ -264,6 +284,7 @@ JointTerm volumeTerm(const JointProblem& p, const std::vector<JointSsv>& js,
   const int nIn = int(p.insideCells.size()), nOut = int(p.outsideCells.size());
   std::vector<Aabb> boxes(flat.size());
   for (std::size_t j = 0; j < flat.size(); ++j) boxes[j] = ssvBounds(flat[j]);
+  const detail::CoreBoxes cores = detail::coreBoxesOf(flat);
   constexpr int kChunk = 1024;
   std::vector<std::vector<JointResidual>> chunks(std::size_t((nIn + nOut + kChunk - 1) / kChunk));
   parallelRanges(nIn + nOut, kChunk, p.options.threads, [&](int c, int begin, int end) {
@@ -274,7 +295,7 @@ JointTerm volumeTerm(const JointProblem& p, const std::vector<JointSsv>& js,
       if (i < nIn) {
         const Vec3& x = p.insideCells[std::size_t(i)];
         double best = 0.0;
-        const int k = activeSsv(flat, x, &best);
+        const int k = activeSsv(p, flat, cores, x, &best);
         if (best <= 0.0) continue;
         r.ssv = k;
         r.gradient = signedDistanceGradient(js[std::size_t(k)], flat[std::size_t(k)], x, &r.e);
@@ -402,18 +423,17 @@ void classifyCells(const TriangleMesh& mesh, int cells, JointProblem* p) {
 }  // namespace
 
 RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                           const RefineOptions& options) {
+                           const RefineOptions& options, const TriangleBvh* bvh) {
   RefineResult res;
   res.ssvs = ssvs;
   if (ssvs.empty() || mesh.triangles.empty()) return res;
-  JointProblem p{mesh,
-                 TriangleBvh(mesh, options.threads),
-                 vertexSubset(mesh, options.maxVertices),
-                 {},
-                 {},
-                 mesh.bounds().diagonal(),
-                 options};
+  std::unique_ptr<TriangleBvh> ownBvh;
+  if (!bvh) ownBvh = std::make_unique<TriangleBvh>(mesh, options.threads);
+  JointProblem p{mesh, bvh ? *bvh : *ownBvh,     vertexSubset(mesh, options.maxVertices),   {},
+                 {},   mesh.bounds().diagonal(), detail::unionDistanceSlack(mesh.bounds()), options,
+                 {}};
   if (options.volumeWeight > 0.0) classifyCells(mesh, options.grid, &p);
+  p.unionHints.resize(ssvs.size());
   std::vector<JointSsv> x;
   for (const SSV& s : ssvs) x.push_back(toJoint(s));
   JointSystem sys = evaluateJoint(p, x);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 
+#include "closest_hits.h"
 #include "ssv/approx/error.h"
 #include "ssv/approx/medial_segmentation.h"
 #include "ssv/approx/parallel.h"
@@ -17,34 +18,39 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
+#include "union_distance.h"
 
 namespace ssv::approx {
 
 struct UnionScorer::Data {
   UnionScoreOptions options;
   double diagonal = 1.0;
-  Aabb box;  // the mesh's bounds
-  std::unique_ptr<TriangleBvh> bvh;
+  std::shared_ptr<const TriangleBvh> bvh;
   std::vector<Vec3> vertices;  // strided subset
   VoxelGrid interior;          // coarse inside flags of the mesh
+  double slack = 0.0;          // detail::unionDistanceSlack of the mesh's box
 };
 
 UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options)
+    : UnionScorer(mesh, options, nullptr) {}
+
+UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options,
+                         std::shared_ptr<const TriangleBvh> bvh)
     : d_(std::make_unique<Data>()) {
   d_->options = options;
   const Aabb box = mesh.bounds();
-  d_->box = box;
   d_->diagonal = std::max(box.diagonal(), 1e-300);
+  d_->slack = detail::unionDistanceSlack(box);
   const int V = mesh.numVertices();
   const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
   for (int v = 0; v < V; v += stride) d_->vertices.push_back(mesh.vertices[std::size_t(v)]);
   // Padded by an eighth of the grid on every side, so that SSV volume beyond the mesh's box
   // counts against the IoU too.
   const int cells = std::max(2, options.grid);
-  // The interior first: a soup's winding-number tree (transient) is gone before the closest-
-  // point tree is built (the two largest buffers of the automatic stage).
+  // The interior first: a soup's winding-number tree (transient) is gone before a closest-
+  // point tree is built here (the two largest buffers of the automatic stage).
   d_->interior = voxelizeInterior(mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
-  d_->bvh = std::make_unique<TriangleBvh>(mesh);
+  d_->bvh = bvh ? std::move(bvh) : std::make_shared<const TriangleBvh>(mesh);
 }
 
 UnionScorer::~UnionScorer() = default;
@@ -79,57 +85,6 @@ UnionScoreSamples unionScoreSamples(const std::vector<SSV>& ssvs, const std::vec
     }
   }
   return out;
-}
-
-/// Spreads the low 21 bits of x to every third bit (for a 63-bit Morton code).
-std::uint64_t unionScoreSpreadBits(std::uint64_t x) {
-  x &= 0x1fffffULL;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
-
-/// Distance from each point to the mesh (TriangleBvh::closest). The points are visited in
-/// Morton order of `box`, in parallel chunks, in packets of consecutive ones (neighbours along
-/// the curve are near each other: one traversal serves the packet, and the previous packet's
-/// closest triangles, the hints, prune most of the tree); the answer of closest does not depend
-/// on hints or packets, so neither do the distances.
-std::vector<double> unionScoreDistances(const TriangleBvh& bvh, const Aabb& box,
-                                        const std::vector<Vec3>& points) {
-  const std::size_t n = points.size();
-  const Vec3 lo = box.min;
-  const double extent = std::max(box.extent().maxCoeff(), 1e-300);
-  std::vector<std::pair<std::uint64_t, int>> order(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint64_t key = 0;
-    for (int a = 0; a < 3; ++a) {
-      const double u = std::clamp((points[i][a] - lo[a]) / extent, 0.0, 1.0);
-      key |= unionScoreSpreadBits(std::uint64_t(u * double(0x1fffff))) << a;
-    }
-    order[i] = {key, int(i)};
-  }
-  std::sort(order.begin(), order.end());
-  std::vector<double> dist(n);
-  parallelRanges(int(n), 512, 0, [&](int, int begin, int end) {
-    constexpr int P = TriangleBvh::kPacket;
-    int hints[4 * P];  // per point of a packet: the previous packet's closest triangles
-    for (int& h : hints) h = -1;
-    for (int r = begin; r < end; r += P) {
-      const int cnt = std::min(P, end - r);
-      Vec3 pts[P];
-      for (int k = 0; k < cnt; ++k) pts[k] = points[std::size_t(order[std::size_t(r + k)].second)];
-      ClosestHit hits[P];
-      bvh.closestPacket(pts, cnt, hints, hits);
-      for (int k = 0; k < cnt; ++k) {
-        dist[std::size_t(order[std::size_t(r + k)].second)] = std::sqrt(hits[k].distanceSquared);
-        for (int m = 0; m < P; ++m) hints[4 * m + k] = hits[k].triangle;
-      }
-    }
-  });
-  return dist;
 }
 
 /// Coarse IoU of the union against the interior grid: the cells inside any SSV (each SSV
@@ -177,9 +132,9 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
   // Mesh → union: |min_j sd_j| over the vertex subset.
   double meshSum = 0.0;
+  const detail::CoreBoxes cores = detail::coreBoxesOf(ssvs);
   for (const Vec3& x : d.vertices) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const SSV& s : ssvs) best = std::min(best, signedDistance(s, x));
+    const double best = detail::minSignedDistance(ssvs, cores, x, d.slack);
     meshSum += std::abs(best);
     if (std::abs(best) > out.hausdorff) {
       out.hausdorff = std::abs(best);
@@ -190,17 +145,18 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
   // Union → mesh: the samples on ∂U, their distances summed in sampling order.
   const UnionScoreSamples samples = unionScoreSamples(ssvs, boxes, d.options, d.diagonal);
-  const std::vector<double> dist = unionScoreDistances(*d.bvh, d.box, samples.points);
+  const std::vector<ClosestHit> hits = detail::closestHitsCoherent(*d.bvh, samples.points);
   double sampleSum = 0.0;
-  for (std::size_t i = 0; i < dist.size(); ++i) {
-    sampleSum += dist[i];
-    if (dist[i] > out.hausdorff) {
-      out.hausdorff = dist[i];
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const double dist = std::sqrt(hits[i].distanceSquared);
+    sampleSum += dist;
+    if (dist > out.hausdorff) {
+      out.hausdorff = dist;
       out.farthestPoint = samples.points[i];
       out.farthestSSV = samples.owner[i];
     }
   }
-  const double ssvToMesh = dist.empty() ? 0.0 : sampleSum / double(dist.size());
+  const double ssvToMesh = hits.empty() ? 0.0 : sampleSum / double(hits.size());
   out.epsilon = 0.5 * (meshToSsv + ssvToMesh);
   out.iou = unionScoreIoU(d.interior, ssvs, boxes);
   out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou) +
