@@ -21,7 +21,7 @@ TEST(UnionQueries, CoherentClosestHitsAreTheSingleQueries) {
   const TriangleMesh mesh = makeTorus(1.0, 0.3, 32, 16);
   const TriangleBvh bvh(mesh, 1);
   Rng rng(3);
-  for (int n : {0, 1, 3, 4, 5, 17, 400}) {
+  for (int n : {0, 1, 3, 4, 5, 17, 400, 2000}) {  // 2000: several parallel runs
     std::vector<Vec3> pts;
     for (int i = 0; i < n; ++i)
       pts.emplace_back(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-0.5, 0.5));
