@@ -176,12 +176,16 @@ void addAssetOptions(CLI::App& app, ApproximateRequest& r) {
                "written OUT/<node>.ssv.json");
 }
 
-/// The joint refinement and the enclosure (joint_refinement.h).
+/// The joint refinement and the enclosure (joint_refinement.h, enclose.h).
 void addRefineOptions(CLI::App& app, ApproximateRequest& r) {
   app.add_flag("--no-refine", r.noRefine,
                "skip the joint refinement of all SSVs against the union error and volume");
   app.add_flag("--enclose", r.opt.enclose,
                "grow the SSVs until their union covers every point of the mesh surface");
+  app.add_option("--enclose-add", r.opt.enclosure.maxAdded,
+                 "with --enclose, SSVs that may be added over far parts of the mesh (-1 = as "
+                 "many as the fit has, 0 = grow radii only; default -1)")
+      ->check(CLI::Range(-1, 1000000));
 }
 
 /// Refuses unwritable outputs before any work (and so never writes one file of several):

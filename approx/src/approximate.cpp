@@ -273,7 +273,8 @@ void refineStage(const TriangleMesh& mesh, const ApproximateOptions& options,
   syncFitsToSSVs(res);
 }
 
-/// Stage 5 (ApproximateOptions::enclose): the SSVs grown until their union covers `mesh`.
+/// Stage 5 (ApproximateOptions::enclose): the SSVs grown (and SSVs added) until their union
+/// covers `mesh`.
 void encloseStage(const TriangleMesh& mesh, const ApproximateOptions& options,
                   ApproximateResult* res) {
   if (!options.enclose || res->ssvs.empty()) return;
@@ -281,7 +282,14 @@ void encloseStage(const TriangleMesh& mesh, const ApproximateOptions& options,
   res->ssvs = std::move(e.ssvs);
   res->enclosed = true;
   res->enclosureGrown = e.grown;
+  res->enclosureAdded = e.added;
   res->enclosureWorst = e.worstUncovered;
+  if (res->fits.size() + std::size_t(e.added) == res->ssvs.size())
+    for (std::size_t j = res->fits.size(); j < res->ssvs.size(); ++j) {
+      FitResult f;  // an added SSV: fitted to a far part, no region of its own
+      f.ssv = res->ssvs[j];
+      res->fits.push_back(f);
+    }
   syncFitsToSSVs(res);
 }
 

@@ -163,6 +163,7 @@ io::ApproximationFile approximationFile(const MeshInput& mesh,
   if (result.enclosed) {
     st["enclosed"] = true;
     st["enclosure_grown"] = result.enclosureGrown;
+    st["enclosure_added"] = result.enclosureAdded;
     st["enclosure_uncovered_over_diag"] = result.enclosureWorst / diag;
   }
   if (const auto& u = result.error.unionError) {

@@ -13,6 +13,7 @@
 
 #include "cgal_mesh.h"
 #include "ssv/approx/approximate.h"
+#include "ssv/approx/voxelize.h"
 #include "ssv/geometry/mesh_primitives.h"
 
 namespace ssv::approx {
@@ -133,11 +134,49 @@ TEST(JointRefinement, SameForEveryThreadCount) {
 TEST(JointRefinement, EncloseCoversABoxWithSmallSpheres) {
   const TriangleMesh box = makeBox(Vec3::Zero(), Vec3(1.0, 0.5, 0.25));
   const std::vector<SSV> start = {PointSSV{Vec3(-0.5, 0, 0), 0.3}, PointSSV{Vec3(0.5, 0, 0), 0.3}};
-  const EncloseResult e = encloseMesh(box, start);
+  EncloseOptions radiiOnly;
+  radiiOnly.maxAdded = 0;
+  radiiOnly.moveEvaluations = 0;
+  const EncloseResult e = encloseMesh(box, start, radiiOnly);
   const double diag = box.bounds().diagonal();
   EXPECT_LE(worstUncovered(box, e.ssvs, 200000), 1e-6 * diag);
   EXPECT_EQ(e.grown, 2);
+  EXPECT_LE(worstUncovered(box, encloseMesh(box, start).ssvs, 200000), 1e-6 * diag);
   EXPECT_GT(worstUncovered(box, start, 20000), 0.1);  // the start does not cover it
+}
+
+// A far bump (a second small box beside a large one): growing the one capsule out to it costs
+// its whole surface times the growth; the enclosure adds a small SSV over the bump instead, and
+// still covers everything.
+TEST(JointRefinement, EncloseAddsAnSsvOverAFarBump) {
+  TriangleMesh mesh = makeBox(Vec3::Zero(), Vec3(1.0, 0.5, 0.5));
+  const TriangleMesh bump = makeBox(Vec3(2.5, 0.0, 0.0), Vec3(0.1, 0.1, 0.1));
+  const int offset = int(mesh.vertices.size());
+  mesh.vertices.insert(mesh.vertices.end(), bump.vertices.begin(), bump.vertices.end());
+  for (auto t : bump.triangles) {
+    for (int& v : t) v += offset;
+    mesh.triangles.push_back(t);
+  }
+  // The capsule holds the large box (its corners are 0.81 from the core), not the bump.
+  const std::vector<SSV> start = {LineSSV{Vec3(-0.6, 0, 0), Vec3(0.6, 0, 0), 0.85}};
+  EncloseOptions radiiOnly;
+  radiiOnly.maxAdded = 0;
+  radiiOnly.moveEvaluations = 0;
+  const EncloseResult grown = encloseMesh(mesh, start, radiiOnly);
+  const EncloseResult added = encloseMesh(mesh, start);
+  const double diag = mesh.bounds().diagonal();
+  EXPECT_EQ(grown.added, 0);
+  ASSERT_EQ(grown.ssvs.size(), 1u);
+  EXPECT_EQ(std::get<LineSSV>(grown.ssvs[0]).a, Vec3(-0.6, 0, 0));  // radii only: core fixed
+  EXPECT_GE(added.added, 1);
+  ASSERT_EQ(added.ssvs.size(), start.size() + std::size_t(added.added));
+  EXPECT_TRUE(std::holds_alternative<LineSSV>(added.ssvs[0]));  // the input's kinds kept
+  EXPECT_LE(worstUncovered(mesh, grown.ssvs, 100000), 1e-6 * diag);
+  EXPECT_LE(worstUncovered(mesh, added.ssvs, 100000), 1e-6 * diag);
+  const double iouGrown = volumeIoU(mesh, grown.ssvs, 96),
+               iouAdded = volumeIoU(mesh, added.ssvs, 96);
+  std::printf("radii only: IoU %.3f; %d added: IoU %.3f\n", iouGrown, added.added, iouAdded);
+  EXPECT_GT(iouAdded, iouGrown + 0.1);
 }
 
 // The enclosure on CGAL meshes (organic and machined), through the pipeline.

@@ -91,6 +91,7 @@ struct ApproximateResult {
   int refineSteps = 0;           ///< its accepted steps (0 when not kept)
   bool enclosed = false;         ///< encloseMesh ran (ApproximateOptions::enclose)
   int enclosureGrown = 0;        ///< SSVs it grew
+  int enclosureAdded = 0;        ///< SSVs it added (EncloseResult::added; last in `ssvs`)
   double enclosureWorst = 0.0;   ///< its check (EncloseResult::worstUncovered), mesh units
   double seconds = 0.0;          ///< wall time of the whole call (not deterministic; not for files)
 };
