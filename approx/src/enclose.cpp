@@ -77,7 +77,7 @@ int encloseParamCount(const SSV& s) {
   return std::holds_alternative<PointSSV>(s) ? 3 : std::holds_alternative<LineSSV>(s) ? 6 : 8;
 }
 
-/// `s` with core parameter k moved by h (mesh units); an edge shrinks by at most 99 %.
+/// `s` with core parameter k moved by h (mesh units).
 SSV encloseNudged(SSV s, int k, double h) {
   if (auto* p = std::get_if<PointSSV>(&s)) {
     p->center[k] += h;
@@ -88,10 +88,12 @@ SSV encloseNudged(SSV s, int k, double h) {
     if (k < 3) {
       r.origin[k] += h;
     } else if (k < 5) {
+      // An edge stays at least 1 % of the radius long (a shorter one would lose its direction
+      // to rounding against the coordinates).
       Vec3& e = k == 3 ? r.edge0 : r.edge1;
-      const double len = e.norm();
-      if (!(len > 0.0)) return s;
-      const double grow = std::max(-0.99 * len, 2.0 * h);  // never a zero edge
+      const double len = e.norm(), shortest = 0.01 * r.radius;
+      const double grow = std::max(2.0 * h, shortest - len);
+      if (!(len > 0.0) || (h < 0.0 && !(grow < 0.0))) return s;
       r.origin -= 0.5 * grow / len * e;
       e *= (len + grow) / len;
     } else {
