@@ -35,24 +35,40 @@ struct EnclosePieces {
   std::vector<char> grown;
 };
 
+/// Which SSVs hold which pieces: holds[i·m + j] when SSV j holds piece i whole, count[i] the
+/// number of SSVs holding piece i, and the SSVs by volume, largest first (ties by index).
+struct EnclosePieceHolders {
+  std::vector<char> holds;
+  std::vector<int> count;
+  std::vector<std::size_t> order;
+};
+
+EnclosePieceHolders enclosePieceHolders(const EnclosePieces& work, const std::vector<SSV>& ssvs) {
+  const std::size_t m = ssvs.size(), n = work.pieces.size();
+  EnclosePieceHolders h{std::vector<char>(n * m, 0), std::vector<int>(n, 0), {}};
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < m; ++j)
+      if (radiusToHold(ssvs[j], work.pieces[i].data(), 3) <= radiusOf(ssvs[j])) {
+        h.holds[i * m + j] = 1;
+        ++h.count[i];
+      }
+  h.order.resize(m);
+  for (std::size_t j = 0; j < m; ++j) h.order[j] = j;
+  std::stable_sort(h.order.begin(), h.order.end(), [&](std::size_t x, std::size_t y) {
+    return ssvVolume(ssvs[x]) > ssvVolume(ssvs[y]);
+  });
+  return h;
+}
+
 /// Shrinks each SSV's radius, largest volume first, to the least that still holds every piece
 /// no other SSV holds (at least min(its radius, floor)): coverage is kept exactly, and growth
 /// made redundant by later growth is taken back.
 void shrinkRadii(const EnclosePieces& work, double margin, double floor, std::vector<SSV>* ssvs) {
   const std::size_t m = ssvs->size(), n = work.pieces.size();
-  std::vector<char> holds(n * m, 0);
-  std::vector<int> count(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < m; ++j)
-      if (radiusToHold((*ssvs)[j], work.pieces[i].data(), 3) <= radiusOf((*ssvs)[j])) {
-        holds[i * m + j] = 1;
-        ++count[i];
-      }
-  std::vector<std::size_t> order(m);
-  for (std::size_t j = 0; j < m; ++j) order[j] = j;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return ssvVolume((*ssvs)[x]) > ssvVolume((*ssvs)[y]);
-  });
+  EnclosePieceHolders holders = enclosePieceHolders(work, *ssvs);
+  std::vector<char>& holds = holders.holds;
+  std::vector<int>& count = holders.count;
+  const std::vector<std::size_t>& order = holders.order;
   for (std::size_t j : order) {
     SSV& s = (*ssvs)[j];
     double need = std::min(radiusOf(s), floor);
@@ -151,19 +167,10 @@ SSV encloseSmallestHolding(const SSV& s, const std::vector<Vec3>& pts, double ma
 void repositionCores(const EnclosePieces& work, double margin, int maxEvals,
                      std::vector<SSV>* ssvs) {
   const std::size_t m = ssvs->size(), n = work.pieces.size();
-  std::vector<char> holds(n * m, 0);
-  std::vector<int> count(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < m; ++j)
-      if (radiusToHold((*ssvs)[j], work.pieces[i].data(), 3) <= radiusOf((*ssvs)[j])) {
-        holds[i * m + j] = 1;
-        ++count[i];
-      }
-  std::vector<std::size_t> order(m);
-  for (std::size_t j = 0; j < m; ++j) order[j] = j;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return ssvVolume((*ssvs)[x]) > ssvVolume((*ssvs)[y]);
-  });
+  EnclosePieceHolders holders = enclosePieceHolders(work, *ssvs);
+  std::vector<char>& holds = holders.holds;
+  std::vector<int>& count = holders.count;
+  const std::vector<std::size_t>& order = holders.order;
   for (std::size_t j : order) {
     std::vector<Vec3> pts;
     for (std::size_t i = 0; i < n; ++i)
