@@ -2,9 +2,10 @@
 // Internal (not installed): exact closest mesh points of a batch of query points, visited in
 // a spatially coherent order (the Morton order of the points' cells on a 1024³ grid over their
 // box, ties by index) in packets of TriangleBvh::kPacket, each packet seeded with the previous
-// packet's triangles; runs of the order on all cores. TriangleBvh's answer does not depend on hints
-// or traversal order, so the hits are those of one closest() per point; a nearby predecessor's
-// triangle only bounds the search tighter than the previous sample of a random sequence would.
+// packet's triangles; runs of the order in parallel when asked. TriangleBvh's answer does not
+// depend on hints or traversal order, so the hits are those of one closest() per point; a nearby
+// predecessor's triangle only bounds the search tighter than the previous sample of a random
+// sequence would.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -30,10 +31,12 @@ inline std::uint32_t mortonCode3(std::uint32_t i, std::uint32_t j, std::uint32_t
 
 /// hits[i] = bvh.closest(points[i]) for every i (the same answers, in the same slots).
 /// `ownHints` (optional, one per point, −1 = none): a triangle near each point (e.g. its answer
-/// in an earlier, similar query), tried besides the previous packet's.
+/// in an earlier, similar query), tried besides the previous packet's. `threads`: 1 = one run
+/// on the calling thread (for callers already parallel over their batches), 0 = all cores.
 inline std::vector<ClosestHit> closestHitsCoherent(const TriangleBvh& bvh,
                                                    const std::vector<Vec3>& points,
-                                                   const std::vector<int>* ownHints = nullptr) {
+                                                   const std::vector<int>* ownHints = nullptr,
+                                                   int threads = 1) {
   const std::size_t n = points.size();
   std::vector<ClosestHit> hits(n);
   if (n == 0) return hits;
@@ -53,10 +56,11 @@ inline std::vector<ClosestHit> closestHitsCoherent(const TriangleBvh& bvh,
     order[i] = {mortonCode3(c[0], c[1], c[2]), std::uint32_t(i)};
   }
   std::sort(order.begin(), order.end());
-  // Runs of kCoherentChunk consecutive points along the curve in parallel, each run's first
-  // packet unseeded (the hits do not depend on the split).
+  // Runs of kCoherentChunk consecutive points along the curve in parallel (or one run), each
+  // run's first packet unseeded (the hits do not depend on the split).
   constexpr int kCoherentChunk = 512;
-  parallelRanges(int(n), kCoherentChunk, n > std::size_t(kCoherentChunk) ? 0 : 1,
+  const bool oneRun = threads == 1 || n <= std::size_t(kCoherentChunk);
+  parallelRanges(int(n), oneRun ? int(n) : kCoherentChunk, oneRun ? 1 : threads,
                  [&](int, int begin, int end) {
                    constexpr int P = TriangleBvh::kPacket;
                    static_assert(P <= 4, "closestPacket takes four hints per point");

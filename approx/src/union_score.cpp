@@ -145,7 +145,8 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
   // Union → mesh: the samples on ∂U, their distances summed in sampling order.
   const UnionScoreSamples samples = unionScoreSamples(ssvs, boxes, d.options, d.diagonal);
-  const std::vector<ClosestHit> hits = detail::closestHitsCoherent(*d.bvh, samples.points);
+  const std::vector<ClosestHit> hits =
+      detail::closestHitsCoherent(*d.bvh, samples.points, nullptr, 0);
   double sampleSum = 0.0;
   for (std::size_t i = 0; i < hits.size(); ++i) {
     const double dist = std::sqrt(hits[i].distanceSquared);

@@ -30,7 +30,7 @@ TEST(UnionQueries, CoherentClosestHitsAreTheSingleQueries) {
     for (std::size_t i = 0; i < hints.size(); ++i)  // good, bad and missing hints
       hints[i] = i % 3 == 0 ? -1 : int((i * 37) % std::size_t(mesh.numTriangles()));
     const std::vector<ClosestHit> a = detail::closestHitsCoherent(bvh, pts);
-    const std::vector<ClosestHit> b = detail::closestHitsCoherent(bvh, pts, &hints);
+    const std::vector<ClosestHit> b = detail::closestHitsCoherent(bvh, pts, &hints, 0);
     ASSERT_EQ(a.size(), pts.size());
     ASSERT_EQ(b.size(), pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
