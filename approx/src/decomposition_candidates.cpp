@@ -20,7 +20,6 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
-#include "union_find.h"
 
 namespace ssv::approx {
 namespace {
@@ -212,27 +211,38 @@ double planarPatchFraction(const TriangleMesh& mesh) {
   const std::vector<std::array<int, 3>> nb = triangleNeighbors(mesh);
   std::vector<Vec3> normal(static_cast<std::size_t>(T));
   std::vector<double> area(static_cast<std::size_t>(T));
+  double total = 0.0;
   for (int t = 0; t < T; ++t) {
     normal[std::size_t(t)] = mesh.triangleNormal(t).normalized();
     area[std::size_t(t)] = mesh.triangleArea(t);
-  }
-  const double cosTol = std::cos(kPi / 180.0);
-  std::vector<int> parent(static_cast<std::size_t>(T));
-  std::iota(parent.begin(), parent.end(), 0);
-  for (int t = 0; t < T; ++t)
-    for (int u : nb[std::size_t(t)])
-      if (u > t && normal[std::size_t(t)].dot(normal[std::size_t(u)]) > cosTol)
-        parent[std::size_t(findRoot(parent, t))] = findRoot(parent, u);
-  std::vector<double> patch(std::size_t(T), 0.0);
-  double total = 0.0;
-  for (int t = 0; t < T; ++t) {
-    patch[std::size_t(findRoot(parent, t))] += area[std::size_t(t)];
     total += area[std::size_t(t)];
   }
   if (!(total > 0.0)) return 0.0;
+  // Patches grow from a seed (the lowest unvisited triangle) over edges to triangles whose
+  // normal is within 1° of the seed's: comparing with the neighbour instead would chain a
+  // finely tessellated curved surface (a sphere of 300k triangles) into one "plane".
+  const double cosTol = std::cos(kPi / 180.0);
+  std::vector<char> seen(std::size_t(T), 0);
+  std::vector<int> stack;
   double planar = 0.0;
-  for (double a : patch)
-    if (a >= 0.002 * total) planar += a;
+  for (int seed = 0; seed < T; ++seed) {
+    if (seen[std::size_t(seed)]) continue;
+    seen[std::size_t(seed)] = 1;
+    const Vec3 n = normal[std::size_t(seed)];
+    double patch = 0.0;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      patch += area[std::size_t(t)];
+      for (int u : nb[std::size_t(t)]) {
+        if (u < 0 || seen[std::size_t(u)] || !(normal[std::size_t(u)].dot(n) > cosTol)) continue;
+        seen[std::size_t(u)] = 1;
+        stack.push_back(u);
+      }
+    }
+    if (patch >= 0.002 * total) planar += patch;
+  }
   return planar / total;
 }
 

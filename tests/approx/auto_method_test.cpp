@@ -100,6 +100,25 @@ TEST(PlanarPatchFraction, BoxIsPlanarSphereIsNot) {
   EXPECT_LT(planarPatchFraction(makeIcosphere(Vec3::Zero(), 1.0, 4)), 0.01);
 }
 
+// Neighbouring facets of a fine sphere or torus differ by less than the 1° tolerance: the
+// patches must still not chain across the whole surface.
+TEST(PlanarPatchFraction, FineTessellationIsNotPlanar) {
+  EXPECT_LT(planarPatchFraction(makeIcosphere(Vec3::Zero(), 1.0, 7)), 0.01);  // ~0.5° facets
+  EXPECT_LT(planarPatchFraction(makeTorus(1.2, 0.3, 400, 420)), 0.01);
+  // A fine torus beside a box: the box's faces are planar, the torus is not.
+  TriangleMesh m = makeTorus(1.2, 0.3, 400, 420);
+  const TriangleMesh box = makeBox(Vec3(5, 0, 0), Vec3(1, 1, 1));
+  const int offset = m.numVertices();
+  m.vertices.insert(m.vertices.end(), box.vertices.begin(), box.vertices.end());
+  for (auto f : box.triangles) m.triangles.push_back({f[0] + offset, f[1] + offset, f[2] + offset});
+  double boxArea = 0.0, all = 0.0;
+  for (int t = 0; t < m.numTriangles(); ++t) {
+    all += m.triangleArea(t);
+    if (t >= m.numTriangles() - box.numTriangles()) boxArea += m.triangleArea(t);
+  }
+  EXPECT_NEAR(planarPatchFraction(m), boxArea / all, 0.01);
+}
+
 TEST(UnionScorer, ExactFillScoresBetterThanASphere) {
   const TriangleMesh box = makeBox(Vec3::Zero(), Vec3(1, 1, 0.5));
   const UnionScorer scorer(box);

@@ -19,7 +19,9 @@
 namespace ssv::approx {
 
 /// Area fraction of `mesh` in planar patches: edge-connected triangles whose normals agree
-/// within 1° with their neighbour's, counted when a patch holds at least 0.2 % of the area.
+/// within 1° with the normal of the patch's seed (its lowest-numbered triangle), counted when a
+/// patch holds at least 0.2 % of the area. A curved surface, however finely tessellated, gives
+/// patches of about a degree and counts as not planar.
 double planarPatchFraction(const TriangleMesh& mesh);
 
 /// The SSV touching all six faces of the box center + frame·[−h, h] (frame: orthonormal
