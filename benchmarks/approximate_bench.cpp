@@ -7,12 +7,14 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/medial_segmentation.h"
+#include "ssv/approx/sheets.h"
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/io/mesh_io.h"
 
@@ -134,6 +136,20 @@ void BM_ApproximateSoupOf(benchmark::State& state, int level, double s) {
   state.counters["ssvs"] = ssvs;
   state.counters["union_epsilon_over_diag"] = eps;
 }
+
+// BM_SoupSheetTriangles: sheetTriangles (sheets.h) on the 800k soup, the first stage of its
+// approximation: one or two generalized-winding-number queries per triangle half the minimum
+// thickness off its centroid (all cores).
+void BM_SoupSheetTriangles(benchmark::State& state) {
+  const ssv::TriangleMesh mesh = soup(7, 1.0);
+  std::size_t sheets = 0;
+  for (auto _ : state) {
+    const std::vector<char> sheet = ssv::approx::sheetTriangles(mesh, {});
+    sheets = std::size_t(std::count(sheet.begin(), sheet.end(), char(1)));
+  }
+  state.counters["sheet_triangles"] = double(sheets);
+}
+BENCHMARK(BM_SoupSheetTriangles)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_CAPTURE(BM_Approximate, bunny00, std::string("bunny00"))
     ->Unit(benchmark::kMillisecond)

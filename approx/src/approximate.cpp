@@ -9,6 +9,7 @@
 #include <ctime>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "ssv/approx/parallel.h"
@@ -124,7 +125,8 @@ Result<Regions> givenRegions(const TriangleMesh& mesh, const ApproximateOptions&
 }
 
 /// kMedial / kAuto: the medial-axis segmentation (§4) and its labelled medial points.
-Result<Regions> medialRegions(const TriangleMesh& mesh, const ApproximateOptions& options) {
+Result<Regions> medialRegions(const TriangleMesh& mesh, const ApproximateOptions& options,
+                              const MeshSolid& solid) {
   MedialSegmentationOptions mo = options.medial;
   mo.progress = mo.progress || options.progress;
   mo.stage = MedialStage::kFull;
@@ -132,7 +134,7 @@ Result<Regions> medialRegions(const TriangleMesh& mesh, const ApproximateOptions
     mo.onProgress = [&](const std::string& stage, double f) {
       return options.onProgress(stage, 0.6 * f);
     };
-  Result<MedialSegmentationResult> seg = segmentMedial(mesh, mo);
+  Result<MedialSegmentationResult> seg = segmentMedial(mesh, mo, &solid);
   if (!seg.ok()) return Result<Regions>::failure(seg.error());
   Regions r;
   r.labels = seg->segmentation.triangleRegion;
@@ -152,7 +154,7 @@ Result<Regions> medialRegions(const TriangleMesh& mesh, const ApproximateOptions
 
 /// Stage 1: the regions of `options.method` (kSlabs: one region, replaced by the auto stage).
 Result<Regions> segmentRegions(const TriangleMesh& mesh, const ApproximateOptions& options,
-                               const StageLog& log) {
+                               const MeshSolid& solid, const StageLog& log) {
   Regions r;
   switch (options.method) {
     case RegionMethod::kComponents:
@@ -175,7 +177,7 @@ Result<Regions> segmentRegions(const TriangleMesh& mesh, const ApproximateOption
       return r;
     case RegionMethod::kAuto:
     case RegionMethod::kMedial:
-      return medialRegions(mesh, options);
+      return medialRegions(mesh, options, solid);
   }
   return r;
 }
@@ -234,8 +236,8 @@ std::vector<FitResult> fitAllRegions(const TriangleMesh& mesh, const Regions& r,
 /// Stage 3 (kAuto on a machined part, kSlabs): the automatic stage on the fitted regions;
 /// replaces res's SSVs, regions and fits by the kept decomposition's (the medial axis goes
 /// unless the medial regions are kept).
-void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options,
-                  ApproximateResult* res) {
+void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options, SharedMeshBvh& bvh,
+                  const MeshSolid& solid, ApproximateResult* res) {
   AutoMethodInput in;
   in.diagonal = mesh.bounds().diagonal();
   in.components = connectedComponents(mesh, &in.componentCount);
@@ -247,6 +249,8 @@ void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options,
   in.fit = options.fit;
   in.seed = options.seed;
   in.threads = options.medial.threads;
+  in.bvh = bvh.get();
+  in.solid = &solid;
   AutoMethodResult kept = chooseDecomposition(mesh, in, options.autoMethod);
   res->decomposition = kept.name;
   res->ssvs = kept.ssvs;
@@ -273,16 +277,16 @@ void syncFitsToSSVs(ApproximateResult* res) {
 /// Stage 4: the joint refinement of `res`'s SSVs against `mesh`, kept when it lowers the union
 /// score (with `enclose`, kept whenever it took a step: it leans towards covering).
 void refineStage(const TriangleMesh& mesh, const ApproximateOptions& options, SharedMeshBvh& bvh,
-                 ApproximateResult* res) {
+                 const MeshSolid& solid, ApproximateResult* res) {
   if (!options.refine.enabled || res->ssvs.empty()) return;
   RefineOptions ro = options.refine;
   if (ro.threads == 0) ro.threads = options.medial.threads;
   if (options.enclose)
     ro.uncoveredWeight = std::max(ro.uncoveredWeight, options.encloseUncoveredWeight);
-  RefineResult refined = refineJointly(mesh, res->ssvs, ro, bvh.get().get());
+  RefineResult refined = refineJointly(mesh, res->ssvs, ro, bvh.get().get(), &solid);
   bool keep = refined.iterations > 0;
   if (keep && !options.enclose) {
-    const UnionScorer scorer(mesh, {}, bvh.get());
+    const UnionScorer scorer(mesh, {}, bvh.get(), &solid);
     keep = scorer.score(refined.ssvs).score < scorer.score(res->ssvs).score;
   }
   if (!keep) return;
@@ -316,13 +320,13 @@ void encloseStage(const TriangleMesh& mesh, const ApproximateOptions& options,
 /// the sheets, the enclosure and the error.
 Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
                                              const ApproximateOptions& options, const StageLog& log,
-                                             SharedMeshBvh& bvh) {
+                                             SharedMeshBvh& bvh, const MeshSolid& solid) {
   const auto keepGoing = [&](const char* stage, double fraction) {
     return !options.onProgress || options.onProgress(stage, fraction);
   };
   const auto cancelled = [] { return Result<ApproximateResult>::failure(kCancelled); };
   if (!keepGoing("regions", 0.0)) return cancelled();
-  Result<Regions> regions = segmentRegions(mesh, options, log);
+  Result<Regions> regions = segmentRegions(mesh, options, solid, log);
   if (!regions) return Result<ApproximateResult>::failure(regions.error());
   ApproximateResult res;
   res.triangleRegion = regions->labels;
@@ -344,7 +348,7 @@ Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
       log("machined part (planar fraction %.2f): scoring candidate decompositions",
           res.planarFraction);
       if (!keepGoing("machined candidates", 0.7)) return cancelled();
-      runAutoStage(mesh, options, &res);
+      runAutoStage(mesh, options, bvh, solid, &res);
       log("kept %s: %d SSVs", res.decomposition.c_str(), int(res.ssvs.size()));
     } else {
       res.decomposition = "medial";
@@ -352,12 +356,12 @@ Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
   } else if (options.method == RegionMethod::kSlabs) {
     log("scoring slab stacks");
     if (!keepGoing("machined candidates", 0.7)) return cancelled();
-    runAutoStage(mesh, options, &res);
+    runAutoStage(mesh, options, bvh, solid, &res);
   }
   if (options.refine.enabled) {
     if (!keepGoing("refinement", 0.8)) return cancelled();
     log("joint refinement of %d SSVs", int(res.ssvs.size()));
-    refineStage(mesh, options, bvh, &res);
+    refineStage(mesh, options, bvh, solid, &res);
     log("refinement %s (%d steps)", res.refined ? "kept" : "not kept", res.refineSteps);
   }
   return res;
@@ -433,7 +437,9 @@ Result<ApproximateResult> approximateWithSheets(const TriangleMesh& mesh,
         int(solidTris.size()));
     const TriangleMesh solidMesh = subMeshOfTriangles(mesh, solidTris);
     SharedMeshBvh solidBvh(solidMesh, options.medial.threads);
-    Result<ApproximateResult> solid = approximateRegions(solidMesh, options, log, solidBvh);
+    const MeshSolid solidOfMesh(solidMesh);
+    Result<ApproximateResult> solid =
+        approximateRegions(solidMesh, options, log, solidBvh, solidOfMesh);
     if (!solid && solid.error() == kCancelled) return solid;
     if (solid) {
       res = std::move(*solid);
@@ -474,12 +480,17 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   const auto start = std::chrono::steady_clock::now();
   const StageLog log(options.progress);
   if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
+  // The mesh's solid (closedness, a soup's winding number) and BVH, each made once for the
+  // stages that need them; with sheets the pipeline runs on the other triangles, which have
+  // their own solid, and this one goes before it.
+  std::optional<MeshSolid> solid(std::in_place, mesh);
   const std::vector<char> sheet =
-      options.coverSheets ? sheetTriangles(mesh, options.sheets) : std::vector<char>{};
+      options.coverSheets ? sheetTriangles(*solid, options.sheets) : std::vector<char>{};
   const bool anySheet = std::find(sheet.begin(), sheet.end(), char(1)) != sheet.end();
+  if (anySheet) solid.reset();
   SharedMeshBvh bvh(mesh, options.medial.threads);
   Result<ApproximateResult> res = anySheet ? approximateWithSheets(mesh, options, sheet, log)
-                                           : approximateRegions(mesh, options, log, bvh);
+                                           : approximateRegions(mesh, options, log, bvh, *solid);
   if (!res) return res;
   const auto keepGoing = [&](const char* stage, double fraction) {
     return !options.onProgress || options.onProgress(stage, fraction);

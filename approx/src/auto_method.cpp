@@ -119,7 +119,7 @@ AutoMethodResult chooseDecomposition(const TriangleMesh& mesh, const AutoMethodI
   SSV_ASSERT(int(input.components.size()) == mesh.numTriangles());
   std::vector<Decomposition> cands = candidateDecompositions(mesh, input);
   // Step 2, the scores.
-  const UnionScorer scorer(mesh, options.score);
+  const UnionScorer scorer(mesh, options.score, input.bvh, input.solid);
   parallelRows(int(cands.size()), input.threads, [&](int i) {
     cands[std::size_t(i)].score = scorer.score(cands[std::size_t(i)].ssvs);
   });

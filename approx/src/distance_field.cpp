@@ -15,11 +15,11 @@ namespace ssv::approx {
 
 namespace {
 
-/// The grid's interior cells (voxelizeInterior; by `soup` when the mesh is not closed and
-/// consistent) in increasing cell order, with f's per-cell arrays sized for them.
-void interiorCells(const TriangleMesh& mesh, const FastWindingNumber* soup, DistanceField& f) {
+/// The grid's interior cells (voxelizeInterior) in increasing cell order, with f's per-cell
+/// arrays sized for them.
+void interiorCells(const MeshSolid& solid, DistanceField& f) {
   const GridSpec& g = f.grid;
-  const VoxelGrid vox = soup ? voxelizeSoupInterior(mesh, g, *soup) : voxelizeInterior(mesh, g);
+  const VoxelGrid vox = voxelizeInterior(solid, g);
   f.interiorIndex.assign(std::size_t(g.cellCount()), -1);
   f.cell.reserve(std::size_t(vox.insideCount));
   for (std::int64_t c = 0; c < g.cellCount(); ++c) {
@@ -46,9 +46,9 @@ struct BoundaryFaces {
 /// outward normal) is neither 0 (outside) nor −1 (the face's inner side at 0). Only faces whose
 /// 27 surrounding cells are all interior are tested (the others have an exterior cell within a
 /// cell and are kept), so the walls of tunnels and gaps narrower than a cell stay in the
-/// search. Every face when none would remain. `soup`: as in interiorCells.
-BoundaryFaces boundaryFaces(const TriangleMesh& mesh, const FastWindingNumber* soup,
-                            const DistanceField& f, int threads) {
+/// search. Every face when none would remain.
+BoundaryFaces boundaryFaces(const MeshSolid& solid, const DistanceField& f, int threads) {
+  const TriangleMesh& mesh = solid.mesh();
   const GridSpec& g = f.grid;
   BoundaryFaces out;
   TriangleMesh& boundary = out.mesh;
@@ -78,8 +78,7 @@ BoundaryFaces boundaryFaces(const TriangleMesh& mesh, const FastWindingNumber* s
     candidates.push_back(t);
     outside.push_back(mesh.triangleCentroid(t) + (1e-3 * g.cellSize / len) * n);
   }
-  const std::vector<int> w =
-      soup ? soupWindingNumbers(*soup, outside) : windingNumbers(mesh, g, outside);
+  const std::vector<int> w = windingNumbers(solid, g, outside);
   for (std::size_t c = 0; c < candidates.size(); ++c)
     if (w[c] == 0 || w[c] == -1) buried[std::size_t(candidates[c])] = 0;
   for (int t = 0; t < T; ++t) {
@@ -178,19 +177,21 @@ void closestByBvh(const BoundaryFaces& boundary, DistanceField& f, int threads) 
 
 }  // namespace
 
-DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceFieldOptions& options) {
+DistanceField computeDistanceField(const TriangleMesh& mesh, const DistanceFieldOptions& options,
+                                   const MeshSolid* solid) {
   DistanceField f;
   const Aabb box = mesh.bounds();
   SSV_ASSERT(!box.empty());
   f.grid = makeGridSpec(box, std::max(2, options.grid), std::max(0, options.padCells));
-  // A soup's winding-number tree, built once for the interior and the buried faces.
-  std::optional<FastWindingNumber> soup;
-  if (!isClosedConsistent(mesh)) soup.emplace(mesh);
-  interiorCells(mesh, soup ? &*soup : nullptr, f);
+  // The closedness and a soup's winding-number tree, decided and built once for the interior
+  // and the buried faces.
+  std::optional<MeshSolid> own;
+  if (!solid) solid = &own.emplace(mesh);
+  SSV_ASSERT(&solid->mesh() == &mesh);
+  interiorCells(*solid, f);
   const std::size_t n = f.cell.size();
   if (n == 0) return f;
-  const BoundaryFaces boundary = boundaryFaces(mesh, soup ? &*soup : nullptr, f, options.threads);
-  soup.reset();
+  const BoundaryFaces boundary = boundaryFaces(*solid, f, options.threads);
   // Cost model of the two searches (both give TriangleBvh::closest's answer): the polyhedra
   // cost per feature (≈ 3 per triangle) and per cell they sweep, the BVH per cell and
   // log(triangles); the polyhedra pay with few features per interior cell and enough triangles

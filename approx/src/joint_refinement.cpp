@@ -410,9 +410,9 @@ std::vector<Vec3> vertexSubset(const TriangleMesh& mesh, int maxVertices) {
 }
 
 /// Cell centres of a grid over the mesh's box (padded by 4 cells), split by voxelizeInterior.
-void classifyCells(const TriangleMesh& mesh, int cells, JointProblem* p) {
+void classifyCells(const TriangleMesh& mesh, int cells, const MeshSolid* solid, JointProblem* p) {
   const GridSpec g = makeGridSpec(mesh.bounds(), std::max(4, cells), 4);
-  const VoxelGrid vox = voxelizeInterior(mesh, g);
+  const VoxelGrid vox = solid ? voxelizeInterior(*solid, g) : voxelizeInterior(mesh, g);
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i)
@@ -423,7 +423,8 @@ void classifyCells(const TriangleMesh& mesh, int cells, JointProblem* p) {
 }  // namespace
 
 RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                           const RefineOptions& options, const TriangleBvh* bvh) {
+                           const RefineOptions& options, const TriangleBvh* bvh,
+                           const MeshSolid* solid) {
   RefineResult res;
   res.ssvs = ssvs;
   if (ssvs.empty() || mesh.triangles.empty()) return res;
@@ -432,7 +433,7 @@ RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssv
   JointProblem p{mesh, bvh ? *bvh : *ownBvh,     vertexSubset(mesh, options.maxVertices),   {},
                  {},   mesh.bounds().diagonal(), detail::unionDistanceSlack(mesh.bounds()), options,
                  {}};
-  if (options.volumeWeight > 0.0) classifyCells(mesh, options.grid, &p);
+  if (options.volumeWeight > 0.0) classifyCells(mesh, options.grid, solid, &p);
   p.unionHints.resize(ssvs.size());
   std::vector<JointSsv> x;
   for (const SSV& s : ssvs) x.push_back(toJoint(s));

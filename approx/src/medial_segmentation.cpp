@@ -219,7 +219,8 @@ void duplicateSharedMedialPoints(const MedialAxis& ma, const std::vector<std::ma
 }  // namespace
 
 Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
-                                               const MedialSegmentationOptions& options) {
+                                               const MedialSegmentationOptions& options,
+                                               const MeshSolid* solid) {
   using R = Result<MedialSegmentationResult>;
   if (mesh.triangles.empty()) return R::failure("medial segmentation: mesh has no triangles");
   if (!options.preGrowthCuts.empty() && options.preGrowthCuts.size() != mesh.triangles.size())
@@ -237,7 +238,7 @@ Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
   fo.threads = options.threads;
   if (!keepGoing(options, "distance field", 0.0)) return R::failure(kCancelled);
   logStage(talk, "distance field: grid %d", options.grid);
-  const DistanceField field = computeDistanceField(mesh, fo);
+  const DistanceField field = computeDistanceField(mesh, fo, solid);
   res.interiorCells = field.interiorCount();
   logStage(talk, "distance field: %dx%dx%d cells, %d interior", field.grid.nx, field.grid.ny,
            field.grid.nz, res.interiorCells);

@@ -10,6 +10,7 @@
 
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/parallel.h"
+#include "ssv/approx/voxelize.h"
 #include "ssv/approx/winding_number.h"
 #include "union_find.h"
 
@@ -52,11 +53,17 @@ double resolvedMinThickness(const TriangleMesh& mesh, const SheetOptions& option
 }
 
 std::vector<char> sheetTriangles(const TriangleMesh& mesh, const SheetOptions& options) {
+  if (mesh.triangles.empty()) return {};
+  return sheetTriangles(MeshSolid(mesh), options);
+}
+
+std::vector<char> sheetTriangles(const MeshSolid& solid, const SheetOptions& options) {
+  const TriangleMesh& mesh = solid.mesh();
   std::vector<char> sheet(mesh.triangles.size(), 0);
-  if (mesh.triangles.empty() || isClosedConsistent(mesh)) return sheet;
+  if (mesh.triangles.empty() || solid.closedConsistent()) return sheet;
   const double half = 0.5 * resolvedMinThickness(mesh, options);
   const std::vector<char> open = sheetOpenPieces(mesh, options.openRatio);
-  const FastWindingNumber wn(mesh);
+  const FastWindingNumber& wn = solid.winding();
   parallelRows(mesh.numTriangles(), 0, [&](int t) {
     const Vec3 n = mesh.triangleNormal(t);
     const double len = n.norm();

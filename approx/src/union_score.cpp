@@ -35,7 +35,7 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
     : UnionScorer(mesh, options, nullptr) {}
 
 UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options,
-                         std::shared_ptr<const TriangleBvh> bvh)
+                         std::shared_ptr<const TriangleBvh> bvh, const MeshSolid* solid)
     : d_(std::make_unique<Data>()) {
   d_->options = options;
   const Aabb box = mesh.bounds();
@@ -47,9 +47,11 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
   // Padded by an eighth of the grid on every side, so that SSV volume beyond the mesh's box
   // counts against the IoU too.
   const int cells = std::max(2, options.grid);
-  // The interior first: a soup's winding-number tree (transient) is gone before a closest-
-  // point tree is built here (the two largest buffers of the automatic stage).
-  d_->interior = voxelizeInterior(mesh, makeGridSpec(box, cells, std::max(1, cells / 8)));
+  // The interior first: a soup's winding-number tree (transient unless `solid` shares it) is
+  // gone before a closest-point tree is built here (the two largest buffers of the automatic
+  // stage).
+  const GridSpec grid = makeGridSpec(box, cells, std::max(1, cells / 8));
+  d_->interior = solid ? voxelizeInterior(*solid, grid) : voxelizeInterior(mesh, grid);
   d_->bvh = bvh ? std::move(bvh) : std::make_shared<const TriangleBvh>(mesh);
 }
 

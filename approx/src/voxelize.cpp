@@ -187,13 +187,27 @@ GridSpec makeGridSpec(const Aabb& box, int cellsAlongLongest, int padCells) {
   return g;
 }
 
+MeshSolid::MeshSolid(const TriangleMesh& mesh) : mesh_(mesh), closed_(isClosedConsistent(mesh)) {}
+
+MeshSolid::~MeshSolid() = default;
+
+const FastWindingNumber& MeshSolid::winding() const {
+  std::call_once(built_, [this] { winding_ = std::make_unique<FastWindingNumber>(mesh_); });
+  return *winding_;
+}
+
 VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
+  return voxelizeInterior(MeshSolid(mesh), grid);
+}
+
+VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid) {
+  const TriangleMesh& mesh = solid.mesh();
   VoxelGrid out;
   out.grid = grid;
   const std::int64_t cells = grid.cellCount();
   out.inside.assign(std::size_t(cells), 0);
   if (cells == 0) return out;
-  if (!isClosedConsistent(mesh)) return voxelizeBySoupWinding(mesh, grid, FastWindingNumber(mesh));
+  if (!solid.closedConsistent()) return voxelizeBySoupWinding(mesh, grid, solid.winding());
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const double h = grid.cellSize;
 
@@ -259,9 +273,17 @@ VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
 
 std::vector<int> windingNumbers(const TriangleMesh& mesh, const GridSpec& grid,
                                 const std::vector<Vec3>& points) {
+  if (points.empty() || mesh.triangles.empty() || grid.ny <= 0 || grid.nz <= 0)
+    return std::vector<int>(points.size(), 0);
+  return windingNumbers(MeshSolid(mesh), grid, points);
+}
+
+std::vector<int> windingNumbers(const MeshSolid& solid, const GridSpec& grid,
+                                const std::vector<Vec3>& points) {
+  const TriangleMesh& mesh = solid.mesh();
   std::vector<int> w(points.size(), 0);
   if (points.empty() || mesh.triangles.empty() || grid.ny <= 0 || grid.nz <= 0) return w;
-  if (!isClosedConsistent(mesh)) return soupWindingNumbers(FastWindingNumber(mesh), points);
+  if (!solid.closedConsistent()) return soupWindingNumbers(solid.winding(), points);
   const std::vector<Q2> q = snapYZ(mesh, grid);
   const int ny = grid.ny, nz = grid.nz;
   // Triangles per (y,z) column cell of the grid, by their snapped YZ boxes (CSR).

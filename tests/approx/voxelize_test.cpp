@@ -172,5 +172,31 @@ TEST(Voxelize, VolumeIoUOfASphereAndItsSSV) {
             volumeIoU(s, {PointSSV{Vec3::Zero(), 0.7}}, 48));
 }
 
+// A MeshSolid shared by several classifications gives the cells and numbers of the one-shot
+// functions, for a closed mesh (rays) and for a soup (an open sphere: the winding number).
+TEST(Voxelize, MeshSolidClassifiesLikeTheOneShotFunctions) {
+  const TriangleMesh closed = makeIcosphere(Vec3::Zero(), 1.0, 3);
+  TriangleMesh open = closed;
+  open.triangles.clear();
+  for (int t = 0; t < closed.numTriangles(); ++t)
+    if (closed.triangleCentroid(t).z() < 0.7) open.triangles.push_back(closed.triangles[size_t(t)]);
+  Rng rng(5);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 200; ++i)
+    points.emplace_back(rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2));
+  for (const TriangleMesh* m : {&closed, static_cast<const TriangleMesh*>(&open)}) {
+    const MeshSolid solid(*m);
+    EXPECT_EQ(solid.closedConsistent(), m == &closed);
+    for (int cells : {12, 20}) {
+      const GridSpec g = makeGridSpec(m->bounds(), cells, 2);
+      const VoxelGrid a = voxelizeInterior(*m, g), b = voxelizeInterior(solid, g);
+      EXPECT_EQ(a.inside, b.inside);
+      EXPECT_EQ(a.insideCount, b.insideCount);
+      EXPECT_GT(b.insideCount, 0);
+      EXPECT_EQ(windingNumbers(*m, g, points), windingNumbers(solid, g, points));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ssv::approx

@@ -8,6 +8,7 @@
 /// (repairFarthest).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,10 @@ struct AutoMethodInput {
   FitOptions fit;          ///< the fits of the component and k-means candidates
   std::uint64_t seed = 1;  ///< k-means++ seeding of the k-means candidates
   int threads = 0;         ///< worker threads (0 = all); the result does not depend on it
+  /// Optional, shared with other stages (null: made here; the result is the same): a
+  /// TriangleBvh of the mesh and its MeshSolid (voxelize.h), which must outlive the call.
+  std::shared_ptr<const TriangleBvh> bvh;
+  const MeshSolid* solid = nullptr;
 };
 
 /// The decomposition the automatic stage keeps.

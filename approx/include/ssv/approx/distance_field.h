@@ -65,7 +65,10 @@ struct DistanceField {
 /// interior is buried when the winding number (windingNumbers) 10⁻³ cells outside it along its
 /// normal is neither 0 nor −1, i.e. the interior lies on both of its sides (the walls of gaps
 /// and tunnels narrower than a cell stay). The mesh should be closed and consistently oriented.
+/// `solid` (optional): a MeshSolid of `mesh` shared with other stages (null: made here; the
+/// same field).
 DistanceField computeDistanceField(const TriangleMesh& mesh,
-                                   const DistanceFieldOptions& options = {});
+                                   const DistanceFieldOptions& options = {},
+                                   const MeshSolid* solid = nullptr);
 
 }  // namespace ssv::approx

@@ -28,6 +28,8 @@
 
 namespace ssv::approx {
 
+class MeshSolid;
+
 class TriangleBvh;
 
 struct RefineOptions {
@@ -61,8 +63,10 @@ struct RefineResult {
 /// voxelizeInterior). Deterministic for any thread count: fixed sample seeds, sums reduced in a
 /// fixed order. Returns the input unchanged (objectiveAfter = objectiveBefore) when no step
 /// lowers the objective, or when `ssvs` or the mesh is empty. `bvh` (optional): a TriangleBvh
-/// of `mesh` for the distances to the mesh (null: built here; the result is the same).
+/// of `mesh` for the distances to the mesh (null: built here; the result is the same); `solid`
+/// (optional): a MeshSolid of `mesh` for the volume term's grid (null: made here; the same).
 RefineResult refineJointly(const TriangleMesh& mesh, const std::vector<SSV>& ssvs,
-                           const RefineOptions& options = {}, const TriangleBvh* bvh = nullptr);
+                           const RefineOptions& options = {}, const TriangleBvh* bvh = nullptr,
+                           const MeshSolid* solid = nullptr);
 
 }  // namespace ssv::approx

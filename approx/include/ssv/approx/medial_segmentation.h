@@ -109,8 +109,11 @@ struct MedialSegmentationResult {
 
 /// Segments a closed, outward-oriented mesh. Fails (one line) on an empty mesh or grid < 8.
 /// A mesh too thin for the grid (no medial points) falls back to one region per component.
+/// `solid` (optional): a MeshSolid of `mesh` shared with other stages (null: made here; the
+/// same result).
 Result<MedialSegmentationResult> segmentMedial(const TriangleMesh& mesh,
-                                               const MedialSegmentationOptions& options);
+                                               const MedialSegmentationOptions& options,
+                                               const MeshSolid* solid = nullptr);
 
 // ---- Stages (exposed for tests and tools) ------------------------------------------------
 

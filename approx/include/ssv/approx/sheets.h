@@ -47,6 +47,11 @@ double resolvedMinThickness(const TriangleMesh& mesh, const SheetOptions& option
 /// Deterministic.
 std::vector<char> sheetTriangles(const TriangleMesh& mesh, const SheetOptions& options);
 
+class MeshSolid;
+
+/// sheetTriangles of solid.mesh() (the same triangles), with the solid's shared state.
+std::vector<char> sheetTriangles(const MeshSolid& solid, const SheetOptions& options);
+
 /// Thin SSVs covering `triangles` (indices into mesh.triangles, non-degenerate): every point of
 /// those triangles lies inside one of them (each SSV contains the convex hull of its part's
 /// vertices), and each has radius ≥ half the minimum thickness. `labels` (if given) gets, per

@@ -14,6 +14,8 @@
 
 namespace ssv::approx {
 
+class MeshSolid;
+
 class TriangleBvh;
 
 struct UnionScoreOptions {
@@ -45,9 +47,9 @@ class UnionScorer {
  public:
   explicit UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options = {});
   /// Same with `bvh`, a TriangleBvh of `mesh`, shared instead of built (the same scores; null:
-  /// built).
+  /// built), and `solid`, a MeshSolid of `mesh` for the interior grid (null: made here).
   UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options,
-              std::shared_ptr<const TriangleBvh> bvh);
+              std::shared_ptr<const TriangleBvh> bvh, const MeshSolid* solid = nullptr);
   ~UnionScorer();
   UnionScore score(const std::vector<SSV>& ssvs) const;
 

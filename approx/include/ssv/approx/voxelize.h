@@ -7,6 +7,8 @@
 /// field (Kim et al. §4.1), the union scorer and by the volume IoU of an approximation.
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "ssv/geometry/ssv.h"
@@ -61,6 +63,38 @@ struct VoxelGrid {
 VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid);
 
 class FastWindingNumber;
+
+/// The solid of one mesh for the inside tests of this header, for callers that test the same
+/// mesh in several stages (approximate(): the sheets, the distance field, the refinement, the
+/// union score): whether it is closed and consistent (isClosedConsistent, which picks the rule)
+/// is decided once, and its generalized winding number (FastWindingNumber) is built on first use,
+/// thread-safe. Holds a reference: the mesh must outlive it, unchanged.
+class MeshSolid {
+ public:
+  explicit MeshSolid(const TriangleMesh& mesh);
+  ~MeshSolid();
+  MeshSolid(const MeshSolid&) = delete;
+  MeshSolid& operator=(const MeshSolid&) = delete;
+
+  const TriangleMesh& mesh() const { return mesh_; }
+  /// isClosedConsistent(mesh()): rays decide when true, the winding number otherwise.
+  bool closedConsistent() const { return closed_; }
+  /// The mesh's winding-number tree (default beta), built on the first call.
+  const FastWindingNumber& winding() const;
+
+ private:
+  const TriangleMesh& mesh_;
+  bool closed_;
+  mutable std::once_flag built_;
+  mutable std::unique_ptr<FastWindingNumber> winding_;
+};
+
+/// voxelizeInterior(solid.mesh(), grid): the same cells, with the solid's shared state.
+VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid);
+
+/// windingNumbers(solid.mesh(), grid, points): the same numbers, with the solid's shared state.
+std::vector<int> windingNumbers(const MeshSolid& solid, const GridSpec& grid,
+                                const std::vector<Vec3>& points);
 
 /// voxelizeInterior's rule for a mesh that is not closed and consistent, with its generalized
 /// winding number `winding` (a FastWindingNumber of `mesh`) given, for callers that classify
