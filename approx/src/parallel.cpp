@@ -16,7 +16,8 @@ int workerCount(int threads) {
 }
 
 void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
-  threads = std::max(1, std::min(workerCount(threads), rows));
+  const int wanted = workerCount(threads);
+  threads = std::max(1, std::min(wanted, rows));
   if (threads <= 1) {
     for (int r = 0; r < rows; ++r) body(r);
     return;
@@ -24,12 +25,22 @@ void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
   // Dynamic chunks: every row's output is independent of which worker computes it. TBB cancels
   // the other chunks on the first exception (e.g. std::bad_alloc) and rethrows it here, so it
   // reaches the command's handler.
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
+  const auto loop = [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& range) {
       for (int r = range.begin(); r < range.end(); ++r) body(r);
     });
-  });
+  };
+  // As many workers as the calling thread's arena has, or more (the default, all cores): the
+  // loop runs in that arena, where the worker threads already are. A new arena per call left
+  // them spinning in the one they were in (oneTBB 2021.8), and every loop of the pipeline ran
+  // on the calling thread alone (bunny00: 96 % of the samples on one thread, with this 62/38).
+  // Fewer workers than the arena has: an arena of that many.
+  if (wanted >= tbb::this_task_arena::max_concurrency()) {
+    loop();
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute(loop);
 }
 
 void parallelRanges(int count, int chunk, int threads,

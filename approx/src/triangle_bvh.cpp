@@ -187,10 +187,18 @@ std::vector<BuildNode> buildBinaryTree(TriangleInputs& in, int threads) {
   b.nodes.push_back({});
   const int mid = b.splitRange(0, n, &b.nodes[0]);
   Builder left{in.boxes, in.centroids, in.order, {}}, right{in.boxes, in.centroids, in.order, {}};
-  // Two tasks in an arena of two workers; TBB rethrows a task's exception here.
-  tbb::task_arena arena(2);
-  arena.execute(
-      [&] { tbb::parallel_invoke([&] { left.build(0, mid); }, [&] { right.build(mid, n); }); });
+  // Two tasks, in the calling thread's arena when it has two workers or more (where the worker
+  // threads are: an arena of its own left them out, see parallelRows), else in an arena of
+  // two; TBB rethrows a task's exception here.
+  const auto halves = [&] {
+    tbb::parallel_invoke([&] { left.build(0, mid); }, [&] { right.build(mid, n); });
+  };
+  if (tbb::this_task_arena::max_concurrency() >= 2) {
+    halves();
+  } else {
+    tbb::task_arena arena(2);
+    arena.execute(halves);
+  }
   auto append = [&](const std::vector<BuildNode>& sub) {
     const int base = int(b.nodes.size());
     for (BuildNode bn : sub) {
