@@ -19,28 +19,50 @@ inline double cosAngle(const Vec3& u, const Vec3& v) {
 
 std::vector<double> separationAngles(const DistanceField& field, int threads) {
   const GridSpec& g = field.grid;
-  std::vector<double> out(std::size_t(field.interiorCount()), 0.0);
+  const int n = field.interiorCount();
+  std::vector<double> out(std::size_t(n), 0.0);
   const int rows = g.ny * g.nz;
+  // Per interior cell its vector to the closest point and that vector's squared norm, computed
+  // once (the same expressions on the same values as per neighbour before, so the same bits):
+  // every cell is the neighbour of up to 26 others.
+  std::vector<Vec3> toClosest(static_cast<std::size_t>(n));
+  std::vector<double> toClosestSq(static_cast<std::size_t>(n));
+  parallelRows(rows, threads, [&](int row) {
+    const int j = row % g.ny, k = row / g.ny;
+    for (int i = 0; i < g.nx; ++i) {
+      const int c = field.at(i, j, k);
+      if (c < 0) continue;
+      const Vec3 u = field.closestPoint[std::size_t(c)] - g.center(i, j, k);
+      toClosest[std::size_t(c)] = u;
+      toClosestSq[std::size_t(c)] = u.squaredNorm();
+    }
+  });
+  // cosAngle(u, v) from u·v and the squared norms.
+  const auto cosOf = [](double dot, double uu, double vv) {
+    const double nn = std::sqrt(uu * vv);
+    if (!(nn > 0.0)) return 1.0;
+    return std::clamp(dot / nn, -1.0, 1.0);
+  };
   parallelRows(rows, threads, [&](int row) {
     const int j = row % g.ny, k = row / g.ny;
     for (int i = 0; i < g.nx; ++i) {
       const int c = field.at(i, j, k);
       if (c < 0) continue;
       const Vec3 xc = g.center(i, j, k);
-      const Vec3 uc = field.closestPoint[std::size_t(c)] - xc;
+      const Vec3 uc = toClosest[std::size_t(c)];
+      const double ucSq = toClosestSq[std::size_t(c)];
       double bestCos = 1.0;  // min over neighbours of max(cos1, cos2)
       for (int dk = -1; dk <= 1; ++dk)
         for (int dj = -1; dj <= 1; ++dj)
           for (int di = -1; di <= 1; ++di) {
             if (di == 0 && dj == 0 && dk == 0) continue;
-            const int n = field.at(i + di, j + dj, k + dk);
-            if (n < 0) continue;
-            const Vec3& qn = field.closestPoint[std::size_t(n)];
+            const int nb = field.at(i + di, j + dj, k + dk);
+            if (nb < 0) continue;
             // c2 ≈ 1 next to a smooth surface: test it first, it prunes most pairs.
-            const Vec3 xn = g.center(i + di, j + dj, k + dk);
-            const double c2 = cosAngle(uc, qn - xn);
+            const double c2 =
+                cosOf(uc.dot(toClosest[std::size_t(nb)]), ucSq, toClosestSq[std::size_t(nb)]);
             if (c2 >= bestCos) continue;
-            const double c1 = cosAngle(uc, qn - xc);
+            const double c1 = cosAngle(uc, field.closestPoint[std::size_t(nb)] - xc);
             bestCos = std::min(bestCos, std::max(c1, c2));
           }
       out[std::size_t(c)] = std::acos(bestCos) * 180.0 / std::numbers::pi;

@@ -309,13 +309,17 @@ void TriangleBvh::setChildBounds(Node& nd, int slot, const BuildNode& bn) const 
   }
   // Slab {z : lo ≤ n·z ≤ hi} around the triangles along their mean normal (in float, |n| ≤ 1
   // up to rounding), enlarged by the margin for the float evaluation of n·p.
+  // Two passes over the triangles: the normal sum, area and vertex mean, then the slab's and
+  // the cylinder's extents (the same sums and maxima, in the same order, as one pass each).
   Vec3 sum = Vec3::Zero();
   double areaSum = 0.0;
+  Vec3 mean = Vec3::Zero();
   for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
     const Tri& t = tris_[std::size_t(s2)];
     const Vec3 c = (t.b - t.a).cross(t.c - t.a);
     sum += c;
     areaSum += c.norm();
+    mean += t.a + t.b + t.c;
   }
   clearSlabAndCylinder(nd, k);
   const double len = sum.norm();
@@ -323,13 +327,21 @@ void TriangleBvh::setChildBounds(Node& nd, int slot, const BuildNode& bn) const 
   const Vec3 n = sum / len;
   const float fx = float(n.x()), fy = float(n.y()), fz = float(n.z());
   const Vec3 nf(fx, fy, fz);
+  // Cylinder {z : |(z − c) × nf| ≤ rad} around the normal through the mean vertex c. It holds
+  // the triangles (the function is convex). The query evaluates |(p − c) × nf| in float for
+  // points with |p|∞ ≤ 2·scale_, off by less than 3·margin_ (including the rounding of p);
+  // the radius is enlarged by 8·margin_ to cover that.
+  mean /= 3.0 * bn.count;
+  const Vec3 cf(double(float(mean.x())), double(float(mean.y())), double(float(mean.z())));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  double rad = 0.0;
   for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
     const Tri& t = tris_[std::size_t(s2)];
     for (const Vec3* v : {&t.a, &t.b, &t.c}) {
       const double d = nf.dot(*v);
       lo = std::min(lo, d);
       hi = std::max(hi, d);
+      rad = std::max(rad, (*v - cf).cross(nf).norm());
     }
   }
   nd.nx[k] = fx;
@@ -337,22 +349,6 @@ void TriangleBvh::setChildBounds(Node& nd, int slot, const BuildNode& bn) const 
   nd.nz[k] = fz;
   nd.slo[k] = roundDown(lo - 4.0 * m);
   nd.shi[k] = roundUp(hi + 4.0 * m);
-  // Cylinder {z : |(z − c) × nf| ≤ rad} around the normal through the mean vertex c. It holds
-  // the triangles (the function is convex). The query evaluates |(p − c) × nf| in float for
-  // points with |p|∞ ≤ 2·scale_, off by less than 3·margin_ (including the rounding of p);
-  // the radius is enlarged by 8·margin_ to cover that.
-  Vec3 mean = Vec3::Zero();
-  for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
-    const Tri& t = tris_[std::size_t(s2)];
-    mean += t.a + t.b + t.c;
-  }
-  mean /= 3.0 * bn.count;
-  const Vec3 cf(double(float(mean.x())), double(float(mean.y())), double(float(mean.z())));
-  double rad = 0.0;
-  for (int s2 = bn.first; s2 < bn.first + bn.count; ++s2) {
-    const Tri& t = tris_[std::size_t(s2)];
-    for (const Vec3* v : {&t.a, &t.b, &t.c}) rad = std::max(rad, (*v - cf).cross(nf).norm());
-  }
   nd.cx[k] = float(cf.x());
   nd.cy[k] = float(cf.y());
   nd.cz[k] = float(cf.z());
