@@ -31,9 +31,8 @@ void parallelRows(int rows, int threads, const std::function<void(int)>& body) {
     });
   };
   // As many workers as the calling thread's arena has, or more (the default, all cores): the
-  // loop runs in that arena, where the worker threads already are. A new arena per call left
-  // them spinning in the one they were in (oneTBB 2021.8), and every loop of the pipeline ran
-  // on the calling thread alone (bunny00: 96 % of the samples on one thread, with this 62/38).
+  // loop runs in that arena, where the worker threads already are (a new arena per call can
+  // leave them spinning in the one they were in, and the loop on the calling thread alone).
   // Fewer workers than the arena has: an arena of that many.
   if (wanted >= tbb::this_task_arena::max_concurrency()) {
     loop();
