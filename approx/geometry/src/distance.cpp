@@ -185,27 +185,33 @@ bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* 
     zA[k] = (cA[k] - oB).dot(nB);
     zB[k] = (cB[k] - oA).dot(nA);
   }
+  // An edge crosses the other's face only where its ends are strictly on both sides of that
+  // plane (cross below): a rectangle with all corners on one side skips its four tests, which
+  // would all fail (the same result, without the work; in contact poses one side usually is).
+  const bool straddleA =
+      std::min({zA[0], zA[1], zA[2], zA[3]}) < 0.0 && std::max({zA[0], zA[1], zA[2], zA[3]}) > 0.0;
+  const bool straddleB =
+      std::min({zB[0], zB[1], zB[2], zB[3]}) < 0.0 && std::max({zB[0], zB[1], zB[2], zB[3]}) > 0.0;
   unsigned hitA = 0, hitB = 0;
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4 && straddleA; ++k) {
     const int k1 = (k + 1) & 3;
-    {
-      const double den = zA[k] - zA[k1], ad = std::abs(den);
-      const Vec3 r = std::copysign(1.0, den) * (den * (cA[k] - oB) + zA[k] * (cA[k1] - cA[k]));
-      const double s = r.dot(e0B), t = r.dot(e1B);
-      const bool cross = zA[k] * zA[k1] < 0.0;
-      hitA |= static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0B * ad) & (t >= 0.0) &
-                                    (t <= l1B * ad))
-              << k;
-    }
-    {
-      const double den = zB[k] - zB[k1], ad = std::abs(den);
-      const Vec3 r = std::copysign(1.0, den) * (den * (cB[k] - oA) + zB[k] * (cB[k1] - cB[k]));
-      const double s = r.dot(e0A), t = r.dot(e1A);
-      const bool cross = zB[k] * zB[k1] < 0.0;
-      hitB |= static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0A * ad) & (t >= 0.0) &
-                                    (t <= l1A * ad))
-              << k;
-    }
+    const double den = zA[k] - zA[k1], ad = std::abs(den);
+    const Vec3 r = std::copysign(1.0, den) * (den * (cA[k] - oB) + zA[k] * (cA[k1] - cA[k]));
+    const double s = r.dot(e0B), t = r.dot(e1B);
+    const bool cross = zA[k] * zA[k1] < 0.0;
+    hitA |=
+        static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0B * ad) & (t >= 0.0) & (t <= l1B * ad))
+        << k;
+  }
+  for (int k = 0; k < 4 && straddleB; ++k) {
+    const int k1 = (k + 1) & 3;
+    const double den = zB[k] - zB[k1], ad = std::abs(den);
+    const Vec3 r = std::copysign(1.0, den) * (den * (cB[k] - oA) + zB[k] * (cB[k1] - cB[k]));
+    const double s = r.dot(e0A), t = r.dot(e1A);
+    const bool cross = zB[k] * zB[k1] < 0.0;
+    hitB |=
+        static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0A * ad) & (t >= 0.0) & (t <= l1A * ad))
+        << k;
   }
   if (hitA | hitB) {
     for (int k = 0; k < 4; ++k) {
