@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <limits>
+
 #include "collide_test_util.h"
+#include "ssv/geometry/closest_point.h"
 
 namespace ssv {
 namespace {
@@ -79,6 +84,55 @@ TEST(ClosestRectRect, HandCases) {
   EXPECT_NEAR(std::sqrt(closestRectRect({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 2, 1}, {0, 1, 0},
                                         {0, 0, 1}, &sA, &tA, &sB, &tB)),
               std::sqrt(2.0), 1e-15);
+}
+
+// closestRectRect's edge pairs (interior critical points of the 16 edge lines, distance as the
+// lines' distance) against the brute force over the same candidates: every edge pair by
+// closestSegmentSegment and every corner against the other rectangle. Seeded poses with B
+// lifted clear of A's plane (no crossing), many of them with an edge-edge closest pair (B
+// rotated mostly about the vertical, so edges pass over edges), some near-parallel.
+TEST(ClosestRectRect, EdgePairsMatchBruteForceSeeded) {
+  Rng rng(0x5eed0033);
+  int edgeWins = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec3 oA(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Vec3 e0A(rng.uniform(0.1, 1.5), 0, 0), e1A(0, rng.uniform(0.1, 1.5), 0);
+    const double tilt = i % 4 == 0 ? rng.uniform(-1e-6, 1e-6) : rng.uniform(-1.5, 1.5);
+    const Mat3 R = (Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), Vec3::UnitZ()) *
+                    Eigen::AngleAxisd(tilt, Vec3::UnitX()))
+                       .toRotationMatrix();
+    const Vec3 e0B = R * Vec3(rng.uniform(0.1, 1.5), 0, 0);
+    const Vec3 e1B = R * Vec3(0, rng.uniform(0.1, 1.5), 0);
+    Vec3 oB = oA + Vec3(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), 0);
+    const double lowest = std::min({0.0, e0B.z(), e1B.z(), e0B.z() + e1B.z()});
+    oB.z() = oA.z() - lowest + rng.uniform(1e-4, 0.5);  // every corner of B above A's plane
+    double sA, tA, sB, tB;
+    const double d2 = closestRectRect(oA, e0A, e1A, oB, e0B, e1B, &sA, &tA, &sB, &tB);
+    const std::array<Vec3, 4> cA = {oA, oA + e0A, oA + e0A + e1A, oA + e1A};
+    const std::array<Vec3, 4> cB = {oB, oB + e0B, oB + e0B + e1B, oB + e1B};
+    double brute = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+      brute = std::min(brute, (cA[k] - closestPointOnRect(cA[k], oB, e0B, e1B)).squaredNorm());
+      brute = std::min(brute, (cB[k] - closestPointOnRect(cB[k], oA, e0A, e1A)).squaredNorm());
+    }
+    const double cornerBest = brute;
+    for (int a = 0; a < 4; ++a) {
+      for (int b = 0; b < 4; ++b) {
+        double s, t;
+        brute = std::min(
+            brute, closestSegmentSegment(cA[a], cA[(a + 1) & 3], cB[b], cB[(b + 1) & 3], &s, &t));
+      }
+    }
+    edgeWins += brute < cornerBest * (1.0 - 1e-9);
+    const double d = std::sqrt(d2), ref = std::sqrt(brute);
+    ASSERT_NEAR(d, ref, 1e-12 * (1.0 + ref)) << "pose " << i;
+    // The parameters realise the distance.
+    const Vec3 pA = oA + sA * e0A + tA * e1A, pB = oB + sB * e0B + tB * e1B;
+    ASSERT_NEAR((pB - pA).norm(), ref, 1e-12 * (1.0 + ref)) << "pose " << i;
+    ASSERT_TRUE(sA >= 0.0 && sA <= 1.0 && tA >= 0.0 && tA <= 1.0 && sB >= 0.0 && sB <= 1.0 &&
+                tB >= 0.0 && tB <= 1.0);
+  }
+  EXPECT_GT(edgeWins, 400);  // the edge-pair step decided a good share of the poses
 }
 
 // Every pair (all 9 ordered kinds, so the six core pairs both ways) vs the reference.
