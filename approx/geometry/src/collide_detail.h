@@ -186,6 +186,18 @@ inline int addReducedWithClosest(Manifold& m, Candidate* c, int count, const Can
                                  double speculative) {
   bool present = false;
   for (int i = 0; i < count; ++i) present = present || c[i].id == closest.id;
+  if (count + !present <= kMaxManifoldPoints) {
+    // Nothing to reduce: addReduced's own first case, without copying `closest` into c.
+    int k = 0;
+    for (int i = 0; i <= count; ++i) {
+      const Candidate& ci = i < count ? c[i] : closest;
+      if ((i < count || !present) && ci.separation < speculative && ci.coreGap >= -kGapTol) {
+        addPoint(m, ci);
+        ++k;
+      }
+    }
+    return k;
+  }
   if (!present) c[count++] = closest;
   return addReduced(m, c, count, speculative);
 }

@@ -1,4 +1,5 @@
 #include "collide_detail.h"
+#include "segment_closest.h"
 #include "ssv/geometry/collide.h"
 #include "ssv/geometry/distance.h"
 
@@ -23,7 +24,7 @@ Manifold collideLineLine(const LineSSV& a, const LineSSV& b, const Transform& bI
   const Vec3 dB = bInA.applyVector(b.b - b.a);
   const double ra = a.radius, rb = b.radius;
   double s = 0.0, t = 0.0;
-  const double d2 = closestSegmentSegment(p0, a.b, q0, q0 + dB, &s, &t);
+  const double d2 = segmentClosestPair(p0, a.b, q0, q0 + dB, &s, &t);
   const Vec3 cA = p0 + s * dA;
   const Vec3 cB = q0 + t * dB;
   // Normal and distance from the manifold's own points (see collideRectRect).
