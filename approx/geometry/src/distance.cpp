@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "segment_closest.h"
 #include "ssv/geometry/closest_point.h"
 
 namespace ssv {
@@ -56,50 +57,11 @@ inline double pointRect2(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec
 
 double closestSegmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
                              double* sOut, double* tOut) {
-  const Vec3 d1 = p1 - p0;
-  const Vec3 d2 = q1 - q0;
-  const Vec3 r = p0 - q0;
-  const double a = d1.squaredNorm();
-  const double e = d2.squaredNorm();
-  const double f = d2.dot(r);
-  double s = 0.0;
-  double t = 0.0;
-  if (a <= 0.0 && e <= 0.0) {
-    // Both degenerate.
-  } else if (a <= 0.0) {
-    t = clampUnit(f / e);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 0.0) {
-      s = clampUnit(-c / a);
-    } else {
-      const double b = d1.dot(d2);
-      // The lines' closest point s = (b f − c e)/(a e − b²), evaluated in the Lagrange-identity
-      // form (d1×d2)·(d2×r) / |d1×d2|²: for lines at angle θ whose closest points are close
-      // (the case where their direction matters), its rounding error is ~ε/θ instead of ε/θ²
-      // of the dot-product form, which put near-parallel closest points ~1e-6 off along the
-      // lines and bent the normal by up to ~0.1 rad at micrometre distances.
-      const Vec3 nrm = d1.cross(d2);
-      const double denom = nrm.squaredNorm();
-      // Parallel within rounding (relative test): any s works for the lines; take s = 0 and let
-      // the clamps below pick an endpoint of the overlap (for θ < 1e-14 that costs at most
-      // θ·length in distance).
-      if (denom > kParallelSin2 * a * e) s = clampUnit(nrm.dot(d2.cross(r)) / denom);
-      const double tn = b * s + f;
-      if (tn < 0.0) {
-        t = 0.0;
-        s = clampUnit(-c / a);
-      } else if (tn > e) {
-        t = 1.0;
-        s = clampUnit((b - c) / a);
-      } else {
-        t = tn / e;
-      }
-    }
-  }
+  double s = 0.0, t = 0.0;
+  const double d2 = detail::segmentClosestPair(p0, p1, q0, q1, &s, &t);
   if (sOut) *sOut = s;
   if (tOut) *tOut = t;
-  return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
+  return d2;
 }
 
 double closestSegmentRect(const Vec3& p0, const Vec3& p1, const Vec3& o, const Vec3& e0,
@@ -185,27 +147,33 @@ bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* 
     zA[k] = (cA[k] - oB).dot(nB);
     zB[k] = (cB[k] - oA).dot(nA);
   }
+  // An edge crosses the other's face only where its ends are strictly on both sides of that
+  // plane (cross below): a rectangle with all corners on one side skips its four tests, which
+  // would all fail (the same result, without the work; in contact poses one side usually is).
+  const bool straddleA =
+      std::min({zA[0], zA[1], zA[2], zA[3]}) < 0.0 && std::max({zA[0], zA[1], zA[2], zA[3]}) > 0.0;
+  const bool straddleB =
+      std::min({zB[0], zB[1], zB[2], zB[3]}) < 0.0 && std::max({zB[0], zB[1], zB[2], zB[3]}) > 0.0;
   unsigned hitA = 0, hitB = 0;
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4 && straddleA; ++k) {
     const int k1 = (k + 1) & 3;
-    {
-      const double den = zA[k] - zA[k1], ad = std::abs(den);
-      const Vec3 r = std::copysign(1.0, den) * (den * (cA[k] - oB) + zA[k] * (cA[k1] - cA[k]));
-      const double s = r.dot(e0B), t = r.dot(e1B);
-      const bool cross = zA[k] * zA[k1] < 0.0;
-      hitA |= static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0B * ad) & (t >= 0.0) &
-                                    (t <= l1B * ad))
-              << k;
-    }
-    {
-      const double den = zB[k] - zB[k1], ad = std::abs(den);
-      const Vec3 r = std::copysign(1.0, den) * (den * (cB[k] - oA) + zB[k] * (cB[k1] - cB[k]));
-      const double s = r.dot(e0A), t = r.dot(e1A);
-      const bool cross = zB[k] * zB[k1] < 0.0;
-      hitB |= static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0A * ad) & (t >= 0.0) &
-                                    (t <= l1A * ad))
-              << k;
-    }
+    const double den = zA[k] - zA[k1], ad = std::abs(den);
+    const Vec3 r = std::copysign(1.0, den) * (den * (cA[k] - oB) + zA[k] * (cA[k1] - cA[k]));
+    const double s = r.dot(e0B), t = r.dot(e1B);
+    const bool cross = zA[k] * zA[k1] < 0.0;
+    hitA |=
+        static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0B * ad) & (t >= 0.0) & (t <= l1B * ad))
+        << k;
+  }
+  for (int k = 0; k < 4 && straddleB; ++k) {
+    const int k1 = (k + 1) & 3;
+    const double den = zB[k] - zB[k1], ad = std::abs(den);
+    const Vec3 r = std::copysign(1.0, den) * (den * (cB[k] - oA) + zB[k] * (cB[k1] - cB[k]));
+    const double s = r.dot(e0A), t = r.dot(e1A);
+    const bool cross = zB[k] * zB[k1] < 0.0;
+    hitB |=
+        static_cast<unsigned>(cross & (s >= 0.0) & (s <= l0A * ad) & (t >= 0.0) & (t <= l1A * ad))
+        << k;
   }
   if (hitA | hitB) {
     for (int k = 0; k < 4; ++k) {
@@ -288,39 +256,43 @@ double edgePairs(const RectCores& r, double best, double* sA, double* tA, double
   const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
   const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
   // The cross product of the directions and the denominator depend only on (i & 1, j & 1)
-  // (the cross product up to sign). Solved in the Lagrange-identity form of
-  // closestSegmentSegment (accurate for near-parallel pairs):
-  //   s·den = (dA×dB)·(dB×r),  t·den = (dA×dB)·(dA×r),  den = |dA×dB|²,  r = cA − cB.
-  Vec3 nrm[2][2];
+  // (the cross product up to sign). Solved in the triple-product form of the Lagrange identity
+  // (accurate for near-parallel pairs, as closestSegmentSegment), with dA[i] = σA·e_p,
+  // dB[j] = σB·f_q (σ = ±1), w = e_p × f_q, r = cA[i] − cB[j]:
+  //   s·den = σA·r·(w × f_q),  t·den = σB·r·(w × e_p),  den = |w|²,
+  // and, the pair's critical point being that of the two lines, its squared distance is the
+  // lines' one, (r·w)²/den. The vectors w × f_q and w × e_p are shared by the four pairs of a
+  // direction pair, so each pair costs three dot products.
+  Vec3 nrm[2][2], G[2][2], H[2][2];
   double den[2][2], iden[2][2];
   bool ok[2][2];
   for (int p = 0; p < 2; ++p) {
     for (int q = 0; q < 2; ++q) {
       const double a = p ? l1A : l0A, e = q ? l1B : l0B;
       nrm[p][q] = dA[p].cross(dB[q]);
+      G[p][q] = nrm[p][q].cross(dB[q]);
+      H[p][q] = nrm[p][q].cross(dA[p]);
       den[p][q] = nrm[p][q].squaredNorm();
       ok[p][q] = den[p][q] > kParallelSin2 * a * e;  // not parallel, not degenerate
       iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
     }
   }
   int be = -1;
-  double bu = 0.0, bv = 0.0;
+  double bu = 0.0;
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
-      const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
-      const Vec3& w = nrm[i & 1][j & 1];
-      const double denom = den[i & 1][j & 1];
+      const int p = i & 1, q = j & 1;
+      const double denom = den[p][q];
       const Vec3 r = cA[i] - cB[j];
-      const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
-      const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
-      const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
-      const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
-      const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
+      const double sn = (i < 2 ? 1.0 : -1.0) * r.dot(G[p][q]);  // s · denom
+      const double tn = (j < 2 ? 1.0 : -1.0) * r.dot(H[p][q]);  // t · denom
+      const double z = r.dot(nrm[p][q]);
+      const bool inside = ok[p][q] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
+      const double d = z * z * iden[p][q];
       const bool better = inside & (d < best);
       best = better ? d : best;
       be = better ? 4 * i + j : be;
-      bu = better ? u : bu;
-      bv = better ? v : bv;
+      bu = better ? sn * iden[p][q] : bu;
     }
   }
   if (be >= 0) {
@@ -330,7 +302,7 @@ double edgePairs(const RectCores& r, double best, double* sA, double* tA, double
     const int i = be >> 2, j = be & 3;
     const double e = (j & 1) ? l1B : l0B;
     const Vec3 pa = cA[i] + bu * dA[i];
-    bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
+    const double bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
     best = (pa - (cB[j] + bv * dB[j])).squaredNorm();
     edgeParams(i, bu, sA, tA);
     edgeParams(j, bv, sB, tB);
