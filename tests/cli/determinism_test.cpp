@@ -43,8 +43,8 @@ struct Expected {
 };
 // The `.ssv.json` hashes of the current pipeline (kApproximationVersion); a change that moves
 // one updates it here and says why in its commit message.
-constexpr Expected kExpectedSsvJson[] = {{"cactus", "627937fabdfdc83a"},
-                                         {"anchor", "8391bff3851f122b"},
+constexpr Expected kExpectedSsvJson[] = {{"cactus", "da85fed0e59f5639"},
+                                         {"anchor", "bd3d54c30fd1b039"},
                                          {"couplingdown", "b480275ba05279d8"}};
 // tori50's state hash after 2,000 steps with the default world options (sleeping on: the stack
 // is asleep by then; the margin for coming hits off). Per Bullet build: the thread-safe one

@@ -37,7 +37,7 @@ const char* methodName(RegionMethod m);
 /// Version of the pipeline's output: bump whenever a change to segmentation, fitting or their
 /// defaults changes the SSVs approximate() returns for the same input. Caches of results (e.g.
 /// ssv::scenes' .cache/ssv) include it in their key, so a bump invalidates them.
-inline constexpr int kApproximationVersion = 16;
+inline constexpr int kApproximationVersion = 17;
 
 struct ApproximateOptions {
   RegionMethod method = RegionMethod::kAuto;  ///< default: the paper's method, or on machined
