@@ -46,11 +46,12 @@ class BadInput : public CliFixture {
                              path("out.glb") + " --bullet " + path("out.bullet") + " -q " + extra,
                          1, what);
   }
-  // Accepted with --quiet and one stderr line of defect counts, which the .ssv.json repeats.
+  // Accepted with --quiet and one stderr line of defect counts, which the .ssv.json repeats
+  // (one SSV per component: the report, not the fit, is the subject).
   io::MeshDefects expectDefectsReported(const std::string& file, const std::string& line,
                                         const std::string& extra = "") {
     const CmdResult r =
-        run("approximate " + file + " -o " + file + ".ssv.json -q --grid 32 " + extra);
+        run("approximate " + file + " -o " + file + ".ssv.json -q --method components " + extra);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find(file + ": warning: defects: " + line), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

@@ -91,12 +91,13 @@ TEST_F(RealAssets, AQuadIsAThinSheet) {
 }
 
 // The outputs downstream of an open asset (Spider: 72 boundary edges): glTF with a positive
-// mass, .bullet, MJCF; a batch folder holding it.
+// mass, .bullet, MJCF; a batch folder holding it (one SSV per component: the outputs, not the
+// fit, are the subject).
 TEST_F(RealAssets, OpenAssetExportsAndBatch) {
   const std::string spider = (kModels / "OBJ/spider.obj").string();
   const CmdResult r =
       run(spider + " -o " + path("s.ssv.json") + " -q --gltf " + path("s.glb") + " --bullet " +
-          path("s.bullet") + " --mjcf " + path("s.xml") + " --scale 0.01");
+          path("s.bullet") + " --mjcf " + path("s.xml") + " --scale 0.01 --method components");
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"s.ssv.json", "s.glb", "s.bullet", "s.xml", "s.stl"})
     EXPECT_TRUE(fs::exists(path(f))) << f;
@@ -105,7 +106,7 @@ TEST_F(RealAssets, OpenAssetExportsAndBatch) {
   fs::create_directories(path("in"));
   fs::copy_file(spider, path("in/spider.obj"));
   spit(path("in/quad.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-  const CmdResult b = run(path("in") + " -o " + path("out") + " --jobs 2 -q");
+  const CmdResult b = run(path("in") + " -o " + path("out") + " --jobs 2 -q --method components");
   ASSERT_EQ(b.code, 0) << b.err << b.out;
   EXPECT_TRUE(fs::exists(path("out/spider.ssv.json")));
   EXPECT_TRUE(fs::exists(path("out/quad.ssv.json")));
