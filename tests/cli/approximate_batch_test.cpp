@@ -176,7 +176,7 @@ TEST_F(BatchTest, IouReportedWhenMeasured) {
   writeFolder();
   fs::remove(dir_ / "in" / "flat.off");
   fs::remove(dir_ / "in" / "empty.ply");
-  const std::string opts = " --grid 40 --no-refine -q";  // the reports are the subject here
+  const std::string opts = " --grid 40 --method medial --no-refine -q";  // the reports matter
   CmdResult r =
       run("approximate " + path("in") + " -o " + path("j") + " --json --iou --iou-grid 24" + opts);
   ASSERT_EQ(r.code, 0) << r.err;
