@@ -32,14 +32,23 @@ class RealAssets : public CliFixture {
 };
 
 // One real model per imported format family: every one yields SSVs within 3 % of the
-// diagonal by the union error, and records its importer.
+// diagonal by the union error, and records its importer. The sanitizer run imports and
+// approximates each by the medial method alone (the memory checks are its subject; the
+// Release run holds the 3 %).
 TEST_F(RealAssets, EachImportedFormatFamilyIsApproximatedWithinThreePercent) {
+#ifdef SSV_SANITIZED
+  const std::string options = "--method medial --no-refine";
+#else
+  const std::string options;
+#endif
   for (const char* model :
        {"FBX/spider.fbx", "Collada/duck.dae", "BLEND/Suzanne_248.blend", "3DS/fels.3ds"}) {
-    const nlohmann::json j = approximate(model);
+    const nlohmann::json j = approximate(model, options);
     ASSERT_TRUE(j.is_object()) << model;
     EXPECT_GE(j["ssvs"].get<int>(), 1) << model;
-    EXPECT_LE(j["union_epsilon_over_diag"].get<double>(), 0.03) << model;
+    if (options.empty()) {
+      EXPECT_LE(j["union_epsilon_over_diag"].get<double>(), 0.03) << model;
+    }
     const nlohmann::json doc = nlohmann::json::parse(slurp(path("a.ssv.json")));
     EXPECT_FALSE(doc["source"]["format"].get<std::string>().empty()) << model;
   }
