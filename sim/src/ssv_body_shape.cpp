@@ -78,6 +78,12 @@ SSVBodyShape::SSVBodyShape(std::vector<SSV> ssvs, double speculative)
     tree_.reserve(2 * ssvs_.size());
     buildTree(items, 0, static_cast<int>(items.size()));
   }
+  // Centred where the tree's root is (or the one SSV's sphere), radius so that it holds every
+  // sphere as computed here (the culls below add a rounding slack on top).
+  enclosing_.center = tree_.empty() ? spheres_[0].center : tree_.back().bound.center;
+  for (const BoundingSphere& sp : spheres_)
+    enclosing_.radius =
+        std::max(enclosing_.radius, (sp.center - enclosing_.center).norm() + sp.radius);
 }
 
 // Top-down build: split at the median of the sphere centres along the widest axis (ties broken
@@ -144,21 +150,63 @@ void SSVBodyShape::overlappingPairsBruteForce(const SSVBodyShape& a, const SSVBo
 }
 
 double SSVBodyShape::minSphereGap(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA) {
+  // The exact minimum over all sphere pairs, skipping the spheres of a whose gap to b's
+  // enclosing sphere (a lower bound on their gap to any sphere of b) is no smaller than the
+  // best gap so far: the same value as the all-against-all loop.
   thread_local std::vector<Vec3> centers;
   centers.resize(b.spheres_.size());
   for (size_t j = 0; j < b.spheres_.size(); ++j) centers[j] = bInA.apply(b.spheres_[j].center);
+  const Vec3 bCenter = bInA.apply(b.enclosing_.center);
   double gap = INFINITY;
-  for (const BoundingSphere& sa : a.spheres_)
+  for (const BoundingSphere& sa : a.spheres_) {
+    if ((bCenter - sa.center).norm() - sa.radius - b.enclosing_.radius - kSSVCullSlack >= gap)
+      continue;
     for (size_t j = 0; j < centers.size(); ++j)
       gap = std::min(gap, (centers[j] - sa.center).norm() - sa.radius - b.spheres_[j].radius);
+  }
   return gap;
+}
+
+void SSVBodyShape::overlappingPairsCulled(const SSVBodyShape& a, const SSVBodyShape& b,
+                                          const Transform& bInA, double margin,
+                                          std::vector<std::pair<int, int>>* out) {
+  // Only the spheres of a near b's enclosing sphere and those of b near a's can be in a close
+  // pair: the survivors are tested against each other with the brute force's own test, in
+  // its order, so the result is the brute force's.
+  thread_local std::vector<int> nearA, nearB;
+  thread_local std::vector<Vec3> centers;  // b's survivors' centres in a's frame
+  const Vec3 bCenterInA = bInA.apply(b.enclosing_.center);
+  const BoundingSphere aInB{bInA.R.transpose() * (a.enclosing_.center - bInA.p),
+                            a.enclosing_.radius};
+  nearA.clear();
+  for (int i = 0; i < a.size(); ++i) {
+    const BoundingSphere& sa = a.spheres_[static_cast<size_t>(i)];
+    if (spheresClose(sa, bCenterInA, b.enclosing_.radius, margin + kSSVCullSlack))
+      nearA.push_back(i);
+  }
+  if (nearA.empty()) return;
+  nearB.clear();
+  centers.clear();
+  for (int j = 0; j < b.size(); ++j) {
+    const BoundingSphere& sb = b.spheres_[static_cast<size_t>(j)];
+    if (!spheresClose(aInB, sb.center, sb.radius, margin + kSSVCullSlack)) continue;
+    nearB.push_back(j);
+    centers.push_back(bInA.apply(sb.center));
+  }
+  for (const int i : nearA) {
+    const BoundingSphere& sa = a.spheres_[static_cast<size_t>(i)];
+    for (size_t k = 0; k < nearB.size(); ++k) {
+      if (spheresClose(sa, centers[k], b.spheres_[static_cast<size_t>(nearB[k])].radius, margin))
+        out->emplace_back(i, nearB[k]);
+    }
+  }
 }
 
 void SSVBodyShape::overlappingPairs(const SSVBodyShape& a, const SSVBodyShape& b,
                                     const Transform& bInA, double margin,
                                     std::vector<std::pair<int, int>>* out) {
   if (static_cast<long>(a.size()) * b.size() <= kFlatPairLimit || a.tree_.empty() || b.tree_.empty()) {
-    overlappingPairsBruteForce(a, b, bInA, margin, out);
+    overlappingPairsCulled(a, b, bInA, margin, out);
     return;
   }
   const size_t first = out->size();

@@ -85,5 +85,39 @@ TEST(SSVBodyShape, TreePairsEqualBruteForce) {
   EXPECT_GT(nonEmpty, 40);
 }
 
+// The flat path (a.size()*b.size() <= kFlatPairLimit) culls each body's spheres against the
+// other's enclosing sphere first: same pairs, same order as all-against-all; and minSphereGap,
+// which skips spheres by the same bound, gives the all-against-all minimum bit for bit.
+TEST(SSVBodyShape, CulledPairsAndGapEqualBruteForce) {
+  test::SplitMix64 rng(11);
+  int nonEmpty = 0, culled = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int na = 1 + trial % 9, nb = 1 + (trial * 5) % 11;
+    const SSVBodyShape a(randomBody(rng, na)), b(randomBody(rng, nb));
+    ASSERT_LE(na * nb, SSVBodyShape::kFlatPairLimit);
+    for (int i = 0; i < na; ++i) {
+      const BoundingSphere& s = a.sphere(i);
+      EXPECT_LE((s.center - a.enclosingSphere().center).norm() + s.radius,
+                a.enclosingSphere().radius + 1e-12);
+    }
+    const Transform bInA{rng.rotation(), rng.vec(-3, 3)};
+    std::vector<std::pair<int, int>> flat, brute;
+    SSVBodyShape::overlappingPairs(a, b, bInA, 0.02, &flat);
+    SSVBodyShape::overlappingPairsBruteForce(a, b, bInA, 0.02, &brute);
+    EXPECT_EQ(flat, brute) << "trial " << trial;
+    nonEmpty += !brute.empty();
+    culled += brute.size() < static_cast<size_t>(na * nb);
+    double gap = INFINITY;
+    for (int i = 0; i < na; ++i)
+      for (int j = 0; j < nb; ++j)
+        gap = std::min(gap, (bInA.apply(b.sphere(j).center) - a.sphere(i).center).norm() -
+                                a.sphere(i).radius - b.sphere(j).radius);
+    EXPECT_EQ(SSVBodyShape::minSphereGap(a, b, bInA), gap) << "trial " << trial;
+  }
+  EXPECT_GT(nonEmpty, 40);  // both outcomes occur
+  EXPECT_GT(culled, 40);
+  EXPECT_LT(nonEmpty, 200);
+}
+
 }  // namespace
 }  // namespace ssv::sim

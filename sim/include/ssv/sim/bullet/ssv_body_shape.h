@@ -78,6 +78,9 @@ class SSVBodyShape : public btConcaveShape {
   /// Smallest gap (m) between a bounding sphere of `a` and one of `b` (centre distance minus
   /// both radii; negative when some overlap), `bInA` mapping b's body frame into a's.
   static double minSphereGap(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA);
+  /// A sphere (body frame) holding every SSV bounding sphere (the tree's root, or the one SSV's
+  /// sphere): overlappingPairs and minSphereGap cull each body's SSVs against the other's.
+  const BoundingSphere& enclosingSphere() const { return enclosing_; }
   /// Reference version of overlappingPairs (always all-against-all); for tests.
   static void overlappingPairsBruteForce(const SSVBodyShape& a, const SSVBodyShape& b,
                                          const Transform& bInA, double margin,
@@ -103,13 +106,21 @@ class SSVBodyShape : public btConcaveShape {
     int right = -1;
     int ssv = -1;  ///< SSV index of a leaf
   };
+  /// Rounding slack (m) of the enclosing-sphere culls: they keep anything within it of passing.
+  static constexpr double kSSVCullSlack = 1e-9;
   int buildTree(std::vector<int>& items, int begin, int end);
+  /// overlappingPairs without the trees: the spheres of each body near the other's enclosing
+  /// sphere, all against all (the brute force's result).
+  static void overlappingPairsCulled(const SSVBodyShape& a, const SSVBodyShape& b,
+                                     const Transform& bInA, double margin,
+                                     std::vector<std::pair<int, int>>* out);
   static void traverse(const SSVBodyShape& a, int na, const SSVBodyShape& b, int nb,
                        const Transform& bInA, double margin, std::vector<std::pair<int, int>>* out);
 
   std::vector<SSV> ssvs_;
   std::vector<BoundingSphere> spheres_;
   std::vector<Node> tree_;  ///< root = tree_.back(); empty for a single SSV
+  BoundingSphere enclosing_;  ///< holds every sphere of spheres_ (enclosingSphere)
   struct CorePoint {
     Vec3 point;     ///< a corner of an SSV's core (body frame)
     double radius;  ///< that SSV's radius
