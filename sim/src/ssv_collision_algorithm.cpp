@@ -113,6 +113,12 @@ void SSVCollisionAlgorithm::Emit::fill(btManifoldPoint& pt, const ManifoldPoint&
   pt.m_contactPointFlags = 0;
 }
 
+void SSVCollisionAlgorithm::Emit::refresh(btManifoldPoint& pt, const ManifoldPoint& mp,
+                                          const Vec3& normalInA, int partA, int partB) const {
+  fill(pt, mp, toBt(worldA.apply(mp.pointA)), toBt(worldA.apply(mp.pointB)),
+       toBt(-(worldA.R * normalInA)), partA, partB);
+}
+
 btManifoldPoint SSVCollisionAlgorithm::Emit::point(const ManifoldPoint& mp, const Vec3& normalInA,
                                                    const btManifoldPoint* last, int occurrence,
                                                    int partA, int partB) const {
@@ -289,7 +295,7 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
   pendingMinGap_ = all.empty() ? minGap : -INFINITY;
 }
 
-void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
+bool SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
                                             const btCollisionObjectWrapper* body1Wrap,
                                             const btDispatcherInfo& dispatchInfo,
                                             btManifoldResult* resultOut) {
@@ -305,7 +311,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   if (typeA != kSSVBodyShapeType && typeA != STATIC_PLANE_PROXYTYPE &&
       typeA != BOX_SHAPE_PROXYTYPE) {
     warnUnsupportedOnce(typeA);
-    return;
+    return false;
   }
   const auto* shapeB = static_cast<const SSVBodyShape*>(wB->getCollisionShape());
   const double dt = static_cast<double>(dispatchInfo.m_timeStep);
@@ -326,7 +332,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
     SSV_ASSERT(manifolds_.empty());
     reused_ = true;
     refreshed_.clear();
-    return;
+    return false;
   }
   startEmit(wA, wB, worldA, bInA, resultOut);
   toWrite_ = true;
@@ -359,7 +365,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
                                             shapeB->boundingRadius()) <=
                 options_.cacheTolerance &&
             refreshKeptPoints(collidePair);
-  if (reused_) return;
+  if (reused_) return !writeInPlace(refreshed_);
 
   // Narrow phase for every candidate SSV pair (A's part, B's part), then the reduction, then
   // the writes into the persistent manifolds.
@@ -370,6 +376,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   pending_.clear();
   for (const Pending& q : candidateScratch())
     if (q.keepMask != 0) pending_.push_back(q);
+  return !writeInPlace(pending_);
 }
 
 std::vector<SSVCollisionAlgorithm::Pending>& SSVCollisionAlgorithm::candidateScratch() {
@@ -415,6 +422,46 @@ void SSVCollisionAlgorithm::writeContacts() {
     }
   }
   trimManifolds(slot);
+}
+
+bool SSVCollisionAlgorithm::writeInPlace(const std::vector<Pending>& chosen) {
+  if (closestPoints_) return false;
+  int kept = 0;
+  for (const Pending& q : chosen) kept += std::popcount(q.keepMask);
+  if (kept == 0 || manifolds_.size() !=
+                       static_cast<size_t>((kept + kPointsPerManifold - 1) / kPointsPerManifold))
+    return false;
+  int existing = 0;
+  for (const btPersistentManifold* pm : manifolds_) existing += pm->getNumContacts();
+  if (existing != kept) return false;
+  // Every slot must hold its chosen point's feature (features are unique within a body pair,
+  // so that is the point the general path's search would find).
+  int slot = 0;
+  for (const Pending& q : chosen) {
+    if (q.keepMask == 0) continue;
+    const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(q.manifold);
+    for (int k = 0; k < q.manifold.pointCount; ++k) {
+      if (((q.keepMask >> k) & 1u) == 0) continue;
+      const btPersistentManifold* pm = manifolds_[static_cast<size_t>(slot / kPointsPerManifold)];
+      if (!isSSVPairFeature(pm->getContactPoint(slot % kPointsPerManifold), q.partA, q.partB,
+                            q.manifold, occurrence, k))
+        return false;
+      ++slot;
+    }
+  }
+  for (btPersistentManifold* pm : manifolds_) pm->setContactBreakingThreshold(threshold_);
+  slot = 0;
+  for (const Pending& q : chosen) {
+    for (int k = 0; k < q.manifold.pointCount; ++k) {
+      if (((q.keepMask >> k) & 1u) == 0) continue;
+      btPersistentManifold* pm = manifolds_[static_cast<size_t>(slot / kPointsPerManifold)];
+      emit_.refresh(pm->getContactPoint(slot % kPointsPerManifold),
+                    q.manifold.points[static_cast<size_t>(k)], q.manifold.normal, q.partA, q.partB);
+      ++slot;
+    }
+  }
+  toWrite_ = false;
+  return true;
 }
 
 void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double struck) {

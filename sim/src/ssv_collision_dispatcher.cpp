@@ -73,14 +73,14 @@ void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, 
     auto* ssv = typeid(*pair.m_algorithm) == typeid(SSVCollisionAlgorithm)
                     ? static_cast<SSVCollisionAlgorithm*>(pair.m_algorithm)
                     : nullptr;
-    items_.push_back({&pair, ssv});
+    items_.push_back({&pair, ssv, true});
   }
   // (2) The SSV pairs' narrow phase, each into its own algorithm.
   auto compute = [&](size_t k) {
-    const Item& item = items_[k];
+    Item& item = items_[k];
     if (item.ssv == nullptr) return;
     const btCollisionObjectWrapper wa = wrapperOf(item.pair->m_pProxy0), wb = wrapperOf(item.pair->m_pProxy1);
-    item.ssv->computeContacts(&wa, &wb, dispatchInfo, nullptr);
+    item.write = item.ssv->computeContacts(&wa, &wb, dispatchInfo, nullptr);
   };
   if (parallel_ && items_.size() > 1) {
     parallel_->arena.execute([&] {
@@ -91,10 +91,11 @@ void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, 
   } else {
     for (size_t k = 0; k < items_.size(); ++k) compute(k);
   }
-  // (3) The writes, in the order of (1).
+  // (3) The writes, in the order of (1); the SSV pairs skipped as separated have none (their
+  // algorithms are not touched again, which in piles saves most of this serial loop's misses).
   for (const Item& item : items_) {
     if (item.ssv != nullptr) {
-      item.ssv->writeContacts();
+      if (item.write) item.ssv->writeContacts();
       continue;
     }
     const btCollisionObjectWrapper wa = wrapperOf(item.pair->m_pProxy0), wb = wrapperOf(item.pair->m_pProxy1);

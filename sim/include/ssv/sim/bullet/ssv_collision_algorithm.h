@@ -77,11 +77,16 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
                         const btCollisionObjectWrapper* body1Wrap,
                         const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut) override;
   /// First half of processCollision: the narrow phase of the candidate SSV pairs, the body-pair
-  /// cache and the contact reduction, into this algorithm's own buffers. Reads the two bodies and
-  /// this pair's own manifolds only and writes nothing another pair reads, so the algorithms of
+  /// cache and the contact reduction, into this algorithm's own buffers; when the chosen points
+  /// are the features the pair's manifolds already hold, slot for slot, it updates them in place
+  /// (writeInPlace). Reads the two bodies and this pair's own manifolds only and writes nothing
+  /// another pair reads, so the algorithms of
   /// different body pairs may run it concurrently (SSVCollisionDispatcher's parallel narrow
-  /// phase). `resultOut` is used in closest-points mode only (may be null otherwise).
-  void computeContacts(const btCollisionObjectWrapper* body0Wrap,
+  /// phase). `resultOut` is used in closest-points mode only (may be null otherwise). Returns
+  /// whether writeContacts has anything to do (false: the pair is unsupported, was skipped as
+  /// separated or written in place, and writeContacts would return at once; the dispatcher then
+  /// does not call it).
+  bool computeContacts(const btCollisionObjectWrapper* body0Wrap,
                        const btCollisionObjectWrapper* body1Wrap,
                        const btDispatcherInfo& dispatchInfo, btManifoldResult* resultOut);
   /// Second half: moves the points chosen by the last computeContacts into the persistent
@@ -130,6 +135,9 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
     bool closestPoints = false;
     void fill(btManifoldPoint& pt, const ManifoldPoint& mp, const btVector3& wA,
               const btVector3& wB, const btVector3& normalOnB, int partA, int partB) const;
+    /// `pt`, the same feature last step, updated in place to `mp` (what point() returns for it).
+    void refresh(btManifoldPoint& pt, const ManifoldPoint& mp, const Vec3& normalInA, int partA,
+                 int partB) const;
     /// The Bullet point of narrow-phase point `mp` (normal `normalInA`, A's frame) of SSV pair
     /// (partA, partB): `last`'s impulses and lifetime when it is the same feature last step
     /// (null: a new point, feature `occurrence` of mp.id).
@@ -177,6 +185,14 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   static void setManifoldPoint(btPersistentManifold* pm, int index, const btManifoldPoint& pt);
   /// Drops the points past the first `written` of the pair's manifolds (4 to a manifold).
   void trimManifolds(int written);
+  /// writeContacts' common case, done by computeContacts: in contact mode, the pair's manifolds
+  /// hold exactly the chosen points' count and each chosen point's feature is already in its
+  /// own slot (a resting contact). Then those points are updated in place — what
+  /// writeContacts would write (it finds each feature at its slot), without its copy of last
+  /// step's points and its feature search — and nothing is left for writeContacts. This pair's
+  /// manifolds only: no manifold is got or released, no contact starts or ends, so it may run
+  /// concurrently with other pairs. False (nothing written) otherwise.
+  bool writeInPlace(const std::vector<Pending>& chosen);
 
   /// The body pair's Bullet manifolds (≤ 4 points each; usually one, none when apart).
   std::vector<btPersistentManifold*> manifolds_;

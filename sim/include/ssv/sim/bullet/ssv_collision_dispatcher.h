@@ -85,6 +85,7 @@ class SSVCollisionDispatcher : public btCollisionDispatcher {
   struct Item {
     btBroadphasePair* pair;
     SSVCollisionAlgorithm* ssv;  ///< null: a pair of Bullet's own algorithms
+    bool write;                  ///< ssv: computeContacts left something for writeContacts
   };
   void dispatchInOrder(btOverlappingPairCache* pairCache, const btDispatcherInfo& dispatchInfo);
 
