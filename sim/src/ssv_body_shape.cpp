@@ -1,6 +1,7 @@
 #include "ssv/sim/bullet/ssv_body_shape.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 
@@ -199,6 +200,32 @@ void SSVBodyShape::overlappingPairsCulled(const SSVBodyShape& a, const SSVBodySh
       if (spheresClose(sa, centers[k], b.spheres_[static_cast<size_t>(nearB[k])].radius, margin))
         out->emplace_back(i, nearB[k]);
     }
+  }
+}
+
+std::uint64_t SSVBodyShape::candidateMask(const SSVBodyShape& a, const SSVBodyShape& b,
+                                          const Transform& bInA, double margin) {
+  SSV_ASSERT(a.size() * b.size() <= kMaskPairLimit);
+  thread_local std::vector<std::pair<int, int>> pairs;
+  pairs.clear();
+  overlappingPairsCulled(a, b, bInA, margin, &pairs);
+  std::uint64_t mask = 0;
+  for (const auto& [i, j] : pairs) mask |= std::uint64_t{1} << (i * b.size() + j);
+  return mask;
+}
+
+void SSVBodyShape::pairsInMask(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA,
+                               double margin, std::uint64_t mask,
+                               std::vector<std::pair<int, int>>* out) {
+  // Ascending bits are (i, j) in lexicographic order; each pair gets the brute force's test.
+  const int nb = b.size();
+  while (mask != 0) {
+    const int bit = std::countr_zero(mask);
+    mask &= mask - 1;
+    const int i = bit / nb, j = bit % nb;
+    const BoundingSphere& sb = b.spheres_[static_cast<size_t>(j)];
+    if (spheresClose(a.spheres_[static_cast<size_t>(i)], bInA.apply(sb.center), sb.radius, margin))
+      out->emplace_back(i, j);
   }
 }
 

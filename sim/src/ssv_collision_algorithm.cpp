@@ -62,6 +62,10 @@ double relativeDisplacementBound(const Transform& from, const Transform& to, dou
   return (to.p - from.p).norm() + (to.R - from.R).norm() * radius;
 }
 
+// How much wider than the margin a pair's candidate mask is made (m): B may move this far
+// relative to A (less the growth of the margin) before the mask is made again.
+constexpr double kCandidateSlack = 0.01;
+
 // Distance from point p to the solid box [-h, h] (0 inside).
 double pointBoxDistance(const Vec3& p, const Vec3& h) {
   const Vec3 d = (p.cwiseAbs() - h).cwiseMax(0.0);
@@ -277,7 +281,22 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
   if (shapeA != nullptr) {
     std::vector<std::pair<int, int>>& pairs = scratch().pairs;
     pairs.clear();
-    SSVBodyShape::overlappingPairs(*shapeA, shapeB, bInA, margin, &pairs);
+    if (shapeA->size() * shapeB.size() <= SSVBodyShape::kMaskPairLimit) {
+      // The mask is made with kCandidateSlack more than the margin and holds while B's motion
+      // relative to A since (plus a rounding slack) stays within what that leaves.
+      const bool holds = candidateMargin_ >= 0.0 &&
+                         relativeDisplacementBound(candidateBInA_, bInA, shapeB.boundingRadius()) +
+                                 margin + 1e-9 <=
+                             candidateMargin_;
+      if (!holds) {
+        candidateMargin_ = margin + kCandidateSlack;
+        candidateBInA_ = bInA;
+        candidateMask_ = SSVBodyShape::candidateMask(*shapeA, shapeB, bInA, candidateMargin_);
+      }
+      SSVBodyShape::pairsInMask(*shapeA, shapeB, bInA, margin, candidateMask_, &pairs);
+    } else {
+      SSVBodyShape::overlappingPairs(*shapeA, shapeB, bInA, margin, &pairs);
+    }
     pendingMinGap_ = pairs.empty() ? SSVBodyShape::minSphereGap(*shapeA, shapeB, bInA) : -INFINITY;
     for (const auto& [i, j] : pairs) all.push_back({i, j, collidePair(i, j)});
     return;

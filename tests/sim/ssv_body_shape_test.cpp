@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 
 #include "sim_test_util.h"
 #include "ssv/sim/bullet/convert.h"
@@ -117,6 +120,36 @@ TEST(SSVBodyShape, CulledPairsAndGapEqualBruteForce) {
   EXPECT_GT(nonEmpty, 40);  // both outcomes occur
   EXPECT_GT(culled, 40);
   EXPECT_LT(nonEmpty, 200);
+}
+
+// A candidate mask made with a wider margin at one pose gives the all-against-all pairs at any
+// pose that B has left by less than the difference (the narrow phase's Verlet list), and the
+// mask's pairs are tested again (it holds pairs that are no longer close).
+TEST(SSVBodyShape, PairsInAWiderMaskEqualBruteForceNearby) {
+  test::SplitMix64 rng(13);
+  int nonEmpty = 0, filtered = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int na = 1 + trial % 8, nb = 1 + (trial * 3) % 8;
+    const SSVBodyShape a(randomBody(rng, na)), b(randomBody(rng, nb));
+    const Transform then{rng.rotation(), rng.vec(-3, 3)};
+    const std::uint64_t mask = SSVBodyShape::candidateMask(a, b, then, 0.2);
+    // Every sphere centre of B moves by at most 0.1 m + 0.005 rad × its distance from A's
+    // origin, less than the 0.18 m between the mask's margin and the query's.
+    double farthest = 0.0;
+    for (int j = 0; j < nb; ++j)
+      farthest = std::max(farthest, then.apply(b.sphere(j).center).norm());
+    ASSERT_LT(0.1 + 0.005 * farthest, 0.18);
+    const Transform move{Eigen::AngleAxisd(0.005, rng.unit()).toRotationMatrix(), 0.1 * rng.unit()};
+    const Transform now = move * then;
+    std::vector<std::pair<int, int>> masked, brute;
+    SSVBodyShape::pairsInMask(a, b, now, 0.02, mask, &masked);
+    SSVBodyShape::overlappingPairsBruteForce(a, b, now, 0.02, &brute);
+    EXPECT_EQ(masked, brute) << "trial " << trial;
+    nonEmpty += !brute.empty();
+    filtered += static_cast<size_t>(std::popcount(mask)) > brute.size();
+  }
+  EXPECT_GT(nonEmpty, 40);
+  EXPECT_GT(filtered, 10);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 
 #include <BulletCollision/CollisionShapes/btConcaveShape.h>
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -75,6 +76,18 @@ class SSVBodyShape : public btConcaveShape {
   /// (i, j). Uses the trees when a.size()*b.size() > kFlatPairLimit; same result either way.
   static void overlappingPairs(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA,
                                double margin, std::vector<std::pair<int, int>>* out);
+  /// Most SSV pairs (a.size() * b.size()) a candidate mask holds.
+  static constexpr int kMaskPairLimit = 64;
+  /// The SSV pairs of overlappingPairs(a, b, bInA, margin) as a mask: bit i·b.size() + j for
+  /// pair (i, j); a.size() * b.size() ≤ kMaskPairLimit.
+  static std::uint64_t candidateMask(const SSVBodyShape& a, const SSVBodyShape& b,
+                                     const Transform& bInA, double margin);
+  /// Appends to `out` the pairs of `mask` whose bounding spheres are closer than `margin` at
+  /// `bInA`, in (i, j) order: overlappingPairs(a, b, bInA, margin) whenever `mask` holds every
+  /// such pair (a mask made with a larger margin at a pose that B has since left by less than
+  /// the difference).
+  static void pairsInMask(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA,
+                          double margin, std::uint64_t mask, std::vector<std::pair<int, int>>* out);
   /// Smallest gap (m) between a bounding sphere of `a` and one of `b` (centre distance minus
   /// both radii; negative when some overlap), `bInA` mapping b's body frame into a's.
   static double minSphereGap(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA);

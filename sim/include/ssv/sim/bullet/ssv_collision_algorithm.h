@@ -209,6 +209,14 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// depth or velocity (those must be re-judged every step).
   bool pendingReusable_ = false;
   bool reused_ = false;             ///< the last call reused pending_'s choice
+  /// The candidate SSV pairs within candidateMargin_ of each other at candidateBInA_ (B's pose
+  /// in A's frame then; SSVBodyShape::candidateMask, SSV–SSV pairs of ≤ 64 SSV pairs): while B
+  /// has moved relative to A by less than candidateMargin_ minus this call's margin, every SSV
+  /// pair within the margin is among them and the full narrow phase tests those alone (the same
+  /// pairs as the search over all of them; a Verlet list).
+  std::uint64_t candidateMask_ = 0;
+  double candidateMargin_ = -1.0;  ///< < 0: no mask yet
+  Transform candidateBInA_;
   std::vector<Pending> refreshed_;  ///< scratch: the kept SSV pairs' manifolds now
   SSVContactOptions options_;
   Emit emit_;               ///< the current call's bodies (computeContacts → writeContacts)
