@@ -64,7 +64,7 @@ double relativeDisplacementBound(const Transform& from, const Transform& to, dou
 
 // How much wider than the margin a pair's candidate mask is made (m): B may move this far
 // relative to A (less the growth of the margin) before the mask is made again.
-constexpr double kCandidateSlack = 0.01;
+constexpr double kCandidateSlack = 0.03;
 
 // Distance from point p to the solid box [-h, h] (0 inside).
 double pointBoxDistance(const Vec3& p, const Vec3& h) {
