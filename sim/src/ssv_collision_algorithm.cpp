@@ -62,6 +62,10 @@ double relativeDisplacementBound(const Transform& from, const Transform& to, dou
   return (to.p - from.p).norm() + (to.R - from.R).norm() * radius;
 }
 
+// How much wider than the margin a pair's candidate mask is made (m): B may move this far
+// relative to A (less the growth of the margin) before the mask is made again.
+constexpr double kCandidateSlack = 0.03;
+
 // Distance from point p to the solid box [-h, h] (0 inside).
 double pointBoxDistance(const Vec3& p, const Vec3& h) {
   const Vec3 d = (p.cwiseAbs() - h).cwiseMax(0.0);
@@ -111,6 +115,12 @@ void SSVCollisionAlgorithm::Emit::fill(btManifoldPoint& pt, const ManifoldPoint&
   pt.m_partId0 = partA;
   pt.m_partId1 = partB;
   pt.m_contactPointFlags = 0;
+}
+
+void SSVCollisionAlgorithm::Emit::refresh(btManifoldPoint& pt, const ManifoldPoint& mp,
+                                          const Vec3& normalInA, int partA, int partB) const {
+  fill(pt, mp, toBt(worldA.apply(mp.pointA)), toBt(worldA.apply(mp.pointB)),
+       toBt(-(worldA.R * normalInA)), partA, partB);
 }
 
 btManifoldPoint SSVCollisionAlgorithm::Emit::point(const ManifoldPoint& mp, const Vec3& normalInA,
@@ -271,7 +281,22 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
   if (shapeA != nullptr) {
     std::vector<std::pair<int, int>>& pairs = scratch().pairs;
     pairs.clear();
-    SSVBodyShape::overlappingPairs(*shapeA, shapeB, bInA, margin, &pairs);
+    if (shapeA->size() * shapeB.size() <= SSVBodyShape::kMaskPairLimit) {
+      // The mask is made with kCandidateSlack more than the margin and holds while B's motion
+      // relative to A since (plus a rounding slack) stays within what that leaves.
+      const bool holds = candidateMargin_ >= 0.0 &&
+                         relativeDisplacementBound(candidateBInA_, bInA, shapeB.boundingRadius()) +
+                                 margin + 1e-9 <=
+                             candidateMargin_;
+      if (!holds) {
+        candidateMargin_ = margin + kCandidateSlack;
+        candidateBInA_ = bInA;
+        candidateMask_ = SSVBodyShape::candidateMask(*shapeA, shapeB, bInA, candidateMargin_);
+      }
+      SSVBodyShape::pairsInMask(*shapeA, shapeB, bInA, margin, candidateMask_, &pairs);
+    } else {
+      SSVBodyShape::overlappingPairs(*shapeA, shapeB, bInA, margin, &pairs);
+    }
     pendingMinGap_ = pairs.empty() ? SSVBodyShape::minSphereGap(*shapeA, shapeB, bInA) : -INFINITY;
     for (const auto& [i, j] : pairs) all.push_back({i, j, collidePair(i, j)});
     return;
@@ -289,7 +314,7 @@ void SSVCollisionAlgorithm::collideCandidates(const SSVBodyShape* shapeA,
   pendingMinGap_ = all.empty() ? minGap : -INFINITY;
 }
 
-void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
+bool SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body0Wrap,
                                             const btCollisionObjectWrapper* body1Wrap,
                                             const btDispatcherInfo& dispatchInfo,
                                             btManifoldResult* resultOut) {
@@ -305,7 +330,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   if (typeA != kSSVBodyShapeType && typeA != STATIC_PLANE_PROXYTYPE &&
       typeA != BOX_SHAPE_PROXYTYPE) {
     warnUnsupportedOnce(typeA);
-    return;
+    return false;
   }
   const auto* shapeB = static_cast<const SSVBodyShape*>(wB->getCollisionShape());
   const double dt = static_cast<double>(dispatchInfo.m_timeStep);
@@ -326,7 +351,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
     SSV_ASSERT(manifolds_.empty());
     reused_ = true;
     refreshed_.clear();
-    return;
+    return false;
   }
   startEmit(wA, wB, worldA, bInA, resultOut);
   toWrite_ = true;
@@ -359,7 +384,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
                                             shapeB->boundingRadius()) <=
                 options_.cacheTolerance &&
             refreshKeptPoints(collidePair);
-  if (reused_) return;
+  if (reused_) return !writeInPlace(refreshed_);
 
   // Narrow phase for every candidate SSV pair (A's part, B's part), then the reduction, then
   // the writes into the persistent manifolds.
@@ -370,6 +395,7 @@ void SSVCollisionAlgorithm::computeContacts(const btCollisionObjectWrapper* body
   pending_.clear();
   for (const Pending& q : candidateScratch())
     if (q.keepMask != 0) pending_.push_back(q);
+  return !writeInPlace(pending_);
 }
 
 std::vector<SSVCollisionAlgorithm::Pending>& SSVCollisionAlgorithm::candidateScratch() {
@@ -415,6 +441,46 @@ void SSVCollisionAlgorithm::writeContacts() {
     }
   }
   trimManifolds(slot);
+}
+
+bool SSVCollisionAlgorithm::writeInPlace(const std::vector<Pending>& chosen) {
+  if (closestPoints_) return false;
+  int kept = 0;
+  for (const Pending& q : chosen) kept += std::popcount(q.keepMask);
+  if (kept == 0 || manifolds_.size() !=
+                       static_cast<size_t>((kept + kPointsPerManifold - 1) / kPointsPerManifold))
+    return false;
+  int existing = 0;
+  for (const btPersistentManifold* pm : manifolds_) existing += pm->getNumContacts();
+  if (existing != kept) return false;
+  // Every slot must hold its chosen point's feature (features are unique within a body pair,
+  // so that is the point the general path's search would find).
+  int slot = 0;
+  for (const Pending& q : chosen) {
+    if (q.keepMask == 0) continue;
+    const std::array<int, kMaxManifoldPoints> occurrence = featureOccurrence(q.manifold);
+    for (int k = 0; k < q.manifold.pointCount; ++k) {
+      if (((q.keepMask >> k) & 1u) == 0) continue;
+      const btPersistentManifold* pm = manifolds_[static_cast<size_t>(slot / kPointsPerManifold)];
+      if (!isSSVPairFeature(pm->getContactPoint(slot % kPointsPerManifold), q.partA, q.partB,
+                            q.manifold, occurrence, k))
+        return false;
+      ++slot;
+    }
+  }
+  for (btPersistentManifold* pm : manifolds_) pm->setContactBreakingThreshold(threshold_);
+  slot = 0;
+  for (const Pending& q : chosen) {
+    for (int k = 0; k < q.manifold.pointCount; ++k) {
+      if (((q.keepMask >> k) & 1u) == 0) continue;
+      btPersistentManifold* pm = manifolds_[static_cast<size_t>(slot / kPointsPerManifold)];
+      emit_.refresh(pm->getContactPoint(slot % kPointsPerManifold),
+                    q.manifold.points[static_cast<size_t>(k)], q.manifold.normal, q.partA, q.partB);
+      ++slot;
+    }
+  }
+  toWrite_ = false;
+  return true;
 }
 
 void SSVCollisionAlgorithm::selectKeptPoints(const Emit& emit, double dt, double struck) {

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 
 #include "sim_test_util.h"
 #include "ssv/sim/bullet/convert.h"
@@ -83,6 +86,70 @@ TEST(SSVBodyShape, TreePairsEqualBruteForce) {
     EXPECT_LT(brute.size(), static_cast<size_t>(na * nb));  // the test can reject pairs
   }
   EXPECT_GT(nonEmpty, 40);
+}
+
+// The flat path (a.size()*b.size() <= kFlatPairLimit) culls each body's spheres against the
+// other's enclosing sphere first: same pairs, same order as all-against-all; and minSphereGap,
+// which skips spheres by the same bound, gives the all-against-all minimum bit for bit.
+TEST(SSVBodyShape, CulledPairsAndGapEqualBruteForce) {
+  test::SplitMix64 rng(11);
+  int nonEmpty = 0, culled = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int na = 1 + trial % 9, nb = 1 + (trial * 5) % 11;
+    const SSVBodyShape a(randomBody(rng, na)), b(randomBody(rng, nb));
+    ASSERT_LE(na * nb, SSVBodyShape::kFlatPairLimit);
+    for (int i = 0; i < na; ++i) {
+      const BoundingSphere& s = a.sphere(i);
+      EXPECT_LE((s.center - a.enclosingSphere().center).norm() + s.radius,
+                a.enclosingSphere().radius + 1e-12);
+    }
+    const Transform bInA{rng.rotation(), rng.vec(-3, 3)};
+    std::vector<std::pair<int, int>> flat, brute;
+    SSVBodyShape::overlappingPairs(a, b, bInA, 0.02, &flat);
+    SSVBodyShape::overlappingPairsBruteForce(a, b, bInA, 0.02, &brute);
+    EXPECT_EQ(flat, brute) << "trial " << trial;
+    nonEmpty += !brute.empty();
+    culled += brute.size() < static_cast<size_t>(na * nb);
+    double gap = INFINITY;
+    for (int i = 0; i < na; ++i)
+      for (int j = 0; j < nb; ++j)
+        gap = std::min(gap, (bInA.apply(b.sphere(j).center) - a.sphere(i).center).norm() -
+                                a.sphere(i).radius - b.sphere(j).radius);
+    EXPECT_EQ(SSVBodyShape::minSphereGap(a, b, bInA), gap) << "trial " << trial;
+  }
+  EXPECT_GT(nonEmpty, 40);  // both outcomes occur
+  EXPECT_GT(culled, 40);
+  EXPECT_LT(nonEmpty, 200);
+}
+
+// A candidate mask made with a wider margin at one pose gives the all-against-all pairs at any
+// pose that B has left by less than the difference (the narrow phase's Verlet list), and the
+// mask's pairs are tested again (it holds pairs that are no longer close).
+TEST(SSVBodyShape, PairsInAWiderMaskEqualBruteForceNearby) {
+  test::SplitMix64 rng(13);
+  int nonEmpty = 0, filtered = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int na = 1 + trial % 8, nb = 1 + (trial * 3) % 8;
+    const SSVBodyShape a(randomBody(rng, na)), b(randomBody(rng, nb));
+    const Transform then{rng.rotation(), rng.vec(-3, 3)};
+    const std::uint64_t mask = SSVBodyShape::candidateMask(a, b, then, 0.2);
+    // Every sphere centre of B moves by at most 0.1 m + 0.005 rad × its distance from A's
+    // origin, less than the 0.18 m between the mask's margin and the query's.
+    double farthest = 0.0;
+    for (int j = 0; j < nb; ++j)
+      farthest = std::max(farthest, then.apply(b.sphere(j).center).norm());
+    ASSERT_LT(0.1 + 0.005 * farthest, 0.18);
+    const Transform move{Eigen::AngleAxisd(0.005, rng.unit()).toRotationMatrix(), 0.1 * rng.unit()};
+    const Transform now = move * then;
+    std::vector<std::pair<int, int>> masked, brute;
+    SSVBodyShape::pairsInMask(a, b, now, 0.02, mask, &masked);
+    SSVBodyShape::overlappingPairsBruteForce(a, b, now, 0.02, &brute);
+    EXPECT_EQ(masked, brute) << "trial " << trial;
+    nonEmpty += !brute.empty();
+    filtered += static_cast<size_t>(std::popcount(mask)) > brute.size();
+  }
+  EXPECT_GT(nonEmpty, 40);
+  EXPECT_GT(filtered, 10);
 }
 
 }  // namespace

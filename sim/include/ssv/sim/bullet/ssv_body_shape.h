@@ -21,6 +21,7 @@
 
 #include <BulletCollision/CollisionShapes/btConcaveShape.h>
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -75,9 +76,24 @@ class SSVBodyShape : public btConcaveShape {
   /// (i, j). Uses the trees when a.size()*b.size() > kFlatPairLimit; same result either way.
   static void overlappingPairs(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA,
                                double margin, std::vector<std::pair<int, int>>* out);
+  /// Most SSV pairs (a.size() * b.size()) a candidate mask holds.
+  static constexpr int kMaskPairLimit = 64;
+  /// The SSV pairs of overlappingPairs(a, b, bInA, margin) as a mask: bit i·b.size() + j for
+  /// pair (i, j); a.size() * b.size() ≤ kMaskPairLimit.
+  static std::uint64_t candidateMask(const SSVBodyShape& a, const SSVBodyShape& b,
+                                     const Transform& bInA, double margin);
+  /// Appends to `out` the pairs of `mask` whose bounding spheres are closer than `margin` at
+  /// `bInA`, in (i, j) order: overlappingPairs(a, b, bInA, margin) whenever `mask` holds every
+  /// such pair (a mask made with a larger margin at a pose that B has since left by less than
+  /// the difference).
+  static void pairsInMask(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA,
+                          double margin, std::uint64_t mask, std::vector<std::pair<int, int>>* out);
   /// Smallest gap (m) between a bounding sphere of `a` and one of `b` (centre distance minus
   /// both radii; negative when some overlap), `bInA` mapping b's body frame into a's.
   static double minSphereGap(const SSVBodyShape& a, const SSVBodyShape& b, const Transform& bInA);
+  /// A sphere (body frame) holding every SSV bounding sphere (the tree's root, or the one SSV's
+  /// sphere): overlappingPairs and minSphereGap cull each body's SSVs against the other's.
+  const BoundingSphere& enclosingSphere() const { return enclosing_; }
   /// Reference version of overlappingPairs (always all-against-all); for tests.
   static void overlappingPairsBruteForce(const SSVBodyShape& a, const SSVBodyShape& b,
                                          const Transform& bInA, double margin,
@@ -103,13 +119,21 @@ class SSVBodyShape : public btConcaveShape {
     int right = -1;
     int ssv = -1;  ///< SSV index of a leaf
   };
+  /// Rounding slack (m) of the enclosing-sphere culls: they keep anything within it of passing.
+  static constexpr double kSSVCullSlack = 1e-9;
   int buildTree(std::vector<int>& items, int begin, int end);
+  /// overlappingPairs without the trees: the spheres of each body near the other's enclosing
+  /// sphere, all against all (the brute force's result).
+  static void overlappingPairsCulled(const SSVBodyShape& a, const SSVBodyShape& b,
+                                     const Transform& bInA, double margin,
+                                     std::vector<std::pair<int, int>>* out);
   static void traverse(const SSVBodyShape& a, int na, const SSVBodyShape& b, int nb,
                        const Transform& bInA, double margin, std::vector<std::pair<int, int>>* out);
 
   std::vector<SSV> ssvs_;
   std::vector<BoundingSphere> spheres_;
   std::vector<Node> tree_;  ///< root = tree_.back(); empty for a single SSV
+  BoundingSphere enclosing_;  ///< holds every sphere of spheres_ (enclosingSphere)
   struct CorePoint {
     Vec3 point;     ///< a corner of an SSV's core (body frame)
     double radius;  ///< that SSV's radius
