@@ -256,43 +256,39 @@ double edgePairs(const RectCores& r, double best, double* sA, double* tA, double
   const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
   const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
   // The cross product of the directions and the denominator depend only on (i & 1, j & 1)
-  // (the cross product up to sign). Solved in the triple-product form of the Lagrange identity
-  // (accurate for near-parallel pairs, as closestSegmentSegment), with dA[i] = σA·e_p,
-  // dB[j] = σB·f_q (σ = ±1), w = e_p × f_q, r = cA[i] − cB[j]:
-  //   s·den = σA·r·(w × f_q),  t·den = σB·r·(w × e_p),  den = |w|²,
-  // and, the pair's critical point being that of the two lines, its squared distance is the
-  // lines' one, (r·w)²/den. The vectors w × f_q and w × e_p are shared by the four pairs of a
-  // direction pair, so each pair costs three dot products.
-  Vec3 nrm[2][2], G[2][2], H[2][2];
+  // (the cross product up to sign). Solved in the Lagrange-identity form of
+  // closestSegmentSegment (accurate for near-parallel pairs):
+  //   s·den = (dA×dB)·(dB×r),  t·den = (dA×dB)·(dA×r),  den = |dA×dB|²,  r = cA − cB.
+  Vec3 nrm[2][2];
   double den[2][2], iden[2][2];
   bool ok[2][2];
   for (int p = 0; p < 2; ++p) {
     for (int q = 0; q < 2; ++q) {
       const double a = p ? l1A : l0A, e = q ? l1B : l0B;
       nrm[p][q] = dA[p].cross(dB[q]);
-      G[p][q] = nrm[p][q].cross(dB[q]);
-      H[p][q] = nrm[p][q].cross(dA[p]);
       den[p][q] = nrm[p][q].squaredNorm();
       ok[p][q] = den[p][q] > kParallelSin2 * a * e;  // not parallel, not degenerate
       iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
     }
   }
   int be = -1;
-  double bu = 0.0;
+  double bu = 0.0, bv = 0.0;
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
-      const int p = i & 1, q = j & 1;
-      const double denom = den[p][q];
+      const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
+      const Vec3& w = nrm[i & 1][j & 1];
+      const double denom = den[i & 1][j & 1];
       const Vec3 r = cA[i] - cB[j];
-      const double sn = (i < 2 ? 1.0 : -1.0) * r.dot(G[p][q]);  // s · denom
-      const double tn = (j < 2 ? 1.0 : -1.0) * r.dot(H[p][q]);  // t · denom
-      const double z = r.dot(nrm[p][q]);
-      const bool inside = ok[p][q] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
-      const double d = z * z * iden[p][q];
+      const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
+      const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
+      const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
+      const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
+      const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
       const bool better = inside & (d < best);
       best = better ? d : best;
       be = better ? 4 * i + j : be;
-      bu = better ? sn * iden[p][q] : bu;
+      bu = better ? u : bu;
+      bv = better ? v : bv;
     }
   }
   if (be >= 0) {
@@ -302,7 +298,7 @@ double edgePairs(const RectCores& r, double best, double* sA, double* tA, double
     const int i = be >> 2, j = be & 3;
     const double e = (j & 1) ? l1B : l0B;
     const Vec3 pa = cA[i] + bu * dA[i];
-    const double bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
+    bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
     best = (pa - (cB[j] + bv * dB[j])).squaredNorm();
     edgeParams(i, bu, sA, tA);
     edgeParams(j, bv, sB, tB);
