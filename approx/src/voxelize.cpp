@@ -330,16 +330,6 @@ std::vector<int> windingNumbers(const MeshSolid& solid, const GridSpec& grid,
   return w;
 }
 
-VoxelGrid voxelizeSoupInterior(const TriangleMesh& mesh, const GridSpec& grid,
-                               const FastWindingNumber& winding) {
-  if (grid.cellCount() == 0) {
-    VoxelGrid out;
-    out.grid = grid;
-    return out;
-  }
-  return voxelizeBySoupWinding(mesh, grid, winding);
-}
-
 std::vector<int> soupWindingNumbers(const FastWindingNumber& winding,
                                     const std::vector<Vec3>& points) {
   std::vector<int> w(points.size(), 0);

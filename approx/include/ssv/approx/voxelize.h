@@ -96,12 +96,6 @@ VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid);
 std::vector<int> windingNumbers(const MeshSolid& solid, const GridSpec& grid,
                                 const std::vector<Vec3>& points);
 
-/// voxelizeInterior's rule for a mesh that is not closed and consistent, with its generalized
-/// winding number `winding` (a FastWindingNumber of `mesh`) given, for callers that classify
-/// the same soup more than once (computeDistanceField): the same cells as voxelizeInterior.
-VoxelGrid voxelizeSoupInterior(const TriangleMesh& mesh, const GridSpec& grid,
-                               const FastWindingNumber& winding);
-
 /// Winding numbers of `mesh` at `points` by the rule of voxelizeInterior (the +x ray from
 /// −∞ to the point, the point's (y,z) snapped to the lattice of `grid`, containment exact with
 /// the same symbolic perturbation; each crossing before the point adds −sign(n_x)): +1 inside
