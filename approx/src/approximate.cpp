@@ -12,6 +12,9 @@
 #include <optional>
 #include <string>
 
+#include <tbb/task_group.h>
+
+#include "parallel_invoke.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/sheets.h"
 #include "ssv/approx/triangle_bvh.h"
@@ -68,11 +71,31 @@ class StageLog {
 
 /// A TriangleBvh of one mesh, built on first use and shared by the stages that measure
 /// distances to that mesh (the refinement, its union score, the error); the tree, and so every
-/// answer, is the same as each stage's own would be.
+/// answer, is the same as each stage's own would be. prefetch() builds it in a TBB task while
+/// the caller goes on, so a worker that the early stages' serial steps leave idle builds it.
 class SharedMeshBvh {
  public:
   SharedMeshBvh(const TriangleMesh& mesh, int threads) : mesh_(mesh), threads_(threads) {}
+  SharedMeshBvh(const SharedMeshBvh&) = delete;
+  SharedMeshBvh& operator=(const SharedMeshBvh&) = delete;
+  ~SharedMeshBvh() {
+    if (!pending_) return;
+    try {
+      pending_->wait();
+    } catch (...) {  // a build nobody asked for: its failure has no one to go to
+    }
+  }
+  /// Starts the build in the background; nothing with one worker (get() builds it then).
+  void prefetch() {
+    if (bvh_ || pending_ || !detail::mayRunBeside(threads_)) return;
+    pending_.emplace();
+    pending_->run([this] { bvh_ = std::make_shared<const TriangleBvh>(mesh_, threads_); });
+  }
   const std::shared_ptr<const TriangleBvh>& get() {
+    if (pending_) {
+      pending_->wait();  // rethrows what the build threw
+      pending_.reset();
+    }
     if (!bvh_) bvh_ = std::make_shared<const TriangleBvh>(mesh_, threads_);
     return bvh_;
   }
@@ -81,6 +104,7 @@ class SharedMeshBvh {
   const TriangleMesh& mesh_;
   int threads_;
   std::shared_ptr<const TriangleBvh> bvh_;
+  std::optional<tbb::task_group> pending_;
 };
 
 /// The regions of the first stage: one label per triangle in 0..count−1, and the medial points
@@ -316,6 +340,12 @@ void encloseStage(const TriangleMesh& mesh, const ApproximateOptions& options,
   syncFitsToSSVs(res);
 }
 
+/// Whether stages 1–4 measure distances to the mesh (the refinement, the automatic stage).
+bool pipelineNeedsBvh(const ApproximateOptions& options) {
+  return options.refine.enabled || options.method == RegionMethod::kAuto ||
+         options.method == RegionMethod::kSlabs;
+}
+
 /// Stages 1–4 on `mesh` (regions, fits, the automatic stage, the refinement): everything but
 /// the sheets, the enclosure and the error.
 Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
@@ -437,6 +467,7 @@ Result<ApproximateResult> approximateWithSheets(const TriangleMesh& mesh,
         int(solidTris.size()));
     const TriangleMesh solidMesh = subMeshOfTriangles(mesh, solidTris);
     SharedMeshBvh solidBvh(solidMesh, options.medial.threads);
+    if (pipelineNeedsBvh(options)) solidBvh.prefetch();
     const MeshSolid solidOfMesh(solidMesh);
     Result<ApproximateResult> solid =
         approximateRegions(solidMesh, options, log, solidBvh, solidOfMesh);
@@ -489,6 +520,8 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   const bool anySheet = std::find(sheet.begin(), sheet.end(), char(1)) != sheet.end();
   if (anySheet) solid.reset();
   SharedMeshBvh bvh(mesh, options.medial.threads);
+  const bool errorNeedsBvh = options.error.computeHausdorff || options.error.computeUnion;
+  if (errorNeedsBvh || (!anySheet && pipelineNeedsBvh(options))) bvh.prefetch();
   Result<ApproximateResult> res = anySheet ? approximateWithSheets(mesh, options, sheet, log)
                                            : approximateRegions(mesh, options, log, bvh, *solid);
   if (!res) return res;
@@ -502,7 +535,6 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   }
   log("error (%d samples per SSV)", options.error.samplesPerSSV);
   if (!keepGoing("error", 0.85)) return Result<ApproximateResult>::failure(kCancelled);
-  const bool errorNeedsBvh = options.error.computeHausdorff || options.error.computeUnion;
   res->error = computeError(mesh, res->ssvs, res->triangleRegion, options.error,
                             errorNeedsBvh ? bvh.get().get() : nullptr);
   log("done");

@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "half_edges.h"
+#include "large_buffer.h"
+#include "parallel_invoke.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/geometry/assert.h"
@@ -462,15 +464,24 @@ bool scanConvertClosestPoints(const TriangleMesh& mesh, const GridSpec& g,
   const int T = mesh.numTriangles();
   if (T == 0 || interiorCount == 0) return false;
   std::vector<Vec3> normal;
-  const std::vector<HalfEdge> he = sortedHalfEdges(mesh);
-  if (!checkPreconditions(mesh, he, &normal)) return false;
-  const std::vector<std::uint16_t> bound = depthBounds(g, interiorIndex, interiorCount, threads);
+  std::vector<HalfEdge> he;
+  bool proper = false;
+  std::vector<std::uint16_t> bound;
+  // The edge pairing (serial) beside the depth bounds (parallel): independent steps.
+  parallelInvoke(
+      threads,
+      [&] {
+        he = sortedHalfEdges(mesh);
+        proper = checkPreconditions(mesh, he, &normal);
+      },
+      [&] { bound = depthBounds(g, interiorIndex, interiorCount, threads); });
+  if (!proper) return false;
   const PolyhedronBuilder builder(mesh, g, interiorIndex, bound, normal, he);
   // Every feature once: its depth and z-range (the polyhedra themselves are rebuilt where
   // they are scanned: storing them costs more in memory traffic than building them twice).
   const int items = builder.items();
   using Scratch = PolyhedronBuilder::Scratch;
-  std::vector<double> depth(2 * static_cast<std::size_t>(items), -1.0);
+  std::vector<double> depth = largeVector<double>(2 * static_cast<std::size_t>(items), -1.0);
   std::vector<float> zlo(static_cast<std::size_t>(items)), zhi(static_cast<std::size_t>(items));
   std::vector<char> state(static_cast<std::size_t>(items), 0);
   parallelRanges(items, 4096, threads, [&](int, int begin, int end) {

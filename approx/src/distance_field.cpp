@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "closest_point_transform.h"
+#include "large_buffer.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/triangle_bvh.h"
 #include "ssv/approx/voxelize.h"
@@ -20,8 +21,9 @@ namespace {
 void interiorCells(const MeshSolid& solid, DistanceField& f) {
   const GridSpec& g = f.grid;
   const VoxelGrid vox = voxelizeInterior(solid, g);
-  f.interiorIndex.assign(std::size_t(g.cellCount()), -1);
+  f.interiorIndex = detail::largeVector<std::int32_t>(std::size_t(g.cellCount()), -1);
   f.cell.reserve(std::size_t(vox.insideCount));
+  detail::adviseHugePages(f.cell.data(), std::size_t(vox.insideCount) * sizeof(std::int64_t));
   for (std::int64_t c = 0; c < g.cellCount(); ++c) {
     if (vox.inside[std::size_t(c)]) {
       f.interiorIndex[std::size_t(c)] = std::int32_t(f.cell.size());
@@ -29,9 +31,9 @@ void interiorCells(const MeshSolid& solid, DistanceField& f) {
     }
   }
   const std::size_t n = f.cell.size();
-  f.distance.assign(n, 0.0);
-  f.closestPoint.assign(n, Vec3::Zero());
-  f.closestTriangle.assign(n, -1);
+  f.distance = detail::largeVector<double>(n, 0.0);
+  f.closestPoint = detail::largeVector<Vec3>(n, Vec3::Zero());
+  f.closestTriangle = detail::largeVector<int>(n, -1);
 }
 
 /// The faces of the closest-point search and their mesh triangle indices.

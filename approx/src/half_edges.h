@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "large_buffer.h"
 #include "ssv/geometry/triangle_mesh.h"
 
 namespace ssv::approx::detail {
@@ -27,7 +28,7 @@ inline std::vector<HalfEdge> sortedHalfEdges(const TriangleMesh& mesh) {
     for (int k = 0; k < 3; ++k)
       ++start[std::size_t(std::min(tr[std::size_t(k)], tr[std::size_t((k + 1) % 3)])) + 1];
   for (int v = 0; v < V; ++v) start[std::size_t(v) + 1] += start[std::size_t(v)];
-  std::vector<HalfEdge> he(static_cast<std::size_t>(3 * T));
+  std::vector<HalfEdge> he = largeVector<HalfEdge>(static_cast<std::size_t>(3 * T));
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (int t = 0; t < T; ++t)
     for (int k = 0; k < 3; ++k) {

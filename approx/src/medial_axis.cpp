@@ -1,4 +1,5 @@
 #include "ssv/approx/medial_axis.h"
+#include "large_buffer.h"
 #include "ssv/approx/parallel.h"
 
 #include <algorithm>
@@ -20,13 +21,13 @@ inline double cosAngle(const Vec3& u, const Vec3& v) {
 std::vector<double> separationAngles(const DistanceField& field, int threads) {
   const GridSpec& g = field.grid;
   const int n = field.interiorCount();
-  std::vector<double> out(std::size_t(n), 0.0);
+  std::vector<double> out = detail::largeVector<double>(std::size_t(n), 0.0);
   const int rows = g.ny * g.nz;
   // Per interior cell its vector to the closest point and that vector's squared norm, computed
   // once (the same expressions on the same values as per neighbour before, so the same bits):
   // every cell is the neighbour of up to 26 others.
-  std::vector<Vec3> toClosest(static_cast<std::size_t>(n));
-  std::vector<double> toClosestSq(static_cast<std::size_t>(n));
+  std::vector<Vec3> toClosest = detail::largeVector<Vec3>(std::size_t(n), Vec3::Zero());
+  std::vector<double> toClosestSq = detail::largeVector<double>(std::size_t(n), 0.0);
   parallelRows(rows, threads, [&](int row) {
     const int j = row % g.ny, k = row / g.ny;
     for (int i = 0; i < g.nx; ++i) {
@@ -91,19 +92,22 @@ MedialAxis computeMedialAxis(const DistanceField& field, const MedialAxisOptions
     }
   }
   ma.neighbors.assign(ma.points.size(), {});
-  for (std::size_t m = 0; m < ma.points.size(); ++m) {
-    int i, j, k;
-    field.grid.coords(ma.cell[m], &i, &j, &k);
-    for (int dk = -1; dk <= 1; ++dk)
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) {
-          if (di == 0 && dj == 0 && dk == 0) continue;
-          const int c = field.at(i + di, j + dj, k + dk);
-          if (c < 0 || medialOf[std::size_t(c)] < 0) continue;
-          ma.neighbors[m].push_back(medialOf[std::size_t(c)]);
-        }
-    std::sort(ma.neighbors[m].begin(), ma.neighbors[m].end());
-  }
+  parallelRanges(int(ma.points.size()), 2048, options.threads, [&](int, int begin, int end) {
+    for (int m = begin; m < end; ++m) {
+      int i, j, k;
+      field.grid.coords(ma.cell[std::size_t(m)], &i, &j, &k);
+      std::vector<int>& nb = ma.neighbors[std::size_t(m)];
+      for (int dk = -1; dk <= 1; ++dk)
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            if (di == 0 && dj == 0 && dk == 0) continue;
+            const int c = field.at(i + di, j + dj, k + dk);
+            if (c < 0 || medialOf[std::size_t(c)] < 0) continue;
+            nb.push_back(medialOf[std::size_t(c)]);
+          }
+      std::sort(nb.begin(), nb.end());
+    }
+  });
   return ma;
 }
 

@@ -15,6 +15,7 @@
 #include <set>
 #include <tuple>
 
+#include "parallel_invoke.h"
 #include "region_adjacency.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/approx/parallel.h"
@@ -116,13 +117,17 @@ std::optional<std::vector<int>> surfaceRegions(const TriangleMesh& mesh, const D
   const bool talk = options.progress;
   const MedialAxis& ma = res.medialAxis;
   std::vector<int> labels;
-  const RegionGrowingResult grown = growRegions(ma, diag, options.growing);
+  // The growing (serial, on the medial axis) beside the triangle mapping (parallel, on the
+  // mesh and the field): independent steps.
+  RegionGrowingResult grown;
+  detail::parallelInvoke(
+      options.threads, [&] { grown = growRegions(ma, diag, options.growing); },
+      [&] { res.triangleMedial = mapTrianglesToMedial(mesh, field, ma); });
   res.grownRegions = grown.grownCount;
   res.mergedRegions = grown.regionCount;
   logStage(talk, "region growing: %d regions, %d after merging", grown.grownCount,
            grown.regionCount);
   if (!keepGoing(options, "triangle mapping", 0.7)) return std::nullopt;
-  res.triangleMedial = mapTrianglesToMedial(mesh, field, ma);
   if (!cutClass.empty())
     remapTrianglesByCuts(options.preGrowthCuts, ma, cutClass, &res.triangleMedial);
   logStage(talk, "mapped %d triangles to medial points", mesh.numTriangles());

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "parallel_invoke.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
@@ -51,5 +52,18 @@ void parallelRanges(int count, int chunk, int threads,
     body(c, begin, std::min(count, begin + chunk));
   });
 }
+
+namespace detail {
+
+void parallelInvoke(int threads, const std::function<void()>& a, const std::function<void()>& b) {
+  parallelRows(2, threads, [&](int row) { row == 0 ? a() : b(); });
+}
+
+bool mayRunBeside(int threads) {
+  const int wanted = workerCount(threads);
+  return wanted >= 2 && wanted >= tbb::this_task_arena::max_concurrency();
+}
+
+}  // namespace detail
 
 }  // namespace ssv::approx

@@ -11,6 +11,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "large_buffer.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/geometry/assert.h"
 
@@ -157,8 +158,8 @@ TriangleInputs triangleInputs(const TriangleMesh& mesh, int threads) {
   const int n = mesh.numTriangles();
   TriangleInputs in;
   in.order.resize(static_cast<std::size_t>(n));
-  in.centroids.resize(static_cast<std::size_t>(n));
-  in.boxes.resize(static_cast<std::size_t>(n));
+  in.centroids = detail::largeVector<Vec3>(static_cast<std::size_t>(n), Vec3::Zero());
+  in.boxes = detail::largeVector<Aabb>(static_cast<std::size_t>(n));
   parallelRanges(n, kChunk, threads, [&](int, int begin, int end) {
     for (int t = begin; t < end; ++t) {
       in.order[std::size_t(t)] = t;
@@ -180,6 +181,7 @@ std::vector<BuildNode> buildBinaryTree(TriangleInputs& in, int threads) {
   const int n = int(in.order.size());
   Builder b{in.boxes, in.centroids, in.order, {}};
   b.nodes.reserve(std::size_t(n));
+  detail::adviseHugePages(b.nodes.data(), std::size_t(n) * sizeof(BuildNode));
   if (workerCount(threads) < 2 || n <= 2 * kChunk) {
     b.build(0, n);
     return std::move(b.nodes);
@@ -242,8 +244,8 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) {
 void TriangleBvh::storeTriangles(const TriangleMesh& mesh, const std::vector<int>& order,
                                  int threads) {
   const int n = int(order.size());
-  tris_.resize(std::size_t(n));
-  bounds_.resize(std::size_t(n));
+  tris_ = detail::largeVector<Tri>(std::size_t(n));
+  bounds_ = detail::largeVector<TriBound>(std::size_t(n));
   parallelRanges(n, kChunk, threads, [&](int, int begin, int end) {
     for (int s = begin; s < end; ++s) {
       const int t = order[std::size_t(s)];
@@ -392,6 +394,7 @@ int collapsedChildren(const std::vector<BuildNode>& binary, int build, int kids[
 void TriangleBvh::collapseToFourWide(const std::vector<BuildNode>& binary, int threads) {
   nodes_.clear();
   nodes_.reserve(binary.size() / 2 + 1);
+  detail::adviseHugePages(nodes_.data(), (binary.size() / 2 + 1) * sizeof(Node));
   nodes_.push_back({});
   if (binary[0].left < 0) {  // a single leaf: the root holds it in slot 0
     Node& nd = nodes_[0];

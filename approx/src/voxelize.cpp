@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "large_buffer.h"
 #include "ssv/approx/parallel.h"
 #include "ssv/approx/winding_number.h"
 #include "ssv/geometry/assert.h"
@@ -205,7 +206,7 @@ VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid) {
   VoxelGrid out;
   out.grid = grid;
   const std::int64_t cells = grid.cellCount();
-  out.inside.assign(std::size_t(cells), 0);
+  out.inside = detail::largeVector<std::uint8_t>(std::size_t(cells), 0);
   if (cells == 0) return out;
   if (!solid.closedConsistent()) return voxelizeBySoupWinding(mesh, grid, solid.winding());
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
@@ -215,7 +216,8 @@ VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid) {
 
   // Winding-number increments per column, nx+1 slots (slot i affects cells ≥ i).
   const std::int64_t stride = nx + 1;
-  std::vector<std::int32_t> diff(std::size_t(stride) * ny * nz, 0);
+  std::vector<std::int32_t> diff =
+      detail::largeVector<std::int32_t>(std::size_t(stride) * ny * nz, 0);
 
   // z-bands of columns in parallel: each band takes the crossings of the triangles reaching
   // it into its own columns (integer sums: the same for any split), then its cells' count.
