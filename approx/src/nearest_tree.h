@@ -17,7 +17,10 @@
 // one SSE2 step bounds both), leaves of ≤ 48 (SSE2) or 96 (AVX2) points stored as coordinate arrays
 // padded to a multiple of four with +∞ (their distance is +∞ and never the minimum), so a leaf is
 // scanned two (SSE2) or four (AVX2, where the CPU has it: the same IEEE operations per point,
-// hence the same bits) points at a time.
+// hence the same bits) points at a time. A set of at most 64 leaves (the fit's thousand
+// vertices make about 16) is queried flat: the squared distances to all leaf boxes four at a
+// time, the hint's leaf first, then every leaf whose box is nearer than the best so far; larger
+// sets walk the tree from the hint's cell.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -61,6 +64,12 @@ class NearestTree {
     } else {
       build(points, order, 0, n, 0);
     }
+    flat_ = int(leafFirst_.size()) <= kMaxFlatLeaves;
+    for (int a = 0; a < 3; ++a)  // padding boxes: empty, at +inf distance
+      while (leafLo_[a].size() % 4 != 0) {
+        leafLo_[a].push_back(std::numeric_limits<double>::infinity());
+        leafHi_[a].push_back(-std::numeric_limits<double>::infinity());
+      }
   }
 
   bool empty() const { return count_ == 0; }
@@ -77,6 +86,7 @@ class NearestTree {
   double nearestSquared(const Vec3& q, int* slot) const {
     double best = std::numeric_limits<double>::infinity();
     if (count_ == 0) return best;
+    if (flat_) return nearestFlat(q, slot);
     const double qx = q.x(), qy = q.y(), qz = q.z();
     int bestSlot = -1;
     std::int32_t ref = 0;  // where the search starts: the root, or with a hint, see below
@@ -167,6 +177,55 @@ class NearestTree {
   }
 
  private:
+  // Few leaves: the squared distances to all leaf boxes at once (the same expressions as the
+  // tree's box bounds), the hint's leaf (or the nearest box) scanned first, then every leaf
+  // whose box is nearer than the best so far.
+  double nearestFlat(const Vec3& q, int* slot) const {
+    const double qx = q.x(), qy = q.y(), qz = q.z();
+    const int L = int(leafFirst_.size());
+    double bd[kMaxFlatLeaves + 4];
+    leafBoxDistances(qx, qy, qz, bd);
+    double best = std::numeric_limits<double>::infinity();
+    int bestSlot = -1, first = 0;
+    if (*slot >= 0 && *slot < int(x_.size())) {
+      bestSlot = *slot;
+      best = dist2(qx, qy, qz, bestSlot);
+      first = leafOfSlot_[std::size_t(bestSlot)];
+    } else {
+      for (int l = 1; l < L; ++l)
+        if (bd[l] < bd[first]) first = l;
+    }
+    scanLeaf(leafFirst_[std::size_t(first)], leafCount_[std::size_t(first)], qx, qy, qz, &best,
+             &bestSlot);
+    for (int l = 0; l < L; ++l)
+      if (l != first && bd[l] < best)
+        scanLeaf(leafFirst_[std::size_t(l)], leafCount_[std::size_t(l)], qx, qy, qz, &best,
+                 &bestSlot);
+    *slot = bestSlot;
+    return best;
+  }
+
+  void leafBoxDistances(double qx, double qy, double qz, double* bd) const {
+    const int Lp = int(leafLo_[0].size());
+#if defined(__x86_64__)
+    if (avx2_) {
+      boxDistancesAvx2(leafLo_[0].data(), leafLo_[1].data(), leafLo_[2].data(), leafHi_[0].data(),
+                       leafHi_[1].data(), leafHi_[2].data(), Lp, qx, qy, qz, bd);
+      return;
+    }
+#endif
+    for (int l = 0; l < Lp; ++l) {
+      const std::size_t i = std::size_t(l);
+      const double gx = std::max(std::max(leafLo_[0][i] - qx, qx - leafHi_[0][i]), 0.0);
+      const double gy = std::max(std::max(leafLo_[1][i] - qy, qy - leafHi_[1][i]), 0.0);
+      const double gz = std::max(std::max(leafLo_[2][i] - qz, qz - leafHi_[2][i]), 0.0);
+      double r = gx * gx;
+      r += gy * gy;
+      r += gz * gz;
+      bd[l] = r;
+    }
+  }
+
   // Scans the leaf of `cnt` points from slot `first`: where one is nearer than *best, lowers
   // *best to its squared distance and sets *bestSlot to the first such point.
   void scanLeaf(int first, int cnt, double qx, double qy, double qz, double* best,
@@ -239,6 +298,30 @@ class NearestTree {
     double mm[4];
     _mm256_storeu_pd(mm, vm);
     return std::min(std::min(mm[0], mm[1]), std::min(mm[2], mm[3]));
+  }
+  // Squared distances from q to `count` boxes (a multiple of four), four at a time.
+  __attribute__((target("avx2"))) static void boxDistancesAvx2(const double* lx, const double* ly,
+                                                               const double* lz, const double* hx,
+                                                               const double* hy, const double* hz,
+                                                               int count, double qx, double qy,
+                                                               double qz, double* out) {
+    const __m256d vx = _mm256_set1_pd(qx), vy = _mm256_set1_pd(qy), vz = _mm256_set1_pd(qz);
+    const __m256d zero = _mm256_setzero_pd();
+    for (int l = 0; l < count; l += 4) {
+      const __m256d gx = _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(_mm256_loadu_pd(lx + l), vx),
+                                                     _mm256_sub_pd(vx, _mm256_loadu_pd(hx + l))),
+                                       zero);
+      const __m256d gy = _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(_mm256_loadu_pd(ly + l), vy),
+                                                     _mm256_sub_pd(vy, _mm256_loadu_pd(hy + l))),
+                                       zero);
+      const __m256d gz = _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(_mm256_loadu_pd(lz + l), vz),
+                                                     _mm256_sub_pd(vz, _mm256_loadu_pd(hz + l))),
+                                       zero);
+      __m256d r = _mm256_mul_pd(gx, gx);
+      r = _mm256_add_pd(r, _mm256_mul_pd(gy, gy));
+      r = _mm256_add_pd(r, _mm256_mul_pd(gz, gz));
+      _mm256_storeu_pd(out + l, r);
+    }
   }
   // The first of the `cnt` points whose squared distance is `m` (one exists).
   __attribute__((target("avx2"))) static int leafFindAvx2(const double* x, const double* y,
@@ -316,18 +399,28 @@ class NearestTree {
   std::int32_t makeLeaf(const std::vector<Vec3>& pts, const std::vector<int>& order, int begin,
                         int end, int node) {
     const int first = int(x_.size());
+    const Box lb = boxOf(pts, order, begin, end);
+    for (int a = 0; a < 3; ++a) {
+      leafLo_[a].push_back(lb.lo[a]);
+      leafHi_[a].push_back(lb.hi[a]);
+    }
+    const int leaf = int(leafFirst_.size());
+    leafFirst_.push_back(first);
+    leafCount_.push_back(end - begin);
     for (int s = begin; s < end; ++s) {
       const Vec3& p = pts[std::size_t(order[std::size_t(s)])];
       x_.push_back(p.x());
       y_.push_back(p.y());
       z_.push_back(p.z());
       nodeOfSlot_.push_back(node);
+      leafOfSlot_.push_back(leaf);
     }
     for (int pad = end - begin; pad % 4 != 0; ++pad) {
       x_.push_back(std::numeric_limits<double>::infinity());
       y_.push_back(std::numeric_limits<double>::infinity());
       z_.push_back(std::numeric_limits<double>::infinity());
       nodeOfSlot_.push_back(node);
+      leafOfSlot_.push_back(leaf);
     }
     SSV_ASSERT(first < (1 << (30 - kCountBits)));
     SSV_ASSERT(end - begin < (1 << kCountBits));
@@ -380,6 +473,13 @@ class NearestTree {
   std::vector<Cell> cells_;        ///< per node
   std::vector<int> nodeOfSlot_;    ///< per point slot: the node holding its leaf
   std::vector<double> x_, y_, z_;  ///< leaf points in tree order, each leaf padded to even size
+  // The leaves in tree order: first slot, point count, boxes (structure of arrays, padded to a
+  // multiple of four with empty boxes); per slot its leaf. With at most kMaxFlatLeaves leaves
+  // the queries scan the boxes instead of walking the tree (flat_).
+  static constexpr int kMaxFlatLeaves = 64;
+  bool flat_ = false;
+  std::vector<int> leafFirst_, leafCount_, leafOfSlot_;
+  std::vector<double> leafLo_[3], leafHi_[3];
 };
 
 }  // namespace ssv::approx::detail

@@ -29,7 +29,9 @@ double bruteNearest(const std::vector<Vec3>& pts, const Vec3& q) {
 
 TEST(NearestTree, BitwiseBruteForceWithWarmStarts) {
   Rng rng(7);
-  for (int n : {1, 2, 15, 16, 17, 33, 47, 48, 49, 95, 96, 97, 193, 500, 3000}) {
+  // Up to 64 leaves the queries scan the leaf boxes (flat), beyond it they walk the tree: sizes
+  // on both sides.
+  for (int n : {1, 2, 15, 16, 17, 33, 47, 48, 49, 95, 96, 97, 193, 500, 3000, 9000}) {
     std::vector<Vec3> pts;
     for (int i = 0; i < n; ++i) {
       // Points on a wavy sheet (like surface vertices), some duplicated and on grid lines.
