@@ -85,9 +85,12 @@ class SharedMeshBvh {
     } catch (...) {  // a build nobody asked for: its failure has no one to go to
     }
   }
-  /// Starts the build in the background; nothing with one worker (get() builds it then).
+  /// Starts the build in the background; nothing with one worker or a mesh of more than
+  /// kPrefetchTriangles triangles (get() builds it then).
   void prefetch() {
-    if (bvh_ || pending_ || !detail::mayRunBeside(threads_)) return;
+    if (bvh_ || pending_ || !detail::mayRunBeside(threads_) ||
+        mesh_.numTriangles() > kPrefetchTriangles)
+      return;
     pending_.emplace();
     pending_->run([this] { bvh_ = std::make_shared<const TriangleBvh>(mesh_, threads_); });
   }
@@ -101,6 +104,9 @@ class SharedMeshBvh {
   }
 
  private:
+  // The build holds about 250 bytes per triangle beside what the early stages hold: above this
+  // size the memory it adds at the peak outweighs the idle worker time it fills.
+  static constexpr int kPrefetchTriangles = 250'000;
   const TriangleMesh& mesh_;
   int threads_;
   std::shared_ptr<const TriangleBvh> bvh_;
@@ -521,7 +527,9 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   if (anySheet) solid.reset();
   SharedMeshBvh bvh(mesh, options.medial.threads);
   const bool errorNeedsBvh = options.error.computeHausdorff || options.error.computeUnion;
-  if (errorNeedsBvh || (!anySheet && pipelineNeedsBvh(options))) bvh.prefetch();
+  // With sheets the pipeline runs on the other triangles with a tree of their own: this one
+  // waits for the error, so that the two are never in memory together with the pipeline's.
+  if (!anySheet && (errorNeedsBvh || pipelineNeedsBvh(options))) bvh.prefetch();
   Result<ApproximateResult> res = anySheet ? approximateWithSheets(mesh, options, sheet, log)
                                            : approximateRegions(mesh, options, log, bvh, *solid);
   if (!res) return res;
