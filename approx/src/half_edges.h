@@ -37,9 +37,24 @@ inline std::vector<HalfEdge> sortedHalfEdges(const TriangleMesh& mesh) {
       he[std::size_t(fill[std::size_t(std::min(u, v))]++)] = {std::min(u, v), std::max(u, v), t, k,
                                                               u < v};
     }
-  for (int v = 0; v < V; ++v)
-    std::stable_sort(he.begin() + start[std::size_t(v)], he.begin() + start[std::size_t(v) + 1],
-                     [](const HalfEdge& a, const HalfEdge& b) { return a.hi < b.hi; });
+  // Each bucket stably by hi: the buckets hold a vertex's few edges, insertion-sorted (a
+  // std::stable_sort per bucket would allocate its buffer each time); a long bucket (a fan's
+  // apex) by std::stable_sort.
+  const auto byHi = [](const HalfEdge& a, const HalfEdge& b) { return a.hi < b.hi; };
+  for (int v = 0; v < V; ++v) {
+    const std::size_t b = std::size_t(start[std::size_t(v)]);
+    const std::size_t e = std::size_t(start[std::size_t(v) + 1]);
+    if (e - b > 32) {
+      std::stable_sort(he.begin() + std::ptrdiff_t(b), he.begin() + std::ptrdiff_t(e), byHi);
+      continue;
+    }
+    for (std::size_t i = b + 1; i < e; ++i) {
+      const HalfEdge x = he[i];
+      std::size_t k = i;
+      for (; k > b && byHi(x, he[k - 1]); --k) he[k] = he[k - 1];
+      he[k] = x;
+    }
+  }
   return he;
 }
 
