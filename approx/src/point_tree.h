@@ -69,6 +69,13 @@ class PointTree {
     std::sort(out.begin(), out.end());
     return out;
   }
+  /// The k nearest points (fewer if the set is smaller), nearest first, into idx[0..k) and their
+  /// squared distances into d2[0..k) (caller's arrays, no allocation); returns how many.
+  int kNearest(const Vec3& q, int k, std::uint32_t* idx, double* d2) const {
+    if (!index_ || k <= 0) return 0;
+    const double qp[3] = {q.x(), q.y(), q.z()};
+    return int(index_->knnSearch(qp, static_cast<std::size_t>(k), idx, d2));
+  }
   /// Indices of the k nearest points (fewer if the set is smaller), nearest first.
   std::vector<int> kNearest(const Vec3& q, int k) const {
     std::vector<int> out;

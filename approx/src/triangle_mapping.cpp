@@ -29,7 +29,8 @@ std::vector<int> mapTrianglesToMedial(const TriangleMesh& mesh, const DistanceFi
   double maxRadius = 0.0;
   for (double r : ma.radius) maxRadius = std::max(maxRadius, r);
   const double maxS = 2.0 * maxRadius + 3.0 * h;
-  const int kNear = std::min(16, ma.size());
+  constexpr int kMaxNear = 16;
+  const int kNear = std::min(kMaxNear, ma.size());
   parallelRanges(T, 256, 0, [&](int, int begin, int end) {
     for (int t = begin; t < end; ++t) {
       const Vec3 p = mesh.triangleCentroid(t);
@@ -51,10 +52,13 @@ std::vector<int> mapTrianglesToMedial(const TriangleMesh& mesh, const DistanceFi
           last = x;
         }
       }
-      const std::vector<int> near = tree.kNearest(last, kNear);
+      std::uint32_t near[kMaxNear];
+      double nearD2[kMaxNear];
+      const int found = tree.kNearest(last, kNear, near, nearD2);
       int best = -1;
       double bestGap = std::numeric_limits<double>::infinity();
-      for (int m : near) {
+      for (int n = 0; n < found; ++n) {
+        const int m = int(near[n]);
         const double gap = (p - ma.points[std::size_t(m)]).norm() - ma.radius[std::size_t(m)];
         if (gap < bestGap || (gap == bestGap && m < best)) {
           bestGap = gap;
