@@ -517,19 +517,19 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   const auto start = std::chrono::steady_clock::now();
   const StageLog log(options.progress);
   if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
-  // The mesh's solid (closedness, a soup's winding number) and BVH, each made once for the
-  // stages that need them; with sheets the pipeline runs on the other triangles, which have
-  // their own solid, and this one goes before it.
+  // The mesh's BVH and solid (closedness, a soup's winding number), each made once for the
+  // stages that need them (the tree from the start, beside the solid's serial steps); with
+  // sheets the pipeline runs on the other triangles, which have their own solid and tree, and
+  // this solid goes before it.
+  SharedMeshBvh bvh(mesh, options.medial.threads);
+  const bool errorNeedsBvh = options.error.computeHausdorff || options.error.computeUnion;
+  if (errorNeedsBvh) bvh.prefetch();
   std::optional<MeshSolid> solid(std::in_place, mesh);
   const std::vector<char> sheet =
       options.coverSheets ? sheetTriangles(*solid, options.sheets) : std::vector<char>{};
   const bool anySheet = std::find(sheet.begin(), sheet.end(), char(1)) != sheet.end();
   if (anySheet) solid.reset();
-  SharedMeshBvh bvh(mesh, options.medial.threads);
-  const bool errorNeedsBvh = options.error.computeHausdorff || options.error.computeUnion;
-  // With sheets the pipeline runs on the other triangles with a tree of their own: this one
-  // waits for the error, so that the two are never in memory together with the pipeline's.
-  if (!anySheet && (errorNeedsBvh || pipelineNeedsBvh(options))) bvh.prefetch();
+  if (!anySheet && pipelineNeedsBvh(options)) bvh.prefetch();
   Result<ApproximateResult> res = anySheet ? approximateWithSheets(mesh, options, sheet, log)
                                            : approximateRegions(mesh, options, log, bvh, *solid);
   if (!res) return res;
