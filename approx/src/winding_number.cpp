@@ -1,7 +1,6 @@
 #include "ssv/approx/winding_number.h"
 
 #include <tbb/parallel_invoke.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -11,6 +10,7 @@
 #include <numeric>
 #include <utility>
 
+#include "half_edges.h"
 #include "ssv/geometry/assert.h"
 
 namespace ssv::approx {
@@ -202,26 +202,18 @@ double FastWindingNumber::exact(const Vec3& q) const {
 }
 
 bool isClosedConsistent(const TriangleMesh& mesh) {
-  // Every directed edge (u, v) once, and the set of their reverses (v, u) the same set: sort
-  // both key lists (u·2³² + v) and compare.
-  const std::size_t count = 3 * mesh.triangles.size();
-  std::vector<std::uint64_t> half(count), twin(count);
-  const auto key = [](int u, int v) {
-    return std::uint64_t(std::uint32_t(u)) << 32 | std::uint64_t(std::uint32_t(v));
-  };
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& f = mesh.triangles[t];
+  for (const auto& f : mesh.triangles)
     if (f[0] == f[1] || f[1] == f[2] || f[2] == f[0]) return false;
-    for (std::size_t e = 0; e < 3; ++e) {
-      const int u = f[e], v = f[(e + 1) % 3];
-      half[3 * t + e] = key(u, v);
-      twin[3 * t + e] = key(v, u);
-    }
+  // Half-edges grouped by undirected edge (sortedHalfEdges' canonical order): closed and
+  // consistent when every group is one traversal in each direction.
+  const std::vector<detail::HalfEdge> he = detail::sortedHalfEdges(mesh);
+  for (std::size_t i = 0; i < he.size(); i += 2) {
+    if (i + 1 >= he.size() || he[i + 1].lo != he[i].lo || he[i + 1].hi != he[i].hi ||
+        he[i + 1].forward == he[i].forward)
+      return false;
+    if (i + 2 < he.size() && he[i + 2].lo == he[i].lo && he[i + 2].hi == he[i].hi) return false;
   }
-  tbb::parallel_invoke([&] { tbb::parallel_sort(half.begin(), half.end()); },
-                       [&] { tbb::parallel_sort(twin.begin(), twin.end()); });
-  if (std::adjacent_find(half.begin(), half.end()) != half.end()) return false;
-  return half == twin;
+  return true;
 }
 
 }  // namespace ssv::approx

@@ -88,6 +88,20 @@ TEST(WindingNumber, ClosedConsistentDetectsHolesFlipsAndNonManifoldEdges) {
   fin.vertices.push_back(Vec3::Zero());
   fin.triangles.push_back({s.triangles[0][0], s.triangles[0][1], fin.numVertices() - 1});
   EXPECT_FALSE(isClosedConsistent(fin));
+  TriangleMesh twice = s;  // a closed sphere and its copy on the same vertices: every edge
+  const std::size_t n = s.triangles.size();  // traversed twice in each direction
+  for (std::size_t t = 0; t < n; ++t) twice.triangles.push_back(s.triangles[t]);
+  EXPECT_FALSE(isClosedConsistent(twice));
+  TriangleMesh pair = s;  // two closed spheres: closed and consistent
+  const int nv = s.numVertices();
+  for (const Vec3& v : s.vertices) pair.vertices.push_back(v + Vec3(3, 0, 0));
+  for (std::size_t t = 0; t < n; ++t)
+    pair.triangles.push_back(
+        {s.triangles[t][0] + nv, s.triangles[t][1] + nv, s.triangles[t][2] + nv});
+  EXPECT_TRUE(isClosedConsistent(pair));
+  TriangleMesh degenerate = s;
+  degenerate.triangles[3][1] = degenerate.triangles[3][0];
+  EXPECT_FALSE(isClosedConsistent(degenerate));
 }
 
 // An open sphere (a cap cut off), one with a flipped triangle and one with an internal face
