@@ -37,12 +37,15 @@ inline void rectParams(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3&
 }
 
 /// Squared distance from x to the rectangle given the inverse squared edge lengths (0 for a
-/// degenerate edge), with parameters.
+/// degenerate edge), with parameters and the unscaled dots (x − o)·e0, (x − o)·e1.
 inline double pointRect2Inv(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1,
-                            double il0, double il1, double* s, double* t) {
+                            double il0, double il1, double* s, double* t, double* dot0,
+                            double* dot1) {
   const Vec3 r = x - o;
-  *s = clampUnit(r.dot(e0) * il0);
-  *t = clampUnit(r.dot(e1) * il1);
+  *dot0 = r.dot(e0);
+  *dot1 = r.dot(e1);
+  *s = clampUnit(*dot0 * il0);
+  *t = clampUnit(*dot1 * il1);
   return (*s * e0 + *t * e1 - r).squaredNorm();
 }
 
@@ -200,10 +203,17 @@ bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* 
   return false;
 }
 
+/// The corners' coordinates along the other rectangle's edges, unscaled: B's corner k at
+/// (xB[k], yB[k]) = ((cB[k] − oA)·e0A, (cB[k] − oA)·e1A), A's corners likewise on B.
+struct RectCornerDots {
+  double xA[4], yA[4], xB[4], yB[4];
+};
+
 /// Step 2, corners against the other face (vertex–face and vertex–edge/vertex pairs). Candidate
 ///    2k: A's corner k on B; 2k + 1: B's corner k on A.
-/// Returns the best squared distance, its parameters in *sA.. *tB.
-double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, double* tB) {
+/// Returns the best squared distance, its parameters in *sA.. *tB, and the corners' dots.
+double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, double* tB,
+                   RectCornerDots* dots) {
   const Vec3& oA = r.oA;
   const Vec3& e0A = r.e0A;
   const Vec3& e1A = r.e1A;
@@ -219,9 +229,10 @@ double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, doubl
   double best = std::numeric_limits<double>::infinity();
   int bi = 0;
   for (int k = 0; k < 4; ++k) {
-    const double dA = pointRect2Inv(cA[k], oB, e0B, e1B, il0B, il1B, &cs[2 * k], &ct[2 * k]);
-    const double dB =
-        pointRect2Inv(cB[k], oA, e0A, e1A, il0A, il1A, &cs[2 * k + 1], &ct[2 * k + 1]);
+    const double dA = pointRect2Inv(cA[k], oB, e0B, e1B, il0B, il1B, &cs[2 * k], &ct[2 * k],
+                                    &dots->xA[k], &dots->yA[k]);
+    const double dB = pointRect2Inv(cB[k], oA, e0A, e1A, il0A, il1A, &cs[2 * k + 1], &ct[2 * k + 1],
+                                    &dots->xB[k], &dots->yB[k]);
     bi = dA < best ? 2 * k : bi;
     best = dA < best ? dA : best;
     bi = dB < best ? 2 * k + 1 : bi;
@@ -238,14 +249,54 @@ double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, doubl
   return best;
 }
 
+/// Which edge pairs can hold the closest points: bit 4i + j for A's edge i and B's edge j (edge
+///    k from corner k to corner k + 1). Where an edge pair's interior critical point is the
+///    closest pair, each point is the other's closest point on its rectangle, so B's point lies
+///    in the slab outside A's edge i (t ≤ 0 for edge 0, s ≥ 1 for 1, t ≥ 1 for 2, s ≤ 0 for 3)
+///    and A's point outside B's edge j; that coordinate being linear along the edge, one of the
+///    edge's corners is outside too. Tested on step 2's corner dots with a margin ≥ δ·|e|,
+///    δ = 1e-9·(1 + |oA|² + |oB|² + Σ|e|²), far above their rounding, so no closest pair is
+///    culled (PQP RectDist's Voronoi tests as a mask; the pairs left are evaluated as before).
+unsigned rectEdgePairMask(const RectCores& r, const RectCornerDots& d) {
+  const double delta =
+      1e-9 * (1.0 + r.oA.squaredNorm() + r.oB.squaredNorm() + r.l0A + r.l1A + r.l0B + r.l1B);
+  const double m0A = 0.5 * delta * (1.0 + r.l0A), m1A = 0.5 * delta * (1.0 + r.l1A);
+  const double m0B = 0.5 * delta * (1.0 + r.l0B), m1B = 0.5 * delta * (1.0 + r.l1B);
+  // outA[i]: bit k set if B's corner k is outside A's edge i; outB[j] likewise.
+  unsigned outA[4] = {0, 0, 0, 0}, outB[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 4; ++k) {
+    outA[0] |= static_cast<unsigned>(d.yB[k] <= m1A) << k;
+    outA[1] |= static_cast<unsigned>(d.xB[k] >= r.l0A - m0A) << k;
+    outA[2] |= static_cast<unsigned>(d.yB[k] >= r.l1A - m1A) << k;
+    outA[3] |= static_cast<unsigned>(d.xB[k] <= m0A) << k;
+    outB[0] |= static_cast<unsigned>(d.yA[k] <= m1B) << k;
+    outB[1] |= static_cast<unsigned>(d.xA[k] >= r.l0B - m0B) << k;
+    outB[2] |= static_cast<unsigned>(d.yA[k] >= r.l1B - m1B) << k;
+    outB[3] |= static_cast<unsigned>(d.xA[k] <= m0B) << k;
+  }
+  // Corners → edges: edge k has a corner outside if corner k or k + 1 is.
+  unsigned edgesA[4], edgesB[4];
+  for (int k = 0; k < 4; ++k) {
+    edgesA[k] = (outA[k] | (outA[k] >> 1) | (outA[k] << 3)) & 15u;
+    edgesB[k] = (outB[k] | (outB[k] >> 1) | (outB[k] << 3)) & 15u;
+  }
+  unsigned pairs = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) pairs |= ((edgesA[i] >> j) & (edgesB[j] >> i) & 1u) << (4 * i + j);
+  return pairs;
+}
+
 /// Step 3, edge pairs. A clamped edge–edge minimum has an edge end (a corner) as one closest
 ///    point, and corner–edge ≥ corner–face was covered in step 2; so only the interior
 ///    critical points of the line pairs matter (a 2×2 solve, no clamping; parallel pairs
 ///    attain their minimum at an edge end too). This is the Voronoi argument of PQP's
-///    RectDist in its simplest form. All 16 are evaluated; invalid ones count as +∞.
+///    RectDist in its simplest form. The pairs of rectEdgePairMask are evaluated (without
+///    branches); invalid ones count as +∞.
 /// `best` is step 2's squared distance; returns the overall one (parameters updated when an edge
 /// pair is nearer).
-double edgePairs(const RectCores& r, double best, double* sA, double* tA, double* sB, double* tB) {
+/// Only the pairs of `pairs` (rectEdgePairMask) are evaluated, in the same order.
+double edgePairs(const RectCores& r, unsigned pairs, double best, double* sA, double* tA,
+                 double* sB, double* tB) {
   const Vec3& e0A = r.e0A;
   const Vec3& e1A = r.e1A;
   const Vec3& e0B = r.e0B;
@@ -271,25 +322,29 @@ double edgePairs(const RectCores& r, double best, double* sA, double* tA, double
       iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
     }
   }
+  int pairIdx[16], pairCount = 0;
+  for (int b = 0; b < 16; ++b) {
+    pairIdx[pairCount] = b;
+    pairCount += (pairs >> b) & 1u;
+  }
   int be = -1;
   double bu = 0.0, bv = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
-      const Vec3& w = nrm[i & 1][j & 1];
-      const double denom = den[i & 1][j & 1];
-      const Vec3 r = cA[i] - cB[j];
-      const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
-      const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
-      const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
-      const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
-      const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
-      const bool better = inside & (d < best);
-      best = better ? d : best;
-      be = better ? 4 * i + j : be;
-      bu = better ? u : bu;
-      bv = better ? v : bv;
-    }
+  for (int n = 0; n < pairCount; ++n) {
+    const int i = pairIdx[n] >> 2, j = pairIdx[n] & 3;
+    const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
+    const Vec3& w = nrm[i & 1][j & 1];
+    const double denom = den[i & 1][j & 1];
+    const Vec3 r = cA[i] - cB[j];
+    const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
+    const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
+    const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
+    const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
+    const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
+    const bool better = inside & (d < best);
+    best = better ? d : best;
+    be = better ? pairIdx[n] : be;
+    bu = better ? u : bu;
+    bv = better ? v : bv;
   }
   if (be >= 0) {
     // Polish: B's parameter again as the exact foot of A's point on B's edge line, so the
@@ -323,9 +378,10 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
   r.nA = e0A.cross(e1A);
   r.nB = e0B.cross(e1B);
   if (coresCross(r, sA, tA, sB, tB)) return 0.0;
-  const double best = cornerPairs(r, sA, tA, sB, tB);
+  RectCornerDots dots;
+  const double best = cornerPairs(r, sA, tA, sB, tB, &dots);
   if (best <= 0.0) return 0.0;
-  return edgePairs(r, best, sA, tA, sB, tB);
+  return edgePairs(r, rectEdgePairMask(r, dots), best, sA, tA, sB, tB);
 }
 
 CoreDistance coreDistance(const SSV& a, const SSV& b, const Transform& bInA) {
