@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -262,28 +263,30 @@ unsigned rectEdgePairMask(const RectCores& r, const RectCornerDots& d) {
       1e-9 * (1.0 + r.oA.squaredNorm() + r.oB.squaredNorm() + r.l0A + r.l1A + r.l0B + r.l1B);
   const double m0A = 0.5 * delta * (1.0 + r.l0A), m1A = 0.5 * delta * (1.0 + r.l1A);
   const double m0B = 0.5 * delta * (1.0 + r.l0B), m1B = 0.5 * delta * (1.0 + r.l1B);
-  // outA[i]: bit k set if B's corner k is outside A's edge i; outB[j] likewise.
-  unsigned outA[4] = {0, 0, 0, 0}, outB[4] = {0, 0, 0, 0};
+  // Bit 4i + k of outA: B's corner k is outside A's edge i; of outB: A's corner k outside B's
+  // edge i.
+  unsigned outA = 0, outB = 0;
   for (int k = 0; k < 4; ++k) {
-    outA[0] |= static_cast<unsigned>(d.yB[k] <= m1A) << k;
-    outA[1] |= static_cast<unsigned>(d.xB[k] >= r.l0A - m0A) << k;
-    outA[2] |= static_cast<unsigned>(d.yB[k] >= r.l1A - m1A) << k;
-    outA[3] |= static_cast<unsigned>(d.xB[k] <= m0A) << k;
-    outB[0] |= static_cast<unsigned>(d.yA[k] <= m1B) << k;
-    outB[1] |= static_cast<unsigned>(d.xA[k] >= r.l0B - m0B) << k;
-    outB[2] |= static_cast<unsigned>(d.yA[k] >= r.l1B - m1B) << k;
-    outB[3] |= static_cast<unsigned>(d.xA[k] <= m0B) << k;
+    const unsigned a = static_cast<unsigned>(d.yB[k] <= m1A) |
+                       (static_cast<unsigned>(d.xB[k] >= r.l0A - m0A) << 4) |
+                       (static_cast<unsigned>(d.yB[k] >= r.l1A - m1A) << 8) |
+                       (static_cast<unsigned>(d.xB[k] <= m0A) << 12);
+    const unsigned b = static_cast<unsigned>(d.yA[k] <= m1B) |
+                       (static_cast<unsigned>(d.xA[k] >= r.l0B - m0B) << 4) |
+                       (static_cast<unsigned>(d.yA[k] >= r.l1B - m1B) << 8) |
+                       (static_cast<unsigned>(d.xA[k] <= m0B) << 12);
+    outA |= a << k;
+    outB |= b << k;
   }
-  // Corners → edges: edge k has a corner outside if corner k or k + 1 is.
-  unsigned edgesA[4], edgesB[4];
-  for (int k = 0; k < 4; ++k) {
-    edgesA[k] = (outA[k] | (outA[k] >> 1) | (outA[k] << 3)) & 15u;
-    edgesB[k] = (outB[k] | (outB[k] >> 1) | (outB[k] << 3)) & 15u;
-  }
-  unsigned pairs = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) pairs |= ((edgesA[i] >> j) & (edgesB[j] >> i) & 1u) << (4 * i + j);
-  return pairs;
+  // Corners → edges, per nibble: edge k has a corner outside if corner k or k + 1 is.
+  const unsigned eA = outA | ((outA >> 1) & 0x7777u) | ((outA << 3) & 0x8888u);
+  unsigned eB = outB | ((outB >> 1) & 0x7777u) | ((outB << 3) & 0x8888u);
+  // eB transposed (bit 4j + i → 4i + j), a 4×4 bit matrix in two swap steps.
+  unsigned x = (eB ^ (eB >> 3)) & 0x0A0Au;
+  eB ^= x ^ (x << 3);
+  x = (eB ^ (eB >> 6)) & 0x00CCu;
+  eB ^= x ^ (x << 6);
+  return eA & eB;
 }
 
 /// Step 3, edge pairs. A clamped edge–edge minimum has an edge end (a corner) as one closest
@@ -322,15 +325,11 @@ double edgePairs(const RectCores& r, unsigned pairs, double best, double* sA, do
       iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
     }
   }
-  int pairIdx[16], pairCount = 0;
-  for (int b = 0; b < 16; ++b) {
-    pairIdx[pairCount] = b;
-    pairCount += (pairs >> b) & 1u;
-  }
   int be = -1;
   double bu = 0.0, bv = 0.0;
-  for (int n = 0; n < pairCount; ++n) {
-    const int i = pairIdx[n] >> 2, j = pairIdx[n] & 3;
+  for (unsigned left = pairs; left != 0; left &= left - 1) {
+    const int pair = std::countr_zero(left);
+    const int i = pair >> 2, j = pair & 3;
     const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
     const Vec3& w = nrm[i & 1][j & 1];
     const double denom = den[i & 1][j & 1];
@@ -342,7 +341,7 @@ double edgePairs(const RectCores& r, unsigned pairs, double best, double* sA, do
     const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
     const bool better = inside & (d < best);
     best = better ? d : best;
-    be = better ? pairIdx[n] : be;
+    be = better ? pair : be;
     bu = better ? u : bu;
     bv = better ? v : bv;
   }
