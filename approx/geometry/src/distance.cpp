@@ -37,19 +37,6 @@ inline void rectParams(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3&
   *t = l1 > 0.0 ? clampUnit(r.dot(e1) / l1) : 0.0;
 }
 
-/// Squared distance from x to the rectangle given the inverse squared edge lengths (0 for a
-/// degenerate edge), with parameters and the unscaled dots (x − o)·e0, (x − o)·e1.
-inline double pointRect2Inv(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1,
-                            double il0, double il1, double* s, double* t, double* dot0,
-                            double* dot1) {
-  const Vec3 r = x - o;
-  *dot0 = r.dot(e0);
-  *dot1 = r.dot(e1);
-  *s = clampUnit(*dot0 * il0);
-  *t = clampUnit(*dot1 * il1);
-  return (*s * e0 + *t * e1 - r).squaredNorm();
-}
-
 /// Squared distance from x to the rectangle, with parameters.
 inline double pointRect2(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1, double l0,
                          double l1, double* s, double* t) {
@@ -131,10 +118,29 @@ struct RectCores {
   Vec3 nA, nB;
 };
 
+/// One rectangle's corners in the other's frame, as 4-vectors over the corners (the four
+/// computed side by side): r = c[k] − o, and its dots with the other's edges and normal. Each
+/// value is the same expression as a Vec3 (c[k] − o).dot(e) (same operations, same order).
+struct RectCornerDots {
+  Eigen::Array4d rx, ry, rz;
+  Eigen::Array4d x, y, z;  ///< r·e0, r·e1, r·n of the other rectangle
+};
+
+inline void rectCornerDots(const std::array<Vec3, 4>& c, const Vec3& o, const Vec3& e0,
+                           const Vec3& e1, const Vec3& n, RectCornerDots* d) {
+  d->rx = Eigen::Array4d(c[0].x(), c[1].x(), c[2].x(), c[3].x()) - o.x();
+  d->ry = Eigen::Array4d(c[0].y(), c[1].y(), c[2].y(), c[3].y()) - o.y();
+  d->rz = Eigen::Array4d(c[0].z(), c[1].z(), c[2].z(), c[3].z()) - o.z();
+  d->x = d->rx * e0.x() + d->ry * e0.y() + d->rz * e0.z();
+  d->y = d->rx * e1.x() + d->ry * e1.y() + d->rz * e1.z();
+  d->z = d->rx * n.x() + d->ry * n.y() + d->rz * n.z();
+}
+
 /// Step 1, intersection: if the cores intersect and are not coplanar, an edge of one crosses the
 ///    other's face (coplanar overlaps are found as distance 0 by steps 2 and 3). The inside
 ///    test is done without dividing by the crossing denominator (scaled by |za − za1|).
-bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* tB) {
+bool coresCross(const RectCores& r, const RectCornerDots& dA, const RectCornerDots& dB, double* sA,
+                double* tA, double* sB, double* tB) {
   const Vec3& oA = r.oA;
   const Vec3& e0A = r.e0A;
   const Vec3& e1A = r.e1A;
@@ -144,20 +150,20 @@ bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* 
   const double l0A = r.l0A, l1A = r.l1A, l0B = r.l0B, l1B = r.l1B;
   const std::array<Vec3, 4>& cA = r.cA;
   const std::array<Vec3, 4>& cB = r.cB;
-  const Vec3& nA = r.nA;
-  const Vec3& nB = r.nB;
-  std::array<double, 4> zA, zB;
-  for (int k = 0; k < 4; ++k) {
-    zA[k] = (cA[k] - oB).dot(nB);
-    zB[k] = (cB[k] - oA).dot(nA);
-  }
+  const Eigen::Array4d& zA = dA.z;  // (cA[k] − oB)·nB
+  const Eigen::Array4d& zB = dB.z;  // (cB[k] − oA)·nA
   // An edge crosses the other's face only where its ends are strictly on both sides of that
   // plane (cross below): a rectangle with all corners on one side skips its four tests, which
   // would all fail (the same result, without the work; in contact poses one side usually is).
-  const bool straddleA =
-      std::min({zA[0], zA[1], zA[2], zA[3]}) < 0.0 && std::max({zA[0], zA[1], zA[2], zA[3]}) > 0.0;
-  const bool straddleB =
-      std::min({zB[0], zB[1], zB[2], zB[3]}) < 0.0 && std::max({zB[0], zB[1], zB[2], zB[3]}) > 0.0;
+  // And a crossing point lies in both planes, so A's edges are tested only if B reaches A's
+  // plane (B's corners not all strictly on one side of it), and B's likewise.
+  const double minA = std::min({zA[0], zA[1], zA[2], zA[3]});
+  const double maxA = std::max({zA[0], zA[1], zA[2], zA[3]});
+  const double minB = std::min({zB[0], zB[1], zB[2], zB[3]});
+  const double maxB = std::max({zB[0], zB[1], zB[2], zB[3]});
+  const bool reachA = minA <= 0.0 && maxA >= 0.0, reachB = minB <= 0.0 && maxB >= 0.0;
+  const bool straddleA = minA < 0.0 && maxA > 0.0 && reachB;
+  const bool straddleB = minB < 0.0 && maxB > 0.0 && reachA;
   unsigned hitA = 0, hitB = 0;
   for (int k = 0; k < 4 && straddleA; ++k) {
     const int k1 = (k + 1) & 3;
@@ -204,48 +210,43 @@ bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* 
   return false;
 }
 
-/// The corners' coordinates along the other rectangle's edges, unscaled: B's corner k at
-/// (xB[k], yB[k]) = ((cB[k] − oA)·e0A, (cB[k] − oA)·e1A), A's corners likewise on B.
-struct RectCornerDots {
-  double xA[4], yA[4], xB[4], yB[4];
-};
-
 /// Step 2, corners against the other face (vertex–face and vertex–edge/vertex pairs). Candidate
-///    2k: A's corner k on B; 2k + 1: B's corner k on A.
-/// Returns the best squared distance, its parameters in *sA.. *tB, and the corners' dots.
-double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, double* tB,
-                   RectCornerDots* dots) {
-  const Vec3& oA = r.oA;
-  const Vec3& e0A = r.e0A;
-  const Vec3& e1A = r.e1A;
-  const Vec3& oB = r.oB;
-  const Vec3& e0B = r.e0B;
-  const Vec3& e1B = r.e1B;
+///    2k: A's corner k on B; 2k + 1: B's corner k on A. `dA`: A's corners in B's frame, `dB`
+///    B's in A's; per corner s = clamp(r·e0/|e0|²), t likewise, distance² |s·e0 + t·e1 − r|²
+///    (0 for a degenerate edge's parameter), the four corners side by side.
+/// Returns the best squared distance, its parameters in *sA.. *tB.
+double cornerPairs(const RectCores& r, const RectCornerDots& dA, const RectCornerDots& dB,
+                   double* sA, double* tA, double* sB, double* tB) {
   const double l0A = r.l0A, l1A = r.l1A, l0B = r.l0B, l1B = r.l1B;
-  const std::array<Vec3, 4>& cA = r.cA;
-  const std::array<Vec3, 4>& cB = r.cB;
   const double il0A = l0A > 0.0 ? 1.0 / l0A : 0.0, il1A = l1A > 0.0 ? 1.0 / l1A : 0.0;
   const double il0B = l0B > 0.0 ? 1.0 / l0B : 0.0, il1B = l1B > 0.0 ? 1.0 / l1B : 0.0;
-  double cs[8], ct[8];
+  // A's corner k on B: parameters sOnB[k], tOnB[k], squared distance distA[k]; B's on A
+  // likewise (clampUnit as max then min: the same values, NaN and −0 included).
+  const Eigen::Array4d sOnB = (dA.x * il0B).max(0.0).min(1.0);
+  const Eigen::Array4d tOnB = (dA.y * il1B).max(0.0).min(1.0);
+  const Eigen::Array4d distA = (sOnB * r.e0B.x() + tOnB * r.e1B.x() - dA.rx).square() +
+                               (sOnB * r.e0B.y() + tOnB * r.e1B.y() - dA.ry).square() +
+                               (sOnB * r.e0B.z() + tOnB * r.e1B.z() - dA.rz).square();
+  const Eigen::Array4d sOnA = (dB.x * il0A).max(0.0).min(1.0);
+  const Eigen::Array4d tOnA = (dB.y * il1A).max(0.0).min(1.0);
+  const Eigen::Array4d distB = (sOnA * r.e0A.x() + tOnA * r.e1A.x() - dB.rx).square() +
+                               (sOnA * r.e0A.y() + tOnA * r.e1A.y() - dB.ry).square() +
+                               (sOnA * r.e0A.z() + tOnA * r.e1A.z() - dB.rz).square();
   double best = std::numeric_limits<double>::infinity();
   int bi = 0;
   for (int k = 0; k < 4; ++k) {
-    const double dA = pointRect2Inv(cA[k], oB, e0B, e1B, il0B, il1B, &cs[2 * k], &ct[2 * k],
-                                    &dots->xA[k], &dots->yA[k]);
-    const double dB = pointRect2Inv(cB[k], oA, e0A, e1A, il0A, il1A, &cs[2 * k + 1], &ct[2 * k + 1],
-                                    &dots->xB[k], &dots->yB[k]);
-    bi = dA < best ? 2 * k : bi;
-    best = dA < best ? dA : best;
-    bi = dB < best ? 2 * k + 1 : bi;
-    best = dB < best ? dB : best;
+    bi = distA[k] < best ? 2 * k : bi;
+    best = distA[k] < best ? distA[k] : best;
+    bi = distB[k] < best ? 2 * k + 1 : bi;
+    best = distB[k] < best ? distB[k] : best;
   }
   static constexpr double kCornerS[4] = {0.0, 1.0, 1.0, 0.0};
   static constexpr double kCornerT[4] = {0.0, 0.0, 1.0, 1.0};
   const int ck = bi >> 1;
   if ((bi & 1) == 0) {
-    *sA = kCornerS[ck], *tA = kCornerT[ck], *sB = cs[bi], *tB = ct[bi];
+    *sA = kCornerS[ck], *tA = kCornerT[ck], *sB = sOnB[ck], *tB = tOnB[ck];
   } else {
-    *sB = kCornerS[ck], *tB = kCornerT[ck], *sA = cs[bi], *tA = ct[bi];
+    *sB = kCornerS[ck], *tB = kCornerT[ck], *sA = sOnA[ck], *tA = tOnA[ck];
   }
   return best;
 }
@@ -258,7 +259,7 @@ double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, doubl
 ///    edge's corners is outside too. Tested on step 2's corner dots with a margin ≥ δ·|e|,
 ///    δ = 1e-9·(1 + |oA|² + |oB|² + Σ|e|²), far above their rounding, so no closest pair is
 ///    culled (PQP RectDist's Voronoi tests as a mask; the pairs left are evaluated as before).
-unsigned rectEdgePairMask(const RectCores& r, const RectCornerDots& d) {
+unsigned rectEdgePairMask(const RectCores& r, const RectCornerDots& dA, const RectCornerDots& dB) {
   const double delta =
       1e-9 * (1.0 + r.oA.squaredNorm() + r.oB.squaredNorm() + r.l0A + r.l1A + r.l0B + r.l1B);
   const double m0A = 0.5 * delta * (1.0 + r.l0A), m1A = 0.5 * delta * (1.0 + r.l1A);
@@ -267,14 +268,14 @@ unsigned rectEdgePairMask(const RectCores& r, const RectCornerDots& d) {
   // edge i.
   unsigned outA = 0, outB = 0;
   for (int k = 0; k < 4; ++k) {
-    const unsigned a = static_cast<unsigned>(d.yB[k] <= m1A) |
-                       (static_cast<unsigned>(d.xB[k] >= r.l0A - m0A) << 4) |
-                       (static_cast<unsigned>(d.yB[k] >= r.l1A - m1A) << 8) |
-                       (static_cast<unsigned>(d.xB[k] <= m0A) << 12);
-    const unsigned b = static_cast<unsigned>(d.yA[k] <= m1B) |
-                       (static_cast<unsigned>(d.xA[k] >= r.l0B - m0B) << 4) |
-                       (static_cast<unsigned>(d.yA[k] >= r.l1B - m1B) << 8) |
-                       (static_cast<unsigned>(d.xA[k] <= m0B) << 12);
+    const unsigned a = static_cast<unsigned>(dB.y[k] <= m1A) |
+                       (static_cast<unsigned>(dB.x[k] >= r.l0A - m0A) << 4) |
+                       (static_cast<unsigned>(dB.y[k] >= r.l1A - m1A) << 8) |
+                       (static_cast<unsigned>(dB.x[k] <= m0A) << 12);
+    const unsigned b = static_cast<unsigned>(dA.y[k] <= m1B) |
+                       (static_cast<unsigned>(dA.x[k] >= r.l0B - m0B) << 4) |
+                       (static_cast<unsigned>(dA.y[k] >= r.l1B - m1B) << 8) |
+                       (static_cast<unsigned>(dA.x[k] <= m0B) << 12);
     outA |= a << k;
     outB |= b << k;
   }
@@ -376,11 +377,13 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
   r.cB = {oB, oB + e0B, oB + e0B + e1B, oB + e1B};
   r.nA = e0A.cross(e1A);
   r.nB = e0B.cross(e1B);
-  if (coresCross(r, sA, tA, sB, tB)) return 0.0;
-  RectCornerDots dots;
-  const double best = cornerPairs(r, sA, tA, sB, tB, &dots);
+  RectCornerDots dA, dB;  // A's corners in B's frame, B's in A's
+  rectCornerDots(r.cA, oB, e0B, e1B, r.nB, &dA);
+  rectCornerDots(r.cB, oA, e0A, e1A, r.nA, &dB);
+  if (coresCross(r, dA, dB, sA, tA, sB, tB)) return 0.0;
+  const double best = cornerPairs(r, dA, dB, sA, tA, sB, tB);
   if (best <= 0.0) return 0.0;
-  return edgePairs(r, rectEdgePairMask(r, dots), best, sA, tA, sB, tB);
+  return edgePairs(r, rectEdgePairMask(r, dA, dB), best, sA, tA, sB, tB);
 }
 
 CoreDistance coreDistance(const SSV& a, const SSV& b, const Transform& bInA) {
