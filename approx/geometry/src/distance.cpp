@@ -6,6 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "segment_closest.h"
 #include "ssv/geometry/closest_point.h"
 
@@ -251,37 +255,82 @@ double cornerPairs(const RectCores& r, const RectCornerDots& dA, const RectCorne
   return best;
 }
 
+enum class RectCornerCmp { kLe, kGe, kLt, kGt };
+
+/// Bit k set where v[k] ≤ b (kLe), ≥ b, < b, > b; a NaN compares false. SSE2: two compares and
+/// two movemasks.
+template <RectCornerCmp op>
+inline unsigned rectCornerMask(const Eigen::Array4d& v, double b) {
+#if defined(__SSE2__)
+  const __m128d bb = _mm_set1_pd(b);
+  const __m128d lo = _mm_loadu_pd(v.data()), hi = _mm_loadu_pd(v.data() + 2);
+  __m128d ml, mh;
+  if constexpr (op == RectCornerCmp::kLe) {
+    ml = _mm_cmple_pd(lo, bb), mh = _mm_cmple_pd(hi, bb);
+  } else if constexpr (op == RectCornerCmp::kGe) {
+    ml = _mm_cmpge_pd(lo, bb), mh = _mm_cmpge_pd(hi, bb);
+  } else if constexpr (op == RectCornerCmp::kLt) {
+    ml = _mm_cmplt_pd(lo, bb), mh = _mm_cmplt_pd(hi, bb);
+  } else {
+    ml = _mm_cmpgt_pd(lo, bb), mh = _mm_cmpgt_pd(hi, bb);
+  }
+  return static_cast<unsigned>(_mm_movemask_pd(ml) | (_mm_movemask_pd(mh) << 2));
+#else
+  unsigned m = 0;
+  for (int k = 0; k < 4; ++k) {
+    const bool f = op == RectCornerCmp::kLe   ? v[k] <= b
+                   : op == RectCornerCmp::kGe ? v[k] >= b
+                   : op == RectCornerCmp::kLt ? v[k] < b
+                                              : v[k] > b;
+    m |= static_cast<unsigned>(f) << k;
+  }
+  return m;
+#endif
+}
+
+/// Corner bits → edge bits, per nibble (edge k joins corners k and k + 1): some corner of the
+/// edge (any) or both (all).
+inline unsigned rectEdgesAny(unsigned m) { return m | ((m >> 1) & 0x7777u) | ((m << 3) & 0x8888u); }
+inline unsigned rectEdgesAll(unsigned m) {
+  return m & (((m >> 1) & 0x7777u) | ((m << 3) & 0x8888u));
+}
+
+/// One side of rectEdgePairMask: nibble i, bit j set if the other rectangle's edge j can hold
+/// the point nearest to this one's edge i; `d`: the other's corners in this one's frame, l0, l1
+/// this one's squared edge lengths, m0, m1 the margins.
+inline unsigned rectEdgeSideMask(const RectCornerDots& d, double l0, double l1, double m0,
+                                 double m1) {
+  using C = RectCornerCmp;
+  // Nibble i: the other's corners beyond edge i's line (t ≤ 0, s ≥ 1, t ≥ 1, s ≤ 0).
+  const unsigned out =
+      rectCornerMask<C::kLe>(d.y, m1) | (rectCornerMask<C::kGe>(d.x, l0 - m0) << 4) |
+      (rectCornerMask<C::kGe>(d.y, l1 - m1) << 8) | (rectCornerMask<C::kLe>(d.x, m0) << 12);
+  // The other's edges whose s range (nibbles 0, 1) or t range (2, 3) misses [0, 1].
+  const unsigned miss = rectEdgesAll(
+      rectCornerMask<C::kLt>(d.x, -m0) | (rectCornerMask<C::kGt>(d.x, l0 + m0) << 4) |
+      (rectCornerMask<C::kLt>(d.y, -m1) << 8) | (rectCornerMask<C::kGt>(d.y, l1 + m1) << 12));
+  const unsigned missS = (miss | (miss >> 4)) & 15u, missT = (miss >> 8 | miss >> 12) & 15u;
+  // Edges 0 and 2 run along s, 1 and 3 along t.
+  return rectEdgesAny(out) & ~(missS | (missT << 4) | (missS << 8) | (missT << 12));
+}
+
 /// Which edge pairs can hold the closest points: bit 4i + j for A's edge i and B's edge j (edge
 ///    k from corner k to corner k + 1). Where an edge pair's interior critical point is the
 ///    closest pair, each point is the other's closest point on its rectangle, so B's point lies
-///    in the slab outside A's edge i (t ≤ 0 for edge 0, s ≥ 1 for 1, t ≥ 1 for 2, s ≤ 0 for 3)
-///    and A's point outside B's edge j; that coordinate being linear along the edge, one of the
-///    edge's corners is outside too. Tested on step 2's corner dots with a margin ≥ δ·|e|,
-///    δ = 1e-9·(1 + |oA|² + |oB|² + Σ|e|²), far above their rounding, so no closest pair is
-///    culled (PQP RectDist's Voronoi tests as a mask; the pairs left are evaluated as before).
+///    in the region outside A's edge i (t ≤ 0 and s in [0, 1] for edge 0, s ≥ 1 and t in
+///    [0, 1] for 1, t ≥ 1 for 2, s ≤ 0 for 3) and A's point outside B's edge j; the
+///    coordinates being linear along an edge, one of the edge's corners is beyond the edge's
+///    line and the edge's range along it meets [0, 1]. Tested on the corner dots with a margin
+///    ≥ δ·|e|, δ = 1e-9·(1 + |oA|² + |oB|² + Σ|e|²), far above their rounding, so no closest
+///    pair is culled (PQP RectDist's Voronoi tests as a mask; the pairs left are evaluated as
+///    before).
 unsigned rectEdgePairMask(const RectCores& r, const RectCornerDots& dA, const RectCornerDots& dB) {
   const double delta =
       1e-9 * (1.0 + r.oA.squaredNorm() + r.oB.squaredNorm() + r.l0A + r.l1A + r.l0B + r.l1B);
   const double m0A = 0.5 * delta * (1.0 + r.l0A), m1A = 0.5 * delta * (1.0 + r.l1A);
   const double m0B = 0.5 * delta * (1.0 + r.l0B), m1B = 0.5 * delta * (1.0 + r.l1B);
-  // Bit 4i + k of outA: B's corner k is outside A's edge i; of outB: A's corner k outside B's
-  // edge i.
-  unsigned outA = 0, outB = 0;
-  for (int k = 0; k < 4; ++k) {
-    const unsigned a = static_cast<unsigned>(dB.y[k] <= m1A) |
-                       (static_cast<unsigned>(dB.x[k] >= r.l0A - m0A) << 4) |
-                       (static_cast<unsigned>(dB.y[k] >= r.l1A - m1A) << 8) |
-                       (static_cast<unsigned>(dB.x[k] <= m0A) << 12);
-    const unsigned b = static_cast<unsigned>(dA.y[k] <= m1B) |
-                       (static_cast<unsigned>(dA.x[k] >= r.l0B - m0B) << 4) |
-                       (static_cast<unsigned>(dA.y[k] >= r.l1B - m1B) << 8) |
-                       (static_cast<unsigned>(dA.x[k] <= m0B) << 12);
-    outA |= a << k;
-    outB |= b << k;
-  }
-  // Corners → edges, per nibble: edge k has a corner outside if corner k or k + 1 is.
-  const unsigned eA = outA | ((outA >> 1) & 0x7777u) | ((outA << 3) & 0x8888u);
-  unsigned eB = outB | ((outB >> 1) & 0x7777u) | ((outB << 3) & 0x8888u);
+  const unsigned eA = rectEdgeSideMask(dB, r.l0A, r.l1A, m0A, m1A);
+  unsigned eB = rectEdgeSideMask(dA, r.l0B, r.l1B, m0B, m1B);
   // eB transposed (bit 4j + i → 4i + j), a 4×4 bit matrix in two swap steps.
   unsigned x = (eB ^ (eB >> 3)) & 0x0A0Au;
   eB ^= x ^ (x << 3);
@@ -310,41 +359,32 @@ double edgePairs(const RectCores& r, unsigned pairs, double best, double* sA, do
   const std::array<Vec3, 4>& cB = r.cB;
   const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
   const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
-  // The cross product of the directions and the denominator depend only on (i & 1, j & 1)
-  // (the cross product up to sign). Solved in the Lagrange-identity form of
-  // closestSegmentSegment (accurate for near-parallel pairs):
-  //   s·den = (dA×dB)·(dB×r),  t·den = (dA×dB)·(dA×r),  den = |dA×dB|²,  r = cA − cB.
-  Vec3 nrm[2][2];
-  double den[2][2], iden[2][2];
-  bool ok[2][2];
-  for (int p = 0; p < 2; ++p) {
-    for (int q = 0; q < 2; ++q) {
-      const double a = p ? l1A : l0A, e = q ? l1B : l0B;
-      nrm[p][q] = dA[p].cross(dB[q]);
-      den[p][q] = nrm[p][q].squaredNorm();
-      ok[p][q] = den[p][q] > kParallelSin2 * a * e;  // not parallel, not degenerate
-      iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
-    }
-  }
+  // Solved in the Lagrange-identity form of closestSegmentSegment (accurate for near-parallel
+  // pairs), w = dA×dB, r = cA − cB:
+  //   s·den = (dA×dB)·(dB×r),  t·den = (dA×dB)·(dA×r),  den = |dA×dB|²,
+  // with w and den from the edge directions e (i & 1) and f (j & 1) (w up to sign), computed
+  // per surviving pair (fewer than the four direction pairs on average).
   int be = -1;
-  double bu = 0.0, bv = 0.0;
+  double bu = 0.0;
   for (unsigned left = pairs; left != 0; left &= left - 1) {
     const int pair = std::countr_zero(left);
     const int i = pair >> 2, j = pair & 3;
     const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
-    const Vec3& w = nrm[i & 1][j & 1];
-    const double denom = den[i & 1][j & 1];
+    const Vec3 w = dA[i & 1].cross(dB[j & 1]);
+    const double denom = w.squaredNorm();
+    const double a = (i & 1) ? l1A : l0A, e = (j & 1) ? l1B : l0B;
+    const bool ok = denom > kParallelSin2 * a * e;  // not parallel, not degenerate
+    const double iden = ok ? 1.0 / denom : 0.0;
     const Vec3 r = cA[i] - cB[j];
     const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
     const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
-    const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
-    const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
+    const bool inside = ok & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
+    const double u = sn * iden, v = tn * iden;
     const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
     const bool better = inside & (d < best);
     best = better ? d : best;
     be = better ? pair : be;
     bu = better ? u : bu;
-    bv = better ? v : bv;
   }
   if (be >= 0) {
     // Polish: B's parameter again as the exact foot of A's point on B's edge line, so the
@@ -353,7 +393,7 @@ double edgePairs(const RectCores& r, unsigned pairs, double best, double* sA, do
     const int i = be >> 2, j = be & 3;
     const double e = (j & 1) ? l1B : l0B;
     const Vec3 pa = cA[i] + bu * dA[i];
-    bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
+    const double bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
     best = (pa - (cB[j] + bv * dB[j])).squaredNorm();
     edgeParams(i, bu, sA, tA);
     edgeParams(j, bv, sB, tB);
