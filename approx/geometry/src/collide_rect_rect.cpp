@@ -265,9 +265,12 @@ Manifold collideRectRect(const RectSSV& a, const RectSSV& b, const Transform& bI
   // would leave |n| off 1 by ~1e-16·|coordinates|/d).
   const Vec3 diff = cB - cA;
   const double d = diff.norm();
-  if (d2 <= kCoreTouch * kCoreTouch || d <= kCoreTouch)
-    return penetrationManifold(coreBox(oA, e0A, e1A), ra, coreBox(oB, e0B, e1B), rb,
-                               speculative);
+  if (d2 <= kCoreTouch * kCoreTouch || d <= kCoreTouch) {
+    // Assigned, not returned directly: with every return naming m, m is built in the caller's
+    // slot (a second returned object costs a Manifold copy on every call).
+    m = penetrationManifold(coreBox(oA, e0A, e1A), ra, coreBox(oB, e0B, e1B), rb, speculative);
+    return m;
+  }
   m.normal = diff / d;
   const Vec3& n = m.normal;
   if (d - ra - rb >= speculative) return m;
