@@ -135,6 +135,96 @@ TEST(ClosestRectRect, EdgePairsMatchBruteForceSeeded) {
   EXPECT_GT(edgeWins, 400);  // the edge-pair step decided a good share of the poses
 }
 
+// closestRectRect evaluates only the edge pairs that pass its Voronoi mask; these poses put the
+// rectangles where that mask is decided at its margins: faces parallel and stacked (h may be
+// 0: coplanar overlaps, crossing edges), B's corners on A's edge lines or on their extensions
+// (B axis-aligned on a half-unit grid), near-parallel tilts, and all of it far from the origin
+// (the margin scales with the coordinates). Every pose both ways, against the brute force over
+// all 16 segment pairs and 8 corners (exact here: B never goes below A's plane, so no edge
+// crosses a face unless it lies in the plane, where the brute force's segment pairs see it).
+TEST(ClosestRectRect, EdgePairMaskKeepsClosestPairSeeded) {
+  Rng rng(0x5eed3372);
+  // Squared distance over the corners and over everything; *corners: the corners' alone.
+  auto bruteForce = [](const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const Vec3& oB,
+                       const Vec3& e0B, const Vec3& e1B, double* corners) {
+    const std::array<Vec3, 4> cA = {oA, oA + e0A, oA + e0A + e1A, oA + e1A};
+    const std::array<Vec3, 4> cB = {oB, oB + e0B, oB + e0B + e1B, oB + e1B};
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+      best = std::min(best, (cA[k] - closestPointOnRect(cA[k], oB, e0B, e1B)).squaredNorm());
+      best = std::min(best, (cB[k] - closestPointOnRect(cB[k], oA, e0A, e1A)).squaredNorm());
+    }
+    *corners = best;
+    for (int a = 0; a < 4; ++a) {
+      for (int b = 0; b < 4; ++b) {
+        double s, t;
+        best = std::min(
+            best, closestSegmentSegment(cA[a], cA[(a + 1) & 3], cB[b], cB[(b + 1) & 3], &s, &t));
+      }
+    }
+    return best;
+  };
+  int edgeWins = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const int family = i % 3;
+    const Vec3 far = i % 2 ? Vec3(1e3, -7e2, 4e2) : Vec3::Zero();
+    const double a = 0.5 * static_cast<double>(1 + rng.below(4));
+    const double b = 0.5 * static_cast<double>(1 + rng.below(4));
+    const Vec3 oA = far + Vec3(0.0, 0.0, 0.0), e0A(a, 0, 0), e1A(0, b, 0);
+    Vec3 oB, e0B, e1B;
+    if (family == 0) {
+      // Parallel faces: B rotated about z (by a quarter turn or a random angle), h ≥ 0 above.
+      const double ang = rng.below(2) ? 0.5 * M_PI * static_cast<double>(rng.below(4))
+                                      : rng.uniform(-M_PI, M_PI);
+      const Mat3 R = Eigen::AngleAxisd(ang, Vec3::UnitZ()).toRotationMatrix();
+      e0B = R * Vec3(0.5 * static_cast<double>(1 + rng.below(4)), 0, 0);
+      e1B = R * Vec3(0, 0.5 * static_cast<double>(1 + rng.below(4)), 0);
+      const double h = rng.below(4) == 0 ? 0.0 : rng.uniform(0.0, 0.5);
+      oB = far + Vec3(0.5 * static_cast<double>(static_cast<int>(rng.below(9)) - 4),
+                      0.5 * static_cast<double>(static_cast<int>(rng.below(9)) - 4), h);
+    } else if (family == 1) {
+      // B axis-aligned in a vertical plane on the half-unit grid: its corners on A's edge lines,
+      // its bottom edge at height h ≥ 0.
+      const int axis = static_cast<int>(rng.below(2));
+      e0B = axis ? Vec3(0, 0.5 * static_cast<double>(1 + rng.below(4)), 0)
+                 : Vec3(0.5 * static_cast<double>(1 + rng.below(4)), 0, 0);
+      e1B = Vec3(0, 0, 0.5 * static_cast<double>(1 + rng.below(3)));
+      const double h = rng.below(3) == 0 ? 0.0 : 0.5 * static_cast<double>(rng.below(3));
+      oB = far + Vec3(0.5 * static_cast<double>(static_cast<int>(rng.below(9)) - 4),
+                      0.5 * static_cast<double>(static_cast<int>(rng.below(9)) - 4), h);
+    } else {
+      // Tilted by 1e-6 .. 1.5 rad about a random axis, lifted clear of A's plane.
+      const double tilt = std::pow(10.0, rng.uniform(-6.0, 0.18));
+      const Mat3 R = (Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), Vec3::UnitZ()) *
+                      Eigen::AngleAxisd(tilt, test::randomUnit(rng)))
+                         .toRotationMatrix();
+      e0B = R * Vec3(rng.uniform(0.1, 2.0), 0, 0);
+      e1B = R * Vec3(0, rng.uniform(0.1, 2.0), 0);
+      oB = far + Vec3(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5), 0);
+      const double lowest = std::min({0.0, e0B.z(), e1B.z(), e0B.z() + e1B.z()});
+      oB.z() = far.z() - lowest + (rng.below(4) == 0 ? 0.0 : rng.uniform(0.0, 0.3));
+    }
+    double corners;
+    const double ref2 = bruteForce(oA, e0A, e1A, oB, e0B, e1B, &corners), ref = std::sqrt(ref2);
+    edgeWins += ref2 < corners * (1.0 - 1e-9);
+    for (int order = 0; order < 2; ++order) {
+      const Vec3& o0 = order ? oB : oA;
+      const Vec3& f0 = order ? e0B : e0A;
+      const Vec3& g0 = order ? e1B : e1A;
+      const Vec3& o1 = order ? oA : oB;
+      const Vec3& f1 = order ? e0A : e0B;
+      const Vec3& g1 = order ? e1A : e1B;
+      double s0, t0, s1, t1;
+      const double d = std::sqrt(closestRectRect(o0, f0, g0, o1, f1, g1, &s0, &t0, &s1, &t1));
+      const double tol = 1e-12 * (1.0 + ref + far.norm());
+      ASSERT_NEAR(d, ref, tol) << "pose " << i << " order " << order;
+      const Vec3 p0 = o0 + s0 * f0 + t0 * g0, p1 = o1 + s1 * f1 + t1 * g1;
+      ASSERT_NEAR((p1 - p0).norm(), ref, tol) << "pose " << i << " order " << order;
+    }
+  }
+  EXPECT_GT(edgeWins, 150);  // poses decided by an edge pair (strictly nearer than the corners)
+}
+
 // Every pair (all 9 ordered kinds, so the six core pairs both ways) vs the reference.
 TEST(CoreDistance, MatchesReferenceOnRandomPoses) {
   Rng rng(0x5eed0001);
