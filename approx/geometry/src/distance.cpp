@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "segment_closest.h"
 #include "ssv/geometry/closest_point.h"
@@ -34,16 +39,6 @@ inline void rectParams(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3&
   const Vec3 r = x - o;
   *s = l0 > 0.0 ? clampUnit(r.dot(e0) / l0) : 0.0;
   *t = l1 > 0.0 ? clampUnit(r.dot(e1) / l1) : 0.0;
-}
-
-/// Squared distance from x to the rectangle given the inverse squared edge lengths (0 for a
-/// degenerate edge), with parameters.
-inline double pointRect2Inv(const Vec3& x, const Vec3& o, const Vec3& e0, const Vec3& e1,
-                            double il0, double il1, double* s, double* t) {
-  const Vec3 r = x - o;
-  *s = clampUnit(r.dot(e0) * il0);
-  *t = clampUnit(r.dot(e1) * il1);
-  return (*s * e0 + *t * e1 - r).squaredNorm();
 }
 
 /// Squared distance from x to the rectangle, with parameters.
@@ -127,10 +122,29 @@ struct RectCores {
   Vec3 nA, nB;
 };
 
+/// One rectangle's corners in the other's frame, as 4-vectors over the corners (the four
+/// computed side by side): r = c[k] − o, and its dots with the other's edges and normal. Each
+/// value is the same expression as a Vec3 (c[k] − o).dot(e) (same operations, same order).
+struct RectCornerDots {
+  Eigen::Array4d rx, ry, rz;
+  Eigen::Array4d x, y, z;  ///< r·e0, r·e1, r·n of the other rectangle
+};
+
+inline void rectCornerDots(const std::array<Vec3, 4>& c, const Vec3& o, const Vec3& e0,
+                           const Vec3& e1, const Vec3& n, RectCornerDots* d) {
+  d->rx = Eigen::Array4d(c[0].x(), c[1].x(), c[2].x(), c[3].x()) - o.x();
+  d->ry = Eigen::Array4d(c[0].y(), c[1].y(), c[2].y(), c[3].y()) - o.y();
+  d->rz = Eigen::Array4d(c[0].z(), c[1].z(), c[2].z(), c[3].z()) - o.z();
+  d->x = d->rx * e0.x() + d->ry * e0.y() + d->rz * e0.z();
+  d->y = d->rx * e1.x() + d->ry * e1.y() + d->rz * e1.z();
+  d->z = d->rx * n.x() + d->ry * n.y() + d->rz * n.z();
+}
+
 /// Step 1, intersection: if the cores intersect and are not coplanar, an edge of one crosses the
 ///    other's face (coplanar overlaps are found as distance 0 by steps 2 and 3). The inside
 ///    test is done without dividing by the crossing denominator (scaled by |za − za1|).
-bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* tB) {
+bool coresCross(const RectCores& r, const RectCornerDots& dA, const RectCornerDots& dB, double* sA,
+                double* tA, double* sB, double* tB) {
   const Vec3& oA = r.oA;
   const Vec3& e0A = r.e0A;
   const Vec3& e1A = r.e1A;
@@ -140,20 +154,20 @@ bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* 
   const double l0A = r.l0A, l1A = r.l1A, l0B = r.l0B, l1B = r.l1B;
   const std::array<Vec3, 4>& cA = r.cA;
   const std::array<Vec3, 4>& cB = r.cB;
-  const Vec3& nA = r.nA;
-  const Vec3& nB = r.nB;
-  std::array<double, 4> zA, zB;
-  for (int k = 0; k < 4; ++k) {
-    zA[k] = (cA[k] - oB).dot(nB);
-    zB[k] = (cB[k] - oA).dot(nA);
-  }
+  const Eigen::Array4d& zA = dA.z;  // (cA[k] − oB)·nB
+  const Eigen::Array4d& zB = dB.z;  // (cB[k] − oA)·nA
   // An edge crosses the other's face only where its ends are strictly on both sides of that
   // plane (cross below): a rectangle with all corners on one side skips its four tests, which
   // would all fail (the same result, without the work; in contact poses one side usually is).
-  const bool straddleA =
-      std::min({zA[0], zA[1], zA[2], zA[3]}) < 0.0 && std::max({zA[0], zA[1], zA[2], zA[3]}) > 0.0;
-  const bool straddleB =
-      std::min({zB[0], zB[1], zB[2], zB[3]}) < 0.0 && std::max({zB[0], zB[1], zB[2], zB[3]}) > 0.0;
+  // And a crossing point lies in both planes, so A's edges are tested only if B reaches A's
+  // plane (B's corners not all strictly on one side of it), and B's likewise.
+  const double minA = std::min({zA[0], zA[1], zA[2], zA[3]});
+  const double maxA = std::max({zA[0], zA[1], zA[2], zA[3]});
+  const double minB = std::min({zB[0], zB[1], zB[2], zB[3]});
+  const double maxB = std::max({zB[0], zB[1], zB[2], zB[3]});
+  const bool reachA = minA <= 0.0 && maxA >= 0.0, reachB = minB <= 0.0 && maxB >= 0.0;
+  const bool straddleA = minA < 0.0 && maxA > 0.0 && reachB;
+  const bool straddleB = minB < 0.0 && maxB > 0.0 && reachA;
   unsigned hitA = 0, hitB = 0;
   for (int k = 0; k < 4 && straddleA; ++k) {
     const int k1 = (k + 1) & 3;
@@ -201,51 +215,141 @@ bool coresCross(const RectCores& r, double* sA, double* tA, double* sB, double* 
 }
 
 /// Step 2, corners against the other face (vertex–face and vertex–edge/vertex pairs). Candidate
-///    2k: A's corner k on B; 2k + 1: B's corner k on A.
+///    2k: A's corner k on B; 2k + 1: B's corner k on A. `dA`: A's corners in B's frame, `dB`
+///    B's in A's; per corner s = clamp(r·e0/|e0|²), t likewise, distance² |s·e0 + t·e1 − r|²
+///    (0 for a degenerate edge's parameter), the four corners side by side.
 /// Returns the best squared distance, its parameters in *sA.. *tB.
-double cornerPairs(const RectCores& r, double* sA, double* tA, double* sB, double* tB) {
-  const Vec3& oA = r.oA;
-  const Vec3& e0A = r.e0A;
-  const Vec3& e1A = r.e1A;
-  const Vec3& oB = r.oB;
-  const Vec3& e0B = r.e0B;
-  const Vec3& e1B = r.e1B;
+double cornerPairs(const RectCores& r, const RectCornerDots& dA, const RectCornerDots& dB,
+                   double* sA, double* tA, double* sB, double* tB) {
   const double l0A = r.l0A, l1A = r.l1A, l0B = r.l0B, l1B = r.l1B;
-  const std::array<Vec3, 4>& cA = r.cA;
-  const std::array<Vec3, 4>& cB = r.cB;
   const double il0A = l0A > 0.0 ? 1.0 / l0A : 0.0, il1A = l1A > 0.0 ? 1.0 / l1A : 0.0;
   const double il0B = l0B > 0.0 ? 1.0 / l0B : 0.0, il1B = l1B > 0.0 ? 1.0 / l1B : 0.0;
-  double cs[8], ct[8];
+  // A's corner k on B: parameters sOnB[k], tOnB[k], squared distance distA[k]; B's on A
+  // likewise (clampUnit as max then min: the same values, NaN and −0 included).
+  const Eigen::Array4d sOnB = (dA.x * il0B).max(0.0).min(1.0);
+  const Eigen::Array4d tOnB = (dA.y * il1B).max(0.0).min(1.0);
+  const Eigen::Array4d distA = (sOnB * r.e0B.x() + tOnB * r.e1B.x() - dA.rx).square() +
+                               (sOnB * r.e0B.y() + tOnB * r.e1B.y() - dA.ry).square() +
+                               (sOnB * r.e0B.z() + tOnB * r.e1B.z() - dA.rz).square();
+  const Eigen::Array4d sOnA = (dB.x * il0A).max(0.0).min(1.0);
+  const Eigen::Array4d tOnA = (dB.y * il1A).max(0.0).min(1.0);
+  const Eigen::Array4d distB = (sOnA * r.e0A.x() + tOnA * r.e1A.x() - dB.rx).square() +
+                               (sOnA * r.e0A.y() + tOnA * r.e1A.y() - dB.ry).square() +
+                               (sOnA * r.e0A.z() + tOnA * r.e1A.z() - dB.rz).square();
   double best = std::numeric_limits<double>::infinity();
   int bi = 0;
   for (int k = 0; k < 4; ++k) {
-    const double dA = pointRect2Inv(cA[k], oB, e0B, e1B, il0B, il1B, &cs[2 * k], &ct[2 * k]);
-    const double dB =
-        pointRect2Inv(cB[k], oA, e0A, e1A, il0A, il1A, &cs[2 * k + 1], &ct[2 * k + 1]);
-    bi = dA < best ? 2 * k : bi;
-    best = dA < best ? dA : best;
-    bi = dB < best ? 2 * k + 1 : bi;
-    best = dB < best ? dB : best;
+    bi = distA[k] < best ? 2 * k : bi;
+    best = distA[k] < best ? distA[k] : best;
+    bi = distB[k] < best ? 2 * k + 1 : bi;
+    best = distB[k] < best ? distB[k] : best;
   }
   static constexpr double kCornerS[4] = {0.0, 1.0, 1.0, 0.0};
   static constexpr double kCornerT[4] = {0.0, 0.0, 1.0, 1.0};
   const int ck = bi >> 1;
   if ((bi & 1) == 0) {
-    *sA = kCornerS[ck], *tA = kCornerT[ck], *sB = cs[bi], *tB = ct[bi];
+    *sA = kCornerS[ck], *tA = kCornerT[ck], *sB = sOnB[ck], *tB = tOnB[ck];
   } else {
-    *sB = kCornerS[ck], *tB = kCornerT[ck], *sA = cs[bi], *tA = ct[bi];
+    *sB = kCornerS[ck], *tB = kCornerT[ck], *sA = sOnA[ck], *tA = tOnA[ck];
   }
   return best;
+}
+
+enum class RectCornerCmp { kLe, kGe, kLt, kGt };
+
+/// Bit k set where v[k] ≤ b (kLe), ≥ b, < b, > b; a NaN compares false. SSE2: two compares and
+/// two movemasks.
+template <RectCornerCmp op>
+inline unsigned rectCornerMask(const Eigen::Array4d& v, double b) {
+#if defined(__SSE2__)
+  const __m128d bb = _mm_set1_pd(b);
+  const __m128d lo = _mm_loadu_pd(v.data()), hi = _mm_loadu_pd(v.data() + 2);
+  __m128d ml, mh;
+  if constexpr (op == RectCornerCmp::kLe) {
+    ml = _mm_cmple_pd(lo, bb), mh = _mm_cmple_pd(hi, bb);
+  } else if constexpr (op == RectCornerCmp::kGe) {
+    ml = _mm_cmpge_pd(lo, bb), mh = _mm_cmpge_pd(hi, bb);
+  } else if constexpr (op == RectCornerCmp::kLt) {
+    ml = _mm_cmplt_pd(lo, bb), mh = _mm_cmplt_pd(hi, bb);
+  } else {
+    ml = _mm_cmpgt_pd(lo, bb), mh = _mm_cmpgt_pd(hi, bb);
+  }
+  return static_cast<unsigned>(_mm_movemask_pd(ml) | (_mm_movemask_pd(mh) << 2));
+#else
+  unsigned m = 0;
+  for (int k = 0; k < 4; ++k) {
+    const bool f = op == RectCornerCmp::kLe   ? v[k] <= b
+                   : op == RectCornerCmp::kGe ? v[k] >= b
+                   : op == RectCornerCmp::kLt ? v[k] < b
+                                              : v[k] > b;
+    m |= static_cast<unsigned>(f) << k;
+  }
+  return m;
+#endif
+}
+
+/// Corner bits → edge bits, per nibble (edge k joins corners k and k + 1): some corner of the
+/// edge (any) or both (all).
+inline unsigned rectEdgesAny(unsigned m) { return m | ((m >> 1) & 0x7777u) | ((m << 3) & 0x8888u); }
+inline unsigned rectEdgesAll(unsigned m) {
+  return m & (((m >> 1) & 0x7777u) | ((m << 3) & 0x8888u));
+}
+
+/// One side of rectEdgePairMask: nibble i, bit j set if the other rectangle's edge j can hold
+/// the point nearest to this one's edge i; `d`: the other's corners in this one's frame, l0, l1
+/// this one's squared edge lengths, m0, m1 the margins.
+inline unsigned rectEdgeSideMask(const RectCornerDots& d, double l0, double l1, double m0,
+                                 double m1) {
+  using C = RectCornerCmp;
+  // Nibble i: the other's corners beyond edge i's line (t ≤ 0, s ≥ 1, t ≥ 1, s ≤ 0).
+  const unsigned out =
+      rectCornerMask<C::kLe>(d.y, m1) | (rectCornerMask<C::kGe>(d.x, l0 - m0) << 4) |
+      (rectCornerMask<C::kGe>(d.y, l1 - m1) << 8) | (rectCornerMask<C::kLe>(d.x, m0) << 12);
+  // The other's edges whose s range (nibbles 0, 1) or t range (2, 3) misses [0, 1].
+  const unsigned miss = rectEdgesAll(
+      rectCornerMask<C::kLt>(d.x, -m0) | (rectCornerMask<C::kGt>(d.x, l0 + m0) << 4) |
+      (rectCornerMask<C::kLt>(d.y, -m1) << 8) | (rectCornerMask<C::kGt>(d.y, l1 + m1) << 12));
+  const unsigned missS = (miss | (miss >> 4)) & 15u, missT = (miss >> 8 | miss >> 12) & 15u;
+  // Edges 0 and 2 run along s, 1 and 3 along t.
+  return rectEdgesAny(out) & ~(missS | (missT << 4) | (missS << 8) | (missT << 12));
+}
+
+/// Which edge pairs can hold the closest points: bit 4i + j for A's edge i and B's edge j (edge
+///    k from corner k to corner k + 1). Where an edge pair's interior critical point is the
+///    closest pair, each point is the other's closest point on its rectangle, so B's point lies
+///    in the region outside A's edge i (t ≤ 0 and s in [0, 1] for edge 0, s ≥ 1 and t in
+///    [0, 1] for 1, t ≥ 1 for 2, s ≤ 0 for 3) and A's point outside B's edge j; the
+///    coordinates being linear along an edge, one of the edge's corners is beyond the edge's
+///    line and the edge's range along it meets [0, 1]. Tested on the corner dots with a margin
+///    ≥ δ·|e|, δ = 1e-9·(1 + |oA|² + |oB|² + Σ|e|²), far above their rounding, so no closest
+///    pair is culled (PQP RectDist's Voronoi tests as a mask; the pairs left are evaluated as
+///    before).
+unsigned rectEdgePairMask(const RectCores& r, const RectCornerDots& dA, const RectCornerDots& dB) {
+  const double delta =
+      1e-9 * (1.0 + r.oA.squaredNorm() + r.oB.squaredNorm() + r.l0A + r.l1A + r.l0B + r.l1B);
+  const double m0A = 0.5 * delta * (1.0 + r.l0A), m1A = 0.5 * delta * (1.0 + r.l1A);
+  const double m0B = 0.5 * delta * (1.0 + r.l0B), m1B = 0.5 * delta * (1.0 + r.l1B);
+  const unsigned eA = rectEdgeSideMask(dB, r.l0A, r.l1A, m0A, m1A);
+  unsigned eB = rectEdgeSideMask(dA, r.l0B, r.l1B, m0B, m1B);
+  // eB transposed (bit 4j + i → 4i + j), a 4×4 bit matrix in two swap steps.
+  unsigned x = (eB ^ (eB >> 3)) & 0x0A0Au;
+  eB ^= x ^ (x << 3);
+  x = (eB ^ (eB >> 6)) & 0x00CCu;
+  eB ^= x ^ (x << 6);
+  return eA & eB;
 }
 
 /// Step 3, edge pairs. A clamped edge–edge minimum has an edge end (a corner) as one closest
 ///    point, and corner–edge ≥ corner–face was covered in step 2; so only the interior
 ///    critical points of the line pairs matter (a 2×2 solve, no clamping; parallel pairs
 ///    attain their minimum at an edge end too). This is the Voronoi argument of PQP's
-///    RectDist in its simplest form. All 16 are evaluated; invalid ones count as +∞.
+///    RectDist in its simplest form. The pairs of rectEdgePairMask are evaluated (without
+///    branches); invalid ones count as +∞.
 /// `best` is step 2's squared distance; returns the overall one (parameters updated when an edge
 /// pair is nearer).
-double edgePairs(const RectCores& r, double best, double* sA, double* tA, double* sB, double* tB) {
+/// Only the pairs of `pairs` (rectEdgePairMask) are evaluated, in the same order.
+double edgePairs(const RectCores& r, unsigned pairs, double best, double* sA, double* tA,
+                 double* sB, double* tB) {
   const Vec3& e0A = r.e0A;
   const Vec3& e1A = r.e1A;
   const Vec3& e0B = r.e0B;
@@ -255,41 +359,32 @@ double edgePairs(const RectCores& r, double best, double* sA, double* tA, double
   const std::array<Vec3, 4>& cB = r.cB;
   const std::array<Vec3, 4> dA = {e0A, e1A, -e0A, -e1A};
   const std::array<Vec3, 4> dB = {e0B, e1B, -e0B, -e1B};
-  // The cross product of the directions and the denominator depend only on (i & 1, j & 1)
-  // (the cross product up to sign). Solved in the Lagrange-identity form of
-  // closestSegmentSegment (accurate for near-parallel pairs):
-  //   s·den = (dA×dB)·(dB×r),  t·den = (dA×dB)·(dA×r),  den = |dA×dB|²,  r = cA − cB.
-  Vec3 nrm[2][2];
-  double den[2][2], iden[2][2];
-  bool ok[2][2];
-  for (int p = 0; p < 2; ++p) {
-    for (int q = 0; q < 2; ++q) {
-      const double a = p ? l1A : l0A, e = q ? l1B : l0B;
-      nrm[p][q] = dA[p].cross(dB[q]);
-      den[p][q] = nrm[p][q].squaredNorm();
-      ok[p][q] = den[p][q] > kParallelSin2 * a * e;  // not parallel, not degenerate
-      iden[p][q] = ok[p][q] ? 1.0 / den[p][q] : 0.0;
-    }
-  }
+  // Solved in the Lagrange-identity form of closestSegmentSegment (accurate for near-parallel
+  // pairs), w = dA×dB, r = cA − cB:
+  //   s·den = (dA×dB)·(dB×r),  t·den = (dA×dB)·(dA×r),  den = |dA×dB|²,
+  // with w and den from the edge directions e (i & 1) and f (j & 1) (w up to sign), computed
+  // per surviving pair (fewer than the four direction pairs on average).
   int be = -1;
-  double bu = 0.0, bv = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
-      const Vec3& w = nrm[i & 1][j & 1];
-      const double denom = den[i & 1][j & 1];
-      const Vec3 r = cA[i] - cB[j];
-      const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
-      const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
-      const bool inside = ok[i & 1][j & 1] & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
-      const double u = sn * iden[i & 1][j & 1], v = tn * iden[i & 1][j & 1];
-      const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
-      const bool better = inside & (d < best);
-      best = better ? d : best;
-      be = better ? 4 * i + j : be;
-      bu = better ? u : bu;
-      bv = better ? v : bv;
-    }
+  double bu = 0.0;
+  for (unsigned left = pairs; left != 0; left &= left - 1) {
+    const int pair = std::countr_zero(left);
+    const int i = pair >> 2, j = pair & 3;
+    const double sg = ((i >> 1) ^ (j >> 1)) ? -1.0 : 1.0;
+    const Vec3 w = dA[i & 1].cross(dB[j & 1]);
+    const double denom = w.squaredNorm();
+    const double a = (i & 1) ? l1A : l0A, e = (j & 1) ? l1B : l0B;
+    const bool ok = denom > kParallelSin2 * a * e;  // not parallel, not degenerate
+    const double iden = ok ? 1.0 / denom : 0.0;
+    const Vec3 r = cA[i] - cB[j];
+    const double sn = sg * w.dot(dB[j].cross(r));  // s · denom
+    const double tn = sg * w.dot(dA[i].cross(r));  // t · denom
+    const bool inside = ok & (sn > 0.0) & (sn < denom) & (tn > 0.0) & (tn < denom);
+    const double u = sn * iden, v = tn * iden;
+    const double d = (r + u * dA[i] - v * dB[j]).squaredNorm();
+    const bool better = inside & (d < best);
+    best = better ? d : best;
+    be = better ? pair : be;
+    bu = better ? u : bu;
   }
   if (be >= 0) {
     // Polish: B's parameter again as the exact foot of A's point on B's edge line, so the
@@ -298,7 +393,7 @@ double edgePairs(const RectCores& r, double best, double* sA, double* tA, double
     const int i = be >> 2, j = be & 3;
     const double e = (j & 1) ? l1B : l0B;
     const Vec3 pa = cA[i] + bu * dA[i];
-    bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
+    const double bv = clampUnit((pa - cB[j]).dot(dB[j]) / e);
     best = (pa - (cB[j] + bv * dB[j])).squaredNorm();
     edgeParams(i, bu, sA, tA);
     edgeParams(j, bv, sB, tB);
@@ -322,10 +417,13 @@ double closestRectRect(const Vec3& oA, const Vec3& e0A, const Vec3& e1A, const V
   r.cB = {oB, oB + e0B, oB + e0B + e1B, oB + e1B};
   r.nA = e0A.cross(e1A);
   r.nB = e0B.cross(e1B);
-  if (coresCross(r, sA, tA, sB, tB)) return 0.0;
-  const double best = cornerPairs(r, sA, tA, sB, tB);
+  RectCornerDots dA, dB;  // A's corners in B's frame, B's in A's
+  rectCornerDots(r.cA, oB, e0B, e1B, r.nB, &dA);
+  rectCornerDots(r.cB, oA, e0A, e1A, r.nA, &dB);
+  if (coresCross(r, dA, dB, sA, tA, sB, tB)) return 0.0;
+  const double best = cornerPairs(r, dA, dB, sA, tA, sB, tB);
   if (best <= 0.0) return 0.0;
-  return edgePairs(r, best, sA, tA, sB, tB);
+  return edgePairs(r, rectEdgePairMask(r, dA, dB), best, sA, tA, sB, tB);
 }
 
 CoreDistance coreDistance(const SSV& a, const SSV& b, const Transform& bInA) {
