@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "parallel_invoke.h"
@@ -513,7 +514,10 @@ Result<ApproximateResult> approximateWithSheets(const TriangleMesh& mesh,
 
 }  // namespace
 
-Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
+namespace {
+
+Result<ApproximateResult> approximateInArena(const TriangleMesh& mesh,
+                                             const ApproximateOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const StageLog log(options.progress);
   if (mesh.triangles.empty()) return Result<ApproximateResult>::failure("mesh has no triangles");
@@ -549,6 +553,19 @@ Result<ApproximateResult> approximate(const TriangleMesh& mesh, const Approximat
   if (!keepGoing("done", 1.0)) return Result<ApproximateResult>::failure(kCancelled);
   res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
+}
+
+}  // namespace
+
+Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options) {
+  // Fewer workers than the calling thread's arena has: the whole run in an arena of that many,
+  // so that every stage, also those that take all the arena's workers, keeps to the budget.
+  const int threads = options.medial.threads;
+  if (threads > 0 && threads < tbb::this_task_arena::max_concurrency()) {
+    tbb::task_arena arena(threads);
+    return arena.execute([&] { return approximateInArena(mesh, options); });
+  }
+  return approximateInArena(mesh, options);
 }
 
 }  // namespace ssv::approx

@@ -2,9 +2,11 @@
 #include "ssv/approx/approximate.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "cgal_mesh.h"
 #include "ssv/geometry/mesh_primitives.h"
@@ -124,6 +126,46 @@ TEST(Approximate, MedialMethodFillsMedialAxis) {
     EXPECT_LT(g, static_cast<int>(r->ssvs.size()));
   }
   for (int l : r->triangleRegion) EXPECT_LT(l, static_cast<int>(r->ssvs.size()));
+}
+
+// --threads 1 (a batch job, a Dask worker) keeps the whole run on one worker: the stages run in
+// an arena of that size, whatever count they ask for themselves; the SSVs are the same.
+TEST(Approximate, ThreadBudgetHoldsForTheWholeRun) {
+  const TriangleMesh mesh = makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 3), 0.5, 32, 8);
+  ApproximateOptions opt;
+  opt.medial.grid = 48;
+  std::vector<int> seen;
+  opt.onProgress = [&](const std::string&, double) {
+    seen.push_back(tbb::this_task_arena::max_concurrency());
+    return true;
+  };
+  opt.medial.threads = 1;
+  const Result<ApproximateResult> one = approximate(mesh, opt);
+  ASSERT_TRUE(one.ok()) << one.error();
+  ASSERT_FALSE(seen.empty());
+  for (int c : seen) EXPECT_EQ(c, 1);
+  opt.medial.threads = 0;
+  const Result<ApproximateResult> all = approximate(mesh, opt);
+  ASSERT_TRUE(all.ok()) << all.error();
+  ASSERT_EQ(one->ssvs.size(), all->ssvs.size());
+  for (std::size_t j = 0; j < one->ssvs.size(); ++j) {
+    ASSERT_EQ(one->ssvs[j].index(), all->ssvs[j].index());
+    const SSV& a = one->ssvs[j];
+    const SSV& b = all->ssvs[j];
+    EXPECT_EQ(radiusOf(a), radiusOf(b)) << j;
+    if (const auto* p = std::get_if<PointSSV>(&a)) {
+      EXPECT_EQ(p->center, std::get<PointSSV>(b).center);
+    }
+    if (const auto* l = std::get_if<LineSSV>(&a)) {
+      EXPECT_EQ(l->a, std::get<LineSSV>(b).a);
+      EXPECT_EQ(l->b, std::get<LineSSV>(b).b);
+    }
+    if (const auto* q = std::get_if<RectSSV>(&a)) {
+      EXPECT_EQ(q->origin, std::get<RectSSV>(b).origin);
+      EXPECT_EQ(q->edge0, std::get<RectSSV>(b).edge0);
+      EXPECT_EQ(q->edge1, std::get<RectSSV>(b).edge1);
+    }
+  }
 }
 
 TEST(Approximate, EmptyMeshFails) { EXPECT_FALSE(approximate(TriangleMesh{}, {}).ok()); }

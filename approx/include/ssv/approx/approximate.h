@@ -99,7 +99,8 @@ struct ApproximateResult {
 /// Runs the pipeline on a mesh (any triangle soup; sheets as ApproximateOptions::coverSheets
 /// says). The decomposition gets "+sheets" (or is "sheets") when sheet SSVs were added. Fails (one
 /// line) on an empty mesh, a label count that differs from the triangle count, a negative label,
-/// clusters < 1, or a method that is not available.
+/// clusters < 1, or a method that is not available. Runs on at most `options.medial.threads`
+/// worker threads when that is positive (every stage; the output is the same for any count).
 Result<ApproximateResult> approximate(const TriangleMesh& mesh, const ApproximateOptions& options);
 
 /// Connected components through shared edges: label per triangle, labels 0..n−1 ordered by
