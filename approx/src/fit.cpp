@@ -66,8 +66,8 @@ Pca regionPca(const TriangleMesh& mesh, const std::vector<int>& tris,
     const Vec3 m = (a + b + c) / 3.0;
     area += A;
     first += A * m;
-    second += (A / 12.0) * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                            9.0 * m * m.transpose());
+    second += (A / 12.0) *
+              (a * a.transpose() + b * b.transpose() + c * c.transpose() + 9.0 * m * m.transpose());
   }
   if (area > 0.0 && std::isfinite(area)) {
     const Vec3 mean = first / area;
@@ -228,9 +228,12 @@ void stratifiedSamples(const SSV& s, const Mat3& U, std::vector<Vec3>& pts,
 
 int parameterCount(SSVKind k) {
   switch (k) {
-    case SSVKind::kPoint: return 3;
-    case SSVKind::kLine: return 4;
-    case SSVKind::kRect: return 5;
+    case SSVKind::kPoint:
+      return 3;
+    case SSVKind::kLine:
+      return 4;
+    case SSVKind::kRect:
+      return 5;
   }
   return 0;
 }
@@ -240,7 +243,8 @@ using Params = Eigen::Matrix<double, 5, 1>;
 // The core (radius 0) for parameters `p` in the PCA frame (see fit.h, step 3).
 SSV makeCore(SSVKind kind, const Params& p, const Vec3& mean, const Mat3& U) {
   switch (kind) {
-    case SSVKind::kPoint: return PointSSV{mean + U * Vec3(p[0], p[1], p[2]), 0.0};
+    case SSVKind::kPoint:
+      return PointSSV{mean + U * Vec3(p[0], p[1], p[2]), 0.0};
     case SSVKind::kLine: {
       const double t0 = std::min(p[0], p[1]);
       const double t1 = std::max(p[0], p[1]);
@@ -503,7 +507,7 @@ FitResult chooseMedialFit(FitResult withPrior, FitResult without, const FitOptio
   if (radiusOf(without.ssv) < options.medialMinRadiusRatio * radiusOf(withPrior.ssv))
     return withPrior;
   return withPrior.objective <= (1.0 + options.medialTolerance) * without.objective ? withPrior
-                                                                                   : without;
+                                                                                    : without;
 }
 
 FitResult fitSSV(const TriangleMesh& mesh, const std::vector<int>& regionIn,
@@ -521,6 +525,20 @@ std::vector<Vec3> regionPoints(const TriangleMesh& mesh, const std::vector<int>&
     region->resize(mesh.triangles.size());
     for (std::size_t t = 0; t < region->size(); ++t) (*region)[t] = static_cast<int>(t);
   }
+  std::vector<Vec3> points;
+  const std::size_t V = mesh.vertices.size();
+  if (16 * 3 * region->size() >= V) {
+    // A region touching a good share of the vertices: marks, then the marked in index order.
+    std::vector<char> seen(V, 0);
+    for (int t : *region) {
+      SSV_ASSERT(t >= 0 && t < mesh.numTriangles());
+      for (int v : mesh.triangles[static_cast<std::size_t>(t)])
+        seen[static_cast<std::size_t>(v)] = 1;
+    }
+    for (std::size_t v = 0; v < V; ++v)
+      if (seen[v]) points.push_back(mesh.vertices[v]);
+    return points;
+  }
   std::vector<int> vids;
   vids.reserve(region->size() * 3);
   for (int t : *region) {
@@ -529,7 +547,6 @@ std::vector<Vec3> regionPoints(const TriangleMesh& mesh, const std::vector<int>&
   }
   std::sort(vids.begin(), vids.end());
   vids.erase(std::unique(vids.begin(), vids.end()), vids.end());
-  std::vector<Vec3> points;
   points.reserve(vids.size());
   for (int v : vids) points.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
   return points;
