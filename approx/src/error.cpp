@@ -57,21 +57,30 @@ RegionVertices regionVertices(const TriangleMesh& mesh, const std::vector<int>& 
                               std::size_t m) {
   RegionVertices rv;
   rv.ofRegion.resize(m);
-  std::vector<char> used(mesh.vertices.size(), 0);
+  // Vertex → incident triangles (CSR), then the vertices in index order, each into the regions
+  // of its triangles once: every list comes out ascending and distinct, with no sort.
+  const std::size_t V = mesh.vertices.size();
+  std::vector<int> start(V + 1, 0);
+  for (const auto& tr : mesh.triangles)
+    for (int v : tr) ++start[static_cast<std::size_t>(v) + 1];
+  for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
+  std::vector<int> inc(static_cast<std::size_t>(start[V]));
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const int j = triangleRegion[t];
-    SSV_ASSERT(j >= 0 && static_cast<std::size_t>(j) < m);
-    for (int v : mesh.triangles[t]) {
-      rv.ofRegion[static_cast<std::size_t>(j)].push_back(v);
-      used[static_cast<std::size_t>(v)] = 1;
+    SSV_ASSERT(triangleRegion[t] >= 0 && static_cast<std::size_t>(triangleRegion[t]) < m);
+    for (int v : mesh.triangles[t]) inc[static_cast<std::size_t>(fill[std::size_t(v)]++)] = int(t);
+  }
+  std::vector<int> last(m, -1);
+  for (std::size_t v = 0; v < V; ++v) {
+    if (start[v] == start[v + 1]) continue;
+    rv.allUsed.push_back(mesh.vertices[v]);
+    for (int k = start[v]; k < start[v + 1]; ++k) {
+      const std::size_t j =
+          static_cast<std::size_t>(triangleRegion[std::size_t(inc[std::size_t(k)])]);
+      if (last[j] == int(v)) continue;
+      last[j] = int(v);
+      rv.ofRegion[j].push_back(int(v));
     }
-  }
-  for (std::size_t v = 0; v < used.size(); ++v) {
-    if (used[v]) rv.allUsed.push_back(mesh.vertices[v]);
-  }
-  for (auto& ids : rv.ofRegion) {
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   }
   return rv;
 }
