@@ -82,10 +82,9 @@ class PointTree {
     if (!index_ || k <= 0) return out;
     std::vector<std::uint32_t> idx(static_cast<std::size_t>(k));
     std::vector<double> d2(static_cast<std::size_t>(k));
-    const double qp[3] = {q.x(), q.y(), q.z()};
-    const std::size_t n = index_->knnSearch(qp, static_cast<std::size_t>(k), idx.data(), d2.data());
-    out.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) out.push_back(static_cast<int>(idx[i]));
+    const int n = kNearest(q, k, idx.data(), d2.data());
+    out.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) out.push_back(static_cast<int>(idx[static_cast<std::size_t>(i)]));
     return out;
   }
 
