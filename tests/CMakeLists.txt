@@ -21,6 +21,8 @@ target_include_directories(asset_import_test PRIVATE ${PROJECT_SOURCE_DIR}/appro
 ssv_add_tests_in(approx ssv::approx ssv::io)
 if(TARGET ssv_sim)
   ssv_add_tests_in(sim ssv::sim_bullet ssv::io)
+  # The dispatcher test reaches the world's internal solver (sim/src) for its row-order switch.
+  target_include_directories(ssv_collision_dispatcher_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
   # The .bullet export test loads the file back with Bullet's own importer (Bullet extras).
   if(TARGET bullet_export_test)
     target_link_libraries(bullet_export_test PRIVATE SSV::BulletImporter)

@@ -44,6 +44,48 @@ btScalar MaxResidualSolverMt::maxOverBatches(const btBatchedConstraints& bc, boo
   return most;
 }
 
+bool MaxResidualSolverMt::s_moveRowsToBatchOrder = true;
+
+void MaxResidualSolverMt::setupBatchedContactConstraints() {
+  btSequentialImpulseConstraintSolverMt::setupBatchedContactConstraints();
+  if (!s_moveRowsToBatchOrder) return;
+  btAlignedObjectArray<int>& ix = m_batchedContactConstraints.m_constraintIndices;
+  const int n = m_tmpSolverContactConstraintPool.size();
+  if (ix.size() != n) return;  // not a permutation of the pool: leave the order as it is
+  const int nf = m_numFrictionDirections;
+  const bool friction = m_tmpSolverContactFrictionConstraintPool.size() == n * nf;
+  movedContacts_.resizeNoInitialize(n);
+  if (friction) movedFriction_.resizeNoInitialize(n * nf);
+  newIndexOf_.resize(static_cast<size_t>(n));
+  movedRollingIndex_.resize(static_cast<size_t>(n));
+  const bool rolling = m_rollingFrictionIndexTable.size() == n;
+  for (int i = 0; i < n; ++i) {
+    const int old = ix[i];
+    newIndexOf_[static_cast<size_t>(old)] = i;
+    movedContacts_[i] = m_tmpSolverContactConstraintPool[old];
+    if (friction) {
+      movedContacts_[i].m_frictionIndex = i * nf;
+      for (int f = 0; f < nf; ++f) {
+        movedFriction_[i * nf + f] = m_tmpSolverContactFrictionConstraintPool[old * nf + f];
+        movedFriction_[i * nf + f].m_frictionIndex = i;
+      }
+    }
+    if (rolling) movedRollingIndex_[static_cast<size_t>(i)] = m_rollingFrictionIndexTable[old];
+  }
+  for (int i = 0; i < n; ++i) m_tmpSolverContactConstraintPool[i] = movedContacts_[i];
+  if (friction)
+    for (int i = 0; i < n * nf; ++i)
+      m_tmpSolverContactFrictionConstraintPool[i] = movedFriction_[i];
+  if (rolling)
+    for (int i = 0; i < n; ++i)
+      m_rollingFrictionIndexTable[i] = movedRollingIndex_[static_cast<size_t>(i)];
+  for (int j = 0; j < m_tmpSolverContactRollingFrictionConstraintPool.size(); ++j) {
+    int& c = m_tmpSolverContactRollingFrictionConstraintPool[j].m_frictionIndex;
+    if (c >= 0 && c < n) c = newIndexOf_[static_cast<size_t>(c)];
+  }
+  for (int i = 0; i < n; ++i) ix[i] = i;
+}
+
 btScalar MaxResidualSolverMt::resolveAllJointConstraints(int iteration) {
   const btAlignedObjectArray<int>& ix = m_batchedJointConstraints.m_constraintIndices;
   return maxOverBatches(m_batchedJointConstraints, false, [this, &ix, iteration](int i) {

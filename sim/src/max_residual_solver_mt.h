@@ -29,12 +29,20 @@ namespace ssv::sim::detail {
 /// (s_minimumContactManifoldsForBatching manifolds) go to the sequential solver unchanged.
 class MaxResidualSolverMt : public btSequentialImpulseConstraintSolverMt {
  public:
+  /// setupBatchedContactConstraints moves the rows into batch order (default true; false keeps
+  /// Bullet's pool order, for the test that the move changes no result).
+  static bool s_moveRowsToBatchOrder;
+
   void solveGroupCacheFriendlySplitImpulseIterations(
       btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
       btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& info,
       btIDebugDraw* debugDrawer) override;
 
  protected:
+  /// The base's batching, then the contact rows (and their friction and rolling-friction rows)
+  /// moved into batch order, so that every pass walks the pools front to back (the batches'
+  /// indices become 0, 1, 2, …). The same rows are solved in the same order as without the move.
+  void setupBatchedContactConstraints() override;
   btScalar resolveAllJointConstraints(int iteration) override;
   btScalar resolveAllContactConstraints() override;
   btScalar resolveAllContactFrictionConstraints() override;
@@ -49,6 +57,9 @@ class MaxResidualSolverMt : public btSequentialImpulseConstraintSolverMt {
   btScalar maxOverBatches(const btBatchedConstraints& bc, bool grainFromBatching, PerItem perItem);
 
   std::vector<btScalar> batchMax_;  ///< one slot per batch; grows only (no steady allocation)
+  // Scratch of setupBatchedContactConstraints (grow only).
+  btConstraintArray movedContacts_, movedFriction_;
+  std::vector<int> newIndexOf_, movedRollingIndex_;
 };
 
 }  // namespace ssv::sim::detail

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "max_residual_solver_mt.h"
 #include "sim_test_util.h"
 #include "ssv/geometry/mesh_primitives.h"
 #include "ssv/sim/bullet/ssv_body_shape.h"
@@ -214,6 +215,24 @@ TEST(SSVCollisionDispatcher, ParallelWorldIsBitIdenticalAcrossThreadCountsAndRun
 // row residual of an iteration, not their sum), so with the same threshold it stops after
 // about as many iterations on the same pile (Bullet's sum of squares: about 1.3 times as many
 // on this small pile, several times as many on a pile of 1,000 bodies).
+// The batched solver's rows moved into batch order (MaxResidualSolverMt) are the same rows
+// solved in the same order: the pile ends in the same state with and without the move, and in
+// another than the unbatched solve's (so the batched path ran).
+TEST(SSVCollisionDispatcher, BatchOrderRowsChangeNoResult) {
+  int& threshold = btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
+  const int saved = threshold;
+  int contacts = 0;
+  const std::uint64_t unbatched = pileStateHash(2, false, &contacts);
+  threshold = 20;
+  const std::uint64_t moved = pileStateHash(2, false, &contacts);
+  detail::MaxResidualSolverMt::s_moveRowsToBatchOrder = false;
+  const std::uint64_t inPlace = pileStateHash(2, false, &contacts);
+  detail::MaxResidualSolverMt::s_moveRowsToBatchOrder = true;
+  threshold = saved;
+  EXPECT_EQ(moved, inPlace);
+  EXPECT_NE(moved, unbatched);
+}
+
 TEST(SSVCollisionDispatcher, BatchedSolverStopsLikeTheSequentialOne) {
   int& threshold = btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
   const int saved = threshold;
