@@ -49,6 +49,93 @@ TEST(CollideLineLine, SlightlyTiltedStillTwoPointsWithTrueSeparations) {
   EXPECT_NEAR(m.points[1].separation, yEnd - 0.2, 1e-3);
 }
 
+// Two capsules 6° apart (beyond kParallelSin, inside kLineParallelSin), B resting with its
+// left end on A and rising to the right: two points, the closest pair (B's end 0 over A's
+// interior, gap z0 − 2r along n = +z) and the far end of the overlap (B's end 1 over A's
+// interior). There B's surface point is the lowest point of its end circle, at height
+// q1.z − r·cos θ (the direction −z leaves B's normal cone at that end; its projection onto
+// the cone is (sin θ, 0, −cos θ)), so the gap is z0 + L·sin θ − r·cos θ − r. At 20° (outside
+// kLineParallelSin) the closest pair alone.
+TEST(CollideLineLine, CapsulesSixDegreesApartGetBothEndsWithTheirGaps) {
+  const double r = 0.1, len = 0.18, z0 = 2.0 * r - 0.001;  // B: a pile capsule's 0.18 m axis
+  const LineSSV a{{-0.2, 0, 0}, {0.2, 0, 0}, r};
+  const LineSSV b{{0, 0, 0}, {len, 0, 0}, r};
+  auto pose = [&](double theta) {
+    Transform x;
+    x.R = Eigen::AngleAxisd(-theta, Vec3::UnitY()).toRotationMatrix();  // +x end rises in z
+    x.p = Vec3(-0.09, 0, z0);
+    return x;
+  };
+  const double theta = 6.0 * M_PI / 180.0;
+  const Manifold m = collide(a, b, pose(theta), kSpeculativeDistance);
+  ASSERT_EQ(m.pointCount, 2);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-12);
+  const double gapClose = z0 - 2.0 * r;                                        // −1 mm
+  const double gapFar = z0 + len * std::sin(theta) - r * std::cos(theta) - r;  // 18.4 mm
+  ASSERT_LT(gapFar, kSpeculativeDistance);
+  const ManifoldPoint* close = nullptr;
+  const ManifoldPoint* far = nullptr;
+  for (int i = 0; i < 2; ++i) {
+    if (m.points[i].id == ((2u << 16) | 0u)) close = &m.points[i];
+    if (m.points[i].id == ((2u << 16) | 1u)) far = &m.points[i];
+  }
+  ASSERT_NE(close, nullptr);
+  ASSERT_NE(far, nullptr);
+  EXPECT_NEAR(close->separation, gapClose, 1e-9);
+  EXPECT_NEAR(far->separation, gapFar, 1e-9);
+  const Vec3 q1(-0.09 + len * std::cos(theta), 0, z0 + len * std::sin(theta));
+  EXPECT_NEAR((far->pointA - Vec3(q1.x(), 0, r)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((far->pointB - (q1 + r * Vec3(std::sin(theta), 0, -std::cos(theta)))).norm(), 0.0,
+              1e-9);
+  // Same features, same points in the next frame (B lowered by 0.1 mm): the ids are stable.
+  Transform lower = pose(theta);
+  lower.p.z() -= 1e-4;
+  const Manifold m2 = collide(a, b, lower, kSpeculativeDistance);
+  ASSERT_EQ(m2.pointCount, 2);
+  EXPECT_EQ(m2.points[0].id, m.points[0].id);
+  EXPECT_EQ(m2.points[1].id, m.points[1].id);
+  EXPECT_NEAR(m2.points[0].separation, m.points[0].separation - 1e-4, 1e-9);
+  // 20°: outside kLineParallelSin, the closest pair alone.
+  const Manifold wide = collide(a, b, pose(20.0 * M_PI / 180.0), 0.5);
+  ASSERT_EQ(wide.pointCount, 1);
+  EXPECT_NEAR(wide.points[0].separation, gapClose, 1e-9);
+}
+
+// Capsules crossing 8° apart in a horizontal plane, B on top (its centre over A's, 1 mm deep):
+// the closest pair is the crossing (interior/interior); B's ends are apart sideways
+// (L/2·sin θ) as well as up, and their points measure that, not the crossing's −1 mm along +z.
+// B's end q = (L/2·cos θ, L/2·sin θ, h) over A's point (L/2·cos θ, 0, 0): x = (0, L/2·sin θ, h),
+// dir = x/|x|; A's surface point +r·dir; B's the projection of −dir onto its end cone (⟂ u,
+// since dir·u = L/2·sin²θ/|x| > 0), whose z is −(h/|x|)/√(1 − (dir·u)²); so the gap along +z is
+// h − r·(h/|x|)·(1 + 1/√(1 − (dir·u)²)) (24.2 mm: outside the default 2 cm margin).
+TEST(CollideLineLine, CrossingAtEightDegreesEndsShowTheirSidewaysGap) {
+  const double r = 0.1, len = 1.6, h = 2.0 * r - 0.001, theta = 8.0 * M_PI / 180.0;
+  const LineSSV a{{-1, 0, 0}, {1, 0, 0}, r};
+  const LineSSV b{{-0.5 * len, 0, 0}, {0.5 * len, 0, 0}, r};
+  Transform x;
+  x.R = Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix();
+  x.p = Vec3(0, 0, h);
+  const double side = 0.5 * len * std::sin(theta);
+  const double dist = std::hypot(side, h);
+  const double du = side * std::sin(theta) / dist;
+  const double gapEnd = h - r * (h / dist) * (1.0 + 1.0 / std::sqrt(1.0 - du * du));
+  EXPECT_GT(gapEnd, kSpeculativeDistance);
+  const Manifold m = collide(a, b, x, 0.05);
+  ASSERT_EQ(m.pointCount, 3);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-12);
+  for (int i = 0; i < 3; ++i) {
+    const ManifoldPoint& p = m.points[i];
+    if (p.id == ((2u << 16) | 2u))
+      EXPECT_NEAR(p.separation, h - 2.0 * r, 1e-9);
+    else
+      EXPECT_NEAR(p.separation, gapEnd, 1e-9) << i;
+  }
+  // With the default margin the ends are out: the crossing alone.
+  const Manifold d = collide(a, b, x, kSpeculativeDistance);
+  ASSERT_EQ(d.pointCount, 1);
+  EXPECT_EQ(d.points[0].id, (2u << 16) | 2u);
+}
+
 TEST(CollideLineLine, CrossingCapsulesGiveOnePointAlongCommonPerpendicular) {
   const LineSSV a{{-1, 0, 0}, {1, 0, 0}, 0.2};
   const LineSSV b{{0, -1, 0}, {0, 1, 0}, 0.2};
@@ -83,12 +170,13 @@ TEST(CollideLineLine, FuzzFindingNearParallelAtMicrometres) {
   // and the dot-product solve gave closest pairs whose directions differed by 0.02 rad between
   // the two orders.
   const LineSSV a{{-2.9999942779541016, -3, -2.999999999999992},
-                  {-5.9999942779541016, -6, -5.9999999999999893}, 0.207305908203125};
+                  {-5.9999942779541016, -6, -5.9999999999999893},
+                  0.207305908203125};
   const LineSSV b{{-2.388235294117647, -2.388235294117647, -2.38823529411669},
                   {0.61176470588235299, 0.61176470588235299, 0.61176470588331},
                   0.20392156862745098};
-  const Transform x = test::fuzzPose(-0.49998857021262516, 0.50000382911854302,
-                                     0.50000382911854302, 0.50000377137610119, {-6, -6, -6});
+  const Transform x = test::fuzzPose(-0.49998857021262516, 0.50000382911854302, 0.50000382911854302,
+                                     0.50000377137610119, {-6, -6, -6});
   test::checkBothOrders(a, b, x, 0.3, 1e-9, 1e-6);
 }
 

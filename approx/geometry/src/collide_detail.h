@@ -28,7 +28,15 @@ namespace ssv::detail {
 /// Near-parallel tolerance: |sin angle| below this (≈ 2.9°) between a segment and a segment /
 /// face, or between two faces, switches to the multi-point (clipped) manifold.
 inline constexpr double kParallelSin = 0.05;
-/// cos of the same angle, for normal-vs-face-normal tests.
+/// Near-parallel tolerance of capsule pairs (collide_line_line.cpp): |sin angle| below this
+/// (≈ 14.5°) between the two segments, with the normal within the same angle of perpendicular to
+/// both, gives two points (the ends of the axes' overlap, each the exact closest pair of an axis
+/// end and the other axis) instead of the closest pair alone. Wider than kParallelSin: a capsule
+/// pair 6–8° apart held at its one point rocks about it and the far end closes unseen (issue 33,
+/// the deepest contacts of the rigid-body piles); each point's own gap keeps the far end from
+/// looking deeper than it is, so the wider window costs no fake support.
+inline constexpr double kLineParallelSin = 0.25;
+/// cos of kParallelSin's angle, for normal-vs-face-normal tests.
 inline constexpr double kFaceCos = 0.99875026039496628;  // cos(asin(0.05))
 /// Cores closer than this (length units) count as intersecting: the normal then comes from the
 /// documented penetration rule instead of the (noisy) closest-point direction.

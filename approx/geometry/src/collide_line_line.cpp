@@ -7,15 +7,51 @@ namespace ssv {
 
 using namespace detail;
 
+namespace {
+
+/// One end of the axes' overlap (segmentOverlap's parameters sOv on A, tOv on B) as a manifold
+/// candidate: the axis end that bounds the overlap there (A's when sOv is 0 or 1, i.e. A's end
+/// clipped B's projection, else B's end tOv) and its closest point on the other axis, with the
+/// surface points along their own direction (the contact of those two end spheres) and the
+/// separation measured along the manifold normal n: equal to that pair's own gap × the cosine of
+/// its direction's angle to n (no deeper than the SSV distance: every surface pair is no
+/// closer than that along the separating normal). The segment's own closest-point direction
+/// instead of n keeps a far end that is apart sideways (capsules crossing at a few degrees) from
+/// showing the closest pair's gap. Ids: (segFeature(s), segFeature(t)) of the pair.
+Candidate lineLineOverlapEndCandidate(const LineSSV& a, const Vec3& dA, double aa, const Vec3& q0,
+                                      const Vec3& dB, double bb, double rb, double sOv, double tOv,
+                                      const Vec3& n) {
+  double sA = sOv, tB = tOv;
+  Vec3 xA, xB;
+  if (sOv <= 0.0 || sOv >= 1.0) {
+    xA = sOv <= 0.0 ? a.a : a.b;
+    tB = clamp01((xA - q0).dot(dB) / bb);
+    xB = q0 + tB * dB;
+  } else {
+    xB = tOv <= 0.0 ? q0 : Vec3(q0 + dB);
+    sA = clamp01((xB - a.a).dot(dA) / aa);
+    xA = a.a + sA * dA;
+  }
+  const Vec3 x = xB - xA;
+  const double len = x.norm();
+  const Vec3 dir = len > kCoreTouch ? Vec3(x * (1.0 / len)) : n;
+  return makeCandidate(xA, surfaceDirSeg(dir, dA, sA), a.radius, xB, surfaceDirSeg(-dir, dB, tB),
+                       rb, n, makeId(segFeature(sA), segFeature(tB)));
+}
+
+}  // namespace
+
 /// Capsule–capsule.
 /// - Closest points by closestSegmentSegment; normal = their direction.
 /// - Cores intersecting (closer than kCoreTouch): penetrationManifold (collide_detail.h): the
 ///   least-translation axis, here dA × dB (the core depth is 0) oriented from A's centre to
 ///   B's centre; for parallel (collinear) cores the component of the centre difference
 ///   perpendicular to A, else a deterministic perpendicular of A.
-/// - Near-parallel (|sin angle| < kParallelSin) with the normal perpendicular to A within the
-///   same tolerance and an overlap longer than kLinearSlop: two points at the ends of the
-///   overlap of B's projection onto A (segmentOverlap, Box2D v3 b2CollideCapsules style).
+/// - Near-parallel (|sin angle| < kLineParallelSin, ≈ 14.5°) with the normal perpendicular to
+///   both axes within the same tolerance and an overlap longer than kLinearSlop: two points at
+///   the ends of the overlap of B's projection onto A (segmentOverlap, Box2D v3
+///   b2CollideCapsules style), each the exact closest pair of the axis end that bounds the
+///   overlap there and the other axis (lineLineOverlapEndCandidate).
 Manifold collideLineLine(const LineSSV& a, const LineSSV& b, const Transform& bInA,
                          double speculative) {
   const Vec3& p0 = a.a;
@@ -41,20 +77,19 @@ Manifold collideLineLine(const LineSSV& a, const LineSSV& b, const Transform& bI
   // are n and −n themselves.
   const Candidate c = makeCandidate(cA, n, ra, cB, -n, rb, n, makeId(segFeature(s), segFeature(t)));
 
-  // Near-parallel (|dA × dB|² ≤ sin²·|dA|²|dB|²) with n within the same angle of ⟂ A.
+  // Near-parallel (|dA × dB|² ≤ sin²·|dA|²|dB|²) with n within the same angle of ⟂ A and ⟂ B.
   const double aa = dA.squaredNorm(), bb = dB.squaredNorm();
-  const double nA = n.dot(dA);
-  constexpr double k2 = kParallelSin * kParallelSin;
+  const double nA = n.dot(dA), nB = n.dot(dB);
+  constexpr double k2 = kLineParallelSin * kLineParallelSin;
   double ss[2], ts[2];
-  if (nA * nA <= k2 * aa && aa > 0.0 && bb > 0.0 &&
+  if (nA * nA <= k2 * aa && nB * nB <= k2 * bb && aa > 0.0 && bb > 0.0 &&
       dA.cross(dB).squaredNorm() <= k2 * aa * bb && segmentOverlap(p0, dA, q0, dB, ss, ts)) {
     Candidate cl[3];
     for (int i = 0; i < 2; ++i) {
-      const Vec3 xA = p0 + ss[i] * dA, xB = q0 + ts[i] * dB;
-      cl[i] = makeCandidate(xA, surfaceDirSeg(n, dA, ss[i]), ra, xB, surfaceDirSeg(-n, dB, ts[i]),
-                           rb, n, makeId(segFeature(ss[i]), segFeature(ts[i])));
+      cl[i] = lineLineOverlapEndCandidate(a, dA, aa, q0, dB, bb, rb, ss[i], ts[i], n);
     }
-    if (addReducedWithClosest(m, cl, 2, c, speculative) > 0) return m;
+    const int count = cl[1].id == cl[0].id ? 1 : 2;
+    if (addReducedWithClosest(m, cl, count, c, speculative) > 0) return m;
   }
   if (c.separation < speculative) addPoint(m, c);
   return m;
