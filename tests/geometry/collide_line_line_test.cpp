@@ -170,13 +170,12 @@ TEST(CollideLineLine, FuzzFindingNearParallelAtMicrometres) {
   // and the dot-product solve gave closest pairs whose directions differed by 0.02 rad between
   // the two orders.
   const LineSSV a{{-2.9999942779541016, -3, -2.999999999999992},
-                  {-5.9999942779541016, -6, -5.9999999999999893},
-                  0.207305908203125};
+                  {-5.9999942779541016, -6, -5.9999999999999893}, 0.207305908203125};
   const LineSSV b{{-2.388235294117647, -2.388235294117647, -2.38823529411669},
                   {0.61176470588235299, 0.61176470588235299, 0.61176470588331},
                   0.20392156862745098};
-  const Transform x = test::fuzzPose(-0.49998857021262516, 0.50000382911854302, 0.50000382911854302,
-                                     0.50000377137610119, {-6, -6, -6});
+  const Transform x = test::fuzzPose(-0.49998857021262516, 0.50000382911854302,
+                                     0.50000382911854302, 0.50000377137610119, {-6, -6, -6});
   test::checkBothOrders(a, b, x, 0.3, 1e-9, 1e-6);
 }
 

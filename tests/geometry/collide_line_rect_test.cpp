@@ -1,6 +1,8 @@
 // Capsule–RSS manifolds (collide_line_rect.cpp): a capsule lying on a face, clipped at the edge.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "collide_test_util.h"
 
 namespace ssv {
@@ -27,6 +29,47 @@ TEST(CollideLineRect, CapsuleOnFaceIsClippedToTwoPoints) {
   ASSERT_EQ(w.pointCount, 2);
   EXPECT_NEAR((w.normal - Vec3(0, 0, 1)).norm(), 0.0, 1e-15);
   EXPECT_EQ(w.points[1].id, (8u << 16) | 1u);
+}
+
+// A capsule 6° from a face (beyond kParallelSin, inside kLineParallelSin), its low end a 1 mm
+// into the RSS, the high end b over the face too: two points, end a (gap z0 − r_a + h − r_b
+// = −1 mm along n = −z) and end b over the face, whose surface point is the lowest point of its
+// end circle (−z leaves the segment's normal cone at b; its projection there is
+// (sin θ, 0, −cos θ)): gap L·sin θ − r_a·cos θ + h − r_b. At 20° the closest pair alone.
+TEST(CollideLineRect, CapsuleSixDegreesOffTheFaceGetsBothEnds) {
+  const double ra = 0.1, rb = 0.05, len = 0.18, h = ra + rb - 0.001;
+  const RectSSV b{{-0.5, -0.5, 0}, {1, 0, 0}, {0, 1, 0}, rb};
+  Transform x;
+  x.p = Vec3(0, 0, -h);
+  auto capsule = [&](double theta) {
+    return LineSSV{{0, 0, 0}, {len * std::cos(theta), 0, len * std::sin(theta)}, ra};
+  };
+  const double theta = 6.0 * M_PI / 180.0;
+  const Manifold m = collide(capsule(theta), b, x, kSpeculativeDistance);
+  ASSERT_EQ(m.pointCount, 2);
+  EXPECT_NEAR((m.normal - Vec3(0, 0, -1)).norm(), 0.0, 1e-12);
+  const double gapFar = len * std::sin(theta) - ra * std::cos(theta) + h - rb;  // 18.4 mm
+  ASSERT_LT(gapFar, kSpeculativeDistance);
+  int seen = 0;
+  for (int i = 0; i < 2; ++i) {
+    const ManifoldPoint& p = m.points[i];
+    if (p.id == ((0u << 16) | 8u)) {
+      EXPECT_NEAR(p.separation, -0.001, 1e-9);
+      seen |= 1;
+    }
+    if (p.id == ((1u << 16) | 8u)) {
+      EXPECT_NEAR(p.separation, gapFar, 1e-9);
+      const Vec3 end = capsule(theta).b;
+      EXPECT_NEAR((p.pointA - (end + ra * Vec3(std::sin(theta), 0, -std::cos(theta)))).norm(), 0.0,
+                  1e-9);
+      EXPECT_NEAR((p.pointB - Vec3(end.x(), 0, -h + rb)).norm(), 0.0, 1e-9);
+      seen |= 2;
+    }
+  }
+  EXPECT_EQ(seen, 3);
+  const Manifold wide = collide(capsule(20.0 * M_PI / 180.0), b, x, 0.5);
+  ASSERT_EQ(wide.pointCount, 1);
+  EXPECT_NEAR(wide.points[0].separation, -0.001, 1e-9);
 }
 
 TEST(CollideLineRect, TiltedCapsuleTouchesWithOneEnd) {

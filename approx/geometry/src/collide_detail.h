@@ -28,14 +28,18 @@ namespace ssv::detail {
 /// Near-parallel tolerance: |sin angle| below this (≈ 2.9°) between a segment and a segment /
 /// face, or between two faces, switches to the multi-point (clipped) manifold.
 inline constexpr double kParallelSin = 0.05;
-/// Near-parallel tolerance of capsule pairs (collide_line_line.cpp): |sin angle| below this
-/// (≈ 14.5°) between the two segments, with the normal within the same angle of perpendicular to
-/// both, gives two points (the ends of the axes' overlap, each the exact closest pair of an axis
-/// end and the other axis) instead of the closest pair alone. Wider than kParallelSin: a capsule
-/// pair 6–8° apart held at its one point rocks about it and the far end closes unseen (issue 33,
-/// the deepest contacts of the rigid-body piles); each point's own gap keeps the far end from
-/// looking deeper than it is, so the wider window costs no fake support.
+/// Near-parallel tolerance of the segment pairs: capsule–capsule (collide_line_line.cpp) and
+/// capsule–rectangle (collide_line_rect.cpp). |sin angle| below this (≈ 14.5°) between the two
+/// segments (the segment and the face), with the normal within the same angle of perpendicular
+/// to both (of the face normal), gives two points (the ends of the overlap / of the segment's
+/// clip to the face, each the exact closest pair of that point and the other core) instead of the
+/// closest pair alone. Wider than kParallelSin (kept for rectangle–rectangle): a capsule 6–8°
+/// from its partner held at its one point rocks about it and the far end closes unseen (issue
+/// 33, the deepest contacts of the rigid-body piles); each point's own pair and direction keep
+/// the far end from looking deeper than it is, so the wider window adds no fake support.
 inline constexpr double kLineParallelSin = 0.25;
+/// cos of kLineParallelSin's angle, for the capsule-on-face normal test.
+inline constexpr double kLineFaceCos = 0.96824583655185426;  // cos(asin(0.25)) = √0.9375
 /// cos of kParallelSin's angle, for normal-vs-face-normal tests.
 inline constexpr double kFaceCos = 0.99875026039496628;  // cos(asin(0.05))
 /// Cores closer than this (length units) count as intersecting: the normal then comes from the

@@ -11,9 +11,12 @@ using namespace detail;
 /// - Cores intersecting (segment through the rectangle, closer than kCoreTouch):
 ///   penetrationManifold (collide_detail.h): the least-translation axis among the rectangle
 ///   normal and segment × edge, i.e. the exact penetration depth, with its support points.
-/// - Segment lying on the face (|sin angle(segment, face)| < kParallelSin, normal within the
-///   same angle of the face normal): the segment's projection is clipped to the rectangle
-///   (clipSegmentToRect, Liang–Barsky in B's parameter plane) → two points.
+/// - Segment lying on the face (|sin angle(segment, face)| < kLineParallelSin, ≈ 14.5°, normal
+///   within the same angle of the face normal): the segment's projection is clipped to the
+///   rectangle (clipSegmentToRect, Liang–Barsky in B's parameter plane) → two points, each the
+///   segment point at a clip end and its projection on the face (its exact closest point there),
+///   the surface points along that pair's own direction (the face normal), the separation along
+///   the manifold normal.
 Manifold collideLineRect(const LineSSV& a, const RectSSV& b, const Transform& bInA,
                          double speculative) {
   const Vec3& p0 = a.a;
@@ -39,22 +42,33 @@ Manifold collideLineRect(const LineSSV& a, const RectSSV& b, const Transform& bI
       makeCandidate(cA, surfaceDirSeg(n, dA, t), ra, cB, surfaceDirRect(-n, e0, e1, s, u), rb, n,
                     makeId(segFeature(t), rectFeature(s, u)));
 
-  // Segment on the face: both the segment and the normal within kParallelSin of the face
+  // Segment on the face: both the segment and the normal within kLineParallelSin of the face
   // plane / normal (squared comparisons against the unnormalised face normal).
   const Vec3 nr = e0.cross(e1);
   const double nrr = nr.squaredNorm(), aa = dA.squaredNorm();
   const double na = nr.dot(dA), nn = n.dot(nr);
   double tau[2], bp[2][2];
-  if (nrr > 0.0 && na * na <= kParallelSin * kParallelSin * aa * nrr &&
-      nn * nn >= kFaceCos * kFaceCos * nrr && clipSegmentToRect(p0, dA, o, e0, e1, tau, bp)) {
+  if (nrr > 0.0 && na * na <= kLineParallelSin * kLineParallelSin * aa * nrr &&
+      nn * nn >= kLineFaceCos * kLineFaceCos * nrr &&
+      clipSegmentToRect(p0, dA, o, e0, e1, tau, bp)) {
     Candidate cl[3];
     for (int i = 0; i < 2; ++i) {
       const Vec3 xA = p0 + tau[i] * dA;
       const Vec3 xB = o + bp[i][0] * e0 + bp[i][1] * e1;
-      cl[i] = makeCandidate(xA, surfaceDirSeg(n, dA, tau[i]), ra, xB,
-                           surfaceDirRect(-n, e0, e1, bp[i][0], bp[i][1]), rb, n,
-                           makeId(segFeature(tau[i]), rectFeature(bp[i][0], bp[i][1])));
+      // The pair's own direction: xB is xA's projection on the face (the clip keeps it inside),
+      // so ± the face normal; n itself when the two coincide.
+      const Vec3 x = xB - xA;
+      const double len = x.norm();
+      const Vec3 dir = len > kCoreTouch ? Vec3(x * (1.0 / len)) : n;
+      cl[i] = makeCandidate(xA, surfaceDirSeg(dir, dA, tau[i]), ra, xB,
+                            surfaceDirRect(-dir, e0, e1, bp[i][0], bp[i][1]), rb, n,
+                            makeId(segFeature(tau[i]), rectFeature(bp[i][0], bp[i][1])));
     }
+    // A clip end on the closest pair's features (e.g. both where the segment crosses the same
+    // rectangle edge) but elsewhere on them: the closest pair stands for those features, so the
+    // deepest point stays the SSV distance.
+    for (int i = 0; i < 2; ++i)
+      if (cl[i].id == c.id && c.separation < cl[i].separation) cl[i] = c;
     if (addReducedWithClosest(m, cl, 2, c, speculative) > 0) return m;
   }
   if (c.separation < speculative) addPoint(m, c);
