@@ -18,25 +18,30 @@ namespace {
 /// closer than that along the separating normal). The segment's own closest-point direction
 /// instead of n keeps a far end that is apart sideways (capsules crossing at a few degrees) from
 /// showing the closest pair's gap. Ids: (segFeature(s), segFeature(t)) of the pair.
-Candidate lineLineOverlapEndCandidate(const LineSSV& a, const Vec3& dA, double aa, const Vec3& q0,
+Candidate lineLineOverlapEndCandidate(const LineSSV& a, const Vec3& dA, const Vec3& q0,
                                       const Vec3& dB, double bb, double rb, double sOv, double tOv,
                                       const Vec3& n) {
-  double sA = sOv, tB = tOv;
-  Vec3 xA, xB;
-  if (sOv <= 0.0 || sOv >= 1.0) {
-    xA = sOv <= 0.0 ? a.a : a.b;
-    tB = clamp01((xA - q0).dot(dB) / bb);
-    xB = q0 + tB * dB;
-  } else {
-    xB = tOv <= 0.0 ? q0 : Vec3(q0 + dB);
-    sA = clamp01((xB - a.a).dot(dA) / aa);
-    xA = a.a + sA * dA;
+  if (sOv <= 0.0 || sOv >= 1.0) {  // A's end and its closest point on B
+    const Vec3& xA = sOv <= 0.0 ? a.a : a.b;
+    const double tB = clamp01((xA - q0).dot(dB) / bb);
+    const Vec3 xB = q0 + tB * dB;
+    const Vec3 x = xB - xA;
+    const double len = x.norm();
+    const Vec3 dir = len > kCoreTouch ? Vec3(x * (1.0 / len)) : n;
+    // At an interior tB the pair's direction is ⟂ B, in B's normal cone already.
+    const Vec3 mB = tB > 0.0 && tB < 1.0 ? Vec3(-dir) : surfaceDirSeg(-dir, dB, tB);
+    return makeCandidate(xA, surfaceDirSeg(dir, dA, sOv), a.radius, xB, mB, rb, n,
+                         makeId(segFeature(sOv), segFeature(tB)));
   }
+  // B's end (tOv is 0 or 1) and its projection on A, which segmentOverlap computed: sOv.
+  const Vec3 xB = tOv <= 0.0 ? q0 : Vec3(q0 + dB);
+  const Vec3 xA = a.a + sOv * dA;
   const Vec3 x = xB - xA;
   const double len = x.norm();
-  const Vec3 dir = len > kCoreTouch ? Vec3(x * (1.0 / len)) : n;
-  return makeCandidate(xA, surfaceDirSeg(dir, dA, sA), a.radius, xB, surfaceDirSeg(-dir, dB, tB),
-                       rb, n, makeId(segFeature(sA), segFeature(tB)));
+  const Vec3 dir = len > kCoreTouch ? Vec3(x * (1.0 / len)) : surfaceDirSeg(n, dA, sOv);
+  // dir ⟂ A (a projection at an interior sOv): in A's normal cone already.
+  return makeCandidate(xA, dir, a.radius, xB, surfaceDirSeg(-dir, dB, tOv), rb, n,
+                       makeId(segFeature(sOv), segFeature(tOv)));
 }
 
 }  // namespace
@@ -86,10 +91,11 @@ Manifold collideLineLine(const LineSSV& a, const LineSSV& b, const Transform& bI
       dA.cross(dB).squaredNorm() <= k2 * aa * bb && segmentOverlap(p0, dA, q0, dB, ss, ts)) {
     Candidate cl[3];
     for (int i = 0; i < 2; ++i) {
-      cl[i] = lineLineOverlapEndCandidate(a, dA, aa, q0, dB, bb, rb, ss[i], ts[i], n);
+      cl[i] = lineLineOverlapEndCandidate(a, dA, q0, dB, bb, rb, ss[i], ts[i], n);
     }
-    const int count = cl[1].id == cl[0].id ? 1 : 2;
-    if (addReducedWithClosest(m, cl, count, c, speculative) > 0) return m;
+    // The two ids differ: an A end is feature 0 or 1 on A, a B end's projection on A interior
+    // (2); two B ends (two A ends) are B's 0 and 1 (A's 0 and 1).
+    if (addReducedWithClosest(m, cl, 2, c, speculative) > 0) return m;
   }
   if (c.separation < speculative) addPoint(m, c);
   return m;
