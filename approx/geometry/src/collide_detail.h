@@ -34,9 +34,9 @@ inline constexpr double kParallelSin = 0.05;
 /// to both (of the face normal), gives two points (the ends of the overlap / of the segment's
 /// clip to the face, each the exact closest pair of that point and the other core) instead of the
 /// closest pair alone. Wider than kParallelSin (kept for rectangle–rectangle): a capsule 6–8°
-/// from its partner held at its one point rocks about it and the far end closes unseen (issue
-/// 33, the deepest contacts of the rigid-body piles); each point's own pair and direction keep
-/// the far end from looking deeper than it is, so the wider window adds no fake support.
+/// from its partner held at its one point rocks about it and the far end closes unseen; each
+/// point's own pair and direction keep the far end from looking deeper than it is, so the wider
+/// window adds no fake support.
 inline constexpr double kLineParallelSin = 0.25;
 /// cos of kLineParallelSin's angle, for the capsule-on-face normal test.
 inline constexpr double kLineFaceCos = 0.96824583655185426;  // cos(asin(0.25)) = √0.9375
