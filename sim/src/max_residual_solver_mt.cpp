@@ -52,33 +52,34 @@ void MaxResidualSolverMt::setupBatchedContactConstraints() {
   btAlignedObjectArray<int>& ix = m_batchedContactConstraints.m_constraintIndices;
   const int n = m_tmpSolverContactConstraintPool.size();
   if (ix.size() != n) return;  // not a permutation of the pool: leave the order as it is
+  // Here the rows hold only what the allocation wrote (bodies, contact point, friction links);
+  // the set-up that follows writes the rest, so only those fields move.
   const int nf = m_numFrictionDirections;
   const bool friction = m_tmpSolverContactFrictionConstraintPool.size() == n * nf;
-  movedContacts_.resizeNoInitialize(n);
-  if (friction) movedFriction_.resizeNoInitialize(n * nf);
-  newIndexOf_.resize(static_cast<size_t>(n));
-  movedRollingIndex_.resize(static_cast<size_t>(n));
   const bool rolling = m_rollingFrictionIndexTable.size() == n;
+  moved_.resize(static_cast<size_t>(n));
+  newIndexOf_.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     const int old = ix[i];
+    const btSolverConstraint& row = m_tmpSolverContactConstraintPool[old];
+    moved_[static_cast<size_t>(i)] = {row.m_originalContactPoint, row.m_solverBodyIdA,
+                                      row.m_solverBodyIdB,
+                                      rolling ? m_rollingFrictionIndexTable[old] : -1};
     newIndexOf_[static_cast<size_t>(old)] = i;
-    movedContacts_[i] = m_tmpSolverContactConstraintPool[old];
-    if (friction) {
-      movedContacts_[i].m_frictionIndex = i * nf;
-      for (int f = 0; f < nf; ++f) {
-        movedFriction_[i * nf + f] = m_tmpSolverContactFrictionConstraintPool[old * nf + f];
-        movedFriction_[i * nf + f].m_frictionIndex = i;
-      }
-    }
-    if (rolling) movedRollingIndex_[static_cast<size_t>(i)] = m_rollingFrictionIndexTable[old];
   }
-  for (int i = 0; i < n; ++i) m_tmpSolverContactConstraintPool[i] = movedContacts_[i];
-  if (friction)
-    for (int i = 0; i < n * nf; ++i)
-      m_tmpSolverContactFrictionConstraintPool[i] = movedFriction_[i];
-  if (rolling)
-    for (int i = 0; i < n; ++i)
-      m_rollingFrictionIndexTable[i] = movedRollingIndex_[static_cast<size_t>(i)];
+  for (int i = 0; i < n; ++i) {
+    const MovedRow& m = moved_[static_cast<size_t>(i)];
+    btSolverConstraint& row = m_tmpSolverContactConstraintPool[i];
+    row.m_originalContactPoint = m.contactPoint;
+    row.m_solverBodyIdA = m.bodyA;
+    row.m_solverBodyIdB = m.bodyB;
+    if (friction) {
+      row.m_frictionIndex = i * nf;
+      for (int f = 0; f < nf; ++f)
+        m_tmpSolverContactFrictionConstraintPool[i * nf + f].m_frictionIndex = i;
+    }
+    if (rolling) m_rollingFrictionIndexTable[i] = m.rolling;
+  }
   for (int j = 0; j < m_tmpSolverContactRollingFrictionConstraintPool.size(); ++j) {
     int& c = m_tmpSolverContactRollingFrictionConstraintPool[j].m_frictionIndex;
     if (c >= 0 && c < n) c = newIndexOf_[static_cast<size_t>(c)];

@@ -58,8 +58,12 @@ class MaxResidualSolverMt : public btSequentialImpulseConstraintSolverMt {
 
   std::vector<btScalar> batchMax_;  ///< one slot per batch; grows only (no steady allocation)
   // Scratch of setupBatchedContactConstraints (grow only).
-  btConstraintArray movedContacts_, movedFriction_;
-  std::vector<int> newIndexOf_, movedRollingIndex_;
+  struct MovedRow {
+    void* contactPoint;
+    int bodyA, bodyB, rolling;
+  };
+  std::vector<MovedRow> moved_;
+  std::vector<int> newIndexOf_;
 };
 
 }  // namespace ssv::sim::detail
