@@ -187,17 +187,27 @@ TEST(SSVCollisionDispatcher, ParallelNarrowPhaseIsBitIdenticalToBulletsSerialDis
 }
 
 #if BT_THREADSAFE
+/// Bullet's batching threshold lowered from its 250 manifolds to 20 while it lives, so that the
+/// 48-body pile's big island goes through the batched solver.
+struct ForcedBatching {
+  ForcedBatching() : saved(threshold()) { threshold() = 20; }
+  ~ForcedBatching() { threshold() = saved; }
+  ForcedBatching(const ForcedBatching&) = delete;
+  ForcedBatching& operator=(const ForcedBatching&) = delete;
+  static int& threshold() {
+    return btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
+  }
+  int saved;
+};
+
 // Bullet's parallel world (the thread-safe build): the pile's big island goes through
-// btSequentialImpulseConstraintSolverMt's batched solve (its threshold lowered from Bullet's
-// 250 manifolds so that 48 bodies reach it; that the batched solve ran shows in a hash other
+// btSequentialImpulseConstraintSolverMt's batched solve (that it ran shows in a hash other
 // than the unbatched one), the small islands of the first steps through the solver pool.
 // Every thread count gives the same state, run after run.
 TEST(SSVCollisionDispatcher, ParallelWorldIsBitIdenticalAcrossThreadCountsAndRuns) {
-  int& threshold = btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
-  const int saved = threshold;
   int contacts = 0;
   const std::uint64_t unbatched = pileStateHash(2, false, &contacts);
-  threshold = 20;
+  const ForcedBatching forced;
   const std::uint64_t reference = pileStateHash(1, false, &contacts);
   EXPECT_NE(reference, unbatched);
   EXPECT_GT(contacts, 60);
@@ -208,40 +218,35 @@ TEST(SSVCollisionDispatcher, ParallelWorldIsBitIdenticalAcrossThreadCountsAndRun
       EXPECT_EQ(c, contacts) << threads << " threads, run " << run;
     }
   }
-  threshold = saved;
+}
+
+// The batched solver's rows moved into batch order (MaxResidualSolverMt) are the same rows
+// solved in the same order: the pile ends in the same state with and without the move, and in
+// another than the unbatched solve's (so the batched path ran).
+TEST(SSVCollisionDispatcher, BatchOrderRowsChangeNoResult) {
+  int contacts = 0;
+  const std::uint64_t unbatched = pileStateHash(2, false, &contacts);
+  const ForcedBatching forced;
+  const std::uint64_t moved = pileStateHash(2, false, &contacts);
+  detail::MaxResidualSolverMt::s_moveRowsToBatchOrder = false;
+  const std::uint64_t inPlace = pileStateHash(2, false, &contacts);
+  detail::MaxResidualSolverMt::s_moveRowsToBatchOrder = true;
+  EXPECT_EQ(moved, inPlace);
+  EXPECT_NE(moved, unbatched);
 }
 
 // The batched solve measures its residual as the sequential solver does (the largest squared
 // row residual of an iteration, not their sum), so with the same threshold it stops after
 // about as many iterations on the same pile (Bullet's sum of squares: about 1.3 times as many
 // on this small pile, several times as many on a pile of 1,000 bodies).
-// The batched solver's rows moved into batch order (MaxResidualSolverMt) are the same rows
-// solved in the same order: the pile ends in the same state with and without the move, and in
-// another than the unbatched solve's (so the batched path ran).
-TEST(SSVCollisionDispatcher, BatchOrderRowsChangeNoResult) {
-  int& threshold = btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
-  const int saved = threshold;
-  int contacts = 0;
-  const std::uint64_t unbatched = pileStateHash(2, false, &contacts);
-  threshold = 20;
-  const std::uint64_t moved = pileStateHash(2, false, &contacts);
-  detail::MaxResidualSolverMt::s_moveRowsToBatchOrder = false;
-  const std::uint64_t inPlace = pileStateHash(2, false, &contacts);
-  detail::MaxResidualSolverMt::s_moveRowsToBatchOrder = true;
-  threshold = saved;
-  EXPECT_EQ(moved, inPlace);
-  EXPECT_NE(moved, unbatched);
-}
-
 TEST(SSVCollisionDispatcher, BatchedSolverStopsLikeTheSequentialOne) {
-  int& threshold = btSequentialImpulseConstraintSolverMt::s_minimumContactManifoldsForBatching;
-  const int saved = threshold;
   int contacts = 0;
   SolverIterationCounts sequential, batched;
   pileStateHash(2, false, &contacts, &sequential);
-  threshold = 20;
-  pileStateHash(2, false, &contacts, &batched);
-  threshold = saved;
+  {
+    const ForcedBatching forced;
+    pileStateHash(2, false, &contacts, &batched);
+  }
   EXPECT_GT(sequential.meanPerStep, 5.0);  // the pile needs iterations: the test can tell
   EXPECT_LT(sequential.most, WorldOptions{}.solverIterations);
   EXPECT_LT(batched.meanPerStep, 1.15 * sequential.meanPerStep)
