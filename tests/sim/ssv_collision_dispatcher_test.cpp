@@ -247,8 +247,10 @@ TEST(SSVCollisionDispatcher, BatchedSolverStopsLikeTheSequentialOne) {
     const ForcedBatching forced;
     pileStateHash(2, false, &contacts, &batched);
   }
-  EXPECT_GT(sequential.meanPerStep, 5.0);  // the pile needs iterations: the test can tell
-  EXPECT_LT(sequential.most, WorldOptions{}.solverIterations);
+  // The pile needs iterations (the test can tell), and the solver mostly stops on its residual,
+  // not at the cap (a step may reach the cap: the counts still compare convergence).
+  EXPECT_GT(sequential.meanPerStep, 5.0);
+  EXPECT_LT(sequential.meanPerStep, 0.5 * WorldOptions{}.solverIterations);
   EXPECT_LT(batched.meanPerStep, 1.15 * sequential.meanPerStep)
       << "batched " << batched.meanPerStep << ", sequential " << sequential.meanPerStep;
   EXPECT_GT(batched.meanPerStep, 0.85 * sequential.meanPerStep)
