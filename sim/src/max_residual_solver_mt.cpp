@@ -51,20 +51,22 @@ void MaxResidualSolverMt::setupBatchedContactConstraints() {
   if (!s_moveRowsToBatchOrder) return;
   btAlignedObjectArray<int>& ix = m_batchedContactConstraints.m_constraintIndices;
   const int n = m_tmpSolverContactConstraintPool.size();
-  if (ix.size() != n) return;  // not a permutation of the pool: leave the order as it is
+  const int nf = m_numFrictionDirections;
+  // Only the layout btSequentialImpulseConstraintSolverMt allocates is moved: the indices a
+  // permutation of the pool, nf friction rows per contact (contact-major, as the friction pass
+  // reads them) and one rolling-friction table entry per contact. Any other: left as it is.
+  if (ix.size() != n || m_tmpSolverContactFrictionConstraintPool.size() != n * nf ||
+      m_rollingFrictionIndexTable.size() != n)
+    return;
   // Here the rows hold only what the allocation wrote (bodies, contact point, friction links);
   // the set-up that follows writes the rest, so only those fields move.
-  const int nf = m_numFrictionDirections;
-  const bool friction = m_tmpSolverContactFrictionConstraintPool.size() == n * nf;
-  const bool rolling = m_rollingFrictionIndexTable.size() == n;
   moved_.resize(static_cast<size_t>(n));
   newIndexOf_.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     const int old = ix[i];
     const btSolverConstraint& row = m_tmpSolverContactConstraintPool[old];
     moved_[static_cast<size_t>(i)] = {row.m_originalContactPoint, row.m_solverBodyIdA,
-                                      row.m_solverBodyIdB,
-                                      rolling ? m_rollingFrictionIndexTable[old] : -1};
+                                      row.m_solverBodyIdB, m_rollingFrictionIndexTable[old]};
     newIndexOf_[static_cast<size_t>(old)] = i;
   }
   for (int i = 0; i < n; ++i) {
@@ -73,12 +75,10 @@ void MaxResidualSolverMt::setupBatchedContactConstraints() {
     row.m_originalContactPoint = m.contactPoint;
     row.m_solverBodyIdA = m.bodyA;
     row.m_solverBodyIdB = m.bodyB;
-    if (friction) {
-      row.m_frictionIndex = i * nf;
-      for (int f = 0; f < nf; ++f)
-        m_tmpSolverContactFrictionConstraintPool[i * nf + f].m_frictionIndex = i;
-    }
-    if (rolling) m_rollingFrictionIndexTable[i] = m.rolling;
+    row.m_frictionIndex = i * nf;
+    for (int f = 0; f < nf; ++f)
+      m_tmpSolverContactFrictionConstraintPool[i * nf + f].m_frictionIndex = i;
+    m_rollingFrictionIndexTable[i] = m.rolling;
   }
   for (int j = 0; j < m_tmpSolverContactRollingFrictionConstraintPool.size(); ++j) {
     int& c = m_tmpSolverContactRollingFrictionConstraintPool[j].m_frictionIndex;

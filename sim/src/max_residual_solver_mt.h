@@ -42,6 +42,8 @@ class MaxResidualSolverMt : public btSequentialImpulseConstraintSolverMt {
   /// The base's batching, then the contact rows (and their friction and rolling-friction rows)
   /// moved into batch order, so that every pass walks the pools front to back (the batches'
   /// indices become 0, 1, 2, …). The same rows are solved in the same order as without the move.
+  /// Only for the pool layout the base allocates (contact-major friction rows, one rolling
+  /// table entry per contact); any other layout keeps Bullet's order.
   void setupBatchedContactConstraints() override;
   btScalar resolveAllJointConstraints(int iteration) override;
   btScalar resolveAllContactConstraints() override;
