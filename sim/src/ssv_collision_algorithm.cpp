@@ -168,10 +168,34 @@ void SSVCollisionAlgorithm::Emit::emitClosest(btPersistentManifold* pm, const Ma
 SSVCollisionAlgorithm::SSVCollisionAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                              bool closestPoints, const SSVContactOptions& options)
     : btCollisionAlgorithm(ci),
-      options_(options),
       closestPoints_(closestPoints),
       hitDispatcher_(options.marginForHits ? dynamic_cast<const SSVCollisionDispatcher*>(ci.m_dispatcher1)
-                                           : nullptr) {}
+                                           : nullptr),
+      options_(options) {}
+
+void SSVCollisionAlgorithm::prefetch() const {
+  const char* begin = reinterpret_cast<const char*>(this);
+  const char* end = reinterpret_cast<const char*>(&options_ + 1);
+  for (const char* p = begin; p < end; p += 64) __builtin_prefetch(p);
+}
+
+void SSVCollisionAlgorithm::prefetchPending() const {
+  if (pending_.empty()) return;
+  const char* begin = reinterpret_cast<const char*>(pending_.data());
+  const char* end = begin + std::min<size_t>(pending_.size() * sizeof(Pending), 512);
+  for (const char* p = begin; p < end; p += 64) __builtin_prefetch(p);
+  __builtin_prefetch(manifolds_.data());
+}
+
+void SSVCollisionAlgorithm::prefetchManifold() const {
+  if (manifolds_.empty()) return;
+  // Addresses from Bullet 3.24's layout (the four point slots first, then the two bodies and
+  // the count), computed without reading the manifold; a hint only, harmless if it moves.
+  const char* begin = reinterpret_cast<const char*>(manifolds_.front());
+  const char* end = begin + 2 * sizeof(btManifoldPoint) + 16;
+  for (const char* p = begin; p < end; p += 64) __builtin_prefetch(p, 1);
+  __builtin_prefetch(begin + kPointsPerManifold * sizeof(btManifoldPoint) + 16 + 2 * sizeof(void*));
+}
 
 SSVCollisionAlgorithm::~SSVCollisionAlgorithm() {
   for (btPersistentManifold* pm : manifolds_) m_dispatcher->releaseManifold(pm);

@@ -62,7 +62,21 @@ void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, 
   items_.clear();
   const int n = pairCache->getNumOverlappingPairs();
   btBroadphasePair* pairs = pairCache->getOverlappingPairArrayPtr();
+  // This loop is serial, and each pair's reads would wait on three scattered objects: the
+  // proxies are prefetched kPrefetchProxies pairs ahead, then (those at hand) the algorithm and
+  // both objects kPrefetchObjects pairs ahead.
+  constexpr int kPrefetchProxies = 16, kPrefetchObjects = 8;
   for (int i = 0; i < n; ++i) {
+    if (i + kPrefetchProxies < n) {
+      __builtin_prefetch(pairs[i + kPrefetchProxies].m_pProxy0);
+      __builtin_prefetch(pairs[i + kPrefetchProxies].m_pProxy1);
+    }
+    if (i + kPrefetchObjects < n) {
+      const btBroadphasePair& ahead = pairs[i + kPrefetchObjects];
+      if (ahead.m_algorithm != nullptr) __builtin_prefetch(ahead.m_algorithm);
+      __builtin_prefetch(ahead.m_pProxy0->m_clientObject);
+      __builtin_prefetch(ahead.m_pProxy1->m_clientObject);
+    }
     btBroadphasePair& pair = pairs[i];
     if (!needsCollision(objectOf(pair.m_pProxy0), objectOf(pair.m_pProxy1))) continue;
     if (pair.m_algorithm == nullptr) {
@@ -75,21 +89,50 @@ void SSVCollisionDispatcher::dispatchInOrder(btOverlappingPairCache* pairCache, 
                     : nullptr;
     items_.push_back({&pair, ssv, true});
   }
-  // (2) The SSV pairs' narrow phase, each into its own algorithm.
+  // (2) The SSV pairs' narrow phase, each into its own algorithm. The algorithms, their
+  // manifolds and the shapes are scattered over the heap and most pairs end after a few reads
+  // (separated, or cached), so each pair's first reads are prefetched in three stages (see
+  // SSVCollisionAlgorithm::prefetch): kPrefetchFar, kPrefetchNear and kPrefetchNext pairs ahead.
+  constexpr size_t kPrefetchFar = 8, kPrefetchNear = 4, kPrefetchNext = 2;
+  auto prefetchFar = [&](size_t k) {
+    if (const SSVCollisionAlgorithm* a = items_[k].ssv) a->prefetch();
+  };
+  auto prefetchNear = [&](size_t k) {
+    const Item& item = items_[k];
+    if (item.ssv == nullptr) return;
+    item.ssv->prefetchPending();
+    __builtin_prefetch(objectOf(item.pair->m_pProxy0)->getCollisionShape());
+    __builtin_prefetch(objectOf(item.pair->m_pProxy1)->getCollisionShape());
+  };
+  auto prefetchNext = [&](size_t k) {
+    if (const SSVCollisionAlgorithm* a = items_[k].ssv) a->prefetchManifold();
+  };
   auto compute = [&](size_t k) {
     Item& item = items_[k];
     if (item.ssv == nullptr) return;
     const btCollisionObjectWrapper wa = wrapperOf(item.pair->m_pProxy0), wb = wrapperOf(item.pair->m_pProxy1);
     item.write = item.ssv->computeContacts(&wa, &wb, dispatchInfo, nullptr);
   };
+  auto computeRange = [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < std::min(end, begin + kPrefetchFar); ++k) prefetchFar(k);
+    for (size_t k = begin; k < std::min(end, begin + kPrefetchNear); ++k) prefetchNear(k);
+    for (size_t k = begin; k < std::min(end, begin + kPrefetchNext); ++k) prefetchNext(k);
+    for (size_t k = begin; k < end; ++k) {
+      if (k + kPrefetchFar < end) prefetchFar(k + kPrefetchFar);
+      if (k + kPrefetchNear < end) prefetchNear(k + kPrefetchNear);
+      if (k + kPrefetchNext < end) prefetchNext(k + kPrefetchNext);
+      compute(k);
+    }
+  };
   if (parallel_ && items_.size() > 1) {
     parallel_->arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, items_.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t k = r.begin(); k != r.end(); ++k) compute(k);
-      });
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, items_.size(), 16),
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          computeRange(r.begin(), r.end());
+                        });
     });
   } else {
-    for (size_t k = 0; k < items_.size(); ++k) compute(k);
+    computeRange(0, items_.size());
   }
   // (3) The writes, in the order of (1); the SSV pairs skipped as separated have none (their
   // algorithms are not touched again, which in piles saves most of this serial loop's misses).

@@ -72,6 +72,15 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
                         const SSVContactOptions& options = {});
   ~SSVCollisionAlgorithm() override;
 
+  /// Cache hints for a coming computeContacts, which the dispatcher issues a few pairs ahead,
+  /// each stage once the previous one's data has arrived: prefetch() this object's leading
+  /// fields (the ones every call reads); prefetchPending() the body-pair cache's manifolds and
+  /// the Bullet manifold list; prefetchManifold() the first Bullet manifold's first points and
+  /// count (writeInPlace's writes). Hints only: nothing changes.
+  void prefetch() const;
+  void prefetchPending() const;
+  void prefetchManifold() const;
+
   /// computeContacts, then writeContacts.
   void processCollision(const btCollisionObjectWrapper* body0Wrap,
                         const btCollisionObjectWrapper* body1Wrap,
@@ -194,21 +203,30 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   /// concurrently with other pairs. False (nothing written) otherwise.
   bool writeInPlace(const std::vector<Pending>& chosen);
 
-  /// The body pair's Bullet manifolds (≤ 4 points each; usually one, none when apart).
-  std::vector<btPersistentManifold*> manifolds_;
+  // What every call reads first (the separated-pair check, the margin and the cache decision)
+  // comes first, so that those reads touch the object's first cache lines (prefetch()).
+  bool closestPoints_;
+  /// pending_'s choice of points may be reused: contact mode, and no point was required by
+  /// depth or velocity (those must be re-judged every step).
+  bool pendingReusable_ = false;
+  bool reused_ = false;     ///< the last call reused pending_'s choice
+  bool toWrite_ = false;    ///< computeContacts left points (or releases) for writeContacts
+  double threshold_ = 0.0;  ///< contact breaking threshold of new manifolds (m), this call
+  /// When that narrow phase had no candidate SSV pair: the smallest gap between a bounding
+  /// sphere of A (or the plane / box) and one of B then (m; the separated-pair cache); else −∞.
+  double pendingMinGap_ = -1e300;
+  /// The world's dispatcher when it bounds coming hits and options_.marginForHits, else null.
+  const SSVCollisionDispatcher* hitDispatcher_;
   /// The narrow-phase manifolds of the SSV pairs that kept points in the last full narrow
   /// phase, with their keep masks (the body-pair cache's reference,
   /// SSVContactOptions::cacheTolerance; the cache re-collides those alone), so a body pair keeps
   /// a few hundred bytes, not every candidate SSV pair's manifold.
   std::vector<Pending> pending_;
-  Transform pendingBInA_;  ///< B's pose in A's frame when pending_ was computed
-  /// When that narrow phase had no candidate SSV pair: the smallest gap between a bounding
-  /// sphere of A (or the plane / box) and one of B then (m; the separated-pair cache); else −∞.
-  double pendingMinGap_ = -1e300;
-  /// pending_'s choice of points may be reused: contact mode, and no point was required by
-  /// depth or velocity (those must be re-judged every step).
-  bool pendingReusable_ = false;
-  bool reused_ = false;             ///< the last call reused pending_'s choice
+  /// The body pair's Bullet manifolds (≤ 4 points each; usually one, none when apart).
+  std::vector<btPersistentManifold*> manifolds_;
+  std::vector<Pending> refreshed_;  ///< scratch: the kept SSV pairs' manifolds now
+  Transform pendingBInA_;           ///< B's pose in A's frame when pending_ was computed
+  SSVContactOptions options_;
   /// The candidate SSV pairs within candidateMargin_ of each other at candidateBInA_ (B's pose
   /// in A's frame then; SSVBodyShape::candidateMask, SSV–SSV pairs of ≤ 64 SSV pairs): while B
   /// has moved relative to A by less than candidateMargin_ minus this call's margin, every SSV
@@ -217,14 +235,7 @@ class SSVCollisionAlgorithm : public btCollisionAlgorithm {
   std::uint64_t candidateMask_ = 0;
   double candidateMargin_ = -1.0;  ///< < 0: no mask yet
   Transform candidateBInA_;
-  std::vector<Pending> refreshed_;  ///< scratch: the kept SSV pairs' manifolds now
-  SSVContactOptions options_;
-  Emit emit_;               ///< the current call's bodies (computeContacts → writeContacts)
-  double threshold_ = 0.0;  ///< contact breaking threshold of new manifolds (m), this call
-  bool toWrite_ = false;    ///< computeContacts left points (or releases) for writeContacts
-  bool closestPoints_;
-  /// The world's dispatcher when it bounds coming hits and options_.marginForHits, else null.
-  const SSVCollisionDispatcher* hitDispatcher_;
+  Emit emit_;  ///< the current call's bodies (computeContacts → writeContacts)
 };
 
 /// Registers SSVCollisionAlgorithm on `dispatcher` for (SSV, t) and (t, SSV) for every Bullet
