@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <mutex>
 #include <numeric>
+#include <unordered_map>
 
 #include "closest_hits.h"
 #include "ssv/approx/error.h"
@@ -18,17 +21,82 @@
 #include "ssv/geometry/mass_properties.h"
 #include "ssv/geometry/random.h"
 #include "ssv/geometry/sampling.h"
-#include "union_distance.h"
 
 namespace ssv::approx {
+
+namespace {
+
+/// The cache key of one SSV: its kind and the bits of its doubles (a point's centre and radius,
+/// a line's ends and radius, a rectangle's origin, edges and radius; the rest zero).
+struct UnionScoreKey {
+  std::array<std::uint64_t, 11> bits{};
+  bool operator==(const UnionScoreKey& o) const { return bits == o.bits; }
+};
+
+UnionScoreKey unionScoreKeyOf(const SSV& s) {
+  UnionScoreKey k;
+  std::array<double, 10> v{};
+  if (const auto* p = std::get_if<PointSSV>(&s)) {
+    v = {p->center.x(), p->center.y(), p->center.z(), p->radius};
+  } else if (const auto* l = std::get_if<LineSSV>(&s)) {
+    v = {l->a.x(), l->a.y(), l->a.z(), l->b.x(), l->b.y(), l->b.z(), l->radius};
+  } else {
+    const RectSSV& r = std::get<RectSSV>(s);
+    v = {r.origin.x(), r.origin.y(), r.origin.z(), r.edge0.x(), r.edge0.y(),
+         r.edge0.z(),  r.edge1.x(),  r.edge1.y(),  r.edge1.z(), r.radius};
+  }
+  k.bits[0] = std::uint64_t(kindOf(s));
+  for (std::size_t i = 0; i < v.size(); ++i) std::memcpy(&k.bits[i + 1], &v[i], sizeof(double));
+  return k;
+}
+
+/// A splitmix64 fold of the key's bits (also the seed of the SSV's samples).
+struct UnionScoreKeyHash {
+  std::size_t operator()(const UnionScoreKey& k) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (std::uint64_t b : k.bits) {
+      std::uint64_t state = h ^ b;
+      h = splitmix64(state);
+    }
+    return std::size_t(h);
+  }
+};
+
+/// One SSV's terms of the union score, each a pure function of the SSV's parameters and the
+/// scorer's fixed data (so any thread may compute it, any time, with the same bits).
+struct UnionScoreEntry {
+  std::vector<SurfaceSample> samples;  ///< its own surface samples (UnionScorer::Data::density)
+  std::vector<double> meshDistance;    ///< per sample, the exact distance to the mesh
+  std::vector<double> vertexDistance;  ///< signedDistance to each vertex of the scorer's subset
+  std::vector<std::int32_t> cells;     ///< the IoU grid cells whose centre it covers, ascending
+  std::size_t bytes() const {
+    return sizeof(*this) + samples.size() * sizeof(SurfaceSample) +
+           (meshDistance.size() + vertexDistance.size()) * sizeof(double) +
+           cells.size() * sizeof(std::int32_t);
+  }
+};
+
+/// The per-SSV cache's bound: cleared (entries in use stay alive, shared) before an insertion
+/// would take it past this many bytes. The most measured: fandisk's automatic stage with
+/// per-SSV samples, 1543 entries in 162 MB (an organic run's: ~40 entries, ~3 MB).
+constexpr std::size_t kUnionScoreCacheBytes = std::size_t(256) << 20;
+
+}  // namespace
 
 struct UnionScorer::Data {
   UnionScoreOptions options;
   double diagonal = 1.0;
+  double density = 0.0;  // SSV surface samples per unit area: options.samples / mesh area
   std::shared_ptr<const TriangleBvh> bvh;
   std::vector<Vec3> vertices;  // strided subset
   VoxelGrid interior;          // coarse inside flags of the mesh
-  double slack = 0.0;          // detail::unionDistanceSlack of the mesh's box
+  std::int64_t insideCells = 0;
+  // The per-SSV cache (kUnionScoreCacheBytes).
+  std::mutex cacheMutex;
+  std::unordered_map<UnionScoreKey, std::shared_ptr<const UnionScoreEntry>, UnionScoreKeyHash>
+      cache;
+  std::size_t cacheBytes = 0;
+  std::shared_ptr<const UnionScoreEntry> entry(const SSV& s);
 };
 
 UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options)
@@ -40,7 +108,9 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
   d_->options = options;
   const Aabb box = mesh.bounds();
   d_->diagonal = std::max(box.diagonal(), 1e-300);
-  d_->slack = detail::unionDistanceSlack(box);
+  double area = 0.0;
+  for (int t = 0; t < mesh.numTriangles(); ++t) area += mesh.triangleArea(t);
+  d_->density = area > 0.0 ? double(options.samples) / area : 0.0;
   const int V = mesh.numVertices();
   const int stride = std::max(1, (V + options.maxVertices - 1) / std::max(1, options.maxVertices));
   for (int v = 0; v < V; v += stride) d_->vertices.push_back(mesh.vertices[std::size_t(v)]);
@@ -52,10 +122,70 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
   // stage).
   const GridSpec grid = makeGridSpec(box, cells, std::max(1, cells / 8));
   d_->interior = solid ? voxelizeInterior(*solid, grid) : voxelizeInterior(mesh, grid);
+  for (std::uint8_t c : d_->interior.inside) d_->insideCells += c != 0;
   d_->bvh = bvh ? std::move(bvh) : std::make_shared<const TriangleBvh>(mesh);
 }
 
 UnionScorer::~UnionScorer() = default;
+
+namespace {
+
+/// SSV `s`'s cache entry, computed: (options.perSSVSamples) density · area samples (within
+/// 16..max(16, options.samples)) seeded by the hash of its bits and their mesh distances; its
+/// vertex distances and covered cells.
+UnionScoreEntry unionScoreEntryOf(const SSV& s, const UnionScoreKey& key, double density,
+                                  const UnionScoreOptions& options, const TriangleBvh& bvh,
+                                  const std::vector<Vec3>& vertices, const GridSpec& g) {
+  UnionScoreEntry e;
+  if (options.perSSVSamples) {
+    const int most = std::max(16, options.samples);
+    const long count = std::clamp(std::lround(density * ssvSurfaceArea(s)), 16l, long(most));
+    e.samples = sampleSurfaceWithNormals(s, int(count), options.seed ^ UnionScoreKeyHash{}(key));
+    std::vector<Vec3> points(e.samples.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = e.samples[i].point;
+    for (const ClosestHit& h : detail::closestHitsCoherent(bvh, points, nullptr, 1))
+      e.meshDistance.push_back(std::sqrt(h.distanceSquared));
+  }
+  e.vertexDistance.reserve(vertices.size());
+  for (const Vec3& x : vertices) e.vertexDistance.push_back(signedDistance(s, x));
+  const Aabb box = ssvBounds(s);
+  auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
+  const int i0 = std::max(0, cell(box.min.x(), g.origin.x()));
+  const int i1 = std::min(g.nx - 1, cell(box.max.x(), g.origin.x()));
+  const int j0 = std::max(0, cell(box.min.y(), g.origin.y()));
+  const int j1 = std::min(g.ny - 1, cell(box.max.y(), g.origin.y()));
+  const int k0 = std::max(0, cell(box.min.z(), g.origin.z()));
+  const int k1 = std::min(g.nz - 1, cell(box.max.z(), g.origin.z()));
+  for (int k = k0; k <= k1; ++k)
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        if (signedDistance(s, g.center(i, j, k)) <= 0.0)
+          e.cells.push_back(std::int32_t(g.index(i, j, k)));
+  return e;
+}
+
+}  // namespace
+
+std::shared_ptr<const UnionScoreEntry> UnionScorer::Data::entry(const SSV& s) {
+  const UnionScoreKey key = unionScoreKeyOf(s);
+  {
+    const std::lock_guard<std::mutex> lock(cacheMutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  // Computed unlocked (a nested parallel task may take this thread); a racing twin computes
+  // the same bits, the first stored is kept.
+  auto made = std::make_shared<const UnionScoreEntry>(
+      unionScoreEntryOf(s, key, density, options, *bvh, vertices, interior.grid));
+  const std::lock_guard<std::mutex> lock(cacheMutex);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  if (cacheBytes + made->bytes() > kUnionScoreCacheBytes) {
+    cache.clear();
+    cacheBytes = 0;
+  }
+  cacheBytes += made->bytes();
+  cache.emplace(key, made);
+  return made;
+}
 
 namespace {
 
@@ -89,32 +219,59 @@ UnionScoreSamples unionScoreSamples(const std::vector<SSV>& ssvs, const std::vec
   return out;
 }
 
-/// Coarse IoU of the union against the interior grid: the cells inside any SSV (each SSV
-/// visits the cells of its box).
-double unionScoreIoU(const VoxelGrid& interior, const std::vector<SSV>& ssvs,
-                     const std::vector<Aabb>& boxes) {
-  const GridSpec& g = interior.grid;
+/// The union → mesh half of a score, ssvToMesh: the mean distance to the mesh of the SSVs'
+/// samples on ∂U; the farthest of them replaces out's farthest point when farther. Per-SSV
+/// samples (`entries`, in SSV then sample order), or with `perSet` the set's own
+/// (unionScoreSamples) and their distances queried here.
+double unionScoreSsvToMesh(const std::vector<SSV>& ssvs, const std::vector<Aabb>& boxes,
+                           const std::vector<std::shared_ptr<const UnionScoreEntry>>& entries,
+                           const UnionScoreOptions& options, const TriangleBvh& bvh,
+                           double diagonal, UnionScore& out) {
+  double sum = 0.0;
+  std::size_t kept = 0;
+  auto add = [&](double dist, const Vec3& p, std::size_t j) {
+    sum += dist;
+    ++kept;
+    if (dist > out.hausdorff) {
+      out.hausdorff = dist;
+      out.farthestPoint = p;
+      out.farthestSSV = int(j);
+    }
+  };
+  if (!options.perSSVSamples) {
+    const UnionScoreSamples samples = unionScoreSamples(ssvs, boxes, options, diagonal);
+    const std::vector<ClosestHit> hits =
+        detail::closestHitsCoherent(bvh, samples.points, nullptr, 0);
+    for (std::size_t i = 0; i < hits.size(); ++i)
+      add(std::sqrt(hits[i].distanceSquared), samples.points[i], std::size_t(samples.owner[i]));
+  } else {
+    const double tol = 1e-9 * diagonal;
+    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+      const UnionScoreEntry& e = *entries[j];
+      for (std::size_t i = 0; i < e.samples.size(); ++i)
+        if (onUnionSurface(ssvs, boxes, j, e.samples[i].point, e.samples[i].normal, tol))
+          add(e.meshDistance[i], e.samples[i].point, j);
+    }
+  }
+  return kept == 0 ? 0.0 : sum / double(kept);
+}
+
+/// Coarse IoU of the union of the SSVs with cached `entries` against `interior` (inside
+/// `insideCells` cells): the cells any of them covers.
+double unionScoreIoU(const VoxelGrid& interior, std::int64_t insideCells,
+                     const std::vector<std::shared_ptr<const UnionScoreEntry>>& entries) {
   std::vector<std::uint8_t> covered(interior.inside.size(), 0);
-  for (std::size_t j = 0; j < ssvs.size(); ++j) {
-    auto cell = [&](double x, double o) { return int(std::floor((x - o) / g.cellSize)); };
-    const int i0 = std::max(0, cell(boxes[j].min.x(), g.origin.x()));
-    const int i1 = std::min(g.nx - 1, cell(boxes[j].max.x(), g.origin.x()));
-    const int j0 = std::max(0, cell(boxes[j].min.y(), g.origin.y()));
-    const int j1 = std::min(g.ny - 1, cell(boxes[j].max.y(), g.origin.y()));
-    const int k0 = std::max(0, cell(boxes[j].min.z(), g.origin.z()));
-    const int k1 = std::min(g.nz - 1, cell(boxes[j].max.z(), g.origin.z()));
-    for (int k = k0; k <= k1; ++k)
-      for (int jj = j0; jj <= j1; ++jj)
-        for (int i = i0; i <= i1; ++i) {
-          std::uint8_t& c = covered[std::size_t(g.index(i, jj, k))];
-          if (!c && signedDistance(ssvs[j], g.center(i, jj, k)) <= 0.0) c = 1;
-        }
-  }
-  std::int64_t both = 0, either = 0;
-  for (std::size_t c = 0; c < covered.size(); ++c) {
-    both += covered[c] && interior.inside[c];
-    either += covered[c] || interior.inside[c];
-  }
+  std::int64_t both = 0, either = insideCells;
+  for (const auto& e : entries)
+    for (std::int32_t c : e->cells) {
+      std::uint8_t& seen = covered[std::size_t(c)];
+      if (seen) continue;
+      seen = 1;
+      if (interior.inside[std::size_t(c)])
+        ++both;
+      else
+        ++either;
+    }
   // SSV volume beyond the padded grid is not counted (ε_union sees it).
   return either > 0 ? double(both) / double(either) : 0.0;
 }
@@ -122,7 +279,7 @@ double unionScoreIoU(const VoxelGrid& interior, const std::vector<SSV>& ssvs,
 }  // namespace
 
 UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
-  const Data& d = *d_;
+  Data& d = *d_;
   UnionScore out;
   const std::size_t m = ssvs.size();
   if (m == 0) {
@@ -131,40 +288,36 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
     return out;
   }
   std::vector<Aabb> boxes(m);
-  for (std::size_t j = 0; j < m; ++j) boxes[j] = ssvBounds(ssvs[j]);
+  std::vector<std::shared_ptr<const UnionScoreEntry>> entries(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    boxes[j] = ssvBounds(ssvs[j]);
+    entries[j] = d.entry(ssvs[j]);
+  }
   // Mesh → union: |min_j sd_j| over the vertex subset.
   double meshSum = 0.0;
-  const detail::CoreBoxes cores = detail::coreBoxesOf(ssvs);
-  for (const Vec3& x : d.vertices) {
-    const double best = detail::minSignedDistance(ssvs, cores, x, d.slack);
+  for (std::size_t i = 0; i < d.vertices.size(); ++i) {
+    double best = entries[0]->vertexDistance[i];
+    for (std::size_t j = 1; j < m; ++j) best = std::min(best, entries[j]->vertexDistance[i]);
     meshSum += std::abs(best);
     if (std::abs(best) > out.hausdorff) {
       out.hausdorff = std::abs(best);
-      out.farthestPoint = x;
+      out.farthestPoint = d.vertices[i];
       out.farthestSSV = -1;
     }
   }
   const double meshToSsv = meshSum / double(std::max<std::size_t>(1, d.vertices.size()));
   // Union → mesh: the samples on ∂U, their distances summed in sampling order.
-  const UnionScoreSamples samples = unionScoreSamples(ssvs, boxes, d.options, d.diagonal);
-  const std::vector<ClosestHit> hits =
-      detail::closestHitsCoherent(*d.bvh, samples.points, nullptr, 0);
-  double sampleSum = 0.0;
-  for (std::size_t i = 0; i < hits.size(); ++i) {
-    const double dist = std::sqrt(hits[i].distanceSquared);
-    sampleSum += dist;
-    if (dist > out.hausdorff) {
-      out.hausdorff = dist;
-      out.farthestPoint = samples.points[i];
-      out.farthestSSV = samples.owner[i];
-    }
-  }
-  const double ssvToMesh = hits.empty() ? 0.0 : sampleSum / double(hits.size());
+  const double ssvToMesh =
+      unionScoreSsvToMesh(ssvs, boxes, entries, d.options, *d.bvh, d.diagonal, out);
   out.epsilon = 0.5 * (meshToSsv + ssvToMesh);
-  out.iou = unionScoreIoU(d.interior, ssvs, boxes);
+  out.iou = unionScoreIoU(d.interior, d.insideCells, entries);
   out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou) +
               d.options.hausdorffWeight * out.hausdorff / d.diagonal;
   return out;
+}
+
+std::vector<SurfaceSample> UnionScorer::samplesOf(const SSV& s) const {
+  return d_->entry(s)->samples;
 }
 
 SSV scaledSSV(const SSV& s, double radiusFactor, double coreFactor) {
@@ -207,7 +360,7 @@ std::vector<SSV> refineAgainstUnion(const UnionScorer& scorer, std::vector<SSV> 
 
 std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
                                   const std::vector<SSV>& pool, int budget, UnionScore* score,
-                                  int maxMoves, int threads, int* moves) {
+                                  int maxMoves, int threads, int* moves, bool drop) {
   int made = 0;
   std::vector<UnionScore> with(pool.size());
   for (int move = 0; move < maxMoves && int(ssvs.size()) < budget && !pool.empty(); ++move) {
@@ -224,7 +377,7 @@ std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ss
     *score = with[best];
     ++made;
   }
-  for (std::size_t j = 0; j < ssvs.size() && ssvs.size() > 1;) {
+  for (std::size_t j = 0; drop && j < ssvs.size() && ssvs.size() > 1;) {
     std::vector<SSV> trial = ssvs;
     trial.erase(trial.begin() + std::ptrdiff_t(j));
     const UnionScore s = scorer.score(trial);

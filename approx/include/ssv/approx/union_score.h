@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "ssv/geometry/sampling.h"
 #include "ssv/geometry/ssv.h"
 #include "ssv/geometry/triangle_mesh.h"
 
@@ -19,7 +20,15 @@ class MeshSolid;
 class TriangleBvh;
 
 struct UnionScoreOptions {
-  int samples = 6000;          ///< SSV surface samples in total (by area, at least 16 per SSV)
+  /// SSV surface samples: per set, `samples` split by area (at least 16 per SSV; SSV j's
+  /// from the j-th draw of the seed's splitmix64 sequence); with perSSVSamples, an SSV of
+  /// area A gets round(samples · A / mesh area) of its own (16..max(16, samples)), whatever set
+  /// it is scored in.
+  int samples = 6000;
+  /// Each SSV's samples and their distances to the mesh cached with it (UnionScorer): a set's
+  /// score then costs no closest-point query for the SSVs already scored, and the union → mesh
+  /// mean is area-true. Off: per-set samples, as the machined choices were tuned on.
+  bool perSSVSamples = false;
   int maxVertices = 3000;      ///< mesh vertices for the mesh → union mean (strided subset)
   int grid = 48;               ///< cells along the longest bbox axis of the coarse IoU grid
   double volumeWeight = 0.05;  ///< score = ε_union / diagonal + volumeWeight · (1 − IoU)
@@ -43,6 +52,13 @@ struct UnionScore {
 
 /// Cheap, deterministic union error of candidate SSV sets against one mesh (the BVH, vertex
 /// subset and interior grid are built once). Thread-safe after construction.
+///
+/// Each SSV's own terms are computed once and cached by the SSV's exact bits (kind and
+/// doubles): its signed distance to every vertex of the subset, the grid cells it covers and
+/// (UnionScoreOptions::perSSVSamples) its surface samples, seeded by a hash of the bits, with
+/// their distances to the mesh. They depend on nothing else, so a score is the same for any
+/// call order and thread count; which samples lie on the union's surface (onUnionSurface) is
+/// per set. The cache is cleared when it would exceed 256 MiB (entries in use stay alive).
 class UnionScorer {
  public:
   explicit UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& options = {});
@@ -52,6 +68,9 @@ class UnionScorer {
               std::shared_ptr<const TriangleBvh> bvh, const MeshSolid* solid = nullptr);
   ~UnionScorer();
   UnionScore score(const std::vector<SSV>& ssvs) const;
+  /// SSV `s`'s own surface samples, as every score() of a set holding `s` draws them
+  /// (UnionScoreOptions::perSSVSamples; empty without).
+  std::vector<SurfaceSample> samplesOf(const SSV& s) const;
 
  private:
   struct Data;
@@ -70,15 +89,16 @@ std::vector<SSV> refineAgainstUnion(const UnionScorer& scorer, std::vector<SSV> 
                                     UnionScore* score, int passes = 2, double step = 0.15);
 
 /// Greedy edit of `ssvs` against the union error: while below `budget` SSVs, adds the SSV of
-/// `pool` that lowers scorer.score most (ties to the lower pool index), then drops, one at a
-/// time in order, each SSV whose removal lowers the score. Stops when no move helps; at most
-/// `maxMoves` additions. `score` holds the score of `ssvs` on entry and of the result on
-/// return. Pool entries are scored on `threads` (0 = all) and picked in pool order, so the
-/// result does not depend on the thread count. `moves` (optional) receives the number of
+/// `pool` that lowers scorer.score most (ties to the lower pool index), then (with `drop`)
+/// drops, one at a time in order, each SSV whose removal lowers the score. Stops when no move
+/// helps; at most `maxMoves` additions. `score` holds the score of `ssvs` on entry and of the
+/// result on return. Pool entries are scored on `threads` (0 = all) and picked in pool order, so
+/// the result does not depend on the thread count. `moves` (optional) receives the number of
 /// additions plus removals made.
 std::vector<SSV> editAgainstUnion(const UnionScorer& scorer, std::vector<SSV> ssvs,
                                   const std::vector<SSV>& pool, int budget, UnionScore* score,
-                                  int maxMoves = 8, int threads = 0, int* moves = nullptr);
+                                  int maxMoves = 8, int threads = 0, int* moves = nullptr,
+                                  bool drop = true);
 
 /// `s`'s core shortened (`factor` < 1) or lengthened (> 1) along its core axis `axis` (0: a
 /// line's segment or a rectangle's edge0, 1: edge1) at the end nearer `p`, the other end fixed;
