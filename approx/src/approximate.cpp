@@ -264,12 +264,13 @@ std::vector<FitResult> fitAllRegions(const TriangleMesh& mesh, const Regions& r,
   return fits;
 }
 
-/// Stage 3 (kAuto on a machined part, kSlabs): the automatic stage on the fitted regions;
-/// replaces res's SSVs, regions and fits by the kept decomposition's (the medial axis goes
-/// unless the medial regions are kept).
+/// Stage 3 (kAuto, kSlabs): the automatic stage on the fitted regions, with the slab and
+/// section stacks when `stacks` (a machined part, kSlabs); replaces res's SSVs, regions and
+/// fits by the kept decomposition's (the medial axis goes unless the medial regions are kept).
 void runAutoStage(const TriangleMesh& mesh, const ApproximateOptions& options, SharedMeshBvh& bvh,
-                  const MeshSolid& solid, ApproximateResult* res) {
+                  const MeshSolid& solid, bool stacks, ApproximateResult* res) {
   AutoMethodInput in;
+  in.stacks = stacks;
   in.diagonal = mesh.bounds().diagonal();
   in.components = connectedComponents(mesh, &in.componentCount);
   if (options.method == RegionMethod::kAuto) {
@@ -381,11 +382,12 @@ Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
   res.decomposition = methodName(options.method);
   if (options.method == RegionMethod::kAuto) {
     res.planarFraction = planarPatchFraction(mesh);
-    if (res.planarFraction >= options.autoMethod.minPlanarFraction) {
-      log("machined part (planar fraction %.2f): scoring candidate decompositions",
-          res.planarFraction);
+    const bool machined = res.planarFraction >= options.autoMethod.minPlanarFraction;
+    if (machined || options.autoMethod.organic) {
+      log("%s part (planar fraction %.2f): scoring candidate decompositions",
+          machined ? "machined" : "organic", res.planarFraction);
       if (!keepGoing("machined candidates", 0.7)) return cancelled();
-      runAutoStage(mesh, options, bvh, solid, &res);
+      runAutoStage(mesh, options, bvh, solid, machined, &res);
       log("kept %s: %d SSVs", res.decomposition.c_str(), int(res.ssvs.size()));
     } else {
       res.decomposition = "medial";
@@ -393,7 +395,7 @@ Result<ApproximateResult> approximateRegions(const TriangleMesh& mesh,
   } else if (options.method == RegionMethod::kSlabs) {
     log("scoring slab stacks");
     if (!keepGoing("machined candidates", 0.7)) return cancelled();
-    runAutoStage(mesh, options, bvh, solid, &res);
+    runAutoStage(mesh, options, bvh, solid, true, &res);
   }
   if (options.refine.enabled) {
     if (!keepGoing("refinement", 0.8)) return cancelled();

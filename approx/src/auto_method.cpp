@@ -34,29 +34,47 @@ Decomposition candidateOf(const char* name, const std::vector<FitResult>& fits,
   return c;
 }
 
+/// On an organic mesh (!in.stacks) the k-means candidate is mostly the edit's pool (it won femur),
+/// and the scorer serves the edit only: these three cuts took bunny00's automatic stage from
+/// 0.26 to 0.16 s CPU. The k-means candidate's Nelder–Mead evaluations per fit (FitOptions: 200)
+/// and Lloyd iterations (kMeansRegions: 100), at most:
+constexpr int kOrganicPoolEvaluations = 60;
+constexpr int kOrganicKMeansIterations = 10;
+/// The organic scorer's samples per mesh area (UnionScoreOptions::samples), at most.
+constexpr int kOrganicScoreSamples = 3000;
+
 /// The k-means baseline with `clusters` clusters, one capsule per cluster.
 Decomposition kMeansCandidate(const TriangleMesh& mesh, int clusters, const AutoMethodInput& in) {
-  std::vector<int> km = kMeansRegions(mesh, clusters, in.seed);
+  std::vector<int> km = in.stacks
+                            ? kMeansRegions(mesh, clusters, in.seed)
+                            : kMeansRegions(mesh, clusters, in.seed, kOrganicKMeansIterations);
   const int kmCount = compactLabels(km);
   FitOptions line = in.fit;
   line.forceKind = static_cast<int>(SSVKind::kLine);
+  if (!in.stacks) line.maxEvaluations = std::min(line.maxEvaluations, kOrganicPoolEvaluations);
   return candidateOf("kmeans", fitRegions(mesh, km, kmCount, line, in.threads), km);
 }
 
 /// Step 1, the candidates: (kAuto) the medial result, one SSV per component and k-means at
-/// the medial count; then the slab and section stacks in each component's dominant and PCA
-/// frames.
+/// the medial count; then (but for kAuto on an organic mesh, !in.stacks) the slab and section
+/// stacks in each component's dominant and PCA frames.
 std::vector<Decomposition> candidateDecompositions(const TriangleMesh& mesh,
                                                    const AutoMethodInput& in) {
   std::vector<Decomposition> cands;
   const bool withMedial = !in.medialFits.empty();
   if (withMedial) cands.push_back(candidateOf("medial", in.medialFits, in.medialRegions));
-  const std::vector<FitResult> componentFits =
-      fitRegions(mesh, in.components, in.componentCount, in.fit, in.threads);
+  // An organic mesh of one component: no component candidate (one SSV, the k-means and medial
+  // SSVs are the edit's pool).
+  const bool organic = withMedial && !in.stacks;
+  const bool components = !organic || in.componentCount > 1;
+  std::vector<FitResult> componentFits;
+  if (components)
+    componentFits = fitRegions(mesh, in.components, in.componentCount, in.fit, in.threads);
   if (withMedial) {
-    cands.push_back(candidateOf("components", componentFits, in.components));
+    if (components) cands.push_back(candidateOf("components", componentFits, in.components));
     cands.push_back(kMeansCandidate(mesh, int(in.medialFits.size()), in));
   }
+  if (organic) return cands;
   std::vector<Mat3> pcaFrames;
   for (const FitResult& f : componentFits) pcaFrames.push_back(f.axes);
   for (Decomposition& c : slabDecompositions(mesh, in.components, in.componentCount, pcaFrames,
@@ -86,8 +104,9 @@ int pickWinner(const TriangleMesh& mesh, const UnionScorer& scorer,
 }
 
 /// Step 4, the repair of the winner `win` (an element of `cands`): edit it with the SSVs of the
-/// other kinds of candidate (medial, components, k-means), refine it, repair its farthest point.
-/// Returns the SSVs added plus removed (then its regions are stale: cleared, "+edit").
+/// other kinds of candidate (medial, components, k-means), refine it, repair its farthest point
+/// (on an organic mesh, !in.stacks, the edit's additions only). Returns the SSVs added plus
+/// removed (then its regions are stale: cleared, "+edit").
 int repairWinner(const UnionScorer& scorer, const std::vector<Decomposition>& cands,
                  Decomposition& win, const AutoMethodInput& in, const AutoMethodOptions& options) {
   std::vector<SSV> pool;
@@ -98,13 +117,15 @@ int repairWinner(const UnionScorer& scorer, const std::vector<Decomposition>& ca
   int edits = 0;
   if (options.editMoves > 0)
     win.ssvs = editAgainstUnion(scorer, std::move(win.ssvs), pool, budget, &win.score,
-                                options.editMoves, in.threads, &edits);
-  win.ssvs = refineAgainstUnion(scorer, std::move(win.ssvs), &win.score, options.refinePasses);
-  int repairs = 0;
-  if (options.repairRounds > 0)
-    win.ssvs = repairFarthest(scorer, std::move(win.ssvs), pool, budget, &win.score, in.diagonal,
-                              options.repairWeight, options.repairRounds, in.threads, &repairs);
-  edits += repairs;
+                                options.editMoves, in.threads, &edits, in.stacks);
+  if (in.stacks) {
+    win.ssvs = refineAgainstUnion(scorer, std::move(win.ssvs), &win.score, options.refinePasses);
+    int repairs = 0;
+    if (options.repairRounds > 0)
+      win.ssvs = repairFarthest(scorer, std::move(win.ssvs), pool, budget, &win.score, in.diagonal,
+                                options.repairWeight, options.repairRounds, in.threads, &repairs);
+    edits += repairs;
+  }
   if (edits > 0) {
     win.triangleRegion.clear();
     win.name += "+edit";
@@ -119,7 +140,12 @@ AutoMethodResult chooseDecomposition(const TriangleMesh& mesh, const AutoMethodI
   SSV_ASSERT(int(input.components.size()) == mesh.numTriangles());
   std::vector<Decomposition> cands = candidateDecompositions(mesh, input);
   // Step 2, the scores.
-  const UnionScorer scorer(mesh, options.score, input.bvh, input.solid);
+  UnionScoreOptions scoring = options.score;
+  if (!input.stacks) {  // the edit's pool scores, cached
+    scoring.perSSVSamples = true;
+    scoring.samples = std::min(scoring.samples, kOrganicScoreSamples);
+  }
+  const UnionScorer scorer(mesh, scoring, input.bvh, input.solid);
   parallelRows(int(cands.size()), input.threads, [&](int i) {
     cands[std::size_t(i)].score = scorer.score(cands[std::size_t(i)].ssvs);
   });

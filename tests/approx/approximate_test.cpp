@@ -232,3 +232,36 @@ TEST(ApproximateRealMeshes, MedialDefaultOnCgalMeshes) {
 
 }  // namespace
 }  // namespace ssv::approx
+
+namespace ssv::approx {
+namespace {
+
+// AutoMethodOptions::organic on bunny00: the medial result edited by additions only (k-means
+// SSVs), which lowers the union error and does not lower the IoU much (the tables of
+// docs/scripts/approx_table.py: union ε 0.687 → 0.668 %, IoU 0.878 → 0.880).
+TEST(ApproximateRealMeshes, OrganicEditAddsSSVsAndLowersTheUnionError) {
+  const std::optional<TriangleMesh> mesh = test::preparedCgalMesh("bunny00.off");
+  if (!mesh) GTEST_SKIP() << "no bunny00.off in " << test::cgalMeshDir();
+  ApproximateOptions off;
+  off.error.computeIoU = true;
+  off.error.iouGrid = 48;
+  ApproximateOptions on = off;
+  on.autoMethod.organic = true;
+  const Result<ApproximateResult> a = approximate(*mesh, off), b = approximate(*mesh, on);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->decomposition, "medial");
+  EXPECT_EQ(b->decomposition, "medial+edit");
+  EXPECT_GT(b->ssvs.size(), a->ssvs.size());
+  EXPECT_LE(b->ssvs.size(), 20u);
+  ASSERT_TRUE(a->error.unionError && b->error.unionError);
+  EXPECT_LT(b->error.unionError->epsilon, a->error.unionError->epsilon);
+  EXPECT_GT(*b->error.iou, *a->error.iou - 0.01);
+  std::printf(
+      "bunny00 organic edit: %zu -> %zu SSVs, union eps/diag %.3f -> %.3f %%, IoU(48) "
+      "%.3f -> %.3f\n",
+      a->ssvs.size(), b->ssvs.size(), 100.0 * a->error.unionError->epsilon / a->error.bboxDiagonal,
+      100.0 * b->error.unionError->epsilon / b->error.bboxDiagonal, *a->error.iou, *b->error.iou);
+}
+
+}  // namespace
+}  // namespace ssv::approx

@@ -325,6 +325,10 @@ TEST(EditAgainstUnion, AddsTheMissingPartDropsTheStray) {
     EXPECT_LT(score.score, before);
     EXPECT_EQ(score.score, scorer.score(out).score);
   }
+  // Without removals (drop false, the organic edit) the stray stays.
+  UnionScore kept = scorer.score({left, stray});
+  EXPECT_EQ(editAgainstUnion(scorer, {left, stray}, pool, 3, &kept, 8, 1, nullptr, false).size(),
+            3u);
   // The budget caps the additions.
   UnionScore score = scorer.score({left});
   EXPECT_EQ(editAgainstUnion(scorer, {left}, pool, 1, &score).size(), 1u);
@@ -358,16 +362,32 @@ TEST(ApproximateAuto, BoxGetsSlabsSphereStaysMedial) {
   EXPECT_LT(r->error.unionError->epsilon / r->error.bboxDiagonal, 0.01);
   EXPECT_GT(*r->error.iou, 0.85);
   ASSERT_EQ(r->triangleRegion.size(), box.triangles.size());
-  // A smooth shape never enters the candidates: the paper's pipeline as with kMedial.
+  // A smooth shape never enters the stacks: without AutoMethodOptions::organic (the default)
+  // the paper's pipeline as with kMedial; with it the medial result edited with the k-means
+  // SSVs, the union error no worse, the same on 1 and 2 threads.
   const TriangleMesh ball = makeIcosphere(Vec3::Zero(), 1.0, 3);
   const Result<ApproximateResult> a = approximate(ball, ApproximateOptions{});
   ApproximateOptions medial;
   medial.method = RegionMethod::kMedial;
   const Result<ApproximateResult> m = approximate(ball, medial);
-  ASSERT_TRUE(a.ok() && m.ok());
+  ApproximateOptions organic;
+  organic.autoMethod.organic = true;
+  organic.medial.threads = 1;
+  const Result<ApproximateResult> o = approximate(ball, organic);
+  organic.medial.threads = 2;
+  const Result<ApproximateResult> o2 = approximate(ball, organic);
+  ASSERT_TRUE(a.ok() && m.ok() && o.ok() && o2.ok());
+  ASSERT_EQ(o->ssvs.size(), o2->ssvs.size());
+  EXPECT_EQ(o->error.epsilon, o2->error.epsilon);
   EXPECT_EQ(a->decomposition, "medial");
   ASSERT_EQ(a->ssvs.size(), m->ssvs.size());
   EXPECT_EQ(a->error.epsilon, m->error.epsilon);
+  EXPECT_TRUE(o->decomposition.rfind("medial", 0) == 0 || o->decomposition.rfind("kmeans", 0) == 0)
+      << o->decomposition;
+  ASSERT_TRUE(o->error.unionError && m->error.unionError);
+  EXPECT_LE(o->error.unionError->epsilon, m->error.unionError->epsilon);
+  std::printf("ball: %s, %zu SSVs, union eps %.5f (medial %.5f)\n", o->decomposition.c_str(),
+              o->ssvs.size(), o->error.unionError->epsilon, m->error.unionError->epsilon);
 }
 
 TEST(ApproximateAuto, WasherKeepsItsHole) {

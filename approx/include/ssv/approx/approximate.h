@@ -26,7 +26,8 @@ enum class RegionMethod {
   kKMeans,      ///< baseline: k-means of vertices
   /// The default: kMedial, and on machined parts (planarPatchFraction ≥
   /// AutoMethodOptions::minPlanarFraction) the best by the union error (auto_method.h) of the
-  /// medial result, one SSV per component, k-means at the medial count and slab stacks.
+  /// medial result, one SSV per component, k-means at the medial count and slab stacks; with
+  /// AutoMethodOptions::organic, on organic meshes the medial result edited with the others.
   kAuto,
   kSlabs,  ///< the best slab stack only (auto_method.h), same scoring as kAuto
 };

@@ -5,7 +5,8 @@
 /// slab and section stacks: decomposition_candidates.h) are scored by the union error
 /// (union_score.h), the best is picked (pickDecomposition), edited with the other candidates'
 /// SSVs (editAgainstUnion), refined (refineAgainstUnion) and its farthest point repaired
-/// (repairFarthest).
+/// (repairFarthest). On an organic mesh (AutoMethodOptions::organic) the medial result is
+/// edited with the component and k-means SSVs only.
 
 #include <cstdint>
 #include <memory>
@@ -20,8 +21,18 @@
 namespace ssv::approx {
 
 struct AutoMethodOptions {
-  /// The automatic method tries the candidates when planarPatchFraction ≥ this (0: always).
+  /// The automatic method tries all the candidates when planarPatchFraction ≥ this (0:
+  /// always) and refines and repairs the winner.
   double minPlanarFraction = 0.2;
+  /// Below minPlanarFraction (an organic mesh): the medial, component (with several components)
+  /// and k-means candidates only (the stacks do not win there and cost seconds; the k-means
+  /// one, mostly the edit's pool, fitted cheaper), scored with per-SSV samples
+  /// (UnionScoreOptions::perSSVSamples, cached, at most 3000 per mesh area) and the winner
+  /// edited by additions only (the refinement and the repair lowered the organic median IoU,
+  /// 0.850 → 0.846; the edit's removals cost bull ε and IoU). False (the default): the medial
+  /// result. On: organic median union ε 0.644 → 0.561 %, IoU 0.840 → 0.852, no mesh worse; but
+  /// bunny00 +9.8 % instructions (callgrind), ≈ 1.02 s against the 1 s budget.
+  bool organic = false;
   int maxSSVs = 20;  ///< candidates' SSV budget: max(this, the medial count) at most
   /// The fewest-SSV candidate with ε_union/diag ≤ goodEpsilon and coarse IoU ≥ goodIoU wins
   /// (fewer SSVs are cheaper to simulate); without one, the lowest score.
@@ -50,6 +61,10 @@ struct AutoMethodInput {
   /// The medial candidate (kAuto): its fits and triangle labels; empty for kSlabs.
   std::vector<FitResult> medialFits;
   std::vector<int> medialRegions;
+  /// A machined part (kAuto) or kSlabs: the slab and section stacks among the candidates,
+  /// the winner refined and repaired; false (kAuto on an organic mesh): see
+  /// AutoMethodOptions::organic.
+  bool stacks = true;
   int budget = 0;          ///< the candidates' SSV budget (MedialSegmentationOptions::maxSSVs, else
                            ///< AutoMethodOptions::maxSSVs)
   FitOptions fit;          ///< the fits of the component and k-means candidates
