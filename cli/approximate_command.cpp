@@ -122,6 +122,9 @@ void addInputAndMethodOptions(CLI::App& app, ApproximateRequest& r) {
                  "region method (default auto: medial, Kim et al. §4, or on machined parts the "
                  "best by the union error of medial, components, kmeans and slab stacks)")
       ->check(CLI::IsMember({"auto", "components", "medial", "kmeans", "given", "slabs"}));
+  app.add_flag("--organic-edit", r.opt.autoMethod.organic,
+               "--method auto on organic meshes: edit the medial result with k-means SSVs "
+               "against the union error (AutoMethodOptions::organic; off by default)");
   app.add_option("--clusters", r.opt.clusters, "clusters for --method kmeans (default 12)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--seed", r.opt.seed, "seed of k-means++ (default 1)");

@@ -165,6 +165,23 @@ TEST_F(CliTest, JsonStatsParse) {
   EXPECT_FALSE(r.err.empty());  // progress goes to stderr without --quiet
 }
 
+TEST_F(CliTest, OrganicEditFlagEditsAnOrganicMesh) {
+  // femur (organic, planar fraction under 0.2): the medial result by default; --organic-edit
+  // (AutoMethodOptions::organic) adds k-means SSVs, 5 -> 7.
+  const std::string mesh = std::string(SSV_SOURCE_DIR) + "/data/meshes/femur.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << mesh << " missing (run examples/scripts/setup.sh)";
+  CmdResult r = run("approximate " + mesh + " -o " + path("m.ssv.json") + " -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("approximate " + mesh + " -o " + path("e.ssv.json") + " -q --organic-edit");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const ssv::Result<ssv::io::ApproximationFile> m = ssv::io::readApproximation(path("m.ssv.json"));
+  const ssv::Result<ssv::io::ApproximationFile> e = ssv::io::readApproximation(path("e.ssv.json"));
+  ASSERT_TRUE(m.ok() && e.ok());
+  EXPECT_EQ(m->stats.at("decomposition"), "medial");
+  EXPECT_NE(e->stats.at("decomposition").get<std::string>().find("+edit"), std::string::npos);
+  EXPECT_GT(e->ssvs.size(), m->ssvs.size());
+}
+
 TEST_F(CliTest, RegionsFileAndKMeans) {
   const ssv::TriangleMesh mesh = ssv::makeCapsule({0, 0, 0}, {0, 0, 4}, 0.5, 24, 6);
   writeOff(path("cap.off"), mesh);
