@@ -34,10 +34,10 @@ Decomposition candidateOf(const char* name, const std::vector<FitResult>& fits,
   return c;
 }
 
-/// On an organic mesh (!in.stacks) the k-means candidate is mostly the edit's pool (it won femur),
-/// and the scorer serves the edit only: these three cuts took bunny00's automatic stage from
-/// 0.26 to 0.16 s CPU. The k-means candidate's Nelder–Mead evaluations per fit (FitOptions: 200)
-/// and Lloyd iterations (kMeansRegions: 100), at most:
+/// On an organic mesh (!in.stacks) the k-means candidate is mostly the edit's pool, and the
+/// scorer serves the edit only, so both are made cheaper there. The k-means candidate's
+/// Nelder–Mead evaluations per fit (FitOptions: 200) and Lloyd iterations (kMeansRegions: 100),
+/// at most:
 constexpr int kOrganicPoolEvaluations = 60;
 constexpr int kOrganicKMeansIterations = 10;
 /// The organic scorer's samples per mesh area (UnionScoreOptions::samples), at most.

@@ -25,13 +25,11 @@ struct AutoMethodOptions {
   /// always) and refines and repairs the winner.
   double minPlanarFraction = 0.2;
   /// Below minPlanarFraction (an organic mesh): the medial, component (with several components)
-  /// and k-means candidates only (the stacks do not win there and cost seconds; the k-means
-  /// one, mostly the edit's pool, fitted cheaper), scored with per-SSV samples
-  /// (UnionScoreOptions::perSSVSamples, cached, at most 3000 per mesh area) and the winner
-  /// edited by additions only (the refinement and the repair lowered the organic median IoU,
-  /// 0.850 → 0.846; the edit's removals cost bull ε and IoU). False (the default): the medial
-  /// result. On: organic median union ε 0.644 → 0.561 %, IoU 0.840 → 0.852, no mesh worse; but
-  /// bunny00 +9.8 % instructions (callgrind), ≈ 1.02 s against the 1 s budget.
+  /// and k-means candidates only (the k-means one, mostly the edit's pool, fitted with fewer
+  /// evaluations), scored with per-SSV samples (UnionScoreOptions::perSSVSamples, cached, at
+  /// most 3000 per mesh area), and the winner edited by additions only (no removals, no
+  /// refinement or repair). False (the default): the medial result as it is. Costs about a
+  /// tenth more time on organic meshes; docs/results.md has its errors.
   bool organic = false;
   int maxSSVs = 20;  ///< candidates' SSV budget: max(this, the medial count) at most
   /// The fewest-SSV candidate with ε_union/diag ≤ goodEpsilon and coarse IoU ≥ goodIoU wins
