@@ -15,7 +15,8 @@ without it every *.off in --meshes is tried. Python 3 standard library only.
 Hausdorff/diag and the paper's eps/diag of each, and a median row. --set cad is the 13 CGAL
 machined parts of issue 21, --set organic the eight organic meshes it must not regress.
 
---compare-errors [--set ...] [--before OLD/cli/ssv] [--before-args '--no-refine']: per mesh the
+--compare-errors [--set ...] [--before OLD/cli/ssv] [--before-args '--no-refine']
+[--after-args '--organic-edit']: per mesh the
 default method's SSVs, its
 union eps/diag (area-uniform over the union's surface), the samples that mean is over, the paper's
 eps/diag (eq. 2), IoU and Hausdorff/diag, side by side, and a median row; with --before, an older
@@ -208,7 +209,8 @@ def compare_errors(args, extra, out_dir):
     for name in names:
         path = name if os.path.sep in name else os.path.join(args.meshes, name)
         stem = os.path.splitext(os.path.basename(name))[0]
-        j, err = run(args, path, os.path.join(out_dir, stem + ".ssv.json"), [], extra)
+        j, err = run(args, path, os.path.join(out_dir, stem + ".ssv.json"),
+                     (args.after_args or "").split(), extra)
         old = None
         if j is not None and args.before:
             old_args = argparse.Namespace(**dict(vars(args), ssv=args.before))
@@ -271,6 +273,9 @@ def main():
     ap.add_argument("--before-args", default=None,
                     help="with --compare-errors: options of the 'before' run (e.g. '--no-refine'; "
                          "the same build unless --before is given)")
+    ap.add_argument("--after-args", default=None,
+                    help="with --compare-errors: options of the main run only (e.g. "
+                         "'--organic-edit', against --before-args '' on the same build)")
     ap.add_argument("--set", choices=sorted(SETS), default="cad",
                     help="meshes of --compare-union / --compare-errors when none are given (default cad)")
     ap.add_argument("--out-dir", default=None, help="keep the .ssv.json files here")
