@@ -45,7 +45,7 @@ double peakRssMb() {
   return double(ru.ru_maxrss) / 1024.0;
 }
 
-void BM_Approximate(benchmark::State& state, const std::string& name) {
+void BM_Approximate(benchmark::State& state, const std::string& name, bool organic = false) {
   const std::string path = std::string(SSV_SOURCE_DIR) + "/data/meshes/" + name + ".off";
   auto mesh = ssv::io::readMesh(path);
   if (!mesh.ok()) {
@@ -55,6 +55,7 @@ void BM_Approximate(benchmark::State& state, const std::string& name) {
   ssv::approx::ApproximateOptions ao;
   ao.method = ssv::approx::RegionMethod::kAuto;  // the default (medial on organic meshes)
   ao.medial = ssv::approx::medialPreset(ssv::approx::SegmentationLevel::kBalanced);
+  ao.autoMethod.organic = organic;
   int ssvs = 0;
   double eps = 0.0;
   resetPeakRss();
@@ -152,6 +153,12 @@ void BM_SoupSheetTriangles(benchmark::State& state) {
 BENCHMARK(BM_SoupSheetTriangles)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_CAPTURE(BM_Approximate, bunny00, std::string("bunny00"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+// BM_Approximate/bunny00_organic: the same with AutoMethodOptions::organic (the medial result
+// edited against the union error; `ssv approximate --organic-edit`).
+BENCHMARK_CAPTURE(BM_Approximate, bunny00_organic, std::string("bunny00"), true)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
