@@ -1,6 +1,7 @@
 #include "ssv/approx/voxelize.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <type_traits>
 #include <variant>
@@ -67,15 +68,13 @@ std::vector<Q2> snapYZ(const TriangleMesh& mesh, const GridSpec& grid) {
 // YZ projection does not contain p (symbolically perturbed), else the sign os of its
 // projected orientation, with *x the ray's crossing (x coordinate in mesh units). Entering
 // through a face with n_x < 0 (os < 0) raises the winding number by one.
-int rayCrossing(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const Q2& p, double* x) {
+// rayCrossing with the triangle's YZ orientation `orient` (≠ 0) and box given.
+int rayCrossingOriented(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const Q2& p,
+                        i128 orient, const Q2& lo, const Q2& hi, double* x) {
   const auto& tri = mesh.triangles[std::size_t(t)];
   const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
-  const i128 orient = edgeFunction(a, b, c);
-  if (orient == 0) return 0;  // projects to a segment: never strictly contains a point
   const int os = orient > 0 ? 1 : -1;
-  if (p.y < std::min({a.y, b.y, c.y}) || p.y > std::max({a.y, b.y, c.y}) ||
-      p.z < std::min({a.z, b.z, c.z}) || p.z > std::max({a.z, b.z, c.z}))
-    return 0;
+  if (p.y < lo.y || p.y > hi.y || p.z < lo.z || p.z > hi.z) return 0;
   if (edgeSign(tri[0], tri[1], a, b, p) != os || edgeSign(tri[1], tri[2], b, c, p) != os ||
       edgeSign(tri[2], tri[0], c, a, p) != os)
     return 0;
@@ -87,6 +86,16 @@ int rayCrossing(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const
   *x = la * mesh.vertices[std::size_t(tri[0])].x() + lb * mesh.vertices[std::size_t(tri[1])].x() +
        lc * mesh.vertices[std::size_t(tri[2])].x();
   return os;
+}
+
+int rayCrossing(const TriangleMesh& mesh, const std::vector<Q2>& q, int t, const Q2& p, double* x) {
+  const auto& tri = mesh.triangles[std::size_t(t)];
+  const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
+  const i128 orient = edgeFunction(a, b, c);
+  if (orient == 0) return 0;  // projects to a segment: never strictly contains a point
+  const Q2 lo{std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
+  const Q2 hi{std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
+  return rayCrossingOriented(mesh, q, t, p, orient, lo, hi, x);
 }
 
 // Cells whose centre lies within one cell of a triangle's bounding box.
@@ -223,26 +232,68 @@ VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid) {
   // it into its own columns (integer sums: the same for any split), then its cells' count.
   const int bands = std::max(1, std::min(nz, 4 * workerCount(0)));
   std::vector<std::int64_t> bandCount(std::size_t(bands), 0);
+  // Each triangle's rows k (column centres (2k+1)·2^19 within its z-range, ± one row for
+  // safety), and the triangles that reach each band (CSR, ascending; those projecting to a
+  // segment never cross a ray and are left out): each band visits its own triangles only.
+  const int T = mesh.numTriangles();
+  const auto rowsOf = [&](int t) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
+    const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
+    return std::array<int, 2>{int(std::floor(double(zlo) / kLatticePerCell - 0.5)),
+                              int(std::ceil(double(zhi) / kLatticePerCell - 0.5))};
+  };
+  std::vector<int> bandOfRow(static_cast<std::size_t>(nz));
+  for (int band = 0; band < bands; ++band)
+    for (int k = int(std::int64_t(nz) * band / bands);
+         k <= int(std::int64_t(nz) * (band + 1) / bands) - 1; ++k)
+      bandOfRow[std::size_t(k)] = band;
+  // Per triangle its first and last band (b0 > b1: none).
+  std::vector<std::array<int, 2>> triBands(std::size_t(T), {1, 0});
+  std::vector<int> bandStart(std::size_t(bands) + 1, 0);
+  for (int t = 0; t < T; ++t) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    if (edgeFunction(q[std::size_t(tri[0])], q[std::size_t(tri[1])], q[std::size_t(tri[2])]) == 0)
+      continue;
+    const std::array<int, 2> rows = rowsOf(t);
+    const int k0 = std::max(0, rows[0]), k1 = std::min(nz - 1, rows[1]);
+    if (k0 > k1) continue;
+    std::array<int, 2>& tb = triBands[std::size_t(t)];
+    tb = {bandOfRow[std::size_t(k0)], bandOfRow[std::size_t(k1)]};
+    for (int band = tb[0]; band <= tb[1]; ++band) ++bandStart[std::size_t(band) + 1];
+  }
+  for (int band = 0; band < bands; ++band)
+    bandStart[std::size_t(band) + 1] += bandStart[std::size_t(band)];
+  std::vector<int> bandTris(static_cast<std::size_t>(bandStart[std::size_t(bands)]));
+  {
+    std::vector<int> fill(bandStart.begin(), bandStart.end() - 1);
+    for (int t = 0; t < T; ++t)
+      for (int band = triBands[std::size_t(t)][0]; band <= triBands[std::size_t(t)][1]; ++band)
+        bandTris[std::size_t(fill[std::size_t(band)]++)] = t;
+  }
   parallelRows(bands, 0, [&](int band) {
     const int kBand0 = int(std::int64_t(nz) * band / bands);
     const int kBand1 = int(std::int64_t(nz) * (band + 1) / bands) - 1;
-    for (int t = 0; t < mesh.numTriangles(); ++t) {
+    for (int s = bandStart[std::size_t(band)]; s < bandStart[std::size_t(band) + 1]; ++s) {
+      const int t = bandTris[std::size_t(s)];
       const auto& tri = mesh.triangles[std::size_t(t)];
       const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])],
                &c = q[std::size_t(tri[2])];
-      const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
-      // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
-      const int k0 = std::max(kBand0, int(std::floor(double(zlo) / kLatticePerCell - 0.5)));
-      const int k1 = std::min(kBand1, int(std::ceil(double(zhi) / kLatticePerCell - 0.5)));
+      const std::array<int, 2> rows = rowsOf(t);
+      const int k0 = std::max(kBand0, rows[0]);
+      const int k1 = std::min(kBand1, rows[1]);
       if (k0 > k1) continue;
-      const std::int64_t ylo = std::min({a.y, b.y, c.y}), yhi = std::max({a.y, b.y, c.y});
-      const int j0 = std::max(0, int(std::floor(double(ylo) / kLatticePerCell - 0.5)));
-      const int j1 = std::min(ny - 1, int(std::ceil(double(yhi) / kLatticePerCell - 0.5)));
+      const Q2 lo{std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
+      const Q2 hi{std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
+      const i128 orient = edgeFunction(a, b, c);
+      // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
+      const int j0 = std::max(0, int(std::floor(double(lo.y) / kLatticePerCell - 0.5)));
+      const int j1 = std::min(ny - 1, int(std::ceil(double(hi.y) / kLatticePerCell - 0.5)));
       for (int k = k0; k <= k1; ++k) {
         for (int j = j0; j <= j1; ++j) {
           const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
           double x = 0.0;
-          const int os = rayCrossing(mesh, q, t, p, &x);
+          const int os = rayCrossingOriented(mesh, q, t, p, orient, lo, hi, &x);
           if (os == 0) continue;
           // First cell whose centre lies beyond the crossing.
           double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
