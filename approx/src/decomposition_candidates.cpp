@@ -392,16 +392,39 @@ std::vector<SSV> SectionVolume::sectionSlabs(int axis, int n, int maxPerSlab,
 std::vector<int> nearestSSVRegions(const TriangleMesh& mesh, const std::vector<SSV>& ssvs) {
   SSV_ASSERT(!ssvs.empty());
   std::vector<int> region(mesh.triangles.size(), 0);
+  // |sd_j(c)| ≥ sd_j(c) ≥ (distance from c to j's core box) − r_j: an SSV whose bound exceeds
+  // a distance already known (the previous triangle's SSV's, then the best so far) by more
+  // than `slack` (far above the rounding of either) cannot be the nearest, nor tie with it, so
+  // it is not evaluated; the pick is the loop's over every SSV.
+  const std::size_t m = ssvs.size();
+  std::vector<Aabb> cores(m);
+  std::vector<double> radii(m);
+  Aabb all = mesh.bounds();
+  for (std::size_t j = 0; j < m; ++j) {
+    radii[j] = radiusOf(ssvs[j]);
+    const Aabb box = ssvBounds(ssvs[j]);
+    cores[j].min = box.min + Vec3::Constant(radii[j]);
+    cores[j].max = box.max - Vec3::Constant(radii[j]);
+    all.extend(box);
+  }
+  const double slack = 1e-9 * all.diagonal();
+  int last = 0;
   for (int t = 0; t < mesh.numTriangles(); ++t) {
     const Vec3 c = mesh.triangleCentroid(t);
+    const double known = std::abs(signedDistance(ssvs[std::size_t(last)], c));
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < ssvs.size(); ++j) {
+    for (std::size_t j = 0; j < m; ++j) {
+      if (!(cores[j].min.array() > cores[j].max.array()).any()) {
+        const Vec3 gap = (cores[j].min - c).cwiseMax(c - cores[j].max).cwiseMax(0.0);
+        if (std::sqrt(gap.squaredNorm()) - radii[j] > std::min(best, known) + slack) continue;
+      }
       const double d = std::abs(signedDistance(ssvs[j], c));
       if (d < best) {
         best = d;
         region[std::size_t(t)] = int(j);
       }
     }
+    last = region[std::size_t(t)];
   }
   return region;
 }
