@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "half_edges.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/geometry/assert.h"
 #include "union_find.h"
@@ -12,25 +13,16 @@ namespace ssv::approx {
 
 std::vector<int> connectedComponents(const TriangleMesh& mesh, int* count) {
   const int n = mesh.numTriangles();
-  // Edges (min, max, triangle) sorted: triangles sharing an edge are adjacent in the list.
-  std::vector<std::array<int, 3>> edges;
-  edges.reserve(static_cast<std::size_t>(n) * 3);
-  for (int t = 0; t < n; ++t) {
-    const auto& f = mesh.triangles[static_cast<std::size_t>(t)];
-    for (int k = 0; k < 3; ++k) {
-      const int a = f[static_cast<std::size_t>(k)];
-      const int b = f[static_cast<std::size_t>((k + 1) % 3)];
-      if (a == b) continue;
-      edges.push_back({std::min(a, b), std::max(a, b), t});
-    }
-  }
-  std::sort(edges.begin(), edges.end());
+  // Half-edges sorted by (min, max, triangle) (sortedHalfEdges: a counting sort): triangles
+  // sharing an edge are adjacent in the list; degenerate edges (min = max) join nothing.
+  const std::vector<detail::HalfEdge> edges = detail::sortedHalfEdges(mesh);
   std::vector<int> parent(static_cast<std::size_t>(n));
   for (int t = 0; t < n; ++t) parent[static_cast<std::size_t>(t)] = t;
   for (std::size_t i = 1; i < edges.size(); ++i) {
-    if (edges[i][0] == edges[i - 1][0] && edges[i][1] == edges[i - 1][1]) {
-      const int ra = findRoot(parent, edges[i][2]);
-      const int rb = findRoot(parent, edges[i - 1][2]);
+    const detail::HalfEdge &e = edges[i], &prev = edges[i - 1];
+    if (e.lo != e.hi && e.lo == prev.lo && e.hi == prev.hi) {
+      const int ra = findRoot(parent, e.tri);
+      const int rb = findRoot(parent, prev.tri);
       if (ra != rb) parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
     }
   }
