@@ -34,8 +34,24 @@ std::vector<int> connectedComponents(const TriangleMesh& mesh, int* count) {
 }
 
 int compactLabels(std::vector<int>& labels) {
-  // Labels may be arbitrary non-negative ints (user files), so map through a sorted table.
-  for (int l : labels) SSV_ASSERT(l >= 0);
+  // Labels may be arbitrary non-negative ints (user files).
+  int most = -1;
+  for (int l : labels) {
+    SSV_ASSERT(l >= 0);
+    most = std::max(most, l);
+  }
+  // Ids in order of first appearance: through a table indexed by label when the labels are
+  // small (the pipeline's are below the triangle count), else through the sorted labels.
+  if (std::size_t(most) <= 4 * labels.size() + 1024) {
+    std::vector<int> id(std::size_t(most) + 1, -1);
+    int next = 0;
+    for (int& l : labels) {
+      int& k = id[std::size_t(l)];
+      if (k < 0) k = next++;
+      l = k;
+    }
+    return next;
+  }
   std::vector<int> sorted = labels;
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
