@@ -26,6 +26,26 @@ int nearestCenter(const Vec3& p, const std::vector<Vec3>& centers, double* d2Out
   return best;
 }
 
+/// nearestCenter(p, centers) for a point whose previous centre is `a`: a centre c with
+/// apart[a·k + c] = |c − a| > 2·|p − a| + slack is farther from p than a, and is not evaluated.
+int kMeansNearestPruned(const Vec3& p, const std::vector<Vec3>& centers, int a,
+                        const std::vector<double>& apart, double slack) {
+  const std::size_t k = centers.size();
+  const double reach = 2.0 * (p - centers[std::size_t(a)]).norm() + slack;
+  const double* row = &apart[std::size_t(a) * k];
+  int best = 0;
+  double bestD = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < k; ++c) {
+    if (row[c] > reach) continue;
+    const double d = (p - centers[c]).squaredNorm();
+    if (d < bestD) {
+      bestD = d;
+      best = static_cast<int>(c);
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<int> kMeansRegions(const TriangleMesh& mesh, int clusters, std::uint64_t seed,
@@ -75,12 +95,23 @@ std::vector<int> kMeansRegions(const TriangleMesh& mesh, int clusters, std::uint
     }
   }
 
-  // Lloyd iterations until assignments stop changing.
+  // Lloyd iterations until assignments stop changing. From the second on, a point's centre
+  // c is skipped when |c − a| exceeds twice its distance to its previous centre a by more than
+  // `slack` (far above the rounding): c is then farther than a (triangle inequality), so it
+  // can neither be the nearest nor tie with it, and the pick is nearestCenter's.
+  Aabb box;
+  for (const Vec3& p : pts) box.extend(p);
+  const double slack = 1e-9 * std::max(box.diagonal(), 1e-300);
+  const std::size_t kc = centers.size();
+  std::vector<double> apart(kc * kc);
   std::vector<int> assign(pts.size(), -1);
   for (int it = 0; it < maxIterations; ++it) {
     bool changed = false;
+    for (std::size_t a = 0; a < kc; ++a)
+      for (std::size_t c = 0; c < kc; ++c) apart[a * kc + c] = (centers[a] - centers[c]).norm();
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const int c = nearestCenter(pts[i], centers);
+      const int c = it == 0 ? nearestCenter(pts[i], centers)
+                            : kMeansNearestPruned(pts[i], centers, assign[i], apart, slack);
       if (c != assign[i]) {
         assign[i] = c;
         changed = true;
