@@ -88,8 +88,8 @@ struct UnionScorer::Data {
   double diagonal = 1.0;
   double density = 0.0;  // SSV surface samples per unit area: options.samples / mesh area
   std::shared_ptr<const TriangleBvh> bvh;
-  std::vector<Vec3> vertices;  // strided subset
-  VoxelGrid interior;          // coarse inside flags of the mesh
+  std::vector<Vec3> vertices;                 // strided subset
+  std::shared_ptr<const VoxelGrid> interior;  // coarse inside flags of the mesh
   std::int64_t insideCells = 0;
   // The per-SSV cache (kUnionScoreCacheBytes).
   std::mutex cacheMutex;
@@ -121,8 +121,9 @@ UnionScorer::UnionScorer(const TriangleMesh& mesh, const UnionScoreOptions& opti
   // gone before a closest-point tree is built here (the two largest buffers of the automatic
   // stage).
   const GridSpec grid = makeGridSpec(box, cells, std::max(1, cells / 8));
-  d_->interior = solid ? voxelizeInterior(*solid, grid) : voxelizeInterior(mesh, grid);
-  for (std::uint8_t c : d_->interior.inside) d_->insideCells += c != 0;
+  d_->interior = solid ? solid->sharedInterior(grid)
+                       : std::make_shared<const VoxelGrid>(voxelizeInterior(mesh, grid));
+  for (std::uint8_t c : d_->interior->inside) d_->insideCells += c != 0;
   d_->bvh = bvh ? std::move(bvh) : std::make_shared<const TriangleBvh>(mesh);
 }
 
@@ -175,7 +176,7 @@ std::shared_ptr<const UnionScoreEntry> UnionScorer::Data::entry(const SSV& s) {
   // Computed unlocked (a nested parallel task may take this thread); a racing twin computes
   // the same bits, the first stored is kept.
   auto made = std::make_shared<const UnionScoreEntry>(
-      unionScoreEntryOf(s, key, density, options, *bvh, vertices, interior.grid));
+      unionScoreEntryOf(s, key, density, options, *bvh, vertices, interior->grid));
   const std::lock_guard<std::mutex> lock(cacheMutex);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   if (cacheBytes + made->bytes() > kUnionScoreCacheBytes) {
@@ -310,7 +311,7 @@ UnionScore UnionScorer::score(const std::vector<SSV>& ssvs) const {
   const double ssvToMesh =
       unionScoreSsvToMesh(ssvs, boxes, entries, d.options, *d.bvh, d.diagonal, out);
   out.epsilon = 0.5 * (meshToSsv + ssvToMesh);
-  out.iou = unionScoreIoU(d.interior, d.insideCells, entries);
+  out.iou = unionScoreIoU(*d.interior, d.insideCells, entries);
   out.score = out.epsilon / d.diagonal + d.options.volumeWeight * (1.0 - out.iou) +
               d.options.hausdorffWeight * out.hausdorff / d.diagonal;
   return out;

@@ -206,6 +206,18 @@ const FastWindingNumber& MeshSolid::winding() const {
   return *winding_;
 }
 
+std::shared_ptr<const VoxelGrid> MeshSolid::sharedInterior(const GridSpec& grid) const {
+  const std::lock_guard<std::mutex> lock(interiorMutex_);
+  if (interior_) {
+    const GridSpec& g = interior_->grid;
+    if (g.nx == grid.nx && g.ny == grid.ny && g.nz == grid.nz && g.cellSize == grid.cellSize &&
+        g.origin == grid.origin)
+      return interior_;
+  }
+  interior_ = std::make_shared<const VoxelGrid>(voxelizeInterior(*this, grid));
+  return interior_;
+}
+
 VoxelGrid voxelizeInterior(const TriangleMesh& mesh, const GridSpec& grid) {
   return voxelizeInterior(MeshSolid(mesh), grid);
 }

@@ -81,12 +81,17 @@ class MeshSolid {
   bool closedConsistent() const { return closed_; }
   /// The mesh's winding-number tree (default beta), built on the first call.
   const FastWindingNumber& winding() const;
+  /// voxelizeInterior(*this, grid), kept for the next call with the same grid (one grid is
+  /// kept: the union scorers' coarse one, shared by the automatic stage and the refinement).
+  std::shared_ptr<const VoxelGrid> sharedInterior(const GridSpec& grid) const;
 
  private:
   const TriangleMesh& mesh_;
   bool closed_;
   mutable std::once_flag built_;
   mutable std::unique_ptr<FastWindingNumber> winding_;
+  mutable std::mutex interiorMutex_;
+  mutable std::shared_ptr<const VoxelGrid> interior_;
 };
 
 /// voxelizeInterior(solid.mesh(), grid): the same cells, with the solid's shared state.
