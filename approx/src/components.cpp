@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "half_edges.h"
 #include "ssv/approx/approximate.h"
 #include "ssv/geometry/assert.h"
 #include "union_find.h"
@@ -12,25 +13,16 @@ namespace ssv::approx {
 
 std::vector<int> connectedComponents(const TriangleMesh& mesh, int* count) {
   const int n = mesh.numTriangles();
-  // Edges (min, max, triangle) sorted: triangles sharing an edge are adjacent in the list.
-  std::vector<std::array<int, 3>> edges;
-  edges.reserve(static_cast<std::size_t>(n) * 3);
-  for (int t = 0; t < n; ++t) {
-    const auto& f = mesh.triangles[static_cast<std::size_t>(t)];
-    for (int k = 0; k < 3; ++k) {
-      const int a = f[static_cast<std::size_t>(k)];
-      const int b = f[static_cast<std::size_t>((k + 1) % 3)];
-      if (a == b) continue;
-      edges.push_back({std::min(a, b), std::max(a, b), t});
-    }
-  }
-  std::sort(edges.begin(), edges.end());
+  // Half-edges sorted by (min, max, triangle) (sortedHalfEdges: a counting sort): triangles
+  // sharing an edge are adjacent in the list; degenerate edges (min = max) join nothing.
+  const std::vector<detail::HalfEdge> edges = detail::sortedHalfEdges(mesh);
   std::vector<int> parent(static_cast<std::size_t>(n));
   for (int t = 0; t < n; ++t) parent[static_cast<std::size_t>(t)] = t;
   for (std::size_t i = 1; i < edges.size(); ++i) {
-    if (edges[i][0] == edges[i - 1][0] && edges[i][1] == edges[i - 1][1]) {
-      const int ra = findRoot(parent, edges[i][2]);
-      const int rb = findRoot(parent, edges[i - 1][2]);
+    const detail::HalfEdge &e = edges[i], &prev = edges[i - 1];
+    if (e.lo != e.hi && e.lo == prev.lo && e.hi == prev.hi) {
+      const int ra = findRoot(parent, e.tri);
+      const int rb = findRoot(parent, prev.tri);
       if (ra != rb) parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
     }
   }
@@ -42,8 +34,24 @@ std::vector<int> connectedComponents(const TriangleMesh& mesh, int* count) {
 }
 
 int compactLabels(std::vector<int>& labels) {
-  // Labels may be arbitrary non-negative ints (user files), so map through a sorted table.
-  for (int l : labels) SSV_ASSERT(l >= 0);
+  // Labels may be arbitrary non-negative ints (user files).
+  int most = -1;
+  for (int l : labels) {
+    SSV_ASSERT(l >= 0);
+    most = std::max(most, l);
+  }
+  // Ids in order of first appearance: through a table indexed by label when the labels are
+  // small (the pipeline's are below the triangle count), else through the sorted labels.
+  if (std::size_t(most) <= 4 * labels.size() + 1024) {
+    std::vector<int> id(std::size_t(most) + 1, -1);
+    int next = 0;
+    for (int& l : labels) {
+      int& k = id[std::size_t(l)];
+      if (k < 0) k = next++;
+      l = k;
+    }
+    return next;
+  }
   std::vector<int> sorted = labels;
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
