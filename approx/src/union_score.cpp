@@ -24,7 +24,8 @@
 
 namespace ssv::approx {
 
-namespace {
+// The cache's types have external linkage (distinctive names): UnionScorer::Data holds them, and
+// a class member of an internal-linkage type is a -Wsubobject-linkage error in unity builds.
 
 /// The cache key of one SSV: its kind and the bits of its doubles (a point's centre and radius,
 /// a line's ends and radius, a rectangle's origin, edges and radius; the rest zero).
@@ -33,7 +34,7 @@ struct UnionScoreKey {
   bool operator==(const UnionScoreKey& o) const { return bits == o.bits; }
 };
 
-UnionScoreKey unionScoreKeyOf(const SSV& s) {
+static UnionScoreKey unionScoreKeyOf(const SSV& s) {
   UnionScoreKey k;
   std::array<double, 10> v{};
   if (const auto* p = std::get_if<PointSSV>(&s)) {
@@ -77,11 +78,9 @@ struct UnionScoreEntry {
 };
 
 /// The per-SSV cache's bound: cleared (entries in use stay alive, shared) before an insertion
-/// would take it past this many bytes. The most measured: fandisk's automatic stage with
-/// per-SSV samples, 1543 entries in 162 MB (an organic run's: ~40 entries, ~3 MB).
+/// would take it past this many bytes (a machined part's automatic stage with per-SSV samples
+/// stays well below it; an organic run holds a few MB).
 constexpr std::size_t kUnionScoreCacheBytes = std::size_t(256) << 20;
-
-}  // namespace
 
 struct UnionScorer::Data {
   UnionScoreOptions options;
