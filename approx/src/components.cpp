@@ -1,6 +1,5 @@
 // Connected components of a triangle mesh through shared edges, and label compaction.
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <vector>
 

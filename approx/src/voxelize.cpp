@@ -175,6 +175,109 @@ VoxelGrid voxelizeBySoupWinding(const TriangleMesh& mesh, const GridSpec& g,
   return out;
 }
 
+// A triangle's rows k of ray columns (centres (2k+1)·2^19 within its z-range, ± one row for
+// safety), unclamped.
+std::array<int, 2> voxelTriangleRows(const TriangleMesh& mesh, const std::vector<Q2>& q, int t) {
+  const auto& tri = mesh.triangles[std::size_t(t)];
+  const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
+  const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
+  return {int(std::floor(double(zlo) / kLatticePerCell - 0.5)),
+          int(std::ceil(double(zhi) / kLatticePerCell - 0.5))};
+}
+
+// The triangles that reach each of `bands` z-bands of rows (band b: rows nz·b/bands …
+// nz·(b+1)/bands − 1), ascending, in CSR form (band b's are triangles[start[b] … start[b+1]));
+// those projecting to a segment never cross a ray and are left out.
+struct VoxelBandTriangles {
+  std::vector<int> start, triangles;
+};
+
+VoxelBandTriangles voxelBandTriangles(const TriangleMesh& mesh, const std::vector<Q2>& q, int nz,
+                                      int bands) {
+  std::vector<int> bandOfRow(static_cast<std::size_t>(nz));
+  for (int band = 0; band < bands; ++band)
+    for (int k = int(std::int64_t(nz) * band / bands);
+         k <= int(std::int64_t(nz) * (band + 1) / bands) - 1; ++k)
+      bandOfRow[std::size_t(k)] = band;
+  const int T = mesh.numTriangles();
+  std::vector<std::array<int, 2>> triBands(std::size_t(T), {1, 0});  // first, last (> : none)
+  VoxelBandTriangles out;
+  out.start.assign(std::size_t(bands) + 1, 0);
+  for (int t = 0; t < T; ++t) {
+    const auto& tri = mesh.triangles[std::size_t(t)];
+    if (edgeFunction(q[std::size_t(tri[0])], q[std::size_t(tri[1])], q[std::size_t(tri[2])]) == 0)
+      continue;
+    const std::array<int, 2> rows = voxelTriangleRows(mesh, q, t);
+    const int k0 = std::max(0, rows[0]), k1 = std::min(nz - 1, rows[1]);
+    if (k0 > k1) continue;
+    std::array<int, 2>& tb = triBands[std::size_t(t)];
+    tb = {bandOfRow[std::size_t(k0)], bandOfRow[std::size_t(k1)]};
+    for (int band = tb[0]; band <= tb[1]; ++band) ++out.start[std::size_t(band) + 1];
+  }
+  for (int band = 0; band < bands; ++band)
+    out.start[std::size_t(band) + 1] += out.start[std::size_t(band)];
+  out.triangles.resize(static_cast<std::size_t>(out.start[std::size_t(bands)]));
+  std::vector<int> fill(out.start.begin(), out.start.end() - 1);
+  for (int t = 0; t < T; ++t)
+    for (int band = triBands[std::size_t(t)][0]; band <= triBands[std::size_t(t)][1]; ++band)
+      out.triangles[std::size_t(fill[std::size_t(band)]++)] = t;
+  return out;
+}
+
+// Triangle t's ray crossings in rows kBand0 … kBand1 as winding-number increments in `diff`
+// (per column nx+1 slots; slot i affects cells ≥ i).
+void addColumnCrossings(const TriangleMesh& mesh, const std::vector<Q2>& q, const GridSpec& grid,
+                        int t, int kBand0, int kBand1, std::vector<std::int32_t>* diff) {
+  const std::array<int, 2> rows = voxelTriangleRows(mesh, q, t);
+  const int k0 = std::max(kBand0, rows[0]);
+  const int k1 = std::min(kBand1, rows[1]);
+  if (k0 > k1) return;
+  const auto& tri = mesh.triangles[std::size_t(t)];
+  const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
+  const Q2 lo{std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
+  const Q2 hi{std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
+  const i128 orient = edgeFunction(a, b, c);
+  const int nx = grid.nx, ny = grid.ny;
+  const std::int64_t stride = nx + 1;
+  // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
+  const int j0 = std::max(0, int(std::floor(double(lo.y) / kLatticePerCell - 0.5)));
+  const int j1 = std::min(ny - 1, int(std::ceil(double(hi.y) / kLatticePerCell - 0.5)));
+  for (int k = k0; k <= k1; ++k) {
+    for (int j = j0; j <= j1; ++j) {
+      const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
+      double x = 0.0;
+      const int os = rayCrossingOriented(mesh, q, t, p, orient, lo, hi, &x);
+      if (os == 0) continue;
+      // First cell whose centre lies beyond the crossing.
+      double fi = std::floor((x - grid.origin.x()) / grid.cellSize - 0.5) + 1.0;
+      int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
+      (*diff)[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
+    }
+  }
+}
+
+// Rows kBand0 … kBand1: the running winding number of `diff` along x into `inside` (non-zero:
+// inside); returns the inside cells' count.
+std::int64_t windingRowsToCells(const GridSpec& grid, const std::vector<std::int32_t>& diff,
+                                int kBand0, int kBand1, std::vector<std::uint8_t>* inside) {
+  const int nx = grid.nx, ny = grid.ny;
+  const std::int64_t stride = nx + 1;
+  std::int64_t count = 0;
+  for (int k = kBand0; k <= kBand1; ++k) {
+    for (int j = 0; j < ny; ++j) {
+      const std::int32_t* d = &diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride)];
+      std::int32_t w = 0;
+      std::uint8_t* row = &(*inside)[std::size_t(grid.index(0, j, k))];
+      for (int i = 0; i < nx; ++i) {
+        w += d[i];
+        row[i] = w != 0 ? 1 : 0;
+        count += row[i];
+      }
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 GridSpec makeGridSpec(const Aabb& box, int cellsAlongLongest, int padCells) {
@@ -231,7 +334,6 @@ VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid) {
   if (cells == 0) return out;
   if (!solid.closedConsistent()) return voxelizeBySoupWinding(mesh, grid, solid.winding());
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
-  const double h = grid.cellSize;
 
   const std::vector<Q2> q = snapYZ(mesh, grid);
 
@@ -244,91 +346,13 @@ VoxelGrid voxelizeInterior(const MeshSolid& solid, const GridSpec& grid) {
   // it into its own columns (integer sums: the same for any split), then its cells' count.
   const int bands = std::max(1, std::min(nz, 4 * workerCount(0)));
   std::vector<std::int64_t> bandCount(std::size_t(bands), 0);
-  // Each triangle's rows k (column centres (2k+1)·2^19 within its z-range, ± one row for
-  // safety), and the triangles that reach each band (CSR, ascending; those projecting to a
-  // segment never cross a ray and are left out): each band visits its own triangles only.
-  const int T = mesh.numTriangles();
-  const auto rowsOf = [&](int t) {
-    const auto& tri = mesh.triangles[std::size_t(t)];
-    const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])], &c = q[std::size_t(tri[2])];
-    const std::int64_t zlo = std::min({a.z, b.z, c.z}), zhi = std::max({a.z, b.z, c.z});
-    return std::array<int, 2>{int(std::floor(double(zlo) / kLatticePerCell - 0.5)),
-                              int(std::ceil(double(zhi) / kLatticePerCell - 0.5))};
-  };
-  std::vector<int> bandOfRow(static_cast<std::size_t>(nz));
-  for (int band = 0; band < bands; ++band)
-    for (int k = int(std::int64_t(nz) * band / bands);
-         k <= int(std::int64_t(nz) * (band + 1) / bands) - 1; ++k)
-      bandOfRow[std::size_t(k)] = band;
-  // Per triangle its first and last band (b0 > b1: none).
-  std::vector<std::array<int, 2>> triBands(std::size_t(T), {1, 0});
-  std::vector<int> bandStart(std::size_t(bands) + 1, 0);
-  for (int t = 0; t < T; ++t) {
-    const auto& tri = mesh.triangles[std::size_t(t)];
-    if (edgeFunction(q[std::size_t(tri[0])], q[std::size_t(tri[1])], q[std::size_t(tri[2])]) == 0)
-      continue;
-    const std::array<int, 2> rows = rowsOf(t);
-    const int k0 = std::max(0, rows[0]), k1 = std::min(nz - 1, rows[1]);
-    if (k0 > k1) continue;
-    std::array<int, 2>& tb = triBands[std::size_t(t)];
-    tb = {bandOfRow[std::size_t(k0)], bandOfRow[std::size_t(k1)]};
-    for (int band = tb[0]; band <= tb[1]; ++band) ++bandStart[std::size_t(band) + 1];
-  }
-  for (int band = 0; band < bands; ++band)
-    bandStart[std::size_t(band) + 1] += bandStart[std::size_t(band)];
-  std::vector<int> bandTris(static_cast<std::size_t>(bandStart[std::size_t(bands)]));
-  {
-    std::vector<int> fill(bandStart.begin(), bandStart.end() - 1);
-    for (int t = 0; t < T; ++t)
-      for (int band = triBands[std::size_t(t)][0]; band <= triBands[std::size_t(t)][1]; ++band)
-        bandTris[std::size_t(fill[std::size_t(band)]++)] = t;
-  }
+  const VoxelBandTriangles reach = voxelBandTriangles(mesh, q, nz, bands);
   parallelRows(bands, 0, [&](int band) {
     const int kBand0 = int(std::int64_t(nz) * band / bands);
     const int kBand1 = int(std::int64_t(nz) * (band + 1) / bands) - 1;
-    for (int s = bandStart[std::size_t(band)]; s < bandStart[std::size_t(band) + 1]; ++s) {
-      const int t = bandTris[std::size_t(s)];
-      const auto& tri = mesh.triangles[std::size_t(t)];
-      const Q2 &a = q[std::size_t(tri[0])], &b = q[std::size_t(tri[1])],
-               &c = q[std::size_t(tri[2])];
-      const std::array<int, 2> rows = rowsOf(t);
-      const int k0 = std::max(kBand0, rows[0]);
-      const int k1 = std::min(kBand1, rows[1]);
-      if (k0 > k1) continue;
-      const Q2 lo{std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
-      const Q2 hi{std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
-      const i128 orient = edgeFunction(a, b, c);
-      // Column centres (2j+1)·2^19 within [ylo, yhi] (± one column for safety).
-      const int j0 = std::max(0, int(std::floor(double(lo.y) / kLatticePerCell - 0.5)));
-      const int j1 = std::min(ny - 1, int(std::ceil(double(hi.y) / kLatticePerCell - 0.5)));
-      for (int k = k0; k <= k1; ++k) {
-        for (int j = j0; j <= j1; ++j) {
-          const Q2 p{(2 * std::int64_t(j) + 1) * kHalfCell, (2 * std::int64_t(k) + 1) * kHalfCell};
-          double x = 0.0;
-          const int os = rayCrossingOriented(mesh, q, t, p, orient, lo, hi, &x);
-          if (os == 0) continue;
-          // First cell whose centre lies beyond the crossing.
-          double fi = std::floor((x - grid.origin.x()) / h - 0.5) + 1.0;
-          int i0 = fi < 0.0 ? 0 : (fi > double(nx) ? nx : int(fi));
-          diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride + i0)] += -os;
-        }
-      }
-    }
-    std::int64_t count = 0;
-    for (int k = kBand0; k <= kBand1; ++k) {
-      for (int j = 0; j < ny; ++j) {
-        const std::int32_t* d =
-            &diff[std::size_t((std::int64_t(j) + std::int64_t(ny) * k) * stride)];
-        std::int32_t w = 0;
-        std::uint8_t* row = &out.inside[std::size_t(grid.index(0, j, k))];
-        for (int i = 0; i < nx; ++i) {
-          w += d[i];
-          row[i] = w != 0 ? 1 : 0;
-          count += row[i];
-        }
-      }
-    }
-    bandCount[std::size_t(band)] = count;
+    for (int s = reach.start[std::size_t(band)]; s < reach.start[std::size_t(band) + 1]; ++s)
+      addColumnCrossings(mesh, q, grid, reach.triangles[std::size_t(s)], kBand0, kBand1, &diff);
+    bandCount[std::size_t(band)] = windingRowsToCells(grid, diff, kBand0, kBand1, &out.inside);
   });
   std::int64_t count = 0;
   for (std::int64_t c : bandCount) count += c;
